@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.16)
+project(FGControl VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Model libraries are shared so that every REGISTER_SERIALIZABLE in them runs
+# at load time (a static archive would drop unreferenced registrations).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FGC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FGC_BUILD_GUI "Build the fgcontrol editor (needs QtWidgets, QtSvg)" ON)
+option(FGC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FGC_BUILD_BENCHMARKS "Build fgbench (Google Benchmark)" ON)
+option(FGC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(FGC_WERROR "Treat warnings as errors" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(FGC_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  # The inference kernels are the hot path: let the compiler vectorise them.
+  add_compile_options(-O3)
+endif()
+if(FGC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_AUTOMOC ON)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Xml Concurrent)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+include_directories(${CMAKE_SOURCE_DIR}/src)
+
+add_subdirectory(src)
+
+if(FGC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(FGC_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: fgbench is not built")
+  endif()
+endif()
+
+if(FGC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,12 @@
+# Layers, lowest first; a layer may only use the ones above it in this list.
+add_subdirectory(framework)
+add_subdirectory(factorgraph)
+foreach(layer datasources trainers control)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
+add_subdirectory(cli)
+if(FGC_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,148 @@
+#include "framework/FWSerializable.h"
+
+#include "framework/ExtendedConnectorClass.h"
+#include "framework/FWSerializableFactory.h"
+
+#include "framework/FWSerializableReference.h"
+
+#include <algorithm>
+#include <atomic>
+
+namespace {
+std::atomic<qint64>& nextId() {
+    static std::atomic<qint64> next{FWSerializable::firstId};
+    return next;
+}
+}  // namespace
+
+FWSerializable::FWSerializable(const QString& name, FWSerializable* parent)
+    : name_(name), id_(nextId().fetch_add(1)) {
+    if (parent) attachTo(parent);
+}
+
+FWSerializable::~FWSerializable() {
+    destroying_ = true;
+    // Children first, newest first, so that links between siblings are
+    // nulled before their targets' parent disappears.
+    while (!children_.empty()) {
+        FWSerializable* child = children_.back();
+        delete child;  // removes itself from children_
+    }
+    const std::vector<FWSerializableObserver*> watchers = observers_;
+    observers_.clear();
+    for (FWSerializableObserver* o : watchers) o->serializableDestroyed(this);
+    ExtendedConnectorClass::nullLinksTo(this);
+    detachFromParent();
+}
+
+void FWSerializable::serializeParameters(FWParameterSynchronizationInterface&) {}
+void FWSerializable::serializeData(FWParameterSynchronizationInterface&) {}
+void FWSerializable::establishConnections() {}
+
+FWSerializableReference FWSerializable::createReference() { return FWSerializableReference(this); }
+
+void FWSerializable::setId(qint64 id) {
+    id_ = id;
+    reserveIdsUpTo(id);
+}
+
+void FWSerializable::reserveIdsUpTo(qint64 id) {
+    qint64 current = nextId().load();
+    while (current <= id && !nextId().compare_exchange_weak(current, id + 1)) {
+    }
+}
+
+void FWSerializable::setName(const QString& name) {
+    if (name == name_) return;
+    name_ = name;
+    contentsChanged();
+}
+
+void FWSerializable::setParent(FWSerializable* newParent) {
+    if (newParent == parent_) return;
+    detachFromParent();
+    if (newParent) attachTo(newParent);
+}
+
+FWSerializable* FWSerializable::takeChild(FWSerializable* child) {
+    if (!child || child->parent_ != this) return nullptr;
+    child->detachFromParent();
+    return child;
+}
+
+void FWSerializable::attachTo(FWSerializable* parent) {
+    parent_ = parent;
+    parent->children_.push_back(this);
+    parent->childrenChanged();
+}
+
+void FWSerializable::detachFromParent() {
+    if (!parent_) return;
+    FWSerializable* p = parent_;
+    parent_ = nullptr;
+    auto& siblings = p->children_;
+    siblings.erase(std::remove(siblings.begin(), siblings.end(), this), siblings.end());
+    if (!p->destroying_) p->childrenChanged();
+}
+
+FWSerializable* FWSerializable::root() {
+    FWSerializable* r = this;
+    while (r->parent_) r = r->parent_;
+    return r;
+}
+
+const FWSerializable* FWSerializable::root() const {
+    const FWSerializable* r = this;
+    while (r->parent_) r = r->parent_;
+    return r;
+}
+
+void FWSerializable::forEachDescendant(const std::function<void(FWSerializable*)>& visit) {
+    visit(this);
+    // Copy: a visitor may add children.
+    const std::vector<FWSerializable*> kids = children_;
+    for (FWSerializable* c : kids) c->forEachDescendant(visit);
+}
+
+FWSerializable* FWSerializable::findById(qint64 id) {
+    if (id_ == id) return this;
+    for (FWSerializable* c : children_)
+        if (FWSerializable* f = c->findById(id)) return f;
+    return nullptr;
+}
+
+FWSerializable* FWSerializable::findByName(const QString& name) {
+    if (name_ == name) return this;
+    for (FWSerializable* c : children_)
+        if (FWSerializable* f = c->findByName(name)) return f;
+    return nullptr;
+}
+
+std::vector<FWSerializable*> FWSerializable::findByType(const QString& type) {
+    std::vector<FWSerializable*> found;
+    forEachDescendant([&](FWSerializable* s) {
+        if (s->inherits(type)) found.push_back(s);
+    });
+    return found;
+}
+
+bool FWSerializable::inherits(const QString& type) const {
+    return FWSerializableFactory::instance().isA(getType(), type);
+}
+
+void FWSerializable::addObserver(FWSerializableObserver* observer) {
+    if (observer && std::find(observers_.begin(), observers_.end(), observer) == observers_.end())
+        observers_.push_back(observer);
+}
+
+void FWSerializable::removeObserver(FWSerializableObserver* observer) {
+    observers_.erase(std::remove(observers_.begin(), observers_.end(), observer), observers_.end());
+}
+
+void FWSerializable::contentsChanged() {
+    // Copy: an observer may unregister itself (or others) while notified.
+    const std::vector<FWSerializableObserver*> watchers = observers_;
+    for (FWSerializableObserver* o : watchers) {
+        if (std::find(observers_.begin(), observers_.end(), o) != observers_.end()) o->serializableChanged(this);
+    }
+}

@@ -1,0 +1,110 @@
+#pragma once
+
+#include "framework/FWSerializableObserver.h"
+
+#include <QString>
+#include <QtGlobal>
+
+#include <functional>
+#include <vector>
+
+class FWParameterSynchronizationInterface;
+class FWSerializableReference;
+
+// The base class of every object of a setup (§2.4.2). An object has a type
+// (its registered class name), a user-visible name, an id that stays the same
+// across saves and loads, one parent and any number of children. A parent
+// owns its children: deleting it deletes them.
+class FWSerializable {
+public:
+    explicit FWSerializable(const QString& name = QString(), FWSerializable* parent = nullptr);
+    virtual ~FWSerializable();
+
+    FWSerializable(const FWSerializable&) = delete;
+    FWSerializable& operator=(const FWSerializable&) = delete;
+
+    /// @name What subclasses reimplement (Table 2.1)
+    /// @{
+    // The registered class name; must equal the name given to REGISTER_SERIALIZABLE.
+    virtual QString getType() const = 0;
+    // Structural parameters: XML file and properties window. Call the base
+    // class first, then open a section named after your class.
+    virtual void serializeParameters(FWParameterSynchronizationInterface& archive);
+    // Bulk data: the binary .data file.
+    virtual void serializeData(FWParameterSynchronizationInterface& archive);
+    // Called after every object of a loaded setup exists: resolve references.
+    // Throws FWError when a reference cannot be resolved.
+    virtual void establishConnections();
+    /// @}
+
+    /// @name Identity
+    /// @{
+    qint64 id() const { return id_; }
+    // Only loaders call this; ids must stay unique within a setup.
+    void setId(qint64 id);
+    // A link to this object that can be saved and restored (§2.4.2).
+    FWSerializableReference createReference();
+    const QString& name() const { return name_; }
+    void setName(const QString& name);
+    /// @}
+
+    /// @name Tree
+    /// @{
+    FWSerializable* parent() const { return parent_; }
+    const std::vector<FWSerializable*>& children() const { return children_; }
+    // Moves this object under `newParent` (which takes ownership); nullptr detaches.
+    void setParent(FWSerializable* newParent);
+    // Detaches and returns the child; the caller owns it afterwards.
+    FWSerializable* takeChild(FWSerializable* child);
+    FWSerializable* root();
+    const FWSerializable* root() const;
+
+    // Searches this object and everything below it.
+    FWSerializable* findById(qint64 id);
+    FWSerializable* findByName(const QString& name);
+    // Every object below (and including) this one whose class is `type` or derives from it.
+    std::vector<FWSerializable*> findByType(const QString& type);
+    void forEachDescendant(const std::function<void(FWSerializable*)>& visit);
+    // Is this object's class `type` or a subclass of it (per the factory)?
+    bool inherits(const QString& type) const;
+    /// @}
+
+    /// @name Change notification
+    /// @{
+    void addObserver(FWSerializableObserver* observer);
+    void removeObserver(FWSerializableObserver* observer);
+    // Tells every observer that this object changed (serializableChanged).
+    void contentsChanged();
+    /// @}
+
+    // Ids handed to new objects start here (as in Fig. 2.4) and always stay
+    // above every id loaded so far in this process.
+    static constexpr qint64 firstId = 1000000;
+    static void reserveIdsUpTo(qint64 id);
+
+    // The children that are a T (or derive from it), in order.
+    template <class T>
+    std::vector<T*> childrenOfType() const {
+        std::vector<T*> typed;
+        for (FWSerializable* c : children_)
+            if (T* t = dynamic_cast<T*>(c)) typed.push_back(t);
+        return typed;
+    }
+
+protected:
+    // Called whenever a child is attached or detached. A child attaches in
+    // its base-class constructor, when its own type is not known yet: use
+    // this hook to invalidate caches, not to inspect the child.
+    virtual void childrenChanged() {}
+
+private:
+    void attachTo(FWSerializable* parent);
+    void detachFromParent();
+
+    QString name_;
+    qint64 id_;
+    FWSerializable* parent_ = nullptr;
+    std::vector<FWSerializable*> children_;
+    std::vector<FWSerializableObserver*> observers_;
+    bool destroying_ = false;
+};

@@ -1,0 +1,452 @@
+#include "framework/FWSetupFile.h"
+
+#include "framework/FWBinaryArchive.h"
+#include "framework/FWError.h"
+#include "framework/FWQDomLoadingArchive.h"
+#include "framework/FWQDomSavingArchive.h"
+#include "framework/FWSerializableFactory.h"
+
+#include <QDomDocument>
+#include <QFile>
+#include <QFileInfo>
+#include <QSaveFile>
+#include <QXmlStreamWriter>
+#include <QtEndian>
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <set>
+
+namespace {
+
+const char rootTag[] = "fgcontrol-setup";
+const char dataMagic[8] = {'\x89', 'F', 'G', 'C', 'D', 'A', 'T', 'A'};
+const char applicationName[] = "FGControl " FGC_VERSION_STRING;
+
+std::string str(const QString& s) { return s.toStdString(); }
+
+FWError fileError(const QString& file, const std::string& problem) {
+    FWError::Location where;
+    where.file = str(file);
+    return FWError(problem, where);
+}
+
+// ------------------------------------------------------------------ XML out
+
+// QDom keeps attributes in a hash, so their order would change from run to
+// run; this writer puts them in a fixed order so that saving the same setup
+// twice gives the same bytes.
+int attributeRank(const QString& name) {
+    static const QStringList order = {"formatVersion", "application", "setupUid", "rootId", "type", "name",
+                                      "id",            "class",       "key",      "x",      "y",    "width", "height"};
+    const int i = order.indexOf(name);
+    return i < 0 ? order.size() : i;
+}
+
+void writeElement(QXmlStreamWriter& out, const QDomElement& e) {
+    out.writeStartElement(e.tagName());
+    const QDomNamedNodeMap attributes = e.attributes();
+    QStringList names;
+    for (int i = 0; i < attributes.count(); ++i) names << attributes.item(i).nodeName();
+    std::sort(names.begin(), names.end(), [](const QString& a, const QString& b) {
+        const int ra = attributeRank(a), rb = attributeRank(b);
+        return ra != rb ? ra < rb : a < b;
+    });
+    for (const QString& n : names) out.writeAttribute(n, e.attribute(n));
+    for (QDomNode child = e.firstChild(); !child.isNull(); child = child.nextSibling()) {
+        if (child.isElement())
+            writeElement(out, child.toElement());
+        else if (child.isText())
+            out.writeCharacters(child.nodeValue());
+    }
+    out.writeEndElement();
+}
+
+void saveObject(QDomDocument& doc, QDomElement& parentElement, FWSerializable& object) {
+    QDomElement e = doc.createElement(QStringLiteral("object"));
+    e.setAttribute(QStringLiteral("type"), object.getType());
+    e.setAttribute(QStringLiteral("name"), object.name());
+    e.setAttribute(QStringLiteral("id"), QString::number(object.id()));
+    parentElement.appendChild(e);
+    FWQDomSavingArchive archive(doc, e);
+    object.serializeParameters(archive);
+    for (FWSerializable* child : object.children()) saveObject(doc, e, *child);
+}
+
+// ------------------------------------------------------------------- XML in
+
+struct XmlLoader {
+    QString file;
+    std::set<qint64> ids;
+    std::map<qint64, int> lineOfId;
+
+    [[noreturn]] void fail(const QDomNode& node, const std::string& problem, qint64 objectId = -1,
+                           const QString& type = QString()) const {
+        FWError::Location where;
+        where.file = str(file);
+        where.line = node.lineNumber();
+        where.column = node.columnNumber();
+        where.objectId = objectId;
+        where.objectType = str(type);
+        throw FWError(problem, where);
+    }
+
+    void loadChildren(const QDomElement& element, FWSerializable& parent) {
+        for (QDomElement child = element.firstChildElement(QStringLiteral("object")); !child.isNull();
+             child = child.nextSiblingElement(QStringLiteral("object")))
+            loadObject(child, parent);
+    }
+
+    void loadObject(const QDomElement& e, FWSerializable& parent) {
+        const QString type = e.attribute(QStringLiteral("type"));
+        if (type.isEmpty()) fail(e, "<object> has no 'type' attribute");
+        FWSerializableFactory& factory = FWSerializableFactory::instance();
+        if (!factory.isKnown(type)) fail(e, "unknown type '" + str(type) + "' (see fgcontrol-cli list-types)");
+        if (factory.isAbstract(type)) fail(e, "type '" + str(type) + "' is abstract and cannot be created");
+        if (!e.hasAttribute(QStringLiteral("id"))) fail(e, "<object> of type " + str(type) + " has no 'id' attribute");
+        bool ok = false;
+        const qint64 id = e.attribute(QStringLiteral("id")).toLongLong(&ok);
+        if (!ok || id <= 0)
+            fail(e, "object id '" + str(e.attribute(QStringLiteral("id"))) + "' is not a positive integer", -1, type);
+        if (!ids.insert(id).second) fail(e, "duplicate object id " + std::to_string(id), id, type);
+        lineOfId[id] = e.lineNumber();
+
+        FWSerializable* object = factory.create(type, e.attribute(QStringLiteral("name")), &parent);
+        if (!object) fail(e, "could not create an object of type '" + str(type) + "'", id, type);
+        object->setId(id);
+        FWQDomLoadingArchive archive(e, str(file), id, type);
+        try {
+            object->serializeParameters(archive);
+        } catch (const FWError& error) {
+            FWError::Location where;
+            where.file = str(file);
+            where.line = e.lineNumber();
+            where.objectId = id;
+            where.objectType = str(type);
+            throw error.within(where);
+        }
+        loadChildren(e, *object);
+    }
+};
+
+void establishAll(FWRoot& root, const XmlLoader& loader) {
+    // Parents before children, in file order: a link may point anywhere,
+    // because every object exists by now.
+    root.forEachDescendant([&](FWSerializable* object) {
+        try {
+            object->establishConnections();
+        } catch (const FWError& error) {
+            FWError::Location where;
+            where.file = str(loader.file);
+            auto it = loader.lineOfId.find(object->id());
+            if (it != loader.lineOfId.end()) where.line = it->second;
+            where.objectId = object->id();
+            where.objectType = str(object->getType());
+            throw error.within(where);
+        }
+    });
+}
+
+// ------------------------------------------------------------------ .data
+
+template <class T>
+void put(QByteArray& out, T value) {
+    T le = qToLittleEndian(value);
+    out.append(reinterpret_cast<const char*>(&le), sizeof le);
+}
+
+quint32 crcOf(const QByteArray& bytes) {
+    return static_cast<quint32>(crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.constData()),
+                                      static_cast<uInt>(bytes.size())));
+}
+
+struct DataBlock {
+    qint64 id;
+    QString type;
+    QByteArray payload;
+    qint64 payloadOffset;
+};
+
+class DataReader {
+public:
+    DataReader(const QByteArray& bytes, QString file) : bytes_(bytes), file_(std::move(file)) {}
+
+    [[noreturn]] void fail(qint64 offset, const std::string& problem, qint64 objectId = -1) const {
+        FWError::Location where;
+        where.file = str(file_);
+        where.byteOffset = offset;
+        where.objectId = objectId;
+        throw FWError(problem, where);
+    }
+
+    void need(qint64 n, const char* what) const {
+        if (n < 0 || n > bytes_.size() - pos_)
+            fail(pos_, std::string("file ends early: ") + what + " needs " + std::to_string(n) + " bytes, " +
+                           std::to_string(bytes_.size() - pos_) + " left");
+    }
+
+    template <class T>
+    T read(const char* what) {
+        need(sizeof(T), what);
+        T v;
+        std::memcpy(&v, bytes_.constData() + pos_, sizeof v);
+        pos_ += sizeof v;
+        return qFromLittleEndian(v);
+    }
+
+    QString readString(const char* what, quint32 maxLength) {
+        const quint32 n = read<quint32>(what);
+        if (n > maxLength) fail(pos_ - 4, std::string(what) + " length " + std::to_string(n) + " is implausible");
+        need(n, what);
+        const QString s = QString::fromUtf8(bytes_.constData() + pos_, static_cast<int>(n));
+        pos_ += n;
+        return s;
+    }
+
+    std::vector<DataBlock> readAll(const QString& expectedUid) {
+        need(8, "the magic number");
+        if (std::memcmp(bytes_.constData(), dataMagic, 8) != 0) fail(0, "not an FGControl .data file (wrong magic number)");
+        pos_ = 8;
+        const quint32 version = read<quint32>("the format version");
+        if (version == 0 || version > FWSetupFile::dataFormatVersion)
+            fail(8, "unsupported .data format version " + std::to_string(version) + " (this FGControl reads up to " +
+                        std::to_string(FWSetupFile::dataFormatVersion) + ")");
+        const qint64 uidOffset = pos_;
+        const QString uid = readString("the setup id", 256);
+        if (!expectedUid.isEmpty() && uid != expectedUid)
+            fail(uidOffset, "this .data file belongs to another setup (setup id " + str(uid) + ", expected " +
+                                str(expectedUid) + ")");
+        const quint32 count = read<quint32>("the block count");
+        // The smallest block is 8 + 4 + 8 + 4 bytes: refuse counts the file cannot hold.
+        if (count > static_cast<quint64>(bytes_.size() - pos_) / 24)
+            fail(pos_ - 4, "block count " + std::to_string(count) + " is more than the file can hold");
+        std::vector<DataBlock> blocks;
+        blocks.reserve(count);
+        std::set<qint64> seen;
+        for (quint32 i = 0; i < count; ++i) {
+            const qint64 blockStart = pos_;
+            DataBlock b;
+            b.id = read<qint64>("a block's object id");
+            b.type = readString("a block's type name", 1024);
+            const quint64 length = read<quint64>("a block's length");
+            const quint32 crc = read<quint32>("a block's checksum");
+            if (length > static_cast<quint64>(bytes_.size() - pos_))
+                fail(blockStart, "block for object " + std::to_string(b.id) + " claims " + std::to_string(length) +
+                                     " bytes, past the end of the file",
+                     b.id);
+            b.payloadOffset = pos_;
+            b.payload = bytes_.mid(static_cast<int>(pos_), static_cast<int>(length));
+            pos_ += static_cast<qint64>(length);
+            if (crcOf(b.payload) != crc)
+                fail(blockStart, "checksum mismatch in the block for object " + std::to_string(b.id) + " (" +
+                                     str(b.type) + "): the file is damaged",
+                     b.id);
+            if (!seen.insert(b.id).second) fail(blockStart, "two blocks for object " + std::to_string(b.id), b.id);
+            blocks.push_back(std::move(b));
+        }
+        if (pos_ != bytes_.size())
+            fail(pos_, std::to_string(bytes_.size() - pos_) + " unexpected bytes after the last block");
+        return blocks;
+    }
+
+private:
+    const QByteArray& bytes_;
+    QString file_;
+    qint64 pos_ = 0;
+};
+
+QByteArray readWholeFile(const QString& path) {
+    QFile f(path);
+    if (!f.exists()) throw fileError(path, "file not found");
+    if (!f.open(QIODevice::ReadOnly)) throw fileError(path, "cannot open: " + str(f.errorString()));
+    return f.readAll();
+}
+
+void writeAtomically(QSaveFile& file, const QString& path, const QByteArray& bytes) {
+    if (!file.open(QIODevice::WriteOnly)) throw fileError(path, "cannot write: " + str(file.errorString()));
+    if (file.write(bytes) != bytes.size()) {
+        const std::string why = str(file.errorString());
+        file.cancelWriting();
+        throw fileError(path, "write failed: " + why);
+    }
+}
+
+}  // namespace
+
+namespace FWSetupFile {
+
+QString dataPathFor(const QString& xmlPath) {
+    QFileInfo info(xmlPath);
+    const QString base = info.suffix().compare(QLatin1String("xml"), Qt::CaseInsensitive) == 0
+                             ? info.path() + QLatin1Char('/') + info.completeBaseName()
+                             : xmlPath;
+    return base + QStringLiteral(".data");
+}
+
+QByteArray toXml(FWRoot& root) {
+    QDomDocument doc;
+    QDomElement top = doc.createElement(QString::fromLatin1(rootTag));
+    top.setAttribute(QStringLiteral("formatVersion"), xmlFormatVersion);
+    top.setAttribute(QStringLiteral("application"), QString::fromLatin1(applicationName));
+    top.setAttribute(QStringLiteral("setupUid"), root.setupUid());
+    top.setAttribute(QStringLiteral("rootId"), QString::number(root.id()));
+    doc.appendChild(top);
+    for (FWSerializable* child : root.children()) saveObject(doc, top, *child);
+    QDomElement gui = doc.createElement(QStringLiteral("gui"));
+    for (auto it = root.guiLayout().constBegin(); it != root.guiLayout().constEnd(); ++it) {
+        QDomElement setting = doc.createElement(QStringLiteral("setting"));
+        setting.setAttribute(QStringLiteral("key"), it.key());
+        setting.appendChild(doc.createTextNode(it.value()));
+        gui.appendChild(setting);
+    }
+    top.appendChild(gui);
+
+    QByteArray bytes;
+    QXmlStreamWriter out(&bytes);
+    out.setAutoFormatting(true);
+    out.setAutoFormattingIndent(1);
+    out.writeStartDocument();
+    writeElement(out, top);
+    out.writeEndDocument();
+    return bytes;
+}
+
+std::unique_ptr<FWRoot> fromXml(const QByteArray& xml, const QString& file) {
+    QDomDocument doc;
+    QString message;
+    int line = 0, column = 0;
+    if (!doc.setContent(xml, false, &message, &line, &column)) {
+        FWError::Location where;
+        where.file = str(file);
+        where.line = line;
+        where.column = column;
+        throw FWError("malformed XML: " + str(message), where);
+    }
+    const QDomElement top = doc.documentElement();
+    XmlLoader loader{file, {}, {}};
+    if (top.tagName() != QLatin1String(rootTag))
+        loader.fail(top, "expected a <" + std::string(rootTag) + "> document, found <" + str(top.tagName()) + ">");
+    bool ok = false;
+    const int version = top.attribute(QStringLiteral("formatVersion")).toInt(&ok);
+    if (!ok || version < 1) loader.fail(top, "missing or invalid formatVersion attribute");
+    if (version > xmlFormatVersion)
+        loader.fail(top, "format version " + std::to_string(version) +
+                             " was written by a newer FGControl; this one reads up to version " +
+                             std::to_string(xmlFormatVersion));
+
+    auto root = std::make_unique<FWRoot>();
+    if (top.hasAttribute(QStringLiteral("setupUid"))) root->setSetupUid(top.attribute(QStringLiteral("setupUid")));
+    if (top.hasAttribute(QStringLiteral("rootId"))) {
+        const qint64 rootId = top.attribute(QStringLiteral("rootId")).toLongLong(&ok);
+        if (!ok || rootId <= 0) loader.fail(top, "rootId is not a positive integer");
+        root->setId(rootId);
+        loader.ids.insert(rootId);
+    }
+    loader.loadChildren(top, *root);
+    establishAll(*root, loader);
+
+    const QDomElement gui = top.firstChildElement(QStringLiteral("gui"));
+    for (QDomElement s = gui.firstChildElement(QStringLiteral("setting")); !s.isNull();
+         s = s.nextSiblingElement(QStringLiteral("setting")))
+        root->guiLayout().insert(s.attribute(QStringLiteral("key")), s.text());
+    return root;
+}
+
+QByteArray toData(FWRoot& root) {
+    QByteArray body;
+    quint32 count = 0;
+    root.forEachDescendant([&](FWSerializable* object) {
+        FWBinarySavingArchive archive;
+        object->serializeData(archive);
+        if (archive.payload().isEmpty()) return;
+        put<qint64>(body, object->id());
+        const QByteArray type = object->getType().toUtf8();
+        put<quint32>(body, static_cast<quint32>(type.size()));
+        body.append(type);
+        put<quint64>(body, static_cast<quint64>(archive.payload().size()));
+        put<quint32>(body, crcOf(archive.payload()));
+        body.append(archive.payload());
+        ++count;
+    });
+    QByteArray out(dataMagic, 8);
+    put<quint32>(out, dataFormatVersion);
+    const QByteArray uid = root.setupUid().toUtf8();
+    put<quint32>(out, static_cast<quint32>(uid.size()));
+    out.append(uid);
+    put<quint32>(out, count);
+    out.append(body);
+    return out;
+}
+
+void dataFromBytes(FWRoot& root, const QByteArray& data, const QString& file, QStringList* skipped) {
+    DataReader reader(data, file);
+    const std::vector<DataBlock> blocks = reader.readAll(root.setupUid());
+
+    // Match first, apply second: a type mismatch is found before anything changes.
+    std::vector<std::pair<FWSerializable*, const DataBlock*>> targets;
+    for (const DataBlock& b : blocks) {
+        FWSerializable* object = root.findById(b.id);
+        if (!object) {
+            if (skipped) *skipped << QStringLiteral("%1 (%2)").arg(b.id).arg(b.type);
+            continue;
+        }
+        if (object->getType() != b.type)
+            reader.fail(b.payloadOffset, "block for object " + std::to_string(b.id) + " holds a " + str(b.type) +
+                                             ", but that object is a " + str(object->getType()),
+                        b.id);
+        targets.emplace_back(object, &b);
+    }
+
+    std::vector<QByteArray> backups;
+    backups.reserve(targets.size());
+    for (auto& t : targets) {
+        FWBinarySavingArchive backup;
+        t.first->serializeData(backup);
+        backups.push_back(backup.payload());
+    }
+    std::size_t applied = 0;
+    try {
+        for (; applied < targets.size(); ++applied) {
+            const DataBlock& b = *targets[applied].second;
+            FWBinaryLoadingArchive archive(b.payload, str(file), b.payloadOffset, b.id, b.type);
+            targets[applied].first->serializeData(archive);
+        }
+    } catch (const FWError& error) {
+        // Undo what was applied (and the partly applied block itself).
+        for (std::size_t i = 0; i <= applied && i < targets.size(); ++i) {
+            FWBinaryLoadingArchive restore(backups[i], str(file), 0, targets[i].first->id(),
+                                           targets[i].first->getType());
+            targets[i].first->serializeData(restore);
+        }
+        FWError::Location where;
+        where.file = str(file);
+        throw error.within(where);
+    }
+    for (auto& t : targets) t.first->contentsChanged();
+}
+
+void save(FWRoot& root, const QString& xmlPath, const QString& dataPath) {
+    const QByteArray xml = toXml(root);
+    const QByteArray data = toData(root);
+    QSaveFile dataFile(dataPath);
+    writeAtomically(dataFile, dataPath, data);
+    QSaveFile xmlFile(xmlPath);
+    writeAtomically(xmlFile, xmlPath, xml);
+    if (!dataFile.commit()) throw fileError(dataPath, "could not replace the file: " + str(dataFile.errorString()));
+    if (!xmlFile.commit()) throw fileError(xmlPath, "could not replace the file: " + str(xmlFile.errorString()));
+}
+
+std::unique_ptr<FWRoot> load(const QString& xmlPath, const QString& dataPath) {
+    std::unique_ptr<FWRoot> root = fromXml(readWholeFile(xmlPath), xmlPath);
+    if (!dataPath.isEmpty()) dataFromBytes(*root, readWholeFile(dataPath), dataPath);
+    return root;
+}
+
+void loadData(FWRoot& root, const QString& dataPath, QStringList* skipped) {
+    dataFromBytes(root, readWholeFile(dataPath), dataPath, skipped);
+}
+
+}  // namespace FWSetupFile
