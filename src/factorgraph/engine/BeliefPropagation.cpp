@@ -1,0 +1,598 @@
+#include "factorgraph/engine/BeliefPropagation.h"
+
+#include "factorgraph/engine/FactorKernels.h"
+#include "factorgraph/engine/ThreadPool.h"
+#include "framework/FWError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace {
+
+// Running products of normalised messages are rescaled below this value
+// so that high-degree variables cannot underflow; the log of each rescale
+// is kept (it matters for the forest logZ).
+constexpr double kRescaleBelow = 1e-150;
+
+std::size_t us(int i) { return static_cast<std::size_t>(i); }
+
+double maxOf(const double* p, int n) {
+    double m = 0.0;
+    for (int i = 0; i < n; ++i) m = std::max(m, p[i]);
+    return m;
+}
+
+double sumOf(const double* p, int n) {
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) s += p[i];
+    return s;
+}
+
+// Rescales p so that its maximum is 1 when it has become tiny; returns the
+// log of the factor divided out.
+double rescaleIfTiny(double* p, int n) {
+    const double m = maxOf(p, n);
+    if (m >= kRescaleBelow || m <= 0.0) return 0.0;
+    const double inv = 1.0 / m;
+    for (int i = 0; i < n; ++i) p[i] *= inv;
+    return std::log(m);
+}
+
+std::size_t argmaxFirst(const double* p, std::size_t n) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < n; ++i)
+        if (p[i] > p[best]) best = i;
+    return best;
+}
+
+}  // namespace
+
+struct BeliefPropagation::Work {
+    std::vector<double> scratch;  // FactorKernels scratch
+    std::vector<double> out;      // a factor's outgoing messages, axis after axis
+    std::vector<double> logNorm;  // log of each outgoing message's normaliser
+    std::vector<double> tmp;      // running products at a variable
+    std::vector<double> belief;   // a factor belief
+};
+
+BeliefPropagation::BeliefPropagation(const CompiledGraph& graph, Options options) : graph_(graph) {
+    setOptions(options);
+    const int nv = graph_.variableCount();
+    varOffset_.assign(us(nv) + 1, 0);
+    for (int v = 0; v < nv; ++v) varOffset_[us(v) + 1] = varOffset_[us(v)] + us(graph_.states(v));
+    evidence_.assign(varOffset_.back(), 1.0);
+    varBelief_.assign(varOffset_.back(), 0.0);
+    f2v_.assign(graph_.messageBufferSize(), 0.0);
+    v2f_.assign(graph_.messageBufferSize(), 0.0);
+    f2vLogScale_.assign(us(graph_.factorCount()), 0.0);
+    v2fLogScale_.assign(us(graph_.factorCount()), 0.0);
+
+    if (graph_.isForest()) {
+        parentAxis_.assign(us(graph_.factorCount()), -1);
+        std::vector<char> seenVar(us(nv), 0), seenFactor(us(graph_.factorCount()), 0);
+        std::vector<int> queue;
+        for (int r = 0; r < nv; ++r) {
+            if (seenVar[us(r)] || graph_.variableDegree(r) == 0) continue;
+            treeRoots_.push_back(r);
+            seenVar[us(r)] = 1;
+            queue.assign(1, r);
+            for (std::size_t q = 0; q < queue.size(); ++q) {
+                const int v = queue[q];
+                for (const int* e = graph_.variableEdgesBegin(v); e != graph_.variableEdgesEnd(v); ++e) {
+                    const int f = graph_.edgeFactor(*e);
+                    if (seenFactor[us(f)]) continue;
+                    seenFactor[us(f)] = 1;
+                    parentAxis_[us(f)] = graph_.edgeAxis(*e);
+                    treeOrder_.push_back(f);
+                    for (int a = 0; a < graph_.degree(f); ++a) {
+                        const int u = graph_.factorVariables(f)[a];
+                        if (a == parentAxis_[us(f)]) continue;
+                        seenVar[us(u)] = 1;
+                        queue.push_back(u);
+                    }
+                }
+            }
+        }
+    }
+}
+
+BeliefPropagation::~BeliefPropagation() = default;
+
+void BeliefPropagation::setOptions(const Options& options) {
+    if (!(options.damping >= 0.0 && options.damping < 1.0))
+        throw FWError("BP damping must be in [0, 1), got " + std::to_string(options.damping));
+    if (!(options.tolerance >= 0.0)) throw FWError("BP tolerance must be >= 0");
+    if (options.maxIterations < 1) throw FWError("BP maxIterations must be >= 1");
+    if (options.threads < 1) throw FWError("BP threads must be >= 1");
+    options_ = options;
+}
+
+MessageView BeliefPropagation::factorToVariable(int edge) const {
+    return {f2v_.data() + graph_.messageOffset(edge), static_cast<std::size_t>(graph_.edgeStates(edge))};
+}
+
+MessageView BeliefPropagation::variableToFactor(int edge) const {
+    return {v2f_.data() + graph_.messageOffset(edge), static_cast<std::size_t>(graph_.edgeStates(edge))};
+}
+
+void BeliefPropagation::setEvidence(const Evidence& evidence) {
+    const int nv = graph_.variableCount();
+    std::fill(evidence_.begin(), evidence_.end(), 1.0);
+    if (evidence.empty()) return;
+    if (evidence.size() != us(nv))
+        throw FWError("evidence has " + std::to_string(evidence.size()) + " entries; the graph has " +
+                      std::to_string(nv) + " variables");
+    for (int v = 0; v < nv; ++v) {
+        const std::vector<double>& e = evidence[us(v)];
+        if (e.empty()) continue;
+        if (e.size() != us(graph_.states(v)))
+            throw FWError("evidence for variable " + std::to_string(v) + " has " + std::to_string(e.size()) +
+                          " entries; the variable has " + std::to_string(graph_.states(v)) + " states");
+        double s = 0.0;
+        for (double x : e) {
+            if (!std::isfinite(x) || x < 0.0)
+                throw FWError("evidence for variable " + std::to_string(v) + " must be finite and >= 0");
+            s += x;
+        }
+        if (s <= 0.0)
+            throw FWError("evidence has probability zero: the evidence for variable " + std::to_string(v) + " ('" +
+                          graph_.label(v) + "') is all zero");
+        std::copy(e.begin(), e.end(), evidence_.begin() + static_cast<std::ptrdiff_t>(varOffset_[us(v)]));
+    }
+}
+
+void BeliefPropagation::resetMessages() {
+    for (int e = 0; e < graph_.edgeCount(); ++e) {
+        const double u = 1.0 / graph_.edgeStates(e);
+        std::fill_n(f2v_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(e)), graph_.edgeStates(e), u);
+        std::fill_n(v2f_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(e)), graph_.edgeStates(e), u);
+    }
+}
+
+void BeliefPropagation::prepareThreads() {
+    const bool parallel = options_.schedule == Options::Schedule::Parallel && !(graph_.isForest() && options_.exactOnTrees);
+    const int threads = parallel ? std::max(1, std::min(options_.threads, std::max(1, graph_.factorCount()))) : 1;
+    if (!pool_ || pool_->size() != threads) pool_ = threads > 1 ? std::make_unique<ThreadPool>(threads) : nullptr;
+    std::size_t maxOut = 0;
+    int maxStates = 1;
+    for (int f = 0; f < graph_.factorCount(); ++f) {
+        std::size_t s = 0;
+        for (int a = 0; a < graph_.degree(f); ++a) s += us(graph_.factorDims(f)[a]);
+        maxOut = std::max(maxOut, s);
+    }
+    for (int v = 0; v < graph_.variableCount(); ++v) maxStates = std::max(maxStates, graph_.states(v));
+    work_.resize(us(threads));
+    for (auto& w : work_) {
+        if (!w) w = std::make_unique<Work>();
+        w->scratch.resize(graph_.maxKernelScratch() + 1);
+        w->out.resize(maxOut + 1);
+        w->logNorm.resize(FactorKernels::kMaxDegree);
+        w->tmp.resize(2 * us(maxStates));
+        w->belief.resize(graph_.maxTableSize() + 1);
+    }
+    // Work split by estimated cost, fixed per graph and thread count; the
+    // split does not influence any value computed.
+    auto split = [threads](int n, auto cost, std::vector<int>& bounds) {
+        double total = 0.0;
+        for (int i = 0; i < n; ++i) total += cost(i);
+        bounds.assign(us(threads) + 1, n);
+        bounds[0] = 0;
+        double acc = 0.0;
+        int t = 1;
+        for (int i = 0; i < n && t < threads; ++i) {
+            acc += cost(i);
+            while (t < threads && acc >= total * t / threads) bounds[us(t++)] = i + 1;
+        }
+    };
+    split(graph_.factorCount(),
+          [this](int f) { return 8.0 + static_cast<double>(graph_.tableSize(f)) * (1 + graph_.degree(f)); },
+          factorChunk_);
+    split(graph_.variableCount(),
+          [this](int v) { return 8.0 + static_cast<double>(graph_.states(v)) * (2 + graph_.variableDegree(v)); },
+          varChunk_);
+    if (options_.factorBeliefs)
+        factorBelief_.assign(graph_.tables().size(), 0.0);
+    else
+        factorBelief_.clear();
+    if (parallel) f2vNew_.assign(f2v_.size(), 0.0);
+}
+
+void BeliefPropagation::zeroMessage(int f, int v) const {
+    if (f >= 0) {
+        const double* t = graph_.table(f);
+        if (std::all_of(t, t + graph_.tableSize(f), [](double x) { return x == 0.0; }))
+            throw FWError("factor " + std::to_string(f) + " is all zero");
+        if (v >= 0)
+            throw FWError("evidence has probability zero: the message from factor " + std::to_string(f) +
+                          " to variable " + std::to_string(v) + " ('" + graph_.label(v) +
+                          "') is all zero (the evidence and the factors' zero entries are incompatible)");
+        throw FWError("evidence has probability zero: the belief of factor " + std::to_string(f) + " is all zero");
+    }
+    throw FWError("evidence has probability zero: the belief of variable " + std::to_string(v) + " ('" +
+                  graph_.label(v) + "') is all zero");
+}
+
+double BeliefPropagation::formVariableToFactor(int e, Work& w) {
+    (void)w;
+    const int v = graph_.edgeVariable(e);
+    const int c = graph_.states(v);
+    double* dst = v2f_.data() + graph_.messageOffset(e);
+    const double* ev = evidence_.data() + varOffset_[us(v)];
+    std::copy(ev, ev + c, dst);
+    double logScale = 0.0;
+    for (const int* p = graph_.variableEdgesBegin(v); p != graph_.variableEdgesEnd(v); ++p) {
+        if (*p == e) continue;
+        const double* m = f2v_.data() + graph_.messageOffset(*p);
+        for (int i = 0; i < c; ++i) dst[i] *= m[i];
+        logScale += rescaleIfTiny(dst, c);
+    }
+    const double s = sumOf(dst, c);
+    if (!(s > 0.0)) zeroMessage(-1, v);
+    const double inv = 1.0 / s;
+    for (int i = 0; i < c; ++i) dst[i] *= inv;
+    return logScale + std::log(s);
+}
+
+double BeliefPropagation::updateVariable(int v, Work& w) {
+    const int c = graph_.states(v);
+    double* L = w.tmp.data();
+    double* R = w.tmp.data() + c;
+    const double* ev = evidence_.data() + varOffset_[us(v)];
+    std::copy(ev, ev + c, L);
+    const int* eb = graph_.variableEdgesBegin(v);
+    const int* ee = graph_.variableEdgesEnd(v);
+    // Prefix products: v2f[e_j] = e * prod_{i<j} f2v[e_i]; L ends as the
+    // unnormalised belief.
+    for (const int* p = eb; p != ee; ++p) {
+        double* dst = v2f_.data() + graph_.messageOffset(*p);
+        const double* m = f2v_.data() + graph_.messageOffset(*p);
+        std::copy(L, L + c, dst);
+        for (int i = 0; i < c; ++i) L[i] *= m[i];
+        rescaleIfTiny(L, c);
+    }
+    const double s = sumOf(L, c);
+    if (!(s > 0.0)) zeroMessage(-1, v);
+    const double inv = 1.0 / s;
+    double diff = 0.0;
+    double* b = varBelief_.data() + varOffset_[us(v)];
+    for (int i = 0; i < c; ++i) {
+        const double x = L[i] * inv;
+        diff = std::max(diff, std::fabs(x - b[i]));
+        b[i] = x;
+    }
+    // Suffix products complete eq. A.7 for every edge.
+    std::fill(R, R + c, 1.0);
+    for (const int* p = ee; p != eb;) {
+        --p;
+        double* dst = v2f_.data() + graph_.messageOffset(*p);
+        const double* m = f2v_.data() + graph_.messageOffset(*p);
+        for (int i = 0; i < c; ++i) dst[i] *= R[i];
+        const double t = sumOf(dst, c);
+        if (!(t > 0.0)) zeroMessage(-1, v);
+        const double it = 1.0 / t;
+        for (int i = 0; i < c; ++i) dst[i] *= it;
+        for (int i = 0; i < c; ++i) R[i] *= m[i];
+        rescaleIfTiny(R, c);
+    }
+    return diff;
+}
+
+void BeliefPropagation::updateFactor(int f, Work& w, const double* old, double* dst, double damping, int onlyAxis) {
+    const int d = graph_.degree(f);
+    if (d == 0) return;
+    const int* dims = graph_.factorDims(f);
+    const int e0 = graph_.firstEdge(f);
+    const double* in[FactorKernels::kMaxDegree];
+    double* out[FactorKernels::kMaxDegree];
+    double* o = w.out.data();
+    for (int a = 0; a < d; ++a) {
+        in[a] = v2f_.data() + graph_.messageOffset(e0 + a);
+        out[a] = o;
+        o += dims[a];
+    }
+    auto kernel = options_.maxProduct ? &FactorKernels::maxProduct : &FactorKernels::sumProduct;
+    if (graph_.isCpd(f)) {
+        // Fig. 3.11: each output axis uses the table normalised along it.
+        for (int k = 0; k < d; ++k)
+            if (onlyAxis < 0 || onlyAxis == k)
+                kernel(graph_.cpdTable(f, k), dims, d, in, out, w.scratch.data(), k);
+    } else {
+        kernel(graph_.table(f), dims, d, in, out, w.scratch.data(), onlyAxis);
+    }
+    for (int a = 0; a < d; ++a) {
+        if (onlyAxis >= 0 && a != onlyAxis) continue;
+        const int c = dims[a];
+        const double s = sumOf(out[a], c);
+        if (!(s > 0.0) || !std::isfinite(s)) zeroMessage(f, graph_.factorVariables(f)[a]);
+        w.logNorm[us(a)] = std::log(s);
+        const double inv = 1.0 / s;
+        const std::size_t off = graph_.messageOffset(e0 + a);
+        double* t = dst + off;
+        if (damping == 0.0) {
+            for (int i = 0; i < c; ++i) t[i] = out[a][i] * inv;
+        } else {
+            const double* prev = old + off;
+            const double keep = 1.0 - damping;
+            for (int i = 0; i < c; ++i) t[i] = keep * out[a][i] * inv + damping * prev[i];
+        }
+    }
+}
+
+double BeliefPropagation::updateFactorBelief(int f, Work& w) {
+    const int d = graph_.degree(f);
+    const std::size_t n = graph_.tableSize(f);
+    double* b = factorBelief_.data() + graph_.tableOffset(f);
+    if (d == 0) {
+        const double diff = std::fabs(1.0 - b[0]);
+        b[0] = 1.0;
+        return diff;
+    }
+    const double* in[FactorKernels::kMaxDegree];
+    for (int a = 0; a < d; ++a) in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+    double* nb = w.belief.data();
+    FactorKernels::factorProduct(graph_.table(f), graph_.factorDims(f), d, in, nb, w.scratch.data());
+    double s = 0.0;
+    for (std::size_t i = 0; i < n; ++i) s += nb[i];
+    if (!(s > 0.0)) zeroMessage(f, -1);
+    const double inv = 1.0 / s;
+    double diff = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = nb[i] * inv;
+        diff = std::max(diff, std::fabs(x - b[i]));
+        b[i] = x;
+    }
+    return diff;
+}
+
+double BeliefPropagation::beliefsAll() {
+    std::vector<double> diffs(work_.size(), 0.0);
+    auto job = [&](int t) {
+        Work& w = *work_[us(t)];
+        double m = 0.0;
+        for (int v = varChunk_[us(t)]; v < varChunk_[us(t) + 1]; ++v) m = std::max(m, updateVariable(v, w));
+        diffs[us(t)] = m;
+    };
+    auto jobF = [&](int t) {
+        Work& w = *work_[us(t)];
+        double m = diffs[us(t)];
+        for (int f = factorChunk_[us(t)]; f < factorChunk_[us(t) + 1]; ++f) m = std::max(m, updateFactorBelief(f, w));
+        diffs[us(t)] = m;
+    };
+    if (pool_) {
+        pool_->run(job);
+        if (options_.factorBeliefs) pool_->run(jobF);
+    } else {
+        job(0);
+        if (options_.factorBeliefs) jobF(0);
+    }
+    return *std::max_element(diffs.begin(), diffs.end());
+}
+
+void BeliefPropagation::sweepSequential(Work& w) {
+    for (int f = 0; f < graph_.factorCount(); ++f) {
+        const int d = graph_.degree(f);
+        for (int a = 0; a < d; ++a) formVariableToFactor(graph_.firstEdge(f) + a, w);
+        // A factor's new messages depend only on its incoming messages,
+        // which its own updates do not change: updating all d of them at
+        // once equals SEQFIX's edge-by-edge order.
+        updateFactor(f, w, f2v_.data(), f2v_.data(), options_.damping, -1);
+    }
+}
+
+void BeliefPropagation::sweepParallel() {
+    auto job = [&](int t) {
+        Work& w = *work_[us(t)];
+        for (int f = factorChunk_[us(t)]; f < factorChunk_[us(t) + 1]; ++f)
+            updateFactor(f, w, f2v_.data(), f2vNew_.data(), options_.damping, -1);
+    };
+    if (pool_)
+        pool_->run(job);
+    else
+        job(0);
+    f2v_.swap(f2vNew_);
+}
+
+void BeliefPropagation::runLoopy(Result& result) {
+    beliefsAll();  // beliefs of the initial messages, as libDAI
+    result.converged = false;
+    double diff = std::numeric_limits<double>::infinity();
+    int it = 0;
+    while (it < options_.maxIterations) {
+        if (options_.schedule == Options::Schedule::Sequential)
+            sweepSequential(*work_[0]);
+        else
+            sweepParallel();
+        ++it;
+        diff = beliefsAll();
+        if (diff <= options_.tolerance) {
+            result.converged = true;
+            break;
+        }
+    }
+    result.iterations = it;
+    result.maxDiff = diff;
+}
+
+void BeliefPropagation::runTree() {
+    Work& w = *work_[0];
+    // Leaf -> root: each factor sends to its parent variable; the log
+    // normalisers of these messages and of the child variables' messages
+    // multiply to Z.
+    for (auto it = treeOrder_.rbegin(); it != treeOrder_.rend(); ++it) {
+        const int f = *it;
+        const int p = parentAxis_[us(f)];
+        double logScale = 0.0;
+        for (int a = 0; a < graph_.degree(f); ++a)
+            if (a != p) logScale += formVariableToFactor(graph_.firstEdge(f) + a, w);
+        updateFactor(f, w, f2v_.data(), f2v_.data(), 0.0, p);
+        v2fLogScale_[us(f)] = logScale;
+        f2vLogScale_[us(f)] = w.logNorm[us(p)];
+    }
+    // Root -> leaf: in BFS order every incoming message is final.
+    for (const int f : treeOrder_) {
+        for (int a = 0; a < graph_.degree(f); ++a) formVariableToFactor(graph_.firstEdge(f) + a, w);
+        updateFactor(f, w, f2v_.data(), f2v_.data(), 0.0, -1);
+    }
+    beliefsAll();
+}
+
+double BeliefPropagation::treeLogZ() const {
+    double logZ = 0.0;
+    for (const int f : treeOrder_) logZ += f2vLogScale_[us(f)] + v2fLogScale_[us(f)];
+    // At each root: Z_component / (collected scales) = sum_x e(x) prod_f m_f(x).
+    std::vector<double> prod;
+    for (const int r : treeRoots_) {
+        const int c = graph_.states(r);
+        prod.assign(evidence_.begin() + static_cast<std::ptrdiff_t>(varOffset_[us(r)]),
+                    evidence_.begin() + static_cast<std::ptrdiff_t>(varOffset_[us(r) + 1]));
+        double logScale = 0.0;
+        for (const int* p = graph_.variableEdgesBegin(r); p != graph_.variableEdgesEnd(r); ++p) {
+            const double* m = f2v_.data() + graph_.messageOffset(*p);
+            for (int i = 0; i < c; ++i) prod[us(i)] *= m[i];
+            logScale += rescaleIfTiny(prod.data(), c);
+        }
+        logZ += logScale + std::log(sumOf(prod.data(), c));
+    }
+    for (int v = 0; v < graph_.variableCount(); ++v)
+        if (graph_.variableDegree(v) == 0)
+            logZ += std::log(sumOf(evidence_.data() + varOffset_[us(v)], graph_.states(v)));
+    for (int f = 0; f < graph_.factorCount(); ++f)
+        if (graph_.degree(f) == 0) logZ += std::log(graph_.table(f)[0]);
+    return logZ;
+}
+
+double BeliefPropagation::betheLogZ(Work& w) const {
+    // libDAI's Bethe free energy: sum_i (1 - n_i) H(b_i) - sum_a KL(b_a || f_a),
+    // plus sum_i sum_x b_i(x) log e_i(x) (the evidence as unary factors).
+    double sum = 0.0;
+    for (int v = 0; v < graph_.variableCount(); ++v) {
+        const double* b = varBelief_.data() + varOffset_[us(v)];
+        const double* e = evidence_.data() + varOffset_[us(v)];
+        double h = 0.0, le = 0.0;
+        for (int i = 0; i < graph_.states(v); ++i)
+            if (b[i] > 0.0) {
+                h -= b[i] * std::log(b[i]);
+                le += b[i] * std::log(e[i]);
+            }
+        sum += (1.0 - graph_.variableDegree(v)) * h + le;
+    }
+    for (int f = 0; f < graph_.factorCount(); ++f) {
+        const std::size_t n = graph_.tableSize(f);
+        const double* t = graph_.table(f);
+        const int d = graph_.degree(f);
+        if (d == 0) {
+            sum += std::log(t[0]);
+            continue;
+        }
+        const double* b = nullptr;
+        if (options_.factorBeliefs) {
+            b = factorBelief_.data() + graph_.tableOffset(f);
+        } else {
+            const double* in[FactorKernels::kMaxDegree];
+            for (int a = 0; a < d; ++a) in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+            FactorKernels::factorProduct(t, graph_.factorDims(f), d, in, w.belief.data(), w.scratch.data());
+            double s = 0.0;
+            for (std::size_t i = 0; i < n; ++i) s += w.belief[i];
+            for (std::size_t i = 0; i < n; ++i) w.belief[i] /= s;
+            b = w.belief.data();
+        }
+        double kl = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (b[i] > 0.0) kl += b[i] * (std::log(b[i]) - std::log(t[i]));
+        sum -= kl;
+    }
+    return sum;
+}
+
+double BeliefPropagation::logScore(const std::vector<int>& x) const {
+    double s = 0.0;
+    for (int v = 0; v < graph_.variableCount(); ++v) s += std::log(evidence_[varOffset_[us(v)] + us(x[us(v)])]);
+    for (int f = 0; f < graph_.factorCount(); ++f) {
+        std::size_t idx = 0;
+        for (int a = 0; a < graph_.degree(f); ++a)
+            idx += graph_.factorStrides(f)[a] * us(x[us(graph_.factorVariables(f)[a])]);
+        s += std::log(graph_.table(f)[idx]);
+    }
+    return s;
+}
+
+void BeliefPropagation::decodeMap(Result& result) {
+    const int nv = graph_.variableCount();
+    std::vector<int>& x = result.map;
+    x.assign(us(nv), 0);
+    for (int v = 0; v < nv; ++v)
+        x[us(v)] = static_cast<int>(argmaxFirst(varBelief_.data() + varOffset_[us(v)], us(graph_.states(v))));
+    if (!result.exact) return;
+    // Forest: fix each root at its max-marginal's argmax, then let every
+    // factor (parents first) pick its children's states jointly from its
+    // slice at the parent's state, weighted by the children's subtree
+    // messages. One joint choice per factor keeps ties consistent.
+    std::vector<int> state(FactorKernels::kMaxDegree);
+    for (const int f : treeOrder_) {
+        const int d = graph_.degree(f);
+        const int p = parentAxis_[us(f)];
+        const int* vars = graph_.factorVariables(f);
+        const int* dims = graph_.factorDims(f);
+        const double* t = graph_.table(f);
+        const double* in[FactorKernels::kMaxDegree];
+        for (int a = 0; a < d; ++a) in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+        std::fill(state.begin(), state.end(), 0);
+        double best = -1.0;
+        std::vector<int> bestState(us(d), 0);
+        for (std::size_t i = 0, n = graph_.tableSize(f); i < n; ++i) {
+            if (state[us(p)] == x[us(vars[p])]) {
+                double s = t[i];
+                for (int a = 0; a < d; ++a)
+                    if (a != p) s *= in[a][state[us(a)]];
+                if (s > best) {
+                    best = s;
+                    std::copy(state.begin(), state.begin() + d, bestState.begin());
+                }
+            }
+            for (int a = 0; a < d && ++state[us(a)] == dims[a]; ++a) state[us(a)] = 0;
+        }
+        for (int a = 0; a < d; ++a)
+            if (a != p) x[us(vars[a])] = bestState[us(a)];
+    }
+}
+
+BPResult BeliefPropagation::run(const Evidence& evidence) {
+    setEvidence(evidence);
+    for (int f = 0; f < graph_.factorCount(); ++f)
+        if (graph_.degree(f) == 0 && !(graph_.table(f)[0] > 0.0))
+            throw FWError("factor " + std::to_string(f) + " is all zero");
+    graph_.refreshCpdCaches();
+    prepareThreads();
+    resetMessages();
+    Result result;
+    if (graph_.isForest() && options_.exactOnTrees) {
+        runTree();
+        result.exact = true;
+        result.converged = true;
+        result.iterations = 1;
+        result.maxDiff = 0.0;
+    } else {
+        runLoopy(result);
+    }
+    const int nv = graph_.variableCount();
+    result.marginals.resize(us(nv));
+    for (int v = 0; v < nv; ++v)
+        result.marginals[us(v)].assign(varBelief_.begin() + static_cast<std::ptrdiff_t>(varOffset_[us(v)]),
+                                       varBelief_.begin() + static_cast<std::ptrdiff_t>(varOffset_[us(v) + 1]));
+    if (options_.factorBeliefs) {
+        result.factorBeliefs.resize(us(graph_.factorCount()));
+        for (int f = 0; f < graph_.factorCount(); ++f) {
+            const auto b = factorBelief_.begin() + static_cast<std::ptrdiff_t>(graph_.tableOffset(f));
+            result.factorBeliefs[us(f)].assign(b, b + static_cast<std::ptrdiff_t>(graph_.tableSize(f)));
+        }
+    }
+    if (options_.maxProduct) {
+        decodeMap(result);
+        result.logZ = logScore(result.map);
+    } else {
+        result.logZ = result.exact ? treeLogZ() : betheLogZ(*work_[0]);
+    }
+    return result;
+}

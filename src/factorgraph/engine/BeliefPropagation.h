@@ -1,0 +1,113 @@
+#pragma once
+
+#include "factorgraph/engine/CompiledGraph.h"
+#include "factorgraph/engine/DiscreteModel.h"
+
+#include <memory>
+#include <vector>
+
+class ThreadPool;
+
+struct BPOptions {
+    enum class Schedule {
+        Sequential,  // libDAI SEQFIX: factors in model order, each factor's messages applied at once
+        Parallel     // flooding: all new factor->variable messages from the old ones
+    };
+    Schedule schedule = Schedule::Sequential;
+    double damping = 0.0;         // in [0, 1): new = (1 - damping) * computed + damping * old
+    double tolerance = 1e-9;      // stop when no belief changes by more than this (L-inf)
+    int maxIterations = 10000;    // sweeps
+    int threads = 1;              // worker threads for the Parallel schedule (results bit-identical)
+    bool maxProduct = false;      // max-product instead of sum-product
+    bool exactOnTrees = true;     // forests: one leaf->root->leaf pass, exact
+    bool factorBeliefs = true;    // compute/return factor beliefs and include them in the stopping rule
+};
+
+struct BPResult {
+    // Per variable, normalised. Max-product: normalised max-marginals.
+    std::vector<std::vector<double>> marginals;
+    // Per factor p(X_a), normalised, same memory order as the table (empty
+    // when BPOptions::factorBeliefs is false).
+    std::vector<std::vector<double>> factorBeliefs;
+    // Sum-product: log Z(evidence) = log sum_X prod_a f_a(X_a) prod_i e_i(X_i);
+    // exact on forests (from the messages' log scales), the Bethe
+    // approximation (libDAI's definition) on loopy graphs. Max-product: the
+    // log score of the decoded assignment, log prod_a f_a(x*) prod_i e_i(x*).
+    double logZ = 0.0;
+    bool converged = false;
+    bool exact = false;  // forest pass used
+    int iterations = 0;
+    double maxDiff = 0.0;
+    // Max-product only: the decoded assignment (consistent backtracking on
+    // forests, argmax of the max-marginals on loopy graphs).
+    std::vector<int> map;
+};
+
+// Belief propagation on a CompiledGraph (eqs. A.7 / A.8). Messages are
+// normalised to sum 1 as they are computed. The graph is held by
+// reference: a trainer may call graph.setFactorTable() between runs.
+class BeliefPropagation {
+public:
+    using Options = BPOptions;
+    using Result = BPResult;
+
+    explicit BeliefPropagation(const CompiledGraph& graph, Options options = {});
+    ~BeliefPropagation();
+    BeliefPropagation(const BeliefPropagation&) = delete;
+    BeliefPropagation& operator=(const BeliefPropagation&) = delete;
+
+    const Options& options() const { return options_; }
+    void setOptions(const Options& options);  // throws FWError for bad values
+
+    // Resets all messages to uniform and runs. evidence: empty, or one entry
+    // per variable (empty = unobserved, else a likelihood per state). Throws
+    // FWError "factor N is all zero" for an all-zero table and "evidence has
+    // probability zero ..." when a message or belief becomes all zero.
+    Result run(const Evidence& evidence = {});
+
+    // The current messages (after run(): the final ones), for display.
+    MessageView factorToVariable(int edge) const;
+    MessageView variableToFactor(int edge) const;
+    int edgeOf(int factor, int axis) const { return graph_.edge(factor, axis); }
+
+private:
+    struct Work;
+
+    void setEvidence(const Evidence& evidence);
+    void resetMessages();
+    void prepareThreads();
+    void runTree();
+    void runLoopy(Result& result);
+    void sweepSequential(Work& w);
+    void sweepParallel();
+    // Incoming message for edge e formed on the fly from f2v (eq. A.7).
+    // Returns the log of its normaliser (including rescales).
+    double formVariableToFactor(int e, Work& w);
+    // All v2f messages of variable v from f2v (prefix/suffix products), and
+    // its belief; returns the L-inf change of the belief.
+    double updateVariable(int v, Work& w);
+    // New factor->variable messages of factor f from v2f into dst (damped
+    // against old, which may equal dst).
+    void updateFactor(int f, Work& w, const double* old, double* dst, double damping, int onlyAxis);
+    double updateFactorBelief(int f, Work& w);
+    double beliefsAll();  // variables then factors, threaded in the parallel schedule
+    double treeLogZ() const;
+    double betheLogZ(Work& w) const;
+    void decodeMap(Result& result);
+    double logScore(const std::vector<int>& x) const;
+    [[noreturn]] void zeroMessage(int f, int v) const;
+
+    const CompiledGraph& graph_;
+    Options options_;
+    std::vector<double> f2v_, f2vNew_, v2f_;
+    std::vector<double> evidence_;      // per variable state; 1 for unobserved
+    std::vector<std::size_t> varOffset_;  // into evidence_ / varBelief_
+    std::vector<double> varBelief_, factorBelief_;
+    std::vector<double> f2vLogScale_, v2fLogScale_;  // forest pass: log normalisers
+    std::vector<std::unique_ptr<Work>> work_;
+    std::unique_ptr<ThreadPool> pool_;
+    std::vector<int> factorChunk_, varChunk_;  // per thread [begin, end) boundaries
+    // Forest structure: factors in BFS order from each component's root
+    // variable, with the axis that points to the parent variable.
+    std::vector<int> treeOrder_, parentAxis_, treeRoots_;
+};

@@ -1,0 +1,14 @@
+# The Qt-free inference engine (see README.md).
+add_library(fgc_engine STATIC
+  DiscreteModel.cpp
+  CompiledGraph.cpp
+  FactorKernels.cpp
+  BeliefPropagation.cpp
+  ExactInference.cpp
+  TableOps.cpp
+  ThreadPool.cpp
+)
+target_link_libraries(fgc_engine PUBLIC Eigen3::Eigen Threads::Threads)
+# '#pragma omp simd' only (no OpenMP runtime): lets the kernels' reductions
+# vectorise deterministically without -ffast-math.
+target_compile_options(fgc_engine PRIVATE -fopenmp-simd)

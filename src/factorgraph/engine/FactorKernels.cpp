@@ -1,0 +1,229 @@
+#include "factorgraph/engine/FactorKernels.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace FactorKernels {
+namespace {
+
+struct SumOp {};
+struct MaxOp {};
+
+// The fused block loops. `first` = P is written (not accumulated); `dot` =
+// also reduce blk . w. The pragmas let the compiler reassociate the
+// reduction (deterministically for a given build), which is what makes
+// the dot product vectorise without -ffast-math.
+inline double blockSum(const double* __restrict blk, const double* __restrict w, double m,
+                       double* __restrict p, std::size_t n, bool first, bool dot) {
+    double acc = 0.0;
+    if (dot) {
+        if (first) {
+#pragma omp simd reduction(+ : acc)
+            for (std::size_t i = 0; i < n; ++i) {
+                const double t = blk[i];
+                acc += t * w[i];
+                p[i] = m * t;
+            }
+        } else {
+#pragma omp simd reduction(+ : acc)
+            for (std::size_t i = 0; i < n; ++i) {
+                const double t = blk[i];
+                acc += t * w[i];
+                p[i] += m * t;
+            }
+        }
+    } else if (first) {
+#pragma omp simd
+        for (std::size_t i = 0; i < n; ++i) p[i] = m * blk[i];
+    } else {
+#pragma omp simd
+        for (std::size_t i = 0; i < n; ++i) p[i] += m * blk[i];
+    }
+    return acc;
+}
+
+inline double blockDotSum(const double* __restrict blk, const double* __restrict w, std::size_t n) {
+    double acc = 0.0;
+#pragma omp simd reduction(+ : acc)
+    for (std::size_t i = 0; i < n; ++i) acc += blk[i] * w[i];
+    return acc;
+}
+
+inline double blockMax(const double* __restrict blk, const double* __restrict w, double m,
+                       double* __restrict p, std::size_t n, bool first, bool dot) {
+    double acc = 0.0;
+    if (dot) {
+        if (first) {
+#pragma omp simd reduction(max : acc)
+            for (std::size_t i = 0; i < n; ++i) {
+                const double t = blk[i];
+                acc = std::max(acc, t * w[i]);
+                p[i] = m * t;
+            }
+        } else {
+#pragma omp simd reduction(max : acc)
+            for (std::size_t i = 0; i < n; ++i) {
+                const double t = blk[i];
+                acc = std::max(acc, t * w[i]);
+                p[i] = std::max(p[i], m * t);
+            }
+        }
+    } else if (first) {
+#pragma omp simd
+        for (std::size_t i = 0; i < n; ++i) p[i] = m * blk[i];
+    } else {
+#pragma omp simd
+        for (std::size_t i = 0; i < n; ++i) p[i] = std::max(p[i], m * blk[i]);
+    }
+    return acc;
+}
+
+inline double blockDotMax(const double* __restrict blk, const double* __restrict w, std::size_t n) {
+    double acc = 0.0;
+#pragma omp simd reduction(max : acc)
+    for (std::size_t i = 0; i < n; ++i) acc = std::max(acc, blk[i] * w[i]);
+    return acc;
+}
+
+inline double block(SumOp, const double* blk, const double* w, double m, double* p, std::size_t n, bool first,
+                    bool dot) {
+    return blockSum(blk, w, m, p, n, first, dot);
+}
+inline double block(MaxOp, const double* blk, const double* w, double m, double* p, std::size_t n, bool first,
+                    bool dot) {
+    return blockMax(blk, w, m, p, n, first, dot);
+}
+inline double blockDot(SumOp, const double* blk, const double* w, std::size_t n) { return blockDotSum(blk, w, n); }
+inline double blockDot(MaxOp, const double* blk, const double* w, std::size_t n) { return blockDotMax(blk, w, n); }
+
+// W_k = W_{k-1} (x) m_{k-1}: row x of W_k is W_{k-1} scaled by m_{k-1}(x).
+inline void outerProduct(const double* __restrict prev, std::size_t prevSize, const double* __restrict m, int mSize,
+                         double* __restrict dst) {
+    for (int x = 0; x < mSize; ++x) {
+        const double mx = m[x];
+        double* d = dst + static_cast<std::size_t>(x) * prevSize;
+#pragma omp simd
+        for (std::size_t i = 0; i < prevSize; ++i) d[i] = prev[i] * mx;
+    }
+}
+
+template <class Op>
+void messages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
+              double* scratch, int onlyAxis) {
+    if (degree <= 0) return;
+    if (degree == 1) {
+        if (onlyAxis <= 0) std::memcpy(out[0], table, sizeof(double) * static_cast<std::size_t>(dims[0]));
+        return;
+    }
+    // Strides s_k (s_0 = 1). CompiledGraph limits the degree to kMaxDegree.
+    std::size_t stride[kMaxDegree + 1];
+    stride[0] = 1;
+    for (int k = 0; k < degree; ++k) stride[k + 1] = stride[k] * static_cast<std::size_t>(dims[k]);
+
+    const int lastDot = onlyAxis >= 0 ? onlyAxis : degree - 1;  // highest axis whose W is needed
+    const int stopAxis = onlyAxis >= 0 ? onlyAxis : 0;          // lowest axis the suffix walk reaches
+
+    // Prefix outer products W_2 .. W_lastDot (W_0 = [1], W_1 = m_0 used in place).
+    const double* Wp[kMaxDegree + 1] = {};
+    Wp[1] = in[0];
+    for (int k = 2; k <= lastDot; ++k) {
+        outerProduct(Wp[k - 1], stride[k - 1], in[k - 1], dims[k - 1], scratch);
+        Wp[k] = scratch;
+        scratch += stride[k];
+    }
+    double* bufA = scratch;
+    double* bufB = scratch + stride[degree - 1];
+
+    // Suffix walk: contract axes d-1, d-2, ... while emitting their messages.
+    const double* cur = table;
+    for (int k = degree - 1; k >= std::max(stopAxis, 1); --k) {
+        const std::size_t len = stride[k];
+        const int ck = dims[k];
+        const bool wantDot = onlyAxis < 0 || onlyAxis == k;
+        const bool wantNext = k > stopAxis;  // P_{k-1} is needed further down
+        double* next = (k == 1) ? out[0] : (((degree - 1 - k) % 2 == 0) ? bufA : bufB);
+        const double* m = in[k];
+        double* o = out[k];
+        if (wantNext) {
+            for (int x = 0; x < ck; ++x) {
+                const double r =
+                    block(Op{}, cur + static_cast<std::size_t>(x) * len, Wp[k], m[x], next, len, x == 0, wantDot);
+                if (wantDot) o[x] = r;
+            }
+        } else {
+            for (int x = 0; x < ck; ++x) o[x] = blockDot(Op{}, cur + static_cast<std::size_t>(x) * len, Wp[k], len);
+        }
+        if (!wantNext) return;
+        cur = next;
+    }
+    // Axis 0: P_0 is the message itself (it was written to out[0] at k == 1).
+}
+
+}  // namespace
+
+std::size_t scratchSize(const int* dims, int degree) {
+    if (degree <= 1) return 0;
+    std::size_t total = 0, s = 1;
+    std::size_t sPrev = 1;
+    for (int k = 0; k + 1 < degree; ++k) {
+        sPrev = s;
+        s *= static_cast<std::size_t>(dims[k]);
+        if (k + 1 >= 2) total += s;  // W_{k+1}
+    }
+    // s = s_{d-1}, sPrev = s_{d-2}: the two ping-pong buffers.
+    total += s + sPrev;
+    // For factorProduct: the full outer product of d-1 messages is W_{d-1}
+    // (already counted) plus the belief written in place; nothing extra.
+    return total;
+}
+
+void sumProduct(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
+                double* scratch, int onlyAxis) {
+    messages<SumOp>(table, dims, degree, in, out, scratch, onlyAxis);
+}
+
+void maxProduct(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
+                double* scratch, int onlyAxis) {
+    messages<MaxOp>(table, dims, degree, in, out, scratch, onlyAxis);
+}
+
+void factorProduct(const double* table, const int* dims, int degree, const double* const* in, double* b,
+                   double* scratch) {
+    if (degree <= 0) {
+        b[0] = table[0];
+        return;
+    }
+    // Build W_{d-1} = m_0 (x) ... (x) m_{d-2} by repeated outer products
+    // (ping-pong in scratch), then b[x * s + i] = t[x * s + i] * W[i] * m_{d-1}(x).
+    const double* w = in[0];
+    std::size_t size = static_cast<std::size_t>(dims[0]);
+    double* bufs[2] = {scratch, nullptr};
+    std::size_t total = 1;
+    for (int k = 0; k + 1 < degree; ++k) total *= static_cast<std::size_t>(dims[k]);
+    bufs[1] = scratch + total;
+    if (degree == 1) {
+        w = nullptr;
+        size = 1;
+    }
+    int which = 0;
+    for (int k = 1; k + 1 < degree; ++k) {
+        outerProduct(w, size, in[k], dims[k], bufs[which]);
+        w = bufs[which];
+        size *= static_cast<std::size_t>(dims[k]);
+        which ^= 1;
+    }
+    const double* last = in[degree - 1];
+    for (int x = 0; x < dims[degree - 1]; ++x) {
+        const double mx = last[x];
+        const double* t = table + static_cast<std::size_t>(x) * size;
+        double* d = b + static_cast<std::size_t>(x) * size;
+        if (w) {
+#pragma omp simd
+            for (std::size_t i = 0; i < size; ++i) d[i] = t[i] * w[i] * mx;
+        } else {
+            d[0] = t[0] * mx;
+        }
+    }
+}
+
+}  // namespace FactorKernels

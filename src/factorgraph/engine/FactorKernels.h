@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstddef>
+
+// Factor-to-variable message kernels (eq. A.8), sum-product and max-product.
+//
+// Table layout: first axis fastest, stride s_k = c_0 * ... * c_{k-1}.
+//
+// Scheme (all d outgoing messages of a factor with N entries in O(N) work,
+// i.e. O(N / d) per message): with W_k = m_0 (x) ... (x) m_{k-1} the outer
+// product of the incoming messages of the axes faster than k (size s_k), and
+// P_k the table contracted with the incoming messages of the axes slower
+// than k (size s_{k+1}; P_{d-1} = table), the message for axis k is
+//     out_k(x) = sum_i P_k[x * s_k + i] * W_k[i]
+// and P_{k-1} = sum_x m_k(x) * P_k[x * s_k + ...]. Both read the same
+// contiguous block of s_k entries, so one fused, branch-free, unit-stride
+// loop per block gives a dot product and an axpy at once. Only the first
+// step touches all N entries; the later ones work on shrinking partial sums.
+// No per-entry index arithmetic is done. Max-product replaces + by max
+// (valid because all factors are >= 0).
+namespace FactorKernels {
+
+// Highest factor degree the kernels (and CompiledGraph) accept.
+constexpr int kMaxDegree = 64;
+
+// Number of doubles of scratch space a call needs for a factor of this shape.
+std::size_t scratchSize(const int* dims, int degree);
+
+// in[k]: incoming (variable->factor) message for axis k, dims[k] entries.
+// out[k]: destination of the outgoing message for axis k (unnormalised),
+// all non-null; with onlyAxis >= 0 only out[onlyAxis] is used and written (used for CPD factors,
+// whose messages each use a differently normalised table). out must not
+// alias table, in or scratch.
+void sumProduct(const double* table, const int* dims, int degree, const double* const* in,
+                double* const* out, double* scratch, int onlyAxis = -1);
+void maxProduct(const double* table, const int* dims, int degree, const double* const* in,
+                double* const* out, double* scratch, int onlyAxis = -1);
+
+// b = table (.) (m_0 (x) m_1 (x) ... ), the unnormalised factor belief, in
+// table memory order. scratch needs scratchSize() doubles.
+void factorProduct(const double* table, const int* dims, int degree, const double* const* in, double* b,
+                   double* scratch);
+
+}  // namespace FactorKernels

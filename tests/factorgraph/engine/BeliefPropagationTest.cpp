@@ -1,0 +1,394 @@
+#include "factorgraph/engine/BeliefPropagation.h"
+
+#include "RandomModels.h"
+#include "factorgraph/engine/ExactInference.h"
+#include "framework/FWError.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using Schedule = BPOptions::Schedule;
+
+void expectNear(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b, double tol) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].size(), b[i].size()) << "item " << i;
+        for (std::size_t k = 0; k < a[i].size(); ++k) EXPECT_NEAR(a[i][k], b[i][k], tol) << "item " << i << " entry " << k;
+    }
+}
+
+// A rows x cols grid of pairwise factors plus unary factors (loopy).
+DiscreteModel grid(int rows, int cols, int states, unsigned seed) {
+    std::mt19937 rng(seed);
+    DiscreteModel m;
+    for (int i = 0; i < rows * cols; ++i) m.variables.push_back({"g" + std::to_string(i), states});
+    auto add = [&](std::vector<int> vars) {
+        DiscreteFactor f;
+        f.variables = std::move(vars);
+        f.table = testmodels::randomTable(rng, m.tableSize(f));
+        m.factors.push_back(std::move(f));
+    };
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const int v = r * cols + c;
+            add({v});
+            if (c + 1 < cols) add({v, v + 1});
+            if (r + 1 < rows) add({v, v + cols});
+        }
+    return m;
+}
+
+Evidence randomEvidence(const DiscreteModel& m, unsigned seed, bool hard) {
+    std::mt19937 rng(seed);
+    Evidence ev(m.variables.size());
+    for (std::size_t v = 0; v < ev.size(); v += 3) {
+        const auto n = static_cast<std::size_t>(m.variables[v].states);
+        if (hard) {
+            ev[v].assign(n, 0.0);
+            ev[v][rng() % n] = 1.0;
+        } else {
+            ev[v] = testmodels::randomTable(rng, n);
+        }
+    }
+    return ev;
+}
+
+TEST(BeliefPropagation, TreeMarginalsFactorBeliefsAndLogZEqualEnumeration) {
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+        const DiscreteModel m = testmodels::randomTree(seed, 8);
+        CompiledGraph g(m);
+        ASSERT_TRUE(g.isForest());
+        BeliefPropagation bp(g);
+        const BPResult r = bp.run();
+        const ExactResult ex = ExactInference::run(m);
+        EXPECT_TRUE(r.exact);
+        EXPECT_TRUE(r.converged);
+        EXPECT_EQ(r.iterations, 1);
+        expectNear(r.marginals, ex.marginals, 1e-9);
+        expectNear(r.factorBeliefs, ex.factorBeliefs, 1e-9);
+        EXPECT_NEAR(r.logZ, ex.logZ, 1e-9) << "seed " << seed;
+    }
+}
+
+TEST(BeliefPropagation, IterativeSchedulesOnTreesConvergeToTheExactMarginals) {
+    const DiscreteModel m = testmodels::randomTree(7, 10);
+    CompiledGraph g(m);
+    const ExactResult ex = ExactInference::run(m);
+    for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+        BPOptions o;
+        o.exactOnTrees = false;
+        o.schedule = s;
+        BeliefPropagation bp(g, o);
+        const BPResult r = bp.run();
+        EXPECT_TRUE(r.converged);
+        EXPECT_FALSE(r.exact);
+        expectNear(r.marginals, ex.marginals, 1e-8);
+        EXPECT_NEAR(r.logZ, ex.logZ, 1e-8);  // the Bethe free energy is exact on trees
+    }
+}
+
+TEST(BeliefPropagation, LoopyFixedPointSatisfiesItsOwnMessageEquations) {
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+        const DiscreteModel m = testmodels::randomLoopy(seed, 8, 5);
+        CompiledGraph g(m);
+        ASSERT_FALSE(g.isForest());
+        for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+            BPOptions o;
+            o.schedule = s;
+            o.tolerance = 1e-12;
+            o.damping = s == Schedule::Parallel ? 0.3 : 0.0;
+            BeliefPropagation bp(g, o);
+            const BPResult r = bp.run();
+            ASSERT_TRUE(r.converged) << "seed " << seed;
+            for (int f = 0; f < g.factorCount(); ++f) {
+                const DiscreteFactor& fac = m.factors[static_cast<std::size_t>(f)];
+                const int d = g.degree(f);
+                for (int k = 0; k < d; ++k) {
+                    // eq. A.8 by direct summation from the final incoming messages.
+                    std::vector<double> msg(static_cast<std::size_t>(g.factorDims(f)[k]), 0.0);
+                    std::vector<int> st(static_cast<std::size_t>(d), 0);
+                    for (double t : fac.table) {
+                        double w = t;
+                        for (int a = 0; a < d; ++a)
+                            if (a != k) w *= bp.variableToFactor(bp.edgeOf(f, a))[static_cast<std::size_t>(st[static_cast<std::size_t>(a)])];
+                        msg[static_cast<std::size_t>(st[static_cast<std::size_t>(k)])] += w;
+                        for (int a = 0; a < d && ++st[static_cast<std::size_t>(a)] == g.factorDims(f)[a]; ++a)
+                            st[static_cast<std::size_t>(a)] = 0;
+                    }
+                    double s = 0.0;
+                    for (double x : msg) s += x;
+                    const MessageView have = bp.factorToVariable(bp.edgeOf(f, k));
+                    for (std::size_t x = 0; x < msg.size(); ++x) EXPECT_NEAR(have[x], msg[x] / s, 1e-9);
+                }
+            }
+            // eq. A.7: each variable->factor message is the normalised product of the others.
+            for (int v = 0; v < g.variableCount(); ++v)
+                for (const int* e = g.variableEdgesBegin(v); e != g.variableEdgesEnd(v); ++e) {
+                    std::vector<double> p(static_cast<std::size_t>(g.states(v)), 1.0);
+                    for (const int* o2 = g.variableEdgesBegin(v); o2 != g.variableEdgesEnd(v); ++o2)
+                        if (o2 != e)
+                            for (std::size_t x = 0; x < p.size(); ++x) p[x] *= bp.factorToVariable(*o2)[x];
+                    double s = 0.0;
+                    for (double x : p) s += x;
+                    for (std::size_t x = 0; x < p.size(); ++x) EXPECT_NEAR(bp.variableToFactor(*e)[x], p[x] / s, 1e-12);
+                }
+        }
+    }
+}
+
+TEST(BeliefPropagation, DampingConvergesToTheSameFixedPoint) {
+    const DiscreteModel m = testmodels::randomLoopy(11, 7, 4);
+    CompiledGraph g(m);
+    BPOptions o;
+    o.tolerance = 1e-12;
+    const BPResult plain = BeliefPropagation(g, o).run();
+    o.damping = 0.6;
+    const BPResult damped = BeliefPropagation(g, o).run();
+    ASSERT_TRUE(plain.converged);
+    ASSERT_TRUE(damped.converged);
+    EXPECT_GT(damped.iterations, plain.iterations);
+    expectNear(damped.marginals, plain.marginals, 1e-9);
+    EXPECT_NEAR(damped.logZ, plain.logZ, 1e-9);
+}
+
+TEST(BeliefPropagation, SequentialAndParallelSchedulesReachTheSameFixedPoint) {
+    const DiscreteModel m = grid(5, 5, 3, 4);
+    CompiledGraph g(m);
+    BPOptions o;
+    o.tolerance = 1e-12;
+    const BPResult a = BeliefPropagation(g, o).run();
+    o.schedule = Schedule::Parallel;
+    const BPResult b = BeliefPropagation(g, o).run();
+    ASSERT_TRUE(a.converged && b.converged);
+    expectNear(a.marginals, b.marginals, 1e-9);
+    expectNear(a.factorBeliefs, b.factorBeliefs, 1e-9);
+    EXPECT_NEAR(a.logZ, b.logZ, 1e-9);
+}
+
+TEST(BeliefPropagation, TwoThreadsGiveBitIdenticalResultsToOne) {
+    const DiscreteModel m = grid(12, 12, 3, 9);
+    CompiledGraph g(m);
+    BPOptions o;
+    o.schedule = Schedule::Parallel;
+    o.damping = 0.1;
+    BeliefPropagation one(g, o);
+    const BPResult r1 = one.run();
+    o.threads = 2;
+    BeliefPropagation two(g, o);
+    const BPResult r2 = two.run();
+    EXPECT_EQ(r1.iterations, r2.iterations);
+    EXPECT_EQ(r1.marginals, r2.marginals);
+    EXPECT_EQ(r1.factorBeliefs, r2.factorBeliefs);
+    EXPECT_EQ(r1.logZ, r2.logZ);
+    EXPECT_EQ(r1.maxDiff, r2.maxDiff);
+    for (int e = 0; e < g.edgeCount(); ++e) {
+        const MessageView a = one.factorToVariable(e), b = two.factorToVariable(e);
+        EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin())) << "edge " << e;
+    }
+}
+
+TEST(BeliefPropagation, MaxProductMapOnTreesHasTheOptimalScoreEvenWithTies) {
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+        DiscreteModel m = testmodels::randomTree(seed, 7);
+        if (seed % 2 == 0)  // tables of 1s and 2s: many tied optima
+            for (DiscreteFactor& f : m.factors)
+                for (double& x : f.table) x = x < 0.5 ? 1.0 : 2.0;
+        CompiledGraph g(m);
+        BPOptions o;
+        o.maxProduct = true;
+        const BPResult r = BeliefPropagation(g, o).run();
+        const ExactResult ex = ExactInference::run(m);
+        ASSERT_EQ(r.map.size(), m.variables.size());
+        EXPECT_NEAR(ExactInference::logScore(m, {}, r.map), ex.mapLogScore, 1e-9) << "seed " << seed;
+        EXPECT_NEAR(r.logZ, ex.mapLogScore, 1e-9);
+        expectNear(r.marginals, ex.maxMarginals, 1e-9);
+    }
+}
+
+TEST(BeliefPropagation, ClampingEvidenceEqualsConditioningByEnumeration) {
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+        const DiscreteModel m = testmodels::randomTree(seed, 6);
+        const Evidence ev = randomEvidence(m, seed, true);
+        CompiledGraph g(m);
+        const BPResult r = BeliefPropagation(g).run(ev);
+        const ExactResult ex = ExactInference::run(m, ev);
+        expectNear(r.marginals, ex.marginals, 1e-9);
+        expectNear(r.factorBeliefs, ex.factorBeliefs, 1e-9);
+        EXPECT_NEAR(r.logZ, ex.logZ, 1e-9);  // log of Z * p(evidence)
+    }
+}
+
+TEST(BeliefPropagation, SoftEvidenceMultipliesLikelihoodsIntoTheVariables) {
+    const DiscreteModel m = testmodels::randomTree(21, 6);
+    const Evidence ev = randomEvidence(m, 5, false);
+    CompiledGraph g(m);
+    const BPResult r = BeliefPropagation(g).run(ev);
+    const ExactResult ex = ExactInference::run(m, ev);
+    expectNear(r.marginals, ex.marginals, 1e-9);
+    EXPECT_NEAR(r.logZ, ex.logZ, 1e-9);
+    // Loopy graph: sequential BP with soft evidence still reaches a fixed
+    // point close to the exact marginals.
+    const DiscreteModel lm = testmodels::randomLoopy(3, 7, 3);
+    CompiledGraph lg(lm);
+    const BPResult lr = BeliefPropagation(lg).run(randomEvidence(lm, 8, false));
+    EXPECT_TRUE(lr.converged);
+    expectNear(lr.marginals, ExactInference::run(lm, randomEvidence(lm, 8, false)).marginals, 0.05);
+}
+
+TEST(BeliefPropagation, CpdFactorGivesTheExpectedConditionalOfEquation37) {
+    // Fig. 3.10: P(A, B) with A in 4 states, B in 3; the input message on A
+    // activates states 2 and 3 (1-based) by 50 %.
+    DiscreteModel m;
+    m.variables = {{"A", 4}, {"B", 3}};
+    const std::vector<double> joint{0.10, 0.00, 0.05, 0.00,   // B = 0, A = 0..3
+                                    0.05, 0.20, 0.05, 0.10,   // B = 1
+                                    0.00, 0.20, 0.00, 0.20};  // B = 2
+    m.factors.push_back({{0, 1}, joint, true});
+    Evidence ev(2);
+    ev[0] = {0.0, 0.5, 0.5, 0.0};
+    CompiledGraph g(m);
+    const BPResult r = BeliefPropagation(g).run(ev);
+    // eq. 3.7: sum_i m(i) P(B | A = a_i), P(B | A) the row-normalised table.
+    std::vector<double> expected(3, 0.0);
+    for (int a = 0; a < 4; ++a) {
+        double row = 0.0;
+        for (int b = 0; b < 3; ++b) row += joint[static_cast<std::size_t>(a + 4 * b)];
+        for (int b = 0; b < 3; ++b) expected[static_cast<std::size_t>(b)] += ev[0][static_cast<std::size_t>(a)] * joint[static_cast<std::size_t>(a + 4 * b)] / row;
+    }
+    // = 0.5 * (0, 0.5, 0.5) + 0.5 * (0.5, 0.5, 0) = (0.25, 0.5, 0.25)
+    EXPECT_NEAR(expected[0], 0.25, 1e-15);
+    for (std::size_t b = 0; b < 3; ++b) EXPECT_NEAR(r.marginals[1][b], expected[b], 1e-12);
+    // Without CPD mode BP weights by P(A) (eq. 3.9):
+    // (0.025, 0.125, 0.1) / 0.25 = (0.1, 0.5, 0.4).
+    m.factors[0].cpd = false;
+    CompiledGraph plain(m);
+    const BPResult p = BeliefPropagation(plain).run(ev);
+    EXPECT_NEAR(p.marginals[1][0], 0.1, 1e-12);
+    EXPECT_NEAR(p.marginals[1][2], 0.4, 1e-12);
+}
+
+TEST(BeliefPropagation, CpdFactorOfDegreeThreeUsesOneNormalisedTablePerOutputAxis) {
+    // Fig. 3.11: F_C = F / sum_c F, etc.; messages into A and B are soft.
+    DiscreteModel m;
+    m.variables = {{"A", 2}, {"B", 3}, {"C", 2}};
+    std::mt19937 rng(17);
+    DiscreteFactor f;
+    f.variables = {0, 1, 2};
+    f.table = testmodels::randomTable(rng, 12);
+    f.table[1 + 2 * 2] = 0.0;  // (a=1, b=2, c=0) = 0 ...
+    f.table[1 + 2 * 2 + 6] = 0.0;  // ... and (a=1, b=2, c=1): a zero slice along C
+    f.cpd = true;
+    m.factors.push_back(f);
+    Evidence ev(3);
+    ev[0] = {0.3, 0.7};
+    ev[1] = {0.2, 0.5, 0.3};
+    CompiledGraph g(m);
+    const BPResult r = BeliefPropagation(g).run(ev);
+    std::vector<double> expected(2, 0.0);
+    for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 3; ++b) {
+            const double s = f.table[static_cast<std::size_t>(a + 2 * b)] + f.table[static_cast<std::size_t>(a + 2 * b + 6)];
+            for (int c = 0; c < 2; ++c) {
+                const double cond = s > 0.0 ? f.table[static_cast<std::size_t>(a + 2 * b + 6 * c)] / s : 0.5;  // zero slice: uniform
+                expected[static_cast<std::size_t>(c)] += ev[0][static_cast<std::size_t>(a)] * ev[1][static_cast<std::size_t>(b)] * cond;
+            }
+        }
+    EXPECT_NEAR(r.marginals[2][0], expected[0] / (expected[0] + expected[1]), 1e-12);
+    EXPECT_NEAR(expected[0] + expected[1], 1.0, 1e-12);  // inputs sum to 1, so eq. 3.7 is already normalised
+}
+
+TEST(BeliefPropagation, LongChainDoesNotUnderflow) {
+    const int n = 10000;
+    const double a = 0.01, b = 0.001;
+    DiscreteModel m;
+    for (int i = 0; i < n; ++i) m.variables.push_back({"x" + std::to_string(i), 2});
+    for (int i = 0; i + 1 < n; ++i) m.factors.push_back({{i, i + 1}, {a, b, b, a}, false});
+    CompiledGraph g(m);
+    const BPResult r = BeliefPropagation(g).run();
+    ASSERT_TRUE(std::isfinite(r.logZ));
+    // Z = 2 (a + b)^(n - 1) for this symmetric chain.
+    EXPECT_NEAR(r.logZ, std::log(2.0) + (n - 1) * std::log(a + b), 1e-6);
+    for (const auto& p : r.marginals) {
+        ASSERT_TRUE(std::isfinite(p[0]) && std::isfinite(p[1]));
+        EXPECT_NEAR(p[0] + p[1], 1.0, 1e-12);
+        EXPECT_NEAR(p[0], 0.5, 1e-12);
+    }
+    // Clamping one end propagates without underflow either.
+    Evidence ev(static_cast<std::size_t>(n));
+    ev[0] = {1.0, 0.0};
+    const BPResult c = BeliefPropagation(g).run(ev);
+    EXPECT_NEAR(c.marginals[1][0], a / (a + b), 1e-12);
+    EXPECT_TRUE(std::isfinite(c.logZ));
+}
+
+TEST(BeliefPropagation, ZeroProbabilityEvidenceAndAllZeroFactorsAreClearErrors) {
+    DiscreteModel m;
+    m.variables = {{"a", 2}, {"b", 2}, {"c", 2}};
+    m.factors.push_back({{0, 1}, {1, 0, 0, 1}, false});  // a == b
+    m.factors.push_back({{1, 2}, {1, 1, 1, 1}, false});
+    CompiledGraph g(m);
+    Evidence ev(3);
+    ev[0] = {1, 0};
+    ev[1] = {0, 1};
+    try {
+        BeliefPropagation(g).run(ev);
+        FAIL() << "no error";
+    } catch (const FWError& e) {
+        EXPECT_NE(std::string(e.what()).find("evidence has probability zero"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(ExactInference::run(m, ev), FWError);
+    Evidence zero(3);
+    zero[2] = {0, 0};
+    EXPECT_THROW(BeliefPropagation(g).run(zero), FWError);
+    m.factors.push_back({{2}, {0, 0}, false});
+    CompiledGraph gz(m);
+    try {
+        BeliefPropagation(gz).run();
+        FAIL() << "no error";
+    } catch (const FWError& e) {
+        EXPECT_NE(std::string(e.what()).find("factor 2 is all zero"), std::string::npos) << e.what();
+    }
+    BPOptions loopy;
+    loopy.exactOnTrees = false;
+    EXPECT_THROW(BeliefPropagation(gz, loopy).run(), FWError);
+}
+
+TEST(BeliefPropagation, HandlesIsolatedVariablesAndConstantFactors) {
+    DiscreteModel m = testmodels::randomTree(3, 4);
+    m.variables.push_back({"alone", 3});
+    m.factors.push_back({{}, {2.5}, false});
+    CompiledGraph g(m);
+    Evidence ev(m.variables.size());
+    ev.back() = {1.0, 3.0, 0.0};
+    const BPResult r = BeliefPropagation(g).run(ev);
+    const ExactResult ex = ExactInference::run(m, ev);
+    expectNear(r.marginals, ex.marginals, 1e-9);
+    EXPECT_NEAR(r.logZ, ex.logZ, 1e-9);
+}
+
+TEST(BeliefPropagation, SetFactorTableIsSeenByTheNextRun) {
+    DiscreteModel m = testmodels::randomTree(2, 5);
+    CompiledGraph g(m);
+    BeliefPropagation bp(g);
+    bp.run();
+    std::mt19937 rng(99);
+    m.factors[1].table = testmodels::randomTable(rng, m.factors[1].table.size());
+    g.setFactorTable(1, m.factors[1].table.data());
+    const BPResult r = bp.run();
+    expectNear(r.marginals, ExactInference::run(m).marginals, 1e-9);
+}
+
+TEST(BeliefPropagation, RejectsInvalidOptions) {
+    CompiledGraph g(testmodels::randomTree(1, 3));
+    BPOptions o;
+    o.damping = 1.0;
+    EXPECT_THROW(BeliefPropagation(g, o), FWError);
+    o.damping = 0.0;
+    o.threads = 0;
+    EXPECT_THROW(BeliefPropagation(g, o), FWError);
+}
+
+}  // namespace

@@ -1,0 +1,9 @@
+add_executable(test_engine
+  CompiledGraphTest.cpp
+  FactorKernelsTest.cpp
+  BeliefPropagationTest.cpp
+  ExactInferenceTest.cpp
+  TableOpsTest.cpp
+)
+target_link_libraries(test_engine PRIVATE fgc_engine GTest::gtest_main)
+gtest_discover_tests(test_engine)

@@ -1,0 +1,94 @@
+#include "factorgraph/engine/FactorKernels.h"
+
+#include "RandomModels.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace {
+
+// Direct evaluation of eq. A.8 (and its max form) by walking every entry.
+std::vector<double> bruteForce(const std::vector<double>& t, const std::vector<int>& dims,
+                               const std::vector<std::vector<double>>& in, int axis, bool max) {
+    std::vector<double> out(static_cast<std::size_t>(dims[static_cast<std::size_t>(axis)]), 0.0);
+    std::vector<int> s(dims.size(), 0);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        double w = t[i];
+        for (std::size_t a = 0; a < dims.size(); ++a)
+            if (static_cast<int>(a) != axis) w *= in[a][static_cast<std::size_t>(s[a])];
+        double& o = out[static_cast<std::size_t>(s[static_cast<std::size_t>(axis)])];
+        o = max ? std::max(o, w) : o + w;
+        for (std::size_t a = 0; a < dims.size() && ++s[a] == dims[a]; ++a) s[a] = 0;
+    }
+    return out;
+}
+
+class KernelShapes : public ::testing::TestWithParam<std::vector<int>> {};
+
+void checkShape(const std::vector<int>& dims, bool max, int onlyAxis) {
+    std::mt19937 rng(42 + static_cast<unsigned>(dims.size()));
+    std::size_t n = 1;
+    for (int d : dims) n *= static_cast<std::size_t>(d);
+    const std::vector<double> t = testmodels::randomTable(rng, n, 0.2);
+    std::vector<std::vector<double>> in, out;
+    std::vector<const double*> inp;
+    std::vector<double*> outp;
+    for (int d : dims) {
+        in.push_back(testmodels::randomTable(rng, static_cast<std::size_t>(d)));
+        out.emplace_back(static_cast<std::size_t>(d), -7.0);
+    }
+    for (std::size_t a = 0; a < dims.size(); ++a) {
+        inp.push_back(in[a].data());
+        outp.push_back(out[a].data());
+    }
+    std::vector<double> scratch(FactorKernels::scratchSize(dims.data(), static_cast<int>(dims.size())) + 1);
+    const int d = static_cast<int>(dims.size());
+    if (max)
+        FactorKernels::maxProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis);
+    else
+        FactorKernels::sumProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis);
+    for (int a = 0; a < d; ++a) {
+        if (onlyAxis >= 0 && a != onlyAxis) continue;
+        const std::vector<double> ref = bruteForce(t, dims, in, a, max);
+        for (std::size_t x = 0; x < ref.size(); ++x)
+            EXPECT_NEAR(out[static_cast<std::size_t>(a)][x], ref[x], 1e-12 * std::max(1.0, ref[x]))
+                << "axis " << a << " state " << x;
+    }
+}
+
+TEST_P(KernelShapes, SumProductMatchesDirectEquationA8OnEveryAxis) { checkShape(GetParam(), false, -1); }
+TEST_P(KernelShapes, MaxProductMatchesDirectMaximisationOnEveryAxis) { checkShape(GetParam(), true, -1); }
+TEST_P(KernelShapes, SingleAxisModeMatchesForEachAxis) {
+    for (int a = 0; a < static_cast<int>(GetParam().size()); ++a) {
+        checkShape(GetParam(), false, a);
+        checkShape(GetParam(), true, a);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, KernelShapes,
+                         ::testing::Values(std::vector<int>{5}, std::vector<int>{2, 3}, std::vector<int>{1, 4},
+                                           std::vector<int>{3, 1, 2}, std::vector<int>{4, 3, 2},
+                                           std::vector<int>{2, 3, 2, 3}, std::vector<int>{3, 2, 4, 1, 2},
+                                           std::vector<int>{7, 5, 3}, std::vector<int>{33, 17}));
+
+TEST(FactorKernels, FactorProductIsTableTimesOuterProductOfMessages) {
+    const std::vector<int> dims{3, 2, 4};
+    std::mt19937 rng(3);
+    const std::vector<double> t = testmodels::randomTable(rng, 24);
+    std::vector<std::vector<double>> in{testmodels::randomTable(rng, 3), testmodels::randomTable(rng, 2),
+                                        testmodels::randomTable(rng, 4)};
+    const double* inp[3] = {in[0].data(), in[1].data(), in[2].data()};
+    std::vector<double> b(24), scratch(FactorKernels::scratchSize(dims.data(), 3) + 1);
+    FactorKernels::factorProduct(t.data(), dims.data(), 3, inp, b.data(), scratch.data());
+    for (int z = 0, i = 0; z < 4; ++z)
+        for (int y = 0; y < 2; ++y)
+            for (int x = 0; x < 3; ++x, ++i)
+                EXPECT_NEAR(b[static_cast<std::size_t>(i)],
+                            t[static_cast<std::size_t>(i)] * in[0][static_cast<std::size_t>(x)] *
+                                in[1][static_cast<std::size_t>(y)] * in[2][static_cast<std::size_t>(z)],
+                            1e-15);
+}
+
+}  // namespace
