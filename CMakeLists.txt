@@ -38,7 +38,7 @@ if(FGC_SANITIZE)
 endif()
 
 set(CMAKE_AUTOMOC ON)
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Xml Concurrent)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Xml Concurrent Test)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
