@@ -37,6 +37,10 @@ if(FGC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Executables must keep every model library they link, even when no symbol
+# is referenced: their classes register themselves at load time.
+add_link_options(-Wl,--no-as-needed)
+
 set(CMAKE_AUTOMOC ON)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Xml Concurrent Test)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -82,6 +82,9 @@ public:
     static constexpr qint64 firstId = 1000000;
     static void reserveIdsUpTo(qint64 id);
 
+    // True while this object's destructor runs (its children are going too).
+    bool isBeingDestroyed() const { return destroying_; }
+
     // The children that are a T (or derive from it), in order.
     template <class T>
     std::vector<T*> childrenOfType() const {

@@ -1,0 +1,11 @@
+# fgcontrol-cli: the headless front end. The commands live in a library so
+# that tests call them in-process.
+add_library(fgc_cli STATIC
+  CliMain.cpp
+  SetupCommands.cpp
+  ModelCommands.cpp
+)
+target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_examplemodule)
+
+add_executable(fgcontrol-cli main.cpp)
+target_link_libraries(fgcontrol-cli PRIVATE fgc_cli)

@@ -1,0 +1,50 @@
+#include "cli/CliCommands.h"
+
+#include "framework/FWError.h"
+
+#include <functional>
+#include <map>
+#include <ostream>
+
+namespace Cli {
+
+namespace {
+const char usage[] =
+    "usage: fgcontrol-cli COMMAND [ARGS]\n"
+    "commands:\n"
+    "  list-types                        every registered class: TYPE, PARENT, instantiable|abstract\n"
+    "  info SETUP.xml [--data F] [--params]\n"
+    "                                    the object tree; --params adds each object's parameters\n"
+    "  resave IN.xml OUT.xml             load IN.xml (+ IN.data) and save as OUT.xml + OUT.data\n"
+    "  convert IN OUT                    between .fg, .uai (read only) and setups (.xml + .data)\n"
+    "  infer MODEL [options]             marginals, logZ and MAP of a .fg, .uai or setup .xml\n"
+    "                                    (fgcontrol-cli infer --help lists the options)\n";
+}
+
+int run(const QStringList& arguments, std::ostream& out, std::ostream& err) {
+    if (arguments.size() < 2 || arguments[1] == QLatin1String("--help") || arguments[1] == QLatin1String("-h")) {
+        (arguments.size() < 2 ? err : out) << usage;
+        return arguments.size() < 2 ? exitBadInput : exitOk;
+    }
+    static const std::map<QString, std::function<int(const QStringList&, std::ostream&, std::ostream&)>> commands = {
+        {QStringLiteral("list-types"), listTypes}, {QStringLiteral("info"), info},
+        {QStringLiteral("resave"), resave},        {QStringLiteral("convert"), convert},
+        {QStringLiteral("infer"), infer},
+    };
+    auto it = commands.find(arguments[1]);
+    if (it == commands.end()) {
+        err << "fgcontrol-cli: unknown command '" << arguments[1].toStdString() << "'\n" << usage;
+        return exitBadInput;
+    }
+    try {
+        return it->second(arguments.mid(2), out, err);
+    } catch (const FWError& e) {
+        err << "fgcontrol-cli: " << e.what() << "\n";
+        return exitBadInput;
+    } catch (const std::bad_alloc&) {
+        err << "fgcontrol-cli: out of memory\n";
+        return exitBadInput;
+    }
+}
+
+}  // namespace Cli
