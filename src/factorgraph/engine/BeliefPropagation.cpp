@@ -52,7 +52,7 @@ std::size_t argmaxFirst(const double* p, std::size_t n) {
 struct BeliefPropagation::Work {
     std::vector<double> scratch;  // FactorKernels scratch
     std::vector<double> out;      // a factor's outgoing messages, axis after axis
-    std::vector<double> logNorm;  // log of each outgoing message's normaliser
+    std::vector<double> norm;     // each outgoing message's normaliser (sum before normalising)
     std::vector<double> tmp;      // running products at a variable
     std::vector<double> belief;   // a factor belief
 };
@@ -117,6 +117,15 @@ MessageView BeliefPropagation::variableToFactor(int edge) const {
     return {v2f_.data() + graph_.messageOffset(edge), static_cast<std::size_t>(graph_.edgeStates(edge))};
 }
 
+MessageView BeliefPropagation::variableBelief(int v) const {
+    return {varBelief_.data() + varOffset_[us(v)], us(graph_.states(v))};
+}
+
+MessageView BeliefPropagation::factorBelief(int f) const {
+    if (factorBelief_.size() != graph_.tables().size()) return {};
+    return {factorBelief_.data() + graph_.tableOffset(f), graph_.tableSize(f)};
+}
+
 void BeliefPropagation::setEvidence(const Evidence& evidence) {
     const int nv = graph_.variableCount();
     std::fill(evidence_.begin(), evidence_.end(), 1.0);
@@ -168,7 +177,7 @@ void BeliefPropagation::prepareThreads() {
         if (!w) w = std::make_unique<Work>();
         w->scratch.resize(graph_.maxKernelScratch() + 1);
         w->out.resize(maxOut + 1);
-        w->logNorm.resize(FactorKernels::kMaxDegree);
+        w->norm.resize(FactorKernels::kMaxDegree);
         w->tmp.resize(2 * us(maxStates));
         w->belief.resize(graph_.maxTableSize() + 1);
     }
@@ -192,11 +201,10 @@ void BeliefPropagation::prepareThreads() {
     split(graph_.variableCount(),
           [this](int v) { return 8.0 + static_cast<double>(graph_.states(v)) * (2 + graph_.variableDegree(v)); },
           varChunk_);
-    if (options_.factorBeliefs)
-        factorBelief_.assign(graph_.tables().size(), 0.0);
-    else
-        factorBelief_.clear();
-    if (parallel) f2vNew_.assign(f2v_.size(), 0.0);
+    // Contents need no reset: every entry is written before it is read
+    // (resize only, so repeated runs do not touch fresh pages again).
+    if (options_.factorBeliefs) factorBelief_.resize(graph_.tables().size());
+    if (parallel) f2vNew_.resize(f2v_.size());
 }
 
 void BeliefPropagation::zeroMessage(int f, int v) const {
@@ -214,8 +222,7 @@ void BeliefPropagation::zeroMessage(int f, int v) const {
                   graph_.label(v) + "') is all zero");
 }
 
-double BeliefPropagation::formVariableToFactor(int e, Work& w) {
-    (void)w;
+double BeliefPropagation::formVariableToFactor(int e, bool wantLog) {
     const int v = graph_.edgeVariable(e);
     const int c = graph_.states(v);
     double* dst = v2f_.data() + graph_.messageOffset(e);
@@ -232,7 +239,7 @@ double BeliefPropagation::formVariableToFactor(int e, Work& w) {
     if (!(s > 0.0)) zeroMessage(-1, v);
     const double inv = 1.0 / s;
     for (int i = 0; i < c; ++i) dst[i] *= inv;
-    return logScale + std::log(s);
+    return wantLog ? logScale + std::log(s) : 0.0;
 }
 
 double BeliefPropagation::updateVariable(int v, Work& w) {
@@ -306,7 +313,7 @@ void BeliefPropagation::updateFactor(int f, Work& w, const double* old, double* 
         const int c = dims[a];
         const double s = sumOf(out[a], c);
         if (!(s > 0.0) || !std::isfinite(s)) zeroMessage(f, graph_.factorVariables(f)[a]);
-        w.logNorm[us(a)] = std::log(s);
+        w.norm[us(a)] = s;
         const double inv = 1.0 / s;
         const std::size_t off = graph_.messageOffset(e0 + a);
         double* t = dst + off;
@@ -373,7 +380,7 @@ double BeliefPropagation::beliefsAll() {
 void BeliefPropagation::sweepSequential(Work& w) {
     for (int f = 0; f < graph_.factorCount(); ++f) {
         const int d = graph_.degree(f);
-        for (int a = 0; a < d; ++a) formVariableToFactor(graph_.firstEdge(f) + a, w);
+        for (int a = 0; a < d; ++a) formVariableToFactor(graph_.firstEdge(f) + a, false);
         // A factor's new messages depend only on its incoming messages,
         // which its own updates do not change: updating all d of them at
         // once equals SEQFIX's edge-by-edge order.
@@ -425,14 +432,14 @@ void BeliefPropagation::runTree() {
         const int p = parentAxis_[us(f)];
         double logScale = 0.0;
         for (int a = 0; a < graph_.degree(f); ++a)
-            if (a != p) logScale += formVariableToFactor(graph_.firstEdge(f) + a, w);
+            if (a != p) logScale += formVariableToFactor(graph_.firstEdge(f) + a, true);
         updateFactor(f, w, f2v_.data(), f2v_.data(), 0.0, p);
         v2fLogScale_[us(f)] = logScale;
-        f2vLogScale_[us(f)] = w.logNorm[us(p)];
+        f2vLogScale_[us(f)] = std::log(w.norm[us(p)]);
     }
     // Root -> leaf: in BFS order every incoming message is final.
     for (const int f : treeOrder_) {
-        for (int a = 0; a < graph_.degree(f); ++a) formVariableToFactor(graph_.firstEdge(f) + a, w);
+        for (int a = 0; a < graph_.degree(f); ++a) formVariableToFactor(graph_.firstEdge(f) + a, false);
         updateFactor(f, w, f2v_.data(), f2v_.data(), 0.0, -1);
     }
     beliefsAll();
@@ -478,29 +485,35 @@ double BeliefPropagation::betheLogZ(Work& w) const {
             }
         sum += (1.0 - graph_.variableDegree(v)) * h + le;
     }
+    // KL(b_a || f_a) with b_a = f_a * prod_j m_j / Z_a: where b_a > 0,
+    // log(b_a / f_a) = sum_j log m_j(x_j) - log Z_a, so
+    // KL = sum_j sum_x B_j(x) log m_j(x) - log Z_a with B_j the marginal of
+    // b_a on axis j, B_j = m_j * out_j / Z_a (out_j from eq. A.8). One kernel
+    // call and sum_j |X_j| logs instead of a log per table entry.
     for (int f = 0; f < graph_.factorCount(); ++f) {
-        const std::size_t n = graph_.tableSize(f);
-        const double* t = graph_.table(f);
         const int d = graph_.degree(f);
         if (d == 0) {
-            sum += std::log(t[0]);
+            sum += std::log(graph_.table(f)[0]);
             continue;
         }
-        const double* b = nullptr;
-        if (options_.factorBeliefs) {
-            b = factorBelief_.data() + graph_.tableOffset(f);
-        } else {
-            const double* in[FactorKernels::kMaxDegree];
-            for (int a = 0; a < d; ++a) in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
-            FactorKernels::factorProduct(t, graph_.factorDims(f), d, in, w.belief.data(), w.scratch.data());
-            double s = 0.0;
-            for (std::size_t i = 0; i < n; ++i) s += w.belief[i];
-            for (std::size_t i = 0; i < n; ++i) w.belief[i] /= s;
-            b = w.belief.data();
+        const int* dims = graph_.factorDims(f);
+        const double* in[FactorKernels::kMaxDegree];
+        double* out[FactorKernels::kMaxDegree];
+        double* o = w.out.data();
+        for (int a = 0; a < d; ++a) {
+            in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+            out[a] = o;
+            o += dims[a];
         }
-        double kl = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
-            if (b[i] > 0.0) kl += b[i] * (std::log(b[i]) - std::log(t[i]));
+        FactorKernels::sumProduct(graph_.table(f), dims, d, in, out, w.scratch.data(), -1);
+        double z = 0.0;
+        for (int x = 0; x < dims[0]; ++x) z += in[0][x] * out[0][x];
+        double kl = -std::log(z);
+        for (int a = 0; a < d; ++a)
+            for (int x = 0; x < dims[a]; ++x) {
+                const double bj = in[a][x] * out[a][x] / z;
+                if (bj > 0.0) kl += bj * std::log(in[a][x]);
+            }
         sum -= kl;
     }
     return sum;
@@ -581,7 +594,7 @@ BPResult BeliefPropagation::run(const Evidence& evidence) {
     for (int v = 0; v < nv; ++v)
         result.marginals[us(v)].assign(varBelief_.begin() + static_cast<std::ptrdiff_t>(varOffset_[us(v)]),
                                        varBelief_.begin() + static_cast<std::ptrdiff_t>(varOffset_[us(v) + 1]));
-    if (options_.factorBeliefs) {
+    if (options_.factorBeliefs && options_.returnFactorBeliefs) {
         result.factorBeliefs.resize(us(graph_.factorCount()));
         for (int f = 0; f < graph_.factorCount(); ++f) {
             const auto b = factorBelief_.begin() + static_cast<std::ptrdiff_t>(graph_.tableOffset(f));

@@ -20,14 +20,17 @@ struct BPOptions {
     int threads = 1;              // worker threads for the Parallel schedule (results bit-identical)
     bool maxProduct = false;      // max-product instead of sum-product
     bool exactOnTrees = true;     // forests: one leaf->root->leaf pass, exact
-    bool factorBeliefs = true;    // compute/return factor beliefs and include them in the stopping rule
+    bool factorBeliefs = true;    // compute factor beliefs and include them in the stopping rule (libDAI)
+    // Copy the factor beliefs into BPResult (else read them with
+    // BeliefPropagation::factorBelief(f): no copy of a large graph's tables).
+    bool returnFactorBeliefs = true;
 };
 
 struct BPResult {
     // Per variable, normalised. Max-product: normalised max-marginals.
     std::vector<std::vector<double>> marginals;
     // Per factor p(X_a), normalised, same memory order as the table (empty
-    // when BPOptions::factorBeliefs is false).
+    // unless BPOptions::factorBeliefs and returnFactorBeliefs).
     std::vector<std::vector<double>> factorBeliefs;
     // Sum-product: log Z(evidence) = log sum_X prod_a f_a(X_a) prod_i e_i(X_i);
     // exact on forests (from the messages' log scales), the Bethe
@@ -69,6 +72,9 @@ public:
     MessageView factorToVariable(int edge) const;
     MessageView variableToFactor(int edge) const;
     int edgeOf(int factor, int axis) const { return graph_.edge(factor, axis); }
+    // Beliefs of the last run (factor beliefs only with BPOptions::factorBeliefs).
+    MessageView variableBelief(int v) const;
+    MessageView factorBelief(int f) const;
 
 private:
     struct Work;
@@ -81,8 +87,8 @@ private:
     void sweepSequential(Work& w);
     void sweepParallel();
     // Incoming message for edge e formed on the fly from f2v (eq. A.7).
-    // Returns the log of its normaliser (including rescales).
-    double formVariableToFactor(int e, Work& w);
+    // With wantLog, returns the log of its normaliser (including rescales).
+    double formVariableToFactor(int e, bool wantLog);
     // All v2f messages of variable v from f2v (prefix/suffix products), and
     // its belief; returns the L-inf change of the belief.
     double updateVariable(int v, Work& w);
@@ -92,7 +98,7 @@ private:
     double updateFactorBelief(int f, Work& w);
     double beliefsAll();  // variables then factors, threaded in the parallel schedule
     double treeLogZ() const;
-    double betheLogZ(Work& w) const;
+    double betheLogZ(Work& w) const;  // libDAI's Bethe approximation
     void decodeMap(Result& result);
     double logScore(const std::vector<int>& x) const;
     [[noreturn]] void zeroMessage(int f, int v) const;

@@ -1,0 +1,2 @@
+add_executable(fgbench fgbench.cpp)
+target_link_libraries(fgbench PRIVATE fgc_engine benchmark::benchmark)
