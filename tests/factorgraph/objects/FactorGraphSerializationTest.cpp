@@ -1,0 +1,159 @@
+#include "FactorGraphTestUtil.h"
+
+#include "examplemodule/Foo.h"
+#include "framework/FWError.h"
+#include "framework/FWSerializableFactory.h"
+#include "framework/FWSetupFile.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+std::unique_ptr<FWRoot> roundTrip(FWRoot& root) {
+    auto loaded = FWSetupFile::fromXml(FWSetupFile::toXml(root), QStringLiteral("mem.xml"));
+    FWSetupFile::dataFromBytes(*loaded, FWSetupFile::toData(root), QStringLiteral("mem.data"));
+    return loaded;
+}
+
+std::string messageOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const FWError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(FactorGraphSerialization, GraphRoundTripKeepsStructureTablesAndEvidence) {
+    FWRoot root;
+    auto* g = new FactorGraph(QStringLiteral("graph"), &root);
+    buildRandomGraph(*g, 6, 7, 11);
+    g->variables()[0]->clamp(1);
+    g->variables()[1]->setSoftEvidence(std::vector<double>(static_cast<std::size_t>(g->variables()[1]->states()), 0.5));
+    g->variables()[2]->setObserved(true);
+    g->variables()[3]->setPosition(QPointF(12.5, -3));
+    g->factors()[0]->setCpdMode(true);
+    g->setMethod(FactorGraph::Method::MaxProduct);
+    auto loaded = roundTrip(root);
+    EXPECT_EQ(FWSetupFile::toXml(*loaded), FWSetupFile::toXml(root));
+    EXPECT_EQ(FWSetupFile::toData(*loaded), FWSetupFile::toData(root));
+    auto* lg = dynamic_cast<FactorGraph*>(loaded->findByName(QStringLiteral("graph")));
+    ASSERT_NE(lg, nullptr);
+    ASSERT_EQ(lg->factors().size(), g->factors().size());
+    for (std::size_t i = 0; i < g->factors().size(); ++i) {
+        EXPECT_EQ(lg->factors()[i]->table(), g->factors()[i]->table());
+        ASSERT_EQ(lg->factors()[i]->dimensionality(), g->factors()[i]->dimensionality());
+        for (int k = 0; k < g->factors()[i]->dimensionality(); ++k)
+            EXPECT_EQ(lg->factors()[i]->variables()[static_cast<std::size_t>(k)]->name(),
+                      g->factors()[i]->variables()[static_cast<std::size_t>(k)]->name());
+    }
+    EXPECT_EQ(lg->variables()[0]->clampedState(), 1);
+    EXPECT_TRUE(lg->variables()[2]->observed());
+    EXPECT_EQ(lg->variables()[3]->position(), QPointF(12.5, -3));
+    EXPECT_TRUE(lg->factors()[0]->cpdMode());
+    EXPECT_EQ(lg->method(), FactorGraph::Method::MaxProduct);
+}
+
+TEST(FactorGraphSerialization, XmlWithoutDataGivesUniformTablesOfTheRightShape) {
+    FWRoot root;
+    auto* g = new FactorGraph(QStringLiteral("graph"), &root);
+    buildRandomGraph(*g, 3, 2, 5);
+    auto loaded = FWSetupFile::fromXml(FWSetupFile::toXml(root), QStringLiteral("mem.xml"));
+    auto* lg = dynamic_cast<FactorGraph*>(loaded->findByName(QStringLiteral("graph")));
+    for (std::size_t i = 0; i < g->factors().size(); ++i) {
+        EXPECT_EQ(lg->factors()[i]->tableSize(), g->factors()[i]->tableSize());
+        for (double x : lg->factors()[i]->table()) EXPECT_EQ(x, 1.0);
+    }
+}
+
+TEST(FactorGraphSerialization, DataOfTheWrongShapeIsRefusedAndNothingChanges) {
+    FWRoot root;
+    auto* g = new FactorGraph(QStringLiteral("graph"), &root);
+    VariableNode* a = g->addVariable("a", 2);
+    FactorNode* f = g->addFactor("f", {a});
+    f->setTable({1, 2});
+    FactorNode* f2 = g->addFactor("f2", {a});
+    f2->setTable({5, 6});
+    const QByteArray data = FWSetupFile::toData(root);
+    a->setStates(3);
+    f->setTable({7, 8, 9});
+    const std::string m = messageOf([&] { FWSetupFile::dataFromBytes(root, data, QStringLiteral("x.data")); });
+    EXPECT_NE(m.find("shape needs 3"), std::string::npos) << m;
+    EXPECT_EQ(f->table(), std::vector<double>({7, 8, 9}));
+}
+
+TEST(FactorGraphSerialization, NegativeEntriesInDataAreRefused) {
+    FWRoot root;
+    auto* g = new FactorGraph(QStringLiteral("graph"), &root);
+    FactorNode* f = g->addFactor("f", {g->addVariable("a", 2)});
+    f->setTable({1, 2});
+    auto copy = roundTrip(root);
+    // Write a negative entry by going around setTable's check, through the archive.
+    FactorNode* cf = dynamic_cast<FactorGraph*>(copy->findByName("graph"))->factors()[0];
+    const_cast<std::vector<double>&>(cf->table())[0] = -1;
+    const std::string m = messageOf([&] { FWSetupFile::dataFromBytes(root, FWSetupFile::toData(*copy), "neg.data"); });
+    EXPECT_NE(m.find("finite and >= 0"), std::string::npos) << m;
+    EXPECT_EQ(f->table(), std::vector<double>({1, 2}));
+}
+
+TEST(FactorGraphSerialization, FactorShapeThatContradictsItsVariablesIsRefused) {
+    FWRoot root;
+    auto* g = new FactorGraph(QStringLiteral("graph"), &root);
+    g->addFactor("f", {g->addVariable("a", 2)});
+    QByteArray xml = FWSetupFile::toXml(root);
+    xml.replace("<ints name=\"shape\">2</ints>", "<ints name=\"shape\">3</ints>");
+    const std::string m = messageOf([&] { FWSetupFile::fromXml(xml, "shape.xml"); });
+    EXPECT_NE(m.find("shape.xml"), std::string::npos) << m;
+    EXPECT_NE(m.find("does not match"), std::string::npos) << m;
+}
+
+TEST(FactorGraphSerialization, ConnectionToAVariableOfAnotherGraphIsRefused) {
+    FWRoot root;
+    auto* g1 = new FactorGraph(QStringLiteral("g1"), &root);
+    auto* g2 = new FactorGraph(QStringLiteral("g2"), &root);
+    VariableNode* a = g1->addVariable("a", 2);
+    VariableNode* b = g2->addVariable("b", 2);
+    g1->addFactor("f", {a});
+    QByteArray xml = FWSetupFile::toXml(root);
+    xml.replace(QByteArray("id=\"") + QByteArray::number(a->id()) + "\"/>",
+                QByteArray("id=\"") + QByteArray::number(b->id()) + "\"/>");
+    const std::string m = messageOf([&] { FWSetupFile::fromXml(xml, "cross.xml"); });
+    EXPECT_NE(m.find("belongs to another graph"), std::string::npos) << m;
+}
+
+TEST(Foo, LinksToAFactorGraphAndRoundTrips) {
+    FWRoot root;
+    auto* foo = new Foo(QStringLiteral("foo"), &root);
+    auto* g = new FactorGraph(QStringLiteral("graph"), &root);
+    EXPECT_EQ(foo->content, QStringLiteral("Hello World!"));
+    foo->content = QStringLiteral("changed");
+    foo->setConnectedSerializable(QStringLiteral("factorGraph"), g);
+    auto loaded = roundTrip(root);
+    auto* lfoo = dynamic_cast<Foo*>(loaded->findByName(QStringLiteral("foo")));
+    ASSERT_NE(lfoo, nullptr);
+    EXPECT_EQ(lfoo->content, QStringLiteral("changed"));
+    EXPECT_EQ(lfoo->factorGraph, loaded->findByName(QStringLiteral("graph")));
+    delete lfoo->factorGraph;
+    EXPECT_EQ(lfoo->factorGraph, nullptr);
+}
+
+TEST(RegisteredTypes, EveryInstantiableTypeRoundTripsWithNonDefaultValues) {
+    // Each registered type, created through the factory, with a non-default
+    // name, saved, loaded and saved again: identical files.
+    FWRoot root;
+    auto* g = new FactorGraph(QStringLiteral("graph"), &root);
+    buildRandomGraph(*g, 3, 3, 9);
+    g->setMethod(FactorGraph::Method::Exact);
+    auto* foo = new Foo(QStringLiteral("foo"), &root);
+    foo->content = QStringLiteral("non-default");
+    foo->factorGraph = g;
+    for (const QString& type : FWSerializableFactory::instance().subclassesOf(QStringLiteral("FWConnectorClass"), true))
+        if (!root.findByType(type).size()) FWSerializableFactory::instance().create(type, "made " + type, &root);
+    auto loaded = roundTrip(root);
+    EXPECT_EQ(FWSetupFile::toXml(*loaded), FWSetupFile::toXml(root));
+    EXPECT_EQ(FWSetupFile::toData(*loaded), FWSetupFile::toData(root));
+    for (const QString& type : FWSerializableFactory::instance().subclassesOf(QStringLiteral("FWConnectorClass"), true))
+        EXPECT_FALSE(loaded->findByType(type).empty()) << type.toStdString();
+}
+
+}  // namespace
