@@ -1,0 +1,429 @@
+// convert and infer: the commands that work on one factor graph, read from a
+// .fg, a .uai or a setup (.xml + .data).
+#include "cli/CliCommands.h"
+
+#include "factorgraph/FactorGraph.h"
+#include "factorgraph/VariableNode.h"
+#include "factorgraph/engine/BeliefPropagation.h"
+#include "factorgraph/engine/CompiledGraph.h"
+#include "factorgraph/engine/ExactInference.h"
+#include "factorgraph/io/FgFormat.h"
+#include "factorgraph/io/UaiFormat.h"
+#include "framework/FWError.h"
+#include "framework/FWRoot.h"
+#include "framework/FWSetupFile.h"
+
+#include <QFileInfo>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace Cli {
+
+namespace {
+
+const char convertUsage[] =
+    "usage: fgcontrol-cli convert IN OUT [--graph NAME]\n"
+    "  IN:  MODEL.fg, MODEL.uai or SETUP.xml (with SETUP.data if it exists)\n"
+    "  OUT: MODEL.fg, or SETUP.xml (writes SETUP.xml and SETUP.data holding one\n"
+    "       FactorGraph named after IN's base name); writing .uai is not supported\n"
+    "  --graph NAME   the FactorGraph of a setup IN (default: the only one)\n"
+    "Labels and tables are kept exactly (a setup's variable names are the labels).\n"
+    "A .fg cannot hold variables that no factor uses, CPD flags, or labels that\n"
+    "are not distinct non-negative integers (then variables are numbered by index).\n";
+
+const char inferUsage[] =
+    "usage: fgcontrol-cli infer MODEL [options]\n"
+    "  MODEL                 MODEL.fg, MODEL.uai or SETUP.xml (+ SETUP.data)\n"
+    "options (also as --option=VALUE):\n"
+    "  --method bp|exact|maxprod   sum-product BP (default), exact enumeration of\n"
+    "                              the joint (small models only), or max-product BP\n"
+    "  --evidence L=S,L=S,...      clamp variable label L to state S (0-based)\n"
+    "  --evid FILE.evid            UAI evidence file (variables by label = UAI index)\n"
+    "  --schedule seq|parallel     BP update schedule (default seq: libDAI SEQFIX)\n"
+    "  --damping X                 in [0, 1) (default 0)\n"
+    "  --tol X                     stop when no belief changes by more than X (default 1e-9)\n"
+    "  --max-iter N                at most N sweeps, N >= 1 (default 10000)\n"
+    "  --threads N                 worker threads for the parallel schedule, 1..64 (default 1)\n"
+    "  --loopy                     iterate also on trees (as libDAI) instead of the exact\n"
+    "                              two-pass schedule BP uses on forests\n"
+    "  --graph NAME                the FactorGraph of a setup (default: the only one)\n"
+    "Evidence: a setup's VariableNode evidence is used; --evid and then --evidence\n"
+    "replace it variable by variable.\n"
+    "Output (tab-separated, numbers with 17 significant digits):\n"
+    "  logZ<TAB>V          natural log of Z with the evidence (BP: Bethe approximation on\n"
+    "                      loopy graphs, exact on trees); maxprod: the log score\n"
+    "                      log prod_a f_a(x*) prod_i e_i(x*) of the MAP assignment x*\n"
+    "  LABEL<TAB>P0 P1 ..  one line per variable: .fg in ascending label order, .uai in\n"
+    "                      index order, setups in the graph's order; maxprod: normalised\n"
+    "                      max-marginals\n"
+    "  map<TAB>S0 S1 ...   maxprod only: the MAP states in the same order\n"
+    "  converged<TAB>yes|no<TAB>N   N = sweeps; exact: always 'yes' and 1; BP on a forest\n"
+    "                      (without --loopy): the exact two-pass schedule, 'yes' and its count\n"
+    "Exit status: 0 success, 2 bad input or usage (one message on stderr, no output).\n";
+
+std::string s(const QString& q) { return q.toStdString(); }
+
+enum class Format { Fg, Uai, Setup };
+
+Format formatOf(const QString& path, const char* role) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == QLatin1String("fg")) return Format::Fg;
+    if (suffix == QLatin1String("uai")) return Format::Uai;
+    if (suffix == QLatin1String("xml")) return Format::Setup;
+    throw FWError(s(path) + ": unknown " + role + " format '." + s(QFileInfo(path).suffix()) +
+                  "' (expected .fg, .uai or .xml)");
+}
+
+void collectGraphs(FWSerializable& object, std::vector<FactorGraph*>& out) {
+    for (FWSerializable* child : object.children()) {
+        if (auto* g = dynamic_cast<FactorGraph*>(child)) out.push_back(g);
+        collectGraphs(*child, out);
+    }
+}
+
+// A model read from any of the three formats, with the evidence a setup
+// carries (empty for files).
+struct LoadedModel {
+    DiscreteModel model;
+    Evidence evidence;
+    QString graphName;
+};
+
+LoadedModel loadModel(const QString& path, const QString& graphName) {
+    LoadedModel loaded;
+    const Format format = formatOf(path, "model");
+    if (format != Format::Setup && !graphName.isEmpty())
+        throw FWError("--graph applies only to a setup (.xml), not to " + s(path));
+    if (format == Format::Fg) {
+        loaded.model = readFgFile(s(path));
+    } else if (format == Format::Uai) {
+        loaded.model = readUaiFile(s(path));
+    } else {
+        if (!QFileInfo::exists(path)) throw FWError::inFile(s(path), -1, "cannot open the file for reading");
+        const QString data = FWSetupFile::dataPathFor(path);
+        std::unique_ptr<FWRoot> root = FWSetupFile::load(path, QFileInfo::exists(data) ? data : QString());
+        std::vector<FactorGraph*> graphs;
+        collectGraphs(*root, graphs);
+        FactorGraph* chosen = nullptr;
+        if (graphName.isEmpty()) {
+            if (graphs.empty()) throw FWError(s(path) + ": the setup holds no FactorGraph");
+            if (graphs.size() > 1) {
+                std::string names;
+                for (FactorGraph* g : graphs) names += (names.empty() ? "'" : ", '") + s(g->name()) + "'";
+                throw FWError(s(path) + ": the setup holds " + std::to_string(graphs.size()) +
+                              " FactorGraphs (" + names + "); choose one with --graph NAME");
+            }
+            chosen = graphs.front();
+        } else {
+            for (FactorGraph* g : graphs) {
+                if (g->name() != graphName) continue;
+                if (chosen) throw FWError(s(path) + ": more than one FactorGraph is named '" + s(graphName) + "'");
+                chosen = g;
+            }
+            if (!chosen) throw FWError(s(path) + ": no FactorGraph named '" + s(graphName) + "'");
+        }
+        loaded.model = chosen->toDiscreteModel();
+        loaded.evidence = chosen->collectEvidence();
+        loaded.graphName = chosen->name();
+        try {
+            loaded.model.validate();
+        } catch (const FWError& e) {
+            FWError::Location where;
+            where.file = s(path);
+            throw e.within(where);
+        }
+    }
+    return loaded;
+}
+
+// Options: "--name VALUE" or "--name=VALUE".
+struct ArgReader {
+    const QStringList& args;
+    int i = 0;
+    QString name, value;
+    bool hasInlineValue = false;
+
+    explicit ArgReader(const QStringList& a) : args(a) {}
+
+    // Reads the value of the current option (inline or the next argument).
+    std::string takeValue() {
+        if (hasInlineValue) return s(value);
+        if (i + 1 >= args.size()) throw FWError("option " + s(name) + " needs a value");
+        return s(args[++i]);
+    }
+};
+
+void splitOption(ArgReader& r) {
+    const QString& a = r.args[r.i];
+    const int eq = a.indexOf(QLatin1Char('='));
+    r.hasInlineValue = a.startsWith(QLatin1String("--")) && eq > 2;
+    r.name = r.hasInlineValue ? a.left(eq) : a;
+    r.value = r.hasInlineValue ? a.mid(eq + 1) : QString();
+}
+
+FWError badValue(const std::string& option, const std::string& value, const std::string& expected) {
+    FWErrorLocation where;
+    where.parameter = option;
+    return FWError("bad value '" + value + "' (expected " + expected + ")", where);
+}
+
+double parseDouble(const std::string& option, const std::string& text, const std::string& expected) {
+    if (text.empty()) throw badValue(option, text, expected);
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (*end != '\0' || errno == ERANGE || !std::isfinite(v)) throw badValue(option, text, expected);
+    return v;
+}
+
+long parseInt(const std::string& option, const std::string& text, long lo, long hi, const std::string& expected) {
+    if (text.empty()) throw badValue(option, text, expected);
+    errno = 0;
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (*end != '\0' || errno == ERANGE || v < lo || v > hi) throw badValue(option, text, expected);
+    return v;
+}
+
+std::string number(double v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+// Evidence `over` replaces `base` for every variable `over` observes.
+void overlay(Evidence& base, const Evidence& over, std::size_t n) {
+    base.resize(n);
+    for (std::size_t v = 0; v < over.size() && v < n; ++v)
+        if (!over[v].empty()) base[v] = over[v];
+}
+
+}  // namespace
+
+int convert(const QStringList& args, std::ostream& out, std::ostream& err) {
+    QString in, outPath, graphName;
+    try {
+        ArgReader r(args);
+        for (; r.i < args.size(); ++r.i) {
+            splitOption(r);
+            if (r.name == QLatin1String("--help") || r.name == QLatin1String("-h")) {
+                out << convertUsage;
+                return exitOk;
+            } else if (r.name == QLatin1String("--graph")) {
+                graphName = QString::fromStdString(r.takeValue());
+            } else if (r.name.startsWith(QLatin1String("-")) && r.name.size() > 1) {
+                err << "fgcontrol-cli convert: unknown option '" << s(r.args[r.i])
+                    << "' (fgcontrol-cli convert --help shows the usage)\n";
+                return exitBadInput;
+            } else if (in.isEmpty()) {
+                in = r.args[r.i];
+            } else if (outPath.isEmpty()) {
+                outPath = r.args[r.i];
+            } else {
+                err << "fgcontrol-cli convert: too many arguments (fgcontrol-cli convert --help shows the usage)\n";
+                return exitBadInput;
+            }
+        }
+        if (in.isEmpty() || outPath.isEmpty()) {
+            err << "fgcontrol-cli convert: needs IN and OUT (fgcontrol-cli convert --help shows the usage)\n";
+            return exitBadInput;
+        }
+        const Format outFormat = formatOf(outPath, "output");
+        if (outFormat == Format::Uai) throw FWError(s(outPath) + ": writing .uai is not supported");
+        formatOf(in, "input");
+        const LoadedModel loaded = loadModel(in, graphName);
+        std::string report;
+        if (outFormat == Format::Fg) {
+            std::vector<bool> used(loaded.model.variables.size(), false);
+            bool cpd = false;
+            for (const DiscreteFactor& f : loaded.model.factors) {
+                cpd = cpd || f.cpd;
+                for (int v : f.variables) used[static_cast<std::size_t>(v)] = true;
+            }
+            std::size_t unused = 0;
+            for (bool u : used) unused += u ? 0 : 1;
+            writeFgFile(s(outPath), loaded.model);
+            report = "wrote " + s(outPath) + "\n";
+            if (!fgLabelsUsable(loaded.model))
+                err << "convert: note: the labels are not distinct non-negative integers; " << s(outPath)
+                    << " numbers the variables by their index instead\n";
+            if (unused > 0)
+                err << "convert: note: " << unused << " variable(s) that no factor uses are not in " << s(outPath)
+                    << "\n";
+            if (cpd) err << "convert: note: the factors' CPD flags are not stored in " << s(outPath) << "\n";
+        } else {
+            FWRoot root;
+            auto* graph = new FactorGraph(QFileInfo(in).completeBaseName(), &root);
+            graph->appendModel(loaded.model);
+            const QString data = FWSetupFile::dataPathFor(outPath);
+            FWSetupFile::save(root, outPath, data);
+            report = "wrote " + s(outPath) + " and " + s(data) + "\n";
+        }
+        out << report;
+        return exitOk;
+    } catch (const FWError& e) {
+        err << "fgcontrol-cli convert: " << e.what() << "\n";
+        return exitBadInput;
+    } catch (const std::bad_alloc&) {
+        err << "fgcontrol-cli convert: out of memory\n";
+        return exitBadInput;
+    }
+}
+
+int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
+    enum class Method { Bp, Exact, MaxProd };
+    try {
+        QString model, graphName, evidFile;
+        std::string evidenceSpec;
+        bool evidenceGiven = false;
+        Method method = Method::Bp;
+        BPOptions options;
+        options.schedule = BPOptions::Schedule::Sequential;
+        options.damping = 0.0;
+        options.tolerance = 1e-9;
+        options.maxIterations = 10000;
+        options.threads = 1;
+        options.returnFactorBeliefs = false;
+
+        ArgReader r(args);
+        for (; r.i < args.size(); ++r.i) {
+            splitOption(r);
+            const QString& n = r.name;
+            if (n == QLatin1String("--help") || n == QLatin1String("-h")) {
+                out << inferUsage;
+                return exitOk;
+            } else if (n == QLatin1String("--method")) {
+                const std::string v = r.takeValue();
+                if (v == "bp")
+                    method = Method::Bp;
+                else if (v == "exact")
+                    method = Method::Exact;
+                else if (v == "maxprod")
+                    method = Method::MaxProd;
+                else
+                    throw badValue("--method", v, "bp, exact or maxprod");
+            } else if (n == QLatin1String("--evidence")) {
+                if (evidenceGiven) throw FWError("--evidence given twice (list every item in one)");
+                evidenceSpec = r.takeValue();
+                evidenceGiven = true;
+            } else if (n == QLatin1String("--evid")) {
+                if (!evidFile.isEmpty()) throw FWError("--evid given twice");
+                evidFile = QString::fromStdString(r.takeValue());
+                if (evidFile.isEmpty()) throw badValue("--evid", "", "a file name");
+            } else if (n == QLatin1String("--schedule")) {
+                const std::string v = r.takeValue();
+                if (v == "seq" || v == "sequential")
+                    options.schedule = BPOptions::Schedule::Sequential;
+                else if (v == "parallel" || v == "parall")
+                    options.schedule = BPOptions::Schedule::Parallel;
+                else
+                    throw badValue("--schedule", v, "seq or parallel");
+            } else if (n == QLatin1String("--damping")) {
+                const std::string v = r.takeValue();
+                options.damping = parseDouble("--damping", v, "a number in [0, 1)");
+                if (!(options.damping >= 0.0 && options.damping < 1.0))
+                    throw badValue("--damping", v, "a number in [0, 1)");
+            } else if (n == QLatin1String("--tol")) {
+                const std::string v = r.takeValue();
+                options.tolerance = parseDouble("--tol", v, "a number >= 0");
+                if (!(options.tolerance >= 0.0)) throw badValue("--tol", v, "a number >= 0");
+            } else if (n == QLatin1String("--max-iter")) {
+                options.maxIterations = static_cast<int>(
+                    parseInt("--max-iter", r.takeValue(), 1, std::numeric_limits<int>::max(), "an integer >= 1"));
+            } else if (n == QLatin1String("--threads")) {
+                options.threads = static_cast<int>(parseInt("--threads", r.takeValue(), 1, 64, "an integer in 1..64"));
+            } else if (n == QLatin1String("--loopy") && !r.hasInlineValue) {
+                options.exactOnTrees = false;
+            } else if (n == QLatin1String("--graph")) {
+                graphName = QString::fromStdString(r.takeValue());
+                if (graphName.isEmpty()) throw badValue("--graph", "", "a FactorGraph name");
+            } else if (n.startsWith(QLatin1String("-")) && n.size() > 1) {
+                err << "fgcontrol-cli infer: unknown option '" << s(r.args[r.i])
+                    << "' (fgcontrol-cli infer --help lists the options)\n";
+                return exitBadInput;
+            } else if (model.isEmpty()) {
+                model = r.args[r.i];
+            } else {
+                err << "fgcontrol-cli infer: more than one model given ('" << s(model) << "', '" << s(r.args[r.i])
+                    << "')\n";
+                return exitBadInput;
+            }
+        }
+        if (model.isEmpty()) {
+            err << "fgcontrol-cli infer: no model given (fgcontrol-cli infer --help shows the usage)\n";
+            return exitBadInput;
+        }
+
+        LoadedModel loaded = loadModel(model, graphName);
+        const DiscreteModel& m = loaded.model;
+        const std::size_t n = m.variables.size();
+        Evidence evidence = loaded.evidence;
+        if (!evidFile.isEmpty()) overlay(evidence, evidenceFromStates(readUaiEvidFile(s(evidFile), m), m), n);
+        if (evidenceGiven) overlay(evidence, parseEvidenceSpec(evidenceSpec, m), n);
+        bool anyEvidence = false;
+        for (const auto& e : evidence) anyEvidence = anyEvidence || !e.empty();
+        if (!anyEvidence) evidence.clear();
+
+        std::vector<std::vector<double>> marginals;
+        std::vector<int> map;
+        double logZ = 0.0;
+        bool converged = true;
+        int iterations = 1;
+        if (method == Method::Exact) {
+            ExactResult exact = ExactInference::run(m, evidence);
+            marginals = std::move(exact.marginals);
+            logZ = exact.logZ;
+        } else {
+            options.maxProduct = method == Method::MaxProd;
+            const CompiledGraph graph(m);
+            BeliefPropagation bp(graph, options);
+            BPResult result = bp.run(evidence);
+            marginals = std::move(result.marginals);
+            map = std::move(result.map);
+            logZ = result.logZ;
+            converged = result.converged;
+            iterations = result.iterations;
+        }
+
+        std::string text = "logZ\t" + number(logZ) + "\n";
+        for (std::size_t v = 0; v < n; ++v) {
+            text += m.variables[v].label;
+            text += '\t';
+            const std::vector<double>& p = marginals.at(v);
+            for (std::size_t k = 0; k < p.size(); ++k) {
+                if (k) text += ' ';
+                text += number(p[k]);
+            }
+            text += '\n';
+        }
+        if (method == Method::MaxProd) {
+            text += "map\t";
+            for (std::size_t v = 0; v < map.size(); ++v) {
+                if (v) text += ' ';
+                text += std::to_string(map[v]);
+            }
+            text += '\n';
+        }
+        text += std::string("converged\t") + (converged ? "yes" : "no") + "\t" + std::to_string(iterations) + "\n";
+        out << text;
+        return exitOk;
+    } catch (const FWError& e) {
+        err << "fgcontrol-cli infer: " << e.what() << "\n";
+        return exitBadInput;
+    } catch (const std::bad_alloc&) {
+        err << "fgcontrol-cli infer: out of memory\n";
+        return exitBadInput;
+    }
+}
+
+}  // namespace Cli
