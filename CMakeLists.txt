@@ -50,6 +50,7 @@ find_package(Threads REQUIRED)
 include_directories(${CMAKE_SOURCE_DIR}/src)
 
 add_subdirectory(src)
+add_subdirectory(tools)
 
 if(FGC_BUILD_TESTS)
   enable_testing()
