@@ -7,24 +7,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
 REGISTER_SERIALIZABLE(FactorNode, Node)
 
 namespace {
-// Upper bound on a table, to refuse connections that would exhaust memory
-// (2^28 doubles = 2 GiB).
-constexpr std::size_t maxTableEntries = std::size_t(1) << 28;
+// Upper bound on a table, so that a file or an edit cannot make the program
+// allocate more than it can hold.
+std::size_t tableLimit = std::size_t(1) << 27;
 
+// Saturates instead of wrapping, so a size check can never be fooled.
 std::size_t product(const std::vector<int>& dims) {
     std::size_t n = 1;
-    for (int d : dims) n *= static_cast<std::size_t>(d);
+    for (int d : dims) {
+        const std::size_t k = static_cast<std::size_t>(std::max(d, 0));
+        if (k != 0 && n > std::numeric_limits<std::size_t>::max() / k) return std::numeric_limits<std::size_t>::max();
+        n *= k;
+    }
     return n;
 }
 }  // namespace
 
 FactorNode::FactorNode(const QString& name, FWSerializable* parent) : Node(name, parent) {}
+
+std::size_t FactorNode::maxTableEntries() { return tableLimit; }
+void FactorNode::setMaxTableEntries(std::size_t entries) { tableLimit = entries; }
 
 FWError::Location FactorNode::here(const char* parameter) const {
     FWError::Location where;
@@ -93,7 +102,7 @@ void FactorNode::establishConnections() {
     for (VariableNode* v : vars) shape.push_back(v->states());
     if (!loadedShape_.empty() && loadedShape_ != shape)
         throw FWError("the stored shape does not match the connected variables' state counts", here("shape"));
-    if (product(shape) > maxTableEntries) throw FWError("table would be too large", here("shape"));
+    if (product(shape) > tableLimit) throw FWError("table would be too large", here("shape"));
     variables_ = std::move(vars);
     pendingConnections_.clear();
     loadedShape_.clear();
@@ -130,9 +139,9 @@ void FactorNode::connect(VariableNode* v, int position) {
         throw FWError("'" + v->name().toStdString() + "' belongs to another graph", here("connections"));
     const int n = dimensionality();
     if (position < 0 || position > n) position = n;
-    if (table_.size() * static_cast<std::size_t>(v->states()) > maxTableEntries)
+    if (table_.size() * static_cast<std::size_t>(v->states()) > tableLimit)
         throw FWError("connecting '" + v->name().toStdString() + "' would make the table larger than " +
-                          std::to_string(maxTableEntries) + " entries",
+                          std::to_string(tableLimit) + " entries",
                       here("connections"));
     table_ = TableOps::addAxis(table_, dims(), position, v->states());
     variables_.insert(variables_.begin() + position, v);
@@ -167,7 +176,7 @@ void FactorNode::resizeAxisOf(VariableNode* v, int newStates) {
     const int axis = axisOf(v);
     if (axis < 0) return;
     const std::size_t others = table_.size() / static_cast<std::size_t>(v->states());
-    if (others * static_cast<std::size_t>(newStates) > maxTableEntries)
+    if (others * static_cast<std::size_t>(newStates) > tableLimit)
         throw FWError("resizing '" + v->name().toStdString() + "' would make the table too large", here("shape"));
     table_ = TableOps::resizeAxis(table_, dims(), axis, newStates);
     contentsChanged();

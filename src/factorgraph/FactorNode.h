@@ -70,6 +70,11 @@ public:
     bool cpdMode() const { return cpd_; }
     void setCpdMode(bool on);
 
+    // The largest table a factor may have (entries); connecting, resizing or
+    // loading beyond it is refused. Default 2^27 (1 GiB of doubles).
+    static std::size_t maxTableEntries();
+    static void setMaxTableEntries(std::size_t entries);
+
 private:
     void tableChanged();
     FWError::Location here(const char* parameter) const;

@@ -1,0 +1,1 @@
+<fgcontrol-setup formatVersion="1"><object type="VariableNode" id="5"><section class="VariableNode"><int name="states">3</int></section></object><object type="FactorNode" id="6"><section class="FactorNode"><int name="connections">1</int><reference name="variable0" id="5"/></section></object></fgcontrol-setup>
