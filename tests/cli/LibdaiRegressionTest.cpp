@@ -31,6 +31,9 @@ struct Model {
     std::string refBase;  // reference/<name>
 };
 
+// For gtest's messages (instead of a byte dump).
+void PrintTo(const Model& m, std::ostream* os) { *os << m.path; }
+
 std::vector<Model> models() {
     std::vector<Model> list;
     for (const std::string& dir : {dataDir() + "/libdai", dataDir() + "/uai/fg"}) {
@@ -209,6 +212,8 @@ namespace {
 struct UaiInstance {
     std::string name, path;
 };
+
+void PrintTo(const UaiInstance& u, std::ostream* os) { *os << u.path; }
 
 std::vector<UaiInstance> uaiInstances() {
     std::vector<UaiInstance> list;
