@@ -72,6 +72,13 @@ public:
     MessageView factorToVariable(int edge) const;
     MessageView variableToFactor(int edge) const;
     int edgeOf(int factor, int axis) const { return graph_.edge(factor, axis); }
+    // Special paths for graphs of many small factors (degree 1, and degree 2
+    // with at most kSmallStates states per axis): same results as the
+    // generic kernels up to rounding (~1e-15). On by default; switching them
+    // off (tests, benchmarks) makes every factor use the generic kernels.
+    static constexpr int kSmallStates = 8;
+    void setSmallFactorPaths(bool enabled) { smallPaths_ = enabled; }
+    bool smallFactorPaths() const { return smallPaths_; }
     // Beliefs of the last run (factor beliefs only with BPOptions::factorBeliefs).
     MessageView variableBelief(int v) const;
     MessageView factorBelief(int f) const;
@@ -86,6 +93,20 @@ private:
     void runLoopy(Result& result);
     void sweepSequential(Work& w);
     void sweepParallel();
+    template <bool Max, bool Damp>
+    void sweepSequentialSmall(Work& w);
+    template <bool Max, bool Damp>
+    void sweepParallelSmall();
+    // Small paths; return false when they cannot be used for this factor
+    // or variable right now (then the generic code runs).
+    template <bool Max, bool Damp>
+    void factorSmall(int f, const double* in0, const double* in1, const double* old, double* dst);
+    template <int C>
+    bool formProductSmall(int e, double* out) const;
+    template <int C>
+    bool updateVariableSmall(int v, double& diff);
+    double updateVariableAny(int v, Work& w);
+    double updateFactorBeliefAny(int f, Work& w);
     // Incoming message for edge e formed on the fly from f2v (eq. A.7).
     // With wantLog, returns the log of its normaliser (including rescales).
     double formVariableToFactor(int e, bool wantLog);
@@ -116,4 +137,17 @@ private:
     // Forest structure: factors in BFS order from each component's root
     // variable, with the axis that points to the parent variable.
     std::vector<int> treeOrder_, parentAxis_, treeRoots_;
+    // Small-factor paths: per factor its kind (generic / unary / small
+    // pair); per variable its CSR slots' message offsets; per edge where its
+    // variable's slots are and which one is the edge itself.
+    struct EdgeInfo {
+        int slotBegin = 0, slotCount = 0, self = 0, states = 0;
+        std::size_t evOff = 0, msgOff = 0;
+    };
+    std::vector<unsigned char> kind_;
+    std::vector<int> varSlotBegin_;        // variableCount + 1
+    std::vector<std::size_t> slotOff_;     // message offset of each CSR slot
+    std::vector<EdgeInfo> edgeInfo_;
+    bool smallPaths_ = true;
+    bool evidenceSmallOk_ = true;  // no evidence entry so large that the fast products could lose range
 };
