@@ -169,7 +169,8 @@ TEST(BeliefPropagation, SequentialAndParallelSchedulesReachTheSameFixedPoint) {
 }
 
 TEST(BeliefPropagation, TwoThreadsGiveBitIdenticalResultsToOne) {
-    const DiscreteModel m = grid(12, 12, 3, 9);
+  for (int states : {2, 3}) {
+    const DiscreteModel m = grid(12, 12, states, 9);
     CompiledGraph g(m);
     BPOptions o;
     o.schedule = Schedule::Parallel;
@@ -188,6 +189,7 @@ TEST(BeliefPropagation, TwoThreadsGiveBitIdenticalResultsToOne) {
         const MessageView a = one.factorToVariable(e), b = two.factorToVariable(e);
         EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin())) << "edge " << e;
     }
+  }
 }
 
 TEST(BeliefPropagation, MaxProductMapOnTreesHasTheOptimalScoreEvenWithTies) {
@@ -379,6 +381,158 @@ TEST(BeliefPropagation, SetFactorTableIsSeenByTheNextRun) {
     g.setFactorTable(1, m.factors[1].table.data());
     const BPResult r = bp.run();
     expectNear(r.marginals, ExactInference::run(m).marginals, 1e-9);
+}
+
+// A random loopy graph of small factors: unary factors on every variable,
+// pairwise factors of 2..kSmallStates (and one larger) states in both axis
+// orders, a few degree-3 factors (generic path), optionally CPD factors.
+DiscreteModel smallFactorGraph(unsigned seed, bool cpd) {
+    std::mt19937 rng(seed);
+    DiscreteModel m = grid(4, 4, 2, seed);  // 2-state grid ...
+    std::uniform_int_distribution<int> states(2, 5);
+    for (int k = 0; k < 6; ++k) m.variables.push_back({"x" + std::to_string(k), k == 5 ? 10 : states(rng)});
+    const int n = static_cast<int>(m.variables.size());
+    for (int k = 16; k < n; ++k) {  // ... plus variables of other sizes tied into it
+        testmodels::addFactor(m, rng, {k});
+        testmodels::addFactor(m, rng, {k, static_cast<int>(rng() % 16)});
+        testmodels::addFactor(m, rng, {k, k == 16 ? n - 1 : k - 1});
+    }
+    testmodels::addFactor(m, rng, {0, 17, 5});
+    testmodels::addFactor(m, rng, {3, 18, 20});
+    if (cpd)
+        for (std::size_t f = 0; f < m.factors.size(); f += 3) m.factors[f].cpd = true;
+    return m;
+}
+
+// sameSweeps: with tolerance 0 one path may hit an exact (bitwise) fixed
+// point and stop while the other keeps changing in the last bit.
+void expectSameResults(const BPResult& a, const BPResult& b, double tol, bool sameSweeps = true) {
+    if (sameSweeps) {
+        EXPECT_EQ(a.iterations, b.iterations);
+        EXPECT_EQ(a.converged, b.converged);
+    }
+    expectNear(a.marginals, b.marginals, tol);
+    expectNear(a.factorBeliefs, b.factorBeliefs, tol);
+    EXPECT_NEAR(a.logZ, b.logZ, tol);
+    EXPECT_EQ(a.map, b.map);
+}
+
+TEST(BeliefPropagation, SmallFactorPathsEqualTheGenericKernels) {
+    int cases = 0;
+    for (unsigned seed = 1; seed <= 4; ++seed)
+        for (bool cpd : {false, true})
+            for (Schedule s : {Schedule::Sequential, Schedule::Parallel})
+                for (bool maxProduct : {false, true})
+                    for (double damping : {0.0, 0.4})
+                        for (bool withEvidence : {false, true}) {
+                            const DiscreteModel m = smallFactorGraph(seed, cpd);
+                            CompiledGraph g(m);
+                            ASSERT_FALSE(g.isForest());
+                            BPOptions o;
+                            o.schedule = s;
+                            o.maxProduct = maxProduct;
+                            o.damping = damping;
+                            o.maxIterations = 30;  // a fixed path, converged or not
+                            o.tolerance = 0.0;
+                            BeliefPropagation fast(g, o), generic(g, o);
+                            generic.setSmallFactorPaths(false);
+                            EXPECT_TRUE(fast.smallFactorPaths());
+                            const Evidence ev = withEvidence ? randomEvidence(m, seed, seed % 2 == 0) : Evidence{};
+                            const BPResult a = fast.run(ev), b = generic.run(ev);
+                            SCOPED_TRACE("seed " + std::to_string(seed) + " cpd " + std::to_string(cpd) + " parallel " +
+                                         std::to_string(s == Schedule::Parallel) + " max " + std::to_string(maxProduct) +
+                                         " damping " + std::to_string(damping) + " evidence " + std::to_string(withEvidence));
+                            expectSameResults(a, b, 1e-12, false);
+                            if (a.iterations == b.iterations) {
+                                EXPECT_NEAR(a.maxDiff, b.maxDiff, 1e-12);
+                            }
+                            for (int e = 0; e < g.edgeCount(); ++e)
+                                for (std::size_t x = 0; x < fast.factorToVariable(e).size; ++x) {
+                                    EXPECT_NEAR(fast.factorToVariable(e)[x], generic.factorToVariable(e)[x], 1e-12);
+                                    EXPECT_NEAR(fast.variableToFactor(e)[x], generic.variableToFactor(e)[x], 1e-12);
+                                }
+                            ++cases;
+                        }
+    EXPECT_EQ(cases, 4 * 2 * 2 * 2 * 2 * 2);
+}
+
+TEST(BeliefPropagation, SmallFactorPathsStopAtTheSameSweepOnTheGrids) {
+    for (int states : {2, 3}) {
+        const DiscreteModel m = grid(10, 10, states, 30 + static_cast<unsigned>(states));
+        CompiledGraph g(m);
+        for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+            BPOptions o;
+            o.schedule = s;
+            o.tolerance = 1e-9;
+            BeliefPropagation fast(g, o), generic(g, o);
+            generic.setSmallFactorPaths(false);
+            const BPResult a = fast.run(), b = generic.run();
+            ASSERT_TRUE(a.converged);
+            expectSameResults(a, b, 1e-12);
+        }
+    }
+}
+
+TEST(BeliefPropagation, SmallFactorPathsFallBackOnTinyProductsAndExtremeEvidence) {
+    // Pairs of opposed unary factors (1e-200 : 1 and 1 : 1e-200) and tiny soft
+    // evidence make the running products at some variables tiny: the careful
+    // path (rescaling) must take over, with the same results as the generic
+    // code; huge evidence switches the fast products off.
+    DiscreteModel m = grid(6, 6, 2, 5);
+    for (int v = 0; v < 36; v += 5) {
+        m.factors.push_back({{v}, {1e-200, 1.0}, false});
+        m.factors.push_back({{v}, {1.0, 1e-200}, false});
+    }
+    CompiledGraph g(m);
+    for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+        for (bool hugeEvidence : {false, true}) {
+            BPOptions o;
+            o.schedule = s;
+            o.maxIterations = 20;
+            o.tolerance = 0.0;
+            BeliefPropagation fast(g, o), generic(g, o);
+            generic.setSmallFactorPaths(false);
+            Evidence ev(m.variables.size());
+            ev[8] = {1e-40, 2e-40};
+            if (hugeEvidence) ev[7] = {1e200, 3e200};
+            const BPResult a = fast.run(ev), b = generic.run(ev);
+            for (const auto& p : a.marginals)
+                for (double x : p) ASSERT_TRUE(std::isfinite(x));
+            expectSameResults(a, b, 1e-12, false);
+        }
+    }
+}
+
+TEST(BeliefPropagation, SmallFactorPathsReportZeroEvidenceClearly) {
+    // a == b on a loop; clamping a and b to different states is impossible.
+    DiscreteModel m;
+    m.variables = {{"a", 2}, {"b", 2}, {"c", 2}};
+    m.factors.push_back({{0, 1}, {1, 0, 0, 1}, false});
+    m.factors.push_back({{1, 2}, {1, 1, 1, 1}, false});
+    m.factors.push_back({{2, 0}, {1, 1, 1, 1}, false});
+    m.factors.push_back({{0}, {0.3, 0.7}, false});
+    CompiledGraph g(m);
+    Evidence ev(3);
+    ev[0] = {1, 0};
+    ev[1] = {0, 1};
+    for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+        BPOptions o;
+        o.schedule = s;
+        try {
+            BeliefPropagation(g, o).run(ev);
+            FAIL() << "no error";
+        } catch (const FWError& e) {
+            EXPECT_NE(std::string(e.what()).find("evidence has probability zero"), std::string::npos) << e.what();
+        }
+    }
+    m.factors.push_back({{1}, {0, 0}, false});
+    CompiledGraph gz(m);
+    try {
+        BeliefPropagation(gz).run();
+        FAIL() << "no error";
+    } catch (const FWError& e) {
+        EXPECT_NE(std::string(e.what()).find("factor 4 is all zero"), std::string::npos) << e.what();
+    }
 }
 
 TEST(BeliefPropagation, RejectsInvalidOptions) {
