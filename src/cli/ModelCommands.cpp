@@ -21,6 +21,8 @@
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <new>
+#include <stdexcept>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -66,7 +68,7 @@ const char inferUsage[] =
     "                      max-marginals\n"
     "  map<TAB>S0 S1 ...   maxprod only: the MAP states in the same order\n"
     "  converged<TAB>yes|no<TAB>N   N = sweeps; exact: always 'yes' and 1; BP on a forest\n"
-    "                      (without --loopy): the exact two-pass schedule, 'yes' and its count\n"
+    "                      (without --loopy): the exact two-pass schedule, 'yes' and 1\n"
     "Exit status: 0 success, 2 bad input or usage (one message on stderr, no output).\n";
 
 std::string s(const QString& q) { return q.toStdString(); }
@@ -277,6 +279,9 @@ int convert(const QStringList& args, std::ostream& out, std::ostream& err) {
     } catch (const std::bad_alloc&) {
         err << "fgcontrol-cli convert: out of memory\n";
         return exitBadInput;
+    } catch (const std::exception& e) {
+        err << "fgcontrol-cli convert: " << e.what() << "\n";
+        return exitBadInput;
     }
 }
 
@@ -422,6 +427,9 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
         return exitBadInput;
     } catch (const std::bad_alloc&) {
         err << "fgcontrol-cli infer: out of memory\n";
+        return exitBadInput;
+    } catch (const std::exception& e) {
+        err << "fgcontrol-cli infer: " << e.what() << "\n";
         return exitBadInput;
     }
 }
