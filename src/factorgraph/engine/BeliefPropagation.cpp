@@ -506,15 +506,19 @@ void BeliefPropagation::factorSmall(int f, const double* in0, const double* in1,
 }
 
 template <int C>
-bool BeliefPropagation::formProductSmall(int e, double* out) const {
+inline bool BeliefPropagation::formProductSmall(int e, double* out) const {
     const EdgeInfo& ei = edgeInfo_[us(e)];
     const int c = C > 0 ? C : ei.states;
     const double* ev = evidence_.data() + ei.evOff;
     for (int i = 0; i < c; ++i) out[i] = ev[i];
     const std::size_t* so = slotOff_.data() + ei.slotBegin;
     const double* f2v = f2v_.data();
-    for (int j = 0; j < ei.slotCount; ++j) {
-        if (j == ei.self) continue;
+    // The other edges in CSR order (two loops: no per-slot branch).
+    for (int j = 0; j < ei.self; ++j) {
+        const double* m = f2v + so[j];
+        for (int i = 0; i < c; ++i) out[i] *= m[i];
+    }
+    for (int j = ei.self + 1; j < ei.slotCount; ++j) {
         const double* m = f2v + so[j];
         for (int i = 0; i < c; ++i) out[i] *= m[i];
     }
@@ -541,8 +545,9 @@ void BeliefPropagation::sweepSequentialSmall(Work& w) {
     for (int f = 0; f < graph_.factorCount(); ++f) {
         const unsigned char k = kind_[us(f)];
         if (k == kUnary) {
-            // Its message does not depend on its incoming message.
-            factorSmall<Max, Damp>(f, nullptr, nullptr, f2v, f2v);
+            // Its message does not depend on its incoming message; undamped
+            // it is the normalised table, the same bits after the first sweep.
+            if (Damp || sweepsDone_ == 0) factorSmall<Max, Damp>(f, nullptr, nullptr, f2v, f2v);
         } else if (k == kPair) {
             const int e0 = graph_.firstEdge(f);
             const double* in0 = form(e0, a);
@@ -567,6 +572,9 @@ void BeliefPropagation::sweepParallelSmall() {
             const unsigned char k = kind_[us(f)];
             if (k == kGeneric) {
                 updateFactor(f, w, old, dst, options_.damping, -1);
+            } else if (k == kUnary && !Damp && sweepsDone_ >= 2) {
+                // Undamped unary messages are constant; both buffers of the
+                // ping-pong already hold them.
             } else {
                 const int e0 = graph_.firstEdge(f);
                 const double* in1 = k == kPair ? v2f + edgeInfo_[us(e0) + 1].msgOff : nullptr;
@@ -752,6 +760,7 @@ void BeliefPropagation::runLoopy(Result& result) {
     double diff = std::numeric_limits<double>::infinity();
     int it = 0;
     while (it < options_.maxIterations) {
+        sweepsDone_ = it;
         if (options_.schedule == Options::Schedule::Sequential)
             sweepSequential(*work_[0]);
         else

@@ -149,5 +149,6 @@ private:
     std::vector<std::size_t> slotOff_;     // message offset of each CSR slot
     std::vector<EdgeInfo> edgeInfo_;
     bool smallPaths_ = true;
+    int sweepsDone_ = 0;  // sweeps finished before the current one (runLoopy)
     bool evidenceSmallOk_ = true;  // no evidence entry so large that the fast products could lose range
 };
