@@ -1,0 +1,235 @@
+#include "datasources/pendulum/PendulumBaseModel.h"
+
+#include "datasources/DataVariable.h"
+#include "framework/FWError.h"
+#include "framework/FWParameterSynchronizationInterface.h"
+#include "framework/FWSerializableFactory.h"
+
+#include <algorithm>
+#include <cmath>
+
+REGISTER_ABSTRACT_SERIALIZABLE(PendulumBaseModel, DataModel)
+
+namespace {
+FWError::Location at(const FWSerializable& s, const char* parameter = "") {
+    FWError::Location where;
+    where.objectId = s.id();
+    where.objectType = s.getType().toStdString();
+    where.parameter = parameter;
+    return where;
+}
+
+const QString angleVariable = QStringLiteral("A");
+const QString speedVariable = QStringLiteral("S");
+const QString motorVariable = QStringLiteral("M");
+const QString futureAngleVariable = QStringLiteral("A+1");
+
+// One second of steps without an observation ends an exploration run: the
+// device is gone or stalled, and recording stale values would poison the
+// training data.
+constexpr double explorationGiveUpSeconds = 1.0;
+}  // namespace
+
+PendulumBaseModel::PendulumBaseModel(const QString& name, FWSerializable* parent) : DataModel(name, parent) {}
+
+QStringList PendulumBaseModel::quantities() const {
+    return {QStringLiteral("angle"), QStringLiteral("speed"), QStringLiteral("motor")};
+}
+
+QString PendulumBaseModel::status() const { return QStringLiteral("ok"); }
+
+void PendulumBaseModel::serializeParameters(FWParameterSynchronizationInterface& archive) {
+    DataModel::serializeParameters(archive);
+    if (archive.openSection(QStringLiteral("PendulumBaseModel")) == ARCHIVE_OK) {
+        double shift = futureShiftSeconds_;
+        archive.synchronize(QStringLiteral("futureShiftSeconds"), shift, FWParameterOptions::range(1e-6, 3600));
+        double speed = maximumSpeed_;
+        archive.synchronize(QStringLiteral("maximumSpeed"), speed, FWParameterOptions::range(1e-6, 1e6));
+        archive.synchronize(QStringLiteral("recording"), recording_);
+        int recorded = recordedSteps();
+        archive.synchronize(QStringLiteral("recordedTimesteps"), recorded, FWParameterOptions::readOnlyValue());
+        archive.synchronize(QStringLiteral("timeStepsUsedForTraining"), timeStepsUsedForTraining,
+                            FWParameterOptions::atLeast(0));
+        archive.synchronize(QStringLiteral("explorationChangeProbability"), explorationChangeProbability,
+                            FWParameterOptions::range(0, 1));
+        qint64 seed = explorationSeed_;
+        archive.synchronize(QStringLiteral("explorationSeed"), seed);
+        archive.synchronize(QStringLiteral("explorationAngleBins"), explorationAngleBins,
+                            FWParameterOptions::range(1, 3600));
+        archive.synchronize(QStringLiteral("explorationSpeedBins"), explorationSpeedBins,
+                            FWParameterOptions::range(1, 1000));
+        archive.synchronize(QStringLiteral("explorationMotorBins"), explorationMotorBins,
+                            FWParameterOptions::range(2, 1000));
+        archive.closeSection();
+        if (archive.isLoading()) {
+            // The loaded variables carry their own time shifts; only the
+            // parameter is restored here, not pushed into "A+1".
+            futureShiftSeconds_ = shift;
+            maximumSpeed_ = speed;
+            if (seed != explorationSeed_) setExplorationSeed(seed);
+        }
+    }
+}
+
+void PendulumBaseModel::setFutureShiftSeconds(double seconds) {
+    if (!(seconds > 0) || !std::isfinite(seconds))
+        throw FWError("the future shift must be a positive number of seconds", at(*this, "futureShiftSeconds"));
+    futureShiftSeconds_ = seconds;
+    if (DataVariable* future = variable(futureAngleVariable)) future->timeShift = futureTimeShift();
+    contentsChanged();
+}
+
+int PendulumBaseModel::futureTimeShift() const {
+    return std::max(1, static_cast<int>(std::lround(futureShiftSeconds_ / stepSeconds())));
+}
+
+void PendulumBaseModel::setMaximumSpeed(double degreesPerSecond) {
+    if (!(degreesPerSecond > 0) || !std::isfinite(degreesPerSecond))
+        throw FWError("the maximum speed must be positive", at(*this, "maximumSpeed"));
+    maximumSpeed_ = degreesPerSecond;
+    visits_.clear();  // the speed bins moved
+    contentsChanged();
+}
+
+double PendulumBaseModel::motorCommandOfBin(int bin, int bins) {
+    if (bins < 2) return 0;
+    return -1.0 + 2.0 * bin / (bins - 1);
+}
+
+int PendulumBaseModel::motorBinOf(double command, int bins) {
+    if (bins < 2 || !std::isfinite(command)) return 0;
+    const double position = (std::clamp(command, -1.0, 1.0) + 1.0) / 2.0 * (bins - 1);
+    return std::clamp(static_cast<int>(std::lround(position)), 0, bins - 1);
+}
+
+std::vector<DataVariable*> PendulumBaseModel::createStandardVariables(int angleStates, int speedStates,
+                                                                      int motorStates) {
+    if (angleStates < 2 || speedStates < 2 || motorStates < 2)
+        throw FWError("the standard variables need at least 2 states each (got A " + std::to_string(angleStates) +
+                          ", S " + std::to_string(speedStates) + ", M " + std::to_string(motorStates) + ")",
+                      at(*this));
+    // M's range reaches half a state beyond +-1 so that its state centres are
+    // exactly -1, ..., 1: a decoded maximum is then a command the
+    // exploration applied, including the full torque (experiment (b)).
+    const double halfMotorState = 1.0 / (motorStates - 1);
+    struct Spec {
+        QString name, quantity;
+        int states;
+        double minimum, maximum;
+        bool circular;
+        int timeShift;
+    };
+    const Spec specs[] = {
+        {angleVariable, QStringLiteral("angle"), angleStates, 0, 360, true, 0},
+        {speedVariable, QStringLiteral("speed"), speedStates, -maximumSpeed_, maximumSpeed_, false, 0},
+        {motorVariable, QStringLiteral("motor"), motorStates, -1 - halfMotorState, 1 + halfMotorState, false, 0},
+        {futureAngleVariable, QStringLiteral("angle"), angleStates, 0, 360, true, futureTimeShift()},
+    };
+    std::vector<DataVariable*> created;
+    for (const Spec& spec : specs) {
+        DataVariable* v = variable(spec.name);
+        if (!v) {
+            v = addVariable(spec.name, spec.quantity, spec.states, spec.minimum, spec.maximum, spec.circular,
+                            spec.timeShift);
+        } else {
+            v->quantity = spec.quantity;
+            v->states = spec.states;
+            v->minimum = spec.minimum;
+            v->maximum = spec.maximum;
+            v->circular = spec.circular;
+            v->timeShift = spec.timeShift;
+            v->contentsChanged();
+        }
+        created.push_back(v);
+    }
+    contentsChanged();
+    return created;
+}
+
+void PendulumBaseModel::recordObservation(const Observation& observation) {
+    if (!recording_) return;
+    appendDataPoint({observation.angleDegrees, observation.speedDegreesPerSecond, observation.motorCommand});
+}
+
+void PendulumBaseModel::setExplorationSeed(qint64 seed) {
+    explorationSeed_ = seed;
+    resetExploration();
+}
+
+void PendulumBaseModel::resetExploration() {
+    explorationRandom_.seed(static_cast<std::mt19937_64::result_type>(explorationSeed_));
+    visits_.clear();
+}
+
+void PendulumBaseModel::checkExplorationBins() const {
+    if (explorationAngleBins < 1 || explorationSpeedBins < 1 || explorationMotorBins < 2)
+        throw FWError("exploration needs at least 1 angle bin, 1 speed bin and 2 motor bins", at(*this));
+    if (!(explorationChangeProbability >= 0 && explorationChangeProbability <= 1))
+        throw FWError("the change probability must lie in [0, 1]", at(*this, "explorationChangeProbability"));
+}
+
+std::size_t PendulumBaseModel::histogramIndex(double angleDegrees, double speedDegreesPerSecond,
+                                              int motorBin) const {
+    double wrapped = std::fmod(angleDegrees, 360.0);
+    if (wrapped < 0) wrapped += 360.0;
+    const int angleBin =
+        std::clamp(static_cast<int>(wrapped / 360.0 * explorationAngleBins), 0, explorationAngleBins - 1);
+    const double speedPosition = (speedDegreesPerSecond + maximumSpeed_) / (2 * maximumSpeed_);
+    const int speedBin = std::isfinite(speedPosition)
+                             ? std::clamp(static_cast<int>(speedPosition * explorationSpeedBins), 0,
+                                          explorationSpeedBins - 1)
+                             : 0;
+    return (static_cast<std::size_t>(angleBin) * static_cast<std::size_t>(explorationSpeedBins) +
+            static_cast<std::size_t>(speedBin)) *
+               static_cast<std::size_t>(explorationMotorBins) +
+           static_cast<std::size_t>(motorBin);
+}
+
+int PendulumBaseModel::explorationVisits(double angleDegrees, double speedDegreesPerSecond, int motorBin) const {
+    if (visits_.empty() || motorBin < 0 || motorBin >= explorationMotorBins) return 0;
+    return visits_[histogramIndex(angleDegrees, speedDegreesPerSecond, motorBin)];
+}
+
+int PendulumBaseModel::explore(int steps) {
+    checkExplorationBins();
+    const std::size_t histogramSize = static_cast<std::size_t>(explorationAngleBins) *
+                                      static_cast<std::size_t>(explorationSpeedBins) *
+                                      static_cast<std::size_t>(explorationMotorBins);
+    if (visits_.size() != histogramSize) visits_.assign(histogramSize, 0);
+
+    const bool wasRecording = recording_;
+    recording_ = true;
+    const int giveUpAfter = std::max(1, static_cast<int>(std::lround(explorationGiveUpSeconds / stepSeconds())));
+    const int startSteps = recordedSteps();
+    int missedInARow = 0;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<double> weights(static_cast<std::size_t>(explorationMotorBins));
+    try {
+        while (recordedSteps() - startSteps < steps && isOperational() && missedInARow < giveUpAfter) {
+            const Observation now = currentObservation();
+            if (unit(explorationRandom_) < explorationChangeProbability) {
+                // Bias towards the commands least applied in this state bin.
+                for (int bin = 0; bin < explorationMotorBins; ++bin)
+                    weights[static_cast<std::size_t>(bin)] =
+                        1.0 / (1.0 + visits_[histogramIndex(now.angleDegrees, now.speedDegreesPerSecond, bin)]);
+                std::discrete_distribution<int> choose(weights.begin(), weights.end());
+                setMotorCommand(motorCommandOfBin(choose(explorationRandom_), explorationMotorBins));
+            }
+            const int appliedBin = motorBinOf(motorCommand(), explorationMotorBins);
+            const int before = recordedSteps();
+            step();
+            if (recordedSteps() > before) {
+                ++visits_[histogramIndex(now.angleDegrees, now.speedDegreesPerSecond, appliedBin)];
+                missedInARow = 0;
+            } else {
+                ++missedInARow;
+            }
+        }
+    } catch (...) {
+        recording_ = wasRecording;
+        throw;
+    }
+    recording_ = wasRecording;
+    contentsChanged();
+    return recordedSteps() - startSteps;
+}

@@ -1,0 +1,137 @@
+#pragma once
+
+#include "datasources/DataModel.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <random>
+#include <vector>
+
+// The common part of every pendulum data source (§3.2.1, Fig. 2.4): a
+// DataModel whose data points hold the blade angle, its speed and the motor
+// command, one per data step (50 ms by default, DataModel::stepSeconds).
+//
+// Units and conventions (docs/models.md):
+//  - "angle": degrees in [0, 360), circular; 0 = hanging straight down,
+//    180 = upright, growing in the direction a positive motor command turns.
+//  - "speed": degrees per second.
+//  - "motor": the normalised motor command in [-1, 1], the fraction of the
+//    maximum motor torque (negative turns the other way).
+//  - Row k of the trace holds the observation at step k and the motor
+//    command that was applied from step k to step k + 1, so a data point
+//    (A, S, M, A+1) says "in state A, S, command M led to A+1" (§3.2.4).
+//
+// The exploration function of §3.2.2 generates training data: every step it
+// changes the motor command with probability explorationChangeProbability;
+// a new command is one of explorationMotorBins evenly spaced values in
+// [-1, 1], drawn with probability proportional to 1 / (1 + n), where n
+// counts how often that command was applied in the current (angle bin,
+// speed bin) so far; less explored torques in similar states are preferred.
+class PendulumBaseModel : public DataModel {
+public:
+    struct Observation {
+        double angleDegrees = 0;
+        double speedDegreesPerSecond = 0;
+        double motorCommand = 0;
+    };
+
+    enum Column { AngleColumn = 0, SpeedColumn = 1, MotorColumn = 2 };
+
+    explicit PendulumBaseModel(const QString& name = QString(), FWSerializable* parent = nullptr);
+
+    void serializeParameters(FWParameterSynchronizationInterface& archive) override;
+
+    QStringList quantities() const override;
+
+    /// @name The pendulum interface
+    /// @{
+    // The command is clamped to [-1, 1]; NaN is treated as 0.
+    virtual void setMotorCommand(double command) = 0;
+    virtual double motorCommand() const = 0;
+    // Advances one data step (stepSeconds()): records the current
+    // observation and the current motor command as one data point when
+    // recording is on and the observation is valid, then moves on to the
+    // observation of the next step.
+    virtual void step() = 0;
+    virtual Observation currentObservation() const = 0;
+    // Whether the last step() produced a new, valid observation (a serial
+    // pendulum cannot while its data stalls or after it disconnected).
+    virtual bool lastStepObserved() const { return true; }
+    // Whether steps can produce observations at all (a serial pendulum that
+    // is not connected cannot).
+    virtual bool isOperational() const { return true; }
+    // A one-line human-readable state: "ok", "no data for 250 ms", ...
+    virtual QString status() const;
+    /// @}
+
+    /// @name Recording
+    /// @{
+    bool isRecording() const { return recording_; }
+    void setRecording(bool on) { recording_ = on; }
+    /// @}
+
+    /// @name Standard variables
+    /// @{
+    // Δt of the future angle A+1 in seconds (§3.2.4; default 0.2 s).
+    double futureShiftSeconds() const { return futureShiftSeconds_; }
+    // Also updates the time shift of an existing "A+1" variable.
+    void setFutureShiftSeconds(double seconds);
+    // round(Δt / stepSeconds), at least 1.
+    int futureTimeShift() const;
+    // The speed range of the standard variable S and of the exploration
+    // histogram: [-maximumSpeed, maximumSpeed] degrees per second.
+    double maximumSpeed() const { return maximumSpeed_; }
+    void setMaximumSpeed(double degreesPerSecond);
+    // Creates (or, when present, reconfigures) the DataVariables A (angle,
+    // 0..360 circular), S (speed, +-maximumSpeed), M (motor, range chosen so
+    // that the state centres are the evenly spaced commands -1 ... 1, which
+    // the exploration applies) and A+1 (angle, futureTimeShift() steps
+    // later), with the given numbers of states. Throws FWError for fewer than
+    // 2 states. Returns them in that order.
+    std::vector<DataVariable*> createStandardVariables(int angleStates, int speedStates, int motorStates);
+    // The command of motor bin `bin` of `bins`: -1 + 2 bin / (bins - 1).
+    static double motorCommandOfBin(int bin, int bins);
+    static int motorBinOf(double command, int bins);
+    /// @}
+
+    // How many of the recorded steps a trainer should use (0 = all; Fig. 2.4).
+    int timeStepsUsedForTraining = 0;
+
+    /// @name Exploration (§3.2.2)
+    /// @{
+    double explorationChangeProbability = 0.1;
+    int explorationAngleBins = 12;
+    int explorationSpeedBins = 9;
+    int explorationMotorBins = 13;
+    qint64 explorationSeed() const { return explorationSeed_; }
+    // Restarts the random sequence and clears the visit histogram.
+    void setExplorationSeed(qint64 seed);
+    // Runs the exploration function until `steps` data points have been
+    // recorded (recording is on meanwhile, whatever isRecording() says).
+    // Stops early when the model stops being operational or one second of
+    // steps passes without an observation; returns the number recorded.
+    int explore(int steps);
+    // Forgets the visit histogram and restarts the random sequence.
+    void resetExploration();
+    // How often motor bin `motorBin` was applied in the state bin of
+    // (angleDegrees, speedDegreesPerSecond) during exploration.
+    int explorationVisits(double angleDegrees, double speedDegreesPerSecond, int motorBin) const;
+    /// @}
+
+protected:
+    // Appends `observation` with its motor command as one data point when
+    // recording is on. For subclasses' step().
+    void recordObservation(const Observation& observation);
+
+private:
+    std::size_t histogramIndex(double angleDegrees, double speedDegreesPerSecond, int motorBin) const;
+    void checkExplorationBins() const;
+
+    double futureShiftSeconds_ = 0.2;
+    double maximumSpeed_ = 600;
+    bool recording_ = false;
+    qint64 explorationSeed_ = 1;
+    std::mt19937_64 explorationRandom_{1};
+    std::vector<int> visits_;  // [angle bin][speed bin][motor bin]
+};

@@ -1,0 +1,399 @@
+#include "datasources/pendulum/SerialPendulum.h"
+
+#include "framework/FWError.h"
+#include "framework/FWParameterSynchronizationInterface.h"
+#include "framework/FWSerializableFactory.h"
+
+#include <libserial/SerialPort.h>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+REGISTER_SERIALIZABLE(SerialPendulum, PendulumBaseModel)
+
+namespace {
+FWError::Location at(const FWSerializable& s, const char* parameter = "") {
+    FWError::Location where;
+    where.objectId = s.id();
+    where.objectType = s.getType().toStdString();
+    where.parameter = parameter;
+    return where;
+}
+
+bool toLibSerialBaudRate(int baud, LibSerial::BaudRate& out) {
+    using LibSerial::BaudRate;
+    static const std::pair<int, BaudRate> rates[] = {
+        {9600, BaudRate::BAUD_9600},       {19200, BaudRate::BAUD_19200},   {38400, BaudRate::BAUD_38400},
+        {57600, BaudRate::BAUD_57600},     {115200, BaudRate::BAUD_115200}, {230400, BaudRate::BAUD_230400},
+        {460800, BaudRate::BAUD_460800},   {500000, BaudRate::BAUD_500000}, {576000, BaudRate::BAUD_576000},
+        {921600, BaudRate::BAUD_921600},   {1000000, BaudRate::BAUD_1000000},
+    };
+    for (const auto& rate : rates)
+        if (rate.first == baud) {
+            out = rate.second;
+            return true;
+        }
+    return false;
+}
+
+bool contains(const std::string& text, const char* part) { return text.find(part) != std::string::npos; }
+
+// The signed difference b - a of two angles, in (-180, 180].
+double angleDifference(double a, double b) {
+    double d = std::fmod(b - a, 360.0);
+    if (d > 180) d -= 360;
+    if (d <= -180) d += 360;
+    return d;
+}
+
+// Frames further apart than this (wall clock) do not form a derivative: the
+// line stalled, and the angle change spans an unknown time.
+constexpr auto derivativeGapLimit = std::chrono::milliseconds(50);
+// A sequence jump beyond this many frames is not trusted as a time base.
+constexpr int sequenceGapLimit = 50;
+}  // namespace
+
+SerialPendulum::SerialPendulum(const QString& name, FWSerializable* parent) : PendulumBaseModel(name, parent) {}
+
+SerialPendulum::~SerialPendulum() {
+    try {
+        close();
+    } catch (...) {
+        // A destructor must not throw; the port is gone either way.
+    }
+}
+
+void SerialPendulum::serializeParameters(FWParameterSynchronizationInterface& archive) {
+    PendulumBaseModel::serializeParameters(archive);
+    if (archive.openSection(QStringLiteral("SerialPendulum")) == ARCHIVE_OK) {
+        archive.synchronize(QStringLiteral("devicePath"), devicePath);
+        archive.synchronize(QStringLiteral("baudRate"), baudRate, FWParameterOptions::range(1, 4000000));
+        archive.synchronize(QStringLiteral("potentiometerAOffsetDegrees"), calibration.offsetADegrees,
+                            FWParameterOptions::range(-360, 360));
+        archive.synchronize(QStringLiteral("potentiometerBOffsetDegrees"), calibration.offsetBDegrees,
+                            FWParameterOptions::range(-360, 360));
+        archive.synchronize(QStringLiteral("electricalRangeDegrees"), calibration.electricalRangeDegrees,
+                            FWParameterOptions::range(180, 360));
+        archive.synchronize(QStringLiteral("fullScaleReading"), calibration.fullScaleReading,
+                            FWParameterOptions::range(1, PendulumProtocol::maximumReading));
+        archive.synchronize(QStringLiteral("switchMarginDegrees"), calibration.switchMarginDegrees,
+                            FWParameterOptions::range(0, 180));
+        archive.synchronize(QStringLiteral("hysteresisDegrees"), calibration.hysteresisDegrees,
+                            FWParameterOptions::range(0, 180));
+        archive.synchronize(QStringLiteral("speedFilterSeconds"), speedFilterSeconds,
+                            FWParameterOptions::range(0, 10));
+        archive.synchronize(QStringLiteral("stallTimeoutMilliseconds"), stallTimeoutMilliseconds,
+                            FWParameterOptions::range(1, 3600000));
+        archive.closeSection();
+    }
+}
+
+std::string SerialPendulum::describe() const { return "serial device '" + devicePath.toStdString() + "'"; }
+
+bool SerialPendulum::isOpen() const { return port_ && port_->IsOpen(); }
+
+void SerialPendulum::open() {
+    if (isOpen()) throw FWError(describe() + " is already open", at(*this, "devicePath"));
+    const std::string path = devicePath.toStdString();
+    if (path.empty()) throw FWError("no serial device path is set", at(*this, "devicePath"));
+    if (const char* problem = PotentiometerAngleDecoder::problemWith(calibration); *problem)
+        throw FWError(std::string("unusable potentiometer calibration: ") + problem, at(*this, "calibration"));
+    LibSerial::BaudRate rate{};
+    if (!toLibSerialBaudRate(baudRate, rate))
+        throw FWError("unsupported baud rate " + std::to_string(baudRate) +
+                          " (use 115200 or faster: the stream needs 70000 baud)",
+                      at(*this, "baudRate"));
+
+    // Check the two common mistakes first: they deserve a precise message
+    // rather than libserial's generic "open failed".
+    struct stat info{};
+    if (::stat(path.c_str(), &info) != 0) {
+        const int error = errno;
+        if (error == ENOENT)
+            throw FWError(describe() + " does not exist (is the pendulum plugged in?)", at(*this, "devicePath"));
+        throw FWError("cannot access " + describe() + ": " + std::strerror(error), at(*this, "devicePath"));
+    }
+    if (::access(path.c_str(), R_OK | W_OK) != 0 && errno == EACCES)
+        throw FWError("permission denied for " + describe() +
+                          ": add your user to the group that owns it (often 'dialout') and log in again",
+                      at(*this, "devicePath"));
+
+    // port_ holds the port from the start: when Open() fails half way (a
+    // file that is no terminal fails TIOCEXCL after it was opened),
+    // releasePort() still closes it properly.
+    port_ = std::make_unique<LibSerial::SerialPort>();
+    try {
+        port_->Open(path);
+    } catch (const LibSerial::OpenFailed& e) {
+        releasePort();
+        const std::string why = e.what();
+        if (contains(why, "busy"))
+            throw FWError(describe() + " is busy: another program has it open", at(*this, "devicePath"));
+        if (contains(why, "ermission"))
+            throw FWError("permission denied for " + describe() + ": " + why, at(*this, "devicePath"));
+        throw FWError("cannot open " + describe() + ": " + why, at(*this, "devicePath"));
+    } catch (const std::exception& e) {
+        releasePort();
+        throw FWError(describe() + " is not a usable serial port: " + e.what(), at(*this, "devicePath"));
+    }
+    // TIOCEXCL (set by libserial) does not stop root or a program that
+    // opened the device earlier; an advisory lock catches every cooperating
+    // reader, including a second FGControl.
+    const int fd = port_->GetFileDescriptor();
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        const int error = errno;
+        releasePort();
+        if (error == EWOULDBLOCK)
+            throw FWError(describe() + " is busy: another program has it open", at(*this, "devicePath"));
+        throw FWError("cannot lock " + describe() + ": " + std::strerror(error), at(*this, "devicePath"));
+    }
+    // Reads drain whatever has arrived and must never block the step clock.
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
+    try {
+        port_->SetBaudRate(rate);
+        port_->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
+        port_->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
+        port_->SetParity(LibSerial::Parity::PARITY_NONE);
+        port_->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
+        // Bytes from before we listened are from an unknown time.
+        port_->FlushIOBuffers();
+    } catch (const std::exception& e) {
+        releasePort();
+        throw FWError(describe() + " is not a usable serial port: " + e.what(), at(*this, "devicePath"));
+    }
+
+    decoder_.reset();
+    angleDecoder_ = PotentiometerAngleDecoder(calibration);
+    hasObservation_ = false;
+    haveLastFrame_ = false;
+    speed_ = 0;
+    framesLost_ = 0;
+    lastFrameTime_ = Clock::now();
+    stepClockRunning_ = false;
+    lastStepObserved_ = false;
+    status_ = QStringLiteral("connected, waiting for data");
+    commanded_ = 0;
+    sendCommand();
+}
+
+void SerialPendulum::releasePort() {
+    if (!port_) return;
+    if (port_->IsOpen()) {
+        try {
+            port_->Close();
+        } catch (const std::exception&) {
+            // The device is gone: libserial's Close() fails restoring the old
+            // terminal settings (EIO) and keeps the descriptor, and
+            // SerialPort's destructor would try again and throw out of a
+            // destructor. Put a live terminal under the descriptor number so
+            // that the close goes through.
+            const int spareMaster = ::posix_openpt(O_RDWR | O_NOCTTY);
+            bool substituted = false;
+            if (spareMaster >= 0 && ::grantpt(spareMaster) == 0 && ::unlockpt(spareMaster) == 0) {
+                if (const char* spareName = ::ptsname(spareMaster)) {
+                    const int spare = ::open(spareName, O_RDWR | O_NOCTTY);
+                    if (spare >= 0) {
+                        substituted = ::dup2(spare, port_->GetFileDescriptor()) >= 0;
+                        ::close(spare);
+                    }
+                }
+            }
+            bool closed = false;
+            if (substituted) {
+                try {
+                    port_->Close();
+                    closed = true;
+                } catch (const std::exception&) {
+                    closed = false;
+                }
+            }
+            if (spareMaster >= 0) ::close(spareMaster);
+            if (!closed) {
+                // Last resort (no pseudo-terminal available): abandon the
+                // object rather than terminate the program.
+                ::close(port_->GetFileDescriptor());
+                (void)port_.release();
+                return;
+            }
+        }
+    }
+    port_.reset();
+}
+
+void SerialPendulum::close() {
+    if (port_) {
+        try {
+            if (port_->IsOpen()) {
+                const auto stop = PendulumProtocol::encodeMotorCommand(0);
+                port_->Write(LibSerial::DataBuffer(stop.begin(), stop.end()));
+            }
+        } catch (const std::exception&) {
+            // The device may be gone already; closing is all that is left.
+        }
+        releasePort();
+        status_ = QStringLiteral("closed");
+    }
+    hasObservation_ = false;
+    stepClockRunning_ = false;
+}
+
+void SerialPendulum::disconnect(const std::string& why) {
+    releasePort();
+    hasObservation_ = false;
+    status_ = QString::fromStdString("disconnected from " + describe() + ": " + why + "; the " +
+                                     std::to_string(recordedSteps()) + " recorded data points are kept");
+}
+
+void SerialPendulum::sendCommand() {
+    if (!isOpen()) return;
+    const auto frame = PendulumProtocol::encodeMotorCommand(commanded_);
+    try {
+        port_->Write(LibSerial::DataBuffer(frame.begin(), frame.end()));
+    } catch (const std::exception& e) {
+        disconnect(std::string("sending a motor command failed: ") + e.what());
+    }
+}
+
+void SerialPendulum::setMotorCommand(double command) {
+    commanded_ = std::isfinite(command) ? std::clamp(command, -1.0, 1.0) : 0.0;
+    sendCommand();
+}
+
+SerialPendulum::Observation SerialPendulum::currentObservation() const {
+    Observation o;
+    o.angleDegrees = angle_;
+    o.speedDegreesPerSecond = speed_;
+    o.motorCommand = commanded_;
+    return o;
+}
+
+void SerialPendulum::handleReading(const PendulumProtocol::SensorReading& reading) {
+    const Clock::time_point now = Clock::now();
+    const double angle = angleDecoder_.decode(reading.potentiometerA, reading.potentiometerB);
+    if (haveLastFrame_ && now - lastFrameTime_ <= derivativeGapLimit) {
+        // The microcontroller's sequence is the time base (1 ms per frame);
+        // the PC's clock only sees the bursts in which the driver delivers.
+        int gap = static_cast<std::uint8_t>(reading.sequence - lastSequence_);
+        if (gap == 0) gap = 1;
+        if (gap <= sequenceGapLimit) {
+            framesLost_ += static_cast<std::uint64_t>(gap - 1);
+            const double dt = static_cast<double>(gap) / PendulumProtocol::framesPerSecond;
+            const double derivative = angleDifference(lastAngle_, angle) / dt;
+            // First-order low-pass of the derivative (§3.2.1), exact for a
+            // step of dt: alpha = 1 - exp(-dt / tau).
+            const double alpha = speedFilterSeconds > 0 ? 1 - std::exp(-dt / speedFilterSeconds) : 1.0;
+            speed_ += alpha * (derivative - speed_);
+        }
+    } else if (!haveLastFrame_) {
+        speed_ = 0;
+    }
+    angle_ = angle;
+    lastAngle_ = angle;
+    lastSequence_ = reading.sequence;
+    lastFrameTime_ = now;
+    haveLastFrame_ = true;
+    hasObservation_ = true;
+}
+
+void SerialPendulum::readAvailable() {
+    const int fd = port_->GetFileDescriptor();
+    std::uint8_t buffer[4096];
+    for (;;) {
+        const ssize_t got = ::read(fd, buffer, sizeof buffer);
+        if (got > 0) {
+            decoder_.feed(buffer, static_cast<std::size_t>(got));
+            PendulumProtocol::SensorReading reading;
+            while (decoder_.nextSensorReading(reading)) handleReading(reading);
+            if (static_cast<std::size_t>(got) < sizeof buffer) return;
+            continue;
+        }
+        if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;
+        if (got < 0 && errno == EINTR) continue;
+        // End of file or an I/O error: the other end is gone (a USB adapter
+        // unplugged, the emulator ended).
+        disconnect(got == 0 ? std::string("the device closed the connection")
+                            : std::string("read failed: ") + std::strerror(errno));
+        return;
+    }
+}
+
+void SerialPendulum::pump(Clock::time_point deadline, bool stopEarly) {
+    while (isOpen()) {
+        const Clock::time_point now = Clock::now();
+        if (now >= deadline) return;
+        const auto remaining = std::chrono::ceil<std::chrono::milliseconds>(deadline - now).count();
+        pollfd request{port_->GetFileDescriptor(), POLLIN, 0};
+        const int ready = ::poll(&request, 1, static_cast<int>(std::max<long long>(1, remaining)));
+        if (ready < 0) {
+            if (errno == EINTR) continue;
+            disconnect(std::string("waiting for data failed: ") + std::strerror(errno));
+            return;
+        }
+        if (ready == 0) continue;
+        if (request.revents & POLLIN) readAvailable();
+        if (!isOpen()) return;
+        if (request.revents & (POLLHUP | POLLERR | POLLNVAL)) {
+            disconnect("the device hung up (unplugged?)");
+            return;
+        }
+        if (stopEarly && hasObservation_) return;
+    }
+    // Disconnected: keep the step's timing anyway, a controller loop must
+    // not spin.
+    std::this_thread::sleep_until(deadline);
+}
+
+void SerialPendulum::updateStallStatus() {
+    if (!isOpen()) {
+        if (status_.startsWith(QStringLiteral("ok")) || status_.startsWith(QStringLiteral("no data")) ||
+            status_.startsWith(QStringLiteral("connected")))
+            status_ = QStringLiteral("not connected");
+        return;
+    }
+    const auto silent =
+        std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - lastFrameTime_).count();
+    if (silent > stallTimeoutMilliseconds)
+        status_ = QStringLiteral("no data for %1 ms from %2").arg(silent).arg(devicePath);
+    else if (!hasObservation_)
+        status_ = QStringLiteral("connected, waiting for data");
+    else
+        status_ = QStringLiteral("ok");
+}
+
+bool SerialPendulum::waitForObservation(int milliseconds) {
+    if (!isOpen()) return false;
+    pump(Clock::now() + std::chrono::milliseconds(milliseconds), true);
+    updateStallStatus();
+    return hasObservation_;
+}
+
+void SerialPendulum::step() {
+    const auto fresh = [this] {
+        return isOpen() && hasObservation_ &&
+               Clock::now() - lastFrameTime_ <= std::chrono::milliseconds(stallTimeoutMilliseconds);
+    };
+    if (fresh()) recordObservation(currentObservation());
+    const auto stepLength = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stepSeconds()));
+    const Clock::time_point now = Clock::now();
+    if (!stepClockRunning_)
+        nextStepDue_ = now + stepLength;
+    else if (now > nextStepDue_)
+        nextStepDue_ = now;  // the caller is slower than the data step: take what has arrived
+    if (isOpen())
+        pump(nextStepDue_, false);
+    else
+        std::this_thread::sleep_until(nextStepDue_);
+    nextStepDue_ += stepLength;
+    stepClockRunning_ = true;
+    updateStallStatus();
+    lastStepObserved_ = fresh();
+}

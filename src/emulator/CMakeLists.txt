@@ -1,0 +1,7 @@
+# fgcontrol-pendulum-emulator: a pseudo-terminal speaking the pendulum
+# protocol, driven by SimulatedPendulum in real time (docs/serial-protocol.md).
+add_executable(fgcontrol-pendulum-emulator
+  main.cpp
+  PendulumEmulator.cpp
+)
+target_link_libraries(fgcontrol-pendulum-emulator PRIVATE fgc_pendulum)

@@ -1,0 +1,269 @@
+// The serial path end to end: SerialPendulum against
+// fgcontrol-pendulum-emulator on a pseudo-terminal, including the faults a
+// real USB pendulum shows (garbage, stalls, unplugging).
+#include "datasources/pendulum/SerialPendulum.h"
+#include "framework/FWError.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+
+namespace {
+
+// The emulator as a child process; terminated when the test ends.
+class EmulatorProcess {
+public:
+    explicit EmulatorProcess(const QStringList& arguments) {
+        process_.setProcessChannelMode(QProcess::SeparateChannels);
+        process_.start(QStringLiteral(FGC_PENDULUM_EMULATOR), arguments);
+        if (!process_.waitForStarted(3000)) return;
+        // It prints the slave path as its first line.
+        for (int attempt = 0; attempt < 30 && !process_.canReadLine(); ++attempt) process_.waitForReadyRead(100);
+        if (process_.canReadLine()) device_ = QString::fromUtf8(process_.readLine()).trimmed();
+    }
+    ~EmulatorProcess() {
+        if (process_.state() != QProcess::NotRunning) {
+            process_.terminate();
+            if (!process_.waitForFinished(3000)) process_.kill();
+            process_.waitForFinished(1000);
+        }
+    }
+    const QString& device() const { return device_; }
+    QProcess& process() { return process_; }
+
+private:
+    QProcess process_;
+    QString device_;
+};
+
+double circularDistance(double a, double b) {
+    const double d = std::fmod(std::abs(a - b), 360.0);
+    return std::min(d, 360 - d);
+}
+
+bool connect(SerialPendulum& pendulum, const QString& device) {
+    pendulum.devicePath = device;
+    pendulum.open();
+    return pendulum.waitForObservation(2000);
+}
+
+TEST(SerialPendulumEndToEnd, ReadsStepsAndTheAngleFollowsTheMotor) {
+    EmulatorProcess emulator({"--initial-angle", "10"});
+    ASSERT_FALSE(emulator.device().isEmpty()) << "the emulator printed no device path";
+    SerialPendulum pendulum;
+    ASSERT_TRUE(connect(pendulum, emulator.device())) << pendulum.status().toStdString();
+    EXPECT_EQ(pendulum.status(), "ok");
+
+    pendulum.setRecording(true);
+    for (int i = 0; i < 20; ++i) {
+        pendulum.step();
+        EXPECT_TRUE(pendulum.lastStepObserved()) << pendulum.status().toStdString();
+    }
+    EXPECT_EQ(pendulum.recordedSteps(), 20);
+    // Released at 10 degrees, it swings about the bottom.
+    for (int i = 0; i < 20; ++i)
+        EXPECT_LT(circularDistance(pendulum.recorded(i, PendulumBaseModel::AngleColumn), 0), 12.0);
+
+    // Half torque holds it near asin(0.075 / 0.098) = 50 degrees.
+    pendulum.setMotorCommand(0.5);
+    for (int i = 0; i < 30; ++i) pendulum.step();
+    const PendulumBaseModel::Observation held = pendulum.currentObservation();
+    EXPECT_GT(held.angleDegrees, 25.0);
+    EXPECT_LT(held.angleDegrees, 75.0);
+    EXPECT_EQ(held.motorCommand, 0.5);
+    EXPECT_EQ(pendulum.recorded(pendulum.recordedSteps() - 1, PendulumBaseModel::MotorColumn), 0.5);
+
+    // Reversing the torque sends it the other way, with negative speed on the way.
+    pendulum.setMotorCommand(-0.5);
+    bool turnedBack = false;
+    for (int i = 0; i < 10; ++i) {
+        pendulum.step();
+        if (pendulum.currentObservation().speedDegreesPerSecond < -20) turnedBack = true;
+    }
+    EXPECT_TRUE(turnedBack);
+    EXPECT_GT(pendulum.framesReceived(), 1000u);
+    pendulum.close();
+}
+
+TEST(SerialPendulumEndToEnd, GarbageBytesAreSkipped) {
+    EmulatorProcess emulator({"--garbage-every", "3", "--seed", "11"});
+    ASSERT_FALSE(emulator.device().isEmpty());
+    SerialPendulum pendulum;
+    ASSERT_TRUE(connect(pendulum, emulator.device()));
+    pendulum.setRecording(true);
+    for (int i = 0; i < 20; ++i) {
+        pendulum.step();
+        ASSERT_TRUE(pendulum.lastStepObserved()) << pendulum.status().toStdString();
+        EXPECT_LT(circularDistance(pendulum.currentObservation().angleDegrees, 0), 0.5);
+        EXPECT_LT(std::abs(pendulum.currentObservation().speedDegreesPerSecond), 5.0);
+    }
+    EXPECT_EQ(pendulum.recordedSteps(), 20);
+    EXPECT_GT(pendulum.bytesDiscarded(), 100u);
+}
+
+TEST(SerialPendulumEndToEnd, AStallIsReportedAndRecovers) {
+    EmulatorProcess emulator({"--stall-after-ms", "400", "--stall-ms", "1200"});
+    ASSERT_FALSE(emulator.device().isEmpty());
+    SerialPendulum pendulum;
+    ASSERT_TRUE(connect(pendulum, emulator.device()));
+    pendulum.setRecording(true);
+    bool stallSeen = false;
+    int recordedBeforeStall = 0;
+    for (int i = 0; i < 30 && !stallSeen; ++i) {
+        pendulum.step();
+        if (pendulum.status().startsWith("no data for")) {
+            stallSeen = true;
+            recordedBeforeStall = pendulum.recordedSteps();
+        }
+    }
+    ASSERT_TRUE(stallSeen) << pendulum.status().toStdString();
+    EXPECT_TRUE(pendulum.status().contains(" ms")) << pendulum.status().toStdString();
+    EXPECT_FALSE(pendulum.lastStepObserved());
+    EXPECT_TRUE(pendulum.isOpen());
+    bool recovered = false;
+    int stalledSteps = 0;
+    for (int i = 0; i < 40 && !recovered; ++i) {
+        pendulum.step();
+        if (pendulum.status() == "ok")
+            recovered = true;
+        else
+            ++stalledSteps;
+    }
+    EXPECT_TRUE(recovered) << pendulum.status().toStdString();
+    // No stale values were recorded while it stalled.
+    EXPECT_LE(pendulum.recordedSteps(), recordedBeforeStall + 1);
+    EXPECT_GT(stalledSteps, 5);
+}
+
+TEST(SerialPendulumEndToEnd, TheDeviceDisappearingMidRunKeepsTheTrace) {
+    EmulatorProcess emulator({"--exit-after-ms", "900"});
+    ASSERT_FALSE(emulator.device().isEmpty());
+    SerialPendulum pendulum;
+    ASSERT_TRUE(connect(pendulum, emulator.device()));
+    pendulum.setRecording(true);
+    for (int i = 0; i < 60 && pendulum.isOperational(); ++i) pendulum.step();
+    EXPECT_FALSE(pendulum.isOperational());
+    EXPECT_TRUE(pendulum.status().startsWith("disconnected")) << pendulum.status().toStdString();
+    const int kept = pendulum.recordedSteps();
+    EXPECT_GT(kept, 5);
+    EXPECT_TRUE(pendulum.status().contains(QString::number(kept))) << pendulum.status().toStdString();
+    // Everything keeps working without the device, and nothing is lost.
+    pendulum.setMotorCommand(0.3);
+    pendulum.step();
+    EXPECT_EQ(pendulum.explore(10), 0);
+    EXPECT_EQ(pendulum.recordedSteps(), kept);
+    EXPECT_THROW(pendulum.open(), FWError);  // the pseudo-terminal is gone
+    EXPECT_EQ(pendulum.recordedSteps(), kept);
+}
+
+TEST(SerialPendulumEndToEnd, ExplorationOverTheSerialLine) {
+    EmulatorProcess emulator({});
+    ASSERT_FALSE(emulator.device().isEmpty());
+    SerialPendulum pendulum;
+    ASSERT_TRUE(connect(pendulum, emulator.device()));
+    pendulum.explorationChangeProbability = 0.5;
+    EXPECT_EQ(pendulum.explore(20), 20);
+    EXPECT_EQ(pendulum.recordedSteps(), 20);
+}
+
+TEST(SerialPendulumEndToEnd, ASecondOpenOfABusyDeviceIsRefused) {
+    EmulatorProcess emulator({});
+    ASSERT_FALSE(emulator.device().isEmpty());
+    SerialPendulum first;
+    first.devicePath = emulator.device();
+    first.open();
+    SerialPendulum second;
+    second.devicePath = emulator.device();
+    try {
+        second.open();
+        FAIL() << "the second open succeeded";
+    } catch (const FWError& e) {
+        EXPECT_NE(std::string(e.what()).find("busy"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(second.isOpen());
+    EXPECT_TRUE(first.waitForObservation(2000));
+    first.close();
+    second.open();  // free again
+    EXPECT_TRUE(second.isOpen());
+}
+
+TEST(SerialPendulumEndToEnd, TheEmulatorEndsCleanlyOnSigtermAndRemovesItsLink) {
+    QTemporaryDir dir;
+    const QString link = dir.filePath("ttyPendulum");
+    EmulatorProcess emulator({"--link", link});
+    ASSERT_FALSE(emulator.device().isEmpty());
+    EXPECT_EQ(QFileInfo(link).symLinkTarget(), emulator.device());
+    SerialPendulum pendulum;
+    ASSERT_TRUE(connect(pendulum, link));
+    emulator.process().terminate();
+    ASSERT_TRUE(emulator.process().waitForFinished(3000));
+    EXPECT_EQ(emulator.process().exitStatus(), QProcess::NormalExit);
+    EXPECT_EQ(emulator.process().exitCode(), 0);
+    EXPECT_FALSE(QFileInfo::exists(link));
+    pendulum.step();
+    EXPECT_FALSE(pendulum.isOpen());
+    EXPECT_TRUE(pendulum.status().startsWith("disconnected")) << pendulum.status().toStdString();
+}
+
+TEST(SerialPendulum, AMissingDeviceIsAClearError) {
+    SerialPendulum pendulum;
+    pendulum.devicePath = "/dev/fgcontrol-no-such-pendulum";
+    try {
+        pendulum.open();
+        FAIL();
+    } catch (const FWError& e) {
+        EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("/dev/fgcontrol-no-such-pendulum"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(pendulum.status(), "not connected");
+    pendulum.step();  // not connected: no observation, no crash
+    EXPECT_FALSE(pendulum.lastStepObserved());
+}
+
+TEST(SerialPendulum, AFileThatIsNoSerialPortIsRefused) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("plain-file");
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.close();
+    SerialPendulum pendulum;
+    pendulum.devicePath = path;
+    EXPECT_THROW(pendulum.open(), FWError);
+    EXPECT_FALSE(pendulum.isOpen());
+    pendulum.devicePath = "/dev/null";
+    pendulum.baudRate = 12345;
+    try {
+        pendulum.open();
+        FAIL();
+    } catch (const FWError& e) {
+        EXPECT_NE(std::string(e.what()).find("baud"), std::string::npos) << e.what();
+    }
+}
+
+TEST(SerialPendulum, PermissionDeniedIsAClearError) {
+    if (::geteuid() == 0) GTEST_SKIP() << "root may open anything";
+    QTemporaryDir dir;
+    const QString path = dir.filePath("locked");
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.close();
+    file.setPermissions(QFileDevice::Permissions());
+    SerialPendulum pendulum;
+    pendulum.devicePath = path;
+    try {
+        pendulum.open();
+        FAIL();
+    } catch (const FWError& e) {
+        EXPECT_NE(std::string(e.what()).find("permission denied"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace

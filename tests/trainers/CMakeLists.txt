@@ -1,0 +1,7 @@
+add_executable(test_trainers
+  CountingTrainerTest.cpp
+  GraphTrainerTest.cpp
+  LikelihoodMaximisationTest.cpp
+)
+target_link_libraries(test_trainers PRIVATE fgc_trainers GTest::gtest_main)
+gtest_discover_tests(test_trainers)
