@@ -82,7 +82,7 @@ bool isForest(const Model& m) { return CompiledGraph(readFgFile(m.path)).isFores
 // libDAI's (see docs/results-engine.md): Pedigree_11 is symmetric under
 // swapping the two parents' haplotype variables; BP SEQFIX has two mirror
 // fixed points with the same Bethe free energy, and which one the sweep
-// reaches is decided by rounding (ours: 282 sweeps, libDAI: 262).
+// reaches is decided by rounding (sweep counts close, e.g. 262 vs 262 or 282 vs 262 depending on rounding).
 const std::set<std::string> mirrorFixedPoint = {"Pedigree_11"};
 
 class LibdaiRegression : public ::testing::TestWithParam<Model> {};
