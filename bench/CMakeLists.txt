@@ -1,2 +1,3 @@
 add_executable(fgbench fgbench.cpp)
 target_link_libraries(fgbench PRIVATE fgc_engine benchmark::benchmark)
+add_subdirectory(trainers)

@@ -211,6 +211,30 @@ TEST(GraphTrainer, RoundTripsThroughSetupFilesWithTrainersAsChildrenAndLinksReli
     EXPECT_EQ(trainer->logLikelihoodHistory(), c.setup.trainer->logLikelihoodHistory());
 }
 
+// A triangle of pairwise factors over three observed variables: loopy, so
+// the beliefs come from the engine (not from the forest shortcut) and the
+// log-likelihood is the Bethe approximation. With single-state evidence on
+// every variable the clamped beliefs are still exact: counting gives the
+// empirical pair frequencies.
+TEST(GraphTrainer, CountingOnALoopyGraphGivesThePairFrequencies) {
+    TrainingSetup setup({"x", "y", "z"});
+    VariableNode* x = setup.observed("x", 2);
+    VariableNode* y = setup.observed("y", 2);
+    VariableNode* z = setup.observed("z", 3);
+    FactorNode* xy = setup.graph->addFactor("xy", {x, y});
+    setup.graph->addFactor("yz", {y, z});
+    setup.graph->addFactor("zx", {z, x});
+    (new CountingTrainer("count", setup.trainer))->setFactor(xy);
+    for (const std::vector<int>& p : {std::vector<int>{0, 0, 0}, {0, 1, 2}, {1, 1, 1}, {1, 1, 0}}) setup.append(p);
+    const GraphTrainer::RoundReport report = setup.trainer->trainRound();
+    EXPECT_FALSE(report.exact);
+    const std::vector<double>& t = xy->table();  // (x, y): x fastest
+    EXPECT_NEAR(t[0], 0.25, 1e-9);
+    EXPECT_NEAR(t[1], 0.0, 1e-9);
+    EXPECT_NEAR(t[2], 0.25, 1e-9);
+    EXPECT_NEAR(t[3], 0.5, 1e-9);
+}
+
 TEST(ConvertToCpd, NormalisesAlongTheOutputAxisAndSwitchesToCpdMode) {
     TrainingSetup setup({"x", "y"});
     VariableNode* x = setup.observed("x", 2);

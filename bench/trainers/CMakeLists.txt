@@ -1,0 +1,2 @@
+add_executable(fgbench_trainers trainers_bench.cpp)
+target_link_libraries(fgbench_trainers PRIVATE fgc_trainers benchmark::benchmark)
