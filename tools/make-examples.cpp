@@ -1,11 +1,20 @@
 // Writes the example setups in examples/ from code, so that they can be
 // regenerated after a format change:  build/tools/fgc-make-examples examples
+#include "control/PendulumController.h"
+#include "control/PendulumEvaluation.h"
+#include "control/PendulumExperiment.h"
+#include "control/PidController.h"
+#include "datasources/DataVariable.h"
+#include "datasources/pendulum/SimulatedPendulum.h"
 #include "examplemodule/Foo.h"
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
 #include "framework/FWError.h"
 #include "framework/FWSetupFile.h"
+#include "trainers/CountingTrainer.h"
+#include "trainers/EMTrainer.h"
+#include "trainers/GraphTrainer.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -103,6 +112,176 @@ void grid(const QString& dir) {
     save(root, dir, QStringLiteral("grid-4x4"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000003"));
 }
 
+
+// ------------------------------------------------------------ Chapter 3
+
+struct PendulumSetup {
+    QString name;        // experiment name, e.g. "pendulum-a"
+    QString type;        // experiment type
+    QString description;
+    int angleStates = 12, speedStates = 9, motorStates = 13, hiddenStates = 0;
+    bool populationCodes = false;
+    bool cpd = false;
+    bool mappingNodes = false;
+    bool futureSpeed = false;
+    double defaultCommand = 0;
+    double gravity = 9.81;
+    int rounds = 1;  // counting needs one; EM more
+};
+
+// One experiment: a simulated pendulum with its data variables, a factor
+// graph whose observed nodes are linked to them, a trainer, the controller,
+// the PID baseline, the evaluation protocol and the experiment tying them
+// together. Everything below `parent` is named with `prefix`.
+void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& prefix) {
+    auto* pendulum = new SimulatedPendulum(prefix + QStringLiteral("pendulum"), &root);
+    pendulum->gravity = c.gravity;
+    pendulum->setExplorationSeed(7);
+    std::vector<DataVariable*> dv = pendulum->createStandardVariables(c.angleStates, c.speedStates, c.motorStates);
+    DataVariable* A = dv[0];
+    DataVariable* S = dv[1];
+    DataVariable* M = dv[2];
+    DataVariable* A1 = dv[3];
+    M->decoder = DataVariable::Decoder::CircularMean;  // the unbiased selection of §3.2.6
+    std::vector<DataVariable*> inputs = {A, S, A1};
+    DataVariable* S1 = nullptr;
+    if (c.futureSpeed) {
+        S1 = pendulum->addVariable(QStringLiteral("S+1"), QStringLiteral("speed"), c.speedStates, S->minimum,
+                                   S->maximum, false, pendulum->futureTimeShift());
+        inputs.push_back(S1);
+    }
+    if (c.populationCodes)
+        for (DataVariable* v : inputs) {
+            v->encoding = DataVariable::Encoding::PopulationCode;
+            v->decay = 1.5;
+        }
+
+    auto* g = new FactorGraph(prefix + QStringLiteral("graph"), &root);
+    auto observed = [&](DataVariable* v, QPointF at) {
+        VariableNode* node = g->addVariable(v->name(), v->states, at);
+        node->setObserved(true);
+        node->setEvidenceSource(v);
+        return node;
+    };
+    VariableNode* nA = observed(A, QPointF(-200, 0));
+    VariableNode* nA1 = observed(A1, QPointF(-200, 200));
+    VariableNode* nS = observed(S, QPointF(200, 0));
+    VariableNode* nM = observed(M, QPointF(200, 200));
+    auto* trainer = new GraphTrainer(prefix + QStringLiteral("trainer"), &root);
+    trainer->setGraph(g);
+    trainer->setDataModel(pendulum);
+    std::vector<FactorNode*> trained;
+    if (c.hiddenStates == 0) {
+        std::vector<VariableNode*> scope = {nA, nA1, nS, nM};
+        if (S1) scope.push_back(observed(S1, QPointF(0, 300)));
+        trained.push_back(g->addFactor(QStringLiteral("P(A,A+1,S,M)"), scope, QPointF(0, 100)));
+        auto* counting = new CountingTrainer(QStringLiteral("counting"), trainer);
+        counting->setFactor(trained.back());
+    } else {
+        VariableNode* h = g->addVariable(QStringLiteral("H"), c.hiddenStates, QPointF(0, 100));
+        VariableNode *a = nA, *a1 = nA1, *s = nS, *m = nM;
+        if (c.mappingNodes) {
+            // Fig. 3.15: each observed variable is mapped to a coarser hidden one.
+            auto mapped = [&](VariableNode* from, int states, QPointF at) {
+                VariableNode* to = g->addVariable(QStringLiteral("h") + from->name(), states, at);
+                trained.push_back(g->addFactor(QStringLiteral("R_") + from->name(), {from, to},
+                                               (from->position() + at) / 2));
+                return to;
+            };
+            a = mapped(nA, 12, QPointF(-100, 20));
+            a1 = mapped(nA1, 12, QPointF(-100, 180));
+            s = mapped(nS, 6, QPointF(100, 20));
+            m = mapped(nM, 7, QPointF(100, 180));
+        }
+        // Eq. 3.6: P(A, A+1, S, M) = 1/Z sum_h F(A, A+1, h) G(h, S, M).
+        trained.push_back(g->addFactor(QStringLiteral("F(A,A+1,H)"), {a, a1, h}, QPointF(-60, 100)));
+        trained.push_back(g->addFactor(QStringLiteral("G(H,S,M)"), {h, s, m}, QPointF(60, 100)));
+        std::uint64_t seed = 11;
+        for (FactorNode* f : trained) {
+            f->fillRandom(seed++);  // EM needs asymmetric starting points for the hidden states
+            auto* em = new EMTrainer(QStringLiteral("EM ") + f->name(), trainer);
+            em->setFactor(f);
+        }
+    }
+    auto* controller = new PendulumController(prefix + QStringLiteral("controller"), &root);
+    controller->graph = g;
+    controller->pendulum = pendulum;
+    controller->defaultMotorCommand = c.defaultCommand;
+    if (S1) controller->futureSpeedVariable = QStringLiteral("S+1");
+    auto* pid = new PidController(prefix + QStringLiteral("PID"), &root);
+    auto* evaluation = new PendulumEvaluation(prefix + QStringLiteral("evaluation"), &root);
+    auto* e = new PendulumExperiment(c.name, &root);
+    e->pendulum = pendulum;
+    e->graph = g;
+    e->trainer = trainer;
+    e->controller = controller;
+    e->pid = pid;
+    e->evaluation = evaluation;
+    e->experimentType = c.type;
+    e->description = c.description;
+    e->trainingRounds = c.rounds;
+    if (c.cpd) e->cpdOutputVariable = QStringLiteral("M");
+}
+
+void pendulumExperiments(const QString& dir) {
+    PendulumSetup a;
+    a.name = QStringLiteral("pendulum-a");
+    a.type = QStringLiteral("single-factor");
+    a.description = QStringLiteral("Fig. 3.2: one factor P(A,A+1,S,M), single-state inputs, default command 0");
+    PendulumSetup b = a;
+    b.name = QStringLiteral("pendulum-b");
+    b.description = QStringLiteral("as (a), with the highest torque as the default command");
+    b.defaultCommand = 1.0;
+    PendulumSetup c = a;
+    c.name = QStringLiteral("pendulum-c");
+    c.type = QStringLiteral("single-factor-population-code");
+    c.description = QStringLiteral("as (a), exponential population codes as inputs (§3.2.7)");
+    c.populationCodes = true;
+    PendulumSetup d = c;
+    d.name = QStringLiteral("pendulum-d");
+    d.type = QStringLiteral("single-factor-population-code-cpd");
+    d.description = QStringLiteral("as (c), the factor normalised in output direction (CPD, Fig. 3.5)");
+    d.cpd = true;
+    PendulumSetup e;
+    e.name = QStringLiteral("pendulum-e");
+    e.type = QStringLiteral("hidden-variable-em");
+    e.description = QStringLiteral("Fig. 3.9: F(A,A+1,H) G(H,S,M), A,A+1: 36, M: 21, S: 11, H: 11 states, EM");
+    e.angleStates = 36;
+    e.speedStates = 11;
+    e.motorStates = 21;
+    e.hiddenStates = 11;
+    e.rounds = 40;
+    PendulumSetup f = e;
+    f.name = QStringLiteral("pendulum-f-mapping");
+    f.type = QStringLiteral("mapping-nodes-em");
+    f.description = QStringLiteral("Fig. 3.15: (e) with mapping nodes R_x to coarser hidden variables");
+    f.mappingNodes = true;
+    PendulumSetup g = a;
+    g.name = QStringLiteral("pendulum-g");
+    g.type = QStringLiteral("five-variable");
+    g.description = QStringLiteral("§3.2.5: one factor with the future speed S+1 (target 0), population codes, CPD");
+    g.futureSpeed = true;
+    g.populationCodes = true;
+    g.cpd = true;
+    std::uint64_t uid = 10;
+    for (const PendulumSetup& s : {a, b, c, d, e, g}) {
+        FWRoot root;
+        addPendulumExperiment(root, s, QString());
+        save(root, dir, s.name, QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-0000000000%1").arg(uid++));
+    }
+    // (f): mapping nodes against (e), on the normal and a high-gravity pendulum.
+    FWRoot root;
+    PendulumSetup eNormal = e, fNormal = f, eHigh = e, fHigh = f;
+    eNormal.name = QStringLiteral("pendulum-f-hidden");
+    eHigh.name = QStringLiteral("pendulum-f-hidden-high-gravity");
+    fHigh.name = QStringLiteral("pendulum-f-mapping-high-gravity");
+    eHigh.gravity = fHigh.gravity = 2.0 * 9.81;
+    addPendulumExperiment(root, eNormal, QStringLiteral("hidden "));
+    addPendulumExperiment(root, fNormal, QStringLiteral("mapping "));
+    addPendulumExperiment(root, eHigh, QStringLiteral("hidden high gravity "));
+    addPendulumExperiment(root, fHigh, QStringLiteral("mapping high gravity "));
+    save(root, dir, QStringLiteral("pendulum-f"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000099"));
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,6 +295,7 @@ int main(int argc, char** argv) {
         sprinkler(dir);
         populationCodeSum(dir);
         grid(dir);
+        pendulumExperiments(dir);
     } catch (const FWError& e) {
         std::cerr << "fgc-make-examples: " << e.what() << "\n";
         return 2;

@@ -4,8 +4,9 @@ add_library(fgc_cli STATIC
   CliMain.cpp
   SetupCommands.cpp
   ModelCommands.cpp
+  RunCommand.cpp
 )
-target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_examplemodule)
+target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_examplemodule fgc_control)
 
 add_executable(fgcontrol-cli main.cpp)
 target_link_libraries(fgcontrol-cli PRIVATE fgc_cli)

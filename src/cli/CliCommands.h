@@ -17,6 +17,7 @@ int info(const QStringList& args, std::ostream& out, std::ostream& err);
 int resave(const QStringList& args, std::ostream& out, std::ostream& err);
 int convert(const QStringList& args, std::ostream& out, std::ostream& err);
 int infer(const QStringList& args, std::ostream& out, std::ostream& err);
+int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err);
 
 // Dispatches argv-style arguments ("fgcontrol-cli", "info", ...).
 int run(const QStringList& arguments, std::ostream& out, std::ostream& err);

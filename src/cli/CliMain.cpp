@@ -18,7 +18,8 @@ const char usage[] =
     "  resave IN.xml OUT.xml             load IN.xml (+ IN.data) and save as OUT.xml + OUT.data\n"
     "  convert IN OUT                    between .fg, .uai (read only) and setups (.xml + .data)\n"
     "  infer MODEL [options]             marginals, logZ and MAP of a .fg, .uai or setup .xml\n"
-    "                                    (fgcontrol-cli infer --help lists the options)\n";
+    "                                    (fgcontrol-cli infer --help lists the options)\n"
+    "  run SETUP.xml [--results OUT.json] train and evaluate the setup's experiments (run --help)\n";
 }
 
 int run(const QStringList& arguments, std::ostream& out, std::ostream& err) {
@@ -29,7 +30,7 @@ int run(const QStringList& arguments, std::ostream& out, std::ostream& err) {
     static const std::map<QString, std::function<int(const QStringList&, std::ostream&, std::ostream&)>> commands = {
         {QStringLiteral("list-types"), listTypes}, {QStringLiteral("info"), info},
         {QStringLiteral("resave"), resave},        {QStringLiteral("convert"), convert},
-        {QStringLiteral("infer"), infer},
+        {QStringLiteral("infer"), infer},          {QStringLiteral("run"), runExperiments},
     };
     auto it = commands.find(arguments[1]);
     if (it == commands.end()) {
