@@ -167,9 +167,11 @@ double entryMessages(const CompiledGraph& g) {
     return s;
 }
 
-void wholeGraph(benchmark::State& state, const DiscreteModel* model, BPOptions::Schedule schedule, int threads,
-                bool exactOnTrees, int maxSweeps) {
-    CompiledGraph g(*model);
+// smallPaths = false: every factor through the generic kernels (the engine
+// before the small-factor paths), for old/new comparisons in one run.
+void wholeGraph(benchmark::State& state, const DiscreteModel& (*modelFn)(), BPOptions::Schedule schedule, int threads,
+                bool exactOnTrees, int maxSweeps, bool smallPaths = true) {
+    CompiledGraph g(modelFn());  // models are built on first use, not at start-up
     BPOptions o;
     o.schedule = schedule;
     o.threads = threads;
@@ -178,6 +180,7 @@ void wholeGraph(benchmark::State& state, const DiscreteModel* model, BPOptions::
     o.maxIterations = maxSweeps;
     o.returnFactorBeliefs = false;  // computed every sweep (stopping rule) but not copied out, as libDAI's run()
     BeliefPropagation bp(g, o);
+    bp.setSmallFactorPaths(smallPaths);
     int done = 0;
     double seconds = 0.0;
     for (auto _ : state) {
@@ -234,19 +237,27 @@ void registerAll() {
         int sweeps;
     };
     for (const G& gr : {G{"grid_bin_100x100", gridBin, 25}, G{"grid_ter_50x50", gridTer, 18}}) {
-        const DiscreteModel* m = &gr.model();
+        const auto m = gr.model;
         const int sw = gr.sweeps;
-        benchmark::RegisterBenchmark((std::string("graph/") + gr.name + "/seq/t1").c_str(),
-                                     [m, sw](benchmark::State& s) { wholeGraph(s, m, S::Sequential, 1, true, sw); })
-            ->Unit(benchmark::kMillisecond);
-        for (int t : {1, 2})
-            benchmark::RegisterBenchmark((std::string("graph/") + gr.name + "/par/t" + std::to_string(t)).c_str(),
-                                         [m, sw, t](benchmark::State& s) { wholeGraph(s, m, S::Parallel, t, true, sw); })
+        const std::string base = std::string("graph/") + gr.name;
+        for (bool small : {true, false}) {
+            const std::string suffix = small ? "" : "/generic";
+            benchmark::RegisterBenchmark((base + "/seq/t1" + suffix).c_str(),
+                                         [m, sw, small](benchmark::State& s) {
+                                             wholeGraph(s, m, S::Sequential, 1, true, sw, small);
+                                         })
                 ->Unit(benchmark::kMillisecond);
+            for (int t : {1, 2})
+                benchmark::RegisterBenchmark((base + "/par/t" + std::to_string(t) + suffix).c_str(),
+                                             [m, sw, t, small](benchmark::State& s) {
+                                                 wholeGraph(s, m, S::Parallel, t, true, sw, small);
+                                             })
+                    ->Unit(benchmark::kMillisecond);
+        }
     }
     for (const G& gr : {G{"tree_2000x3_c10to20", bigTree, 7}, G{"single_36x36x11x21", single, 2},
                         G{"hidden_36x36x11x21_h11", hidden, 3}, G{"pendulum_12x12x9x13", pendulum, 2}}) {
-        const DiscreteModel* m = &gr.model();
+        const auto m = gr.model;
         const int sw = gr.sweeps;
         // Forest pass (what run() does by default: exact, one sweep) ...
         benchmark::RegisterBenchmark((std::string("graph/") + gr.name + "/exact_pass").c_str(),

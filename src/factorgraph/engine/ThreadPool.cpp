@@ -1,5 +1,35 @@
 #include "factorgraph/engine/ThreadPool.h"
 
+#include <chrono>
+
+namespace {
+
+// How long a thread polls before it blocks on the condition variable.
+constexpr std::chrono::microseconds kSpin{200};
+
+inline void cpuRelax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
+// Polls ready() for up to kSpin; yields now and then so that a spinning
+// thread does not starve the one it waits for on an oversubscribed machine.
+template <class Ready>
+bool spinUntil(Ready ready) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (unsigned i = 1;; ++i) {
+        if (ready()) return true;
+        cpuRelax();
+        if ((i & 63) == 0) {
+            if (std::chrono::steady_clock::now() - t0 > kSpin) return false;
+            std::this_thread::yield();
+        }
+    }
+}
+
+}  // namespace
+
 ThreadPool::ThreadPool(int threads) {
     for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
 }
@@ -7,7 +37,7 @@ ThreadPool::ThreadPool(int threads) {
 ThreadPool::~ThreadPool() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        stop_ = true;
+        stop_.store(true, std::memory_order_release);
     }
     wake_.notify_all();
     for (std::thread& t : workers_) t.join();
@@ -21,9 +51,9 @@ void ThreadPool::run(const std::function<void(int)>& job) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         job_ = &job;
-        pending_ = static_cast<int>(workers_.size());
         error_ = nullptr;
-        ++generation_;
+        pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+        generation_.fetch_add(1, std::memory_order_release);  // publishes job_ to spinning workers
     }
     wake_.notify_all();
     std::exception_ptr mine;
@@ -32,24 +62,36 @@ void ThreadPool::run(const std::function<void(int)>& job) {
     } catch (...) {
         mine = std::current_exception();
     }
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0; });
-    job_ = nullptr;
+    auto finished = [this] { return pending_.load(std::memory_order_acquire) == 0; };
+    if (!spinUntil(finished)) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        done_.wait(lock, finished);
+    }
+    std::exception_ptr theirs;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        job_ = nullptr;
+        theirs = error_;
+    }
     if (mine) std::rethrow_exception(mine);
-    if (error_) std::rethrow_exception(error_);
+    if (theirs) std::rethrow_exception(theirs);
 }
 
 void ThreadPool::workerLoop(int index) {
     unsigned long seen = 0;
     for (;;) {
-        const std::function<void(int)>* job = nullptr;
-        {
+        auto ready = [&] {
+            return stop_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen;
+        };
+        if (!spinUntil(ready)) {
             std::unique_lock<std::mutex> lock(mutex_);
-            wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-            if (stop_) return;
-            seen = generation_;
-            job = job_;
+            wake_.wait(lock, ready);
         }
+        if (stop_.load(std::memory_order_acquire)) return;
+        seen = generation_.load(std::memory_order_acquire);
+        // job_ was written before the generation was bumped (release) and is
+        // reset only after every worker has reported back.
+        const std::function<void(int)>* job = job_;
         std::exception_ptr err;
         try {
             (*job)(index);
@@ -59,7 +101,7 @@ void ThreadPool::workerLoop(int index) {
         {
             std::lock_guard<std::mutex> lock(mutex_);
             if (err && !error_) error_ = err;
-            if (--pending_ == 0) done_.notify_one();
+            if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) done_.notify_one();
         }
     }
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -10,6 +11,9 @@
 // A fixed set of worker threads that run one job per thread index and wait
 // for all of them (fork/join). Used by the parallel (flooding) BP schedule:
 // the work split is fixed per call, so results do not depend on timing.
+// Hand-over and completion are first awaited by a short spin (BP sweeps on
+// small graphs take well under a millisecond, a condition-variable wake-up
+// tens of microseconds), then by blocking.
 class ThreadPool {
 public:
     explicit ThreadPool(int threads);
@@ -31,8 +35,8 @@ private:
     std::mutex mutex_;
     std::condition_variable wake_, done_;
     const std::function<void(int)>* job_ = nullptr;
-    unsigned long generation_ = 0;
-    int pending_ = 0;
-    bool stop_ = false;
+    std::atomic<unsigned long> generation_{0};
+    std::atomic<int> pending_{0};
+    std::atomic<bool> stop_{false};
     std::exception_ptr error_;
 };
