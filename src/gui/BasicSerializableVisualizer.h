@@ -1,0 +1,56 @@
+#pragma once
+
+#include "framework/FWSerializableObserver.h"
+
+#include <QWidget>
+
+class ChangeCoalescer;
+class EditorContext;
+class FWSerializable;
+class QVBoxLayout;
+
+// The base of every visualizer (Listing 2.3): a widget that watches one
+// object. Subclasses reimplement serializableChanged() as in the listing;
+// it is called through a ChangeCoalescer, so at most about 30 times a
+// second however often the object changes. Right-click exports the view as
+// an SVG figure (QSvgGenerator).
+class BasicSerializableVisualizer : public QWidget, public FWSerializableObserver {
+    Q_OBJECT
+public:
+    BasicSerializableVisualizer(FWSerializable* serializable, QWidget* parentWidget);
+    ~BasicSerializableVisualizer() override;
+
+    FWSerializable* getConnectedSerializable() const { return serializable_; }
+    QVBoxLayout* getLayout() const { return layout_; }
+
+    EditorContext* context() const { return context_; }
+    virtual void setContext(EditorContext* context) { context_ = context; }
+    // The registry key of this visualizer ("contents", "beliefs", ...).
+    QString kind() const { return kind_; }
+    void setKind(const QString& kind) { kind_ = kind; }
+
+    // Also watch `other` (e.g. a belief view watches its graph).
+    void watch(FWSerializable* other);
+    // How many coalesced deliveries reached serializableChanged (tests).
+    int deliveries() const { return deliveries_; }
+
+    bool exportSvg(const QString& path);
+
+    void serializableChanged(FWSerializable* serializable) override { (void)serializable; }
+    void serializableDestroyed(FWSerializable* serializable) override;
+
+signals:
+    // The watched object is gone; the dock holding this view closes.
+    void connectedSerializableDestroyed();
+
+protected:
+    void contextMenuEvent(QContextMenuEvent* event) override;
+
+private:
+    FWSerializable* serializable_;
+    EditorContext* context_ = nullptr;
+    QVBoxLayout* layout_;
+    ChangeCoalescer* coalescer_;
+    QString kind_;
+    int deliveries_ = 0;
+};

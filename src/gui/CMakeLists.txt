@@ -1,0 +1,25 @@
+# The fgcontrol editor: QtWidgets views over the headless model layers.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Svg Charts Concurrent)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+
+set(CMAKE_AUTORCC ON)
+
+# Every view class registers itself with ViewRegistry at load time, so the
+# views form a shared library (a static one would drop unreferenced views).
+file(GLOB FGC_GUI_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/canvas/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/visualizers/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dialogs/*.cpp
+)
+list(REMOVE_ITEM FGC_GUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+
+add_library(fgc_gui SHARED ${FGC_GUI_SOURCES} ${CMAKE_SOURCE_DIR}/resources/fgcontrol.qrc)
+target_link_libraries(fgc_gui
+  PUBLIC fgc_framework fgc_factorgraph fgc_examplemodule Qt5::Widgets Qt5::Svg Qt5::Charts Qt5::Concurrent
+  PRIVATE PkgConfig::MUPARSER)
+
+add_executable(fgcontrol main.cpp)
+target_link_libraries(fgcontrol PRIVATE fgc_gui)

@@ -1,0 +1,91 @@
+#include "gui/EditorContext.h"
+
+#include "factorgraph/FactorGraph.h"
+#include "framework/FWError.h"
+#include "gui/InferenceResults.h"
+
+#include <QUndoStack>
+
+EditorContext::EditorContext(QObject* parent)
+    : QObject(parent), root_(std::make_unique<FWRoot>()), undoStack_(new QUndoStack(this)),
+      results_(new InferenceResults(this)) {
+    connect(undoStack_, &QUndoStack::indexChanged, this, [this] { emit modelEdited(); });
+}
+
+EditorContext::~EditorContext() {
+    // Commands refer to objects by id only, but clear them before the tree
+    // goes so that none outlives what it describes.
+    undoStack_->clear();
+}
+
+void EditorContext::replaceRoot(std::unique_ptr<FWRoot> root) {
+    undoStack_->clear();
+    results_->clearAll();
+    selectedId_ = 0;
+    canvasGraphId_ = 0;
+    busy_.clear();
+    // Views drop their pointers into the old tree on setupReplaced, so the
+    // old tree is deleted only afterwards.
+    std::unique_ptr<FWRoot> old = std::move(root_);
+    root_ = root ? std::move(root) : std::make_unique<FWRoot>();
+    for (FWSerializable* child : root_->children())
+        if (auto* graph = dynamic_cast<FactorGraph*>(child)) {
+            canvasGraphId_ = graph->id();
+            break;
+        }
+    emit selectionChanged(nullptr);
+    emit setupReplaced();
+    old.reset();
+}
+
+FWSerializable* EditorContext::findById(qint64 id) const { return id > 0 ? root_->findById(id) : nullptr; }
+
+bool EditorContext::push(QUndoCommand* command) {
+    try {
+        undoStack_->push(command);
+        return true;
+    } catch (const FWError& e) {
+        delete command;
+        emit statusMessage(QString::fromStdString(e.what()));
+        emit modelEdited();
+        return false;
+    }
+}
+
+FWSerializable* EditorContext::selected() const { return findById(selectedId_); }
+
+void EditorContext::select(FWSerializable* object) {
+    const qint64 id = object ? object->id() : 0;
+    if (id == selectedId_) return;
+    selectedId_ = id;
+    emit selectionChanged(object);
+}
+
+void EditorContext::setBusy(qint64 id, bool busy) {
+    if (busy)
+        busy_.insert(id);
+    else
+        busy_.remove(id);
+    emit busyChanged();
+}
+
+bool EditorContext::isBusy(const FWSerializable* object) const {
+    for (const FWSerializable* o = object; o; o = o->parent())
+        if (busy_.contains(o->id())) return true;
+    return false;
+}
+
+bool EditorContext::refuseIfBusy(const FWSerializable* object, const QString& what) {
+    if (!isBusy(object)) return false;
+    emit statusMessage(QStringLiteral("Cannot %1 now: '%2' is in use by a running job").arg(what, object->name()));
+    return true;
+}
+
+FactorGraph* EditorContext::canvasGraph() const { return dynamic_cast<FactorGraph*>(findById(canvasGraphId_)); }
+
+void EditorContext::setCanvasGraph(FactorGraph* graph) {
+    const qint64 id = graph ? graph->id() : 0;
+    if (id == canvasGraphId_) return;
+    canvasGraphId_ = id;
+    emit canvasGraphChanged(graph);
+}

@@ -1,0 +1,83 @@
+#pragma once
+
+#include "framework/FWRoot.h"
+
+#include <QObject>
+#include <QSet>
+#include <QString>
+
+#include <memory>
+
+class FactorGraph;
+class InferenceResults;
+class QUndoCommand;
+class QUndoStack;
+
+// What every part of the editor shares: the current setup, its undo stack,
+// the latest inference results, the selection and the set of objects a
+// worker thread is using. Views talk to each other through its signals, so
+// that no view needs to know another.
+class EditorContext : public QObject {
+    Q_OBJECT
+public:
+    explicit EditorContext(QObject* parent = nullptr);
+    ~EditorContext() override;
+
+    FWRoot* root() const { return root_.get(); }
+    // Installs a new setup; the undo history and results of the old one go.
+    void replaceRoot(std::unique_ptr<FWRoot> root);
+    FWSerializable* findById(qint64 id) const;
+
+    QUndoStack* undoStack() const { return undoStack_; }
+    InferenceResults* results() const { return results_; }
+
+    // Runs the command (QUndoStack::push calls redo) and keeps it for undo.
+    // A command whose redo throws FWError is dropped; the message goes to
+    // the status bar and false is returned.
+    bool push(QUndoCommand* command);
+
+    FWSerializable* selected() const;
+    void select(FWSerializable* object);
+
+    /// @name Objects in use by a worker thread
+    /// @{
+    void setBusy(qint64 id, bool busy);
+    // True when `object` or one of its ancestors is in use.
+    bool isBusy(const FWSerializable* object) const;
+    // Emits a status message and returns true when `object` may not change now.
+    bool refuseIfBusy(const FWSerializable* object, const QString& what);
+    /// @}
+
+    // The graph the canvas edits (nullptr when the setup has none).
+    FactorGraph* canvasGraph() const;
+    void setCanvasGraph(FactorGraph* graph);
+
+    void showStatus(const QString& message) { emit statusMessage(message); }
+
+    /// @name Requests other parts of the window carry out
+    /// @{
+    void requestDialog(FWSerializable* object) { emit dialogRequested(object); }
+    void requestVisualizer(FWSerializable* object, const QString& kind) { emit visualizerRequested(object, kind); }
+    void requestChildren(FWSerializable* object) { emit childrenRequested(object); }
+    /// @}
+
+signals:
+    void setupReplaced();
+    // After every push, undo and redo: views bring themselves up to date.
+    void modelEdited();
+    void selectionChanged(FWSerializable* object);
+    void canvasGraphChanged(FactorGraph* graph);
+    void statusMessage(const QString& message);
+    void busyChanged();
+    void dialogRequested(FWSerializable* object);
+    void visualizerRequested(FWSerializable* object, const QString& kind);
+    void childrenRequested(FWSerializable* object);
+
+private:
+    std::unique_ptr<FWRoot> root_;
+    QUndoStack* undoStack_;
+    InferenceResults* results_;
+    qint64 selectedId_ = 0;
+    qint64 canvasGraphId_ = 0;
+    QSet<qint64> busy_;
+};

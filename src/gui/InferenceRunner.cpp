@@ -1,0 +1,143 @@
+#include "gui/InferenceRunner.h"
+
+#include "factorgraph/FactorGraph.h"
+#include "factorgraph/FactorNode.h"
+#include "factorgraph/VariableNode.h"
+#include "factorgraph/engine/BeliefPropagation.h"
+#include "factorgraph/engine/CompiledGraph.h"
+#include "factorgraph/engine/ExactInference.h"
+#include "framework/FWError.h"
+#include "gui/EditorContext.h"
+
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace {
+// Everything the worker needs, copied on the GUI thread: the worker never
+// touches a model object.
+struct InferenceJob {
+    DiscreteModel model;
+    Evidence evidence;
+    BPOptions options;
+    bool exact = false;
+    QString method;
+    std::vector<qint64> variableIds;  // model variable index -> id
+    std::vector<qint64> factorIds;    // model factor index -> id
+};
+
+InferenceResults::GraphResult solve(const InferenceJob& job) {
+    InferenceResults::GraphResult out;
+    out.method = job.method;
+    if (job.exact) {
+        const ExactResult exact = ExactInference::run(job.model, job.evidence);
+        for (std::size_t v = 0; v < exact.marginals.size(); ++v) out.marginals[job.variableIds[v]] = exact.marginals[v];
+        out.converged = true;
+        out.logZ = exact.logZ;
+        return out;
+    }
+    const CompiledGraph graph(job.model);
+    BPOptions options = job.options;
+    options.returnFactorBeliefs = false;
+    BeliefPropagation bp(graph, options);
+    const BPResult result = bp.run(job.evidence);
+    for (std::size_t v = 0; v < result.marginals.size(); ++v) out.marginals[job.variableIds[v]] = result.marginals[v];
+    for (std::size_t f = 0; f < job.model.factors.size(); ++f) {
+        const DiscreteFactor& factor = job.model.factors[f];
+        for (std::size_t axis = 0; axis < factor.variables.size(); ++axis) {
+            const int edge = bp.edgeOf(static_cast<int>(f), static_cast<int>(axis));
+            const std::pair<qint64, qint64> key(job.factorIds[f],
+                                                job.variableIds[static_cast<std::size_t>(factor.variables[axis])]);
+            const MessageView f2v = bp.factorToVariable(edge);
+            const MessageView v2f = bp.variableToFactor(edge);
+            out.factorToVariable[key] = std::vector<double>(f2v.begin(), f2v.end());
+            out.variableToFactor[key] = std::vector<double>(v2f.begin(), v2f.end());
+        }
+    }
+    out.converged = result.converged;
+    out.iterations = result.iterations;
+    out.logZ = result.logZ;
+    return out;
+}
+}  // namespace
+
+InferenceRunner::InferenceRunner(EditorContext* context, QObject* parent) : QObject(parent), context_(context) {
+    connect(&watcher_, &QFutureWatcherBase::finished, this, &InferenceRunner::deliver);
+}
+
+InferenceRunner::~InferenceRunner() { watcher_.waitForFinished(); }
+
+bool InferenceRunner::start(FactorGraph* graph) {
+    if (!graph) return false;
+    if (isRunning()) {
+        context_->showStatus(QStringLiteral("Inference is already running"));
+        return false;
+    }
+    InferenceJob job;
+    try {
+        job.model = graph->toDiscreteModel();
+        job.evidence = graph->collectEvidence();
+        job.options = graph->bpOptions();
+    } catch (const FWError& e) {
+        emit finished(false, QString::fromStdString(e.what()));
+        return false;
+    }
+    job.exact = graph->method() == FactorGraph::Method::Exact;
+    job.method = job.exact ? QStringLiteral("exact")
+                           : (graph->method() == FactorGraph::Method::MaxProduct ? QStringLiteral("max-product")
+                                                                                  : QStringLiteral("belief propagation"));
+    for (VariableNode* v : graph->variables()) job.variableIds.push_back(v->id());
+    for (FactorNode* f : graph->factors()) job.factorIds.push_back(f->id());
+
+    graphId_ = graph->id();
+    cancelled_ = false;
+    context_->setBusy(graphId_, true);
+    watcher_.setFuture(QtConcurrent::run([job]() {
+        Outcome outcome;
+        try {
+            outcome.result = solve(job);
+        } catch (const FWError& e) {
+            outcome.error = QString::fromStdString(e.what());
+        } catch (const std::exception& e) {
+            outcome.error = QString::fromLocal8Bit(e.what());
+        }
+        return outcome;
+    }));
+    emit started(graph->name());
+    return true;
+}
+
+void InferenceRunner::cancel() {
+    if (!isRunning()) return;
+    cancelled_ = true;
+    // Free the graph for editing at once; the result is dropped on arrival.
+    context_->setBusy(graphId_, false);
+    emit finished(false, QStringLiteral("Inference cancelled"));
+}
+
+void InferenceRunner::waitForFinished() {
+    if (!isRunning()) return;
+    watcher_.waitForFinished();
+    deliver();
+}
+
+void InferenceRunner::deliver() {
+    if (!isRunning()) return;
+    const qint64 id = graphId_;
+    graphId_ = 0;
+    if (cancelled_) return;
+    context_->setBusy(id, false);
+    const Outcome outcome = watcher_.result();
+    if (!outcome.error.isEmpty()) {
+        emit finished(false, outcome.error);
+        return;
+    }
+    auto* graph = dynamic_cast<FactorGraph*>(context_->findById(id));
+    if (!graph) return;
+    const QString summary = QStringLiteral("Inference on '%1' (%2): %3, %4 iterations, log Z = %5")
+                                .arg(graph->name(), outcome.result.method,
+                                     outcome.result.converged ? QStringLiteral("converged")
+                                                              : QStringLiteral("not converged"))
+                                .arg(outcome.result.iterations)
+                                .arg(outcome.result.logZ, 0, 'g', 6);
+    context_->results()->store(id, outcome.result);
+    emit finished(true, summary);
+}

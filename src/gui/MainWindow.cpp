@@ -1,0 +1,544 @@
+#include "gui/MainWindow.h"
+
+#include "factorgraph/FactorGraph.h"
+#include "framework/FWError.h"
+#include "framework/FWSetupFile.h"
+#include "gui/BasicSerializableVisualizer.h"
+#include "gui/ConfigurationScene.h"
+#include "gui/EditorContext.h"
+#include "gui/InferenceResults.h"
+#include "gui/InferenceRunner.h"
+#include "gui/PropertiesWindow.h"
+#include "gui/SerializableDialog.h"
+#include "gui/ViewRegistry.h"
+#include "gui/ZoomableView.h"
+#include "gui/canvas/FactorGraphScene.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace {
+const char layoutGeometry[] = "window/geometry";
+const char layoutState[] = "window/state";
+const char layoutVisualizers[] = "window/visualizers";
+const char layoutConfiguration[] = "configuration/positions";
+const char layoutCanvasGraph[] = "canvas/graph";
+const char layoutMessages[] = "canvas/messageDisplays";
+const char layoutZoom[] = "canvas/zoom";
+constexpr int maxRecentFiles = 8;
+
+QIcon icon(const char* name) { return QIcon(QStringLiteral(":/icons/%1.svg").arg(QLatin1String(name))); }
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), context_(new EditorContext(this)), runner_(new InferenceRunner(context_, this)) {
+    canvas_ = new FactorGraphScene(context_, this);
+    canvasView_ = new ZoomableView(canvas_, this);
+    setCentralWidget(canvasView_);
+    createDocks();
+    createActions();
+
+    jobLabel_ = new QLabel(this);
+    jobProgress_ = new QProgressBar(this);
+    jobProgress_->setRange(0, 0);  // the engine reports no progress: a busy indicator
+    jobProgress_->setMaximumWidth(160);
+    jobCancel_ = new QPushButton(tr("Cancel"), this);
+    statusBar()->addPermanentWidget(jobLabel_);
+    statusBar()->addPermanentWidget(jobProgress_);
+    statusBar()->addPermanentWidget(jobCancel_);
+    setJobRunning(false, QString());
+    connect(jobCancel_, &QPushButton::clicked, this, [this] {
+        if (runner_->isRunning()) runner_->cancel();
+        if (loader_.isRunning()) {
+            loadCancelled_ = true;
+            setJobRunning(false, QString());
+            setStatus(tr("Loading cancelled; the current setup stays"));
+        }
+    });
+
+    connect(context_, &EditorContext::statusMessage, this, &MainWindow::setStatus);
+    connect(context_, &EditorContext::dialogRequested, this, &MainWindow::openDialog);
+    connect(context_, &EditorContext::visualizerRequested, this,
+            [this](FWSerializable* o, const QString& kind) { openVisualizer(o, kind); });
+    connect(context_, &EditorContext::childrenRequested, this, &MainWindow::showChildren);
+    connect(context_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(runner_, &InferenceRunner::started, this,
+            [this](const QString& name) { setJobRunning(true, tr("Inference on '%1'...").arg(name)); });
+    connect(runner_, &InferenceRunner::finished, this, [this](bool ok, const QString& message) {
+        setJobRunning(false, QString());
+        setStatus(message);
+        if (!ok && !message.contains(QLatin1String("cancelled"))) lastError_ = message;
+    });
+    connect(&loader_, &QFutureWatcherBase::finished, this, [this] {
+        const LoadOutcome outcome = loader_.result();
+        std::unique_ptr<FWRoot> root(outcome.root);
+        if (loadCancelled_) return;
+        setJobRunning(false, QString());
+        if (!root) {
+            showError(tr("Cannot open %1").arg(QFileInfo(loadingPath_).fileName()), outcome.error);
+            emit openFinished(false);
+            return;
+        }
+        installLoadedRoot(std::move(root), loadingPath_);
+        emit openFinished(true);
+    });
+
+    resize(defaultWidth, defaultHeight);
+    newSetup();
+}
+
+MainWindow::~MainWindow() {
+    if (loader_.isRunning()) {
+        loader_.waitForFinished();
+        delete loader_.result().root;
+    }
+    runner_->waitForFinished();
+    // Views observe model objects: close them while the tree still exists.
+    for (const QPointer<QDockWidget>& d : visualizerDocks_) delete d.data();
+    for (const QPointer<QDockWidget>& d : childInspectors_) delete d.data();
+}
+
+void MainWindow::createDocks() {
+    configuration_ = new ConfigurationScene(context_, 0, this);
+    configurationView_ = new ZoomableView(configuration_, this);
+    configurationDock_ = new QDockWidget(tr("Configuration"), this);
+    configurationDock_->setObjectName(QStringLiteral("configuration"));
+    configurationDock_->setWidget(configurationView_);
+    addDockWidget(Qt::LeftDockWidgetArea, configurationDock_);
+
+    properties_ = new PropertiesWindow(context_, true, this);
+    propertiesDock_ = new QDockWidget(tr("Properties"), this);
+    propertiesDock_->setObjectName(QStringLiteral("properties"));
+    propertiesDock_->setWidget(properties_);
+    addDockWidget(Qt::LeftDockWidgetArea, propertiesDock_);
+    resizeDocks({configurationDock_}, {380}, Qt::Horizontal);
+}
+
+void MainWindow::createActions() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QToolBar* tools = addToolBar(tr("Main"));
+    tools->setObjectName(QStringLiteral("mainToolBar"));
+    tools->setIconSize(QSize(22, 22));
+
+    QAction* newAction = file->addAction(icon("new"), tr("&New"), this, [this] {
+        if (maybeSave()) newSetup();
+    });
+    newAction->setShortcut(QKeySequence::New);
+    QAction* openAction = file->addAction(icon("open"), tr("&Open..."), this, &MainWindow::open);
+    openAction->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu(tr("Open &recent"));
+    QAction* saveAction = file->addAction(icon("save"), tr("&Save"), this, &MainWindow::save);
+    saveAction->setShortcut(QKeySequence::Save);
+    QAction* saveAsAction = file->addAction(icon("save-as"), tr("Save &as..."), this, &MainWindow::saveAs);
+    saveAsAction->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+    tools->addAction(newAction);
+    tools->addAction(openAction);
+    tools->addAction(saveAction);
+    tools->addAction(saveAsAction);
+    tools->addSeparator();
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QUndoStack* stack = context_->undoStack();
+    // Own actions rather than QUndoStack::createUndoAction: undo must be
+    // refused while a worker uses the graph.
+    undoAction_ = edit->addAction(icon("undo"), tr("&Undo"), this, [this, stack] {
+        if (context_->canvasGraph() && context_->refuseIfBusy(context_->canvasGraph(), tr("undo"))) return;
+        stack->undo();
+    });
+    undoAction_->setShortcut(QKeySequence::Undo);
+    redoAction_ = edit->addAction(icon("redo"), tr("&Redo"), this, [this, stack] {
+        if (context_->canvasGraph() && context_->refuseIfBusy(context_->canvasGraph(), tr("redo"))) return;
+        stack->redo();
+    });
+    redoAction_->setShortcut(QKeySequence::Redo);
+    auto updateUndo = [this, stack] {
+        undoAction_->setEnabled(stack->canUndo());
+        redoAction_->setEnabled(stack->canRedo());
+        undoAction_->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
+        redoAction_->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
+    };
+    connect(stack, &QUndoStack::indexChanged, this, updateUndo);
+    connect(stack, &QUndoStack::cleanChanged, this, updateUndo);
+    updateUndo();
+    QAction* deleteAction = edit->addAction(icon("delete"), tr("&Delete"), this, [this] {
+        if (configurationView_->hasFocus())
+            configuration_->deleteSelection();
+        else
+            canvas_->deleteSelection();
+    });
+    deleteAction->setShortcut(QKeySequence::Delete);
+    deleteAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    canvasView_->addAction(deleteAction);
+    configurationView_->addAction(deleteAction);
+
+    QMenu* view = menuBar()->addMenu(tr("&Canvas"));
+    modes_ = new QActionGroup(this);
+    const struct {
+        const char* iconName;
+        const char* text;
+        FactorGraphScene::Mode mode;
+        const char* key;
+    } modes[] = {{"hand", "Select and move", FactorGraphScene::Mode::Select, "S"},
+                 {"add-factor", "Add factor nodes", FactorGraphScene::Mode::AddFactor, "F"},
+                 {"add-variable", "Add variable nodes", FactorGraphScene::Mode::AddVariable, "V"},
+                 {"connect", "Connect nodes", FactorGraphScene::Mode::Connect, "C"}};
+    for (const auto& m : modes) {
+        QAction* a = view->addAction(icon(m.iconName), tr(m.text));
+        a->setCheckable(true);
+        a->setShortcut(QKeySequence(QLatin1String(m.key)));
+        a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+        canvasView_->addAction(a);
+        a->setData(static_cast<int>(m.mode));
+        a->setChecked(m.mode == FactorGraphScene::Mode::Select);
+        modes_->addAction(a);
+        tools->addAction(a);
+        const FactorGraphScene::Mode mode = m.mode;
+        connect(a, &QAction::triggered, this, [this, mode] { canvas_->setMode(mode); });
+    }
+    connect(canvas_, &FactorGraphScene::modeChanged, this, [this](FactorGraphScene::Mode mode) {
+        for (QAction* a : modes_->actions()) a->setChecked(a->data().toInt() == static_cast<int>(mode));
+    });
+    tools->addSeparator();
+    view->addSeparator();
+    QAction* zoomIn = view->addAction(icon("zoom-in"), tr("Zoom in"), this, [this] { canvasView_->zoomBy(1.25); });
+    zoomIn->setShortcut(QKeySequence::ZoomIn);
+    QAction* zoomOut = view->addAction(icon("zoom-out"), tr("Zoom out"), this, [this] { canvasView_->zoomBy(0.8); });
+    zoomOut->setShortcut(QKeySequence::ZoomOut);
+    QAction* zoomFit = view->addAction(icon("zoom-fit"), tr("Zoom to fit"), this, [this] { canvasView_->zoomToFit(); });
+    zoomFit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    tools->addAction(zoomIn);
+    tools->addAction(zoomOut);
+    tools->addAction(zoomFit);
+    QAction* beliefs = view->addAction(tr("Show beliefs on variables"));
+    beliefs->setCheckable(true);
+    beliefs->setChecked(true);
+    connect(beliefs, &QAction::toggled, canvas_, &FactorGraphScene::setShowBeliefs);
+    tools->addSeparator();
+
+    QMenu* inference = menuBar()->addMenu(tr("&Inference"));
+    QAction* run = inference->addAction(icon("run-inference"), tr("&Run inference"), this, &MainWindow::runInference);
+    run->setShortcut(QKeySequence(Qt::Key_F5));
+    tools->addAction(run);
+    tools->addAction(undoAction_);
+    tools->addAction(redoAction_);
+
+    QMenu* windows = menuBar()->addMenu(tr("&Window"));
+    windows->addAction(configurationDock_->toggleViewAction());
+    windows->addAction(propertiesDock_->toggleViewAction());
+    windows->addAction(icon("visualizer"), tr("Create visualizer for the selection"), this, [this] {
+        if (context_->selected()) openVisualizer(context_->selected());
+    });
+    updateRecentMenu();
+}
+
+void MainWindow::setStatus(const QString& message) { statusBar()->showMessage(message, 15000); }
+
+void MainWindow::showError(const QString& title, const QString& message) {
+    lastError_ = message;
+    setStatus(title + QStringLiteral(": ") + message);
+    if (interactive_) QMessageBox::critical(this, title, message);
+}
+
+void MainWindow::setJobRunning(bool running, const QString& what) {
+    jobLabel_->setText(what);
+    jobLabel_->setVisible(running);
+    jobProgress_->setVisible(running);
+    jobCancel_->setVisible(running);
+}
+
+void MainWindow::updateTitle() {
+    const QString name = path_.isEmpty() ? tr("untitled") : QFileInfo(path_).completeBaseName();
+    setWindowModified(!context_->undoStack()->isClean());
+    setWindowTitle(QStringLiteral("%1[*] \u2014 FGControl").arg(name));
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    for (const QString& f : files) recentMenu_->addAction(f, this, [this, f] {
+            if (maybeSave()) openFile(f);
+        });
+    recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QSettings settings;
+    QStringList files = settings.value(QStringLiteral("recentFiles")).toStringList();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    files.removeAll(absolute);
+    files.prepend(absolute);
+    while (files.size() > maxRecentFiles) files.removeLast();
+    settings.setValue(QStringLiteral("recentFiles"), files);
+    updateRecentMenu();
+}
+
+bool MainWindow::maybeSave() {
+    if (context_->undoStack()->isClean() || !interactive_) return true;
+    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
+                                             tr("The setup has unsaved changes. Save them first?"),
+                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel) return false;
+    if (answer == QMessageBox::Save) {
+        save();
+        return context_->undoStack()->isClean();
+    }
+    return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (maybeSave())
+        event->accept();
+    else
+        event->ignore();
+}
+
+void MainWindow::newSetup() {
+    for (const QPointer<QDockWidget>& d : visualizerDocks_) delete d.data();
+    visualizerDocks_.clear();
+    auto root = std::make_unique<FWRoot>();
+    // A new user starts with an empty graph to draw in.
+    new FactorGraph(QStringLiteral("graph"), root.get());
+    path_.clear();
+    context_->replaceRoot(std::move(root));
+    context_->undoStack()->setClean();
+    updateTitle();
+}
+
+void MainWindow::open() {
+    if (!maybeSave()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open setup or data"), QFileInfo(path_).path(),
+                                                      tr("Setups and data (*.xml *.data);;Setups (*.xml);;Data (*.data)"));
+    if (!path.isEmpty()) openFile(path);
+}
+
+void MainWindow::openFile(const QString& path) {
+    if (path.endsWith(QLatin1String(".data"), Qt::CaseInsensitive)) {
+        // Non-structural data into the current setup (§2.3.1): all or nothing.
+        if (context_->canvasGraph() && context_->refuseIfBusy(context_->canvasGraph(), tr("load data"))) {
+            emit openFinished(false);
+            return;
+        }
+        try {
+            QStringList skipped;
+            FWSetupFile::loadData(*context_->root(), path, &skipped);
+            context_->root()->forEachDescendant([](FWSerializable* o) { o->contentsChanged(); });
+            // Data loaded from disk is not an undoable edit; the old undo
+            // steps would restore tables over it, so they go.
+            context_->undoStack()->clear();
+            context_->results()->clearAll();
+            setStatus(skipped.isEmpty() ? tr("Loaded data from %1").arg(path)
+                                        : tr("Loaded data from %1 (%2 blocks for unknown objects skipped)")
+                                              .arg(path)
+                                              .arg(skipped.size()));
+            emit openFinished(true);
+        } catch (const FWError& e) {
+            showError(tr("Cannot load %1").arg(QFileInfo(path).fileName()), QString::fromStdString(e.what()));
+            emit openFinished(false);
+        }
+        return;
+    }
+    if (loader_.isRunning()) {
+        setStatus(tr("A file is being loaded already"));
+        return;
+    }
+    loadingPath_ = path;
+    loadCancelled_ = false;
+    const QString dataPath = FWSetupFile::dataPathFor(path);
+    const QString data = QFileInfo::exists(dataPath) ? dataPath : QString();
+    setJobRunning(true, tr("Loading %1...").arg(QFileInfo(path).fileName()));
+    // FWSetupFile::load builds a new tree aside; the current setup is not
+    // touched until it succeeded.
+    loader_.setFuture(QtConcurrent::run([path, data]() {
+        LoadOutcome outcome;
+        try {
+            outcome.root = FWSetupFile::load(path, data).release();
+        } catch (const FWError& e) {
+            outcome.error = QString::fromStdString(e.what());
+        } catch (const std::exception& e) {
+            outcome.error = QString::fromLocal8Bit(e.what());
+        }
+        return outcome;
+    }));
+}
+
+bool MainWindow::openFileAndWait(const QString& path) {
+    bool result = false;
+    QMetaObject::Connection c = connect(this, &MainWindow::openFinished, this, [&result](bool ok) { result = ok; });
+    lastError_.clear();
+    openFile(path);
+    if (loader_.isRunning() || loader_.isStarted()) {
+        loader_.waitForFinished();
+        QApplication::processEvents();  // delivers QFutureWatcher::finished
+        QApplication::sendPostedEvents();
+        QApplication::processEvents();
+    }
+    disconnect(c);
+    return result;
+}
+
+void MainWindow::installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path) {
+    for (const QPointer<QDockWidget>& d : visualizerDocks_) delete d.data();
+    visualizerDocks_.clear();
+    for (const QPointer<QDockWidget>& d : childInspectors_) delete d.data();
+    childInspectors_.clear();
+    path_ = path;
+    context_->replaceRoot(std::move(root));
+    context_->undoStack()->setClean();
+    restoreLayout();
+    addRecentFile(path);
+    updateTitle();
+    setStatus(tr("Opened %1 and %2").arg(path, FWSetupFile::dataPathFor(path)));
+}
+
+void MainWindow::storeLayout() {
+    QMap<QString, QString>& layout = context_->root()->guiLayout();
+    layout[QLatin1String(layoutGeometry)] = QString::fromLatin1(saveGeometry().toBase64());
+    layout[QLatin1String(layoutState)] = QString::fromLatin1(saveState().toBase64());
+    QStringList open;
+    for (BasicSerializableVisualizer* v : visualizers())
+        if (v->getConnectedSerializable())
+            open << QStringLiteral("%1:%2").arg(v->getConnectedSerializable()->id()).arg(v->kind());
+    layout[QLatin1String(layoutVisualizers)] = open.join(QLatin1Char(';'));
+    layout[QLatin1String(layoutConfiguration)] = configuration_->positionsLayout();
+    layout[QLatin1String(layoutMessages)] = canvas_->messageDisplayLayout();
+    layout[QLatin1String(layoutZoom)] = QString::number(canvasView_->zoom());
+    layout[QLatin1String(layoutCanvasGraph)] =
+        context_->canvasGraph() ? QString::number(context_->canvasGraph()->id()) : QString();
+}
+
+void MainWindow::restoreLayout() {
+    const QMap<QString, QString> layout = context_->root()->guiLayout();
+    if (auto* g = dynamic_cast<FactorGraph*>(context_->findById(layout.value(QLatin1String(layoutCanvasGraph)).toLongLong())))
+        context_->setCanvasGraph(g);
+    canvas_->sync();
+    for (const QString& entry : layout.value(QLatin1String(layoutVisualizers)).split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
+        const QStringList parts = entry.split(QLatin1Char(':'));
+        if (parts.size() != 2) continue;
+        if (FWSerializable* o = context_->findById(parts[0].toLongLong())) openVisualizer(o, parts[1]);
+    }
+    if (layout.contains(QLatin1String(layoutGeometry)))
+        restoreGeometry(QByteArray::fromBase64(layout.value(QLatin1String(layoutGeometry)).toLatin1()));
+    if (layout.contains(QLatin1String(layoutState)))
+        restoreState(QByteArray::fromBase64(layout.value(QLatin1String(layoutState)).toLatin1()));
+    configuration_->restorePositions(layout.value(QLatin1String(layoutConfiguration)));
+    canvas_->restoreMessageDisplays(layout.value(QLatin1String(layoutMessages)));
+    const double zoom = layout.value(QLatin1String(layoutZoom)).toDouble();
+    if (zoom > 0)
+        canvasView_->zoomBy(zoom / canvasView_->zoom());
+    else
+        canvasView_->zoomToFit();
+}
+
+bool MainWindow::saveTo(const QString& xmlPath) {
+    const QString dataPath = FWSetupFile::dataPathFor(xmlPath);
+    storeLayout();
+    try {
+        FWSetupFile::save(*context_->root(), xmlPath, dataPath);
+    } catch (const FWError& e) {
+        showError(tr("Cannot save"), QString::fromStdString(e.what()));
+        return false;
+    }
+    path_ = xmlPath;
+    context_->undoStack()->setClean();
+    addRecentFile(xmlPath);
+    updateTitle();
+    setStatus(tr("Saved %1 and %2").arg(xmlPath, dataPath));
+    return true;
+}
+
+void MainWindow::save() {
+    if (path_.isEmpty())
+        saveAs();
+    else
+        saveTo(path_);
+}
+
+void MainWindow::saveAs() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save setup (writes NAME.xml and NAME.data)"), path_,
+                                                tr("Setups (*.xml)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(QLatin1String(".xml"), Qt::CaseInsensitive)) path += QLatin1String(".xml");
+    saveTo(path);
+}
+
+QList<BasicSerializableVisualizer*> MainWindow::visualizers() const {
+    QList<BasicSerializableVisualizer*> found;
+    for (const QPointer<QDockWidget>& d : visualizerDocks_)
+        if (d)
+            if (auto* v = qobject_cast<BasicSerializableVisualizer*>(d->widget())) found << v;
+    return found;
+}
+
+QDockWidget* MainWindow::openVisualizer(FWSerializable* object, const QString& kind) {
+    if (!object) return nullptr;
+    BasicSerializableVisualizer* visualizer = ViewRegistry::instance().createVisualizer(object, kind, context_, nullptr);
+    if (!visualizer) return nullptr;
+    QString label = visualizer->kind();
+    for (const auto& k : ViewRegistry::instance().visualizersFor(object->getType()))
+        if (k.kind == visualizer->kind()) label = k.label;
+    auto* dock = new QDockWidget(QStringLiteral("%1 \u2014 %2").arg(object->name(), label), this);
+    // A stable name per (object, kind), so that restoreState places it.
+    dock->setObjectName(QStringLiteral("visualizer-%1-%2").arg(object->id()).arg(visualizer->kind()));
+    dock->setAttribute(Qt::WA_DeleteOnClose);
+    dock->setWidget(visualizer);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    connect(visualizer, &BasicSerializableVisualizer::connectedSerializableDestroyed, dock, &QObject::deleteLater);
+    visualizerDocks_ << dock;
+    return dock;
+}
+
+void MainWindow::openDialog(FWSerializable* object) {
+    SerializableDialog* dialog = ViewRegistry::instance().createDialog(object, context_, this);
+    if (!dialog) return;
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setUpControls();
+    dialog->show();
+}
+
+QDockWidget* MainWindow::showChildren(FWSerializable* object) {
+    if (!object) return nullptr;
+    auto* scene = new ConfigurationScene(context_, object->id());
+    auto* view = new ZoomableView(scene);
+    scene->setParent(view);
+    auto* dock = new QDockWidget(tr("Children of %1").arg(object->name()), this);
+    dock->setObjectName(QStringLiteral("children-%1").arg(object->id()));
+    dock->setAttribute(Qt::WA_DeleteOnClose);
+    dock->setWidget(view);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    dock->setFloating(true);
+    dock->resize(520, 380);
+    childInspectors_ << dock;
+    return dock;
+}
+
+void MainWindow::runInference() {
+    FactorGraph* graph = dynamic_cast<FactorGraph*>(context_->selected());
+    if (!graph) graph = context_->canvasGraph();
+    if (!graph) {
+        setStatus(tr("No factor graph to run inference on"));
+        return;
+    }
+    runner_->start(graph);
+}
+
+bool MainWindow::screenshot(const QString& path) {
+    QApplication::processEvents();
+    return grab().save(path, "PNG");
+}

@@ -1,0 +1,128 @@
+#pragma once
+
+#include <QFutureWatcher>
+#include <QMainWindow>
+#include <QPointer>
+
+#include <memory>
+
+class BasicSerializableVisualizer;
+class ConfigurationScene;
+class EditorContext;
+class FactorGraphScene;
+class FWRoot;
+class FWSerializable;
+class InferenceRunner;
+class PropertiesWindow;
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class ZoomableView;
+
+// The editor's main window (§2.3.1 "Interface basics"): the factor-graph
+// canvas in the centre, the configuration and properties windows and any
+// number of visualizers as docks, the toolbar, files, undo, inference.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    static constexpr int defaultWidth = 1600;
+    static constexpr int defaultHeight = 1000;
+
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    EditorContext* context() const { return context_; }
+    FactorGraphScene* canvas() const { return canvas_; }
+    ZoomableView* canvasView() const { return canvasView_; }
+    ConfigurationScene* configuration() const { return configuration_; }
+    PropertiesWindow* properties() const { return properties_; }
+    InferenceRunner* inference() const { return runner_; }
+    QString currentPath() const { return path_; }
+
+    // Tests and --screenshot run without message boxes: errors go to
+    // lastError() and the status bar instead.
+    void setInteractive(bool interactive) { interactive_ = interactive; }
+    QString lastError() const { return lastError_; }
+
+    /// @name Files
+    /// @{
+    void newSetup();
+    // An .xml replaces the setup (loaded on a worker thread); a .data loads
+    // data into the current setup. Returns at once; openFinished follows.
+    void openFile(const QString& path);
+    // Opens and waits (tests, the command line). False: lastError() says why.
+    bool openFileAndWait(const QString& path);
+    bool saveTo(const QString& xmlPath);
+    /// @}
+
+    /// @name Views
+    /// @{
+    QDockWidget* openVisualizer(FWSerializable* object, const QString& kind = QString());
+    QList<BasicSerializableVisualizer*> visualizers() const;
+    void openDialog(FWSerializable* object);
+    QDockWidget* showChildren(FWSerializable* object);
+    /// @}
+
+    void runInference();
+    // Lays the window out at `size` and renders it to a PNG.
+    bool screenshot(const QString& path);
+
+signals:
+    void openFinished(bool ok);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createActions();
+    void createDocks();
+    void updateTitle();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    bool maybeSave();
+    void save();
+    void saveAs();
+    void open();
+    void showError(const QString& title, const QString& message);
+    void setStatus(const QString& message);
+    void storeLayout();
+    void restoreLayout();
+    void installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path);
+    void setJobRunning(bool running, const QString& what);
+
+    EditorContext* context_;
+    InferenceRunner* runner_;
+    FactorGraphScene* canvas_;
+    ZoomableView* canvasView_;
+    ConfigurationScene* configuration_;
+    ZoomableView* configurationView_;
+    PropertiesWindow* properties_;
+    QDockWidget* configurationDock_;
+    QDockWidget* propertiesDock_;
+    QList<QPointer<QDockWidget>> visualizerDocks_;
+    QList<QPointer<QDockWidget>> childInspectors_;
+
+    QMenu* recentMenu_ = nullptr;
+    QActionGroup* modes_ = nullptr;
+    QAction* undoAction_ = nullptr;
+    QAction* redoAction_ = nullptr;
+    QLabel* jobLabel_;
+    QProgressBar* jobProgress_;
+    QPushButton* jobCancel_;
+
+    struct LoadOutcome {
+        FWRoot* root = nullptr;  // owned by whoever takes the outcome
+        QString error;
+    };
+    QFutureWatcher<LoadOutcome> loader_;
+    QString loadingPath_;
+    bool loadCancelled_ = false;
+
+    QString path_;
+    bool interactive_ = true;
+    QString lastError_;
+};

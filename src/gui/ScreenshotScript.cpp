@@ -1,0 +1,118 @@
+#include "gui/ScreenshotScript.h"
+
+#include "factorgraph/FactorGraph.h"
+#include "factorgraph/FactorNode.h"
+#include "factorgraph/VariableNode.h"
+#include "gui/CreateObjectDialog.h"
+#include "gui/EditorContext.h"
+#include "gui/InferenceRunner.h"
+#include "gui/MainWindow.h"
+#include "gui/PropertiesWindow.h"
+#include "gui/SerializableDialog.h"
+#include "gui/ViewRegistry.h"
+#include "gui/ZoomableView.h"
+#include "gui/canvas/ConnectionItem.h"
+#include "gui/canvas/FactorGraphScene.h"
+#include "gui/canvas/NodeItem.h"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QRegularExpression>
+#include <QTextStream>
+
+#include <algorithm>
+
+namespace {
+void settle() {
+    for (int i = 0; i < 5; ++i) QApplication::processEvents();
+}
+
+bool savePng(QWidget* widget, const QString& path) {
+    widget->show();
+    settle();
+    return widget->grab().save(path, "PNG");
+}
+}  // namespace
+
+int ScreenshotScript::run(MainWindow& window) const {
+    QTextStream err(stderr);
+    window.setInteractive(false);
+    window.resize(size);
+    window.show();
+    settle();
+    if (!setup.isEmpty() && !window.openFileAndWait(setup)) {
+        err << "fgcontrol: " << window.lastError() << "\n";
+        return 2;
+    }
+    window.resize(size);
+    settle();
+    EditorContext* context = window.context();
+    FWSerializable* selected = select.isEmpty() ? nullptr : context->root()->findByName(select);
+    if (selected) context->select(selected);
+    for (const QString& name : visualize)
+        if (FWSerializable* o = context->root()->findByName(name)) window.openVisualizer(o);
+    if (infer) {
+        window.runInference();
+        window.inference()->waitForFinished();
+    }
+    if (messageDisplays > 0 && context->canvasGraph()) {
+        // Drop displays for the first connections, beside their arrow boxes.
+        int placed = 0;
+        for (FactorNode* f : context->canvasGraph()->factors())
+            for (VariableNode* v : f->variables()) {
+                if (placed >= messageDisplays) break;
+                ConnectionItem* c = window.canvas()->connectionItem(f->id(), v->id());
+                if (!c) continue;
+                const auto direction = placed % 2 == 0 ? ConnectionItem::Direction::FactorToVariable
+                                                       : ConnectionItem::Direction::VariableToFactor;
+                window.canvas()->addMessageDisplay(f->id(), v->id(), direction,
+                                                   c->arrowBoxCenter(direction) + QPointF(14, -30));
+                ++placed;
+            }
+    }
+    window.canvasView()->zoomToFit();
+    settle();
+
+    if (part == QLatin1String("main")) return window.screenshot(output) ? 0 : 1;
+    if (part == QLatin1String("properties")) return savePng(window.properties(), output) ? 0 : 1;
+    if (part == QLatin1String("configuration"))
+        return savePng(window.findChild<QDockWidget*>(QStringLiteral("configuration")), output) ? 0 : 1;
+    if (part == QLatin1String("create-dialog")) {
+        CreateObjectDialog dialog({QStringLiteral("FWConnectorClass")}, {QStringLiteral("Node")}, &window);
+        dialog.selectType(QStringLiteral("Foo"));
+        dialog.setName(QStringLiteral("myFoo"));
+        return savePng(&dialog, output) ? 0 : 1;
+    }
+    if (part == QLatin1String("visualizer")) {
+        QList<BasicSerializableVisualizer*> open = window.visualizers();
+        if (open.isEmpty()) {
+            err << "fgcontrol: no visualizer open (use --visualize NAME)\n";
+            return 1;
+        }
+        return savePng(window.findChildren<QDockWidget*>(QRegularExpression(QStringLiteral("^visualizer-"))).first(), output)
+                   ? 0
+                   : 1;
+    }
+    if (part == QLatin1String("dialog") || part == QLatin1String("factor-dialog")) {
+        FWSerializable* target = selected;
+        if (!target && context->canvasGraph()) {
+            // The factor with the most axes shows the slice controls best.
+            std::vector<FactorNode*> factors = context->canvasGraph()->factors();
+            auto widest = std::max_element(factors.begin(), factors.end(), [](FactorNode* a, FactorNode* b) {
+                return a->dimensionality() < b->dimensionality();
+            });
+            if (widest != factors.end()) target = *widest;
+        }
+        SerializableDialog* dialog = ViewRegistry::instance().createDialog(target, context, &window);
+        if (!dialog) {
+            err << "fgcontrol: nothing to show a dialog for\n";
+            return 1;
+        }
+        dialog->setUpControls();
+        const bool ok = savePng(dialog, output);
+        delete dialog;
+        return ok ? 0 : 1;
+    }
+    err << "fgcontrol: unknown part '" << part << "'\n";
+    return 1;
+}

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+class MainWindow;
+
+// What `fgcontrol --screenshot` does: open a setup, prepare the window the
+// way the options say (select an object, run inference, drop message
+// displays, open visualizers), render one part of the editor to a PNG.
+// Runs under QT_QPA_PLATFORM=offscreen; the user guide's figures are made
+// with it.
+struct ScreenshotScript {
+    QString output;
+    QString setup;
+    QSize size{1600, 1000};
+    // main | factor-dialog | create-dialog | properties | configuration | visualizer
+    QString part = QStringLiteral("main");
+    QString select;            // object name to select (properties follow)
+    QStringList visualize;     // object names to open visualizers for
+    bool infer = false;
+    int messageDisplays = 0;   // drop this many message displays
+
+    // Returns the process exit code (0 ok, 2 the setup did not open, 1 other).
+    int run(MainWindow& window) const;
+};

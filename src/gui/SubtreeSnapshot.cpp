@@ -1,0 +1,90 @@
+#include "gui/SubtreeSnapshot.h"
+
+#include "framework/ExtendedConnectorClass.h"
+#include "framework/FWBinaryArchive.h"
+#include "framework/FWError.h"
+#include "framework/FWQDomLoadingArchive.h"
+#include "framework/FWQDomSavingArchive.h"
+#include "framework/FWSerializable.h"
+#include "framework/FWSerializableFactory.h"
+
+#include <set>
+
+namespace {
+const char snapshotName[] = "(undo snapshot)";
+
+void saveElement(QDomDocument& doc, QDomNode parentNode, FWSerializable* object, std::map<qint64, QByteArray>& data,
+                 std::set<qint64>& ids) {
+    QDomElement e = doc.createElement(QStringLiteral("object"));
+    e.setAttribute(QStringLiteral("type"), object->getType());
+    e.setAttribute(QStringLiteral("name"), object->name());
+    e.setAttribute(QStringLiteral("id"), QString::number(object->id()));
+    parentNode.appendChild(e);
+    FWQDomSavingArchive parameters(doc, e);
+    object->serializeParameters(parameters);
+    FWBinarySavingArchive bulk;
+    object->serializeData(bulk);
+    data[object->id()] = bulk.payload();
+    ids.insert(object->id());
+    for (FWSerializable* child : object->children()) saveElement(doc, e, child, data, ids);
+}
+
+FWSerializable* createElement(const QDomElement& e, FWSerializable* parent) {
+    const QString type = e.attribute(QStringLiteral("type"));
+    const qint64 id = e.attribute(QStringLiteral("id")).toLongLong();
+    FWSerializable* object = FWSerializableFactory::instance().create(type, e.attribute(QStringLiteral("name")), parent);
+    if (!object) throw FWError("cannot recreate an object of type " + type.toStdString());
+    object->setId(id);
+    FWQDomLoadingArchive archive(e, snapshotName, id, type);
+    object->serializeParameters(archive);
+    for (QDomElement child = e.firstChildElement(QStringLiteral("object")); !child.isNull();
+         child = child.nextSiblingElement(QStringLiteral("object")))
+        createElement(child, object);
+    return object;
+}
+}  // namespace
+
+SubtreeSnapshot SubtreeSnapshot::capture(FWSerializable* object) {
+    SubtreeSnapshot snapshot;
+    snapshot.id_ = object->id();
+    snapshot.parentId_ = object->parent() ? object->parent()->id() : 0;
+    std::set<qint64> ids;
+    saveElement(snapshot.document_, snapshot.document_, object, snapshot.data_, ids);
+    // Links from objects outside the subtree are nulled by the deletion;
+    // remember them so that undo puts them back.
+    object->root()->forEachDescendant([&](FWSerializable* other) {
+        if (ids.count(other->id())) return;
+        auto* owner = dynamic_cast<ExtendedConnectorClass*>(other);
+        if (!owner) return;
+        for (const ExtendedConnectorClass::ConnectedSerializable& link : owner->connectedSerializables()) {
+            FWSerializable* target = link.get();
+            if (target && ids.count(target->id())) snapshot.incoming_.push_back({other->id(), link.name, target->id()});
+        }
+    });
+    return snapshot;
+}
+
+FWSerializable* SubtreeSnapshot::restore(FWSerializable* parent) const {
+    const QDomElement top = document_.firstChildElement(QStringLiteral("object"));
+    FWSerializable* object = createElement(top, parent);
+    try {
+        object->forEachDescendant([](FWSerializable* o) { o->establishConnections(); });
+        object->forEachDescendant([this](FWSerializable* o) {
+            auto it = data_.find(o->id());
+            if (it == data_.end()) return;
+            FWBinaryLoadingArchive archive(it->second, snapshotName, 0, o->id(), o->getType());
+            o->serializeData(archive);
+        });
+    } catch (...) {
+        delete object;
+        throw;
+    }
+    FWSerializable* root = object->root();
+    for (const IncomingLink& link : incoming_) {
+        auto* owner = dynamic_cast<ExtendedConnectorClass*>(root->findById(link.ownerId));
+        FWSerializable* target = root->findById(link.targetId);
+        if (owner && target) owner->setConnectedSerializable(link.linkName, target);
+    }
+    object->forEachDescendant([](FWSerializable* o) { o->contentsChanged(); });
+    return object;
+}

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <QByteArray>
+#include <QDomDocument>
+#include <QString>
+
+#include <map>
+#include <vector>
+
+class FWSerializable;
+
+// A deleted object kept for undo: the object and everything below it, with
+// their ids, parameters (as the XML file would hold them), bulk data (as the
+// .data file would) and the links other objects had to them. restore()
+// recreates the subtree through the factory, exactly as loading a setup
+// would, so an undone deletion gives back the same ids and the same data.
+class SubtreeSnapshot {
+public:
+    SubtreeSnapshot() = default;
+    // Call before deleting `object`.
+    static SubtreeSnapshot capture(FWSerializable* object);
+
+    bool isEmpty() const { return document_.isNull(); }
+    qint64 id() const { return id_; }
+    qint64 parentId() const { return parentId_; }
+
+    // Recreates the subtree under `parent` and relinks incoming links.
+    // Throws FWError when something can no longer be restored.
+    FWSerializable* restore(FWSerializable* parent) const;
+
+private:
+    struct IncomingLink {
+        qint64 ownerId;
+        QString linkName;
+        qint64 targetId;
+    };
+
+    QDomDocument document_;
+    std::map<qint64, QByteArray> data_;  // serializeData payload by id
+    std::vector<IncomingLink> incoming_;
+    qint64 id_ = 0;
+    qint64 parentId_ = 0;
+};

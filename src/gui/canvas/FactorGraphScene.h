@@ -1,0 +1,98 @@
+#pragma once
+
+#include "gui/InferenceResults.h"
+
+#include <QGraphicsScene>
+#include <QMap>
+#include <QPair>
+
+class ChangeCoalescer;
+class ConnectionItem;
+class EditorContext;
+class FactorGraph;
+class FWSerializable;
+class MessageDisplayItem;
+class NodeItem;
+class QGraphicsLineItem;
+class QMenu;
+
+// The factor-graph editing area (§2.3.1 "Factor graph editing"). The scene
+// mirrors the canvas graph of the EditorContext: sync() makes one NodeItem
+// per node and one ConnectionItem per connection. Every gesture becomes an
+// undo command; the scene re-syncs after each (EditorContext::modelEdited)
+// and, coalesced, after any other change of the graph or its nodes.
+class FactorGraphScene : public QGraphicsScene {
+    Q_OBJECT
+public:
+    enum class Mode { Select, AddFactor, AddVariable, Connect };
+    using Direction = InferenceResults::Direction;
+
+    explicit FactorGraphScene(EditorContext* context, QObject* parent = nullptr);
+    ~FactorGraphScene() override;
+
+    FactorGraph* graph() const;
+    Mode mode() const { return mode_; }
+    void setMode(Mode mode);
+    bool showBeliefs() const { return showBeliefs_; }
+    void setShowBeliefs(bool show);
+
+    void sync();
+    NodeItem* itemFor(qint64 nodeId) const { return nodes_.value(nodeId); }
+    ConnectionItem* connectionItem(qint64 factorId, qint64 variableId) const;
+    QList<MessageDisplayItem*> messageDisplays() const;
+
+    /// @name Operations behind the gestures (also used by tests and menus)
+    /// @{
+    qint64 createNode(const QString& type, const QPointF& at);
+    bool connectNodes(qint64 a, qint64 b);
+    // Deletes selected nodes, connections and message displays.
+    void deleteSelection();
+    MessageDisplayItem* addMessageDisplay(qint64 factorId, qint64 variableId, Direction direction, const QPointF& at);
+    // The right-click menu for what lies at scenePos (nullptr: none).
+    QMenu* contextMenuAt(const QPointF& scenePos, QWidget* parent);
+    /// @}
+
+    // Message displays as text for the setup's GUI layout, and back.
+    QString messageDisplayLayout() const;
+    void restoreMessageDisplays(const QString& layout);
+
+    // Called by NodeItem.
+    void nodeItemMoved(NodeItem* item);
+    void commitMoves();
+
+signals:
+    void modeChanged(Mode mode);
+
+protected:
+    void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseMoveEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+private:
+    NodeItem* nodeAt(const QPointF& scenePos) const;
+    ConnectionItem* connectionAt(const QPointF& scenePos) const;
+    void refreshResults();
+    void fillVariableMenu(QMenu* menu, qint64 variableId);
+    QString messageTitle(qint64 factorId, qint64 variableId, Direction direction) const;
+    QString uniqueName(const QString& stem) const;
+    bool refuseIfBusy(const QString& what);
+
+    EditorContext* context_;
+    ChangeCoalescer* coalescer_;
+    Mode mode_ = Mode::Select;
+    bool showBeliefs_ = true;
+    bool syncing_ = false;
+    QMap<qint64, NodeItem*> nodes_;
+    QMap<QPair<qint64, qint64>, ConnectionItem*> connections_;
+
+    // Connect mode: the rubber line from the pressed node.
+    QGraphicsLineItem* connectLine_ = nullptr;
+    qint64 connectFrom_ = 0;
+    // Right-drag from an arrow box: which message, and whether it moved.
+    ConnectionItem* messageDragFrom_ = nullptr;
+    Direction messageDragDirection_ = Direction::FactorToVariable;
+    QPointF rightPressAt_;
+    bool rightDragged_ = false;
+};

@@ -1,0 +1,37 @@
+#pragma once
+
+#include "framework/FWError.h"
+#include "gui/EditorContext.h"
+
+#include <QUndoCommand>
+
+// Merge ids for commands that merge with their successor (Tiled's scheme:
+// one central list, so two kinds never collide).
+enum class CommandMergeId { MoveNodes = 1, MoveObjectItems = 2 };
+
+// The base of every undo command of the editor. Commands refer to objects
+// by id, never by pointer: an object deleted and restored by other commands
+// keeps its id (SubtreeSnapshot) but not its address.
+class EditorCommand : public QUndoCommand {
+public:
+    EditorCommand(EditorContext* context, const QString& text) : QUndoCommand(text), context_(context) {}
+
+protected:
+    EditorContext* context() const { return context_; }
+
+    // The object with `id`, of class T; throws FWError when it is gone.
+    template <class T>
+    T* find(qint64 id) const {
+        T* object = dynamic_cast<T*>(context_->findById(id));
+        if (!object) throw FWError("object " + std::to_string(id) + " no longer exists");
+        return object;
+    }
+    // Refuses structural edits of an object a worker thread is using.
+    void checkNotBusy(const FWSerializable* object) const {
+        if (context_->isBusy(object))
+            throw FWError("'" + object->name().toStdString() + "' is in use by a running job; try again when it is done");
+    }
+
+private:
+    EditorContext* context_;
+};

@@ -1,0 +1,56 @@
+#include "gui/MainWindow.h"
+#include "gui/ScreenshotScript.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("FGControl"));
+    QApplication::setApplicationName(QStringLiteral("fgcontrol"));
+    QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("FGControl: edit, run and watch factor graphs."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("setup"), QStringLiteral("A setup (NAME.xml) to open."));
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                        QStringLiteral("Render the window to OUT.png and exit."), QStringLiteral("OUT"));
+    const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot (default 1600x1000)."),
+                                  QStringLiteral("WxH"), QStringLiteral("1600x1000"));
+    const QCommandLineOption part(QStringLiteral("part"),
+                                  QStringLiteral("What --screenshot renders: main, factor-dialog, dialog, create-dialog, "
+                                                 "properties, configuration, visualizer."),
+                                  QStringLiteral("PART"), QStringLiteral("main"));
+    const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Select the object with this name."),
+                                    QStringLiteral("NAME"));
+    const QCommandLineOption visualize(QStringLiteral("visualize"),
+                                       QStringLiteral("Open a visualizer for the object with this name (repeatable)."),
+                                       QStringLiteral("NAME"));
+    const QCommandLineOption infer(QStringLiteral("infer"), QStringLiteral("Run inference before the screenshot."));
+    const QCommandLineOption messages(QStringLiteral("messages"),
+                                      QStringLiteral("Drop N message displays on the canvas before the screenshot."),
+                                      QStringLiteral("N"), QStringLiteral("0"));
+    parser.addOptions({screenshot, size, part, select, visualize, infer, messages});
+    parser.process(app);
+
+    MainWindow window;
+    const QStringList positional = parser.positionalArguments();
+    if (parser.isSet(screenshot)) {
+        ScreenshotScript script;
+        script.output = parser.value(screenshot);
+        script.setup = positional.value(0);
+        const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+        if (wh.size() == 2 && wh[0].toInt() > 0 && wh[1].toInt() > 0) script.size = QSize(wh[0].toInt(), wh[1].toInt());
+        script.part = parser.value(part);
+        script.select = parser.value(select);
+        script.visualize = parser.values(visualize);
+        script.infer = parser.isSet(infer);
+        script.messageDisplays = parser.value(messages).toInt();
+        return script.run(window);
+    }
+    window.show();
+    if (!positional.isEmpty()) window.openFile(positional.first());
+    return app.exec();
+}
