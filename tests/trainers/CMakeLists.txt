@@ -1,5 +1,6 @@
 add_executable(test_trainers
   CountingTrainerTest.cpp
+  FactorUpdateRuleTest.cpp
   GraphTrainerTest.cpp
   LikelihoodMaximisationTest.cpp
 )
