@@ -167,7 +167,6 @@ int PendulumEmulator::run() {
         }
     }
 
-    LinkGuard link(options_.linkPath);
     if (!options_.linkPath.empty()) {
         struct stat existing{};
         if (::lstat(options_.linkPath.c_str(), &existing) == 0 && S_ISLNK(existing.st_mode))
@@ -180,6 +179,9 @@ int PendulumEmulator::run() {
             return 1;
         }
     }
+    // Only a link this program created is removed at the end (never a file
+    // that was in the way).
+    LinkGuard link(options_.linkPath);
     std::cout << slavePath << std::endl;
 
     int status = 0;
