@@ -252,7 +252,7 @@ void FactorNode::normalizeAlong(int axis) {
             for (std::size_t k = 0; k < n; ++k) sum += table_[outer + inner + k * stride];
             for (std::size_t k = 0; k < n; ++k) {
                 double& x = table_[outer + inner + k * stride];
-                x = sum > 0 ? x / sum : 1.0 / static_cast<double>(n);
+                x = sum > 0 ? x / sum : 0.0;
             }
         }
     tableChanged();

@@ -61,7 +61,8 @@ public:
     // Scales the whole table to sum 1 (throws if it is all zero).
     void normalize();
     // Makes the table a CPD of `axis` given the others: each slice along
-    // `axis` sums to 1 (all-zero slices become uniform) (Fig. 3.5).
+    // `axis` sums to 1; all-zero slices stay zero (Fig. 3.5; see the
+    // engine README, "CPD zero slices").
     void normalizeAlong(int axis);
     /// @}
 

@@ -5,7 +5,7 @@ class FactorNode;
 // Turns a trained JPD factor into the conditional distribution of one of
 // its variables given the others (Fig. 3.5): every slice along `outputAxis`
 // is normalised to sum 1 (FactorNode::normalizeAlong; a slice that sums to
-// 0 — a context never seen in training — becomes uniform). The factor is
+// 0 — a context never seen in training — stays 0). The factor is
 // then switched to CPD mode when it has at least two variables: its table
 // no longer is a JPD but a directed relation, and CPD mode (Fig. 3.11) makes
 // every outgoing message be computed from a table normalised along that

@@ -248,8 +248,8 @@ TEST(ConvertToCpd, NormalisesAlongTheOutputAxisAndSwitchesToCpdMode) {
     EXPECT_DOUBLE_EQ(t[1], 2.0 / 3);
     EXPECT_DOUBLE_EQ(t[2], 3.0 / 7);
     EXPECT_DOUBLE_EQ(t[3], 4.0 / 7);
-    EXPECT_DOUBLE_EQ(t[4], 0.5);  // never seen: uniform
-    EXPECT_DOUBLE_EQ(t[5], 0.5);
+    EXPECT_DOUBLE_EQ(t[4], 0.0);  // never seen: stays zero, votes for nothing
+    EXPECT_DOUBLE_EQ(t[5], 0.0);
     EXPECT_THROW(convertToCpd(f, 2), FWError);
     EXPECT_THROW(convertToCpd(nullptr, 0), FWError);
 }

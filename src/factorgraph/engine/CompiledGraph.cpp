@@ -123,7 +123,6 @@ const double* CompiledGraph::cpdTable(int f, int axis) const {
             const std::size_t inner = strides[k];
             const std::size_t ck = static_cast<std::size_t>(dims[k]);
             const std::size_t block = inner * ck;
-            const double uniform = 1.0 / static_cast<double>(ck);
             sums.assign(inner, 0.0);
             for (std::size_t o = 0; o < n; o += block) {
                 std::fill(sums.begin(), sums.end(), 0.0);
@@ -134,7 +133,7 @@ const double* CompiledGraph::cpdTable(int f, int axis) const {
                 for (std::size_t x = 0; x < ck; ++x) {
                     const double* row = t + o + x * inner;
                     double* out = dst + o + x * inner;
-                    for (std::size_t i = 0; i < inner; ++i) out[i] = sums[i] > 0.0 ? row[i] / sums[i] : uniform;
+                    for (std::size_t i = 0; i < inner; ++i) out[i] = sums[i] > 0.0 ? row[i] / sums[i] : 0.0;
                 }
             }
         }

@@ -72,8 +72,8 @@ public:
 
     // CPD mode (Fig. 3.11): factor f's table divided by its sum over `axis`
     // for each configuration of the other axes. A configuration whose
-    // slice sums to 0 gets the uniform conditional 1/states (no
-    // information about the output variable; see README). Computed lazily
+    // slice sums to 0 stays 0 (an unseen context votes for no output
+    // state; see README). Computed lazily
     // and cached until setFactorTable(f); not safe to call concurrently for
     // a stale factor (BeliefPropagation refreshes all caches before it
     // starts worker threads).

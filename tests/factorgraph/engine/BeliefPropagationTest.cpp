@@ -294,12 +294,13 @@ TEST(BeliefPropagation, CpdFactorOfDegreeThreeUsesOneNormalisedTablePerOutputAxi
         for (int b = 0; b < 3; ++b) {
             const double s = f.table[static_cast<std::size_t>(a + 2 * b)] + f.table[static_cast<std::size_t>(a + 2 * b + 6)];
             for (int c = 0; c < 2; ++c) {
-                const double cond = s > 0.0 ? f.table[static_cast<std::size_t>(a + 2 * b + 6 * c)] / s : 0.5;  // zero slice: uniform
+                const double cond = s > 0.0 ? f.table[static_cast<std::size_t>(a + 2 * b + 6 * c)] / s : 0.0;  // zero slice stays zero
                 expected[static_cast<std::size_t>(c)] += ev[0][static_cast<std::size_t>(a)] * ev[1][static_cast<std::size_t>(b)] * cond;
             }
         }
     EXPECT_NEAR(r.marginals[2][0], expected[0] / (expected[0] + expected[1]), 1e-12);
-    EXPECT_NEAR(expected[0] + expected[1], 1.0, 1e-12);  // inputs sum to 1, so eq. 3.7 is already normalised
+    // The zero slice contributes nothing, so eq. 3.7 sums to less than 1 here.
+    EXPECT_LT(expected[0] + expected[1], 1.0);
 }
 
 TEST(BeliefPropagation, LongChainDoesNotUnderflow) {

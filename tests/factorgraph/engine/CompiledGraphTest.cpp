@@ -80,9 +80,9 @@ TEST(CompiledGraph, SetFactorTableUpdatesTableAndCpdCache) {
     EXPECT_EQ(g.table(1)[0], 3.0);
     EXPECT_DOUBLE_EQ(g.cpdTable(1, 1)[0], 0.75);
     EXPECT_DOUBLE_EQ(g.cpdTable(1, 1)[3], 0.25);
-    EXPECT_DOUBLE_EQ(g.cpdTable(1, 1)[1], 0.25);  // zero slice -> uniform over c
+    EXPECT_DOUBLE_EQ(g.cpdTable(1, 1)[1], 0.0);  // zero slice stays zero
     EXPECT_DOUBLE_EQ(g.cpdTable(1, 0)[0], 1.0);    // along b with c = 0
-    EXPECT_DOUBLE_EQ(g.cpdTable(1, 0)[7], 1.0 / 3.0);
+    EXPECT_DOUBLE_EQ(g.cpdTable(1, 0)[7], 0.0);    // zero slice along b stays zero
     t[4] = -2.0;
     EXPECT_THROW(g.setFactorTable(1, t.data()), FWError);
 }
