@@ -46,7 +46,8 @@ bool EditorContext::push(QUndoCommand* command) {
         return true;
     } catch (const FWError& e) {
         delete command;
-        emit statusMessage(QString::fromStdString(e.what()));
+        lastRefusal_ = QString::fromStdString(e.what());
+        emit statusMessage(lastRefusal_);
         emit modelEdited();
         return false;
     }

@@ -35,6 +35,8 @@ public:
     // A command whose redo throws FWError is dropped; the message goes to
     // the status bar and false is returned.
     bool push(QUndoCommand* command);
+    // Why the last refused command was refused.
+    QString lastRefusal() const { return lastRefusal_; }
 
     FWSerializable* selected() const;
     void select(FWSerializable* object);
@@ -80,4 +82,5 @@ private:
     qint64 selectedId_ = 0;
     qint64 canvasGraphId_ = 0;
     QSet<qint64> busy_;
+    QString lastRefusal_;
 };

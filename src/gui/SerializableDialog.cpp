@@ -62,7 +62,7 @@ void SerializableDialog::accept() {
 bool SerializableDialog::run(QUndoCommand* command) {
     if (context_) {
         if (!context_->push(command)) {
-            QMessageBox::warning(this, windowTitle(), tr("The change was refused; see the status bar."));
+            reportProblem(context_->lastRefusal());
             return false;
         }
         return true;
@@ -73,7 +73,7 @@ bool SerializableDialog::run(QUndoCommand* command) {
         return true;
     } catch (const FWError& e) {
         delete command;
-        QMessageBox::warning(this, windowTitle(), QString::fromStdString(e.what()));
+        reportProblem(QString::fromStdString(e.what()));
         return false;
     }
 }
@@ -84,6 +84,11 @@ bool SerializableDialog::applyParameter(const QString& section, const QString& p
     if (context_) return run(new PropertyChangeCommand(context_, serializable_->id(), section, parameter, value));
     QString error;
     if (FWPropertiesModel::applyEdit(serializable_, section, parameter, value, &error)) return true;
-    QMessageBox::warning(this, windowTitle(), error);
+    reportProblem(error);
     return false;
+}
+
+void SerializableDialog::reportProblem(const QString& message) {
+    if (context_) context_->showStatus(message);
+    if (isVisible()) QMessageBox::warning(this, windowTitle(), message);
 }

@@ -41,6 +41,9 @@ protected:
     bool run(QUndoCommand* command);
 
     void showEvent(QShowEvent* event) override;
+    // Tells the user why a change was refused: a message box while the
+    // dialog is on screen, the status bar always.
+    void reportProblem(const QString& message);
 
 private:
     FWSerializable* serializable_;

@@ -46,6 +46,9 @@ FWSerializable* createElement(const QDomElement& e, FWSerializable* parent) {
 
 SubtreeSnapshot SubtreeSnapshot::capture(FWSerializable* object) {
     SubtreeSnapshot snapshot;
+    // A named document: a default-constructed QDomDocument is null and
+    // silently drops every appended node.
+    snapshot.document_ = QDomDocument(QStringLiteral("fgcontrol-undo-snapshot"));
     snapshot.id_ = object->id();
     snapshot.parentId_ = object->parent() ? object->parent()->id() : 0;
     std::set<qint64> ids;

@@ -11,7 +11,6 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QLineEdit>
-#include <QMessageBox>
 #include <QRegularExpression>
 #include <QSpinBox>
 
@@ -77,7 +76,7 @@ bool VariableNodeDialog::evaluateControls() {
         for (const QString& part : soft_->text().split(QRegularExpression(QStringLiteral("[\\s,;]+")), Qt::SkipEmptyParts))
             evidence.push_back(part.toDouble());
         if (static_cast<int>(evidence.size()) != v->states()) {
-            QMessageBox::warning(this, windowTitle(), tr("The soft vector needs %1 values.").arg(v->states()));
+            reportProblem(tr("The soft vector needs %1 values.").arg(v->states()));
             return false;
         }
     }

@@ -1,0 +1,162 @@
+// The configuration window: create, select, delete with undo (ids, data and
+// links restored), child inspector, Foo's visualizer and dialog.
+#include "GuiTestSupport.h"
+
+#include "examplemodule/Foo.h"
+#include "factorgraph/FactorGraph.h"
+#include "factorgraph/FactorNode.h"
+#include "factorgraph/VariableNode.h"
+#include "gui/ConfigurationItem.h"
+#include "gui/ConfigurationScene.h"
+#include "gui/CreateObjectDialog.h"
+#include "gui/EditorContext.h"
+#include "gui/MainWindow.h"
+#include "gui/PropertiesWindow.h"
+#include "gui/ViewRegistry.h"
+#include "gui/dialogs/FooDialog.h"
+#include "gui/visualizers/FooVisualizer.h"
+#include "framework/FWPropertiesModel.h"
+
+#include <QComboBox>
+#include <QDockWidget>
+#include <QLineEdit>
+#include <QMenu>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <memory>
+
+class ConfigurationTest : public QObject {
+    Q_OBJECT
+private slots:
+    void createDialogGroupsInstantiableClassesByBase();
+    void createSelectAndDeleteWithUndo();
+    void deletingAGraphIsUndoneWithIdsDataAndLinks();
+    void contextMenuOffersVisualizersAndChildren();
+    void fooVisualizerAndDialogFollowListings();
+};
+
+void ConfigurationTest::createDialogGroupsInstantiableClassesByBase() {
+    const QStringList types = CreateObjectDialog::offeredTypes({QStringLiteral("FWConnectorClass")}, {QStringLiteral("Node")});
+    QVERIFY(types.contains(QStringLiteral("FactorGraph")));
+    QVERIFY(types.contains(QStringLiteral("Foo")));
+    QVERIFY(!types.contains(QStringLiteral("FactorNode")));
+    QVERIFY(!types.contains(QStringLiteral("ExtendedConnectorClass")));  // abstract
+    CreateObjectDialog dialog({QStringLiteral("FWConnectorClass")}, {QStringLiteral("Node")});
+    QVERIFY(dialog.classList()->topLevelItemCount() >= 2);  // groups: FWConnectorClass, ExtendedConnectorClass
+    QVERIFY(dialog.selectType(QStringLiteral("Foo")));
+    QCOMPARE(dialog.chosenType(), QStringLiteral("Foo"));
+    QCOMPARE(dialog.chosenName(), QStringLiteral("foo"));
+    const QStringList nodes = CreateObjectDialog::offeredTypes({QStringLiteral("FactorNode"), QStringLiteral("VariableNode")}, {});
+    QVERIFY(nodes.contains(QStringLiteral("FactorNode")) && nodes.contains(QStringLiteral("VariableNode")));
+    QVERIFY(!nodes.contains(QStringLiteral("Foo")));
+}
+
+void ConfigurationTest::createSelectAndDeleteWithUndo() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    ConfigurationScene* scene = window.configuration();
+    const qint64 id = scene->createObject(QStringLiteral("Foo"), QStringLiteral("myFoo"));
+    QVERIFY(id);
+    ConfigurationItem* item = scene->itemFor(id);
+    QVERIFY(item);
+    item->setSelected(true);
+    QCOMPARE(window.context()->selected()->name(), QStringLiteral("myFoo"));
+    QCOMPARE(window.properties()->model()->serializable(), window.context()->selected());
+    scene->deleteSelection();
+    QVERIFY(!window.context()->findById(id));
+    QVERIFY(!scene->itemFor(id));
+    window.context()->undoStack()->undo();
+    QVERIFY(window.context()->findById(id));
+    QVERIFY(scene->itemFor(id));
+    window.context()->undoStack()->undo();
+    QVERIFY(!window.context()->findById(id));
+}
+
+void ConfigurationTest::deletingAGraphIsUndoneWithIdsDataAndLinks() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+    FactorGraph* g = window.context()->canvasGraph();
+    const qint64 graphId = g->id();
+    std::vector<std::vector<double>> tables;
+    std::vector<qint64> ids;
+    for (FactorNode* f : g->factors()) {
+        tables.push_back(f->table());
+        ids.push_back(f->id());
+    }
+    Foo* foo = window.context()->root()->childrenOfType<Foo>().front();
+    QCOMPARE(static_cast<FWSerializable*>(foo->factorGraph), static_cast<FWSerializable*>(g));
+
+    window.configuration()->clearSelection();
+    window.configuration()->itemFor(graphId)->setSelected(true);
+    window.configuration()->deleteSelection();
+    QVERIFY(!window.context()->findById(graphId));
+    QVERIFY(!foo->factorGraph);  // the link was nulled
+
+    window.context()->undoStack()->undo();
+    auto* restored = dynamic_cast<FactorGraph*>(window.context()->findById(graphId));
+    QVERIFY(restored);
+    QCOMPARE(static_cast<FWSerializable*>(foo->factorGraph), static_cast<FWSerializable*>(restored));
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        auto* f = dynamic_cast<FactorNode*>(window.context()->findById(ids[i]));
+        QVERIFY(f);
+        QCOMPARE(f->table(), tables[i]);
+    }
+}
+
+void ConfigurationTest::contextMenuOffersVisualizersAndChildren() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = window.context()->canvasGraph();
+    std::unique_ptr<QMenu> menu(window.configuration()->contextMenuFor(g->id(), &window));
+    QVERIFY(menu);
+    QStringList texts;
+    for (QAction* a : menu->actions()) texts << a->text();
+    QVERIFY(texts.contains(QStringLiteral("Create visualizer")));
+    QVERIFY(texts.contains(QStringLiteral("Show children")));
+    QDockWidget* inspector = window.showChildren(g);
+    QVERIFY(inspector);
+    g->addVariable(QStringLiteral("v"), 2);
+    g->contentsChanged();
+    QTRY_VERIFY(inspector->findChild<ConfigurationScene*>() &&
+                inspector->findChild<ConfigurationScene*>()->itemFor(g->variables().front()->id()));
+    // A visualizer dock for any object (the fallback shows its parameters).
+    QDockWidget* dock = window.openVisualizer(g);
+    QVERIFY(dock);
+    QCOMPARE(window.visualizers().first()->kind(), QStringLiteral("parameters"));
+}
+
+void ConfigurationTest::fooVisualizerAndDialogFollowListings() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    const qint64 id = window.configuration()->createObject(QStringLiteral("Foo"), QStringLiteral("foo"));
+    auto* foo = dynamic_cast<Foo*>(window.context()->findById(id));
+    QVERIFY(window.openVisualizer(foo));
+    auto* visualizer = qobject_cast<FooVisualizer*>(window.visualizers().first());
+    QVERIFY(visualizer);
+    QCOMPARE(visualizer->shownText(), QStringLiteral("Hello World!"));
+
+    std::unique_ptr<SerializableDialog> base(ViewRegistry::instance().createDialog(foo, window.context(), &window));
+    auto* dialog = qobject_cast<FooDialog*>(base.get());
+    QVERIFY(dialog);
+    dialog->setUpControls();
+    QComboBox* link = dialog->linkBox(QStringLiteral("factorGraph"));
+    QVERIFY(link);
+    QCOMPARE(link->count(), 2);  // (none) and the setup's graph
+    link->setCurrentIndex(1);
+    dialog->contentEdit()->setText(QStringLiteral("changed"));
+    dialog->accept();
+    QCOMPARE(foo->content, QStringLiteral("changed"));
+    QCOMPARE(static_cast<FWSerializable*>(foo->factorGraph), static_cast<FWSerializable*>(window.context()->canvasGraph()));
+    QTRY_COMPARE(visualizer->shownText(), QStringLiteral("changed"));
+    // One OK is one undo step.
+    window.context()->undoStack()->undo();
+    QCOMPARE(foo->content, QStringLiteral("Hello World!"));
+    QVERIFY(!foo->factorGraph);
+}
+
+std::unique_ptr<QObject> makeConfigurationTest() { return std::make_unique<ConfigurationTest>(); }
+
+#include "ConfigurationTest.moc"

@@ -1,0 +1,148 @@
+// Save, reopen and compare; the layout comes back; a load error keeps the setup.
+#include "GuiTestSupport.h"
+
+#include "factorgraph/FactorGraph.h"
+#include "factorgraph/FactorNode.h"
+#include "factorgraph/VariableNode.h"
+#include "framework/FWSetupFile.h"
+#include "gui/BasicSerializableVisualizer.h"
+#include "gui/EditorContext.h"
+#include "gui/MainWindow.h"
+#include "gui/canvas/FactorGraphScene.h"
+#include "gui/canvas/MessageDisplayItem.h"
+#include "gui/commands/FactorContentsCommand.h"
+
+#include <QFile>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <memory>
+
+class FilesTest : public QObject {
+    Q_OBJECT
+private slots:
+    void saveAndReopenGivesTheSameSetupAndLayout();
+    void loadErrorIsReportedAndTheCurrentSetupStays();
+    void openingADataFileLoadsDataIntoTheCurrentSetup();
+    void titleShowsNameAndModifiedMarker();
+};
+
+namespace {
+QByteArray withoutGui(QByteArray xml) {
+    return QString::fromUtf8(xml).remove(QRegularExpression(QStringLiteral("<gui>.*</gui>"),
+                                                            QRegularExpression::DotMatchesEverythingOption)).toUtf8();
+}
+QByteArray readFile(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+}  // namespace
+
+void FilesTest::saveAndReopenGivesTheSameSetupAndLayout() {
+    QTemporaryDir dir;
+    const QString first = dir.filePath(QStringLiteral("first.xml"));
+    const QString second = dir.filePath(QStringLiteral("second.xml"));
+    qint64 factorId = 0, variableId = 0;
+    std::vector<double> table;
+    {
+        MainWindow window;
+        GuiTest::prepare(window);
+        QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+        FactorGraph* g = window.context()->canvasGraph();
+        FactorNode* f = g->factors().back();
+        factorId = f->id();
+        variableId = f->variables().front()->id();
+        QVERIFY(window.context()->push(new FactorContentsCommand(window.context(), factorId, QStringLiteral("random"),
+                                                                 [](FactorNode* n) { n->fillRandom(11); })));
+        table = f->table();
+        QVERIFY(window.openVisualizer(f, QStringLiteral("contents")));
+        QVERIFY(window.canvas()->addMessageDisplay(factorId, variableId, InferenceResults::Direction::VariableToFactor,
+                                                   QPointF(300, 300)));
+        QVERIFY(window.isWindowModified());
+        QVERIFY(window.saveTo(first));
+        QVERIFY(!window.isWindowModified());
+        QVERIFY(QFile::exists(FWSetupFile::dataPathFor(first)));
+    }
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY2(window.openFileAndWait(first), qPrintable(window.lastError()));
+    auto* f = dynamic_cast<FactorNode*>(window.context()->findById(factorId));
+    QVERIFY(f);
+    QCOMPARE(f->table(), table);
+    // The visualizer and the message display came back.
+    QCOMPARE(window.visualizers().size(), 1);
+    QCOMPARE(window.visualizers().first()->kind(), QStringLiteral("contents"));
+    QCOMPARE(window.visualizers().first()->getConnectedSerializable(), static_cast<FWSerializable*>(f));
+    QCOMPARE(window.canvas()->messageDisplays().size(), 1);
+    QCOMPARE(window.canvas()->messageDisplays().first()->variableId(), variableId);
+    // Saving again gives the same objects and data.
+    QVERIFY(window.saveTo(second));
+    QCOMPARE(withoutGui(readFile(second)), withoutGui(readFile(first)));
+    QCOMPARE(readFile(FWSetupFile::dataPathFor(second)), readFile(FWSetupFile::dataPathFor(first)));
+}
+
+void FilesTest::loadErrorIsReportedAndTheCurrentSetupStays() {
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("bad.xml"));
+    {
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("<?xml version=\"1.0\"?>\n<fgcontrol-setup formatVersion=\"1\" rootId=\"1\">\n"
+                " <object type=\"NoSuchClass\" name=\"x\" id=\"5\"/>\n</fgcontrol-setup>\n");
+    }
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+    FWRoot* root = window.context()->root();
+    const QByteArray before = FWSetupFile::toXml(*root);
+    QVERIFY(!window.openFileAndWait(bad));
+    QVERIFY2(window.lastError().contains(QStringLiteral("NoSuchClass")), qPrintable(window.lastError()));
+    QVERIFY(window.lastError().contains(QStringLiteral("bad.xml:3")));
+    QCOMPARE(window.context()->root(), root);
+    QCOMPARE(FWSetupFile::toXml(*root), before);
+    QVERIFY(!window.openFileAndWait(dir.filePath(QStringLiteral("missing.xml"))));
+    QCOMPARE(window.context()->root(), root);
+}
+
+void FilesTest::openingADataFileLoadsDataIntoTheCurrentSetup() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("setup.xml"));
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+    FactorNode* f = window.context()->canvasGraph()->factors().back();
+    const std::vector<double> saved = f->table();
+    QVERIFY(window.saveTo(path));
+    f->fillUniform();
+    QVERIFY(f->table() != saved);
+    QVERIFY2(window.openFileAndWait(FWSetupFile::dataPathFor(path)), qPrintable(window.lastError()));
+    QCOMPARE(window.context()->canvasGraph()->factors().back(), f);  // same objects, new data
+    QCOMPARE(f->table(), saved);
+    // A damaged .data file is refused and changes nothing.
+    QFile damaged(dir.filePath(QStringLiteral("damaged.data")));
+    QVERIFY(damaged.open(QIODevice::WriteOnly));
+    damaged.write("not a data file");
+    damaged.close();
+    f->fillUniform();
+    QVERIFY(!window.openFileAndWait(damaged.fileName()));
+    QCOMPARE(f->table(), std::vector<double>(f->tableSize(), 1.0));
+}
+
+void FilesTest::titleShowsNameAndModifiedMarker() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.windowTitle().contains(QStringLiteral("untitled")));
+    QVERIFY(!window.isWindowModified());
+    window.canvas()->createNode(QStringLiteral("VariableNode"), QPointF(0, 0));
+    QVERIFY(window.isWindowModified());
+    window.context()->undoStack()->undo();
+    QVERIFY(!window.isWindowModified());
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+    QVERIFY(window.windowTitle().startsWith(QStringLiteral("default")));
+}
+
+std::unique_ptr<QObject> makeFilesTest() { return std::make_unique<FilesTest>(); }
+
+#include "FilesTest.moc"

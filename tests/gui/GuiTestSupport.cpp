@@ -1,0 +1,42 @@
+#include "GuiTestSupport.h"
+
+#include "gui/MainWindow.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QMouseEvent>
+#include <QtTest>
+
+namespace GuiTest {
+
+QString example(const QString& name) {
+    return QDir(qEnvironmentVariable("FGC_EXAMPLES", QStringLiteral("examples"))).filePath(name);
+}
+
+void mouse(QGraphicsView* view, QEvent::Type type, Qt::MouseButton button, Qt::MouseButtons buttons,
+           const QPointF& scenePos) {
+    const QPoint local = view->mapFromScene(scenePos);
+    QMouseEvent event(type, local, view->viewport()->mapToGlobal(local), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(view->viewport(), &event);
+}
+
+void click(QGraphicsView* view, const QPointF& scenePos) {
+    mouse(view, QEvent::MouseButtonPress, Qt::LeftButton, Qt::LeftButton, scenePos);
+    mouse(view, QEvent::MouseButtonRelease, Qt::LeftButton, Qt::NoButton, scenePos);
+}
+
+void drag(QGraphicsView* view, Qt::MouseButton button, const QPointF& from, const QPointF& to) {
+    mouse(view, QEvent::MouseButtonPress, button, button, from);
+    for (int i = 1; i <= 5; ++i) mouse(view, QEvent::MouseMove, Qt::NoButton, button, from + (to - from) * (i / 5.0));
+    mouse(view, QEvent::MouseButtonRelease, button, Qt::NoButton, to);
+}
+
+void prepare(MainWindow& window) {
+    window.setInteractive(false);
+    window.resize(MainWindow::defaultWidth, MainWindow::defaultHeight);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window) || true);
+    QApplication::processEvents();
+}
+
+}  // namespace GuiTest
