@@ -202,6 +202,20 @@ TEST_P(LibdaiRegression, MaxProductLogScore) {
     }
 }
 
+// Loopy graphs with ties in the max-marginals: the consistent decoding
+// (factor by factor, then iterated conditional modes) finds the exact MAP
+// score where independent argmaxes gave an assignment of probability zero.
+TEST(LibdaiRegressionMap, LoopyTiesDecodeToTheExactMapScore) {
+    for (const Model& m : models()) {
+        if (m.name != "maxprodbug" && m.name != "maxprodbug3") continue;
+        const Reference map = readReference(m.refBase + ".jtree_map.tsv");
+        ASSERT_TRUE(map.exists && map.hasLogScore) << m.name;
+        const InferOutput ours = infer(m, {"--method", "maxprod"});
+        ASSERT_TRUE(ours.ok) << ours.problem;
+        EXPECT_NEAR(ours.logZ, map.logScore, 1e-9 * std::max(1.0, std::fabs(map.logScore))) << m.name;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, LibdaiRegression, ::testing::ValuesIn(models()),
                          [](const ::testing::TestParamInfo<Model>& info) { return info.param.name; });
 

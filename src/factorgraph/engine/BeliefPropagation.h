@@ -121,6 +121,7 @@ private:
     double treeLogZ() const;
     double betheLogZ(Work& w) const;  // libDAI's Bethe approximation
     void decodeMap(Result& result);
+    void decodeLoopyMap(std::vector<int>& x) const;
     double logScore(const std::vector<int>& x) const;
     [[noreturn]] void zeroMessage(int f, int v) const;
 
