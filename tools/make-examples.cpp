@@ -126,8 +126,29 @@ struct PendulumSetup {
     bool futureSpeed = false;
     double defaultCommand = 0;
     double gravity = 9.81;
-    int rounds = 1;  // counting needs one; EM more
+    // Population-code decays (§3.2.7), per state width, chosen by a sweep
+    // (docs/results-pendulum.md): the current angle sharp (it is measured
+    // precisely), the target broader (reach), the speed in between.
+    double angleDecay = 8.0, targetDecay = 3.5, speedDecay = 4.0;
+    bool defaultTowardsTarget = false;
+    double minimumEvidenceProbability = 0.0;
+    int rounds = 1;      // counting needs one; EM more
 };
+
+// The physics of the example pendulum (docs/results-pendulum.md, "Simulator"):
+// a strongly damped geared motor. tau_max = 0.6 N m, b = 0.1 N m s/rad give a
+// terminal speed tau_max / b = 6 rad/s = 344 deg/s, inside S's +-350 deg/s, so
+// the explored data covers the speed variable; the damping ratio
+// b / (2 sqrt(I m g l)) = 2.9 makes the blade overdamped, as a compliant
+// pendulum on a gearbox is. Holding the horizontal needs u = m g l / tau_max =
+// 0.16 at normal gravity.
+constexpr double exampleMotorTorque = 0.6;
+constexpr double exampleViscousFriction = 0.1;
+constexpr double exampleMaximumSpeed = 350;
+// The high-gravity pendulum of (f): 4 g makes m g l = 0.39 N m, so holding
+// the horizontal needs u = 0.65 and the explored data gathers in the lower
+// half (-90 .. 90 degrees), as on the dissertation's high-gravity simulation.
+constexpr double highGravity = 4.0 * 9.81;
 
 // One experiment: a simulated pendulum with its data variables, a factor
 // graph whose observed nodes are linked to them, a trainer, the controller,
@@ -136,6 +157,9 @@ struct PendulumSetup {
 void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& prefix) {
     auto* pendulum = new SimulatedPendulum(prefix + QStringLiteral("pendulum"), &root);
     pendulum->gravity = c.gravity;
+    pendulum->motorTorque = exampleMotorTorque;
+    pendulum->viscousFriction = exampleViscousFriction;
+    pendulum->setMaximumSpeed(exampleMaximumSpeed);
     pendulum->setExplorationSeed(7);
     std::vector<DataVariable*> dv = pendulum->createStandardVariables(c.angleStates, c.speedStates, c.motorStates);
     DataVariable* A = dv[0];
@@ -153,7 +177,7 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
     if (c.populationCodes)
         for (DataVariable* v : inputs) {
             v->encoding = DataVariable::Encoding::PopulationCode;
-            v->decay = 1.5;
+            v->decay = v == A ? c.angleDecay : v == A1 ? c.targetDecay : c.speedDecay;
         }
 
     auto* g = new FactorGraph(prefix + QStringLiteral("graph"), &root);
@@ -207,6 +231,8 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
     controller->graph = g;
     controller->pendulum = pendulum;
     controller->defaultMotorCommand = c.defaultCommand;
+    controller->defaultTowardsTarget = c.defaultTowardsTarget;
+    controller->minimumEvidenceProbability = c.minimumEvidenceProbability;
     if (S1) controller->futureSpeedVariable = QStringLiteral("S+1");
     auto* pid = new PidController(prefix + QStringLiteral("PID"), &root);
     auto* evaluation = new PendulumEvaluation(prefix + QStringLiteral("evaluation"), &root);
@@ -250,7 +276,13 @@ void pendulumExperiments(const QString& dir) {
     e.speedStates = 11;
     e.motorStates = 21;
     e.hiddenStates = 11;
-    e.rounds = 40;
+    e.rounds = 80;
+    // EM keeps every entry >= 1e-9, so an unseen (A, A+1, S) gives a
+    // prior-like P(M), not a flat one: the evidence test of the controller
+    // catches it, and the default is then the highest torque towards the target.
+    e.minimumEvidenceProbability = 1e-6;
+    e.defaultCommand = 1.0;
+    e.defaultTowardsTarget = true;
     PendulumSetup f = e;
     f.name = QStringLiteral("pendulum-f-mapping");
     f.type = QStringLiteral("mapping-nodes-em");
@@ -275,7 +307,7 @@ void pendulumExperiments(const QString& dir) {
     eNormal.name = QStringLiteral("pendulum-f-hidden");
     eHigh.name = QStringLiteral("pendulum-f-hidden-high-gravity");
     fHigh.name = QStringLiteral("pendulum-f-mapping-high-gravity");
-    eHigh.gravity = fHigh.gravity = 2.0 * 9.81;
+    eHigh.gravity = fHigh.gravity = highGravity;
     addPendulumExperiment(root, eNormal, QStringLiteral("hidden "));
     addPendulumExperiment(root, fNormal, QStringLiteral("mapping "));
     addPendulumExperiment(root, eHigh, QStringLiteral("hidden high gravity "));

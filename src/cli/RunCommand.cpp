@@ -5,6 +5,7 @@
 #include "framework/FWError.h"
 #include "framework/FWSetupFile.h"
 
+#include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -17,16 +18,56 @@ namespace Cli {
 namespace {
 const char runUsage[] =
     "usage: fgcontrol-cli run SETUP.xml [--results OUT.json] [--experiment NAME] [--targets N]\n"
-    "                         [--save TRAINED.xml] [--quiet]\n"
+    "                         [--save TRAINED.xml] [--series DIR] [--quiet]\n"
     "  Runs every PendulumExperiment of the setup (or the one named): explores the pendulum for\n"
     "  training data if its trace is short, trains, evaluates the controller and the PID baseline,\n"
     "  and writes {\"experiments\": [{\"name\", \"type\", \"metrics\"}]} to OUT.json.\n"
     "  --targets N   evaluate on the first N targets only (default: the setup's, 500)\n"
-    "  --save FILE   save the trained setup (FILE and its .data)\n";
+    "  --save FILE   save the trained setup (FILE and its .data)\n"
+    "  --series DIR  write DIR/NAME-series.csv (per data step: seconds, target, angle, deviation,\n"
+    "                command, and the PID's angle, deviation, command) and\n"
+    "                DIR/NAME-field.csv (Fig. 3.6: the command inferred at speed 0 for a 24 x 24\n"
+    "                grid of current and target angles) per experiment\n";
+
+bool writeText(const QString& path, const QByteArray& text, std::ostream& err) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(text) != text.size() || !file.commit()) {
+        err << "fgcontrol-cli run: " << path.toStdString() << ": cannot write: " << file.errorString().toStdString()
+            << "\n";
+        return false;
+    }
+    return true;
+}
+
+QByteArray seriesCsv(const PendulumExperiment& e) {
+    const PendulumEvaluation::Result& c = e.controllerResult();
+    const PendulumEvaluation::Result& p = e.pidResult();
+    const bool pid = p.seconds.size() == c.seconds.size();
+    QByteArray out = "seconds,target_deg,angle_deg,deviation_deg,command";
+    out += pid ? ",pid_angle_deg,pid_deviation_deg,pid_command\n" : "\n";
+    for (std::size_t i = 0; i < c.seconds.size(); ++i) {
+        out += QByteArray::number(c.seconds[i], 'f', 3) + ',' + QByteArray::number(c.targets[i], 'f', 3) + ',' +
+               QByteArray::number(c.angles[i], 'f', 3) + ',' + QByteArray::number(c.deviations[i], 'f', 3) + ',' +
+               QByteArray::number(c.commands[i], 'f', 4);
+        if (pid)
+            out += ',' + QByteArray::number(p.angles[i], 'f', 3) + ',' + QByteArray::number(p.deviations[i], 'f', 3) +
+                   ',' + QByteArray::number(p.commands[i], 'f', 4);
+        out += '\n';
+    }
+    return out;
+}
+
+QByteArray fieldCsv(PendulumExperiment& e) {
+    QByteArray out = "angle_deg,target_deg,command,default\n";
+    for (const PendulumExperiment::FieldSample& f : e.vectorField(24))
+        out += QByteArray::number(f.angleDegrees, 'f', 3) + ',' + QByteArray::number(f.targetDegrees, 'f', 3) + ',' +
+               QByteArray::number(f.command, 'f', 4) + ',' + (f.isDefault ? "1" : "0") + '\n';
+    return out;
+}
 }
 
 int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err) {
-    QString setup, results, only, saveAs;
+    QString setup, results, only, saveAs, series;
     int targets = -1;
     bool quiet = false;
     for (int i = 0; i < args.size(); ++i) {
@@ -45,6 +86,8 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
             if (!value(only)) break;
         } else if (a == QLatin1String("--save")) {
             if (!value(saveAs)) break;
+        } else if (a == QLatin1String("--series")) {
+            if (!value(series)) break;
         } else if (a == QLatin1String("--targets")) {
             QString t;
             bool ok = false;
@@ -91,6 +134,18 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
             FWError::Location where;
             where.file = setup.toStdString();
             throw error.within(where);
+        }
+        if (!series.isEmpty()) {
+            if (!QDir().mkpath(series)) {
+                err << "fgcontrol-cli run: " << series.toStdString() << ": cannot create the directory\n";
+                return exitBadInput;
+            }
+            const QDir dir(series);
+            QString base = e->name();
+            base.replace(QLatin1Char(' '), QLatin1Char('_'));
+            if (!writeText(dir.filePath(base + QStringLiteral("-series.csv")), seriesCsv(*e), err) ||
+                !writeText(dir.filePath(base + QStringLiteral("-field.csv")), fieldCsv(*e), err))
+                return exitBadInput;
         }
         QJsonObject report;
         report[QStringLiteral("name")] = e->name();

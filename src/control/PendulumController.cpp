@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 REGISTER_SERIALIZABLE(PendulumController, ExtendedConnectorClass)
 
@@ -39,7 +41,10 @@ void PendulumController::serializeParameters(FWParameterSynchronizationInterface
         archive.synchronize(QStringLiteral("targetSpeed"), targetSpeed);
         archive.synchronize(QStringLiteral("defaultMotorCommand"), defaultMotorCommand,
                             FWParameterOptions::range(-1, 1));
+        archive.synchronize(QStringLiteral("defaultTowardsTarget"), defaultTowardsTarget);
         archive.synchronize(QStringLiteral("flatTolerance"), flatTolerance, FWParameterOptions::range(0, 1));
+        archive.synchronize(QStringLiteral("minimumEvidenceProbability"), minimumEvidenceProbability,
+                            FWParameterOptions::range(0, 1));
         archive.closeSection();
     }
 }
@@ -71,6 +76,28 @@ void PendulumController::validate() const {
     }
 }
 
+double PendulumController::fallback(double angle, double target) const {
+    if (!defaultTowardsTarget) return defaultMotorCommand;
+    const double way = angleDifferenceDegrees(target, angle);
+    return way >= 0 ? std::abs(defaultMotorCommand) : -std::abs(defaultMotorCommand);
+}
+
+double PendulumController::logZUnclamped() {
+    if (!logZUnclamped_) {
+        // Z of the model without evidence: every observed variable free.
+        std::vector<std::pair<DataVariable*, std::optional<double>>> saved;
+        for (VariableNode* node : graph->variables())
+            if (auto* v = dynamic_cast<DataVariable*>(node->evidenceSourceObject())) {
+                saved.emplace_back(v, v->hasValue() ? std::optional<double>(v->value()) : std::nullopt);
+                v->clearValue();
+            }
+        logZUnclamped_ = graph->runInference().logZ;
+        for (auto& [v, value] : saved)
+            if (value) v->setValue(*value);
+    }
+    return *logZUnclamped_;
+}
+
 double PendulumController::chooseCommand(const PendulumBaseModel::Observation& observation, double targetDegrees) {
     DataVariable* a = dataVariable(angleVariable);
     DataVariable* s = dataVariable(speedVariable);
@@ -90,17 +117,24 @@ double PendulumController::chooseCommand(const PendulumBaseModel::Observation& o
     }
     lastDistribution_.clear();
     lastWasDefault_ = true;
+    lastEvidenceProbability_ = std::numeric_limits<double>::quiet_NaN();
+    const double z0 = minimumEvidenceProbability > 0 ? logZUnclamped() : 0.0;
     try {
-        graph->runInference();
+        const double logZ = graph->runInference().logZ;
         lastDistribution_ = graph->marginal(motorNode);
+        if (minimumEvidenceProbability > 0) lastEvidenceProbability_ = std::exp(logZ - z0);
     } catch (const FWError&) {
         // Evidence of probability zero: this combination of A, S and A+1
         // never occurred in training — the "flat" case of §3.2.4.
         lastDistribution_.clear();
+        lastEvidenceProbability_ = 0;
     }
-    if (lastDistribution_.empty()) return defaultMotorCommand;
+    const double fallbackCommand = fallback(observation.angleDegrees, targetDegrees);
+    if (lastDistribution_.empty()) return fallbackCommand;
+    if (minimumEvidenceProbability > 0 && !(lastEvidenceProbability_ >= minimumEvidenceProbability))
+        return fallbackCommand;
     const auto [lo, hi] = std::minmax_element(lastDistribution_.begin(), lastDistribution_.end());
-    if (!(*hi > 0) || *hi - *lo <= flatTolerance * *hi) return defaultMotorCommand;
+    if (!(*hi > 0) || *hi - *lo <= flatTolerance * *hi) return fallbackCommand;
     lastWasDefault_ = false;
     return std::clamp(m->decode(lastDistribution_), -1.0, 1.0);
 }

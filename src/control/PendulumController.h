@@ -3,6 +3,9 @@
 #include "control/PendulumPolicy.h"
 #include "framework/ExtendedConnectorClass.h"
 
+#include <optional>
+#include <vector>
+
 class DataVariable;
 class FactorGraph;
 class VariableNode;
@@ -37,8 +40,17 @@ public:
     QString futureSpeedVariable;
     double targetSpeed = 0.0;
     double defaultMotorCommand = 0.0;
+    // The default points towards the target: |defaultMotorCommand| with the
+    // sign of the shortest way to the target (off: the constant default).
+    bool defaultTowardsTarget = false;
     // A distribution whose max - min is at most this fraction of its max is flat.
     double flatTolerance = 1e-9;
+    // The "no information" test for trained graphs whose tables never reach
+    // zero (EM lower-bounds entries at 1e-9, so an unseen (A, A+1, S) gives a
+    // prior-like, not a flat, P(M)): when the model's probability of the
+    // evidence, p(A = a, A+1 = target, S = s [, S+1]) = Z(evidence) / Z, is
+    // below this, the command is the default. 0 = off (the flat test only).
+    double minimumEvidenceProbability = 0.0;
 
     // Checks links and variable names; throws FWError with a clear message.
     void validate() const;
@@ -48,11 +60,19 @@ public:
     // P(M | observation, target) after the last chooseCommand (empty if flat / unsupported).
     const std::vector<double>& lastMotorDistribution() const { return lastDistribution_; }
     bool lastWasDefault() const { return lastWasDefault_; }
+    // p(evidence) of the last chooseCommand (NaN when the test is off).
+    double lastEvidenceProbability() const { return lastEvidenceProbability_; }
+    // Forgets the cached Z of the unclamped graph (call after training).
+    void resetPolicy() override { logZUnclamped_.reset(); }
 
 private:
     DataVariable* dataVariable(const QString& name) const;
     VariableNode* nodeOf(const DataVariable* v) const;
+    double fallback(double angle, double target) const;
+    double logZUnclamped();
 
     std::vector<double> lastDistribution_;
     bool lastWasDefault_ = false;
+    double lastEvidenceProbability_ = 0.0;
+    std::optional<double> logZUnclamped_;
 };

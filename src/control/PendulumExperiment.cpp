@@ -69,7 +69,8 @@ void PendulumExperiment::run(const Log& log, const std::atomic<bool>* cancel) {
         if (log) log(line);
     };
     metrics_ = QJsonObject();
-    QElapsedTimer timer;
+    QElapsedTimer timer, whole;
+    whole.start();
 
     // 1. Training data (§3.2.2): explore until the trace holds enough points.
     const int needed = trainingPoints + pendulum->maxTimeShift();
@@ -133,12 +134,34 @@ void PendulumExperiment::run(const Log& log, const std::atomic<bool>* cancel) {
     metrics_[QStringLiteral("training_seconds")] = trainingSeconds;
     metrics_[QStringLiteral("exploration_seconds")] = explorationSeconds;
     metrics_[QStringLiteral("evaluation_seconds")] = controllerResult_.wallSeconds;
+    if (pid) metrics_[QStringLiteral("pid_evaluation_seconds")] = pidResult_.wallSeconds;
+    if (!logLikelihoods.isEmpty() && trainingSeconds > 0)
+        metrics_[QStringLiteral("seconds_per_round")] = trainingSeconds / logLikelihoods.size();
     metrics_[QStringLiteral("log_likelihood_per_round")] = logLikelihoods;
     metrics_[QStringLiteral("default_command_fraction")] =
         controllerResult_.deviations.empty()
             ? 0.0
             : static_cast<double>(controllerResult_.defaultCommands) / static_cast<double>(controllerResult_.deviations.size());
     metrics_[QStringLiteral("targets")] = evaluation->targetCount;
+    metrics_[QStringLiteral("total_seconds")] = static_cast<double>(whole.nsecsElapsed()) * 1e-9;
     if (pid) metrics_[QStringLiteral("pid_average_angle_deviation_deg")] = pidResult_.averageDeviationDegrees;
     contentsChanged();
+}
+
+std::vector<PendulumExperiment::FieldSample> PendulumExperiment::vectorField(int n) {
+    validate();
+    std::vector<FieldSample> field;
+    field.reserve(static_cast<std::size_t>(n * n));
+    controller->resetPolicy();
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            PendulumBaseModel::Observation seen;
+            seen.angleDegrees = 360.0 * (i + 0.5) / n;
+            seen.speedDegreesPerSecond = 0;
+            seen.motorCommand = 0;
+            const double target = 360.0 * (j + 0.5) / n;
+            const double command = controller->chooseCommand(seen, target);
+            field.push_back({seen.angleDegrees, target, command, controller->lastWasDefault()});
+        }
+    return field;
 }

@@ -54,6 +54,14 @@ public:
     const PendulumEvaluation::Result& controllerResult() const { return controllerResult_; }
     const PendulumEvaluation::Result& pidResult() const { return pidResult_; }
 
+    // Fig. 3.6: the command the controller infers at speed 0 for every
+    // (current angle, target angle) pair of an n x n grid over [0, 360).
+    struct FieldSample {
+        double angleDegrees, targetDegrees, command;
+        bool isDefault;
+    };
+    std::vector<FieldSample> vectorField(int n = 24);
+
 private:
     QJsonObject metrics_;
     PendulumEvaluation::Result controllerResult_;
