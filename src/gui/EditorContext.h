@@ -61,6 +61,7 @@ public:
     void requestDialog(FWSerializable* object) { emit dialogRequested(object); }
     void requestVisualizer(FWSerializable* object, const QString& kind) { emit visualizerRequested(object, kind); }
     void requestChildren(FWSerializable* object) { emit childrenRequested(object); }
+    void requestInference(FactorGraph* graph) { emit inferenceRequested(graph); }
     /// @}
 
 signals:
@@ -74,6 +75,7 @@ signals:
     void dialogRequested(FWSerializable* object);
     void visualizerRequested(FWSerializable* object, const QString& kind);
     void childrenRequested(FWSerializable* object);
+    void inferenceRequested(FactorGraph* graph);
 
 private:
     std::unique_ptr<FWRoot> root_;

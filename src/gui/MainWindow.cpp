@@ -76,6 +76,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(context_, &EditorContext::visualizerRequested, this,
             [this](FWSerializable* o, const QString& kind) { openVisualizer(o, kind); });
     connect(context_, &EditorContext::childrenRequested, this, &MainWindow::showChildren);
+    connect(context_, &EditorContext::inferenceRequested, runner_, &InferenceRunner::start);
     connect(context_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
     connect(runner_, &InferenceRunner::started, this,
             [this](const QString& name) { setJobRunning(true, tr("Inference on '%1'...").arg(name)); });
@@ -318,6 +319,8 @@ void MainWindow::newSetup() {
     path_.clear();
     context_->replaceRoot(std::move(root));
     context_->undoStack()->setClean();
+    configurationView_->centerOn(configuration_->itemsBoundingRect().center());
+    canvasView_->centerOn(0, 0);
     updateTitle();
 }
 
@@ -439,6 +442,7 @@ void MainWindow::restoreLayout() {
         restoreState(QByteArray::fromBase64(layout.value(QLatin1String(layoutState)).toLatin1()));
     configuration_->restorePositions(layout.value(QLatin1String(layoutConfiguration)));
     canvas_->restoreMessageDisplays(layout.value(QLatin1String(layoutMessages)));
+    configurationView_->centerOn(configuration_->itemsBoundingRect().center());
     const double zoom = layout.value(QLatin1String(layoutZoom)).toDouble();
     if (zoom > 0)
         canvasView_->zoomBy(zoom / canvasView_->zoom());

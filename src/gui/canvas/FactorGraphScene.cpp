@@ -7,6 +7,7 @@
 #include "gui/ChangeCoalescer.h"
 #include "gui/CreateObjectDialog.h"
 #include "gui/EditorContext.h"
+#include "gui/ViewRegistry.h"
 #include "gui/canvas/ConnectionItem.h"
 #include "gui/canvas/MessageDisplayItem.h"
 #include "gui/canvas/NodeItem.h"
@@ -446,6 +447,8 @@ QMenu* FactorGraphScene::contextMenuAt(const QPointF& scenePos, QWidget* parent)
             menu->addSeparator();
             fillVariableMenu(menu, id);
         }
+        menu->addSeparator();
+        ViewRegistry::instance().extendMenu(context_->findById(id), context_, menu);
         return menu;
     }
     if (ConnectionItem* c = connectionAt(scenePos)) {

@@ -2,6 +2,7 @@
 
 #include "factorgraph/FactorGraph.h"
 #include "framework/FWPropertiesModel.h"
+#include "gui/EditorContext.h"
 #include "gui/ViewRegistry.h"
 
 #include <QBoxLayout>
@@ -9,9 +10,24 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QSpinBox>
 
 REGISTER_DIALOG(FactorGraph, FactorGraphDialog)
+
+namespace {
+// The graph's own entries in its right-click menu (configuration window).
+const bool graphMenuRegistered = ViewRegistry::instance().registerMenuExtension(
+    QStringLiteral("FactorGraph"), [](FWSerializable* object, EditorContext* context, QMenu* menu) {
+        const qint64 id = object->id();
+        menu->addAction(QObject::tr("Edit on the canvas"), [context, id] {
+            context->setCanvasGraph(dynamic_cast<FactorGraph*>(context->findById(id)));
+        });
+        menu->addAction(QObject::tr("Run inference"), [context, id] {
+            if (auto* g = dynamic_cast<FactorGraph*>(context->findById(id))) context->requestInference(g);
+        });
+    });
+}  // namespace
 
 namespace {
 const char section[] = "FactorGraph";

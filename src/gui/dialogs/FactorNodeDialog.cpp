@@ -5,6 +5,7 @@
 #include "gui/ChangeCoalescer.h"
 #include "gui/FactorExpression.h"
 #include "gui/FactorTableWidget.h"
+#include "gui/EditorContext.h"
 #include "gui/ViewRegistry.h"
 #include "gui/commands/FactorContentsCommand.h"
 
@@ -14,10 +15,27 @@
 #include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QPushButton>
 #include <QRandomGenerator>
 
 REGISTER_DIALOG(FactorNode, FactorNodeDialog)
+
+namespace {
+// One-click table operations in the factor's right-click menu.
+const bool factorMenuRegistered = ViewRegistry::instance().registerMenuExtension(
+    QStringLiteral("FactorNode"), [](FWSerializable* object, EditorContext* context, QMenu* menu) {
+        const qint64 id = object->id();
+        menu->addAction(QObject::tr("Normalise table"), [context, id] {
+            context->push(new FactorContentsCommand(context, id, QObject::tr("Normalise factor"),
+                                                    [](FactorNode* n) { n->normalize(); }));
+        });
+        menu->addAction(QObject::tr("Fill uniform"), [context, id] {
+            context->push(new FactorContentsCommand(context, id, QObject::tr("Fill factor uniform"),
+                                                    [](FactorNode* n) { n->fillUniform(); }));
+        });
+    });
+}  // namespace
 
 FactorNodeDialog::FactorNodeDialog(FactorNode* factor, QWidget* parentWidget)
     : ExtendedConnectorClassDialog(factor, parentWidget) {
