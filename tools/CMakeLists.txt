@@ -1,3 +1,4 @@
 # Developer tools (not installed).
 add_executable(fgc-make-examples make-examples.cpp)
 target_link_libraries(fgc-make-examples PRIVATE fgc_examplemodule fgc_control)
+add_subdirectory(plot)

@@ -49,7 +49,12 @@ PendulumEvaluation::Result PendulumEvaluation::run(PendulumBaseModel& pendulum, 
     }
     QElapsedTimer timer;
     timer.start();
-    if (auto* sim = dynamic_cast<SimulatedPendulum*>(&pendulum)) sim->setState(0, 0);
+    // A simulated pendulum starts hanging still with the motor off, whatever
+    // ran before (exploration, another controller): every run is the same.
+    if (auto* sim = dynamic_cast<SimulatedPendulum*>(&pendulum)) {
+        sim->setMotorCommand(0);
+        sim->setState(0, 0);
+    }
     const bool wasRecording = pendulum.isRecording();
     pendulum.setRecording(false);
     policy.resetPolicy();

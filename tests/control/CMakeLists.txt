@@ -1,0 +1,26 @@
+add_executable(test_control ControlTest.cpp)
+target_link_libraries(test_control PRIVATE fgc_control GTest::gtest_main)
+gtest_discover_tests(test_control)
+
+# The experiments (a)-(e) end to end with the full 500 targets, each checked
+# against its bound (docs/results-pendulum.md). Label "slow": not in the
+# default run (scripts/test.sh runs ctest -LE slow); run them with
+#   ctest --test-dir build -L slow
+# The bounds are the issue's goals ((d) <= 9.5, (e) <= 12.5) and the
+# dissertation's ordering a > c > b > d, split at fixed values between
+# neighbours: the runs are deterministic (seeded exploration and targets).
+if(TARGET fgcontrol-cli)
+  foreach(spec "a;40;1000" "b;0;13.3" "c;13.3;16" "d;0;9.5" "e;0;12.5")
+    list(GET spec 0 x)
+    list(GET spec 1 lo)
+    list(GET spec 2 hi)
+    add_test(NAME experiment_pendulum-${x}
+             COMMAND ${CMAKE_COMMAND}
+                     -DCLI=$<TARGET_FILE:fgcontrol-cli>
+                     -DSETUP=${PROJECT_SOURCE_DIR}/examples/pendulum-${x}.xml
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/experiment-${x}
+                     -DMINIMUM=${lo} -DMAXIMUM=${hi}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckExperiment.cmake)
+    set_tests_properties(experiment_pendulum-${x} PROPERTIES LABELS slow TIMEOUT 600)
+  endforeach()
+endif()

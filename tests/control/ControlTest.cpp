@@ -1,0 +1,360 @@
+// The controllers and the evaluation protocol of src/control: the
+// factor-graph controller on hand-made factors, its fallbacks, the PID
+// baseline on the simulator, the protocol's seeded targets and final-second
+// window, the experiment's round trip through the setup file, and the
+// messages for broken setups.
+#include "control/PendulumController.h"
+#include "control/PendulumEvaluation.h"
+#include "control/PendulumExperiment.h"
+#include "control/PidController.h"
+#include "datasources/DataVariable.h"
+#include "datasources/pendulum/SimulatedPendulum.h"
+#include "factorgraph/FactorGraph.h"
+#include "factorgraph/FactorNode.h"
+#include "factorgraph/VariableNode.h"
+#include "framework/FWError.h"
+#include "framework/FWRoot.h"
+#include "framework/FWSetupFile.h"
+#include "trainers/CountingTrainer.h"
+#include "trainers/GraphTrainer.h"
+
+#include <QJsonArray>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+namespace {
+
+// A: 4 angle states (centres 45, 135, 225, 315), S: 2, M: 3 (-1, 0, 1),
+// A+1: 4; one factor P(A, A+1, S, M) filled by hand.
+struct HandMade {
+    FWRoot root;
+    SimulatedPendulum* pendulum = nullptr;
+    FactorGraph* graph = nullptr;
+    FactorNode* factor = nullptr;
+    PendulumController* controller = nullptr;
+    DataVariable* M = nullptr;
+
+    explicit HandMade(double floor = 0.0) {
+        pendulum = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
+        std::vector<DataVariable*> dv = pendulum->createStandardVariables(4, 2, 3);
+        M = dv[2];
+        M->decoder = DataVariable::Decoder::Maximum;
+        graph = new FactorGraph(QStringLiteral("graph"), &root);
+        std::vector<VariableNode*> nodes;
+        for (DataVariable* v : {dv[0], dv[3], dv[1], dv[2]}) {  // A, A+1, S, M
+            VariableNode* n = graph->addVariable(v->name(), v->states);
+            n->setObserved(true);
+            n->setEvidenceSource(v);
+            nodes.push_back(n);
+        }
+        factor = graph->addFactor(QStringLiteral("P"), nodes);
+        // Memory order: A fastest, then A+1, S, M.
+        std::vector<double> table(4 * 4 * 2 * 3, floor);
+        auto at = [&](int a, int a1, int s, int m) -> double& {
+            return table[static_cast<std::size_t>(a + 4 * (a1 + 4 * (s + 2 * m)))];
+        };
+        for (int s = 0; s < 2; ++s) {
+            at(0, 1, s, 2) = 1;  // from 45 to 135: push forwards (+1)
+            at(1, 0, s, 0) = 1;  // from 135 to 45: push backwards (-1)
+            at(2, 2, s, 1) = 1;  // stay at 225: no torque
+            // from 315 to 45 (across 0): both ways were seen, forwards more often
+            at(3, 0, s, 2) = 3;
+            at(3, 0, s, 0) = 1;
+        }
+        // From 45 to 45: every command was seen equally often -> flat.
+        for (int s = 0; s < 2; ++s)
+            for (int m = 0; m < 3; ++m) at(0, 0, s, m) = 1;
+        factor->setTable(table);
+        controller = new PendulumController(QStringLiteral("controller"), &root);
+        controller->graph = graph;
+        controller->pendulum = pendulum;
+        controller->defaultMotorCommand = 0.5;
+    }
+
+    double command(double angle, double target, double speed = 0) {
+        PendulumBaseModel::Observation seen;
+        seen.angleDegrees = angle;
+        seen.speedDegreesPerSecond = speed;
+        return controller->chooseCommand(seen, target);
+    }
+};
+
+std::string messageOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const FWError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+}  // namespace
+
+TEST(PendulumController, PicksTheCommandedDirection) {
+    HandMade h;
+    EXPECT_DOUBLE_EQ(h.command(45, 135), 1.0);
+    EXPECT_FALSE(h.controller->lastWasDefault());
+    EXPECT_DOUBLE_EQ(h.command(135, 45), -1.0);
+    EXPECT_DOUBLE_EQ(h.command(225, 225), 0.0);
+    EXPECT_DOUBLE_EQ(h.command(315, 45), 1.0);  // the stronger of two
+    const std::vector<double>& p = h.controller->lastMotorDistribution();
+    ASSERT_EQ(p.size(), 3u);
+    EXPECT_NEAR(p[0], 0.25, 1e-12);
+    EXPECT_NEAR(p[2], 0.75, 1e-12);
+    // The speed is observed too: both speed states carry the same rows here.
+    EXPECT_DOUBLE_EQ(h.command(45, 135, 100), 1.0);
+}
+
+TEST(PendulumController, DecodersOfTheMotorVariable) {
+    HandMade h;
+    h.M->decoder = DataVariable::Decoder::Mean;
+    EXPECT_NEAR(h.command(315, 45), 0.75 - 0.25, 1e-12);
+    h.M->decoder = DataVariable::Decoder::CircularMean;
+    EXPECT_GT(h.command(315, 45), 0.5);  // unbiased towards the stronger response
+}
+
+TEST(PendulumController, FlatOrUnsupportedGivesTheDefault) {
+    HandMade h;
+    EXPECT_DOUBLE_EQ(h.command(45, 45), 0.5);  // flat: every command equally likely
+    EXPECT_TRUE(h.controller->lastWasDefault());
+    EXPECT_TRUE(h.controller->lastMotorDistribution().size() == 3u);
+    EXPECT_DOUBLE_EQ(h.command(45, 315), 0.5);  // never seen: no support at all
+    EXPECT_TRUE(h.controller->lastWasDefault());
+    EXPECT_TRUE(h.controller->lastMotorDistribution().empty() ||
+                *std::max_element(h.controller->lastMotorDistribution().begin(),
+                                  h.controller->lastMotorDistribution().end()) == 0);
+    // Towards the target: |default| with the sign of the shortest way.
+    h.controller->defaultTowardsTarget = true;
+    EXPECT_DOUBLE_EQ(h.command(45, 315), -0.5);
+    EXPECT_DOUBLE_EQ(h.command(225, 315), 0.5);
+    h.controller->defaultMotorCommand = -1;
+    EXPECT_DOUBLE_EQ(h.command(225, 315), 1.0);
+}
+
+TEST(PendulumController, EvidenceTestCatchesLowerBoundedTables) {
+    // As after EM: every entry at least 1e-9, so an unseen (A, A+1, S) gives
+    // a distribution that is neither zero nor flat.
+    HandMade h(1e-9);
+    std::vector<double> table = h.factor->table();
+    for (int speed = 0; speed < 2; ++speed)
+        table[static_cast<std::size_t>(0 + 4 * (3 + 4 * (speed + 2 * 2)))] = 2e-9;  // a trace of "forwards" at 45 -> 315
+    h.factor->setTable(table);
+    EXPECT_DOUBLE_EQ(h.command(45, 315), 1.0);  // without the test: decoded from noise
+    EXPECT_FALSE(h.controller->lastWasDefault());
+    h.controller->minimumEvidenceProbability = 1e-4;
+    h.controller->resetPolicy();
+    EXPECT_DOUBLE_EQ(h.command(45, 315), 0.5);
+    EXPECT_TRUE(h.controller->lastWasDefault());
+    EXPECT_LT(h.controller->lastEvidenceProbability(), 1e-6);
+    // Seen evidence passes: p(A=45, A+1=135, S) = 1 / total mass.
+    EXPECT_DOUBLE_EQ(h.command(45, 135), 1.0);
+    const double total = std::accumulate(table.begin(), table.end(), 0.0);
+    EXPECT_NEAR(h.controller->lastEvidenceProbability(), (1.0 + 2e-9) / total, 1e-9);
+}
+
+TEST(PidController, HoldsATargetOnTheSimulator) {
+    for (double torque : {0.15, 0.6}) {
+        FWRoot root;
+        auto* p = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
+        p->motorTorque = torque;
+        p->viscousFriction = torque > 0.3 ? 0.1 : 0.008;
+        PidController pid;
+        p->setState(0, 0);
+        for (double target : {90.0, 200.0, 300.0}) {
+            double worst = 0;
+            for (int k = 0; k < 160; ++k) {  // 8 s
+                p->setMotorCommand(pid.chooseCommand(p->currentObservation(), target));
+                p->step();
+                if (k >= 120) worst = std::max(worst, std::abs(angleDifferenceDegrees(p->angleDegrees(), target)));
+            }
+            EXPECT_LT(worst, 3.0) << "torque " << torque << " target " << target;
+        }
+    }
+}
+
+TEST(PendulumEvaluation, TargetsAreFixedBySeed) {
+    PendulumEvaluation a, b;
+    a.targetCount = b.targetCount = 50;
+    EXPECT_EQ(a.targetSequence(), b.targetSequence());
+    for (double t : a.targetSequence()) {
+        EXPECT_GE(t, 0.0);
+        EXPECT_LT(t, 360.0);
+    }
+    b.targetSeed = a.targetSeed + 1;
+    EXPECT_NE(a.targetSequence(), b.targetSequence());
+    // A shorter run uses the first targets of the same sequence.
+    PendulumEvaluation c;
+    c.targetCount = 10;
+    const std::vector<double> all = a.targetSequence(), first = c.targetSequence();
+    EXPECT_TRUE(std::equal(first.begin(), first.end(), all.begin()));
+}
+
+TEST(PendulumEvaluation, DeviationIsMeasuredOverTheFinalSecond) {
+    FWRoot root;
+    auto* p = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
+    PidController pid;
+    PendulumEvaluation e;
+    e.targetCount = 6;
+    const PendulumEvaluation::Result r = e.run(*p, pid);
+    const std::size_t perTarget = 50, window = 20;  // 2.5 s and 1 s of 50 ms steps
+    ASSERT_EQ(r.deviations.size(), 6 * perTarget);
+    ASSERT_EQ(r.intervalDeviations.size(), 6u);
+    double total = 0;
+    for (std::size_t t = 0; t < 6; ++t) {
+        double sum = 0;
+        for (std::size_t k = perTarget - window; k < perTarget; ++k) sum += r.deviations[t * perTarget + k];
+        EXPECT_NEAR(r.intervalDeviations[t], sum / window, 1e-9);
+        EXPECT_DOUBLE_EQ(r.targets[t * perTarget], e.targetSequence()[t]);
+        total += r.intervalDeviations[t];
+    }
+    EXPECT_NEAR(r.averageDeviationDegrees, total / 6, 1e-9);
+    EXPECT_NEAR(r.seconds.back(), 6 * 2.5, 1e-9);
+    // The first steps after a new target are far off; the window is not.
+    EXPECT_GT(r.deviations[perTarget], r.intervalDeviations[1]);
+}
+
+namespace {
+
+// A small single-factor experiment like examples/pendulum-a.
+PendulumExperiment* smallExperiment(FWRoot& root) {
+    auto* pendulum = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
+    pendulum->motorTorque = 0.6;
+    pendulum->viscousFriction = 0.1;
+    pendulum->setMaximumSpeed(350);
+    pendulum->setExplorationSeed(3);
+    std::vector<DataVariable*> dv = pendulum->createStandardVariables(12, 9, 13);
+    auto* g = new FactorGraph(QStringLiteral("graph"), &root);
+    std::vector<VariableNode*> nodes;
+    for (DataVariable* v : {dv[0], dv[3], dv[1], dv[2]}) {
+        VariableNode* n = g->addVariable(v->name(), v->states);
+        n->setObserved(true);
+        n->setEvidenceSource(v);
+        nodes.push_back(n);
+    }
+    FactorNode* f = g->addFactor(QStringLiteral("P(A,A+1,S,M)"), nodes);
+    auto* trainer = new GraphTrainer(QStringLiteral("trainer"), &root);
+    trainer->setGraph(g);
+    trainer->setDataModel(pendulum);
+    (new CountingTrainer(QStringLiteral("counting"), trainer))->setFactor(f);
+    auto* controller = new PendulumController(QStringLiteral("controller"), &root);
+    controller->graph = g;
+    controller->pendulum = pendulum;
+    controller->defaultMotorCommand = 1.0;
+    controller->minimumEvidenceProbability = 1e-7;
+    auto* evaluation = new PendulumEvaluation(QStringLiteral("evaluation"), &root);
+    evaluation->targetCount = 4;
+    auto* e = new PendulumExperiment(QStringLiteral("small"), &root);
+    e->pendulum = pendulum;
+    e->graph = g;
+    e->trainer = trainer;
+    e->controller = controller;
+    e->pid = new PidController(QStringLiteral("PID"), &root);
+    e->evaluation = evaluation;
+    e->experimentType = QStringLiteral("single-factor");
+    e->trainingPoints = 2000;
+    e->cpdOutputVariable = QStringLiteral("M");
+    return e;
+}
+
+}  // namespace
+
+TEST(PendulumExperiment, RoundTripThroughTheSetupFile) {
+    FWRoot root;
+    PendulumExperiment* e = smallExperiment(root);
+    const QByteArray xml = FWSetupFile::toXml(root);
+    const QByteArray data = FWSetupFile::toData(root);
+    std::unique_ptr<FWRoot> copy = FWSetupFile::fromXml(xml, QStringLiteral("small.xml"));
+    FWSetupFile::dataFromBytes(*copy, data, QStringLiteral("small.data"));
+    EXPECT_EQ(FWSetupFile::toXml(*copy), xml);
+    auto* f = dynamic_cast<PendulumExperiment*>(copy->findByName(QStringLiteral("small")));
+    ASSERT_NE(f, nullptr);
+    ASSERT_NE(f->controller, nullptr);
+    ASSERT_NE(f->pid, nullptr);
+    ASSERT_NE(f->evaluation, nullptr);
+    EXPECT_EQ(f->experimentType, QStringLiteral("single-factor"));
+    EXPECT_EQ(f->trainingPoints, 2000);
+    EXPECT_EQ(f->cpdOutputVariable, QStringLiteral("M"));
+    EXPECT_EQ(f->evaluation->targetCount, 4);
+    EXPECT_DOUBLE_EQ(f->controller->defaultMotorCommand, 1.0);
+    EXPECT_DOUBLE_EQ(f->controller->minimumEvidenceProbability, 1e-7);
+    EXPECT_EQ(f->controller->graph, f->graph);
+    EXPECT_EQ(f->controller->pendulum, f->pendulum);
+    EXPECT_NO_THROW(f->validate());
+
+    // Both run the same way: the same exploration, training and targets.
+    e->run();
+    f->run();
+    const double d = e->metrics().value(QStringLiteral("average_angle_deviation_deg")).toDouble();
+    EXPECT_GT(d, 0.0);
+    EXPECT_NEAR(f->metrics().value(QStringLiteral("average_angle_deviation_deg")).toDouble(), d, 1e-9);
+    EXPECT_EQ(f->metrics().value(QStringLiteral("log_likelihood_per_round")).toArray().size(), 1);
+    EXPECT_EQ(e->controllerResult().deviations.size(), 4u * 50u);
+    EXPECT_EQ(e->pidResult().deviations.size(), 4u * 50u);
+
+    e->run();  // evaluates again (trained already): the same, from the same start
+    EXPECT_NEAR(e->metrics().value(QStringLiteral("average_angle_deviation_deg")).toDouble(), d, 1e-9);
+    // Trained, it saves and reloads with the counts and runs without training again.
+    const QByteArray trainedXml = FWSetupFile::toXml(root);
+    std::unique_ptr<FWRoot> trained = FWSetupFile::fromXml(trainedXml, QStringLiteral("trained.xml"));
+    FWSetupFile::dataFromBytes(*trained, FWSetupFile::toData(root), QStringLiteral("trained.data"));
+    auto* t = dynamic_cast<PendulumExperiment*>(trained->findByName(QStringLiteral("small")));
+    ASSERT_NE(t, nullptr);
+    t->run();
+    EXPECT_DOUBLE_EQ(t->metrics().value(QStringLiteral("training_seconds")).toDouble(), 0.0);
+    EXPECT_NEAR(t->metrics().value(QStringLiteral("average_angle_deviation_deg")).toDouble(), d, 1e-9);
+
+    // The vector field of Fig. 3.6.
+    const std::vector<PendulumExperiment::FieldSample> field = e->vectorField(6);
+    ASSERT_EQ(field.size(), 36u);
+    EXPECT_DOUBLE_EQ(field[0].angleDegrees, 30.0);
+    EXPECT_DOUBLE_EQ(field[1].targetDegrees, 90.0);
+    for (const auto& s : field) EXPECT_LE(std::abs(s.command), 1.0);
+}
+
+TEST(PendulumExperiment, ClearMessagesForBrokenSetups) {
+    {
+        PendulumController c;
+        EXPECT_NE(messageOf([&] { c.validate(); }).find("no factor graph is linked"), std::string::npos);
+    }
+    {
+        FWRoot root;
+        PendulumExperiment* e = smallExperiment(root);
+        e->controller->angleVariable = QStringLiteral("angle");
+        const std::string m = messageOf([&] { e->validate(); });
+        EXPECT_NE(m.find("the pendulum has no data variable 'angle'"), std::string::npos) << m;
+        EXPECT_NE(messageOf([&] { e->run(); }).find("no data variable 'angle'"), std::string::npos);
+    }
+    {
+        FWRoot root;
+        PendulumExperiment* e = smallExperiment(root);
+        e->pendulum->addVariable(QStringLiteral("S+1"), QStringLiteral("speed"), 9, -350, 350, false, 4);
+        e->controller->futureSpeedVariable = QStringLiteral("S+1");
+        const std::string m = messageOf([&] { e->validate(); });
+        EXPECT_NE(m.find("no variable node of the graph is linked to data variable 'S+1'"), std::string::npos) << m;
+    }
+    {
+        FWRoot root;
+        PendulumExperiment* e = smallExperiment(root);
+        e->trainer = nullptr;
+        EXPECT_NE(messageOf([&] { e->run(); }).find("no graph trainer is linked"), std::string::npos);
+        e = smallExperiment(root);
+        e->evaluation = nullptr;
+        EXPECT_NE(messageOf([&] { e->run(); }).find("no evaluation protocol is linked"), std::string::npos);
+        e = smallExperiment(root);
+        e->controller->pendulum = nullptr;
+        EXPECT_NE(messageOf([&] { e->run(); }).find("no pendulum is linked"), std::string::npos);
+    }
+    {
+        FWRoot root;
+        PendulumExperiment* e = smallExperiment(root);
+        e->cpdOutputVariable = QStringLiteral("Motor");
+        e->trainingPoints = 300;
+        e->evaluation->targetCount = 1;
+        const std::string m = messageOf([&] { e->run(); });
+        EXPECT_NE(m.find("no variable node is linked to the CPD output variable 'Motor'"), std::string::npos) << m;
+    }
+}
