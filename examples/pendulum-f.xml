@@ -258,7 +258,7 @@
    <string name="experimentType">hidden-variable-em</string>
    <string name="description">Fig. 3.9: F(A,A+1,H) G(H,S,M), A,A+1: 36, M: 21, S: 11, H: 11 states, EM</string>
    <int name="trainingPoints">10000</int>
-   <int name="trainingRounds">80</int>
+   <int name="trainingRounds">300</int>
    <bool name="skipTrainingIfTrained">true</bool>
    <string name="cpdOutputVariable"></string>
   </section>
@@ -653,7 +653,7 @@
    <string name="experimentType">mapping-nodes-em</string>
    <string name="description">Fig. 3.15: (e) with mapping nodes R_x to coarser hidden variables</string>
    <int name="trainingPoints">10000</int>
-   <int name="trainingRounds">80</int>
+   <int name="trainingRounds">300</int>
    <bool name="skipTrainingIfTrained">true</bool>
    <string name="cpdOutputVariable"></string>
   </section>
@@ -916,7 +916,7 @@
    <string name="experimentType">hidden-variable-em</string>
    <string name="description">Fig. 3.9: F(A,A+1,H) G(H,S,M), A,A+1: 36, M: 21, S: 11, H: 11 states, EM</string>
    <int name="trainingPoints">10000</int>
-   <int name="trainingRounds">80</int>
+   <int name="trainingRounds">300</int>
    <bool name="skipTrainingIfTrained">true</bool>
    <string name="cpdOutputVariable"></string>
   </section>
@@ -1311,7 +1311,7 @@
    <string name="experimentType">mapping-nodes-em</string>
    <string name="description">Fig. 3.15: (e) with mapping nodes R_x to coarser hidden variables</string>
    <int name="trainingPoints">10000</int>
-   <int name="trainingRounds">80</int>
+   <int name="trainingRounds">300</int>
    <bool name="skipTrainingIfTrained">true</bool>
    <string name="cpdOutputVariable"></string>
   </section>

@@ -206,23 +206,42 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
         VariableNode *a = nA, *a1 = nA1, *s = nS, *m = nM;
         if (c.mappingNodes) {
             // Fig. 3.15: each observed variable is mapped to a coarser hidden one.
-            auto mapped = [&](VariableNode* from, int states, QPointF at) {
+            // R starts as a noisy soft band (fine state i -> the coarse
+            // states near i * coarse / fine, Fig. 3.17's shape), not as
+            // noise: from noise, EM spends hundreds of rounds only agreeing
+            // on what the coarse states mean.
+            auto mapped = [&](VariableNode* from, int states, QPointF at, bool circular) {
                 VariableNode* to = g->addVariable(QStringLiteral("h") + from->name(), states, at);
-                trained.push_back(g->addFactor(QStringLiteral("R_") + from->name(), {from, to},
-                                               (from->position() + at) / 2));
+                FactorNode* r = g->addFactor(QStringLiteral("R_") + from->name(), {from, to}, (from->position() + at) / 2);
+                const int fine = from->states();
+                std::vector<double> table(static_cast<std::size_t>(fine * states));
+                std::uint64_t noise = 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(trained.size() + 1);
+                for (int j = 0; j < states; ++j)
+                    for (int i = 0; i < fine; ++i) {
+                        double d = (circular ? (i + 0.5) * states / fine - (j + 0.5)
+                                             : i * (states - 1.0) / (fine - 1.0) - j);
+                        if (circular) d = std::remainder(d, static_cast<double>(states));
+                        noise = noise * 6364136223846793005ull + 1442695040888963407ull;
+                        const double jitter = 0.8 + 0.4 * static_cast<double>(noise >> 11) * 0x1.0p-53;
+                        table[static_cast<std::size_t>(i + fine * j)] = jitter * (std::exp(-d * d) + 0.01);
+                    }
+                r->setTable(table);
+                trained.push_back(r);
                 return to;
             };
-            a = mapped(nA, 12, QPointF(-100, 20));
-            a1 = mapped(nA1, 12, QPointF(-100, 180));
-            s = mapped(nS, 6, QPointF(100, 20));
-            m = mapped(nM, 7, QPointF(100, 180));
+            a = mapped(nA, 12, QPointF(-100, 20), true);
+            a1 = mapped(nA1, 12, QPointF(-100, 180), true);
+            s = mapped(nS, 6, QPointF(100, 20), false);
+            m = mapped(nM, 7, QPointF(100, 180), false);
         }
         // Eq. 3.6: P(A, A+1, S, M) = 1/Z sum_h F(A, A+1, h) G(h, S, M).
         trained.push_back(g->addFactor(QStringLiteral("F(A,A+1,H)"), {a, a1, h}, QPointF(-60, 100)));
         trained.push_back(g->addFactor(QStringLiteral("G(H,S,M)"), {h, s, m}, QPointF(60, 100)));
         std::uint64_t seed = 11;
         for (FactorNode* f : trained) {
-            f->fillRandom(seed++);  // EM needs asymmetric starting points for the hidden states
+            // EM needs asymmetric starting points for the hidden states.
+            if (f->name().startsWith(QStringLiteral("R_"))) ++seed;
+            else f->fillRandom(seed++);
             auto* em = new EMTrainer(QStringLiteral("EM ") + f->name(), trainer);
             em->setFactor(f);
         }
@@ -308,6 +327,8 @@ void pendulumExperiments(const QString& dir) {
     eHigh.name = QStringLiteral("pendulum-f-hidden-high-gravity");
     fHigh.name = QStringLiteral("pendulum-f-mapping-high-gravity");
     eHigh.gravity = fHigh.gravity = highGravity;
+    // Figs. 3.16 / 3.18 follow the log-likelihood until both models level off.
+    for (PendulumSetup* s : {&eNormal, &fNormal, &eHigh, &fHigh}) s->rounds = 300;
     addPendulumExperiment(root, eNormal, QStringLiteral("hidden "));
     addPendulumExperiment(root, fNormal, QStringLiteral("mapping "));
     addPendulumExperiment(root, eHigh, QStringLiteral("hidden high gravity "));
