@@ -44,7 +44,13 @@ ConfigurationScene::ConfigurationScene(EditorContext* context, qint64 parentId, 
     sync();
 }
 
-ConfigurationScene::~ConfigurationScene() { coalescer_->unwatchAll(); }
+ConfigurationScene::~ConfigurationScene() {
+    coalescer_->unwatchAll();
+    // ~QGraphicsScene removes the items and would report a selection change
+    // to handlers of this (by then destroyed) class.
+    blockSignals(true);
+    clear();
+}
 
 FWSerializable* ConfigurationScene::parentObject() const {
     return parentId_ ? context_->findById(parentId_) : context_->root();

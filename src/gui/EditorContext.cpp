@@ -14,7 +14,10 @@ EditorContext::EditorContext(QObject* parent)
 
 EditorContext::~EditorContext() {
     // Commands refer to objects by id only, but clear them before the tree
-    // goes so that none outlives what it describes.
+    // goes so that none outlives what it describes. Nobody may hear of it:
+    // the window that listens is being destroyed too.
+    blockSignals(true);
+    undoStack_->blockSignals(true);
     undoStack_->clear();
 }
 

@@ -61,7 +61,13 @@ FactorGraphScene::FactorGraphScene(EditorContext* context, QObject* parent)
     sync();
 }
 
-FactorGraphScene::~FactorGraphScene() { coalescer_->unwatchAll(); }
+FactorGraphScene::~FactorGraphScene() {
+    coalescer_->unwatchAll();
+    // ~QGraphicsScene removes the items and would report a selection change
+    // to handlers of this (by then destroyed) class.
+    blockSignals(true);
+    clear();
+}
 
 FactorGraph* FactorGraphScene::graph() const { return context_->canvasGraph(); }
 
@@ -195,11 +201,12 @@ QString FactorGraphScene::uniqueName(const QString& stem) const {
     }
 }
 
-qint64 FactorGraphScene::createNode(const QString& type, const QPointF& at) {
+qint64 FactorGraphScene::createNode(const QString& type, const QPointF& at, const QString& name) {
     FactorGraph* g = graph();
     if (!g || refuseIfBusy(tr("add a node"))) return 0;
     const bool factor = FWSerializableFactory::instance().isA(type, QStringLiteral("FactorNode"));
-    auto* command = new CreateNodeCommand(context_, g->id(), type, uniqueName(factor ? QStringLiteral("f") : QStringLiteral("x")), at);
+    const QString chosen = name.isEmpty() ? uniqueName(factor ? QStringLiteral("f") : QStringLiteral("x")) : name;
+    auto* command = new CreateNodeCommand(context_, g->id(), type, chosen, at);
     if (!context_->push(command)) return 0;
     return command->nodeId();
 }
@@ -391,12 +398,7 @@ void FactorGraphScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) {
     CreateObjectDialog dialog({QStringLiteral("FactorNode"), QStringLiteral("VariableNode")}, {},
                               views().isEmpty() ? nullptr : views().first());
     if (dialog.exec() != QDialog::Accepted || dialog.chosenType().isEmpty()) return;
-    const qint64 id = createNode(dialog.chosenType(), event->scenePos());
-    if (id && !dialog.chosenName().isEmpty())
-        if (FWSerializable* node = context_->findById(id)) {
-            node->setName(dialog.chosenName());
-            sync();
-        }
+    createNode(dialog.chosenType(), event->scenePos(), dialog.chosenName());
 }
 
 void FactorGraphScene::keyPressEvent(QKeyEvent* event) {

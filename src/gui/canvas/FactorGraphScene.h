@@ -43,7 +43,8 @@ public:
 
     /// @name Operations behind the gestures (also used by tests and menus)
     /// @{
-    qint64 createNode(const QString& type, const QPointF& at);
+    // An empty name picks a free one (x1, f2, ...).
+    qint64 createNode(const QString& type, const QPointF& at, const QString& name = QString());
     bool connectNodes(qint64 a, qint64 b);
     // Deletes selected nodes, connections and message displays.
     void deleteSelection();
