@@ -6,6 +6,7 @@
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
 #include "gui/EditorContext.h"
+#include "gui/InferenceResults.h"
 #include "gui/InferenceRunner.h"
 #include "gui/MainWindow.h"
 #include "gui/ZoomableView.h"
@@ -17,6 +18,7 @@
 #include "gui/commands/FactorContentsCommand.h"
 
 #include <QMenu>
+#include <QWheelEvent>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -31,6 +33,8 @@ private slots:
     void rightDragFromAnArrowBoxDropsAMessageDisplayThatFollowsInference();
     void evidenceFromTheContextMenuIsUndoable();
     void structuralEditsAreRefusedWhileInferenceRuns();
+    void inferenceRunsOnAWorkerAndCancelDiscardsTheResult();
+    void wheelZoomsAndRubberBandSelectsSeveralToMoveTogether();
 };
 
 namespace {
@@ -212,6 +216,57 @@ void CanvasTest::structuralEditsAreRefusedWhileInferenceRuns() {
     QCOMPARE(int(g->children().size()), 0);
     window.context()->setBusy(g->id(), false);
     QVERIFY(window.canvas()->createNode(QStringLiteral("VariableNode"), QPointF(0, 0)) != 0);
+}
+
+void CanvasTest::inferenceRunsOnAWorkerAndCancelDiscardsTheResult() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("grid-4x4.xml"))));
+    FactorGraph* g = graphOf(window);
+    InferenceResults* results = window.context()->results();
+    window.runInference();
+    QVERIFY(window.inference()->isRunning());
+    QVERIFY(window.context()->isBusy(g));
+    // Meanwhile the graph's structure is refused, with a message.
+    QCOMPARE(window.canvas()->createNode(QStringLiteral("VariableNode"), QPointF(0, 0)), qint64(0));
+    window.inference()->cancel();
+    QVERIFY(!window.context()->isBusy(g));
+    window.inference()->waitForFinished();
+    QVERIFY(!results->hasResult(g->id()));  // the cancelled result was dropped
+    window.runInference();
+    window.inference()->waitForFinished();
+    QVERIFY(results->hasResult(g->id()));
+    QCOMPARE(results->marginal(g->id(), g->variables().front()->id()).size(), std::size_t(g->variables().front()->states()));
+}
+
+void CanvasTest::wheelZoomsAndRubberBandSelectsSeveralToMoveTogether() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* a = g->addVariable(QStringLiteral("a"), 2, QPointF(0, 0));
+    VariableNode* b = g->addVariable(QStringLiteral("b"), 2, QPointF(150, 0));
+    VariableNode* far = g->addVariable(QStringLiteral("far"), 2, QPointF(300, 300));
+    window.canvas()->sync();
+    ZoomableView* view = window.canvasView();
+    view->centerOn(75, 0);
+    const double zoom = view->zoom();
+    const QPointF centre = view->viewport()->rect().center();
+    QWheelEvent wheel(centre, view->viewport()->mapToGlobal(centre.toPoint()), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view->viewport(), &wheel);
+    QVERIFY(view->zoom() > zoom);
+    view->centerOn(75, 0);
+
+    GuiTest::drag(view, Qt::LeftButton, QPointF(-90, -60), QPointF(240, 60));
+    QCOMPARE(window.canvas()->selectedItems().size(), 2);
+    QVERIFY(!window.canvas()->itemFor(far->id())->isSelected());
+    GuiTest::drag(view, Qt::LeftButton, QPointF(0, 0), QPointF(0, 50));
+    QVERIFY(std::abs(a->position().y() - 50) < 2);
+    QVERIFY(std::abs(b->position().y() - 50) < 2);
+    QCOMPARE(far->position(), QPointF(300, 300));
+    window.context()->undoStack()->undo();
+    QCOMPARE(a->position(), QPointF(0, 0));
+    QCOMPARE(b->position(), QPointF(150, 0));
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }
