@@ -129,8 +129,8 @@ public:
         f.setPixelSize(11);
         p_.setFont(f);
     }
-    void legend(const std::vector<std::pair<QString, QPen>>& entries) {
-        double y = area_.top() + 16;
+    void legend(const std::vector<std::pair<QString, QPen>>& entries, bool bottom = false) {
+        double y = bottom ? area_.bottom() - 8 - 16.0 * (static_cast<double>(entries.size()) - 1) : area_.top() + 16;
         for (const auto& [label, pen] : entries) {
             const double x = area_.right() - 230;
             p_.setPen(pen);
@@ -305,7 +305,7 @@ void likelihoodPlot(const QString& out, const QStringList& inputs, const QString
     chart.axes(title, QStringLiteral("EM round"),
                perPoint == 1 ? QStringLiteral("log-likelihood of the training data")
                              : QStringLiteral("average log-likelihood per data point"));
-    chart.legend(entries);
+    chart.legend(entries, true);  // the curves rise to the top
 }
 
 void toPng(const QString& in, const QString& out) {
