@@ -56,7 +56,9 @@ int ScreenshotScript::run(MainWindow& window) const {
         window.inference()->waitForFinished();
     }
     if (messageDisplays > 0 && context->canvasGraph()) {
-        // Drop displays for the first connections, beside their arrow boxes.
+        // Drop displays for the first connections in a column beside the
+        // graph, so that they cover no node (their titles name the message).
+        const QRectF graphBounds = window.canvas()->itemsBoundingRect();
         int placed = 0;
         for (FactorNode* f : context->canvasGraph()->factors())
             for (VariableNode* v : f->variables()) {
@@ -65,8 +67,8 @@ int ScreenshotScript::run(MainWindow& window) const {
                 if (!c) continue;
                 const auto direction = placed % 2 == 0 ? ConnectionItem::Direction::FactorToVariable
                                                        : ConnectionItem::Direction::VariableToFactor;
-                window.canvas()->addMessageDisplay(f->id(), v->id(), direction,
-                                                   c->arrowBoxCenter(direction) + QPointF(14, -30));
+                const QPointF spot(graphBounds.right() + 40 + 135.0 * (placed / 5), graphBounds.top() + 82.0 * (placed % 5));
+                window.canvas()->addMessageDisplay(f->id(), v->id(), direction, spot);
                 ++placed;
             }
     }
