@@ -1,6 +1,7 @@
 #include "gui/ConfigurationScene.h"
 
 #include "factorgraph/FactorGraph.h"
+#include "factorgraph/Node.h"
 #include "framework/FWSerializable.h"
 #include "gui/ChangeCoalescer.h"
 #include "gui/ConfigurationItem.h"
@@ -8,6 +9,7 @@
 #include "gui/EditorContext.h"
 #include "gui/ViewRegistry.h"
 #include "gui/commands/CreateObjectCommand.h"
+#include "gui/commands/DeleteNodesCommand.h"
 #include "gui/commands/DeleteObjectCommand.h"
 
 #include <QGraphicsSceneMouseEvent>
@@ -116,7 +118,14 @@ void ConfigurationScene::deleteSelection() {
     if (ids.size() > 1) context_->undoStack()->beginMacro(tr("Delete %1 objects").arg(ids.size()));
     for (qint64 id : ids) {
         FWSerializable* object = context_->findById(id);
-        if (object && !context_->refuseIfBusy(object, tr("delete"))) context_->push(new DeleteObjectCommand(context_, id));
+        if (!object || context_->refuseIfBusy(object, tr("delete"))) continue;
+        // A node in a child inspector is deleted like on the canvas, so that
+        // undo also reconnects its factors and restores their tables.
+        auto* node = dynamic_cast<Node*>(object);
+        if (node && node->graph())
+            context_->push(new DeleteNodesCommand(context_, node->graph()->id(), {id}, {}));
+        else
+            context_->push(new DeleteObjectCommand(context_, id));
     }
     if (ids.size() > 1) context_->undoStack()->endMacro();
 }
@@ -136,8 +145,11 @@ QMenu* ConfigurationScene::contextMenuFor(qint64 objectId, QWidget* parent) {
     menu->addAction(tr("Open dialog..."), this,
                     [this, objectId] { context_->requestDialog(context_->findById(objectId)); });
     menu->addAction(QIcon(QStringLiteral(":/icons/delete.svg")), tr("Delete"), this, [this, objectId] {
-        FWSerializable* o = context_->findById(objectId);
-        if (o && !context_->refuseIfBusy(o, tr("delete"))) context_->push(new DeleteObjectCommand(context_, objectId));
+        ConfigurationItem* item = items_.value(objectId);
+        if (!item) return;
+        clearSelection();
+        item->setSelected(true);
+        deleteSelection();
     });
     menu->addSeparator();
     ViewRegistry::instance().extendMenu(object, context_, menu);

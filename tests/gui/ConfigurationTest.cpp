@@ -35,6 +35,7 @@ private slots:
     void deletingAGraphIsUndoneWithIdsDataAndLinks();
     void contextMenuOffersVisualizersAndChildren();
     void fooVisualizerAndDialogFollowListings();
+    void deletingANodeInTheChildInspectorRestoresItsFactors();
 };
 
 void ConfigurationTest::createDialogGroupsInstantiableClassesByBase() {
@@ -155,6 +156,31 @@ void ConfigurationTest::fooVisualizerAndDialogFollowListings() {
     window.context()->undoStack()->undo();
     QCOMPARE(foo->content, QStringLiteral("Hello World!"));
     QVERIFY(!foo->factorGraph);
+}
+
+void ConfigurationTest::deletingANodeInTheChildInspectorRestoresItsFactors() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = window.context()->canvasGraph();
+    VariableNode* a = g->addVariable(QStringLiteral("a"), 3);
+    VariableNode* b = g->addVariable(QStringLiteral("b"), 2);
+    FactorNode* f = g->addFactor(QStringLiteral("f"), {a, b});
+    f->fillRandom(5);
+    const std::vector<double> before = f->table();
+    QDockWidget* inspector = window.showChildren(g);
+    auto* scene = inspector->findChild<ConfigurationScene*>();
+    QVERIFY(scene);
+    QVERIFY(scene->creatableTypes().contains(QStringLiteral("VariableNode")));
+    QVERIFY(!scene->creatableTypes().contains(QStringLiteral("Foo")));
+    scene->itemFor(a->id())->setSelected(true);
+    const qint64 aId = a->id();
+    scene->deleteSelection();
+    QVERIFY(!window.context()->findById(aId));
+    QCOMPARE(f->dimensionality(), 1);
+    window.context()->undoStack()->undo();
+    QCOMPARE(f->dimensionality(), 2);
+    QCOMPARE(f->variables().front()->id(), aId);
+    QCOMPARE(f->table(), before);
 }
 
 std::unique_ptr<QObject> makeConfigurationTest() { return std::make_unique<ConfigurationTest>(); }
