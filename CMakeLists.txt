@@ -34,6 +34,9 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
 endif()
 if(FGC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports false "may be used uninitialized" inside libstdc++
+  # (std::regex, std::function) when the sanitizers instrument it.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

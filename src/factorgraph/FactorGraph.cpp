@@ -115,7 +115,10 @@ void FactorGraph::setBpOptions(const BPOptions& o) {
     tolerance_ = o.tolerance;
     maxIterations_ = o.maxIterations;
     threads_ = o.threads;
-    if (o.maxProduct) method_ = Method::MaxProduct;
+    if (o.maxProduct)
+        method_ = Method::MaxProduct;
+    else if (method_ == Method::MaxProduct)
+        method_ = Method::BeliefPropagation;
     contentsChanged();
 }
 
