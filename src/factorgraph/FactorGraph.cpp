@@ -58,12 +58,17 @@ DiscreteModel FactorGraph::toDiscreteModel() const {
         index[v] = static_cast<int>(model.variables.size());
         model.variables.push_back({v->name().toStdString(), v->states()});
     }
-    for (FactorNode* f : factors()) {
+    const std::vector<FactorNode*> all = factors();
+    for (FactorNode* f : all) {
         DiscreteFactor df;
         for (VariableNode* v : f->variables()) df.variables.push_back(index.at(v));
         df.table = f->table();
         df.cpd = f->cpdMode();
         model.factors.push_back(std::move(df));
+        if (auto rule = f->messageRule()) {
+            model.rules.resize(model.factors.size());
+            model.rules.back() = std::move(rule);
+        }
     }
     return model;
 }

@@ -5,8 +5,10 @@
 #include "framework/FWSerializableReference.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+class FactorMessageRule;
 class VariableNode;
 
 // A factor: a dense table over its connected variables, one axis per
@@ -70,6 +72,12 @@ public:
     // along each message's output axis (Fig. 3.11, eq. 3.7).
     bool cpdMode() const { return cpd_; }
     void setCpdMode(bool on);
+
+    // A node type with its own message passing behaviour (Table 2.3)
+    // returns its rule here; the standard factor returns null and keeps the
+    // engine's fast kernels. Call FactorGraph::structureChanged() when the
+    // rule a node returns changes.
+    virtual std::shared_ptr<const FactorMessageRule> messageRule() const { return nullptr; }
 
     // The largest table a factor may have (entries); connecting, resizing or
     // loading beyond it is refused. Default 2^27 (1 GiB of doubles).

@@ -1,5 +1,7 @@
 #include "factorgraph/engine/BeliefPropagation.h"
 
+#include "factorgraph/engine/FactorMessageRule.h"
+
 #include "factorgraph/engine/FactorKernels.h"
 #include "factorgraph/engine/ThreadPool.h"
 #include "framework/FWError.h"
@@ -180,6 +182,8 @@ BeliefPropagation::BeliefPropagation(const CompiledGraph& graph, Options options
     for (int f = 0; f < graph_.factorCount(); ++f) {
         const int d = graph_.degree(f);
         const int* dims = graph_.factorDims(f);
+        if (graph_.rule(f))
+            continue;  // a node type's own rule always takes the general path
         if (d == 1)
             kind_[us(f)] = kUnary;
         else if (d == 2 && dims[0] <= kSmall && dims[1] <= kSmall)
@@ -420,7 +424,9 @@ void BeliefPropagation::updateFactor(int f, Work& w, const double* old, double* 
         o += dims[a];
     }
     auto kernel = options_.maxProduct ? &FactorKernels::maxProduct : &FactorKernels::sumProduct;
-    if (graph_.isCpd(f)) {
+    if (const FactorMessageRule* rule = graph_.rule(f)) {
+        rule->messages(graph_.table(f), dims, d, in, out, onlyAxis, options_.maxProduct);
+    } else if (graph_.isCpd(f)) {
         // Fig. 3.11: each output axis uses the table normalised along it.
         for (int k = 0; k < d; ++k)
             if (onlyAxis < 0 || onlyAxis == k)

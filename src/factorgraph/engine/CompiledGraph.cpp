@@ -32,6 +32,7 @@ CompiledGraph::CompiledGraph(const DiscreteModel& model) {
     factorTableOffset_.assign(nf + 1, 0);
     factorEdgeStart_.assign(nf + 1, 0);
     cpd_.assign(nf, 0);
+    rules_.assign(nf, nullptr);
     std::size_t totalTable = 0;
     std::size_t totalEdges = 0;
     for (std::size_t f = 0; f < nf; ++f) {
@@ -44,6 +45,7 @@ CompiledGraph::CompiledGraph(const DiscreteModel& model) {
         factorTableOffset_[f + 1] = totalTable;
         factorEdgeStart_[f + 1] = static_cast<int>(totalEdges);
         cpd_[f] = fac.cpd ? 1 : 0;
+        if (f < model.rules.size()) rules_[f] = model.rules[f];
     }
     tables_.resize(totalTable);
     edgeVariable_.resize(totalEdges);

@@ -3,6 +3,7 @@
 #include "factorgraph/engine/DiscreteModel.h"
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 // A read-only view of a run of doubles (a message, a table slice); C++17
@@ -50,6 +51,8 @@ public:
     const int* factorDims(int f) const { return edgeStates_.data() + firstEdge(f); }
     const std::size_t* factorStrides(int f) const { return edgeStride_.data() + firstEdge(f); }
     bool isCpd(int f) const { return cpd_[uf(f)] != 0; }
+    // The factor's own message rule, or nullptr (FactorMessageRule.h).
+    const FactorMessageRule* rule(int f) const { return rules_[uf(f)].get(); }
 
     int edgeVariable(int e) const { return edgeVariable_[ue(e)]; }
     int edgeFactor(int e) const { return edgeFactor_[ue(e)]; }
@@ -95,6 +98,7 @@ private:
     std::vector<std::size_t> factorTableOffset_;  // factorCount + 1
     std::vector<int> factorEdgeStart_;            // factorCount + 1
     std::vector<char> cpd_;
+    std::vector<std::shared_ptr<const FactorMessageRule>> rules_;
     std::vector<double> tables_;
     std::vector<int> edgeVariable_, edgeFactor_, edgeStates_;
     std::vector<std::size_t> edgeStride_;

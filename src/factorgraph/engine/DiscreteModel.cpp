@@ -17,6 +17,9 @@ FWError modelError(const std::string& type, std::size_t id, const std::string& p
 }  // namespace
 
 void DiscreteModel::validate() const {
+    if (rules.size() > factors.size())
+        throw FWError("the model has " + std::to_string(rules.size()) + " message rules but only " +
+                      std::to_string(factors.size()) + " factors");
     for (std::size_t v = 0; v < variables.size(); ++v) {
         if (variables[v].states < 1)
             throw modelError("variable", v, "variable " + std::to_string(v) + " ('" + variables[v].label +

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,8 @@
 //
 // Table memory order: the FIRST variable of a factor varies fastest, as in
 // libDAI's .fg files:  index = s_0 + c_0 * (s_1 + c_1 * (s_2 + ...)).
+
+class FactorMessageRule;
 
 struct DiscreteVariable {
     std::string label;   // .fg label, UAI index, or the setup's variable name
@@ -28,6 +31,10 @@ struct DiscreteFactor {
 struct DiscreteModel {
     std::vector<DiscreteVariable> variables;
     std::vector<DiscreteFactor> factors;
+    // Node types with their own message rule (Table 2.3): either empty, or
+    // one entry per factor, null for the standard sum-/max-product rule.
+    // See FactorMessageRule.h.
+    std::vector<std::shared_ptr<const FactorMessageRule>> rules;
 
     // Throws FWError naming the factor/variable when the model is
     // inconsistent: unknown or repeated variable index, table size not the

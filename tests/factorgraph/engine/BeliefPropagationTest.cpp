@@ -1,4 +1,5 @@
 #include "factorgraph/engine/BeliefPropagation.h"
+#include "factorgraph/engine/FactorMessageRule.h"
 
 #include "RandomModels.h"
 #include "factorgraph/engine/ExactInference.h"
@@ -547,3 +548,52 @@ TEST(BeliefPropagation, RejectsInvalidOptions) {
 }
 
 }  // namespace
+
+namespace {
+// A rule that ignores its table: every outgoing message prefers state 0
+// three to one, whatever comes in.
+class PreferFirstState : public FactorMessageRule {
+public:
+    mutable int calls = 0;
+    void messages(const double*, const int* dims, int degree, const double* const*, double* const* out, int onlyAxis,
+                  bool) const override {
+        ++calls;
+        for (int a = 0; a < degree; ++a) {
+            if (onlyAxis >= 0 && a != onlyAxis) continue;
+            for (int x = 0; x < dims[a]; ++x) out[a][x] = x == 0 ? 3.0 : 1.0;
+        }
+    }
+};
+}  // namespace
+
+TEST(BeliefPropagation, AFactorWithItsOwnMessageRuleUsesIt) {
+    // A small pairwise factor would normally take the fast path; with a rule
+    // it must not, on trees and loopy graphs, in both schedules.
+    for (bool loopy : {false, true})
+        for (auto schedule : {BPOptions::Schedule::Sequential, BPOptions::Schedule::Parallel}) {
+            DiscreteModel m;
+            m.variables = {{"a", 2}, {"b", 2}, {"c", 2}};
+            auto rule = std::make_shared<PreferFirstState>();
+            DiscreteFactor custom;
+            custom.variables = {0, 1};
+            custom.table = {1, 1, 1, 1};
+            DiscreteFactor link;
+            link.variables = {1, 2};
+            link.table = {1, 1, 1, 1};
+            m.factors = {custom, link};
+            m.rules = {rule, nullptr};
+            if (loopy) {
+                DiscreteFactor back;
+                back.variables = {2, 0};
+                back.table = {1, 1, 1, 1};
+                m.factors.push_back(back);
+            }
+            CompiledGraph g(m);
+            BPOptions o;
+            o.schedule = schedule;
+            const BPResult r = BeliefPropagation(g, o).run();
+            EXPECT_GT(rule->calls, 0);
+            EXPECT_NEAR(r.marginals[0][0], 0.75, 1e-12) << loopy;
+            EXPECT_NEAR(r.marginals[1][0], 0.75, 1e-12) << loopy;
+        }
+}

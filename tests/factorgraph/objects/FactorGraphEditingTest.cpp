@@ -1,6 +1,7 @@
 #include "FactorGraphTestUtil.h"
 
 #include "factorgraph/engine/ExactInference.h"
+#include "factorgraph/engine/FactorMessageRule.h"
 #include "framework/FWError.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,35 @@
 #include <numeric>
 
 namespace {
+
+// A node type with its own message rule (Table 2.3): its messages say
+// "state 0, three to one", whatever its table holds.
+class InsistentFactor : public FactorNode {
+    struct Rule : FactorMessageRule {
+        void messages(const double*, const int* dims, int degree, const double* const*, double* const* out,
+                      int onlyAxis, bool) const override {
+            for (int a = 0; a < degree; ++a)
+                if (onlyAxis < 0 || onlyAxis == a)
+                    for (int x = 0; x < dims[a]; ++x) out[a][x] = x == 0 ? 3.0 : 1.0;
+        }
+    };
+
+public:
+    using FactorNode::FactorNode;
+    std::shared_ptr<const FactorMessageRule> messageRule() const override { return std::make_shared<Rule>(); }
+};
+
+TEST(FactorGraphInference, ANodeTypeWithItsOwnMessageRuleIsUsedByInference) {
+    FactorGraph g;
+    VariableNode* a = g.addVariable("a", 2);
+    VariableNode* b = g.addVariable("b", 3);
+    auto* f = new InsistentFactor("insistent", &g);
+    f->connect(a);
+    f->connect(b);
+    g.runInference();
+    EXPECT_NEAR(g.marginal(a)[0], 0.75, 1e-12);
+    EXPECT_NEAR(g.marginal(b)[0], 0.6, 1e-12);  // 3 / (3 + 1 + 1)
+}
 
 TEST(FactorGraphEditing, ConnectingAVariableKeepsTheGlobalFunction) {
     for (unsigned seed = 1; seed <= 20; ++seed) {
