@@ -20,6 +20,8 @@ add_library(fgc_gui SHARED ${FGC_GUI_SOURCES} ${CMAKE_SOURCE_DIR}/resources/fgco
 target_link_libraries(fgc_gui
   PUBLIC fgc_framework fgc_factorgraph fgc_examplemodule Qt5::Widgets Qt5::Svg Qt5::Charts Qt5::Concurrent
   PRIVATE PkgConfig::MUPARSER)
+# Learning and pendulum views: trainers, pendulum models, controllers.
+target_link_libraries(fgc_gui PUBLIC fgc_control)
 
 add_executable(fgcontrol main.cpp)
 target_link_libraries(fgcontrol PRIVATE fgc_gui)

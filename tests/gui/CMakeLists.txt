@@ -18,3 +18,12 @@ foreach(suite canvas configuration coalescing factordialog files properties)
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FGC_EXAMPLES=${CMAKE_SOURCE_DIR}/examples"
     TIMEOUT 120)
 endforeach()
+
+# Learning and pendulum views (issue 5 §6): their own executable.
+add_executable(test_gui_learning LearningViewsTest.cpp GuiTestSupport.cpp)
+target_link_libraries(test_gui_learning PRIVATE fgc_gui Qt5::Test)
+target_include_directories(test_gui_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME gui.learning COMMAND test_gui_learning)
+set_tests_properties(gui.learning PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FGC_EXAMPLES=${CMAKE_SOURCE_DIR}/examples"
+  TIMEOUT 180)

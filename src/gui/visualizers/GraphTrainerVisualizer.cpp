@@ -1,0 +1,380 @@
+#include "gui/visualizers/GraphTrainerVisualizer.h"
+
+#include "factorgraph/FactorGraph.h"
+#include "factorgraph/FactorNode.h"
+#include "framework/FWError.h"
+#include "framework/FWParameterSynchronizationInterface.h"
+#include "framework/FWRoot.h"
+#include "framework/FWSetupFile.h"
+#include "gui/EditorContext.h"
+#include "gui/ViewRegistry.h"
+#include "gui/visualizers/LogLikelihoodPlotVisualizer.h"
+#include "datasources/DataModel.h"
+#include "trainers/AbstractTrainer.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QThread>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <map>
+#include <variant>
+
+REGISTER_VISUALIZER(GraphTrainer, GraphTrainerVisualizer, "trainer", "Training (Start / Stop / N steps)")
+
+namespace {
+// Copies an object's parameters into another object of the same class:
+// record() runs the source's serializeParameters, apply() the target's,
+// overwriting every number, flag, enum and number list by (section, name).
+// Links and strings are left alone (the target keeps its own links). Both
+// passes present themselves as saving archives, so no object takes the
+// loading side path (relinking, resizing, ...).
+class ParameterCopy : public FWParameterSynchronizationInterface {
+public:
+    using Value = std::variant<bool, int, qint64, double, std::vector<int>, std::vector<double>>;
+
+    void record(FWSerializable* source) {
+        applying_ = false;
+        values_.clear();
+        path_.clear();
+        source->serializeParameters(*this);
+    }
+    void apply(FWSerializable* target) {
+        applying_ = true;
+        path_.clear();
+        target->serializeParameters(*this);
+    }
+
+    bool isLoading() const override { return false; }
+    int openSection(const QString& name) override {
+        path_.push_back(name);
+        return ARCHIVE_OK;
+    }
+    void closeSection() override {
+        if (!path_.isEmpty()) path_.removeLast();
+    }
+    void synchronize(const QString& n, bool& v, const FWParameterOptions&) override { sync(n, v); }
+    void synchronize(const QString& n, int& v, const FWParameterOptions&) override { sync(n, v); }
+    void synchronize(const QString& n, qint64& v, const FWParameterOptions&) override { sync(n, v); }
+    void synchronize(const QString& n, double& v, const FWParameterOptions&) override { sync(n, v); }
+    void synchronize(const QString&, QString&, const FWParameterOptions&) override {}
+    void synchronize(const QString&, QPointF&, const FWParameterOptions&) override {}
+    void synchronize(const QString&, QSizeF&, const FWParameterOptions&) override {}
+    void synchronize(const QString&, QStringList&, const FWParameterOptions&) override {}
+    void synchronize(const QString& n, std::vector<int>& v, const FWParameterOptions&) override { sync(n, v); }
+    void synchronize(const QString& n, std::vector<double>& v, const FWParameterOptions&) override { sync(n, v); }
+    void synchronize(const QString&, FWSerializableReference&, const FWParameterOptions&) override {}
+    void synchronizeEnum(const QString& n, int& v, const QStringList&, const FWParameterOptions&) override {
+        sync(n, v);
+    }
+    void synchronizeArray(const QString& n, std::vector<double>& v, std::size_t expected) override {
+        if (applying_) {
+            auto it = values_.find(key(n));
+            if (it == values_.end()) return;
+            const auto* stored = std::get_if<std::vector<double>>(&it->second);
+            if (stored && stored->size() == expected) v = *stored;
+        } else {
+            values_[key(n)] = v;
+        }
+    }
+    using FWParameterSynchronizationInterface::synchronize;
+
+private:
+    QString key(const QString& name) const { return path_.join(QLatin1Char('/')) + QLatin1Char('/') + name; }
+    template <class T>
+    void sync(const QString& name, T& value) {
+        if (!applying_) {
+            values_[key(name)] = value;
+            return;
+        }
+        auto it = values_.find(key(name));
+        if (it == values_.end()) return;
+        if (const T* stored = std::get_if<T>(&it->second)) value = *stored;
+    }
+
+    bool applying_ = false;
+    QStringList path_;
+    std::map<QString, Value> values_;
+};
+}  // namespace
+
+GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorContext* context, QWidget* parentWidget)
+    : BasicSerializableVisualizer(trainer, parentWidget), title_(new QLabel), startButton_(new QPushButton(tr("Start"))),
+      stopButton_(new QPushButton(tr("Stop"))), steps_(new QSpinBox), trainN_(new QPushButton(tr("Train N"))),
+      progress_(new QProgressBar), lastLL_(new QLabel), state_(new QLabel), errorLabel_(new QLabel),
+      plot_(new LogLikelihoodPlotVisualizer(trainer, this)), cancel_(std::make_shared<std::atomic<bool>>(false)) {
+    setContext(context);
+    startButton_->setObjectName(QStringLiteral("startTraining"));
+    startButton_->setToolTip(tr("Train continuously until Stop"));
+    stopButton_->setObjectName(QStringLiteral("stopTraining"));
+    trainN_->setObjectName(QStringLiteral("trainSteps"));
+    steps_->setObjectName(QStringLiteral("trainingSteps"));
+    steps_->setRange(1, 1000000);
+    steps_->setValue(trainer ? trainer->rounds() : 10);
+    steps_->setPrefix(tr("N = "));
+    steps_->setToolTip(tr("Rounds for Train N"));
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    lastLL_->setObjectName(QStringLiteral("lastLogLikelihood"));
+    errorLabel_->setObjectName(QStringLiteral("trainingError"));
+    errorLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
+    errorLabel_->setWordWrap(true);
+    errorLabel_->hide();
+
+    getLayout()->addWidget(title_);
+    auto* row = new QHBoxLayout;
+    row->addWidget(startButton_);
+    row->addWidget(stopButton_);
+    row->addSpacing(12);
+    row->addWidget(steps_);
+    row->addWidget(trainN_);
+    row->addStretch(1);
+    getLayout()->addLayout(row);
+    getLayout()->addWidget(progress_);
+    getLayout()->addWidget(lastLL_);
+    getLayout()->addWidget(state_);
+    getLayout()->addWidget(errorLabel_);
+    getLayout()->addWidget(plot_, 1);
+
+    connect(startButton_, &QPushButton::clicked, this, [this] { startContinuous(); });
+    connect(stopButton_, &QPushButton::clicked, this, &GraphTrainerVisualizer::stop);
+    connect(trainN_, &QPushButton::clicked, this, [this] { trainSteps(); });
+    connect(&watcher_, &QFutureWatcherBase::finished, this, &GraphTrainerVisualizer::roundFinished);
+    if (trainer) {
+        trainerId_ = trainer->id();
+        const std::vector<double>& h = trainer->logLikelihoodHistory();
+        if (!h.empty()) {
+            lastLogLikelihood_ = h.back();
+            haveLogLikelihood_ = true;
+        }
+    }
+    updateControls();
+}
+
+GraphTrainerVisualizer::~GraphTrainerVisualizer() {
+    cancel_->store(true);
+    watcher_.waitForFinished();
+    if (running_ && context()) {
+        context()->setBusy(graphId_, false);
+        context()->setBusy(trainerId_, false);
+    }
+}
+
+GraphTrainer* GraphTrainerVisualizer::trainer() const {
+    return dynamic_cast<GraphTrainer*>(getConnectedSerializable());
+}
+
+void GraphTrainerVisualizer::serializableChanged(FWSerializable* serializable) {
+    (void)serializable;
+    updateControls();
+}
+
+bool GraphTrainerVisualizer::trainSteps() { return start(steps_->value()); }
+
+bool GraphTrainerVisualizer::start(int rounds) {
+    GraphTrainer* t = trainer();
+    if (!t) return false;
+    if (running_) {
+        if (context()) context()->showStatus(tr("'%1' is already training").arg(t->name()));
+        return false;
+    }
+    try {
+        t->validate();
+        FWSerializable* rootObject = t->root();
+        auto* root = dynamic_cast<FWRoot*>(rootObject);
+        if (!root) throw FWError("the trainer is not part of a setup");
+        // The worker's copy: same ids, same data.
+        const QByteArray xml = FWSetupFile::toXml(*root);
+        const QByteArray data = FWSetupFile::toData(*root);
+        std::unique_ptr<FWRoot> copy = FWSetupFile::fromXml(xml, QStringLiteral("(training copy)"));
+        FWSetupFile::dataFromBytes(*copy, data, QStringLiteral("(training copy)"));
+        auto* copyTrainer = dynamic_cast<GraphTrainer*>(copy->findById(t->id()));
+        if (!copyTrainer || !copyTrainer->graph()) throw FWError("the setup could not be copied for training");
+        copy_ = std::move(copy);
+        copyTrainer_ = copyTrainer;
+    } catch (const FWError& e) {
+        showError(tr("Cannot train '%1': %2").arg(t->name(), QString::fromStdString(e.what())));
+        emit trainingFinished(false, error_);
+        return false;
+    }
+    showError(QString());
+    graphId_ = t->graph() ? t->graph()->id() : 0;
+    trainerId_ = t->id();
+    if (context()) {
+        context()->setBusy(graphId_, true);
+        context()->setBusy(trainerId_, true);
+    }
+    running_ = true;
+    stopRequested_ = false;
+    roundsAsked_ = std::max(0, rounds);
+    roundsDone_ = 0;
+    if (roundsAsked_ > 0) {
+        progress_->setRange(0, roundsAsked_);
+        progress_->setValue(0);
+    } else {
+        progress_->setRange(0, 0);  // busy indicator
+    }
+    if (context())
+        context()->showStatus(roundsAsked_ > 0 ? tr("Training '%1': %2 rounds").arg(t->name()).arg(roundsAsked_)
+                                               : tr("Training '%1' until Stop").arg(t->name()));
+    updateControls();
+    runNextRound();
+    return true;
+}
+
+void GraphTrainerVisualizer::runNextRound() {
+    cancel_->store(false);
+    GraphTrainer* worker = copyTrainer_;
+    std::shared_ptr<std::atomic<bool>> cancel = cancel_;
+    watcher_.setFuture(QtConcurrent::run([worker, cancel]() {
+        Outcome outcome;
+        try {
+            outcome.report = worker->trainRound(cancel.get());
+        } catch (const FWError& e) {
+            outcome.error = QString::fromStdString(e.what());
+        } catch (const std::exception& e) {
+            outcome.error = QString::fromLocal8Bit(e.what());
+        }
+        return outcome;
+    }));
+}
+
+void GraphTrainerVisualizer::roundFinished() {
+    if (!running_) return;
+    const Outcome outcome = watcher_.result();
+    if (!outcome.error.isEmpty()) {
+        finish(false, tr("Training stopped after %1 rounds: %2").arg(roundsDone_).arg(outcome.error));
+        return;
+    }
+    if (!outcome.report.completed) {
+        finish(true, tr("Training stopped after %1 rounds").arg(roundsDone_));
+        return;
+    }
+    ++roundsDone_;
+    lastLogLikelihood_ = outcome.report.logLikelihood;
+    haveLogLikelihood_ = true;
+    try {
+        copyBack();
+    } catch (const FWError& e) {
+        finish(false, tr("Training stopped: %1").arg(QString::fromStdString(e.what())));
+        return;
+    }
+    if (roundsAsked_ > 0) progress_->setValue(roundsDone_);
+    updateControls();
+    if (stopRequested_) {
+        finish(true, tr("Training stopped after %1 rounds").arg(roundsDone_));
+        return;
+    }
+    if (roundsAsked_ > 0 && roundsDone_ >= roundsAsked_) {
+        finish(true, tr("Trained %1 rounds; log-likelihood %2").arg(roundsDone_).arg(lastLogLikelihood_, 0, 'g', 8));
+        return;
+    }
+    runNextRound();
+}
+
+void GraphTrainerVisualizer::copyBack() {
+    GraphTrainer* real = trainer();
+    if (!real || !copyTrainer_) throw FWError("the trainer was deleted");
+    FactorGraph* graph = real->graph();
+    FactorGraph* copyGraph = copyTrainer_->graph();
+    if (!graph || !copyGraph || graph->id() != copyGraph->id()) throw FWError("the trained graph is gone");
+    for (FactorNode* f : copyGraph->factors()) {
+        auto* target = dynamic_cast<FactorNode*>(graph->findById(f->id()));
+        if (!target || target->tableSize() != f->tableSize()) continue;
+        if (target->table() != f->table()) target->setTable(f->table());
+    }
+    // The trainers' own state: history, steps done, learning rates, turns.
+    ParameterCopy copy;
+    copy.record(copyTrainer_);
+    copy.apply(real);
+    for (AbstractTrainer* child : copyTrainer_->trainers()) {
+        FWSerializable* target = real->findById(child->id());
+        if (!target || target->getType() != child->getType()) continue;
+        copy.record(child);
+        copy.apply(target);
+        target->contentsChanged();
+    }
+    real->contentsChanged();
+}
+
+void GraphTrainerVisualizer::stop() {
+    if (!running_) return;
+    stopRequested_ = true;
+    cancel_->store(true);
+    updateControls();
+}
+
+void GraphTrainerVisualizer::finish(bool ok, const QString& message) {
+    running_ = false;
+    copyTrainer_ = nullptr;
+    copy_.reset();
+    if (context()) {
+        context()->setBusy(graphId_, false);
+        context()->setBusy(trainerId_, false);
+    }
+    progress_->setRange(0, std::max(1, roundsAsked_ > 0 ? roundsAsked_ : roundsDone_));
+    progress_->setValue(roundsAsked_ > 0 ? roundsDone_ : roundsDone_);
+    if (ok) {
+        if (context()) context()->showStatus(message);
+        state_->setText(message);
+    } else {
+        showError(message);
+    }
+    updateControls();
+    emit trainingFinished(ok, message);
+}
+
+bool GraphTrainerVisualizer::waitUntilIdle(int timeoutMs) {
+    QElapsedTimer clock;
+    clock.start();
+    while (running_ && clock.elapsed() < timeoutMs) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        if (running_) QThread::msleep(1);
+    }
+    return !running_;
+}
+
+void GraphTrainerVisualizer::showError(const QString& message) {
+    error_ = message;
+    errorLabel_->setText(message);
+    errorLabel_->setVisible(!message.isEmpty());
+    if (!message.isEmpty()) {
+        state_->setText(tr("Error"));
+        if (context()) context()->showStatus(message);
+    }
+}
+
+QString GraphTrainerVisualizer::shownLogLikelihood() const { return lastLL_->text(); }
+
+void GraphTrainerVisualizer::updateControls() {
+    GraphTrainer* t = trainer();
+    if (!t) return;
+    title_->setText(tr("<b>%1</b> — graph '%2', data '%3', %4 trainers")
+                        .arg(t->name().toHtmlEscaped(),
+                             t->graph() ? t->graph()->name().toHtmlEscaped() : tr("(none)"),
+                             t->dataModel() ? t->dataModel()->name().toHtmlEscaped() : tr("(none)"))
+                        .arg(t->trainers().size()));
+    startButton_->setEnabled(!running_);
+    trainN_->setEnabled(!running_);
+    steps_->setEnabled(!running_);
+    stopButton_->setEnabled(running_ && !stopRequested_);
+    lastLL_->setText(haveLogLikelihood_ ? tr("last log-likelihood: %1").arg(lastLogLikelihood_, 0, 'g', 8)
+                                        : tr("last log-likelihood: —"));
+    if (running_)
+        state_->setText(stopRequested_ ? tr("stopping…")
+                                       : (roundsAsked_ > 0 ? tr("training: round %1 of %2, %3 done in total")
+                                                                 .arg(roundsDone_ + 1)
+                                                                 .arg(roundsAsked_)
+                                                                 .arg(t->stepsDone())
+                                                           : tr("training continuously: %1 rounds, %2 done in total")
+                                                                 .arg(roundsDone_)
+                                                                 .arg(t->stepsDone())));
+    else if (error_.isEmpty() && state_->text().isEmpty())
+        state_->setText(tr("idle — %1 rounds done").arg(t->stepsDone()));
+}

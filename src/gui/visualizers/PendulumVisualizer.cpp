@@ -1,0 +1,289 @@
+#include "gui/visualizers/PendulumVisualizer.h"
+
+#include "control/PendulumController.h"
+#include "datasources/pendulum/PendulumBaseModel.h"
+#include "datasources/pendulum/SimulatedPendulum.h"
+#include "factorgraph/FactorGraph.h"
+#include "framework/FWError.h"
+#include "gui/EditorContext.h"
+#include "gui/ViewRegistry.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPushButton>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+REGISTER_VISUALIZER(PendulumBaseModel, PendulumVisualizer, "pendulum", "Pendulum")
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+
+double wrap360(double degrees) {
+    double d = std::fmod(degrees, 360.0);
+    if (d < 0) d += 360.0;
+    return d;
+}
+
+// 0° hangs down, angles grow counter-clockwise on screen (y points down).
+QPointF onCircle(const QPointF& centre, double radius, double degrees) {
+    const double r = degrees * pi / 180.0;
+    return centre + QPointF(radius * std::sin(r), radius * std::cos(r));
+}
+
+void collectControllers(FWSerializable* object, std::vector<PendulumController*>& out) {
+    if (!object) return;
+    if (auto* c = dynamic_cast<PendulumController*>(object)) out.push_back(c);
+    for (FWSerializable* child : object->children()) collectControllers(child, out);
+}
+}  // namespace
+
+// The drawing: circle, blade, target, motor arrow. A click sets the target.
+class PendulumVisualizer::Drawing : public QWidget {
+public:
+    explicit Drawing(PendulumVisualizer* owner) : QWidget(owner), owner_(owner) {
+        setMinimumSize(200, 200);
+        setToolTip(tr("Click to set the target angle"));
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override {
+        QPainter p(this);
+        p.setRenderHint(QPainter::Antialiasing);
+        p.fillRect(rect(), palette().base());
+        const QPointF c(width() / 2.0, height() / 2.0);
+        const double radius = std::max(20.0, std::min(width(), height()) / 2.0 - 24.0);
+        // Circle and scale (every 30°).
+        p.setPen(QPen(QColor(0xb0, 0xb0, 0xb0), 1));
+        p.drawEllipse(c, radius, radius);
+        for (int d = 0; d < 360; d += 30)
+            p.drawLine(onCircle(c, radius - 5, d), onCircle(c, radius + 5, d));
+        p.setPen(palette().text().color());
+        for (int d = 0; d < 360; d += 90) {
+            const QPointF at = onCircle(c, radius + 14, d);
+            p.drawText(QRectF(at.x() - 20, at.y() - 8, 40, 16), Qt::AlignCenter, QString::number(d));
+        }
+        // Target (dashed).
+        QPen targetPen(QColor(0xd0, 0x40, 0x30), 2, Qt::DashLine);
+        p.setPen(targetPen);
+        p.drawLine(c, onCircle(c, radius, owner_->target_));
+        // Blade.
+        p.setPen(QPen(QColor(0x30, 0x50, 0x90), 7, Qt::SolidLine, Qt::RoundCap));
+        const QPointF tip = onCircle(c, radius * 0.92, owner_->angle_);
+        p.drawLine(c, tip);
+        p.setBrush(QColor(0x30, 0x50, 0x90));
+        p.drawEllipse(tip, 6, 6);
+        p.setPen(Qt::NoPen);
+        p.setBrush(palette().text());
+        p.drawEllipse(c, 4, 4);
+        // Motor command: an arc arrow at the hub, length ∝ |command| (up to 120°).
+        const double m = std::clamp(owner_->motor_, -1.0, 1.0);
+        if (std::abs(m) > 1e-6) {
+            const double r = radius * 0.35;
+            const double span = 120.0 * m;
+            QPainterPath arc;
+            const int segments = 24;
+            for (int i = 0; i <= segments; ++i) {
+                const QPointF q = onCircle(c, r, owner_->angle_ + span * i / segments);
+                if (i == 0)
+                    arc.moveTo(q);
+                else
+                    arc.lineTo(q);
+            }
+            p.setBrush(Qt::NoBrush);
+            p.setPen(QPen(QColor(0x2a, 0x9d, 0x4a), 4, Qt::SolidLine, Qt::RoundCap));
+            p.drawPath(arc);
+            // Arrow head along the direction of motion.
+            const double endDeg = owner_->angle_ + span;
+            const QPointF end = onCircle(c, r, endDeg);
+            const QPointF ahead = onCircle(c, r, endDeg + (m > 0 ? 8 : -8));
+            QPointF dir = ahead - end;
+            const double len = std::hypot(dir.x(), dir.y());
+            if (len > 0) {
+                dir /= len;
+                const QPointF normal(-dir.y(), dir.x());
+                QPolygonF head;
+                head << end + dir * 10 << end + normal * 6 << end - normal * 6;
+                p.setPen(Qt::NoPen);
+                p.setBrush(QColor(0x2a, 0x9d, 0x4a));
+                p.drawPolygon(head);
+            }
+        }
+    }
+
+    void mousePressEvent(QMouseEvent* event) override {
+        const QPointF d = event->localPos() - QPointF(width() / 2.0, height() / 2.0);
+        if (std::hypot(d.x(), d.y()) < 3) return;
+        owner_->setTargetDegrees(std::atan2(d.x(), d.y()) * 180.0 / pi);
+    }
+
+private:
+    PendulumVisualizer* owner_;
+};
+
+PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* parentWidget)
+    : BasicSerializableVisualizer(pendulum, parentWidget), drawing_(new Drawing(this)), values_(new QLabel),
+      status_(new QLabel), errorLabel_(new QLabel), targetSlider_(new QSlider(Qt::Horizontal)),
+      run_(new QPushButton(tr("Run controller"))) {
+    values_->setObjectName(QStringLiteral("pendulumValues"));
+    status_->setObjectName(QStringLiteral("pendulumStatus"));
+    errorLabel_->setObjectName(QStringLiteral("pendulumError"));
+    errorLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
+    errorLabel_->setWordWrap(true);
+    errorLabel_->hide();
+    targetSlider_->setRange(0, 359);
+    targetSlider_->setValue(static_cast<int>(target_));
+    targetSlider_->setToolTip(tr("Target angle (degrees)"));
+    run_->setCheckable(true);
+    run_->setObjectName(QStringLiteral("runController"));
+
+    getLayout()->addWidget(drawing_, 1);
+    getLayout()->addWidget(values_);
+    auto* row = new QHBoxLayout;
+    row->addWidget(new QLabel(tr("Target")));
+    row->addWidget(targetSlider_, 1);
+    row->addWidget(run_);
+    getLayout()->addLayout(row);
+    getLayout()->addWidget(status_);
+    getLayout()->addWidget(errorLabel_);
+
+    connect(targetSlider_, &QSlider::valueChanged, this, [this](int v) {
+        if (static_cast<int>(std::lround(target_)) % 360 != v) setTargetDegrees(v);
+    });
+    connect(run_, &QPushButton::toggled, this, [this](bool on) {
+        if (on != isControllerRunning()) setControllerRunning(on);
+    });
+    timer_.setInterval(controlIntervalMs);
+    connect(&timer_, &QTimer::timeout, this, &PendulumVisualizer::controlStep);
+    refresh();
+}
+
+PendulumVisualizer::~PendulumVisualizer() {
+    timer_.stop();
+    if (busyGraphId_ && context()) context()->setBusy(busyGraphId_, false);
+}
+
+void PendulumVisualizer::serializableChanged(FWSerializable* serializable) {
+    (void)serializable;
+    refresh();
+}
+
+void PendulumVisualizer::setTargetDegrees(double degrees) {
+    target_ = wrap360(degrees);
+    const QSignalBlocker block(targetSlider_);
+    targetSlider_->setValue(static_cast<int>(std::lround(target_)) % 360);
+    refresh();
+}
+
+void PendulumVisualizer::refresh() {
+    auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
+    if (!pendulum) return;
+    if (auto* sim = dynamic_cast<SimulatedPendulum*>(pendulum)) {
+        angle_ = sim->angleDegrees();
+        motor_ = sim->appliedMotorCommand();
+    } else {
+        const PendulumBaseModel::Observation o = pendulum->currentObservation();
+        angle_ = wrap360(o.angleDegrees);
+        motor_ = pendulum->motorCommand();
+    }
+    const PendulumBaseModel::Observation o = pendulum->currentObservation();
+    values_->setText(tr("angle %1°   speed %2°/s   motor %3   target %4°   recorded %5 steps")
+                         .arg(angle_, 0, 'f', 1)
+                         .arg(o.speedDegreesPerSecond, 0, 'f', 1)
+                         .arg(motor_, 0, 'f', 2)
+                         .arg(target_, 0, 'f', 0)
+                         .arg(pendulum->recordedSteps()));
+    status_->setText(tr("%1 '%2': %3%4")
+                         .arg(pendulum->getType(), pendulum->name(), pendulum->status(),
+                              isControllerRunning() ? tr(" — controller running") : QString()));
+    drawing_->update();
+}
+
+QString PendulumVisualizer::shownText() const { return values_->text(); }
+QString PendulumVisualizer::shownStatus() const { return status_->text(); }
+
+void PendulumVisualizer::showError(const QString& message) {
+    error_ = message;
+    errorLabel_->setText(message);
+    errorLabel_->setVisible(!message.isEmpty());
+    if (!message.isEmpty() && context()) context()->showStatus(message);
+}
+
+PendulumController* PendulumVisualizer::findController() const {
+    FWSerializable* self = getConnectedSerializable();
+    if (!self) return nullptr;
+    std::vector<PendulumController*> all;
+    collectControllers(self->root(), all);
+    for (PendulumController* c : all)
+        if (c->pendulum == self) return c;
+    std::vector<PendulumController*> unbound;
+    for (PendulumController* c : all)
+        if (!c->pendulum) unbound.push_back(c);
+    return unbound.size() == 1 ? unbound.front() : nullptr;
+}
+
+bool PendulumVisualizer::setControllerRunning(bool on) {
+    const QSignalBlocker block(run_);
+    if (!on) {
+        timer_.stop();
+        if (busyGraphId_ && context()) context()->setBusy(busyGraphId_, false);
+        busyGraphId_ = 0;
+        run_->setChecked(false);
+        refresh();
+        return true;
+    }
+    PendulumController* controller = findController();
+    if (!controller) {
+        showError(tr("No PendulumController in this setup drives '%1'; add one and link it to this pendulum")
+                      .arg(getConnectedSerializable() ? getConnectedSerializable()->name() : QString()));
+        run_->setChecked(false);
+        return false;
+    }
+    try {
+        controller->validate();
+    } catch (const FWError& e) {
+        showError(tr("Cannot run the controller: %1").arg(QString::fromStdString(e.what())));
+        run_->setChecked(false);
+        return false;
+    }
+    showError(QString());
+    controller->resetPolicy();
+    // The graph answers the controller's queries: no structural edits meanwhile.
+    if (controller->graph && context()) {
+        busyGraphId_ = controller->graph->id();
+        context()->setBusy(busyGraphId_, true);
+    }
+    run_->setChecked(true);
+    timer_.start();
+    refresh();
+    return true;
+}
+
+void PendulumVisualizer::controlStep() {
+    auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
+    PendulumController* controller = findController();
+    if (!pendulum || !controller) {
+        setControllerRunning(false);
+        showError(tr("The controller or the pendulum is gone; stopped"));
+        return;
+    }
+    try {
+        const double command = controller->chooseCommand(pendulum->currentObservation(), target_);
+        pendulum->setMotorCommand(command);
+        pendulum->step();
+    } catch (const FWError& e) {
+        setControllerRunning(false);
+        showError(tr("Controller stopped: %1").arg(QString::fromStdString(e.what())));
+    } catch (const std::exception& e) {
+        setControllerRunning(false);
+        showError(tr("Controller stopped: %1").arg(QString::fromLocal8Bit(e.what())));
+    }
+    refresh();
+}

@@ -1,0 +1,71 @@
+#pragma once
+
+#include "gui/BasicSerializableVisualizer.h"
+
+#include <QTimer>
+
+class PendulumBaseModel;
+class PendulumController;
+class QLabel;
+class QPushButton;
+class QSlider;
+
+// What a pendulum shows (§3.2.1, Fig. 2.4): the blade at its current
+// angle, the target angle (dashed), the motor command as an arrow along the
+// circle, and the status line of the device (a serial pendulum's
+// connection state). Registered for PendulumBaseModel, so both the
+// simulated and the serial pendulum get it.
+//
+// "Run controller" closes the loop live on the GUI thread: every 50 ms the
+// PendulumController of this pendulum chooses a command for the current
+// observation and the target the user sets with the slider or by clicking
+// on the drawing; the command is applied and the pendulum steps. An FWError
+// stops the loop and is shown here and in the status bar; the recorded
+// trace stays as it is.
+class PendulumVisualizer : public BasicSerializableVisualizer {
+    Q_OBJECT
+public:
+    static constexpr int controlIntervalMs = 50;
+
+    PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* parentWidget);
+    ~PendulumVisualizer() override;
+
+    void serializableChanged(FWSerializable* serializable) override;
+
+    double targetDegrees() const { return target_; }
+    void setTargetDegrees(double degrees);
+    // The angle and command drawn now (tests).
+    double shownAngle() const { return angle_; }
+    double shownMotorCommand() const { return motor_; }
+    QString shownText() const;
+    QString shownStatus() const;
+    QString lastError() const { return error_; }
+
+    bool isControllerRunning() const { return timer_.isActive(); }
+    // Starts or stops the closed loop; false (with an error shown) when the
+    // setup has no PendulumController for this pendulum.
+    bool setControllerRunning(bool on);
+    // One control step now (what the timer does).
+    void controlStep();
+    // The controller that "Run controller" uses (its pendulum is this one,
+    // or the only controller of the setup when none names a pendulum).
+    PendulumController* findController() const;
+
+private:
+    class Drawing;
+    void refresh();
+    void showError(const QString& message);
+
+    Drawing* drawing_;
+    QLabel* values_;
+    QLabel* status_;
+    QLabel* errorLabel_;
+    QSlider* targetSlider_;
+    QPushButton* run_;
+    QTimer timer_;
+    double angle_ = 0;
+    double motor_ = 0;
+    double target_ = 180;
+    qint64 busyGraphId_ = 0;
+    QString error_;
+};

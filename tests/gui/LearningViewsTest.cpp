@@ -1,0 +1,323 @@
+// The learning and pendulum views (issue 5 §6): each visualizer comes from
+// the registry for its model type and shows the model's data; the trainer
+// dock trains on a worker thread, can be stopped, and shows errors.
+#include "GuiTestSupport.h"
+
+#include "control/PendulumController.h"
+#include "datasources/DataModel.h"
+#include "datasources/DataVariable.h"
+#include "datasources/pendulum/SerialPendulum.h"
+#include "datasources/pendulum/SimulatedPendulum.h"
+#include "factorgraph/FactorGraph.h"
+#include "factorgraph/FactorNode.h"
+#include "factorgraph/VariableNode.h"
+#include "gui/ChangeCoalescer.h"
+#include "gui/EditorContext.h"
+#include "gui/MainWindow.h"
+#include "gui/ViewRegistry.h"
+#include "gui/visualizers/DataVariableEncodingVisualizer.h"
+#include "gui/visualizers/GraphTrainerVisualizer.h"
+#include "gui/visualizers/LogLikelihoodPlotVisualizer.h"
+#include "gui/visualizers/PendulumVisualizer.h"
+#include "gui/visualizers/TracePlotVisualizer.h"
+#include "trainers/CountingTrainer.h"
+#include "trainers/GraphTrainer.h"
+
+#include <QApplication>
+#include <QSpinBox>
+#include <QtTest>
+
+#include <memory>
+
+namespace {
+template <class T>
+T* findNamed(FWSerializable* object, const QString& name) {
+    if (!object) return nullptr;
+    if (auto* t = dynamic_cast<T*>(object); t && object->name() == name) return t;
+    for (FWSerializable* child : object->children())
+        if (T* found = findNamed<T>(child, name)) return found;
+    return nullptr;
+}
+
+template <class View>
+std::unique_ptr<View> createView(FWSerializable* object, const QString& kind, EditorContext* context) {
+    BasicSerializableVisualizer* v = ViewRegistry::instance().createVisualizer(object, kind, context, nullptr);
+    if (v && context && !v->context()) v->setContext(context);
+    auto* view = dynamic_cast<View*>(v);
+    if (!view) delete v;
+    return std::unique_ptr<View>(view);
+}
+
+void waitForCoalescedDelivery() { QTest::qWait(3 * ChangeCoalescer::intervalMs); }
+}  // namespace
+
+class LearningViewsTest : public QObject {
+    Q_OBJECT
+private slots:
+    void pendulumViewIsRegisteredForBothPendulums();
+    void pendulumViewShowsTheStateAfterSetState();
+    void pendulumControllerRunsLiveAndRecords();
+    void pendulumControllerMissingIsShown();
+    void tracePlotFollowsTheRecording();
+    void encodingViewShowsTheMessage();
+    void encodingViewShowsAnEmptyRange();
+    void trainerDockTrainsNRoundsOnAWorker();
+    void trainerDockStopCancels();
+    void trainerDockShowsAnErrorAndKeepsTheWindow();
+};
+
+void LearningViewsTest::pendulumViewIsRegisteredForBothPendulums() {
+    for (const QString& type : {QStringLiteral("SimulatedPendulum"), QStringLiteral("SerialPendulum")}) {
+        const auto kinds = ViewRegistry::instance().visualizersFor(type);
+        QVERIFY(!kinds.empty());
+        QCOMPARE(kinds.front().kind, QStringLiteral("pendulum"));
+        bool trace = false;
+        for (const auto& k : kinds) trace = trace || k.kind == QLatin1String("trace");
+        QVERIFY2(trace, "a pendulum is a DataModel and gets the trace plot too");
+    }
+    QCOMPARE(ViewRegistry::instance().visualizersFor(QStringLiteral("GraphTrainer")).front().kind,
+             QStringLiteral("trainer"));
+    QCOMPARE(ViewRegistry::instance().visualizersFor(QStringLiteral("DataVariable")).front().kind,
+             QStringLiteral("encoding"));
+}
+
+void LearningViewsTest::pendulumViewShowsTheStateAfterSetState() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    auto* pendulum = findNamed<SimulatedPendulum>(window.context()->root(), QStringLiteral("pendulum"));
+    QVERIFY(pendulum);
+    auto view = createView<PendulumVisualizer>(pendulum, QString(), window.context());
+    QVERIFY(view);
+    view->resize(400, 420);
+    view->show();
+    pendulum->setState(90.0, 0.0);
+    pendulum->contentsChanged();
+    waitForCoalescedDelivery();
+    QVERIFY(std::abs(view->shownAngle() - 90.0) < 1e-6);
+    QVERIFY2(view->shownText().contains(QStringLiteral("angle 90.0°")), qPrintable(view->shownText()));
+    QVERIFY(view->shownStatus().contains(QStringLiteral("ok")));
+    view->setTargetDegrees(-30);
+    QCOMPARE(view->targetDegrees(), 330.0);
+    // And in the window, from the menu's registry lookup.
+    QVERIFY(window.openVisualizer(pendulum, QStringLiteral("pendulum")));
+}
+
+void LearningViewsTest::pendulumControllerRunsLiveAndRecords() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    auto* pendulum = findNamed<SimulatedPendulum>(window.context()->root(), QStringLiteral("pendulum"));
+    QVERIFY(pendulum);
+    pendulum->setRecording(true);
+    auto view = createView<PendulumVisualizer>(pendulum, QStringLiteral("pendulum"), window.context());
+    QVERIFY(view);
+    QVERIFY(view->findController());
+    view->setTargetDegrees(120);
+    const double before = pendulum->simulatedSeconds();
+    QVERIFY2(view->setControllerRunning(true), qPrintable(view->lastError()));
+    QVERIFY(view->isControllerRunning());
+    FactorGraph* graph = view->findController()->graph;
+    QVERIFY(graph);
+    QVERIFY(window.context()->isBusy(graph));
+    QTRY_VERIFY_WITH_TIMEOUT(pendulum->recordedSteps() >= 4, 5000);
+    view->setControllerRunning(false);
+    QVERIFY(!view->isControllerRunning());
+    QVERIFY(!window.context()->isBusy(graph));
+    QVERIFY(pendulum->simulatedSeconds() > before);
+    QVERIFY2(view->lastError().isEmpty(), qPrintable(view->lastError()));
+}
+
+void LearningViewsTest::pendulumControllerMissingIsShown() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    auto* pendulum = new SimulatedPendulum(QStringLiteral("lonely"), window.context()->root());
+    auto view = createView<PendulumVisualizer>(pendulum, QString(), window.context());
+    QVERIFY(view);
+    QVERIFY(!view->setControllerRunning(true));
+    QVERIFY(!view->isControllerRunning());
+    QVERIFY(view->lastError().contains(QStringLiteral("PendulumController")));
+}
+
+void LearningViewsTest::tracePlotFollowsTheRecording() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    auto* model = new RecordedDataModel(QStringLiteral("trace"), window.context()->root());
+    model->setQuantities({QStringLiteral("x"), QStringLiteral("y")});
+    for (int i = 0; i < 30; ++i) model->appendDataPoint({double(i), 2.0 * i});
+    auto view = createView<TracePlotVisualizer>(model, QString(), window.context());
+    QVERIFY(view);
+    QCOMPARE(view->seriesCount(), 2);
+    QCOMPARE(view->seriesLength(0), model->recordedSteps());
+    QCOMPARE(view->seriesLength(1), 30);
+    QCOMPARE(view->seriesValue(1, 29), 58.0);
+    // Appended without a notification: the poll picks it up.
+    for (int i = 30; i < 45; ++i) model->appendDataPoint({double(i), 2.0 * i});
+    QTRY_COMPARE_WITH_TIMEOUT(view->seriesLength(0), 45, 3000);
+    // A window of the last 20 steps, then scrolled back to the start.
+    view->setWindowSteps(20);
+    QCOMPARE(view->seriesLength(0), 20);
+    QCOMPARE(view->seriesValue(0, 19), 44.0);
+    view->setFirstStep(0);
+    QCOMPARE(view->seriesValue(0, 0), 0.0);
+    model->appendDataPoint({100.0, 200.0});
+    model->contentsChanged();
+    waitForCoalescedDelivery();
+    QCOMPARE(view->firstShownStep(), 0);  // scrolled back: it stays there
+    view->setFirstStep(-1);
+    QCOMPARE(view->seriesValue(0, 19), 100.0);
+}
+
+void LearningViewsTest::encodingViewShowsTheMessage() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    auto* model = new RecordedDataModel(QStringLiteral("data"), window.context()->root());
+    DataVariable* v = model->addVariable(QStringLiteral("X"), QStringLiteral("x"), 8, -1.0, 1.0);
+    v->encoding = DataVariable::Encoding::PopulationCode;
+    v->decay = 0.5;
+    auto view = createView<DataVariableEncodingVisualizer>(v, QString(), window.context());
+    QVERIFY(view);
+    for (double x : {-1.0, -0.3, 0.0, 0.42, 1.0}) {
+        view->setValue(x);
+        const std::vector<double> expected = v->encode(x);
+        const std::vector<double> bars = view->shownBars();
+        QCOMPARE(bars.size(), expected.size());
+        for (std::size_t i = 0; i < bars.size(); ++i) QVERIFY(std::abs(bars[i] - expected[i]) < 1e-12);
+        QCOMPARE(view->decodedValue(), v->decode(expected));
+    }
+    // The encoding changes: the view follows.
+    v->encoding = DataVariable::Encoding::SingleState;
+    v->contentsChanged();
+    waitForCoalescedDelivery();
+    view->setValue(0.42);
+    QCOMPARE(view->shownBars().size(), std::size_t(8));
+    QCOMPARE(view->shownBars()[static_cast<std::size_t>(v->stateOf(0.42))], 1.0);
+}
+
+void LearningViewsTest::encodingViewShowsAnEmptyRange() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    auto* model = new RecordedDataModel(QStringLiteral("data"), window.context()->root());
+    DataVariable* v = model->addVariable(QStringLiteral("X"), QStringLiteral("x"), 4, 0.0, 1.0);
+    v->maximum = v->minimum;  // an empty range
+    auto view = createView<DataVariableEncodingVisualizer>(v, QString(), window.context());
+    QVERIFY(view);
+    QVERIFY(!view->lastError().isEmpty());
+    QVERIFY(view->shownBars().empty());
+}
+
+void LearningViewsTest::trainerDockTrainsNRoundsOnAWorker() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    auto* pendulum = findNamed<SimulatedPendulum>(window.context()->root(), QStringLiteral("pendulum"));
+    auto* trainer = findNamed<GraphTrainer>(window.context()->root(), QStringLiteral("trainer"));
+    QVERIFY(pendulum && trainer && trainer->graph());
+    pendulum->explore(400);
+    const int recorded = pendulum->recordedSteps();
+    QVERIFY(recorded >= 400);
+    FactorNode* factor = trainer->graph()->factors().front();
+    const std::vector<double> tableBefore = factor->table();
+
+    QVERIFY(window.openVisualizer(trainer, QStringLiteral("trainer")));
+    GraphTrainerVisualizer* dock = nullptr;
+    for (BasicSerializableVisualizer* v : window.visualizers())
+        if (auto* d = dynamic_cast<GraphTrainerVisualizer*>(v)) dock = d;
+    QVERIFY(dock);
+    auto plot = createView<LogLikelihoodPlotVisualizer>(trainer, QStringLiteral("loglikelihood"), window.context());
+    QVERIFY(plot);
+    QCOMPARE(plot->pointCount(), 0);
+
+    const int n = 3;
+    dock->stepsBox()->setValue(n);
+    QSignalSpy finished(dock, &GraphTrainerVisualizer::trainingFinished);
+    QVERIFY2(dock->trainSteps(), qPrintable(dock->lastError()));
+    QVERIFY(dock->isRunning());
+    // Structural edits of the graph are refused meanwhile; the GUI runs on.
+    QVERIFY(window.context()->isBusy(trainer->graph()));
+    QVERIFY(window.context()->refuseIfBusy(factor, QStringLiteral("delete")));
+    QVERIFY(dock->waitUntilIdle(60000));
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(finished.front().at(0).toBool(), true);
+    QVERIFY2(dock->lastError().isEmpty(), qPrintable(dock->lastError()));
+    QCOMPARE(dock->roundsThisRun(), n);
+    QCOMPARE(trainer->stepsDone(), n);
+    QCOMPARE(int(trainer->logLikelihoodHistory().size()), n);
+    QVERIFY(!window.context()->isBusy(trainer->graph()));
+    QVERIFY(factor->table() != tableBefore);  // the trained table came back
+    waitForCoalescedDelivery();
+    QCOMPARE(plot->pointCount(), n);
+    QCOMPARE(dock->plot()->pointCount(), n);
+    QVERIFY(dock->shownLogLikelihood().contains(QString::number(trainer->logLikelihoodHistory().back(), 'g', 8)));
+    QCOMPARE(pendulum->recordedSteps(), recorded);  // the data is kept
+}
+
+void LearningViewsTest::trainerDockStopCancels() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    auto* pendulum = findNamed<SimulatedPendulum>(window.context()->root(), QStringLiteral("pendulum"));
+    auto* trainer = findNamed<GraphTrainer>(window.context()->root(), QStringLiteral("trainer"));
+    QVERIFY(pendulum && trainer);
+    pendulum->explore(300);
+    auto dock = createView<GraphTrainerVisualizer>(trainer, QStringLiteral("trainer"), window.context());
+    QVERIFY(dock);
+    QVERIFY(dock->startContinuous());
+    QTRY_VERIFY_WITH_TIMEOUT(dock->roundsThisRun() >= 2, 30000);
+    dock->stop();
+    QVERIFY(dock->waitUntilIdle(30000));
+    QVERIFY(!dock->isRunning());
+    QVERIFY(dock->lastError().isEmpty());
+    QCOMPARE(trainer->stepsDone(), dock->roundsThisRun());
+    QCOMPARE(int(trainer->logLikelihoodHistory().size()), dock->roundsThisRun());
+    QVERIFY(!window.context()->isBusy(trainer));
+    // Idle: Stop does nothing, a second run starts again.
+    const int stepsBefore = trainer->stepsDone();
+    dock->stop();
+    QVERIFY(dock->start(1));
+    QVERIFY(dock->waitUntilIdle(30000));
+    QCOMPARE(dock->roundsThisRun(), 1);
+    QCOMPARE(trainer->stepsDone(), stepsBefore + 1);
+    QCOMPARE(int(trainer->logLikelihoodHistory().size()), stepsBefore + 1);
+}
+
+void LearningViewsTest::trainerDockShowsAnErrorAndKeepsTheWindow() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    EditorContext* context = window.context();
+    FWSerializable* root = context->root();
+    auto* data = new RecordedDataModel(QStringLiteral("data"), root);
+    data->setQuantities({QStringLiteral("x")});
+    for (int i = 0; i < 5; ++i) data->appendDataPoint({double(i)});
+    auto* graph = new FactorGraph(QStringLiteral("g"), root);
+    VariableNode* a = graph->addVariable(QStringLiteral("a"), 3);
+    FactorNode* f = graph->addFactor(QStringLiteral("f"), {a});
+    auto* trainer = new GraphTrainer(QStringLiteral("t"), root);
+    trainer->setGraph(graph);
+    trainer->setDataModel(data);
+    auto* counting = new CountingTrainer(QStringLiteral("c"), trainer);
+    counting->setFactor(f);  // 'a' is not observed anywhere: nothing to learn
+
+    auto dock = createView<GraphTrainerVisualizer>(trainer, QStringLiteral("trainer"), context);
+    QVERIFY(dock);
+    QSignalSpy status(context, &EditorContext::statusMessage);
+    QVERIFY(!dock->trainSteps());
+    QVERIFY(!dock->isRunning());
+    QVERIFY2(!dock->lastError().isEmpty(), "the error is shown in the dock");
+    QVERIFY(status.count() >= 1);
+    QVERIFY(status.back().at(0).toString().contains(dock->lastError()));
+    QVERIFY(!context->isBusy(graph));
+    QCOMPARE(data->recordedSteps(), 5);
+    QCOMPARE(trainer->stepsDone(), 0);
+    QVERIFY(window.isVisible());
+}
+
+// Its own executable (test_gui_learning), like test_gui: `test_gui_learning [QTest options]`.
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("FGControlTests"));
+    LearningViewsTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "LearningViewsTest.moc"
