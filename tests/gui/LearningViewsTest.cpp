@@ -4,6 +4,8 @@
 #include "GuiTestSupport.h"
 
 #include "control/PendulumController.h"
+#include "control/PendulumEvaluation.h"
+#include "control/PendulumExperiment.h"
 #include "datasources/DataModel.h"
 #include "datasources/DataVariable.h"
 #include "datasources/pendulum/SerialPendulum.h"
@@ -16,6 +18,7 @@
 #include "gui/MainWindow.h"
 #include "gui/ViewRegistry.h"
 #include "gui/visualizers/DataVariableEncodingVisualizer.h"
+#include "gui/visualizers/ExperimentVisualizer.h"
 #include "gui/visualizers/GraphTrainerVisualizer.h"
 #include "gui/visualizers/LogLikelihoodPlotVisualizer.h"
 #include "gui/visualizers/PendulumVisualizer.h"
@@ -64,6 +67,7 @@ private slots:
     void trainerDockTrainsNRoundsOnAWorker();
     void trainerDockStopCancels();
     void trainerDockShowsAnErrorAndKeepsTheWindow();
+    void experimentRunsOnAWorkerAndShowsItsMetrics();
 };
 
 void LearningViewsTest::pendulumViewIsRegisteredForBothPendulums() {
@@ -310,6 +314,28 @@ void LearningViewsTest::trainerDockShowsAnErrorAndKeepsTheWindow() {
     QCOMPARE(data->recordedSteps(), 5);
     QCOMPARE(trainer->stepsDone(), 0);
     QVERIFY(window.isVisible());
+}
+
+void LearningViewsTest::experimentRunsOnAWorkerAndShowsItsMetrics() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    auto* experiment = findNamed<PendulumExperiment>(window.context()->root(), QStringLiteral("pendulum-a"));
+    QVERIFY(experiment && experiment->evaluation && experiment->pendulum);
+    experiment->trainingPoints = 300;
+    experiment->evaluation->targetCount = 3;
+    auto view = createView<ExperimentVisualizer>(experiment, QString(), window.context());
+    QVERIFY(view);
+    QSignalSpy finished(view.get(), &ExperimentVisualizer::experimentFinished);
+    QVERIFY(view->start());
+    QVERIFY(view->isRunning());
+    QVERIFY(view->waitUntilIdle(120000));
+    QCOMPARE(finished.count(), 1);
+    QVERIFY2(finished.front().at(0).toBool(), qPrintable(view->lastError()));
+    QVERIFY(view->shownMetrics().contains(QStringLiteral("average_angle_deviation_deg")));
+    // 3 targets of 2.5 s at 50 ms a step.
+    QVERIFY2(view->deviationPoints() >= 3 * 50 - 3, qPrintable(QString::number(view->deviationPoints())));
+    QCOMPARE(experiment->pendulum->recordedSteps(), 0);  // the setup itself is unchanged
 }
 
 // Its own executable (test_gui_learning), like test_gui: `test_gui_learning [QTest options]`.

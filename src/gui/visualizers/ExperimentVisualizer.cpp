@@ -1,0 +1,236 @@
+#include "gui/visualizers/ExperimentVisualizer.h"
+
+#include "control/PendulumExperiment.h"
+#include "framework/FWError.h"
+#include "framework/FWRoot.h"
+#include "framework/FWSetupFile.h"
+#include "gui/EditorContext.h"
+#include "gui/ViewRegistry.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QJsonArray>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QThread>
+#include <QVBoxLayout>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace QtCharts;
+
+REGISTER_VISUALIZER(PendulumExperiment, ExperimentVisualizer, "experiment", "Experiment (run, metrics, deviation)")
+
+ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidget* parentWidget)
+    : BasicSerializableVisualizer(experiment, parentWidget), run_(new QPushButton(tr("Run experiment"))),
+      cancel_(new QPushButton(tr("Cancel"))), progress_(new QProgressBar), metricsTable_(new QTableWidget(0, 2)),
+      log_(new QPlainTextEdit), errorLabel_(new QLabel), chart_(new QChart), controllerSeries_(new QLineSeries),
+      pidSeries_(new QLineSeries), time_(new QValueAxis), deviation_(new QValueAxis),
+      cancelFlag_(std::make_shared<std::atomic<bool>>(false)) {
+    run_->setObjectName(QStringLiteral("runExperiment"));
+    cancel_->setObjectName(QStringLiteral("cancelExperiment"));
+    cancel_->setEnabled(false);
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    metricsTable_->setHorizontalHeaderLabels({tr("metric"), tr("value")});
+    metricsTable_->horizontalHeader()->setStretchLastSection(true);
+    metricsTable_->verticalHeader()->hide();
+    metricsTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    metricsTable_->setMinimumHeight(120);
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(500);
+    log_->setMaximumHeight(90);
+    errorLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
+    errorLabel_->setWordWrap(true);
+    errorLabel_->hide();
+
+    controllerSeries_->setName(tr("factor-graph controller"));
+    pidSeries_->setName(tr("PID"));
+    chart_->addSeries(controllerSeries_);
+    chart_->addSeries(pidSeries_);
+    chart_->addAxis(time_, Qt::AlignBottom);
+    chart_->addAxis(deviation_, Qt::AlignLeft);
+    for (QLineSeries* s : {controllerSeries_, pidSeries_}) {
+        s->attachAxis(time_);
+        s->attachAxis(deviation_);
+    }
+    time_->setTitleText(tr("time (s)"));
+    deviation_->setTitleText(tr("|deviation| (°)"));
+    deviation_->setRange(0, 180);
+    chart_->setTitle(tr("Deviation from the target over time"));
+    chart_->legend()->setAlignment(Qt::AlignBottom);
+    chart_->setMargins(QMargins(2, 2, 2, 2));
+    chart_->setAnimationOptions(QChart::NoAnimation);
+    view_ = new QChartView(chart_, this);
+    view_->setRenderHint(QPainter::Antialiasing);
+    view_->setMinimumSize(320, 200);
+
+    auto* row = new QHBoxLayout;
+    row->addWidget(run_);
+    row->addWidget(cancel_);
+    row->addWidget(progress_, 1);
+    getLayout()->addLayout(row);
+    getLayout()->addWidget(errorLabel_);
+    getLayout()->addWidget(metricsTable_);
+    getLayout()->addWidget(view_, 1);
+    getLayout()->addWidget(log_);
+
+    connect(run_, &QPushButton::clicked, this, [this] { start(); });
+    connect(cancel_, &QPushButton::clicked, this, &ExperimentVisualizer::cancel);
+    connect(&watcher_, &QFutureWatcherBase::finished, this, &ExperimentVisualizer::delivered);
+    if (experiment) {
+        metrics_ = experiment->metrics();
+        showResults();
+    }
+}
+
+ExperimentVisualizer::~ExperimentVisualizer() {
+    cancelFlag_->store(true);
+    watcher_.waitForFinished();
+}
+
+int ExperimentVisualizer::deviationPoints() const { return controllerSeries_->count(); }
+
+bool ExperimentVisualizer::start() {
+    auto* experiment = dynamic_cast<PendulumExperiment*>(getConnectedSerializable());
+    if (!experiment || running_) return false;
+    std::shared_ptr<FWRoot> copy;
+    qint64 id = experiment->id();
+    try {
+        experiment->validate();
+        auto* root = dynamic_cast<FWRoot*>(experiment->root());
+        if (!root) throw FWError("the experiment is not part of a setup");
+        std::unique_ptr<FWRoot> made = FWSetupFile::fromXml(FWSetupFile::toXml(*root), QStringLiteral("(experiment copy)"));
+        FWSetupFile::dataFromBytes(*made, FWSetupFile::toData(*root), QStringLiteral("(experiment copy)"));
+        copy = std::move(made);
+    } catch (const FWError& e) {
+        showError(tr("Cannot run '%1': %2").arg(experiment->name(), QString::fromStdString(e.what())));
+        emit experimentFinished(false, error_);
+        return false;
+    }
+    showError(QString());
+    log_->clear();
+    running_ = true;
+    cancelFlag_->store(false);
+    run_->setEnabled(false);
+    cancel_->setEnabled(true);
+    progress_->setRange(0, 0);
+    if (context()) context()->showStatus(tr("Running experiment '%1'…").arg(experiment->name()));
+    std::shared_ptr<std::atomic<bool>> cancel = cancelFlag_;
+    QPointer<ExperimentVisualizer> self(this);
+    watcher_.setFuture(QtConcurrent::run([copy, id, cancel, self]() {
+        Outcome out;
+        try {
+            auto* e = dynamic_cast<PendulumExperiment*>(copy->findById(id));
+            if (!e) throw FWError("the experiment could not be copied");
+            // Log lines reach the view through its event queue (GUI thread).
+            e->run(
+                [self](const QString& line) {
+                    QMetaObject::invokeMethod(
+                        QCoreApplication::instance(),
+                        [self, line] {
+                            if (self) self->appendLog(line);
+                        },
+                        Qt::QueuedConnection);
+                },
+                cancel.get());
+            out.metrics = e->metrics();
+            out.controller = e->controllerResult();
+            out.pid = e->pidResult();
+        } catch (const FWError& err) {
+            out.error = QString::fromStdString(err.what());
+        } catch (const std::exception& err) {
+            out.error = QString::fromLocal8Bit(err.what());
+        }
+        return out;
+    }));
+    return true;
+}
+
+void ExperimentVisualizer::cancel() {
+    if (!running_) return;
+    cancelFlag_->store(true);
+    cancel_->setEnabled(false);
+}
+
+bool ExperimentVisualizer::waitUntilIdle(int timeoutMs) {
+    QElapsedTimer clock;
+    clock.start();
+    while (running_ && clock.elapsed() < timeoutMs) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        if (running_) QThread::msleep(1);
+    }
+    return !running_;
+}
+
+void ExperimentVisualizer::appendLog(const QString& line) { log_->appendPlainText(line); }
+
+void ExperimentVisualizer::delivered() {
+    if (!running_) return;
+    running_ = false;
+    run_->setEnabled(true);
+    cancel_->setEnabled(false);
+    progress_->setRange(0, 1);
+    const Outcome out = watcher_.result();
+    if (!out.error.isEmpty()) {
+        progress_->setValue(0);
+        showError(tr("Experiment stopped: %1").arg(out.error));
+        emit experimentFinished(false, error_);
+        return;
+    }
+    progress_->setValue(1);
+    metrics_ = out.metrics;
+    auto fill = [](QLineSeries* s, const PendulumEvaluation::Result& r) {
+        QVector<QPointF> pts;
+        const std::size_t n = std::min(r.seconds.size(), r.deviations.size());
+        pts.reserve(static_cast<int>(n));
+        for (std::size_t i = 0; i < n; ++i) pts.append(QPointF(r.seconds[i], r.deviations[i]));
+        s->replace(pts);
+        return r.seconds.empty() ? 0.0 : r.seconds.back();
+    };
+    const double end = std::max(fill(controllerSeries_, out.controller), fill(pidSeries_, out.pid));
+    time_->setRange(0, std::max(1.0, end));
+    showResults();
+    const double avg = metrics_.value(QStringLiteral("average_angle_deviation_deg")).toDouble();
+    const QString message = tr("Experiment done: average angle deviation %1°").arg(avg, 0, 'f', 2);
+    if (context()) context()->showStatus(message);
+    emit experimentFinished(true, message);
+}
+
+void ExperimentVisualizer::showResults() {
+    metricsTable_->setRowCount(0);
+    for (auto it = metrics_.begin(); it != metrics_.end(); ++it) {
+        QString text;
+        if (it.value().isDouble())
+            text = QString::number(it.value().toDouble(), 'g', 6);
+        else if (it.value().isArray())
+            text = tr("%1 values").arg(it.value().toArray().size());
+        else if (it.value().isBool())
+            text = it.value().toBool() ? QStringLiteral("true") : QStringLiteral("false");
+        else
+            text = it.value().toString();
+        const int row = metricsTable_->rowCount();
+        metricsTable_->insertRow(row);
+        metricsTable_->setItem(row, 0, new QTableWidgetItem(it.key()));
+        metricsTable_->setItem(row, 1, new QTableWidgetItem(text));
+    }
+}
+
+void ExperimentVisualizer::showError(const QString& message) {
+    error_ = message;
+    errorLabel_->setText(message);
+    errorLabel_->setVisible(!message.isEmpty());
+    if (!message.isEmpty() && context()) context()->showStatus(message);
+}
