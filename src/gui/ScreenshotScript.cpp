@@ -1,6 +1,8 @@
 #include "gui/ScreenshotScript.h"
 
+#include "datasources/pendulum/PendulumBaseModel.h"
 #include "factorgraph/FactorGraph.h"
+#include "framework/FWError.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
 #include "gui/CreateObjectDialog.h"
@@ -14,6 +16,7 @@
 #include "gui/canvas/ConnectionItem.h"
 #include "gui/canvas/FactorGraphScene.h"
 #include "gui/canvas/NodeItem.h"
+#include "trainers/GraphTrainer.h"
 
 #include <QApplication>
 #include <QDockWidget>
@@ -25,6 +28,12 @@
 namespace {
 void settle() {
     for (int i = 0; i < 5; ++i) QApplication::processEvents();
+}
+
+template <class T>
+void collect(FWSerializable* object, std::vector<T*>& out) {
+    if (auto* t = dynamic_cast<T*>(object)) out.push_back(t);
+    for (FWSerializable* child : object->children()) collect(child, out);
 }
 
 bool savePng(QWidget* widget, const QString& path) {
@@ -49,8 +58,31 @@ int ScreenshotScript::run(MainWindow& window) const {
     EditorContext* context = window.context();
     FWSerializable* selected = select.isEmpty() ? nullptr : context->root()->findByName(select);
     if (selected) context->select(selected);
-    for (const QString& name : visualize)
-        if (FWSerializable* o = context->root()->findByName(name)) window.openVisualizer(o);
+    try {
+        if (explore > 0) {
+            std::vector<PendulumBaseModel*> pendulums;
+            collect(context->root(), pendulums);
+            for (PendulumBaseModel* p : pendulums) p->explore(explore);
+        }
+        if (train > 0) {
+            std::vector<GraphTrainer*> trainers;
+            collect(context->root(), trainers);
+            for (GraphTrainer* t : trainers) t->train(train);
+        }
+    } catch (const FWError& e) {
+        err << "fgcontrol: " << e.what() << "\n";
+        return 1;
+    }
+    for (const QString& name : visualize) {
+        if (FWSerializable* o = context->root()->findByName(name)) {
+            window.openVisualizer(o);
+            continue;
+        }
+        // NAME:KIND opens that kind of visualizer.
+        const int colon = name.lastIndexOf(QLatin1Char(':'));
+        if (colon <= 0) continue;
+        if (FWSerializable* o = context->root()->findByName(name.left(colon))) window.openVisualizer(o, name.mid(colon + 1));
+    }
     if (infer) {
         window.runInference();
         window.inference()->waitForFinished();

@@ -18,9 +18,11 @@ struct ScreenshotScript {
     // main | factor-dialog | create-dialog | properties | configuration | visualizer
     QString part = QStringLiteral("main");
     QString select;            // object name to select (properties follow)
-    QStringList visualize;     // object names to open visualizers for
+    QStringList visualize;     // object names to open visualizers for ("NAME:KIND" picks the kind)
     bool infer = false;
     int messageDisplays = 0;   // drop this many message displays
+    int explore = 0;           // every pendulum explores (and records) this many steps first
+    int train = 0;             // then every GraphTrainer trains this many rounds
 
     // Returns the process exit code (0 ok, 2 the setup did not open, 1 other).
     int run(MainWindow& window) const;

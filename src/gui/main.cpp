@@ -26,13 +26,19 @@ int main(int argc, char** argv) {
     const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Select the object with this name."),
                                     QStringLiteral("NAME"));
     const QCommandLineOption visualize(QStringLiteral("visualize"),
-                                       QStringLiteral("Open a visualizer for the object with this name (repeatable)."),
+                                       QStringLiteral("Open a visualizer for the object with this name (repeatable; NAME:KIND picks the kind)."),
                                        QStringLiteral("NAME"));
     const QCommandLineOption infer(QStringLiteral("infer"), QStringLiteral("Run inference before the screenshot."));
     const QCommandLineOption messages(QStringLiteral("messages"),
                                       QStringLiteral("Drop N message displays on the canvas before the screenshot."),
                                       QStringLiteral("N"), QStringLiteral("0"));
-    parser.addOptions({screenshot, size, part, select, visualize, infer, messages});
+    const QCommandLineOption explore(QStringLiteral("explore"),
+                                     QStringLiteral("Let every pendulum explore (and record) N steps before the screenshot."),
+                                     QStringLiteral("N"), QStringLiteral("0"));
+    const QCommandLineOption train(QStringLiteral("train"),
+                                   QStringLiteral("Then train every GraphTrainer N rounds before the screenshot."),
+                                   QStringLiteral("N"), QStringLiteral("0"));
+    parser.addOptions({screenshot, size, part, select, visualize, infer, messages, explore, train});
     parser.process(app);
 
     MainWindow window;
@@ -48,6 +54,8 @@ int main(int argc, char** argv) {
         script.visualize = parser.values(visualize);
         script.infer = parser.isSet(infer);
         script.messageDisplays = parser.value(messages).toInt();
+        script.explore = parser.value(explore).toInt();
+        script.train = parser.value(train).toInt();
         return script.run(window);
     }
     window.show();

@@ -57,7 +57,7 @@ DataVariableEncodingVisualizer::DataVariableEncodingVisualizer(DataVariable* var
     chart_->setAnimationOptions(QChart::NoAnimation);
     view_ = new QChartView(chart_, this);
     view_->setRenderHint(QPainter::Antialiasing);
-    view_->setMinimumSize(260, 170);
+    view_->setMinimumSize(340, 200);
     slider_->setObjectName(QStringLiteral("encodingValue"));
     slider_->setRange(0, sliderSteps);
     text_->setObjectName(QStringLiteral("encodingText"));

@@ -72,7 +72,18 @@ void LogLikelihoodPlotVisualizer::refresh() {
     points_->replace(pts.size() <= 200 ? pts : QVector<QPointF>());
     const double pad = any ? std::max(1e-9, (hi - lo) * 0.05) : 1.0;
     ll_->setRange(any ? lo - pad : -1.0, any ? hi + pad : 0.0);
-    rounds_->setRange(history.empty() ? 0 : 1, std::max<double>(2, static_cast<double>(history.size())));
-    rounds_->setTickCount(std::min<int>(11, std::max<int>(2, static_cast<int>(history.size()))));
+    ll_->applyNiceNumbers();
+    // Whole rounds on the axis: ticks every 1, 2, 5, 10, ... rounds from round 1.
+    const double n = std::max<double>(2, static_cast<double>(history.size()));
+    rounds_->setRange(1, n);
+    double interval = 1;
+    for (const double step : {1.0, 2.0, 5.0}) {
+        interval = step;
+        if (n / step <= 10) break;
+    }
+    while (n / interval > 10) interval *= 10;
+    rounds_->setTickType(QValueAxis::TicksDynamic);
+    rounds_->setTickAnchor(1);
+    rounds_->setTickInterval(interval);
     chart_->setTitle(tr("%1: log-likelihood per round (%2 rounds)").arg(trainer->name()).arg(history.size()));
 }

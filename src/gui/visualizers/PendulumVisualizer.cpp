@@ -59,7 +59,7 @@ protected:
         p.setRenderHint(QPainter::Antialiasing);
         p.fillRect(rect(), palette().base());
         const QPointF c(width() / 2.0, height() / 2.0);
-        const double radius = std::max(20.0, std::min(width(), height()) / 2.0 - 24.0);
+        const double radius = std::max(20.0, std::min(width(), height()) / 2.0 - 34.0);
         // Circle and scale (every 30°).
         p.setPen(QPen(QColor(0xb0, 0xb0, 0xb0), 1));
         p.drawEllipse(c, radius, radius);
@@ -67,8 +67,8 @@ protected:
             p.drawLine(onCircle(c, radius - 5, d), onCircle(c, radius + 5, d));
         p.setPen(palette().text().color());
         for (int d = 0; d < 360; d += 90) {
-            const QPointF at = onCircle(c, radius + 14, d);
-            p.drawText(QRectF(at.x() - 20, at.y() - 8, 40, 16), Qt::AlignCenter, QString::number(d));
+            const QPointF at = onCircle(c, radius + 18, d);
+            p.drawText(QRectF(at.x() - 22, at.y() - 9, 44, 18), Qt::AlignCenter, QString::number(d));
         }
         // Target (dashed).
         QPen targetPen(QColor(0xd0, 0x40, 0x30), 2, Qt::DashLine);

@@ -155,6 +155,7 @@ void TracePlotVisualizer::refresh() {
     }
     const double pad = any ? std::max(1e-9, (hi - lo) * 0.05) : 1.0;
     values_->setRange(any ? lo - pad : 0.0, any ? hi + pad : 1.0);
+    values_->applyNiceNumbers();
     steps_->setRange(firstShown_, std::max(firstShown_ + 1, firstShown_ + window - 1));
     chart_->setTitle(tr("%1: recorded trace").arg(model->name()));
     info_->setText(total == 0 ? tr("nothing recorded yet")
