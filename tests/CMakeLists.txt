@@ -1,3 +1,6 @@
+# Shared test helpers: #include "support/...".
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
 # One test folder per source folder; each is added once it exists, so that a
 # partly landed layer never breaks the build.
 foreach(dir

@@ -11,16 +11,6 @@
 REGISTER_ABSTRACT_SERIALIZABLE(DataModel, FWConnectorClass)
 REGISTER_SERIALIZABLE(RecordedDataModel, DataModel)
 
-namespace {
-FWError::Location at(const FWSerializable& s, const char* parameter = "") {
-    FWError::Location where;
-    where.objectId = s.id();
-    where.objectType = s.getType().toStdString();
-    where.parameter = parameter;
-    return where;
-}
-}  // namespace
-
 DataModel::DataModel(const QString& name, FWSerializable* parent) : FWConnectorClass(name, parent) {}
 
 void DataModel::serializeParameters(FWParameterSynchronizationInterface& archive) {
@@ -47,7 +37,7 @@ void DataModel::serializeData(FWParameterSynchronizationInterface& archive) {
                 if (!std::isfinite(t[i]))
                     throw FWError("recorded value at step " + std::to_string(i / columnCount()) + ", column " +
                                       std::to_string(i % columnCount()) + " is not a finite number",
-                                  at(*this, "trace"));
+                                  errorLocation("trace"));
             trace_ = std::move(t);
             declaredSteps_ = -1;
         }
@@ -61,7 +51,7 @@ std::size_t DataModel::columnCount() const {
 int DataModel::columnOf(const QString& quantity) const { return quantities().indexOf(quantity); }
 
 void DataModel::setStepSeconds(double seconds) {
-    if (!(seconds > 0)) throw FWError("the data step must be positive", at(*this, "stepSeconds"));
+    if (!(seconds > 0)) throw FWError("the data step must be positive", errorLocation("stepSeconds"));
     stepSeconds_ = seconds;
     contentsChanged();
 }
@@ -71,7 +61,7 @@ DataVariable* DataModel::addVariable(const QString& name, const QString& quantit
     if (columnOf(quantity) < 0)
         throw FWError("has no quantity '" + quantity.toStdString() + "' (it has: " +
                           quantities().join(QStringLiteral(", ")).toStdString() + ")",
-                      at(*this));
+                      errorLocation());
     auto* v = new DataVariable(name, this);
     v->quantity = quantity;
     v->states = states;
@@ -110,12 +100,12 @@ void DataModel::appendDataPoint(const std::vector<double>& values) {
     if (values.size() != columnCount())
         throw FWError("a data point needs " + std::to_string(columnCount()) + " values, got " +
                           std::to_string(values.size()),
-                      at(*this, "trace"));
+                      errorLocation("trace"));
     for (std::size_t i = 0; i < values.size(); ++i)
         if (!std::isfinite(values[i]))
             throw FWError("value of '" + quantities().value(static_cast<int>(i)).toStdString() +
                               "' is not a finite number; the data point was not recorded",
-                          at(*this, "trace"));
+                          errorLocation("trace"));
     trace_.insert(trace_.end(), values.begin(), values.end());
 }
 
@@ -130,7 +120,7 @@ void DataModel::selectDataPoint(int index) {
     if (index < 0 || index >= dataPointCount())
         throw FWError("data point " + std::to_string(index) + " is outside [0, " + std::to_string(dataPointCount()) +
                           ")",
-                      at(*this, "trace"));
+                      errorLocation("trace"));
     for (DataVariable* v : variables()) {
         const int column = columnOf(v->quantity);
         if (column < 0) {
@@ -156,7 +146,7 @@ void DataModel::validate() const {
         if (columnOf(v->quantity) < 0)
             throw FWError("data variable '" + v->name().toStdString() + "' refers to quantity '" +
                               v->quantity.toStdString() + "', which this model does not have",
-                          at(*this));
+                          errorLocation());
         v->validate();
     }
 }
@@ -191,8 +181,8 @@ void RecordedDataModel::serializeParameters(FWParameterSynchronizationInterface&
 }
 
 void RecordedDataModel::setQuantities(const QStringList& names) {
-    if (recordedSteps() > 0) throw FWError("the quantities cannot change while a trace is recorded", at(*this));
-    if (names.isEmpty()) throw FWError("a data model needs at least one quantity", at(*this, "quantities"));
+    if (recordedSteps() > 0) throw FWError("the quantities cannot change while a trace is recorded", errorLocation());
+    if (names.isEmpty()) throw FWError("a data model needs at least one quantity", errorLocation("quantities"));
     quantities_ = names;
     contentsChanged();
 }

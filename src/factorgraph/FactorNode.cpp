@@ -35,14 +35,6 @@ FactorNode::FactorNode(const QString& name, FWSerializable* parent) : Node(name,
 std::size_t FactorNode::maxTableEntries() { return tableLimit; }
 void FactorNode::setMaxTableEntries(std::size_t entries) { tableLimit = entries; }
 
-FWError::Location FactorNode::here(const char* parameter) const {
-    FWError::Location where;
-    where.objectId = id();
-    where.objectType = getType().toStdString();
-    where.parameter = parameter;
-    return where;
-}
-
 void FactorNode::serializeParameters(FWParameterSynchronizationInterface& archive) {
     Node::serializeParameters(archive);
     if (archive.openSection(QStringLiteral("FactorNode")) == ARCHIVE_OK) {
@@ -91,18 +83,18 @@ void FactorNode::establishConnections() {
         FWSerializable* target =
             pendingConnections_[i].resolve(root(), QStringLiteral("VariableNode"), this, name);
         auto* v = dynamic_cast<VariableNode*>(target);
-        if (!v) throw FWError("connection " + std::to_string(i) + " is empty", here("connections"));
+        if (!v) throw FWError("connection " + std::to_string(i) + " is empty", errorLocation("connections"));
         if (v->parent() != parent())
-            throw FWError("variable " + std::to_string(v->id()) + " belongs to another graph", here(qPrintable(name)));
+            throw FWError("variable " + std::to_string(v->id()) + " belongs to another graph", errorLocation(qPrintable(name)));
         if (std::find(vars.begin(), vars.end(), v) != vars.end())
-            throw FWError("variable " + std::to_string(v->id()) + " is connected twice", here(qPrintable(name)));
+            throw FWError("variable " + std::to_string(v->id()) + " is connected twice", errorLocation(qPrintable(name)));
         vars.push_back(v);
     }
     std::vector<int> shape;
     for (VariableNode* v : vars) shape.push_back(v->states());
     if (!loadedShape_.empty() && loadedShape_ != shape)
-        throw FWError("the stored shape does not match the connected variables' state counts", here("shape"));
-    if (product(shape) > tableLimit) throw FWError("table would be too large", here("shape"));
+        throw FWError("the stored shape does not match the connected variables' state counts", errorLocation("shape"));
+    if (product(shape) > tableLimit) throw FWError("table would be too large", errorLocation("shape"));
     variables_ = std::move(vars);
     pendingConnections_.clear();
     loadedShape_.clear();
@@ -132,17 +124,17 @@ std::vector<int> FactorNode::dims() const {
 }
 
 void FactorNode::connect(VariableNode* v, int position) {
-    if (!v) throw FWError("cannot connect to nothing", here("connections"));
+    if (!v) throw FWError("cannot connect to nothing", errorLocation("connections"));
     if (axisOf(v) >= 0)
-        throw FWError("'" + v->name().toStdString() + "' is already connected", here("connections"));
+        throw FWError("'" + v->name().toStdString() + "' is already connected", errorLocation("connections"));
     if (v->parent() != parent())
-        throw FWError("'" + v->name().toStdString() + "' belongs to another graph", here("connections"));
+        throw FWError("'" + v->name().toStdString() + "' belongs to another graph", errorLocation("connections"));
     const int n = dimensionality();
     if (position < 0 || position > n) position = n;
     if (table_.size() * static_cast<std::size_t>(v->states()) > tableLimit)
         throw FWError("connecting '" + v->name().toStdString() + "' would make the table larger than " +
                           std::to_string(tableLimit) + " entries",
-                      here("connections"));
+                      errorLocation("connections"));
     table_ = TableOps::addAxis(table_, dims(), position, v->states());
     variables_.insert(variables_.begin() + position, v);
     if (FactorGraph* g = graph()) g->structureChanged();
@@ -163,7 +155,7 @@ void FactorNode::reorderAxes(const std::vector<int>& newOrder) {
     std::sort(check.begin(), check.end());
     std::vector<int> identity(variables_.size());
     std::iota(identity.begin(), identity.end(), 0);
-    if (check != identity) throw FWError("not a permutation of the factor's axes", here("connections"));
+    if (check != identity) throw FWError("not a permutation of the factor's axes", errorLocation("connections"));
     table_ = TableOps::permuteAxes(table_, dims(), newOrder);
     std::vector<VariableNode*> vars;
     for (int i : newOrder) vars.push_back(variables_[static_cast<std::size_t>(i)]);
@@ -177,7 +169,7 @@ void FactorNode::resizeAxisOf(VariableNode* v, int newStates) {
     if (axis < 0) return;
     const std::size_t others = table_.size() / static_cast<std::size_t>(v->states());
     if (others * static_cast<std::size_t>(newStates) > tableLimit)
-        throw FWError("resizing '" + v->name().toStdString() + "' would make the table too large", here("shape"));
+        throw FWError("resizing '" + v->name().toStdString() + "' would make the table too large", errorLocation("shape"));
     table_ = TableOps::resizeAxis(table_, dims(), axis, newStates);
     contentsChanged();
 }
@@ -186,26 +178,26 @@ void FactorNode::setTable(std::vector<double> table) {
     if (table.size() != product(dims()))
         throw FWError("table has " + std::to_string(table.size()) + " entries, expected " +
                           std::to_string(product(dims())),
-                      here("table"));
+                      errorLocation("table"));
     for (std::size_t i = 0; i < table.size(); ++i)
         if (!std::isfinite(table[i]) || table[i] < 0)
             throw FWError("entry " + std::to_string(i) + " is " + std::to_string(table[i]) +
                               "; factor entries must be finite and >= 0",
-                          here("table"));
+                          errorLocation("table"));
     table_ = std::move(table);
     tableChanged();
 }
 
 std::size_t FactorNode::linearIndex(const std::vector<int>& states) const {
     if (states.size() != variables_.size())
-        throw FWError("expected " + std::to_string(variables_.size()) + " states", here("table"));
+        throw FWError("expected " + std::to_string(variables_.size()) + " states", errorLocation("table"));
     std::size_t index = 0, stride = 1;
     for (std::size_t i = 0; i < states.size(); ++i) {
         const int n = variables_[i]->states();
         if (states[i] < 0 || states[i] >= n)
             throw FWError("state " + std::to_string(states[i]) + " of axis " + std::to_string(i) + " is outside [0, " +
                               std::to_string(n) + ")",
-                          here("table"));
+                          errorLocation("table"));
         index += static_cast<std::size_t>(states[i]) * stride;
         stride *= static_cast<std::size_t>(n);
     }
@@ -215,7 +207,7 @@ std::size_t FactorNode::linearIndex(const std::vector<int>& states) const {
 double FactorNode::entry(const std::vector<int>& states) const { return table_[linearIndex(states)]; }
 
 void FactorNode::setEntry(const std::vector<int>& states, double value) {
-    if (!std::isfinite(value) || value < 0) throw FWError("factor entries must be finite and >= 0", here("table"));
+    if (!std::isfinite(value) || value < 0) throw FWError("factor entries must be finite and >= 0", errorLocation("table"));
     table_[linearIndex(states)] = value;
     tableChanged();
 }
@@ -234,13 +226,13 @@ void FactorNode::fillRandom(std::uint64_t seed) {
 
 void FactorNode::normalize() {
     const double sum = std::accumulate(table_.begin(), table_.end(), 0.0);
-    if (!(sum > 0)) throw FWError("the table is all zero and cannot be normalised", here("table"));
+    if (!(sum > 0)) throw FWError("the table is all zero and cannot be normalised", errorLocation("table"));
     for (double& x : table_) x /= sum;
     tableChanged();
 }
 
 void FactorNode::normalizeAlong(int axis) {
-    if (axis < 0 || axis >= dimensionality()) throw FWError("no axis " + std::to_string(axis), here("table"));
+    if (axis < 0 || axis >= dimensionality()) throw FWError("no axis " + std::to_string(axis), errorLocation("table"));
     const std::vector<int> d = dims();
     std::size_t stride = 1;
     for (int i = 0; i < axis; ++i) stride *= static_cast<std::size_t>(d[static_cast<std::size_t>(i)]);

@@ -86,7 +86,6 @@ public:
 
 private:
     void tableChanged();
-    FWError::Location here(const char* parameter) const;
 
     std::vector<VariableNode*> variables_;
     std::vector<FWSerializableReference> pendingConnections_;  // between load and relink

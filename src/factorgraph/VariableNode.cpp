@@ -10,16 +10,6 @@
 
 REGISTER_SERIALIZABLE(VariableNode, Node)
 
-namespace {
-FWError::Location at(const VariableNode& v, const char* parameter) {
-    FWError::Location where;
-    where.objectId = v.id();
-    where.objectType = "VariableNode";
-    where.parameter = parameter;
-    return where;
-}
-}  // namespace
-
 VariableNode::VariableNode(const QString& name, FWSerializable* parent) : Node(name, parent) {
     declareConnectedSerializable(QStringLiteral("evidenceSource"), QStringLiteral("FWSerializable"), &sourceObject_,
                                  QStringLiteral("observed data variable:"));
@@ -62,11 +52,11 @@ void VariableNode::establishConnections() {
     if (sourceObject_ && !dynamic_cast<EvidenceSource*>(sourceObject_))
         throw FWError("object " + std::to_string(sourceObject_->id()) + " (" + sourceObject_->getType().toStdString() +
                           ") cannot provide evidence",
-                      at(*this, "evidenceSource"));
+                      errorLocation("evidenceSource"));
 }
 
 void VariableNode::setStates(int n) {
-    if (n < 1) throw FWError("a variable needs at least one state, not " + std::to_string(n), at(*this, "states"));
+    if (n < 1) throw FWError("a variable needs at least one state, not " + std::to_string(n), errorLocation("states"));
     if (n == states_) return;
     const std::vector<FactorNode*> factors = connectedFactors();
     for (FactorNode* f : factors) f->resizeAxisOf(this, n);
@@ -87,19 +77,19 @@ void VariableNode::checkEvidence(const std::vector<double>& e) const {
     if (static_cast<int>(e.size()) != states_)
         throw FWError("evidence has " + std::to_string(e.size()) + " entries, but the variable has " +
                           std::to_string(states_) + " states",
-                      at(*this, "evidence"));
+                      errorLocation("evidence"));
     double sum = 0;
     for (double x : e) {
-        if (!std::isfinite(x) || x < 0) throw FWError("evidence entries must be finite and >= 0", at(*this, "evidence"));
+        if (!std::isfinite(x) || x < 0) throw FWError("evidence entries must be finite and >= 0", errorLocation("evidence"));
         sum += x;
     }
-    if (sum <= 0) throw FWError("evidence is all zero", at(*this, "evidence"));
+    if (sum <= 0) throw FWError("evidence is all zero", errorLocation("evidence"));
 }
 
 void VariableNode::clamp(int state) {
     if (state < 0 || state >= states_)
         throw FWError("state " + std::to_string(state) + " is outside [0, " + std::to_string(states_) + ")",
-                      at(*this, "evidence"));
+                      errorLocation("evidence"));
     std::vector<double> e(static_cast<std::size_t>(states_), 0.0);
     e[static_cast<std::size_t>(state)] = 1.0;
     evidence_ = std::move(e);
@@ -143,7 +133,7 @@ std::vector<double> VariableNode::evidence() const {
 
 void VariableNode::setEvidenceSource(FWSerializable* source) {
     if (source && !dynamic_cast<EvidenceSource*>(source))
-        throw FWError(source->getType().toStdString() + " cannot provide evidence", at(*this, "evidenceSource"));
+        throw FWError(source->getType().toStdString() + " cannot provide evidence", errorLocation("evidenceSource"));
     setConnectedSerializable(QStringLiteral("evidenceSource"), source);
 }
 

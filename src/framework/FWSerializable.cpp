@@ -39,6 +39,14 @@ void FWSerializable::serializeParameters(FWParameterSynchronizationInterface&) {
 void FWSerializable::serializeData(FWParameterSynchronizationInterface&) {}
 void FWSerializable::establishConnections() {}
 
+FWErrorLocation FWSerializable::errorLocation(const std::string& parameter) const {
+    FWErrorLocation where;
+    where.objectId = id_;
+    where.objectType = getType().toStdString();
+    where.parameter = parameter;
+    return where;
+}
+
 FWSerializableReference FWSerializable::createReference() { return FWSerializableReference(this); }
 
 void FWSerializable::setId(qint64 id) {

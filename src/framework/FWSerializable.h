@@ -1,5 +1,6 @@
 #pragma once
 
+#include "framework/FWError.h"
 #include "framework/FWSerializableObserver.h"
 
 #include <QString>
@@ -42,6 +43,9 @@ public:
     qint64 id() const { return id_; }
     // Only loaders call this; ids must stay unique within a setup.
     void setId(qint64 id);
+    // "object ID (TYPE), parameter 'NAME'" for an FWError about this object.
+    FWErrorLocation errorLocation(const std::string& parameter = std::string()) const;
+
     // A link to this object that can be saved and restored (§2.4.2).
     FWSerializableReference createReference();
     const QString& name() const { return name_; }

@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QtEndian>
 
+#include "support/SetupTestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -49,21 +51,6 @@ std::unique_ptr<FWRoot> makeSetup() {
     all->other.set(ci);
     root->guiLayout()[QStringLiteral("geometry")] = QStringLiteral("AAEC");
     return root;
-}
-
-std::unique_ptr<FWRoot> roundTrip(FWRoot& root) {
-    auto loaded = FWSetupFile::fromXml(FWSetupFile::toXml(root), QStringLiteral("mem.xml"));
-    FWSetupFile::dataFromBytes(*loaded, FWSetupFile::toData(root), QStringLiteral("mem.data"));
-    return loaded;
-}
-
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const FWError& e) {
-        return e.what();
-    }
-    return "(no error)";
 }
 
 TEST(FWSetupFile, SaveLoadSaveGivesIdenticalBytes) {

@@ -11,14 +11,6 @@
 REGISTER_ABSTRACT_SERIALIZABLE(PendulumBaseModel, DataModel)
 
 namespace {
-FWError::Location at(const FWSerializable& s, const char* parameter = "") {
-    FWError::Location where;
-    where.objectId = s.id();
-    where.objectType = s.getType().toStdString();
-    where.parameter = parameter;
-    return where;
-}
-
 const QString angleVariable = QStringLiteral("A");
 const QString speedVariable = QStringLiteral("S");
 const QString motorVariable = QStringLiteral("M");
@@ -73,7 +65,7 @@ void PendulumBaseModel::serializeParameters(FWParameterSynchronizationInterface&
 
 void PendulumBaseModel::setFutureShiftSeconds(double seconds) {
     if (!(seconds > 0) || !std::isfinite(seconds))
-        throw FWError("the future shift must be a positive number of seconds", at(*this, "futureShiftSeconds"));
+        throw FWError("the future shift must be a positive number of seconds", errorLocation("futureShiftSeconds"));
     futureShiftSeconds_ = seconds;
     if (DataVariable* future = variable(futureAngleVariable)) future->timeShift = futureTimeShift();
     contentsChanged();
@@ -85,7 +77,7 @@ int PendulumBaseModel::futureTimeShift() const {
 
 void PendulumBaseModel::setMaximumSpeed(double degreesPerSecond) {
     if (!(degreesPerSecond > 0) || !std::isfinite(degreesPerSecond))
-        throw FWError("the maximum speed must be positive", at(*this, "maximumSpeed"));
+        throw FWError("the maximum speed must be positive", errorLocation("maximumSpeed"));
     maximumSpeed_ = degreesPerSecond;
     visits_.clear();  // the speed bins moved
     contentsChanged();
@@ -107,7 +99,7 @@ std::vector<DataVariable*> PendulumBaseModel::createStandardVariables(int angleS
     if (angleStates < 2 || speedStates < 2 || motorStates < 2)
         throw FWError("the standard variables need at least 2 states each (got A " + std::to_string(angleStates) +
                           ", S " + std::to_string(speedStates) + ", M " + std::to_string(motorStates) + ")",
-                      at(*this));
+                      errorLocation());
     // M's range reaches half a state beyond +-1 so that its state centres are
     // exactly -1, ..., 1: a decoded maximum is then a command the
     // exploration applied, including the full torque (experiment (b)).
@@ -163,9 +155,9 @@ void PendulumBaseModel::resetExploration() {
 
 void PendulumBaseModel::checkExplorationBins() const {
     if (explorationAngleBins < 1 || explorationSpeedBins < 1 || explorationMotorBins < 2)
-        throw FWError("exploration needs at least 1 angle bin, 1 speed bin and 2 motor bins", at(*this));
+        throw FWError("exploration needs at least 1 angle bin, 1 speed bin and 2 motor bins", errorLocation());
     if (!(explorationChangeProbability >= 0 && explorationChangeProbability <= 1))
-        throw FWError("the change probability must lie in [0, 1]", at(*this, "explorationChangeProbability"));
+        throw FWError("the change probability must lie in [0, 1]", errorLocation("explorationChangeProbability"));
 }
 
 std::size_t PendulumBaseModel::histogramIndex(double angleDegrees, double speedDegreesPerSecond,

@@ -21,14 +21,6 @@
 REGISTER_SERIALIZABLE(SerialPendulum, PendulumBaseModel)
 
 namespace {
-FWError::Location at(const FWSerializable& s, const char* parameter = "") {
-    FWError::Location where;
-    where.objectId = s.id();
-    where.objectType = s.getType().toStdString();
-    where.parameter = parameter;
-    return where;
-}
-
 bool toLibSerialBaudRate(int baud, LibSerial::BaudRate& out) {
     using LibSerial::BaudRate;
     static const std::pair<int, BaudRate> rates[] = {
@@ -102,16 +94,16 @@ std::string SerialPendulum::describe() const { return "serial device '" + device
 bool SerialPendulum::isOpen() const { return port_ && port_->IsOpen(); }
 
 void SerialPendulum::open() {
-    if (isOpen()) throw FWError(describe() + " is already open", at(*this, "devicePath"));
+    if (isOpen()) throw FWError(describe() + " is already open", errorLocation("devicePath"));
     const std::string path = devicePath.toStdString();
-    if (path.empty()) throw FWError("no serial device path is set", at(*this, "devicePath"));
+    if (path.empty()) throw FWError("no serial device path is set", errorLocation("devicePath"));
     if (const char* problem = PotentiometerAngleDecoder::problemWith(calibration); *problem)
-        throw FWError(std::string("unusable potentiometer calibration: ") + problem, at(*this, "calibration"));
+        throw FWError(std::string("unusable potentiometer calibration: ") + problem, errorLocation("calibration"));
     LibSerial::BaudRate rate{};
     if (!toLibSerialBaudRate(baudRate, rate))
         throw FWError("unsupported baud rate " + std::to_string(baudRate) +
                           " (use 115200 or faster: the stream needs 70000 baud)",
-                      at(*this, "baudRate"));
+                      errorLocation("baudRate"));
 
     // Check the two common mistakes first: they deserve a precise message
     // rather than libserial's generic "open failed".
@@ -119,13 +111,13 @@ void SerialPendulum::open() {
     if (::stat(path.c_str(), &info) != 0) {
         const int error = errno;
         if (error == ENOENT)
-            throw FWError(describe() + " does not exist (is the pendulum plugged in?)", at(*this, "devicePath"));
-        throw FWError("cannot access " + describe() + ": " + std::strerror(error), at(*this, "devicePath"));
+            throw FWError(describe() + " does not exist (is the pendulum plugged in?)", errorLocation("devicePath"));
+        throw FWError("cannot access " + describe() + ": " + std::strerror(error), errorLocation("devicePath"));
     }
     if (::access(path.c_str(), R_OK | W_OK) != 0 && errno == EACCES)
         throw FWError("permission denied for " + describe() +
                           ": add your user to the group that owns it (often 'dialout') and log in again",
-                      at(*this, "devicePath"));
+                      errorLocation("devicePath"));
 
     // port_ holds the port from the start: when Open() fails half way (a
     // file that is no terminal fails TIOCEXCL after it was opened),
@@ -137,13 +129,13 @@ void SerialPendulum::open() {
         releasePort();
         const std::string why = e.what();
         if (contains(why, "busy"))
-            throw FWError(describe() + " is busy: another program has it open", at(*this, "devicePath"));
+            throw FWError(describe() + " is busy: another program has it open", errorLocation("devicePath"));
         if (contains(why, "ermission"))
-            throw FWError("permission denied for " + describe() + ": " + why, at(*this, "devicePath"));
-        throw FWError("cannot open " + describe() + ": " + why, at(*this, "devicePath"));
+            throw FWError("permission denied for " + describe() + ": " + why, errorLocation("devicePath"));
+        throw FWError("cannot open " + describe() + ": " + why, errorLocation("devicePath"));
     } catch (const std::exception& e) {
         releasePort();
-        throw FWError(describe() + " is not a usable serial port: " + e.what(), at(*this, "devicePath"));
+        throw FWError(describe() + " is not a usable serial port: " + e.what(), errorLocation("devicePath"));
     }
     // TIOCEXCL (set by libserial) does not stop root or a program that
     // opened the device earlier; an advisory lock catches every cooperating
@@ -153,8 +145,8 @@ void SerialPendulum::open() {
         const int error = errno;
         releasePort();
         if (error == EWOULDBLOCK)
-            throw FWError(describe() + " is busy: another program has it open", at(*this, "devicePath"));
-        throw FWError("cannot lock " + describe() + ": " + std::strerror(error), at(*this, "devicePath"));
+            throw FWError(describe() + " is busy: another program has it open", errorLocation("devicePath"));
+        throw FWError("cannot lock " + describe() + ": " + std::strerror(error), errorLocation("devicePath"));
     }
     // Reads drain whatever has arrived and must never block the step clock.
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
@@ -168,7 +160,7 @@ void SerialPendulum::open() {
         port_->FlushIOBuffers();
     } catch (const std::exception& e) {
         releasePort();
-        throw FWError(describe() + " is not a usable serial port: " + e.what(), at(*this, "devicePath"));
+        throw FWError(describe() + " is not a usable serial port: " + e.what(), errorLocation("devicePath"));
     }
 
     decoder_.reset();

@@ -5,24 +5,11 @@
 #include "framework/FWSerializableFactory.h"
 #include "framework/FWSetupFile.h"
 
+#include "support/SetupTestSupport.h"
+
 #include <gtest/gtest.h>
 
 namespace {
-
-std::unique_ptr<FWRoot> roundTrip(FWRoot& root) {
-    auto loaded = FWSetupFile::fromXml(FWSetupFile::toXml(root), QStringLiteral("mem.xml"));
-    FWSetupFile::dataFromBytes(*loaded, FWSetupFile::toData(root), QStringLiteral("mem.data"));
-    return loaded;
-}
-
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const FWError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
 
 TEST(FactorGraphSerialization, GraphRoundTripKeepsStructureTablesAndEvidence) {
     FWRoot root;
