@@ -160,10 +160,15 @@ GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorCont
 GraphTrainerVisualizer::~GraphTrainerVisualizer() {
     cancel_->store(true);
     watcher_.waitForFinished();
-    if (running_ && context()) {
-        context()->setBusy(graphId_, false);
-        context()->setBusy(trainerId_, false);
-    }
+    if (running_) releaseBusy();
+}
+
+void GraphTrainerVisualizer::releaseBusy() {
+    if (!context()) return;
+    if (graphId_) context()->setBusy(graphId_, false);
+    if (markedTrainer_) context()->setBusy(trainerId_, false);
+    graphId_ = 0;
+    markedTrainer_ = false;
 }
 
 GraphTrainer* GraphTrainerVisualizer::trainer() const {
@@ -204,11 +209,14 @@ bool GraphTrainerVisualizer::start(int rounds) {
         return false;
     }
     showError(QString());
-    graphId_ = t->graph() ? t->graph()->id() : 0;
+    // Busy marks are a set, not counters: mark (and later free) only what
+    // no other job (inference, the live controller) has marked already.
     trainerId_ = t->id();
+    graphId_ = t->graph() && context() && !context()->isBusy(t->graph()) ? t->graph()->id() : 0;
+    markedTrainer_ = context() && !context()->isBusy(t);
     if (context()) {
-        context()->setBusy(graphId_, true);
-        context()->setBusy(trainerId_, true);
+        if (graphId_) context()->setBusy(graphId_, true);
+        if (markedTrainer_) context()->setBusy(trainerId_, true);
     }
     running_ = true;
     stopRequested_ = false;
@@ -314,12 +322,9 @@ void GraphTrainerVisualizer::finish(bool ok, const QString& message) {
     running_ = false;
     copyTrainer_ = nullptr;
     copy_.reset();
-    if (context()) {
-        context()->setBusy(graphId_, false);
-        context()->setBusy(trainerId_, false);
-    }
+    releaseBusy();
     progress_->setRange(0, std::max(1, roundsAsked_ > 0 ? roundsAsked_ : roundsDone_));
-    progress_->setValue(roundsAsked_ > 0 ? roundsDone_ : roundsDone_);
+    progress_->setValue(roundsDone_);
     if (ok) {
         if (context()) context()->showStatus(message);
         state_->setText(message);

@@ -43,7 +43,7 @@ public:
     // when training cannot start.
     bool start(int rounds);
     bool startContinuous() { return start(0); }
-    bool trainSteps() ;  // the spin box's N
+    bool trainSteps();  // the spin box's N
     void stop();
     bool isRunning() const { return running_; }
     // Processes events until idle or timeoutMs passed (tests, --screenshot).
@@ -69,6 +69,7 @@ private:
     void copyBack();
     void showError(const QString& message);
     void updateControls();
+    void releaseBusy();
     GraphTrainer* trainer() const;
 
     QLabel* title_;
@@ -91,7 +92,8 @@ private:
     int roundsAsked_ = 0;  // 0: continuous
     int roundsDone_ = 0;
     qint64 trainerId_ = 0;
-    qint64 graphId_ = 0;
+    qint64 graphId_ = 0;      // marked busy by this dock (0: not marked)
+    bool markedTrainer_ = false;
     double lastLogLikelihood_ = 0;
     bool haveLogLikelihood_ = false;
     QString error_;

@@ -256,7 +256,8 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
     showError(QString());
     controller->resetPolicy();
     // The graph answers the controller's queries: no structural edits meanwhile.
-    if (controller->graph && context()) {
+    // (Left alone when another job has marked it already: that job frees it.)
+    if (controller->graph && context() && !context()->isBusy(controller->graph)) {
         busyGraphId_ = controller->graph->id();
         context()->setBusy(busyGraphId_, true);
     }
