@@ -338,6 +338,17 @@ void LearningViewsTest::experimentRunsOnAWorkerAndShowsItsMetrics() {
     QCOMPARE(experiment->pendulum->recordedSteps(), 0);  // the setup itself is unchanged
 }
 
+// Under ASan/LSan: Qt 5.15's offscreen platform plugin never frees the
+// screen and cursor it creates inside QApplication's constructor; only that
+// allocation site is suppressed. Qt is built without frame pointers, so the
+// slow unwinder is needed to see the site. (No effect without sanitizers.)
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() {
+    return "leak:QGuiApplicationPrivate::createPlatformIntegration\n";
+}
+extern "C" const char* __asan_default_options();
+extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+
 // Its own executable (test_gui_learning), like test_gui: `test_gui_learning [QTest options]`.
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
