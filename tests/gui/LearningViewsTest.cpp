@@ -141,6 +141,21 @@ void LearningViewsTest::pendulumControllerMissingIsShown() {
     QVERIFY(!view->setControllerRunning(true));
     QVERIFY(!view->isControllerRunning());
     QVERIFY(view->lastError().contains(QStringLiteral("PendulumController")));
+
+    // A controller without a graph: refused with the controller's own message.
+    auto* controller = new PendulumController(QStringLiteral("ctl"), window.context()->root());
+    controller->setConnectedSerializable(QStringLiteral("pendulum"), pendulum);
+    QCOMPARE(view->findController(), controller);
+    QVERIFY(!view->setControllerRunning(true));
+    QVERIFY(!view->isControllerRunning());
+    QVERIFY2(view->lastError().startsWith(QStringLiteral("Cannot run the controller")), qPrintable(view->lastError()));
+
+    // A serial pendulum gets the same view, with its connection status.
+    auto* serial = new SerialPendulum(QStringLiteral("serial"), window.context()->root());
+    auto serialView = createView<PendulumVisualizer>(serial, QString(), window.context());
+    QVERIFY(serialView);
+    QVERIFY2(serialView->shownStatus().contains(serial->status()), qPrintable(serialView->shownStatus()));
+    QVERIFY(serialView->shownStatus().contains(QStringLiteral("SerialPendulum")));
 }
 
 void LearningViewsTest::tracePlotFollowsTheRecording() {
