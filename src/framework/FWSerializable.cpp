@@ -30,7 +30,11 @@ FWSerializable::~FWSerializable() {
     }
     const std::vector<FWSerializableObserver*> watchers = observers_;
     observers_.clear();
-    for (FWSerializableObserver* o : watchers) o->serializableDestroyed(this);
+    for (FWSerializableObserver* o : watchers) {
+        auto& w = o->watched_;
+        w.erase(std::remove(w.begin(), w.end(), this), w.end());
+        o->serializableDestroyed(this);
+    }
     ExtendedConnectorClass::nullLinksTo(this);
     detachFromParent();
 }
@@ -139,12 +143,22 @@ bool FWSerializable::inherits(const QString& type) const {
 }
 
 void FWSerializable::addObserver(FWSerializableObserver* observer) {
-    if (observer && std::find(observers_.begin(), observers_.end(), observer) == observers_.end())
+    if (observer && std::find(observers_.begin(), observers_.end(), observer) == observers_.end()) {
         observers_.push_back(observer);
+        observer->watched_.push_back(this);
+    }
 }
 
 void FWSerializable::removeObserver(FWSerializableObserver* observer) {
+    if (!observer) return;
     observers_.erase(std::remove(observers_.begin(), observers_.end(), observer), observers_.end());
+    auto& w = observer->watched_;
+    w.erase(std::remove(w.begin(), w.end(), this), w.end());
+}
+
+FWSerializableObserver::~FWSerializableObserver() {
+    const std::vector<FWSerializable*> watched = watched_;
+    for (FWSerializable* s : watched) s->removeObserver(this);
 }
 
 void FWSerializable::contentsChanged() {

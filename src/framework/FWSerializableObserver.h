@@ -1,15 +1,27 @@
 #pragma once
 
+#include <vector>
+
 class FWSerializable;
 
 // Anything that watches an object: visualizers, links between objects, the
 // properties model. Observers register with FWSerializable::addObserver.
+// An observer that is destroyed first unregisters itself from everything it
+// watches, so neither side can call the other after it is gone.
 class FWSerializableObserver {
 public:
-    virtual ~FWSerializableObserver() = default;
+    FWSerializableObserver() = default;
+    FWSerializableObserver(const FWSerializableObserver&) = delete;
+    FWSerializableObserver& operator=(const FWSerializableObserver&) = delete;
+    virtual ~FWSerializableObserver();
+
     // Called by FWSerializable::contentsChanged().
     virtual void serializableChanged(FWSerializable* serializable) = 0;
     // Called while `serializable` is being destroyed; only its address is
     // still meaningful. The observer is unregistered afterwards.
     virtual void serializableDestroyed(FWSerializable* serializable) { (void)serializable; }
+
+private:
+    friend class FWSerializable;
+    std::vector<FWSerializable*> watched_;
 };

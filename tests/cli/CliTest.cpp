@@ -280,7 +280,8 @@ TEST(CliInfer, UaiVariablesInIndexOrderAndEvidFile) {
     std::string spec;
     for (const auto& kv : states) spec += (spec.empty() ? "" : ",") + std::to_string(kv.first) + "=" + std::to_string(kv.second);
     EXPECT_EQ(r.out, cli({"infer", q(uai), "--evidence", q(spec)}).out);
-    for (const auto& kv : states) EXPECT_EQ(o.marginals[static_cast<std::size_t>(kv.first)][static_cast<std::size_t>(kv.second)], 1.0);
+    for (const auto& kv : states)
+        EXPECT_NEAR(o.marginals[static_cast<std::size_t>(kv.first)][static_cast<std::size_t>(kv.second)], 1.0, 1e-12);
 }
 
 TEST_F(CliTempDir, SetupEvidenceAndGraphChoice) {

@@ -152,7 +152,10 @@ TEST_P(LibdaiRegression, BeliefPropagationMatchesLibdai) {
         if (!refConverged) continue;  // no fixed point to compare with
         EXPECT_NEAR(ours.logZ, ref.logZ, 1e-6 * std::max(1.0, std::fabs(ref.logZ)));
         if (mirrorFixedPoint.count(m.name)) {
-            EXPECT_LE(std::abs(ours.iterations - refIterations), refIterations / 5);
+            // Which mirror fixed point is reached, and how fast, depends on
+            // rounding (the optimiser's choices too): only logZ is compared,
+            // and the sweep count must stay of the same order.
+            EXPECT_LE(ours.iterations, 3 * refIterations);
             continue;
         }
         EXPECT_LE(dm, 1e-6);

@@ -56,6 +56,16 @@ TEST(FWSerializable, FindsAlongTheTreeByIdNameAndType) {
     EXPECT_EQ(root.findById(42), nullptr);
 }
 
+TEST(FWSerializable, AnObserverDestroyedFirstUnregistersItself) {
+    TestSquare s;
+    {
+        CountingObserver gone;
+        s.addObserver(&gone);
+    }
+    s.contentsChanged();  // must not reach the destroyed observer (ASan/UBSan would report it)
+    SUCCEED();
+}
+
 TEST(FWSerializable, ContentsChangedNotifiesEveryObserver) {
     TestSquare s;
     CountingObserver a, b;
