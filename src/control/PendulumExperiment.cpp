@@ -86,6 +86,12 @@ void PendulumExperiment::run(const Log& log, const std::atomic<bool>* cancel) {
                           " steps: " + pendulum->status().toStdString());
     }
 
+    // Values outside a variable's range are clamped into its edge states;
+    // say so, since it usually means the range is too narrow for the data.
+    const QStringList outside = pendulum->outOfRangeReport(3);
+    for (const QString& line : outside) say(QStringLiteral("warning: clamped to the edge state, ") + line);
+    if (outside.size() == 3) say(QStringLiteral("warning: (the first three shown; widen the range if there are many)"));
+
     // 2. Training.
     QJsonArray logLikelihoods;
     double trainingSeconds = 0;
