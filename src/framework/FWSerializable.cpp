@@ -7,8 +7,19 @@
 
 #include <algorithm>
 #include <atomic>
+#include <mutex>
+#include <unordered_set>
 
 namespace {
+struct LiveObjects {
+    std::mutex mutex;
+    std::unordered_set<const FWSerializable*> objects;
+};
+LiveObjects& liveObjects() {
+    static LiveObjects live;
+    return live;
+}
+
 std::atomic<qint64>& nextId() {
     static std::atomic<qint64> next{FWSerializable::firstId};
     return next;
@@ -17,7 +28,16 @@ std::atomic<qint64>& nextId() {
 
 FWSerializable::FWSerializable(const QString& name, FWSerializable* parent)
     : name_(name), id_(nextId().fetch_add(1)) {
+    {
+        std::lock_guard<std::mutex> lock(liveObjects().mutex);
+        liveObjects().objects.insert(this);
+    }
     if (parent) attachTo(parent);
+}
+
+bool FWSerializable::isAlive(const FWSerializable* object) {
+    std::lock_guard<std::mutex> lock(liveObjects().mutex);
+    return liveObjects().objects.count(object) > 0;
 }
 
 FWSerializable::~FWSerializable() {
@@ -37,6 +57,8 @@ FWSerializable::~FWSerializable() {
     }
     ExtendedConnectorClass::nullLinksTo(this);
     detachFromParent();
+    std::lock_guard<std::mutex> lock(liveObjects().mutex);
+    liveObjects().objects.erase(this);
 }
 
 void FWSerializable::serializeParameters(FWParameterSynchronizationInterface&) {}

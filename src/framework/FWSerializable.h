@@ -86,6 +86,11 @@ public:
     static constexpr qint64 firstId = 1000000;
     static void reserveIdsUpTo(qint64 id);
 
+    // Whether `object` is a live FWSerializable (constructed and not yet
+    // destroyed). References use it so that a link to a deleted object
+    // reads as empty instead of dangling.
+    static bool isAlive(const FWSerializable* object);
+
     // True while this object's destructor runs (its children are going too).
     bool isBeingDestroyed() const { return destroying_; }
 

@@ -5,10 +5,19 @@
 
 void FWSerializableReference::set(FWSerializable* target) {
     target_ = target;
+    targetId_ = target ? target->id() : 0;
     pendingId_ = 0;
 }
 
-qint64 FWSerializableReference::idForSaving() const { return target_ ? target_->id() : pendingId_; }
+FWSerializable* FWSerializableReference::target() const {
+    if (!target_ || !FWSerializable::isAlive(target_) || target_->id() != targetId_) return nullptr;
+    return target_;
+}
+
+qint64 FWSerializableReference::idForSaving() const {
+    if (FWSerializable* t = target()) return t->id();
+    return pendingId_;
+}
 
 void FWSerializableReference::setPendingId(qint64 id) {
     target_ = nullptr;
@@ -17,7 +26,7 @@ void FWSerializableReference::setPendingId(qint64 id) {
 
 FWSerializable* FWSerializableReference::resolve(FWSerializable* searchRoot, const QString& requiredType,
                                                  const FWSerializable* owner, const QString& parameterName) {
-    if (pendingId_ == 0) return target_;
+    if (pendingId_ == 0) return target();
     FWError::Location where;
     if (owner) {
         where.objectId = owner->id();
@@ -31,7 +40,6 @@ FWSerializable* FWSerializableReference::resolve(FWSerializable* searchRoot, con
         throw FWError("refers to object " + std::to_string(pendingId_) + " of type " + found->getType().toStdString() +
                           ", but a " + requiredType.toStdString() + " is required",
                       where);
-    target_ = found;
-    pendingId_ = 0;
+    set(found);
     return found;
 }

@@ -14,8 +14,9 @@ public:
     explicit FWSerializableReference(FWSerializable* target) { set(target); }
 
     void set(FWSerializable* target);
-    FWSerializable* target() const { return target_; }
-    bool isNull() const { return target_ == nullptr && pendingId_ == 0; }
+    // The target, or nullptr when it was never set or has been deleted since.
+    FWSerializable* target() const;
+    bool isNull() const { return target() == nullptr && pendingId_ == 0; }
 
     // The id that is written to a file: the target's, or a loaded id not yet resolved; 0 = none.
     qint64 idForSaving() const;
@@ -31,5 +32,6 @@ public:
 
 private:
     FWSerializable* target_ = nullptr;
+    qint64 targetId_ = 0;  // guards against a new object at a freed address
     qint64 pendingId_ = 0;
 };

@@ -124,6 +124,16 @@ TEST(FWSetupFile, RelinksWhateverTheLoadOrder) {
     EXPECT_EQ(last->peer, first);
 }
 
+TEST(FWSerializableReference, AReferenceToADeletedObjectReadsAsEmpty) {
+    FWRoot root;
+    auto* target = new TestSquare(QStringLiteral("t"), &root);
+    FWSerializableReference ref(target);
+    EXPECT_EQ(ref.target(), target);
+    delete target;
+    EXPECT_EQ(ref.target(), nullptr);
+    EXPECT_EQ(ref.idForSaving(), 0);
+}
+
 TEST(FWSetupFile, RelinkedLinksAreStillNulledOnDeletion) {
     auto root = makeSetup();
     auto loaded = roundTrip(*root);
