@@ -31,22 +31,7 @@ public:
     int openSection(const QString& name) override;
     void closeSection() override;
 
-    void synchronize(const QString& name, bool& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, int& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, qint64& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, double& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QString& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QPointF& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QSizeF& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QStringList& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, std::vector<int>& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, std::vector<double>& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, FWSerializableReference& value, const FWParameterOptions& options = {}) override;
-    void synchronizeEnum(const QString& name, int& value, const QStringList& valueNames,
-                         const FWParameterOptions& options = {}) override;
-    void synchronizeArray(const QString& name, std::vector<double>& value, std::size_t expectedSize) override;
-
-    using FWParameterSynchronizationInterface::synchronize;
+    FW_ARCHIVE_SYNCHRONIZE_OVERRIDES
 
     // Top level: the sections, in the order the object opened them.
     const FWParameterTreeItem& tree() const { return root_; }
@@ -72,22 +57,7 @@ public:
     int openSection(const QString& name) override;
     void closeSection() override;
 
-    void synchronize(const QString& name, bool& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, int& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, qint64& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, double& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QString& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QPointF& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QSizeF& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QStringList& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, std::vector<int>& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, std::vector<double>& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, FWSerializableReference& value, const FWParameterOptions& options = {}) override;
-    void synchronizeEnum(const QString& name, int& value, const QStringList& valueNames,
-                         const FWParameterOptions& options = {}) override;
-    void synchronizeArray(const QString& name, std::vector<double>& value, std::size_t expectedSize) override;
-
-    using FWParameterSynchronizationInterface::synchronize;
+    FW_ARCHIVE_SYNCHRONIZE_OVERRIDES
 
     bool applied() const { return applied_; }
 

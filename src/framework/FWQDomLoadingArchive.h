@@ -20,22 +20,7 @@ public:
     int openSection(const QString& name) override;
     void closeSection() override;
 
-    void synchronize(const QString& name, bool& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, int& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, qint64& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, double& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QString& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QPointF& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QSizeF& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, QStringList& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, std::vector<int>& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, std::vector<double>& value, const FWParameterOptions& options = {}) override;
-    void synchronize(const QString& name, FWSerializableReference& value, const FWParameterOptions& options = {}) override;
-    void synchronizeEnum(const QString& name, int& value, const QStringList& valueNames,
-                         const FWParameterOptions& options = {}) override;
-    void synchronizeArray(const QString& name, std::vector<double>& value, std::size_t expectedSize) override;
-
-    using FWParameterSynchronizationInterface::synchronize;
+    FW_ARCHIVE_SYNCHRONIZE_OVERRIDES
 
     // Parses a double as written by the saving archive ("nan", "inf" included).
     static bool parseDouble(const QString& text, double& value);
