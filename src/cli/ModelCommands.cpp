@@ -6,7 +6,7 @@
 #include "factorgraph/VariableNode.h"
 #include "factorgraph/engine/BeliefPropagation.h"
 #include "factorgraph/engine/CompiledGraph.h"
-#include "factorgraph/engine/ExactInference.h"
+#include "factorgraph/engine/JunctionTree.h"
 #include "factorgraph/io/FgFormat.h"
 #include "factorgraph/io/UaiFormat.h"
 #include "framework/FWError.h"
@@ -45,8 +45,10 @@ const char inferUsage[] =
     "usage: fgcontrol-cli infer MODEL [options]\n"
     "  MODEL                 MODEL.fg, MODEL.uai or SETUP.xml (+ SETUP.data)\n"
     "options (also as --option=VALUE):\n"
-    "  --method bp|exact|maxprod   sum-product BP (default), exact enumeration of\n"
-    "                              the joint (small models only), or max-product BP\n"
+    "  --method M                  bp: sum-product BP (default); maxprod: max-product\n"
+    "                              BP; exact: exact marginals and logZ by a junction\n"
+    "                              tree (min-fill; refused above 2e8 clique entries);\n"
+    "                              exact-map: the exact MAP by max-product on that tree\n"
     "  --evidence L=S,L=S,...      clamp variable label L to state S (0-based)\n"
     "  --evid FILE.evid            UAI evidence file (variables by label = UAI index)\n"
     "  --schedule seq|parallel     BP update schedule (default seq: libDAI SEQFIX)\n"
@@ -61,13 +63,13 @@ const char inferUsage[] =
     "replace it variable by variable.\n"
     "Output (tab-separated, numbers with 17 significant digits):\n"
     "  logZ<TAB>V          natural log of Z with the evidence (BP: Bethe approximation on\n"
-    "                      loopy graphs, exact on trees); maxprod: the log score\n"
+    "                      loopy graphs, exact on trees); maxprod, exact-map: the log score\n"
     "                      log prod_a f_a(x*) prod_i e_i(x*) of the MAP assignment x*\n"
     "  LABEL<TAB>P0 P1 ..  one line per variable: .fg in ascending label order, .uai in\n"
-    "                      index order, setups in the graph's order; maxprod: normalised\n"
-    "                      max-marginals\n"
-    "  map<TAB>S0 S1 ...   maxprod only: the MAP states in the same order\n"
-    "  converged<TAB>yes|no<TAB>N   N = sweeps; exact: always 'yes' and 1; BP on a forest\n"
+    "                      index order, setups in the graph's order; maxprod, exact-map:\n"
+    "                      normalised max-marginals\n"
+    "  map<TAB>S0 S1 ...   maxprod, exact-map only: the MAP states in the same order\n"
+    "  converged<TAB>yes|no<TAB>N   N = sweeps; exact, exact-map: always 'yes' and 1; BP on a forest\n"
     "                      (without --loopy): the exact two-pass schedule, 'yes' and 1\n"
     "Exit status: 0 success, 2 bad input or usage (one message on stderr, no output).\n";
 
@@ -286,7 +288,7 @@ int convert(const QStringList& args, std::ostream& out, std::ostream& err) {
 }
 
 int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
-    enum class Method { Bp, Exact, MaxProd };
+    enum class Method { Bp, Exact, ExactMap, MaxProd };
     try {
         QString model, graphName, evidFile;
         std::string evidenceSpec;
@@ -313,10 +315,12 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
                     method = Method::Bp;
                 else if (v == "exact")
                     method = Method::Exact;
+                else if (v == "exact-map")
+                    method = Method::ExactMap;
                 else if (v == "maxprod")
                     method = Method::MaxProd;
                 else
-                    throw badValue("--method", v, "bp, exact or maxprod");
+                    throw badValue("--method", v, "bp, maxprod, exact or exact-map");
             } else if (n == QLatin1String("--evidence")) {
                 if (evidenceGiven) throw FWError("--evidence given twice (list every item in one)");
                 evidenceSpec = r.takeValue();
@@ -384,9 +388,12 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
         double logZ = 0.0;
         bool converged = true;
         int iterations = 1;
-        if (method == Method::Exact) {
-            ExactResult exact = ExactInference::run(m, evidence);
-            marginals = std::move(exact.marginals);
+        if (method == Method::Exact || method == Method::ExactMap) {
+            const bool maxProduct = method == Method::ExactMap;
+            ExactResult exact = JunctionTree(m).run(
+                evidence, maxProduct ? JunctionTree::Mode::MaxProduct : JunctionTree::Mode::SumProduct);
+            marginals = std::move(maxProduct ? exact.maxMarginals : exact.marginals);
+            map = std::move(exact.map);
             logZ = exact.logZ;
         } else {
             options.maxProduct = method == Method::MaxProd;
@@ -411,7 +418,7 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
             }
             text += '\n';
         }
-        if (method == Method::MaxProd) {
+        if (method == Method::MaxProd || method == Method::ExactMap) {
             text += "map\t";
             for (std::size_t v = 0; v < map.size(); ++v) {
                 if (v) text += ' ';

@@ -2,7 +2,7 @@
 
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
-#include "factorgraph/engine/ExactInference.h"
+#include "factorgraph/engine/JunctionTree.h"
 #include "framework/FWError.h"
 #include "framework/FWParameterSynchronizationInterface.h"
 #include "framework/FWSerializableFactory.h"
@@ -175,14 +175,16 @@ const BPResult& FactorGraph::runInference() {
     try {
         if (method_ == Method::Exact) {
             bp_.reset();
-            const ExactResult exact = ExactInference::run(toDiscreteModel(), evidence);
+            const DiscreteModel model = toDiscreteModel();
+            const JunctionTree tree(model);
+            const ExactResult exact = tree.run(evidence, JunctionTree::Mode::SumProduct);
             result_ = BPResult();
             result_.marginals = exact.marginals;
             result_.factorBeliefs = exact.factorBeliefs;
             result_.logZ = exact.logZ;
             result_.converged = true;
             result_.exact = true;
-            result_.map = exact.map;
+            result_.map = tree.run(evidence, JunctionTree::Mode::MaxProduct).map;
         } else {
             if (!bp_)
                 bp_ = std::make_unique<BeliefPropagation>(graph, bpOptions());

@@ -5,7 +5,7 @@
 #include "factorgraph/VariableNode.h"
 #include "factorgraph/engine/BeliefPropagation.h"
 #include "factorgraph/engine/CompiledGraph.h"
-#include "factorgraph/engine/ExactInference.h"
+#include "factorgraph/engine/JunctionTree.h"
 #include "framework/FWError.h"
 #include "gui/EditorContext.h"
 
@@ -28,7 +28,7 @@ InferenceResults::GraphResult solve(const InferenceJob& job) {
     InferenceResults::GraphResult out;
     out.method = job.method;
     if (job.exact) {
-        const ExactResult exact = ExactInference::run(job.model, job.evidence);
+        const ExactResult exact = JunctionTree(job.model).run(job.evidence, JunctionTree::Mode::SumProduct);
         for (std::size_t v = 0; v < exact.marginals.size(); ++v) out.marginals[job.variableIds[v]] = exact.marginals[v];
         out.converged = true;
         out.logZ = exact.logZ;

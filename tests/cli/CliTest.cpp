@@ -248,6 +248,18 @@ TEST(CliInfer, OutputLayoutIsExact) {
     ASSERT_EQ(mp.labels, (std::vector<std::string>{"3", "5"}));
     // Max-marginal of x3: max over x5 = (2, 4, 6) normalised.
     EXPECT_NEAR(mp.marginals[0][2], 0.5, 1e-14);
+
+    // The exact MAP by the junction tree prints the same.
+    r = cli({"infer", q(fg), "--method", "exact-map"});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const std::vector<std::string> le = lines(r.out);
+    ASSERT_EQ(le.size(), 5u) << r.out;
+    EXPECT_EQ(le[3], "map\t2 1");
+    EXPECT_EQ(le[4], "converged\tyes\t1");
+    const InferOutput em = parseInfer(r.out);
+    ASSERT_TRUE(em.ok) << em.problem;
+    EXPECT_NEAR(em.logZ, std::log(6.0), 1e-14);
+    EXPECT_NEAR(em.marginals[0][2], 0.5, 1e-14);
     EXPECT_NEAR(mp.marginals[0][0], 1.0 / 6, 1e-14);
 
     // Evidence: x3 = 1 leaves entries 3 and 4: P(x5) = (3, 4) / 7, Z = 7.
@@ -424,7 +436,7 @@ TEST_F(CliTempDir, BadInputGivesExit2AndOneMessage) {
     // Evidence of probability zero (the only non-zero entry is x0 = 1).
     const std::string zero = path("zero.fg");
     writeAll(zero, "1\n\n1\n0\n2\n1\n1 1\n");
-    for (const char* method : {"bp", "exact", "maxprod"}) {
+    for (const char* method : {"bp", "exact", "maxprod", "exact-map"}) {
         const CliResult r = cli({"infer", q(zero), "--evidence", "0=0", "--method", method});
         EXPECT_EQ(r.rc, 2) << method;
         EXPECT_TRUE(r.out.empty()) << method;
@@ -439,9 +451,20 @@ TEST_F(CliTempDir, BadInputGivesExit2AndOneMessage) {
     EXPECT_NE(r.err.find("broken.xml:"), std::string::npos) << r.err;
 }
 
-TEST(CliInfer, ExactRefusesHugeJoint) {
-    const CliResult r = cli({"infer", q(dataDir() + "/uai/Grids_11.uai"), "--method", "exact"});
-    EXPECT_EQ(r.rc, 2);
-    EXPECT_TRUE(r.out.empty());
-    EXPECT_NE(r.err.find("exact inference refused"), std::string::npos) << r.err;
+TEST_F(CliTempDir, ExactRefusesHugeJunctionTree) {
+    // A complete graph on 30 binary variables: one clique of 2^30 entries.
+    std::string text = "435\n";
+    for (int a = 0; a < 30; ++a)
+        for (int b = a + 1; b < 30; ++b)
+            text += "\n2\n" + std::to_string(a) + " " + std::to_string(b) + "\n2 2\n4\n0 1\n1 2\n2 2\n3 1\n";
+    const std::string fg = path("complete30.fg");
+    writeAll(fg, text);
+    for (const char* method : {"exact", "exact-map"}) {
+        const CliResult r = cli({"infer", q(fg), "--method", method});
+        EXPECT_EQ(r.rc, 2);
+        EXPECT_TRUE(r.out.empty());
+        EXPECT_NE(r.err.find("exact inference refused"), std::string::npos) << r.err;
+    }
+    // BP still runs on it.
+    EXPECT_EQ(cli({"infer", q(fg), "--max-iter", "5"}).rc, 0);
 }

@@ -10,7 +10,6 @@
 
 #include "factorgraph/engine/CompiledGraph.h"
 #include "factorgraph/io/FgFormat.h"
-#include "factorgraph/io/UaiFormat.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -94,26 +93,36 @@ TEST_P(LibdaiRegression, ExactMatchesExactAndJtree) {
     const Reference exactRef = readReference(m.refBase + ".exact.tsv");
     const Reference jtree = readReference(m.refBase + ".jtree.tsv");
     if (!exactRef.exists && !jtree.exists) GTEST_SKIP() << "no exact reference";
-    CliResult run;
-    const InferOutput ours = infer(m, {"--method", "exact"}, &run);
-    if (run.rc != 0 && run.err.find("exact inference refused") != std::string::npos) {
-        // Too large to enumerate: on forests the default BP is exact.
-        if (!isForest(m)) GTEST_SKIP() << "joint too large for --method exact and not a forest: " << run.err;
-        const InferOutput tree = infer(m, {});
-        ASSERT_TRUE(tree.ok) << tree.problem;
-        EXPECT_LE(maxDifference(tree, jtree), 1e-9);
-        EXPECT_NEAR(tree.logZ, jtree.logZ, 1e-9 * std::max(1.0, std::fabs(jtree.logZ)));
-        return;
-    }
+    const InferOutput ours = infer(m, {"--method", "exact"});
     ASSERT_TRUE(ours.ok) << ours.problem;
     EXPECT_TRUE(ours.converged);
     EXPECT_EQ(ours.iterations, 1);
     for (const Reference* ref : {&exactRef, &jtree}) {
         if (!ref->exists) continue;
-        EXPECT_LE(maxDifference(ours, *ref), 1e-9) << ref->meta.at("method");
+        const double dm = maxDifference(ours, *ref);
+        std::printf("[ libDAI ] %-16s exact     max|dP| %.1e |dlogZ| %.1e vs %s\n", m.name.c_str(), dm,
+                    std::fabs(ours.logZ - ref->logZ), ref->meta.at("method").substr(0, 5).c_str());
+        EXPECT_LE(dm, 1e-9) << ref->meta.at("method");
         ASSERT_TRUE(ref->hasLogZ);
-        EXPECT_NEAR(ours.logZ, ref->logZ, 1e-9) << ref->meta.at("method");
+        EXPECT_NEAR(ours.logZ, ref->logZ, 1e-9 * std::max(1.0, std::fabs(ref->logZ))) << ref->meta.at("method");
     }
+}
+
+// The exact MAP (max-product on the junction tree) against libDAI's
+// JTREE MAXPROD: the same log score and the same max-marginals (ties make
+// the states themselves ambiguous, the max-marginals are not).
+TEST_P(LibdaiRegression, ExactMapMatchesJtreeMap) {
+    const Model& m = GetParam();
+    const Reference map = readReference(m.refBase + ".jtree_map.tsv");
+    if (!map.exists || !map.hasLogScore) GTEST_SKIP() << "no jtree_map reference";
+    const InferOutput ours = infer(m, {"--method", "exact-map"});
+    ASSERT_TRUE(ours.ok) << ours.problem;
+    ASSERT_TRUE(ours.hasMap);
+    ASSERT_EQ(ours.map.size(), ours.labels.size());
+    std::printf("[ libDAI ] %-16s exact-map logScore ours %.12g JTREE MAP %.12g\n", m.name.c_str(), ours.logZ,
+                map.logScore);
+    EXPECT_NEAR(ours.logZ, map.logScore, 1e-9 * std::max(1.0, std::fabs(map.logScore)));
+    EXPECT_LE(maxDifference(ours, map), 1e-9);
 }
 
 TEST_P(LibdaiRegression, BeliefPropagationMatchesLibdai) {
@@ -247,16 +256,7 @@ class UaiReference : public ::testing::TestWithParam<UaiInstance> {};
 
 TEST_P(UaiReference, MarginalsAndPartitionFunction) {
     const UaiInstance& u = GetParam();
-    const DiscreteModel model = readUaiFile(u.path);
-    double joint = 1.0;
-    for (const DiscreteVariable& v : model.variables) joint *= v.states;
-    QStringList method;
-    if (joint <= 2e7)
-        method = QStringList{"--method", "exact"};
-    else if (CompiledGraph(model).isForest())
-        method = QStringList();  // BP's forest pass is exact
-    else
-        GTEST_SKIP() << u.name << ": joint of " << joint << " states is too large for --method exact and the graph is loopy";
+    const QStringList method{"--method", "exact"};
     const CliResult r = cli(QStringList{"infer", q(u.path), "--evid", q(u.path + ".evid")} + method);
     ASSERT_EQ(r.rc, 0) << r.err;
     const InferOutput ours = parseInfer(r.out);

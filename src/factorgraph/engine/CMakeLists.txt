@@ -5,6 +5,7 @@ add_library(fgc_engine STATIC
   FactorKernels.cpp
   BeliefPropagation.cpp
   ExactInference.cpp
+  JunctionTree.cpp
   TableOps.cpp
   ThreadPool.cpp
 )

@@ -33,6 +33,21 @@ void normalise(std::vector<double>& p) {
 
 }  // namespace
 
+void ExactInference::checkEvidence(const DiscreteModel& model, const Evidence& evidence) {
+    const std::size_t nv = model.variables.size();
+    if (!evidence.empty() && evidence.size() != nv)
+        throw FWError("evidence has " + std::to_string(evidence.size()) + " entries; the model has " +
+                      std::to_string(nv) + " variables");
+    for (std::size_t v = 0; v < evidence.size(); ++v)
+        if (!evidence[v].empty() && evidence[v].size() != us(model.variables[v].states))
+            throw FWError("evidence for variable " + std::to_string(v) + " has the wrong number of states");
+    for (std::size_t v = 0; v < evidence.size(); ++v)
+        for (double x : evidence[v])
+            if (!std::isfinite(x) || x < 0.0)
+                throw FWError("evidence for variable " + std::to_string(v) + " ('" + model.variables[v].label +
+                              "') has the entry " + std::to_string(x) + "; entries must be finite and >= 0");
+}
+
 double ExactInference::logScore(const DiscreteModel& model, const Evidence& evidence, const std::vector<int>& x) {
     double s = 0.0;
     for (std::size_t v = 0; v < model.variables.size(); ++v)
@@ -43,13 +58,8 @@ double ExactInference::logScore(const DiscreteModel& model, const Evidence& evid
 
 ExactResult ExactInference::run(const DiscreteModel& model, const Evidence& evidence, double maxJointStates) {
     model.validate();
+    checkEvidence(model, evidence);
     const std::size_t nv = model.variables.size();
-    if (!evidence.empty() && evidence.size() != nv)
-        throw FWError("evidence has " + std::to_string(evidence.size()) + " entries; the model has " +
-                      std::to_string(nv) + " variables");
-    for (std::size_t v = 0; v < evidence.size(); ++v)
-        if (!evidence[v].empty() && evidence[v].size() != us(model.variables[v].states))
-            throw FWError("evidence for variable " + std::to_string(v) + " has the wrong number of states");
     double joint = 1.0;
     for (const DiscreteVariable& v : model.variables) joint *= v.states;
     if (joint > maxJointStates)

@@ -23,6 +23,10 @@ public:
     static ExactResult run(const DiscreteModel& model, const Evidence& evidence = {},
                            double maxJointStates = kDefaultMaxJointStates);
 
+    // Throws FWError unless evidence is empty or has one entry per
+    // variable, each empty or with one value per state.
+    static void checkEvidence(const DiscreteModel& model, const Evidence& evidence);
+
     // log prod_a f_a(x_a) + log prod_i e_i(x_i) (-inf if any term is 0).
     static double logScore(const DiscreteModel& model, const Evidence& evidence, const std::vector<int>& x);
 };

@@ -3,6 +3,7 @@ add_executable(test_engine
   FactorKernelsTest.cpp
   BeliefPropagationTest.cpp
   ExactInferenceTest.cpp
+  JunctionTreeTest.cpp
   TableOpsTest.cpp
 )
 target_link_libraries(test_engine PRIVATE fgc_engine GTest::gtest_main)

@@ -1,0 +1,522 @@
+#include "factorgraph/engine/JunctionTree.h"
+
+#include "framework/FWError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <set>
+#include <tuple>
+
+namespace {
+
+std::size_t us(int i) { return static_cast<std::size_t>(i); }
+
+// Walks a table `big` with axis sizes `dims` in memory order together with
+// a table `small` over some of its axes: strides[a] is axis a's stride in
+// `small` (0 where `small` lacks the axis). The fastest axes are grouped
+// into blocks of up to kBlock entries whose offsets into `small` are worked
+// out once; block(i, j, offsets, n) then handles big[i .. i+n) against
+// small[j + offsets[e]], and the odometer runs once per block (binary
+// variables would otherwise make it run every other entry).
+constexpr std::size_t kBlock = 256;
+
+template <class Block>
+void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes, Block&& block) {
+    std::vector<std::size_t> offsets{0};
+    std::size_t inner = 0;  // axes inside a block
+    while (inner < axes && (inner == 0 || offsets.size() * us(dims[inner]) <= kBlock)) {
+        const std::size_t n = offsets.size();
+        offsets.resize(n * us(dims[inner]));
+        for (std::size_t x = 1; x < us(dims[inner]); ++x)
+            for (std::size_t e = 0; e < n; ++e) offsets[x * n + e] = offsets[e] + x * strides[inner];
+        ++inner;
+    }
+    const std::size_t n = offsets.size();
+    std::vector<int> x(axes, 0);
+    std::size_t i = 0, j = 0;
+    for (;;) {
+        block(i, j, offsets.data(), n);
+        i += n;
+        std::size_t axis = inner;
+        for (; axis < axes; ++axis) {
+            j += strides[axis];
+            if (++x[axis] < dims[axis]) break;
+            j -= strides[axis] * us(dims[axis]);
+            x[axis] = 0;
+        }
+        if (axis >= axes) return;
+    }
+}
+
+// big *= small, aligned as in forEachBlock.
+void multiplyAligned(const int* dims, const std::size_t* strides, std::size_t axes, double* big,
+                     const double* small) {
+    forEachBlock(dims, strides, axes, [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n) {
+        double* __restrict b = big + i;
+        const double* __restrict s = small + j;
+        for (std::size_t e = 0; e < n; ++e) b[e] *= s[off[e]];
+    });
+}
+
+// small += big summed (or maxed) over the axes small lacks.
+void reduceAligned(const int* dims, const std::size_t* strides, std::size_t axes, const double* big, double* small,
+                   bool max) {
+    forEachBlock(dims, strides, axes, [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n) {
+        const double* __restrict b = big + i;
+        double* __restrict s = small + j;
+        if (max)
+            for (std::size_t e = 0; e < n; ++e) s[off[e]] = std::max(s[off[e]], b[e]);
+        else
+            for (std::size_t e = 0; e < n; ++e) s[off[e]] += b[e];
+    });
+}
+
+FWError zeroProbability() {
+    return FWError("evidence has probability zero: every joint state has probability zero");
+}
+
+struct Elimination {
+    std::vector<int> order;                    // variables in elimination order
+    std::vector<std::vector<int>> neighbours;  // per step: the eliminated variable's neighbours then (ascending)
+};
+
+// Greedy elimination orders: fewest fill edges (ties: lower index), fewest
+// fill edges then smallest clique table, or smallest clique table. Which is
+// best depends on the graph, and each costs milliseconds, so the tree is
+// built from the one with the smallest total table size.
+enum class Heuristic { MinFill, MinFillThenSize, MinSize };
+
+// Only the scores near an eliminated variable can change, so only those are
+// recomputed.
+Elimination greedyElimination(const DiscreteModel& model, Heuristic heuristic) {
+    const std::size_t n = model.variables.size();
+    std::vector<std::vector<int>> adj(n);
+    for (const DiscreteFactor& f : model.factors)
+        for (int a : f.variables)
+            for (int b : f.variables)
+                if (a != b) adj[us(a)].push_back(b);
+    for (auto& list : adj) {
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    auto connected = [&](int a, int b) { return std::binary_search(adj[us(a)].begin(), adj[us(a)].end(), b); };
+    using Score = std::tuple<long long, double, int>;  // fills, log clique size, variable
+    auto score = [&](int v) {
+        long long fills = 0;
+        double logSize = std::log(static_cast<double>(model.variables[us(v)].states));
+        const std::vector<int>& nb = adj[us(v)];
+        for (std::size_t p = 0; p < nb.size(); ++p) {
+            logSize += std::log(static_cast<double>(model.variables[us(nb[p])].states));
+            for (std::size_t q = p + 1; q < nb.size(); ++q)
+                if (!connected(nb[p], nb[q])) ++fills;
+        }
+        switch (heuristic) {
+        case Heuristic::MinFill: return Score{fills, 0.0, v};
+        case Heuristic::MinFillThenSize: return Score{fills, logSize, v};
+        case Heuristic::MinSize: break;
+        }
+        return Score{0, logSize, v};
+    };
+    std::set<Score> queue;
+    std::vector<Score> current(n);
+    for (std::size_t v = 0; v < n; ++v) queue.insert(current[v] = score(static_cast<int>(v)));
+    Elimination e;
+    std::vector<int>& order = e.order;
+    order.reserve(n);
+    e.neighbours.reserve(n);
+    std::vector<std::size_t> stamp(n, 0);
+    while (!queue.empty()) {
+        const int v = std::get<2>(*queue.begin());
+        queue.erase(queue.begin());
+        order.push_back(v);
+        e.neighbours.push_back(adj[us(v)]);
+        const std::vector<int>& nb = e.neighbours.back();
+        // Connect the neighbours pairwise, then drop v.
+        for (int a : nb) {
+            std::vector<int>& la = adj[us(a)];
+            la.erase(std::lower_bound(la.begin(), la.end(), v));
+            std::vector<int> merged;
+            merged.reserve(la.size() + nb.size());
+            std::set_union(la.begin(), la.end(), nb.begin(), nb.end(), std::back_inserter(merged));
+            merged.erase(std::remove(merged.begin(), merged.end(), a), merged.end());
+            la.swap(merged);
+        }
+        adj[us(v)].clear();
+        const std::size_t mark = order.size();
+        auto rescore = [&](int u) {
+            if (stamp[us(u)] == mark) return;
+            stamp[us(u)] = mark;
+            queue.erase(current[us(u)]);
+            queue.insert(current[us(u)] = score(u));
+        };
+        for (int a : nb) {
+            rescore(a);
+            for (int b : adj[us(a)]) rescore(b);
+        }
+    }
+    return e;
+}
+
+}  // namespace
+
+JunctionTree::JunctionTree(const DiscreteModel& model, double maxTableEntries) : model_(model) {
+    model.validate();
+    Elimination best;
+    double bestEntries = std::numeric_limits<double>::infinity();
+    for (Heuristic h : {Heuristic::MinFill, Heuristic::MinFillThenSize, Heuristic::MinSize}) {
+        Elimination e = greedyElimination(model, h);
+        double entries = 0.0;
+        for (std::size_t k = 0; k < e.order.size(); ++k) {
+            double size = model.variables[us(e.order[k])].states;
+            for (int v : e.neighbours[k]) size *= model.variables[us(v)].states;
+            entries += size;
+        }
+        if (entries < bestEntries) {
+            bestEntries = entries;
+            best = std::move(e);
+        }
+    }
+    buildCliques(best.order, best.neighbours);
+    if (!(entries_ <= std::min(maxTableEntries, 1e15))) {
+        std::size_t largest = 0;
+        for (const Clique& c : cliques_) largest = std::max(largest, c.size);
+        throw FWError("exact inference refused: the junction tree needs " + std::to_string(entries_) +
+                      " table entries (largest clique: " + std::to_string(width_ + 1) + " variables, " +
+                      std::to_string(largest) + " entries; limit " + std::to_string(maxTableEntries) + ")");
+    }
+}
+
+void JunctionTree::buildCliques(const std::vector<int>& order, const std::vector<std::vector<int>>& neighbours) {
+    const std::size_t n = model_.variables.size();
+    std::vector<int> position(n);
+    for (std::size_t k = 0; k < n; ++k) position[us(order[k])] = static_cast<int>(k);
+    // Step k of the elimination gives the clique {order[k]} ∪ neighbours[k]
+    // with separator neighbours[k] towards the clique of the neighbour
+    // eliminated next.
+    std::vector<std::vector<int>> members(n);
+    std::vector<int> parent(n, -1), alias(n, -1);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::vector<int>& nb = neighbours[k];
+        members[k] = nb;
+        members[k].insert(std::lower_bound(members[k].begin(), members[k].end(), order[k]), order[k]);
+        int parentPos = -1;
+        for (int a : nb) parentPos = parentPos < 0 ? position[us(a)] : std::min(parentPos, position[us(a)]);
+        parent[k] = parentPos;
+    }
+    // A parent whose variables all lie in its child can take over the
+    // child's variables, and the child is dropped: on dense graphs most
+    // elimination cliques are subsets of the one before, and every clique
+    // and tree edge costs passes over the tables. The parent keeps its place
+    // in the order (after all children) and its own separator. Merging makes
+    // the parent's other children talk to a larger table, so it is done
+    // only when that costs less than the passes it saves (each edge costs
+    // about two passes over the parent's table, each clique two over its own).
+    auto tableSize = [&](const std::vector<int>& vars) {
+        double size = 1.0;
+        for (int v : vars) size *= model_.variables[us(v)].states;
+        return size;
+    };
+    std::vector<int> children(n, 0);
+    for (std::size_t k = 0; k < n; ++k)
+        if (parent[k] >= 0) ++children[us(parent[k])];
+    for (std::size_t k = 0; k < n; ++k) {
+        const int p = parent[k];
+        if (p < 0) continue;
+        const std::vector<int>& mp = members[us(p)];
+        if (!std::includes(members[k].begin(), members[k].end(), mp.begin(), mp.end())) continue;
+        const double sizeChild = tableSize(members[k]), sizeParent = tableSize(mp);
+        const int others = children[us(p)] - 1;
+        if (others * (sizeChild - sizeParent) > sizeChild + 2.0 * sizeParent) continue;
+        members[us(p)] = members[k];
+        children[us(p)] += children[k] - 1;
+        alias[k] = p;
+    }
+    auto resolve = [&](int k) {
+        while (k >= 0 && alias[us(k)] >= 0) k = alias[us(k)];
+        return k;
+    };
+    std::vector<int> index(n, -1);
+    cliques_.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+        if (alias[k] >= 0) continue;
+        index[k] = static_cast<int>(cliques_.size());
+        Clique c;
+        // Residual variables first (fastest), then the separator, so that
+        // the separator index of an entry is its index / residualSize.
+        const std::vector<int>& sep = neighbours[k];
+        std::set_difference(members[k].begin(), members[k].end(), sep.begin(), sep.end(),
+                            std::back_inserter(c.vars));
+        c.residualAxes = static_cast<int>(c.vars.size());
+        c.vars.insert(c.vars.end(), sep.begin(), sep.end());
+        c.parent = parent[k];  // an elimination step for now
+        cliques_.push_back(std::move(c));
+    }
+    for (Clique& c : cliques_)
+        if (c.parent >= 0) c.parent = index[us(resolve(c.parent))];
+
+    width_ = 0;
+    entries_ = 0.0;
+    tableBuffer_ = sepBuffer_ = 0;
+    for (Clique& c : cliques_) {
+        double size = 1.0;
+        c.dims.clear();
+        for (int v : c.vars) {
+            c.dims.push_back(model_.variables[us(v)].states);
+            size *= model_.variables[us(v)].states;
+        }
+        entries_ += size;
+        width_ = std::max(width_, static_cast<int>(c.vars.size()) - 1);
+    }
+    // Refuse before any size_t product can overflow; the caller's limit is
+    // checked by the constructor.
+    if (entries_ > 1e15) return;
+    for (Clique& c : cliques_) {
+        c.size = 1;
+        for (int d : c.dims) c.size *= us(d);
+        c.offset = tableBuffer_;
+        tableBuffer_ += c.size;
+        c.residualSize = 1;
+        for (int a = 0; a < c.residualAxes; ++a) c.residualSize *= us(c.dims[us(a)]);
+        c.sepOffset = sepBuffer_;
+        sepBuffer_ += c.size / c.residualSize;
+    }
+    // Separator strides seen from the parent.
+    for (Clique& c : cliques_) {
+        if (c.parent < 0) continue;
+        const Clique& p = cliques_[us(c.parent)];
+        c.parentToSep.assign(p.vars.size(), 0);
+        std::size_t stride = 1;
+        for (std::size_t a = us(c.residualAxes); a < c.vars.size(); ++a) {
+            const auto at = std::find(p.vars.begin(), p.vars.end(), c.vars[a]);
+            c.parentToSep[us(static_cast<int>(at - p.vars.begin()))] = stride;
+            stride *= us(c.dims[a]);
+        }
+    }
+    // Each factor (and each variable's evidence and marginal) goes to the
+    // smallest clique holding its scope: every product and marginal walks
+    // that clique's whole table. The clique of the scope's first eliminated
+    // variable always qualifies; the others are found through the variable
+    // whose clique list is shortest.
+    std::vector<std::vector<int>> cliquesWith(n);
+    for (std::size_t k = 0; k < cliques_.size(); ++k)
+        for (int v : cliques_[k].vars) cliquesWith[us(v)].push_back(static_cast<int>(k));
+    auto place = [&](const std::vector<int>& scope, std::vector<std::size_t>& strides) {
+        const std::vector<int>* candidates = &cliquesWith[us(scope[0])];
+        for (int v : scope)
+            if (cliquesWith[us(v)].size() < candidates->size()) candidates = &cliquesWith[us(v)];
+        int best = -1;
+        for (int k : *candidates) {
+            const Clique& c = cliques_[us(k)];
+            if (best >= 0 && c.size >= cliques_[us(best)].size) continue;
+            bool holds = true;
+            for (int v : scope) holds = holds && std::find(c.vars.begin(), c.vars.end(), v) != c.vars.end();
+            if (holds) best = k;
+        }
+        const Clique& c = cliques_[us(best)];
+        strides.assign(c.vars.size(), 0);
+        std::size_t stride = 1;
+        for (int v : scope) {
+            const auto at = std::find(c.vars.begin(), c.vars.end(), v);
+            strides[us(static_cast<int>(at - c.vars.begin()))] = stride;
+            stride *= us(model_.variables[us(v)].states);
+        }
+        return best;
+    };
+    factorClique_.assign(model_.factors.size(), -1);
+    factorStrides_.assign(model_.factors.size(), {});
+    for (std::size_t f = 0; f < model_.factors.size(); ++f)
+        if (!model_.factors[f].variables.empty())
+            factorClique_[f] = place(model_.factors[f].variables, factorStrides_[f]);
+    varClique_.assign(n, -1);
+    varStrides_.assign(n, {});
+    for (std::size_t v = 0; v < n; ++v) varClique_[v] = place({static_cast<int>(v)}, varStrides_[v]);
+
+    // Per clique, what is attached to it, slowest first axis first.
+    attached_.assign(cliques_.size(), {});
+    auto firstAxis = [](const std::vector<std::size_t>& strides) {
+        std::size_t a = 0;
+        while (a + 1 < strides.size() && strides[a] == 0) ++a;
+        return static_cast<int>(a);
+    };
+    for (std::size_t f = 0; f < model_.factors.size(); ++f)
+        if (factorClique_[f] >= 0)
+            attached_[us(factorClique_[f])].push_back({firstAxis(factorStrides_[f]), static_cast<int>(f), false});
+    for (std::size_t v = 0; v < n; ++v)
+        attached_[us(varClique_[v])].push_back({firstAxis(varStrides_[v]), static_cast<int>(v), true});
+    for (auto& list : attached_)
+        std::stable_sort(list.begin(), list.end(),
+                         [](const Attached& a, const Attached& b) { return a.firstAxis > b.firstAxis; });
+}
+
+ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBeliefs) const {
+    ExactInference::checkEvidence(model_, evidence);
+    const bool mx = mode == Mode::MaxProduct;
+    const std::size_t nv = model_.variables.size();
+    auto reduce = [mx](const double* p, std::size_t count) {
+        double r = 0.0;
+        if (mx)
+            for (std::size_t i = 0; i < count; ++i) r = std::max(r, p[i]);
+        else
+            for (std::size_t i = 0; i < count; ++i) r += p[i];
+        return r;
+    };
+    auto tableOf = [&](const Attached& item) -> const std::vector<double>* {
+        if (!item.variable) return &model_.factors[us(item.index)].table;
+        return evidence.empty() || evidence[us(item.index)].empty() ? nullptr : &evidence[us(item.index)];
+    };
+    auto stridesOf = [&](const Attached& item) -> const std::vector<std::size_t>& {
+        return item.variable ? varStrides_[us(item.index)] : factorStrides_[us(item.index)];
+    };
+
+    // Every entry is written before it is read: no need to zero 10^8 of them.
+    std::unique_ptr<double[]> tableStore(new double[tableBuffer_]);
+    double* const tableData = tableStore.get();
+    std::vector<double> up(sepBuffer_, 0.0);
+    double logScale = 0.0;
+    for (std::size_t f = 0; f < model_.factors.size(); ++f)
+        if (factorClique_[f] < 0) {  // a constant factor (no variables)
+            const double x = model_.factors[f].table[0];
+            if (!(x > 0.0)) throw zeroProbability();
+            logScale += std::log(x);
+        }
+
+    // Potentials. P_k, the product of everything attached whose first axis
+    // is k or slower, is a table over axes k..K-1; P_k is P_{k+1} repeated
+    // along axis k, times the items whose first axis is k. Each item so
+    // walks only the part of the table its axes span.
+    for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
+        const Clique& c = cliques_[ci];
+        double* t = tableData + c.offset;
+        const std::vector<Attached>& items = attached_[ci];
+        std::size_t len = 1, next = 0;
+        t[0] = 1.0;
+        for (std::size_t k = c.dims.size(); k-- > 0;) {
+            const std::size_t ck = us(c.dims[k]);
+            for (std::size_t r = len; r-- > 0;) {  // in place, from the back
+                const double value = t[r];
+                for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = value;
+            }
+            len *= ck;
+            for (; next < items.size() && us(items[next].firstAxis) == k; ++next) {
+                const std::vector<double>* source = tableOf(items[next]);
+                if (!source) continue;
+                multiplyAligned(c.dims.data() + k, stridesOf(items[next]).data() + k, c.dims.size() - k, t,
+                                source->data());
+            }
+        }
+    }
+
+    // Collect (children before parents): sum or max the residual variables
+    // out, normalise, multiply into the parent.
+    for (const Clique& c : cliques_) {
+        const double* t = tableData + c.offset;
+        const std::size_t cv = c.residualSize, m = c.size / cv;
+        if (c.parent < 0) {
+            const double norm = reduce(t, c.size);
+            if (!(norm > 0.0)) throw zeroProbability();
+            logScale += std::log(norm);
+            continue;
+        }
+        double* u = up.data() + c.sepOffset;
+        for (std::size_t j = 0; j < m; ++j) u[j] = reduce(t + j * cv, cv);
+        const double norm = reduce(u, m);
+        if (!(norm > 0.0)) throw zeroProbability();
+        const double inv = 1.0 / norm;
+        for (std::size_t j = 0; j < m; ++j) u[j] *= inv;
+        logScale += std::log(norm);
+        const Clique& p = cliques_[us(c.parent)];
+        double* tp = tableData + p.offset;
+        multiplyAligned(p.dims.data(), c.parentToSep.data(), p.dims.size(), tp, u);
+    }
+
+    // Distribute (parents before children), Hugin style: a child's belief is
+    // its collect table times (parent's belief on the separator) / (the
+    // message it sent). Where that message is 0 the parent's belief is 0
+    // too, and the ratio is taken as 0.
+    std::vector<double> sep;
+    for (auto it = cliques_.rbegin(); it != cliques_.rend(); ++it) {
+        const Clique& c = *it;
+        double* t = tableData + c.offset;
+        const std::size_t cv = c.residualSize, m = c.size / cv;
+        if (c.parent >= 0) {
+            const Clique& p = cliques_[us(c.parent)];
+            const double* tp = tableData + p.offset;
+            sep.assign(m, 0.0);
+            reduceAligned(p.dims.data(), c.parentToSep.data(), p.dims.size(), tp, sep.data(), mx);
+            const double* u = up.data() + c.sepOffset;
+            for (std::size_t j = 0; j < m; ++j) {
+                const double r = u[j] > 0.0 ? sep[j] / u[j] : 0.0;
+                for (std::size_t x = 0; x < cv; ++x) t[j * cv + x] *= r;
+            }
+        }
+        const double norm = reduce(t, c.size);
+        if (!(norm > 0.0)) throw zeroProbability();
+        const double inv = 1.0 / norm;
+        for (std::size_t i = 0; i < c.size; ++i) t[i] *= inv;
+    }
+
+    // Marginals of the attached items, the other way round: Q_k, the belief
+    // with axes 0..k-1 summed (maxed) out, is Q_{k-1} reduced along its
+    // fastest axis; an item whose first axis is k is read from Q_k.
+    ExactResult r;
+    std::vector<std::vector<double>>& varOut = mx ? r.maxMarginals : r.marginals;
+    varOut.resize(nv);
+    const bool wantFactors = factorBeliefs && !mx;
+    if (wantFactors) r.factorBeliefs.resize(model_.factors.size());
+    std::vector<double> reduced;
+    for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
+        const Clique& c = cliques_[ci];
+        const std::vector<Attached>& items = attached_[ci];
+        reduced.assign(tableData + c.offset, tableData + c.offset + c.size);
+        std::size_t level = 0, len = c.size;
+        for (auto item = items.rbegin(); item != items.rend(); ++item) {
+            if (!item->variable && !wantFactors) continue;
+            for (; level < us(item->firstAxis); ++level) {
+                const std::size_t ck = us(c.dims[level]);
+                len /= ck;
+                for (std::size_t q = 0; q < len; ++q) reduced[q] = reduce(reduced.data() + q * ck, ck);
+            }
+            std::vector<double>& out = item->variable ? varOut[us(item->index)] : r.factorBeliefs[us(item->index)];
+            out.assign(item->variable ? us(model_.variables[us(item->index)].states)
+                                      : model_.factors[us(item->index)].table.size(),
+                       0.0);
+            reduceAligned(c.dims.data() + level, stridesOf(*item).data() + level, c.dims.size() - level,
+                          reduced.data(), out.data(), mx);
+            double sum = 0.0;
+            for (double x : out) sum += x;
+            if (sum > 0.0)
+                for (double& x : out) x /= sum;
+        }
+    }
+    if (wantFactors)
+        for (std::size_t f = 0; f < model_.factors.size(); ++f)
+            if (factorClique_[f] < 0) r.factorBeliefs[f] = {1.0};
+
+    if (!mx) {
+        r.logZ = logScale;
+        return r;
+    }
+    // Decode top-down: when a clique is reached its separator is already
+    // assigned, and its max-marginal picks the residual variables jointly.
+    r.map.assign(nv, 0);
+    for (auto it = cliques_.rbegin(); it != cliques_.rend(); ++it) {
+        const Clique& c = *it;
+        const double* t = tableData + c.offset;
+        std::size_t j = 0, stride = 1;
+        for (std::size_t a = us(c.residualAxes); a < c.vars.size(); ++a) {
+            j += stride * us(r.map[us(c.vars[a])]);
+            stride *= us(c.dims[a]);
+        }
+        const double* block = t + j * c.residualSize;
+        std::size_t best = static_cast<std::size_t>(std::max_element(block, block + c.residualSize) - block);
+        for (int a = 0; a < c.residualAxes; ++a) {
+            r.map[us(c.vars[us(a)])] = static_cast<int>(best % us(c.dims[us(a)]));
+            best /= us(c.dims[us(a)]);
+        }
+    }
+    r.mapLogScore = ExactInference::logScore(model_, evidence, r.map);
+    r.logZ = r.mapLogScore;
+    return r;
+}

@@ -1,0 +1,83 @@
+#pragma once
+
+#include "factorgraph/engine/DiscreteModel.h"
+#include "factorgraph/engine/ExactInference.h"
+
+#include <cstddef>
+#include <vector>
+
+// Exact inference on any topology by a junction tree (Hugin updates). The
+// tree is the elimination tree of a greedy min-fill order: eliminating
+// variable v creates the clique C_v = {v} ∪ (its neighbours at that time),
+// whose separator C_v \ {v} lies in the clique of the neighbour eliminated
+// next; a clique contained in its child is merged into it. Each factor,
+// and each variable's evidence, lives in the smallest clique holding it. Cost and memory are
+// proportional to the clique tables, so this is for graphs of small
+// treewidth; the constructor refuses (FWError) trees above a size limit.
+//
+// Messages and beliefs are normalised as they are computed and their log
+// normalisers summed, so long chains do not underflow.
+class JunctionTree {
+public:
+    // 2·10^8 doubles = 1.6 GB of clique tables.
+    static constexpr double kDefaultMaxTableEntries = 2e8;
+
+    enum class Mode {
+        SumProduct,  // marginals, factorBeliefs, logZ
+        MaxProduct,  // maxMarginals, map (ties: lowest state), mapLogScore; logZ = mapLogScore
+    };
+
+    explicit JunctionTree(const DiscreteModel& model, double maxTableEntries = kDefaultMaxTableEntries);
+
+    // Throws FWError on malformed evidence and when the evidence has
+    // probability zero. Fields of the other mode are left empty, and so are
+    // the factor beliefs unless asked for (they cost a pass per factor).
+    ExactResult run(const Evidence& evidence, Mode mode, bool factorBeliefs = true) const;
+
+    // Largest clique (number of variables) minus one, and the total clique
+    // table entries: what the elimination order achieved.
+    int width() const { return width_; }
+    double tableEntries() const { return entries_; }
+    int cliqueCount() const { return static_cast<int>(cliques_.size()); }
+
+private:
+    struct Clique {
+        // The residual variables (in no ancestor clique; fastest axes), then
+        // the separator towards the parent, each part in ascending index.
+        std::vector<int> vars;
+        std::vector<int> dims;
+        int residualAxes = 0;
+        std::size_t residualSize = 1;  // product of the residual dims
+        std::size_t size = 1;          // product of dims
+        std::size_t offset = 0;        // into the clique table buffer
+        std::size_t sepOffset = 0;     // into the separator buffer (size / residualSize entries)
+        int parent = -1;               // clique index, -1 for a root
+        // For multiplying this clique's upward message into the parent: the
+        // stride of each parent axis in this separator (0 if absent).
+        std::vector<std::size_t> parentToSep;
+    };
+
+    // neighbours[k]: the neighbours of order[k] when it was eliminated.
+    void buildCliques(const std::vector<int>& order, const std::vector<std::vector<int>>& neighbours);
+
+    const DiscreteModel& model_;
+    std::vector<Clique> cliques_;  // children before parents
+    // Where each factor's table is multiplied in (-1: no variables), and
+    // the stride in the factor's table of each axis of that clique.
+    std::vector<int> factorClique_;
+    std::vector<std::vector<std::size_t>> factorStrides_;
+    // The same for each variable's evidence vector and marginal.
+    std::vector<int> varClique_;
+    std::vector<std::vector<std::size_t>> varStrides_;
+    // Per clique: its factors and variables, by descending first axis (the
+    // fastest axis of the clique that the item uses).
+    struct Attached {
+        int firstAxis;
+        int index;      // factor or variable index
+        bool variable;  // evidence (in) and marginal (out) of a variable
+    };
+    std::vector<std::vector<Attached>> attached_;
+    std::size_t tableBuffer_ = 0, sepBuffer_ = 0;
+    int width_ = 0;
+    double entries_ = 0.0;
+};
