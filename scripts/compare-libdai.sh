@@ -6,13 +6,14 @@
 # usage: scripts/compare-libdai.sh [FGCONTROL-CLI]   (default: build/src/cli/fgcontrol-cli)
 #
 # Rows per model:
-#   exact      --method exact vs libDAI JTREE (sum-product), only when the
-#              joint has <= 2e7 states (else "n/a")
+#   exact      --method exact (our junction tree) vs libDAI JTREE (sum-product)
 #   bp_seqfix  --schedule seq --loopy      vs libDAI BP SEQFIX
 #   bp_parall  --schedule parallel --loopy vs libDAI BP PARALL
 #   maxprod    --method maxprod (forests: exact two-pass schedule with
 #              backtracking): |logScore ours - JTREE MAP logScore| (the exact
 #              optimum); max-marginals and states are not compared (ties)
+#   exact-map  --method exact-map (max-product on our junction tree) vs JTREE
+#              MAP: max-marginals and log score
 # --loopy makes our BP iterate on trees as libDAI does (otherwise trees get
 # the exact two-pass schedule and 1 "iteration"), so sweep counts compare.
 # Marginal differences are only meaningful where both converged.
@@ -58,23 +59,6 @@ def run(model, *args):
             out["var"][p[0]] = [float(x) for x in p[1].split()]
     return out
 
-def joint_states(model):
-    # Product of the cardinalities of the distinct labels of a .fg file.
-    with open(model) as f:
-        toks = [t for line in f if not line.lstrip().startswith("#") for t in line.split()]
-    i, nf, card = 1, int(toks[0]), {}
-    for _ in range(nf):
-        n = int(toks[i]); i += 1
-        labels = toks[i:i + n]; i += n
-        cards = toks[i:i + n]; i += n
-        for l, c in zip(labels, cards):
-            card[l] = int(c)
-        k = int(toks[i]); i += 1 + 2 * k
-    prod = 1.0
-    for c in card.values():
-        prod *= c
-    return prod
-
 def fmt(x):
     return "n/a" if x is None else ("%.1e" % x)
 
@@ -98,14 +82,11 @@ for model in models:
         return read_ref(p) if os.path.exists(p) else None
     jt = ref("jtree") or ref("exact")
     if jt is not None:
-        if joint_states(model) <= 2e7:
-            o = run(model, "--method", "exact")
-            if o.get("error"):
-                rows.append((where, name, "exact", "error: " + o["error"], "", "", ""))
-            else:
-                rows.append((where, name, "exact vs JTREE", fmt(maxdiff(o, jt)), fmt(abs(o["logZ"] - jt["logZ"])), "1 / 1", "yes / NA"))
+        o = run(model, "--method", "exact")
+        if o.get("error"):
+            rows.append((where, name, "exact", "error: " + o["error"], "", "", ""))
         else:
-            rows.append((where, name, "exact vs JTREE", "n/a (joint > 2e7)", "", "", ""))
+            rows.append((where, name, "exact vs JTREE", fmt(maxdiff(o, jt)), fmt(abs(o["logZ"] - jt["logZ"])), "1 / 1", "yes / NA"))
     for tag, sched in (("bp_seqfix", "seq"), ("bp_parall", "parallel")):
         r = ref(tag)
         failed = os.path.exists(os.path.join(refdir, "%s.%s.FAILED.txt" % (name, tag)))
@@ -129,6 +110,12 @@ for model in models:
         else:
             rows.append((where, name, "maxprod vs JTREE MAP", "", "logScore %s" % fmt(abs(o["logZ"] - m["logScore"])),
                          "%d / -" % o["iters"], "%s / -" % o["converged"]))
+        o = run(model, "--method", "exact-map")
+        if o.get("error"):
+            rows.append((where, name, "exact-map vs JTREE MAP", "ours: " + o["error"], "", "", ""))
+        else:
+            rows.append((where, name, "exact-map vs JTREE MAP", fmt(maxdiff(o, m)), "logScore %s" % fmt(abs(o["logZ"] - m["logScore"])),
+                         "1 / 1", "yes / NA"))
 
 print("| set | model | run | max \\|Δ marginal\\| | \\|Δ logZ\\| | iterations ours / libDAI | converged ours / libDAI |")
 print("|---|---|---|---|---|---|---|")
