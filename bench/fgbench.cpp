@@ -7,6 +7,7 @@
 #include "factorgraph/engine/BeliefPropagation.h"
 #include "factorgraph/engine/CompiledGraph.h"
 #include "factorgraph/engine/FactorKernels.h"
+#include "factorgraph/engine/ThreadPool.h"
 
 #include <benchmark/benchmark.h>
 
@@ -76,6 +77,23 @@ void factorMessages(benchmark::State& state, const std::vector<int>& dims, bool 
     const double em = static_cast<double>(n) * d;
     state.counters["entries"] = static_cast<double>(n);
     state.counters["ns_per_em"] = seconds * 1e9 / (em * static_cast<double>(state.iterations()));
+}
+
+// ---- thread pool: cost of one fork/join ---------------------------------------
+//
+// Each iteration is one ThreadPool::run whose jobs do `work` cheap steps per
+// thread; with work = 0 the time is the hand-over itself.
+
+void poolHandOver(benchmark::State& state, int threads, int work) {
+    ThreadPool pool(threads);
+    std::vector<double> sink(static_cast<std::size_t>(threads) * 8, 1.0);  // a cache line per thread
+    const auto job = [&](int t) {
+        double x = sink[static_cast<std::size_t>(t) * 8];
+        for (int i = 0; i < work; ++i) x = x * 0.999999 + 1e-9;
+        sink[static_cast<std::size_t>(t) * 8] = x;
+    };
+    for (auto _ : state) pool.run(job);
+    benchmark::DoNotOptimize(sink.data());
 }
 
 // ---- whole graphs, built like gen_fg.py's `big` graphs -------------------------
@@ -224,6 +242,10 @@ const DiscreteModel& hidden() {
 }
 
 void registerAll() {
+    for (int t : {1, 2})
+        for (int work : {0, 10000})
+            benchmark::RegisterBenchmark(("pool/run/t" + std::to_string(t) + "/work" + std::to_string(work)).c_str(),
+                                         [t, work](benchmark::State& s) { poolHandOver(s, t, work); });
     for (const auto& dims : kSweepShapes) {
         benchmark::RegisterBenchmark(("factor_sum/" + shapeName(dims)).c_str(),
                                      [dims](benchmark::State& s) { factorMessages(s, dims, false); });

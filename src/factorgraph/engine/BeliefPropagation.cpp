@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -145,6 +147,20 @@ struct BeliefPropagation::Work {
     std::vector<double> belief;   // a factor belief
 };
 
+namespace {
+
+// Per thread the first error of its chunk in one pass; the chunks are in
+// model order, so the lowest thread's error is the one a single thread
+// would have met first.
+void rethrowFirst(const std::vector<std::exception_ptr>& errors) {
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
+}
+
+constexpr std::size_t kDiffStride = 8;  // threadDiff_: a cache line per thread
+
+}  // namespace
+
 BeliefPropagation::BeliefPropagation(const CompiledGraph& graph, Options options) : graph_(graph) {
     setOptions(options);
     const int nv = graph_.variableCount();
@@ -277,17 +293,42 @@ void BeliefPropagation::setEvidence(const Evidence& evidence) {
 }
 
 void BeliefPropagation::resetMessages() {
-    for (int e = 0; e < graph_.edgeCount(); ++e) {
-        const double u = 1.0 / graph_.edgeStates(e);
-        std::fill_n(f2v_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(e)), graph_.edgeStates(e), u);
-        std::fill_n(v2f_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(e)), graph_.edgeStates(e), u);
+    if (!pool_) {
+        for (int e = 0; e < graph_.edgeCount(); ++e) {
+            const double u = 1.0 / graph_.edgeStates(e);
+            std::fill_n(f2v_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(e)), graph_.edgeStates(e), u);
+            std::fill_n(v2f_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(e)), graph_.edgeStates(e), u);
+        }
+        return;
     }
+    // Threaded: each thread the edges of its variables (the pages it uses next).
+    pool_->run([this](int t) {
+        for (int v = varChunk_[us(t)]; v < varChunk_[us(t) + 1]; ++v) {
+            const int c = graph_.states(v);
+            const double u = 1.0 / c;
+            for (const int* e = graph_.variableEdgesBegin(v); e != graph_.variableEdgesEnd(v); ++e) {
+                std::fill_n(f2v_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(*e)), c, u);
+                std::fill_n(v2f_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(*e)), c, u);
+            }
+        }
+    });
 }
 
 void BeliefPropagation::prepareThreads() {
     const bool parallel = options_.schedule == Options::Schedule::Parallel && !(graph_.isForest() && options_.exactOnTrees);
     const int threads = parallel ? std::max(1, std::min(options_.threads, std::max(1, graph_.factorCount()))) : 1;
-    if (!pool_ || pool_->size() != threads) pool_ = threads > 1 ? std::make_unique<ThreadPool>(threads) : nullptr;
+    if (threads > 1 ? !pool_ || pool_->size() != threads : pool_ != nullptr)
+        pool_ = threads > 1 ? std::make_unique<ThreadPool>(threads) : nullptr;
+    // Contents need no reset: every entry is written before it is read
+    // (resize only, so repeated runs do not touch fresh pages again).
+    if (options_.factorBeliefs) factorBelief_.resize(graph_.tables().size());
+    if (parallel) f2vNew_.resize(f2v_.size());
+    // The rest depends only on the graph's structure (fixed) and the thread
+    // count: not redone on every run (it is a visible share of a run on
+    // graphs of many small factors).
+    if (preparedThreads_ == threads) return;
+    preparedThreads_ = threads;
+    threadDiff_.assign(us(threads) * kDiffStride, 0.0);
     std::size_t maxOut = 0;
     int maxStates = 1;
     for (int f = 0; f < graph_.factorCount(); ++f) {
@@ -325,10 +366,6 @@ void BeliefPropagation::prepareThreads() {
     split(graph_.variableCount(),
           [this](int v) { return 8.0 + static_cast<double>(graph_.states(v)) * (2 + graph_.variableDegree(v)); },
           varChunk_);
-    // Contents need no reset: every entry is written before it is read
-    // (resize only, so repeated runs do not touch fresh pages again).
-    if (options_.factorBeliefs) factorBelief_.resize(graph_.tables().size());
-    if (parallel) f2vNew_.resize(f2v_.size());
 }
 
 void BeliefPropagation::zeroMessage(int f, int v) const {
@@ -568,31 +605,23 @@ void BeliefPropagation::sweepSequentialSmall(Work& w) {
 }
 
 template <bool Max, bool Damp>
-void BeliefPropagation::sweepParallelSmall() {
-    auto job = [&](int t) {
-        Work& w = *work_[us(t)];
-        const double* v2f = v2f_.data();
-        const double* old = f2v_.data();
-        double* dst = f2vNew_.data();
-        for (int f = factorChunk_[us(t)]; f < factorChunk_[us(t) + 1]; ++f) {
-            const unsigned char k = kind_[us(f)];
-            if (k == kGeneric) {
-                updateFactor(f, w, old, dst, options_.damping, -1);
-            } else if (k == kUnary && !Damp && sweepsDone_ >= 2) {
-                // Undamped unary messages are constant; both buffers of the
-                // ping-pong already hold them.
-            } else {
-                const int e0 = graph_.firstEdge(f);
-                const double* in1 = k == kPair ? v2f + edgeInfo_[us(e0) + 1].msgOff : nullptr;
-                factorSmall<Max, Damp>(f, v2f + edgeInfo_[us(e0)].msgOff, in1, old, dst);
-            }
+void BeliefPropagation::updateFactorsParallelSmall(Work& w, int begin, int end) {
+    const double* v2f = v2f_.data();
+    const double* old = f2v_.data();
+    double* dst = f2vNew_.data();
+    for (int f = begin; f < end; ++f) {
+        const unsigned char k = kind_[us(f)];
+        if (k == kGeneric) {
+            updateFactor(f, w, old, dst, options_.damping, -1);
+        } else if (k == kUnary && !Damp && sweepsDone_ >= 2) {
+            // Undamped unary messages are constant; both buffers of the
+            // ping-pong already hold them.
+        } else {
+            const int e0 = graph_.firstEdge(f);
+            const double* in1 = k == kPair ? v2f + edgeInfo_[us(e0) + 1].msgOff : nullptr;
+            factorSmall<Max, Damp>(f, v2f + edgeInfo_[us(e0)].msgOff, in1, old, dst);
         }
-    };
-    if (pool_)
-        pool_->run(job);
-    else
-        job(0);
-    f2v_.swap(f2vNew_);
+    }
 }
 
 template <int C>
@@ -696,19 +725,19 @@ double BeliefPropagation::updateFactorBeliefAny(int f, Work& w) {
 }
 
 double BeliefPropagation::beliefsAll() {
-    std::vector<double> diffs(work_.size(), 0.0);
+    double* diffs = threadDiff_.data();
     auto job = [&](int t) {
         Work& w = *work_[us(t)];
         double m = 0.0;
         for (int v = varChunk_[us(t)]; v < varChunk_[us(t) + 1]; ++v) m = std::max(m, updateVariableAny(v, w));
-        diffs[us(t)] = m;
+        diffs[us(t) * kDiffStride] = m;
     };
     auto jobF = [&](int t) {
         Work& w = *work_[us(t)];
-        double m = diffs[us(t)];
+        double m = diffs[us(t) * kDiffStride];
         for (int f = factorChunk_[us(t)]; f < factorChunk_[us(t) + 1]; ++f)
             m = std::max(m, updateFactorBeliefAny(f, w));
-        diffs[us(t)] = m;
+        diffs[us(t) * kDiffStride] = m;
     };
     if (pool_) {
         pool_->run(job);
@@ -717,7 +746,9 @@ double BeliefPropagation::beliefsAll() {
         job(0);
         if (options_.factorBeliefs) jobF(0);
     }
-    return *std::max_element(diffs.begin(), diffs.end());
+    double m = 0.0;
+    for (std::size_t t = 0; t < work_.size(); ++t) m = std::max(m, diffs[t * kDiffStride]);
+    return m;
 }
 
 void BeliefPropagation::sweepSequential(Work& w) {
@@ -740,19 +771,7 @@ void BeliefPropagation::sweepSequential(Work& w) {
 }
 
 void BeliefPropagation::sweepParallel() {
-    if (smallPaths_) {
-        const bool damp = options_.damping != 0.0;
-        if (options_.maxProduct)
-            damp ? sweepParallelSmall<true, true>() : sweepParallelSmall<true, false>();
-        else
-            damp ? sweepParallelSmall<false, true>() : sweepParallelSmall<false, false>();
-        return;
-    }
-    auto job = [&](int t) {
-        Work& w = *work_[us(t)];
-        for (int f = factorChunk_[us(t)]; f < factorChunk_[us(t) + 1]; ++f)
-            updateFactor(f, w, f2v_.data(), f2vNew_.data(), options_.damping, -1);
-    };
+    auto job = [&](int t) { updateFactorsParallel(*work_[us(t)], factorChunk_[us(t)], factorChunk_[us(t) + 1]); };
     if (pool_)
         pool_->run(job);
     else
@@ -760,7 +779,25 @@ void BeliefPropagation::sweepParallel() {
     f2v_.swap(f2vNew_);
 }
 
+void BeliefPropagation::updateFactorsParallel(Work& w, int begin, int end) {
+    if (smallPaths_) {
+        const bool damp = options_.damping != 0.0;
+        if (options_.maxProduct)
+            damp ? updateFactorsParallelSmall<true, true>(w, begin, end)
+                 : updateFactorsParallelSmall<true, false>(w, begin, end);
+        else
+            damp ? updateFactorsParallelSmall<false, true>(w, begin, end)
+                 : updateFactorsParallelSmall<false, false>(w, begin, end);
+        return;
+    }
+    for (int f = begin; f < end; ++f) updateFactor(f, w, f2v_.data(), f2vNew_.data(), options_.damping, -1);
+}
+
 void BeliefPropagation::runLoopy(Result& result) {
+    if (pool_ && options_.schedule == Options::Schedule::Parallel) {
+        runLoopyPooled(result);
+        return;
+    }
     beliefsAll();  // beliefs of the initial messages, as libDAI
     result.converged = false;
     double diff = std::numeric_limits<double>::infinity();
@@ -777,6 +814,106 @@ void BeliefPropagation::runLoopy(Result& result) {
             result.converged = true;
             break;
         }
+    }
+    result.iterations = it;
+    result.maxDiff = diff;
+}
+
+// The loop of runLoopy with fewer fork/joins. runLoopy makes three passes
+// per sweep, which with threads are three hand-overs to the pool: factor
+// messages (reading v2f_), variables (f2v_ -> v2f_ and variable beliefs),
+// factor beliefs (reading v2f_). On grids a pass takes only tens of
+// microseconds, so each hand-over and each wait for the slower thread
+// shows. The
+// factor beliefs of sweep k and the factor messages of sweep k + 1 read the
+// same v2f_ and write different buffers, so one pass does both, block by
+// block (a block's messages and tables are still in cache for the second
+// half). Whether sweep k converged is known only after that pass: if it
+// did, the new messages in f2vNew_ are dropped (not swapped in) and so are
+// any errors they raised, which leaves results, iteration counts, final
+// messages and thrown errors as in runLoopy.
+void BeliefPropagation::runLoopyPooled(Result& result) {
+    const int threads = pool_->size();
+    double* diffs = threadDiff_.data();
+    std::vector<std::exception_ptr> beliefError(us(threads)), updateError(us(threads));
+    auto variables = [&](int t) {  // errors go through ThreadPool::run (lowest thread first)
+        Work& w = *work_[us(t)];
+        double m = 0.0;
+        for (int v = varChunk_[us(t)]; v < varChunk_[us(t) + 1]; ++v) m = std::max(m, updateVariableAny(v, w));
+        diffs[us(t) * kDiffStride] = m;
+    };
+    bool update = true;  // whether the pass also computes the next sweep's messages
+    constexpr int kBlock = 256;  // factors: a block's data stays in cache between the two halves
+    auto factors = [&](int t) {
+        Work& w = *work_[us(t)];
+        double m = diffs[us(t) * kDiffStride];
+        bool updating = update;
+        const int end = factorChunk_[us(t) + 1];
+        for (int b = factorChunk_[us(t)]; b < end; b += kBlock) {
+            const int e = std::min(end, b + kBlock);
+            if (options_.factorBeliefs) {
+                try {
+                    for (int f = b; f < e; ++f) m = std::max(m, updateFactorBeliefAny(f, w));
+                } catch (...) {
+                    beliefError[us(t)] = std::current_exception();
+                    return;
+                }
+            }
+            if (updating) {
+                try {
+                    updateFactorsParallel(w, b, e);
+                } catch (...) {
+                    // Matters only if this sweep does not converge; the
+                    // beliefs of the remaining blocks are still needed.
+                    updateError[us(t)] = std::current_exception();
+                    updating = false;
+                }
+            }
+        }
+        diffs[us(t) * kDiffStride] = m;
+    };
+    auto maxDiff = [&] {
+        double m = 0.0;
+        for (int t = 0; t < threads; ++t) m = std::max(m, diffs[us(t) * kDiffStride]);
+        return m;
+    };
+    const std::function<void(int)> variablesJob = variables, factorsJob = factors;
+    // Beliefs of the initial messages (as libDAI; their change is not
+    // tested) together with the first sweep's messages.
+    sweepsDone_ = 0;
+    pool_->run(variablesJob);
+    pool_->run(factorsJob);
+    rethrowFirst(beliefError);
+    rethrowFirst(updateError);
+    f2v_.swap(f2vNew_);
+    result.converged = false;
+    double diff = 0.0;
+    int it = 1;  // sweeps whose messages are in f2v_
+    for (;;) {
+        pool_->run(variablesJob);
+        const bool last = it >= options_.maxIterations;
+        if (!options_.factorBeliefs) {
+            // The stopping rule is known already: nothing to drop.
+            diff = maxDiff();
+            if (diff <= options_.tolerance) {
+                result.converged = true;
+                break;
+            }
+            if (last) break;
+        }
+        update = !last;
+        sweepsDone_ = it;
+        pool_->run(factorsJob);
+        rethrowFirst(beliefError);
+        diff = maxDiff();
+        if (diff <= options_.tolerance) {
+            result.converged = true;
+            break;
+        }
+        if (last) break;
+        rethrowFirst(updateError);
+        f2v_.swap(f2vNew_);
+        ++it;
     }
     result.iterations = it;
     result.maxDiff = diff;
@@ -830,53 +967,75 @@ double BeliefPropagation::treeLogZ() const {
     return logZ;
 }
 
-double BeliefPropagation::betheLogZ(Work& w) const {
+double BeliefPropagation::betheLogZ() {
     // libDAI's Bethe free energy: sum_i (1 - n_i) H(b_i) - sum_a KL(b_a || f_a),
     // plus sum_i sum_x b_i(x) log e_i(x) (the evidence as unary factors).
-    double sum = 0.0;
-    for (int v = 0; v < graph_.variableCount(); ++v) {
-        const double* b = varBelief_.data() + varOffset_[us(v)];
-        const double* e = evidence_.data() + varOffset_[us(v)];
-        double h = 0.0, le = 0.0;
-        for (int i = 0; i < graph_.states(v); ++i)
-            if (b[i] > 0.0) {
-                h -= b[i] * std::log(b[i]);
-                le += b[i] * std::log(e[i]);
-            }
-        sum += (1.0 - graph_.variableDegree(v)) * h + le;
+    // The terms are computed in the threads' chunks and then added up in
+    // model order by one thread, so the sum does not depend on the threads.
+    const int nv = graph_.variableCount();
+    logZTerms_.resize(us(nv) + us(graph_.factorCount()));
+    double* termV = logZTerms_.data();
+    double* termF = logZTerms_.data() + nv;
+    auto variables = [&](int begin, int end) {
+        for (int v = begin; v < end; ++v) {
+            const double* b = varBelief_.data() + varOffset_[us(v)];
+            const double* e = evidence_.data() + varOffset_[us(v)];
+            double h = 0.0, le = 0.0;
+            for (int i = 0; i < graph_.states(v); ++i)
+                if (b[i] > 0.0) {
+                    h -= b[i] * std::log(b[i]);
+                    if (e[i] != 1.0) le += b[i] * std::log(e[i]);  // exact: le is never -0, log 1 = +0
+                }
+            termV[v] = (1.0 - graph_.variableDegree(v)) * h + le;
+        }
+    };
+    auto factors = [&](Work& w, int begin, int end) {
+        for (int f = begin; f < end; ++f) termF[f] = betheFactorTerm(f, w);
+    };
+    if (pool_) {
+        pool_->run([&](int t) {
+            variables(varChunk_[us(t)], varChunk_[us(t) + 1]);
+            factors(*work_[us(t)], factorChunk_[us(t)], factorChunk_[us(t) + 1]);
+        });
+    } else {
+        variables(0, nv);
+        factors(*work_[0], 0, graph_.factorCount());
     }
+    double sum = 0.0;
+    for (const double x : logZTerms_) sum += x;
+    return sum;
+}
+
+// Factor f's share of the Bethe logZ: -KL(b_a || f_a), or log f_a for a
+// constant factor. (x - y and x + (-y) round alike, so adding this equals
+// subtracting the KL.)
+double BeliefPropagation::betheFactorTerm(int f, Work& w) const {
+    const int d = graph_.degree(f);
+    if (d <= 0) return std::log(graph_.table(f)[0]);  // (d < 0 never happens; tells the compiler in[] is set)
     // KL(b_a || f_a) with b_a = f_a * prod_j m_j / Z_a: where b_a > 0,
     // log(b_a / f_a) = sum_j log m_j(x_j) - log Z_a, so
     // KL = sum_j sum_x B_j(x) log m_j(x) - log Z_a with B_j the marginal of
     // b_a on axis j, B_j = m_j * out_j / Z_a (out_j from eq. A.8). One kernel
     // call and sum_j |X_j| logs instead of a log per table entry.
-    for (int f = 0; f < graph_.factorCount(); ++f) {
-        const int d = graph_.degree(f);
-        if (d == 0) {
-            sum += std::log(graph_.table(f)[0]);
-            continue;
-        }
-        const int* dims = graph_.factorDims(f);
-        const double* in[FactorKernels::kMaxDegree];
-        double* out[FactorKernels::kMaxDegree];
-        double* o = w.out.data();
-        for (int a = 0; a < d; ++a) {
-            in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
-            out[a] = o;
-            o += dims[a];
-        }
-        FactorKernels::sumProduct(graph_.table(f), dims, d, in, out, w.scratch.data(), -1);
-        double z = 0.0;
-        for (int x = 0; x < dims[0]; ++x) z += in[0][x] * out[0][x];
-        double kl = -std::log(z);
-        for (int a = 0; a < d; ++a)
-            for (int x = 0; x < dims[a]; ++x) {
-                const double bj = in[a][x] * out[a][x] / z;
-                if (bj > 0.0) kl += bj * std::log(in[a][x]);
-            }
-        sum -= kl;
+    const int* dims = graph_.factorDims(f);
+    const double* in[FactorKernels::kMaxDegree];
+    double* out[FactorKernels::kMaxDegree];
+    double* o = w.out.data();
+    for (int a = 0; a < d; ++a) {
+        in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+        out[a] = o;
+        o += dims[a];
     }
-    return sum;
+    FactorKernels::sumProduct(graph_.table(f), dims, d, in, out, w.scratch.data(), -1);
+    double z = 0.0;
+    for (int x = 0; x < dims[0]; ++x) z += in[0][x] * out[0][x];
+    double kl = -std::log(z);
+    for (int a = 0; a < d; ++a)
+        for (int x = 0; x < dims[a]; ++x) {
+            const double bj = in[a][x] * out[a][x] / z;
+            if (bj > 0.0) kl += bj * std::log(in[a][x]);
+        }
+    return -kl;
 }
 
 double BeliefPropagation::logScore(const std::vector<int>& x) const {
@@ -968,7 +1127,7 @@ BPResult BeliefPropagation::run(const Evidence& evidence) {
         decodeMap(result);
         result.logZ = logScore(result.map);
     } else {
-        result.logZ = result.exact ? treeLogZ() : betheLogZ(*work_[0]);
+        result.logZ = result.exact ? treeLogZ() : betheLogZ();
     }
     return result;
 }

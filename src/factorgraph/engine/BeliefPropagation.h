@@ -91,12 +91,18 @@ private:
     void prepareThreads();
     void runTree();
     void runLoopy(Result& result);
+    // Parallel schedule with a thread pool: two fork/joins per sweep (see
+    // the .cpp); same results as runLoopy.
+    void runLoopyPooled(Result& result);
     void sweepSequential(Work& w);
     void sweepParallel();
     template <bool Max, bool Damp>
     void sweepSequentialSmall(Work& w);
+    // Parallel schedule: new factor->variable messages of factors [begin,
+    // end) from v2f_ (damped against f2v_) into f2vNew_.
+    void updateFactorsParallel(Work& w, int begin, int end);
     template <bool Max, bool Damp>
-    void sweepParallelSmall();
+    void updateFactorsParallelSmall(Work& w, int begin, int end);
     // Small paths; return false when they cannot be used for this factor
     // or variable right now (then the generic code runs).
     template <bool Max, bool Damp>
@@ -119,7 +125,8 @@ private:
     double updateFactorBelief(int f, Work& w);
     double beliefsAll();  // variables then factors, threaded in the parallel schedule
     double treeLogZ() const;
-    double betheLogZ(Work& w) const;  // libDAI's Bethe approximation
+    double betheLogZ();  // libDAI's Bethe approximation
+    double betheFactorTerm(int f, Work& w) const;
     void decodeMap(Result& result);
     void decodeLoopyMap(std::vector<int>& x) const;
     double logScore(const std::vector<int>& x) const;
@@ -135,6 +142,9 @@ private:
     std::vector<std::unique_ptr<Work>> work_;
     std::unique_ptr<ThreadPool> pool_;
     std::vector<int> factorChunk_, varChunk_;  // per thread [begin, end) boundaries
+    int preparedThreads_ = 0;         // thread count the chunks and Work buffers were made for
+    std::vector<double> threadDiff_;  // per thread (one cache line each): largest belief change
+    std::vector<double> logZTerms_;   // Bethe logZ: per variable, then per factor
     // Forest structure: factors in BFS order from each component's root
     // variable, with the axis that points to the parent variable.
     std::vector<int> treeOrder_, parentAxis_, treeRoots_;

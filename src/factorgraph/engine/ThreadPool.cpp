@@ -4,7 +4,14 @@
 
 namespace {
 
-// How long a thread polls before it blocks on the condition variable.
+// A waiting thread first polls with the pause instruction only, then
+// polls and yields, then blocks on the condition variable. On a quiet
+// machine the other thread is running and done within microseconds; a
+// sched_yield is a system call (over a microsecond on this project's
+// virtual machines) that delays noticing it by about that much, so it
+// starts only after kPausePhase. Yielding at all matters when the machine
+// is oversubscribed and the thread waited for may need this core.
+constexpr std::chrono::microseconds kPausePhase{5};
 constexpr std::chrono::microseconds kSpin{200};
 
 inline void cpuRelax() {
@@ -13,31 +20,35 @@ inline void cpuRelax() {
 #endif
 }
 
-// Polls ready() for up to kSpin; yields now and then so that a spinning
-// thread does not starve the one it waits for on an oversubscribed machine.
 template <class Ready>
 bool spinUntil(Ready ready) {
     const auto t0 = std::chrono::steady_clock::now();
+    bool yielding = false;
     for (unsigned i = 1;; ++i) {
         if (ready()) return true;
-        cpuRelax();
-        if ((i & 63) == 0) {
-            if (std::chrono::steady_clock::now() - t0 > kSpin) return false;
+        if (yielding)
             std::this_thread::yield();
+        else
+            cpuRelax();
+        // Reading the clock costs tens of ns: while pausing only every 128 polls.
+        if (yielding || (i & 127) == 0) {
+            const auto waited = std::chrono::steady_clock::now() - t0;
+            if (waited > kSpin) return false;
+            yielding = waited > kPausePhase;
         }
     }
 }
 
 }  // namespace
 
-ThreadPool::ThreadPool(int threads) {
+ThreadPool::ThreadPool(int threads) : errors_(static_cast<std::size_t>(threads > 1 ? threads : 1)) {
     for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
 }
 
 ThreadPool::~ThreadPool() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        stop_.store(true, std::memory_order_release);
+        stop_.store(true);
     }
     wake_.notify_all();
     for (std::thread& t : workers_) t.join();
@@ -48,60 +59,60 @@ void ThreadPool::run(const std::function<void(int)>& job) {
         job(0);
         return;
     }
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        job_ = &job;
-        error_ = nullptr;
-        pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
-        generation_.fetch_add(1, std::memory_order_release);  // publishes job_ to spinning workers
+    job_ = &job;
+    pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+    // Sequentially consistent, as the sleeping-worker count below: either a
+    // worker that is about to sleep sees the new generation, or we see that
+    // it sleeps and wake it (the lock closes the gap before its wait).
+    generation_.fetch_add(1);
+    if (sleepingWorkers_.load() > 0) {
+        { std::lock_guard<std::mutex> lock(mutex_); }
+        wake_.notify_all();
     }
-    wake_.notify_all();
-    std::exception_ptr mine;
     try {
         job(0);
     } catch (...) {
-        mine = std::current_exception();
+        errors_[0] = std::current_exception();
     }
     auto finished = [this] { return pending_.load(std::memory_order_acquire) == 0; };
     if (!spinUntil(finished)) {
         std::unique_lock<std::mutex> lock(mutex_);
+        callerSleeping_.store(true);
         done_.wait(lock, finished);
+        callerSleeping_.store(false);
     }
-    std::exception_ptr theirs;
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        job_ = nullptr;
-        theirs = error_;
+    job_ = nullptr;
+    for (std::exception_ptr& e : errors_) {
+        if (!e) continue;
+        const std::exception_ptr first = e;
+        for (std::exception_ptr& x : errors_) x = nullptr;
+        std::rethrow_exception(first);
     }
-    if (mine) std::rethrow_exception(mine);
-    if (theirs) std::rethrow_exception(theirs);
 }
 
 void ThreadPool::workerLoop(int index) {
     unsigned long seen = 0;
     for (;;) {
-        auto ready = [&] {
-            return stop_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen;
-        };
+        auto ready = [&] { return stop_.load() || generation_.load() != seen; };
         if (!spinUntil(ready)) {
             std::unique_lock<std::mutex> lock(mutex_);
+            sleepingWorkers_.fetch_add(1);
             wake_.wait(lock, ready);
+            sleepingWorkers_.fetch_sub(1);
         }
-        if (stop_.load(std::memory_order_acquire)) return;
-        seen = generation_.load(std::memory_order_acquire);
-        // job_ was written before the generation was bumped (release) and is
-        // reset only after every worker has reported back.
-        const std::function<void(int)>* job = job_;
-        std::exception_ptr err;
+        if (stop_.load()) return;
+        seen = generation_.load();
+        // job_ was written before the generation was bumped and is reset
+        // only after every worker has reported back.
         try {
-            (*job)(index);
+            (*job_)(index);
         } catch (...) {
-            err = std::current_exception();
+            errors_[static_cast<std::size_t>(index)] = std::current_exception();
         }
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (err && !error_) error_ = err;
-            if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) done_.notify_one();
+        // The caller reads errors_ after it has seen the count reach zero.
+        if (pending_.fetch_sub(1) == 1 && callerSleeping_.load()) {
+            { std::lock_guard<std::mutex> lock(mutex_); }
+            done_.notify_one();
         }
     }
 }

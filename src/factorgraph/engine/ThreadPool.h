@@ -13,7 +13,9 @@
 // the work split is fixed per call, so results do not depend on timing.
 // Hand-over and completion are first awaited by a short spin (BP sweeps on
 // small graphs take well under a millisecond, a condition-variable wake-up
-// tens of microseconds), then by blocking.
+// tens of microseconds), then by blocking. The spinning hand-over uses
+// atomics only; the mutex and condition variables are touched only when a
+// thread has actually gone to sleep.
 class ThreadPool {
 public:
     explicit ThreadPool(int threads);
@@ -24,19 +26,23 @@ public:
     int size() const { return static_cast<int>(workers_.size()) + 1; }
 
     // Calls job(t) for t = 0 .. size()-1 (t = 0 on the calling thread) and
-    // returns when all have finished. The first exception thrown by a job
-    // is rethrown here.
+    // returns when all have finished. If jobs throw, the exception of the
+    // lowest thread index is rethrown here (the others are dropped).
     void run(const std::function<void(int)>& job);
 
 private:
     void workerLoop(int index);
 
     std::vector<std::thread> workers_;
+    std::vector<std::exception_ptr> errors_;  // per thread, written before it reports done
     std::mutex mutex_;
     std::condition_variable wake_, done_;
     const std::function<void(int)>* job_ = nullptr;
-    std::atomic<unsigned long> generation_{0};
-    std::atomic<int> pending_{0};
+    // Written by the caller, polled by the workers (own cache line, so that
+    // the workers' completion count does not share it).
+    alignas(64) std::atomic<unsigned long> generation_{0};
     std::atomic<bool> stop_{false};
-    std::exception_ptr error_;
+    std::atomic<int> sleepingWorkers_{0};
+    alignas(64) std::atomic<int> pending_{0};
+    std::atomic<bool> callerSleeping_{false};
 };

@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 namespace {
 
@@ -169,28 +172,98 @@ TEST(BeliefPropagation, SequentialAndParallelSchedulesReachTheSameFixedPoint) {
     EXPECT_NEAR(a.logZ, b.logZ, 1e-9);
 }
 
-TEST(BeliefPropagation, TwoThreadsGiveBitIdenticalResultsToOne) {
-  for (int states : {2, 3}) {
-    const DiscreteModel m = grid(12, 12, states, 9);
-    CompiledGraph g(m);
-    BPOptions o;
-    o.schedule = Schedule::Parallel;
-    o.damping = 0.1;
+// Runs `g` with 1 thread and with `threads`, expecting every output to be
+// bit-identical: results, iteration counts, stopping state and the final
+// messages.
+void expectSameWithThreads(const CompiledGraph& g, BPOptions o, int threads, const std::string& what) {
+    SCOPED_TRACE(what + ", " + std::to_string(threads) + " threads");
+    o.threads = 1;
     BeliefPropagation one(g, o);
     const BPResult r1 = one.run();
-    o.threads = 2;
-    BeliefPropagation two(g, o);
-    const BPResult r2 = two.run();
+    o.threads = threads;
+    BeliefPropagation many(g, o);
+    const BPResult r2 = many.run();
+    EXPECT_EQ(r1.converged, r2.converged);
     EXPECT_EQ(r1.iterations, r2.iterations);
     EXPECT_EQ(r1.marginals, r2.marginals);
     EXPECT_EQ(r1.factorBeliefs, r2.factorBeliefs);
     EXPECT_EQ(r1.logZ, r2.logZ);
     EXPECT_EQ(r1.maxDiff, r2.maxDiff);
+    EXPECT_EQ(r1.map, r2.map);
     for (int e = 0; e < g.edgeCount(); ++e) {
-        const MessageView a = one.factorToVariable(e), b = two.factorToVariable(e);
-        EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin())) << "edge " << e;
+        const MessageView a = one.factorToVariable(e), b = many.factorToVariable(e);
+        ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin())) << "edge " << e;
     }
-  }
+    // A second run on the same object (buffers reused) gives the same again.
+    const BPResult again = many.run();
+    EXPECT_EQ(again.iterations, r1.iterations);
+    EXPECT_EQ(again.marginals, r1.marginals);
+}
+
+TEST(BeliefPropagation, ThreadsGiveBitIdenticalResultsInEveryConfiguration) {
+    // Pairwise grids take the small-factor paths, the random loopy graph
+    // (factors of degree 1..3, 2..4 states) the generic kernels.
+    const std::vector<std::pair<std::string, DiscreteModel>> models = {
+        {"binary grid", grid(12, 12, 2, 9)},
+        {"ternary grid", grid(10, 10, 3, 5)},
+        {"random loopy", testmodels::randomLoopy(17, 120, 90)},
+    };
+    for (const auto& [name, m] : models) {
+        CompiledGraph g(m);
+        for (int threads : {2, 3})
+            for (double damping : {0.0, 0.2})
+                for (bool maxProduct : {false, true})
+                    for (bool factorBeliefs : {true, false})
+                        for (int maxIterations : {1, 4, 200}) {  // stopped early; converged or not
+                            BPOptions o;
+                            o.schedule = Schedule::Parallel;
+                            o.damping = damping;
+                            o.maxProduct = maxProduct;
+                            o.factorBeliefs = factorBeliefs;
+                            o.maxIterations = maxIterations;
+                            expectSameWithThreads(g, o, threads,
+                                                  name + " damping " + std::to_string(damping) +
+                                                      (maxProduct ? " max" : " sum") +
+                                                      (factorBeliefs ? " factor beliefs" : "") + " max-iter " +
+                                                      std::to_string(maxIterations));
+                        }
+    }
+}
+
+TEST(BeliefPropagation, ThreadsReportTheSameErrorAsOneThread) {
+    // Clamping v to state 0 of a factor whose state-0 row is zero makes BP
+    // meet probability zero; with such factors in both threads' halves the
+    // error must still be the one a single thread meets first.
+    DiscreteModel m = grid(8, 8, 2, 3);
+    Evidence ev(m.variables.size());
+    for (DiscreteFactor& f : m.factors)
+        if (f.variables.size() == 2 && (f.variables[0] == 10 || f.variables[0] == 50)) {
+            f.table[0] = 0.0;  // first variable varies fastest: entries (0, 0) and (0, 1)
+            f.table[2] = 0.0;
+            ev[static_cast<std::size_t>(f.variables[0])] = {1.0, 0.0};
+        }
+    CompiledGraph g(m);
+    for (bool factorBeliefs : {true, false}) {
+        BPOptions o;
+        o.schedule = Schedule::Parallel;
+        o.factorBeliefs = factorBeliefs;
+        std::string expected;
+        try {
+            BeliefPropagation(g, o).run(ev);
+        } catch (const FWError& e) {
+            expected = e.what();
+        }
+        ASSERT_NE(expected, "") << "one thread did not fail";
+        for (int threads : {2, 3}) {
+            o.threads = threads;
+            try {
+                BeliefPropagation(g, o).run(ev);
+                ADD_FAILURE() << threads << " threads did not fail";
+            } catch (const FWError& e) {
+                EXPECT_EQ(std::string(e.what()), expected) << threads << " threads";
+            }
+        }
+    }
 }
 
 TEST(BeliefPropagation, MaxProductMapOnTreesHasTheOptimalScoreEvenWithTies) {
