@@ -204,8 +204,14 @@ TEST_P(LibdaiRegression, MaxProductLogScore) {
     ASSERT_EQ(ours.map.size(), ours.labels.size());
     std::printf("[ libDAI ] %-16s maxprod   logScore ours %.10g JTREE MAP %.10g converged %s (%d)\n",
                 m.name.c_str(), ours.logZ, map.logScore, ours.converged ? "yes" : "no", ours.iterations);
-    // No assignment scores higher than the exact MAP.
+    // No assignment scores higher than the exact MAP, and where the MAP has
+    // positive probability the decode finds one that has too (greedy
+    // decoding alone decodes probability zero on maxprodbug2 and
+    // Pedigree_11; the search of MapSearch.h repairs that).
     EXPECT_LE(ours.logZ, map.logScore + 1e-9 * std::max(1.0, std::fabs(map.logScore)));
+    if (std::isfinite(map.logScore)) {
+        EXPECT_TRUE(std::isfinite(ours.logZ)) << "decoded probability zero";
+    }
     if (isForest(m)) {
         // Max-product with backtracking is exact on forests (ties: compare
         // the score, not the states).
@@ -217,9 +223,11 @@ TEST_P(LibdaiRegression, MaxProductLogScore) {
 // Loopy graphs with ties in the max-marginals: the consistent decoding
 // (factor by factor, then iterated conditional modes) finds the exact MAP
 // score where independent argmaxes gave an assignment of probability zero.
+// On maxprodbug2 (every max-marginal uniform) only the decode along the
+// graph does.
 TEST(LibdaiRegressionMap, LoopyTiesDecodeToTheExactMapScore) {
     for (const Model& m : models()) {
-        if (m.name != "maxprodbug" && m.name != "maxprodbug3") continue;
+        if (m.name != "maxprodbug" && m.name != "maxprodbug2" && m.name != "maxprodbug3") continue;
         const Reference map = readReference(m.refBase + ".jtree_map.tsv");
         ASSERT_TRUE(map.exists && map.hasLogScore) << m.name;
         const InferOutput ours = infer(m, {"--method", "maxprod"});

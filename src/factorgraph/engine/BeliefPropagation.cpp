@@ -44,13 +44,6 @@ double rescaleIfTiny(double* p, int n) {
     return std::log(m);
 }
 
-std::size_t argmaxFirst(const double* p, std::size_t n) {
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < n; ++i)
-        if (p[i] > p[best]) best = i;
-    return best;
-}
-
 // ---- small-factor paths --------------------------------------------------
 //
 // Graphs of many tiny factors (grids: unary factors and 2x2 / 3x3 pairs)
@@ -1038,61 +1031,6 @@ double BeliefPropagation::betheFactorTerm(int f, Work& w) const {
     return -kl;
 }
 
-double BeliefPropagation::logScore(const std::vector<int>& x) const {
-    double s = 0.0;
-    for (int v = 0; v < graph_.variableCount(); ++v) s += std::log(evidence_[varOffset_[us(v)] + us(x[us(v)])]);
-    for (int f = 0; f < graph_.factorCount(); ++f) {
-        std::size_t idx = 0;
-        for (int a = 0; a < graph_.degree(f); ++a)
-            idx += graph_.factorStrides(f)[a] * us(x[us(graph_.factorVariables(f)[a])]);
-        s += std::log(graph_.table(f)[idx]);
-    }
-    return s;
-}
-
-void BeliefPropagation::decodeMap(Result& result) {
-    const int nv = graph_.variableCount();
-    std::vector<int>& x = result.map;
-    x.assign(us(nv), 0);
-    for (int v = 0; v < nv; ++v)
-        x[us(v)] = static_cast<int>(argmaxFirst(varBelief_.data() + varOffset_[us(v)], us(graph_.states(v))));
-    if (!result.exact) {
-        decodeLoopyMap(x);
-        return;
-    }
-    // Forest: fix each root at its max-marginal's argmax, then let every
-    // factor (parents first) pick its children's states jointly from its
-    // slice at the parent's state, weighted by the children's subtree
-    // messages. One joint choice per factor keeps ties consistent.
-    std::vector<int> state(FactorKernels::kMaxDegree);
-    for (const int f : treeOrder_) {
-        const int d = graph_.degree(f);
-        const int p = parentAxis_[us(f)];
-        const int* vars = graph_.factorVariables(f);
-        const int* dims = graph_.factorDims(f);
-        const double* t = graph_.table(f);
-        const double* in[FactorKernels::kMaxDegree];
-        for (int a = 0; a < d; ++a) in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
-        std::fill(state.begin(), state.end(), 0);
-        double best = -1.0;
-        std::vector<int> bestState(us(d), 0);
-        for (std::size_t i = 0, n = graph_.tableSize(f); i < n; ++i) {
-            if (state[us(p)] == x[us(vars[p])]) {
-                double s = t[i];
-                for (int a = 0; a < d; ++a)
-                    if (a != p) s *= in[a][state[us(a)]];
-                if (s > best) {
-                    best = s;
-                    std::copy(state.begin(), state.begin() + d, bestState.begin());
-                }
-            }
-            for (int a = 0; a < d && ++state[us(a)] == dims[a]; ++a) state[us(a)] = 0;
-        }
-        for (int a = 0; a < d; ++a)
-            if (a != p) x[us(vars[a])] = bestState[us(a)];
-    }
-}
-
 BPResult BeliefPropagation::run(const Evidence& evidence) {
     setEvidence(evidence);
     for (int f = 0; f < graph_.factorCount(); ++f)
@@ -1130,95 +1068,4 @@ BPResult BeliefPropagation::run(const Evidence& evidence) {
         result.logZ = result.exact ? treeLogZ() : betheLogZ();
     }
     return result;
-}
-
-// Loopy graphs: independent argmaxes of the max-marginals can contradict
-// each other when there are ties, and give an assignment of probability
-// zero. Instead every factor, in model order, picks the best configuration
-// of its still-free variables that agrees with the ones already fixed
-// (weighted by the incoming messages, as on trees); then a few rounds of
-// iterated conditional modes raise the assignment's score where a single
-// variable can improve it. The score never decreases in the second step.
-void BeliefPropagation::decodeLoopyMap(std::vector<int>& x) const {
-    const int nv = graph_.variableCount();
-    std::vector<char> fixed(us(nv), 0);
-    std::vector<int> state(FactorKernels::kMaxDegree);
-    for (int f = 0; f < graph_.factorCount(); ++f) {
-        const int d = graph_.degree(f);
-        const int* vars = graph_.factorVariables(f);
-        const int* dims = graph_.factorDims(f);
-        const double* t = graph_.table(f);
-        std::fill(state.begin(), state.end(), 0);
-        double best = -1.0;
-        std::vector<int> bestState(us(d), 0);
-        for (std::size_t i = 0, n = graph_.tableSize(f); i < n; ++i) {
-            bool agrees = true;
-            double score = t[i];
-            for (int a = 0; a < d && agrees; ++a) {
-                const int v = vars[a];
-                if (fixed[us(v)])
-                    agrees = state[us(a)] == x[us(v)];
-                else
-                    score *= varBelief_[varOffset_[us(v)] + us(state[us(a)])];
-            }
-            if (agrees && score > best) {
-                best = score;
-                std::copy(state.begin(), state.begin() + d, bestState.begin());
-            }
-            for (int a = 0; a < d && ++state[us(a)] == dims[a]; ++a) state[us(a)] = 0;
-        }
-        if (best < 0.0) continue;
-        for (int a = 0; a < d; ++a) {
-            x[us(vars[a])] = bestState[us(a)];
-            fixed[us(vars[a])] = 1;
-        }
-    }
-    // Iterated conditional modes. A state is better when fewer of the
-    // variable's terms (evidence and factors) are zero, then when the log of
-    // the product of the non-zero ones is larger, so that an assignment of
-    // probability zero can still be repaired step by step.
-    struct Score {
-        int zeros = 0;
-        double log = 0.0;
-        bool operator>(const Score& o) const { return zeros != o.zeros ? zeros < o.zeros : log > o.log; }
-    };
-    auto addTerm = [](Score& s, double value) {
-        if (value > 0.0)
-            s.log += std::log(value);
-        else
-            ++s.zeros;
-    };
-    auto localScore = [&](int v) {
-        Score s;
-        addTerm(s, evidence_[varOffset_[us(v)] + us(x[us(v)])]);
-        for (const int* p = graph_.variableEdgesBegin(v); p != graph_.variableEdgesEnd(v); ++p) {
-            const int f = graph_.edgeFactor(*p);
-            const int* vars = graph_.factorVariables(f);
-            const std::size_t* strides = graph_.factorStrides(f);
-            std::size_t index = 0;
-            for (int a = 0; a < graph_.degree(f); ++a) index += strides[a] * us(x[us(vars[a])]);
-            addTerm(s, graph_.table(f)[index]);
-        }
-        return s;
-    };
-    for (int sweep = 0; sweep < 20; ++sweep) {
-        bool changed = false;
-        for (int v = 0; v < nv; ++v) {
-            const int keep = x[us(v)];
-            Score bestScore = localScore(v);
-            int bestState = keep;
-            for (int s = 0; s < graph_.states(v); ++s) {
-                if (s == keep) continue;
-                x[us(v)] = s;
-                const Score score = localScore(v);
-                if (score > bestScore) {
-                    bestScore = score;
-                    bestState = s;
-                }
-            }
-            x[us(v)] = bestState;
-            changed = changed || bestState != keep;
-        }
-        if (!changed) break;
-    }
 }

@@ -129,6 +129,11 @@ private:
     double betheFactorTerm(int f, Work& w) const;
     void decodeMap(Result& result);
     void decodeLoopyMap(std::vector<int>& x) const;
+    void decodeAlongGraph(std::vector<int>& x) const;
+    void decodeInModelOrder(std::vector<int>& x) const;
+    void improveSingleVariables(std::vector<int>& x) const;
+    double bestAgreeingEntry(int f, const std::vector<int>& x, const std::vector<char>& fixed,
+                             const double* const* weight, std::vector<int>& best) const;
     double logScore(const std::vector<int>& x) const;
     [[noreturn]] void zeroMessage(int f, int v) const;
 

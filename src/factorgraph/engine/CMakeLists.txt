@@ -4,8 +4,10 @@ add_library(fgc_engine STATIC
   CompiledGraph.cpp
   FactorKernels.cpp
   BeliefPropagation.cpp
+  BeliefPropagationMap.cpp
   ExactInference.cpp
   JunctionTree.cpp
+  MapSearch.cpp
   TableOps.cpp
   ThreadPool.cpp
 )

@@ -4,6 +4,7 @@ add_executable(test_engine
   BeliefPropagationTest.cpp
   ExactInferenceTest.cpp
   JunctionTreeTest.cpp
+  MapSearchTest.cpp
   TableOpsTest.cpp
 )
 target_link_libraries(test_engine PRIVATE fgc_engine GTest::gtest_main)

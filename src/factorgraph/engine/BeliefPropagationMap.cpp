@@ -1,0 +1,241 @@
+// BeliefPropagation's MAP decoding (max-product): the exact decode on
+// forests and the decoders for loopy graphs. Split from
+// BeliefPropagation.cpp, which holds the message passing.
+#include "factorgraph/engine/BeliefPropagation.h"
+
+#include "factorgraph/engine/FactorKernels.h"
+#include "factorgraph/engine/MapSearch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+std::size_t us(int i) { return static_cast<std::size_t>(i); }
+
+std::size_t argmaxFirst(const double* p, std::size_t n) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < n; ++i)
+        if (p[i] > p[best]) best = i;
+    return best;
+}
+
+}  // namespace
+
+double BeliefPropagation::logScore(const std::vector<int>& x) const {
+    double s = 0.0;
+    for (int v = 0; v < graph_.variableCount(); ++v) s += std::log(evidence_[varOffset_[us(v)] + us(x[us(v)])]);
+    for (int f = 0; f < graph_.factorCount(); ++f) {
+        std::size_t idx = 0;
+        for (int a = 0; a < graph_.degree(f); ++a)
+            idx += graph_.factorStrides(f)[a] * us(x[us(graph_.factorVariables(f)[a])]);
+        s += std::log(graph_.table(f)[idx]);
+    }
+    return s;
+}
+
+void BeliefPropagation::decodeMap(Result& result) {
+    const int nv = graph_.variableCount();
+    std::vector<int>& x = result.map;
+    x.assign(us(nv), 0);
+    for (int v = 0; v < nv; ++v)
+        x[us(v)] = static_cast<int>(argmaxFirst(varBelief_.data() + varOffset_[us(v)], us(graph_.states(v))));
+    if (!result.exact) {
+        decodeLoopyMap(x);
+        return;
+    }
+    // Forest: fix each root at its max-marginal's argmax, then let every
+    // factor (parents first) pick its children's states jointly from its
+    // slice at the parent's state, weighted by the children's subtree
+    // messages. One joint choice per factor keeps ties consistent.
+    std::vector<int> state(FactorKernels::kMaxDegree);
+    for (const int f : treeOrder_) {
+        const int d = graph_.degree(f);
+        const int p = parentAxis_[us(f)];
+        const int* vars = graph_.factorVariables(f);
+        const int* dims = graph_.factorDims(f);
+        const double* t = graph_.table(f);
+        const double* in[FactorKernels::kMaxDegree];
+        for (int a = 0; a < d; ++a) in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+        std::fill(state.begin(), state.end(), 0);
+        double best = -1.0;
+        std::vector<int> bestState(us(d), 0);
+        for (std::size_t i = 0, n = graph_.tableSize(f); i < n; ++i) {
+            if (state[us(p)] == x[us(vars[p])]) {
+                double s = t[i];
+                for (int a = 0; a < d; ++a)
+                    if (a != p) s *= in[a][state[us(a)]];
+                if (s > best) {
+                    best = s;
+                    std::copy(state.begin(), state.begin() + d, bestState.begin());
+                }
+            }
+            for (int a = 0; a < d && ++state[us(a)] == dims[a]; ++a) state[us(a)] = 0;
+        }
+        for (int a = 0; a < d; ++a)
+            if (a != p) x[us(vars[a])] = bestState[us(a)];
+    }
+}
+
+// The entry of factor f with the largest table value times weight[a] of
+// each free axis a, among the entries that agree with the fixed variables;
+// its states go to best. Returns that score (-1 when the factor has no
+// entries, which does not happen for a valid graph).
+double BeliefPropagation::bestAgreeingEntry(int f, const std::vector<int>& x, const std::vector<char>& fixed,
+                                            const double* const* weight, std::vector<int>& best) const {
+    const int d = graph_.degree(f);
+    const int* vars = graph_.factorVariables(f);
+    const int* dims = graph_.factorDims(f);
+    const double* t = graph_.table(f);
+    int state[FactorKernels::kMaxDegree] = {};
+    double bestScore = -1.0;
+    for (std::size_t i = 0, n = graph_.tableSize(f); i < n; ++i) {
+        bool agrees = true;
+        double score = t[i];
+        for (int a = 0; a < d && agrees; ++a) {
+            if (fixed[us(vars[a])])
+                agrees = state[a] == x[us(vars[a])];
+            else
+                score *= weight[a][state[a]];
+        }
+        if (agrees && score > bestScore) {
+            bestScore = score;
+            std::copy(state, state + d, best.begin());
+        }
+        for (int a = 0; a < d && ++state[a] == dims[a]; ++a) state[a] = 0;
+    }
+    return bestScore;
+}
+
+// Loopy graphs: independent argmaxes of the max-marginals (what x holds on
+// entry) can contradict each other when there are ties, and give an
+// assignment of probability zero. Two greedy decoders fix the variables
+// factor by factor instead, each factor choosing the best joint state of
+// its still-free variables that agrees with the ones fixed before
+// (decodeAlongGraph, decodeInModelOrder). Neither is better on every model
+// (on the public models each wins somewhere), so both run and the
+// assignment with the higher score is kept. Each is then repaired by a
+// bounded search if it still has probability zero (MapSearch.h), and
+// improved by iterated conditional modes, which never lowers the score.
+void BeliefPropagation::decodeLoopyMap(std::vector<int>& x) const {
+    std::vector<int> alongGraph = x, inModelOrder = x;
+    decodeAlongGraph(alongGraph);
+    decodeInModelOrder(inModelOrder);
+    auto finish = [this](std::vector<int>& candidate) {
+        if (std::isinf(logScore(candidate))) {
+            constexpr std::size_t kSearchBudget = 20'000'000;  // table entries: well under a second
+            MapSearch::findPositiveAssignment({graph_, evidence_.data(), varBelief_.data(), varOffset_}, candidate,
+                                              kSearchBudget);
+        }
+        improveSingleVariables(candidate);
+        return logScore(candidate);
+    };
+    const double scoreAlong = finish(alongGraph), scoreInOrder = finish(inModelOrder);
+    x = scoreInOrder > scoreAlong ? inModelOrder : alongGraph;
+}
+
+// Depth-first over each connected part from its first variable (which keeps
+// its argmax): every factor reached is scored by its max-product belief
+// (table times the incoming variable->factor messages), and the other
+// factors of the variables it fixes come next, so a factor's choice is
+// constrained by the neighbours fixed just before it (libDAI's findMaximum
+// walks the graph the same way).
+void BeliefPropagation::decodeAlongGraph(std::vector<int>& x) const {
+    const int nv = graph_.variableCount();
+    std::vector<char> fixed(us(nv), 0), visited(us(graph_.factorCount()), 0);
+    std::vector<int> pending;  // factors to visit (a stack: depth-first)
+    std::vector<int> bestState(FactorKernels::kMaxDegree);
+    auto fix = [&](int v, int s) {
+        x[us(v)] = s;
+        fixed[us(v)] = 1;
+        for (const int* e = graph_.variableEdgesBegin(v); e != graph_.variableEdgesEnd(v); ++e)
+            if (!visited[us(graph_.edgeFactor(*e))]) pending.push_back(graph_.edgeFactor(*e));
+    };
+    for (int root = 0; root < nv; ++root) {
+        if (fixed[us(root)]) continue;
+        fix(root, x[us(root)]);
+        while (!pending.empty()) {
+            const int f = pending.back();
+            pending.pop_back();
+            if (visited[us(f)]) continue;
+            visited[us(f)] = 1;
+            const int d = graph_.degree(f);
+            const double* weight[FactorKernels::kMaxDegree];
+            for (int a = 0; a < d; ++a) weight[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+            bestAgreeingEntry(f, x, fixed, weight, bestState);  // some entry agrees: fixed variables have one state
+            const int* vars = graph_.factorVariables(f);
+            for (int a = 0; a < d; ++a)
+                if (!fixed[us(vars[a])]) fix(vars[a], bestState[us(a)]);
+        }
+    }
+}
+
+// Factors in model order, scored by the table times the free variables'
+// max-marginals.
+void BeliefPropagation::decodeInModelOrder(std::vector<int>& x) const {
+    std::vector<char> fixed(us(graph_.variableCount()), 0);
+    std::vector<int> bestState(FactorKernels::kMaxDegree);
+    for (int f = 0; f < graph_.factorCount(); ++f) {
+        const int d = graph_.degree(f);
+        const int* vars = graph_.factorVariables(f);
+        const double* weight[FactorKernels::kMaxDegree];
+        for (int a = 0; a < d; ++a) weight[a] = varBelief_.data() + varOffset_[us(vars[a])];
+        if (bestAgreeingEntry(f, x, fixed, weight, bestState) < 0.0) continue;
+        for (int a = 0; a < d; ++a) {
+            x[us(vars[a])] = bestState[us(a)];
+            fixed[us(vars[a])] = 1;
+        }
+    }
+}
+
+// Iterated conditional modes. A state is better when fewer of the
+// variable's terms (evidence and factors) are zero, then when the log of
+// the product of the non-zero ones is larger, so that an assignment of
+// probability zero can still be repaired step by step.
+void BeliefPropagation::improveSingleVariables(std::vector<int>& x) const {
+    const int nv = graph_.variableCount();
+    struct Score {
+        int zeros = 0;
+        double log = 0.0;
+        bool operator>(const Score& o) const { return zeros != o.zeros ? zeros < o.zeros : log > o.log; }
+    };
+    auto addTerm = [](Score& s, double value) {
+        if (value > 0.0)
+            s.log += std::log(value);
+        else
+            ++s.zeros;
+    };
+    auto localScore = [&](int v) {
+        Score s;
+        addTerm(s, evidence_[varOffset_[us(v)] + us(x[us(v)])]);
+        for (const int* p = graph_.variableEdgesBegin(v); p != graph_.variableEdgesEnd(v); ++p) {
+            const int f = graph_.edgeFactor(*p);
+            const int* vars = graph_.factorVariables(f);
+            const std::size_t* strides = graph_.factorStrides(f);
+            std::size_t index = 0;
+            for (int a = 0; a < graph_.degree(f); ++a) index += strides[a] * us(x[us(vars[a])]);
+            addTerm(s, graph_.table(f)[index]);
+        }
+        return s;
+    };
+    for (int sweep = 0; sweep < 20; ++sweep) {
+        bool changed = false;
+        for (int v = 0; v < nv; ++v) {
+            const int keep = x[us(v)];
+            Score bestScore = localScore(v);
+            int bestState = keep;
+            for (int s = 0; s < graph_.states(v); ++s) {
+                if (s == keep) continue;
+                x[us(v)] = s;
+                const Score score = localScore(v);
+                if (score > bestScore) {
+                    bestScore = score;
+                    bestState = s;
+                }
+            }
+            x[us(v)] = bestState;
+            changed = changed || bestState != keep;
+        }
+        if (!changed) break;
+    }
+}
