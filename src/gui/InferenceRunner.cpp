@@ -9,7 +9,10 @@
 #include "framework/FWError.h"
 #include "gui/EditorContext.h"
 
+#include <QElapsedTimer>
 #include <QtConcurrent/QtConcurrentRun>
+
+#include <functional>
 
 namespace {
 // Everything the worker needs, copied on the GUI thread: the worker never
@@ -24,7 +27,7 @@ struct InferenceJob {
     std::vector<qint64> factorIds;    // model factor index -> id
 };
 
-InferenceResults::GraphResult solve(const InferenceJob& job) {
+InferenceResults::GraphResult solve(const InferenceJob& job, const std::function<bool(int, double)>& onSweep) {
     InferenceResults::GraphResult out;
     out.method = job.method;
     if (job.exact) {
@@ -37,6 +40,7 @@ InferenceResults::GraphResult solve(const InferenceJob& job) {
     const CompiledGraph graph(job.model);
     BPOptions options = job.options;
     options.returnFactorBeliefs = false;
+    options.onSweep = onSweep;
     BeliefPropagation bp(graph, options);
     const BPResult result = bp.run(job.evidence);
     for (std::size_t v = 0; v < result.marginals.size(); ++v) out.marginals[job.variableIds[v]] = result.marginals[v];
@@ -63,7 +67,10 @@ InferenceRunner::InferenceRunner(EditorContext* context, QObject* parent) : QObj
     connect(&watcher_, &QFutureWatcherBase::finished, this, &InferenceRunner::deliver);
 }
 
-InferenceRunner::~InferenceRunner() { watcher_.waitForFinished(); }
+InferenceRunner::~InferenceRunner() {
+    if (stopRequested_) stopRequested_->store(true, std::memory_order_relaxed);  // BP stops after its sweep
+    watcher_.waitForFinished();
+}
 
 bool InferenceRunner::start(FactorGraph* graph) {
     if (!graph) return false;
@@ -89,11 +96,28 @@ bool InferenceRunner::start(FactorGraph* graph) {
 
     graphId_ = graph->id();
     cancelled_ = false;
+    const unsigned serial = ++runSerial_;
+    stopRequested_ = std::make_shared<std::atomic<bool>>(false);
     context_->setBusy(graphId_, true);
-    watcher_.setFuture(QtConcurrent::run([job]() {
+    // Runs on the worker: progress goes to the GUI thread as a queued call
+    // (dropped by Qt if the runner is gone), the stop flag comes back.
+    auto onSweep = [this, serial, stop = stopRequested_, clock = std::make_shared<QElapsedTimer>()](int it,
+                                                                                                   double diff) {
+        if (!clock->isValid() || clock->elapsed() >= 100) {
+            clock->start();
+            QMetaObject::invokeMethod(
+                this,
+                [this, serial, it, diff] {
+                    if (serial == runSerial_ && isRunning() && !cancelled_) emit progress(it, diff);
+                },
+                Qt::QueuedConnection);
+        }
+        return !stop->load(std::memory_order_relaxed);
+    };
+    watcher_.setFuture(QtConcurrent::run([job, onSweep]() {
         Outcome outcome;
         try {
-            outcome.result = solve(job);
+            outcome.result = solve(job, onSweep);
         } catch (const FWError& e) {
             outcome.error = QString::fromStdString(e.what());
         } catch (const std::exception& e) {
@@ -108,13 +132,13 @@ bool InferenceRunner::start(FactorGraph* graph) {
 void InferenceRunner::cancel() {
     if (!isRunning()) return;
     cancelled_ = true;
+    stopRequested_->store(true, std::memory_order_relaxed);
     // Free the graph for editing at once; the result is dropped on arrival.
     context_->setBusy(graphId_, false);
     emit finished(false, QStringLiteral("Inference cancelled"));
 }
 
 void InferenceRunner::waitForFinished() {
-    if (!isRunning()) return;
     watcher_.waitForFinished();
     deliver();
 }

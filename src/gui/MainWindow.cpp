@@ -55,7 +55,7 @@ MainWindow::MainWindow(QWidget* parent)
 
     jobLabel_ = new QLabel(this);
     jobProgress_ = new QProgressBar(this);
-    jobProgress_->setRange(0, 0);  // the engine reports no progress: a busy indicator
+    jobProgress_->setRange(0, 0);  // how many sweeps BP needs is not known: a busy indicator
     jobProgress_->setMaximumWidth(160);
     jobCancel_ = new QPushButton(tr("Cancel"), this);
     statusBar()->addPermanentWidget(jobLabel_);
@@ -78,8 +78,16 @@ MainWindow::MainWindow(QWidget* parent)
     connect(context_, &EditorContext::childrenRequested, this, &MainWindow::showChildren);
     connect(context_, &EditorContext::inferenceRequested, runner_, &InferenceRunner::start);
     connect(context_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
-    connect(runner_, &InferenceRunner::started, this,
-            [this](const QString& name) { setJobRunning(true, tr("Inference on '%1'...").arg(name)); });
+    connect(runner_, &InferenceRunner::started, this, [this](const QString& name) {
+        inferenceGraphName_ = name;
+        setJobRunning(true, tr("Inference on '%1'...").arg(name));
+    });
+    connect(runner_, &InferenceRunner::progress, this, [this](int iterations, double maxDiff) {
+        jobLabel_->setText(tr("Inference on '%1': sweep %2, largest change %3")
+                               .arg(inferenceGraphName_)
+                               .arg(iterations)
+                               .arg(maxDiff, 0, 'g', 3));
+    });
     connect(runner_, &InferenceRunner::finished, this, [this](bool ok, const QString& message) {
         setJobRunning(false, QString());
         setStatus(message);

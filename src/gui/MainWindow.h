@@ -111,6 +111,7 @@ private:
     QAction* undoAction_ = nullptr;
     QAction* redoAction_ = nullptr;
     QLabel* jobLabel_;
+    QString inferenceGraphName_;  // for the progress label
     QProgressBar* jobProgress_;
     QPushButton* jobCancel_;
 

@@ -17,7 +17,9 @@
 #include "gui/commands/EvidenceCommand.h"
 #include "gui/commands/FactorContentsCommand.h"
 
+#include <QElapsedTimer>
 #include <QMenu>
+#include <QSignalSpy>
 #include <QWheelEvent>
 #include <QUndoStack>
 #include <QtTest>
@@ -34,6 +36,7 @@ private slots:
     void evidenceFromTheContextMenuIsUndoable();
     void structuralEditsAreRefusedWhileInferenceRuns();
     void inferenceRunsOnAWorkerAndCancelDiscardsTheResult();
+    void longInferenceShowsProgressAndCancelStopsIt();
     void wheelZoomsAndRubberBandSelectsSeveralToMoveTogether();
 };
 
@@ -237,6 +240,34 @@ void CanvasTest::inferenceRunsOnAWorkerAndCancelDiscardsTheResult() {
     window.inference()->waitForFinished();
     QVERIFY(results->hasResult(g->id()));
     QCOMPARE(results->marginal(g->id(), g->variables().front()->id()).size(), std::size_t(g->variables().front()->states()));
+}
+
+void CanvasTest::longInferenceShowsProgressAndCancelStopsIt() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    // A frustrated triangle (each pair prefers unequal states) with a bias:
+    // max-product BP oscillates on it and never converges.
+    DiscreteModel m;
+    for (int v = 0; v < 3; ++v) m.variables.push_back({"t" + std::to_string(v), 2});
+    for (const auto& pair : {std::vector<int>{0, 1}, {1, 2}, {0, 2}}) m.factors.push_back({pair, {0.01, 1, 1, 0.01}});
+    m.factors.push_back({{0}, {0.7, 0.3}});
+    g->appendModel(m);
+    g->setMethod(FactorGraph::Method::MaxProduct);
+    BPOptions options = g->bpOptions();
+    options.maxIterations = 2'000'000'000;  // many minutes of sweeps
+    g->setBpOptions(options);
+    QSignalSpy progress(window.inference(), &InferenceRunner::progress);
+    QElapsedTimer clock;
+    clock.start();
+    window.runInference();
+    QTRY_VERIFY_WITH_TIMEOUT(progress.count() > 0, 20000);
+    QVERIFY(progress.last().at(0).toInt() > 0);
+    window.inference()->cancel();
+    window.inference()->waitForFinished();  // returns once BP has stopped after its sweep
+    QVERIFY2(clock.elapsed() < 60000, "cancel did not stop the engine");
+    QVERIFY(!window.context()->results()->hasResult(g->id()));
+    QVERIFY(!window.context()->isBusy(g));
 }
 
 void CanvasTest::wheelZoomsAndRubberBandSelectsSeveralToMoveTogether() {

@@ -803,8 +803,13 @@ void BeliefPropagation::runLoopy(Result& result) {
             sweepParallel();
         ++it;
         diff = beliefsAll();
+        const bool goOn = !options_.onSweep || options_.onSweep(it, diff);
         if (diff <= options_.tolerance) {
             result.converged = true;
+            break;
+        }
+        if (!goOn && it < options_.maxIterations) {
+            result.stopped = true;
             break;
         }
     }
@@ -888,22 +893,32 @@ void BeliefPropagation::runLoopyPooled(Result& result) {
         if (!options_.factorBeliefs) {
             // The stopping rule is known already: nothing to drop.
             diff = maxDiff();
+            const bool goOn = !options_.onSweep || options_.onSweep(it, diff);
             if (diff <= options_.tolerance) {
                 result.converged = true;
                 break;
             }
             if (last) break;
+            if (!goOn) {
+                result.stopped = true;
+                break;
+            }
         }
         update = !last;
         sweepsDone_ = it;
         pool_->run(factorsJob);
         rethrowFirst(beliefError);
         diff = maxDiff();
+        const bool goOn = !options_.factorBeliefs || !options_.onSweep || options_.onSweep(it, diff);
         if (diff <= options_.tolerance) {
             result.converged = true;
             break;
         }
         if (last) break;
+        if (!goOn) {  // as convergence: the next sweep's messages are dropped
+            result.stopped = true;
+            break;
+        }
         rethrowFirst(updateError);
         f2v_.swap(f2vNew_);
         ++it;

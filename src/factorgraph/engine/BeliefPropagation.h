@@ -3,6 +3,7 @@
 #include "factorgraph/engine/CompiledGraph.h"
 #include "factorgraph/engine/DiscreteModel.h"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -24,6 +25,13 @@ struct BPOptions {
     // Copy the factor beliefs into BPResult (else read them with
     // BeliefPropagation::factorBelief(f): no copy of a large graph's tables).
     bool returnFactorBeliefs = true;
+    // Called on the calling thread after every sweep of the iterative
+    // schedules with the sweeps done so far and the largest belief change
+    // of the last one (progress display). Returning false stops a run that
+    // would otherwise go on (BPResult::stopped); the results are then
+    // those of the last sweep. The exact forest pass, one pass, does not
+    // call it.
+    std::function<bool(int iterations, double maxDiff)> onSweep;
 };
 
 struct BPResult {
@@ -41,8 +49,10 @@ struct BPResult {
     bool exact = false;  // forest pass used
     int iterations = 0;
     double maxDiff = 0.0;
+    bool stopped = false;  // BPOptions::onSweep asked to stop before convergence
     // Max-product only: the decoded assignment (consistent backtracking on
-    // forests, argmax of the max-marginals on loopy graphs).
+    // forests; on loopy graphs decoded from the fixed point, see
+    // BeliefPropagationMap.cpp).
     std::vector<int> map;
 };
 

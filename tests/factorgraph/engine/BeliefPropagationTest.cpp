@@ -230,6 +230,49 @@ TEST(BeliefPropagation, ThreadsGiveBitIdenticalResultsInEveryConfiguration) {
     }
 }
 
+TEST(BeliefPropagation, OnSweepReportsEverySweepAndStopsTheRunWhenAsked) {
+    const DiscreteModel m = grid(10, 10, 3, 12);
+    CompiledGraph g(m);
+    for (Schedule schedule : {Schedule::Sequential, Schedule::Parallel})
+        for (int threads : {1, 2})
+            for (bool factorBeliefs : {true, false}) {
+                if (schedule == Schedule::Sequential && threads > 1) continue;
+                SCOPED_TRACE(std::string(schedule == Schedule::Parallel ? "parallel" : "sequential") + ", " +
+                             std::to_string(threads) + " threads" + (factorBeliefs ? ", factor beliefs" : ""));
+                BPOptions o;
+                o.schedule = schedule;
+                o.threads = threads;
+                o.factorBeliefs = factorBeliefs;
+                o.tolerance = 1e-12;
+                // Every sweep is reported, in order, with the run's changes.
+                std::vector<std::pair<int, double>> calls;
+                o.onSweep = [&](int it, double diff) {
+                    calls.emplace_back(it, diff);
+                    return true;
+                };
+                const BPResult full = BeliefPropagation(g, o).run();
+                ASSERT_TRUE(full.converged);
+                EXPECT_FALSE(full.stopped);
+                ASSERT_EQ(calls.size(), static_cast<std::size_t>(full.iterations));
+                for (std::size_t k = 0; k < calls.size(); ++k) EXPECT_EQ(calls[k].first, static_cast<int>(k) + 1);
+                EXPECT_EQ(calls.back().second, full.maxDiff);
+                // Stopping after 4 sweeps gives what a 4-sweep limit gives.
+                o.onSweep = [](int it, double) { return it < 4; };
+                const BPResult stopped = BeliefPropagation(g, o).run();
+                o.onSweep = nullptr;
+                o.maxIterations = 4;
+                const BPResult limited = BeliefPropagation(g, o).run();
+                EXPECT_TRUE(stopped.stopped);
+                EXPECT_FALSE(stopped.converged);
+                EXPECT_FALSE(limited.stopped);
+                EXPECT_EQ(stopped.iterations, 4);
+                EXPECT_EQ(stopped.marginals, limited.marginals);
+                EXPECT_EQ(stopped.factorBeliefs, limited.factorBeliefs);
+                EXPECT_EQ(stopped.logZ, limited.logZ);
+                EXPECT_EQ(stopped.maxDiff, limited.maxDiff);
+            }
+}
+
 TEST(BeliefPropagation, ThreadsReportTheSameErrorAsOneThread) {
     // Clamping v to state 0 of a factor whose state-0 row is zero makes BP
     // meet probability zero; with such factors in both threads' halves the
