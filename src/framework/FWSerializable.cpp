@@ -104,6 +104,19 @@ FWSerializable* FWSerializable::takeChild(FWSerializable* child) {
     return child;
 }
 
+void FWSerializable::moveChild(FWSerializable* child, std::size_t index) {
+    const auto from = std::find(children_.begin(), children_.end(), child);
+    if (from == children_.end()) return;
+    children_.erase(from);
+    children_.insert(children_.begin() + static_cast<std::ptrdiff_t>(std::min(index, children_.size())), child);
+    childrenChanged();
+}
+
+int FWSerializable::indexOfChild(const FWSerializable* child) const {
+    const auto it = std::find(children_.begin(), children_.end(), child);
+    return it == children_.end() ? -1 : static_cast<int>(it - children_.begin());
+}
+
 void FWSerializable::attachTo(FWSerializable* parent) {
     parent_ = parent;
     parent->children_.push_back(this);

@@ -60,6 +60,12 @@ public:
     void setParent(FWSerializable* newParent);
     // Detaches and returns the child; the caller owns it afterwards.
     FWSerializable* takeChild(FWSerializable* child);
+    // Moves a child to position `index` among the children (the end if
+    // index is past it); the others keep their order. Undo uses it to put
+    // a re-created object back where it was.
+    void moveChild(FWSerializable* child, std::size_t index);
+    // The child's position, or -1 if it is not a child of this object.
+    int indexOfChild(const FWSerializable* child) const;
     FWSerializable* root();
     const FWSerializable* root() const;
 

@@ -51,6 +51,7 @@ SubtreeSnapshot SubtreeSnapshot::capture(FWSerializable* object) {
     snapshot.document_ = QDomDocument(QStringLiteral("fgcontrol-undo-snapshot"));
     snapshot.id_ = object->id();
     snapshot.parentId_ = object->parent() ? object->parent()->id() : 0;
+    if (object->parent()) snapshot.indexInParent_ = static_cast<std::size_t>(object->parent()->indexOfChild(object));
     std::set<qint64> ids;
     saveElement(snapshot.document_, snapshot.document_, object, snapshot.data_, ids);
     // Links from objects outside the subtree are nulled by the deletion;
@@ -70,6 +71,7 @@ SubtreeSnapshot SubtreeSnapshot::capture(FWSerializable* object) {
 FWSerializable* SubtreeSnapshot::restore(FWSerializable* parent) const {
     const QDomElement top = document_.firstChildElement(QStringLiteral("object"));
     FWSerializable* object = createElement(top, parent);
+    if (parent) parent->moveChild(object, indexInParent_);
     try {
         object->forEachDescendant([](FWSerializable* o) { o->establishConnections(); });
         object->forEachDescendant([this](FWSerializable* o) {

@@ -4,6 +4,7 @@
 #include <QDomDocument>
 #include <QString>
 
+#include <cstddef>
 #include <map>
 #include <vector>
 
@@ -23,9 +24,14 @@ public:
     bool isEmpty() const { return document_.isNull(); }
     qint64 id() const { return id_; }
     qint64 parentId() const { return parentId_; }
+    // The object's position among its parent's children when captured.
+    std::size_t indexInParent() const { return indexInParent_; }
 
-    // Recreates the subtree under `parent` and relinks incoming links.
-    // Throws FWError when something can no longer be restored.
+    // Recreates the subtree under `parent`, at its old position among the
+    // children, and relinks incoming links. Throws FWError when something
+    // can no longer be restored. (Restoring several siblings: restore them
+    // all, then put each back with FWSerializable::moveChild in increasing
+    // indexInParent order.)
     FWSerializable* restore(FWSerializable* parent) const;
 
 private:
@@ -40,4 +46,5 @@ private:
     std::vector<IncomingLink> incoming_;
     qint64 id_ = 0;
     qint64 parentId_ = 0;
+    std::size_t indexInParent_ = 0;
 };

@@ -43,6 +43,25 @@ TEST(FWSerializable, DeletingChildRemovesItFromParent) {
     EXPECT_EQ(drawing.structureChanges, 2);
 }
 
+TEST(FWSerializable, MoveChildRepositionsOneChildAndKeepsTheOthersInOrder) {
+    TestDrawing drawing(QStringLiteral("d"));
+    auto* a = new TestSquare(QStringLiteral("a"), &drawing);
+    auto* b = new TestCircle(QStringLiteral("b"), &drawing);
+    auto* c = new TestSquare(QStringLiteral("c"), &drawing);
+    using Children = std::vector<FWSerializable*>;
+    drawing.moveChild(c, 0);
+    EXPECT_EQ(drawing.children(), (Children{c, a, b}));
+    drawing.moveChild(c, 1);
+    EXPECT_EQ(drawing.children(), (Children{a, c, b}));
+    drawing.moveChild(a, 99);  // past the end: last
+    EXPECT_EQ(drawing.children(), (Children{c, b, a}));
+    EXPECT_EQ(drawing.indexOfChild(b), 1);
+    TestSquare stranger(QStringLiteral("x"));
+    drawing.moveChild(&stranger, 0);  // not a child: nothing happens
+    EXPECT_EQ(drawing.children(), (Children{c, b, a}));
+    EXPECT_EQ(drawing.indexOfChild(&stranger), -1);
+}
+
 TEST(FWSerializable, FindsAlongTheTreeByIdNameAndType) {
     FWRoot root;
     auto* drawing = new TestDrawing(QStringLiteral("drawing"), &root);

@@ -100,9 +100,16 @@ void CanvasTest::deletingAVariableIsUndoneWithTheTablesExactlyRestored() {
     VariableNode* b = g->addVariable(QStringLiteral("B"), 2, QPointF(150, 0));
     FactorNode* f = g->addFactor(QStringLiteral("f"), {a, b}, QPointF(0, 0));
     f->fillRandom(7);
+    g->addVariable(QStringLiteral("C"), 2, QPointF(0, 150));
     const std::vector<double> before = f->table();
     window.canvas()->sync();
     const qint64 aId = a->id(), fId = f->id();
+    auto childIds = [g] {
+        std::vector<qint64> ids;
+        for (FWSerializable* c : g->children()) ids.push_back(c->id());
+        return ids;
+    };
+    const std::vector<qint64> order = childIds();
 
     window.canvasView()->centerOn(0, 0);
     window.canvas()->clearSelection();
@@ -123,6 +130,19 @@ void CanvasTest::deletingAVariableIsUndoneWithTheTablesExactlyRestored() {
     QCOMPARE(f2->axisOf(restored), 0);
     QCOMPARE(f2->table(), before);  // exactly, not a resampled copy
     QVERIFY(window.canvas()->itemFor(aId));
+    QVERIFY(childIds() == order);  // back at its place: the graph's variable order is unchanged
+
+    // Deleting several nodes at once (a variable and a factor) and undoing
+    // also gives back the order.
+    window.canvas()->clearSelection();
+    window.canvas()->itemFor(aId)->setSelected(true);
+    window.canvas()->itemFor(fId)->setSelected(true);
+    window.canvas()->deleteSelection();
+    QCOMPARE(int(g->children().size()), 2);
+    window.context()->undoStack()->undo();
+    QVERIFY(childIds() == order);
+    f2 = dynamic_cast<FactorNode*>(window.context()->findById(fId));
+    QCOMPARE(f2->table(), before);
 
     // Deleting a connection (selected line) shrinks the factor the same way.
     window.canvas()->clearSelection();

@@ -59,8 +59,21 @@ void DeleteNodesCommand::redo() {
 
 void DeleteNodesCommand::undo() {
     auto* graph = find<FactorGraph>(graphId_);
-    for (const SubtreeSnapshot& s : variables_) s.restore(graph);
-    for (const SubtreeSnapshot& s : factors_) s.restore(graph);
+    // Variables first (the factors' links need them), then every node back
+    // at its old position, in increasing order so that each index is right.
+    std::vector<const SubtreeSnapshot*> restored;
+    for (const SubtreeSnapshot& s : variables_) {
+        s.restore(graph);
+        restored.push_back(&s);
+    }
+    for (const SubtreeSnapshot& s : factors_) {
+        s.restore(graph);
+        restored.push_back(&s);
+    }
+    std::sort(restored.begin(), restored.end(), [](const SubtreeSnapshot* a, const SubtreeSnapshot* b) {
+        return a->indexInParent() < b->indexInParent();
+    });
+    for (const SubtreeSnapshot* s : restored) graph->moveChild(find<FWSerializable>(s->id()), s->indexInParent());
     for (const FactorState& state : survivors_) {
         auto* f = find<FactorNode>(state.factorId);
         for (std::size_t axis = 0; axis < state.variableIds.size(); ++axis) {
