@@ -72,6 +72,12 @@ void PendulumExperiment::run(const Log& log, const std::atomic<bool>* cancel) {
     QElapsedTimer timer, whole;
     whole.start();
 
+    // A serial pendulum is connected on demand (and stays connected).
+    if (pendulum->needsConnection() && !pendulum->isOperational()) {
+        say(QStringLiteral("connecting to '%1'").arg(pendulum->name()));
+        pendulum->connectDevice();
+    }
+
     // 1. Training data (§3.2.2): explore until the trace holds enough points.
     const int needed = trainingPoints + pendulum->maxTimeShift();
     double explorationSeconds = 0;

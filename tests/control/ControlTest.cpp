@@ -8,6 +8,7 @@
 #include "control/PendulumExperiment.h"
 #include "control/PidController.h"
 #include "datasources/DataVariable.h"
+#include "datasources/pendulum/SerialPendulum.h"
 #include "datasources/pendulum/SimulatedPendulum.h"
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
@@ -22,7 +23,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <numeric>
 
@@ -219,11 +224,15 @@ TEST(PendulumEvaluation, DeviationIsMeasuredOverTheFinalSecond) {
 
 namespace {
 
-// A small single-factor experiment like examples/pendulum-a.
-PendulumExperiment* smallExperiment(FWRoot& root) {
-    auto* pendulum = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
-    pendulum->motorTorque = 0.6;
-    pendulum->viscousFriction = 0.1;
+// A small single-factor experiment like examples/pendulum-a, on a new
+// simulated pendulum unless one (a child of root) is given.
+PendulumExperiment* smallExperiment(FWRoot& root, PendulumBaseModel* pendulum = nullptr) {
+    if (!pendulum) {
+        auto* sim = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
+        sim->motorTorque = 0.6;
+        sim->viscousFriction = 0.1;
+        pendulum = sim;
+    }
     pendulum->setMaximumSpeed(350);
     pendulum->setExplorationSeed(3);
     std::vector<DataVariable*> dv = pendulum->createStandardVariables(12, 9, 13);
@@ -313,6 +322,32 @@ TEST(PendulumExperiment, RoundTripThroughTheSetupFile) {
     EXPECT_DOUBLE_EQ(field[0].angleDegrees, 30.0);
     EXPECT_DOUBLE_EQ(field[1].targetDegrees, 90.0);
     for (const auto& s : field) EXPECT_LE(std::abs(s.command), 1.0);
+}
+
+TEST(PendulumExperiment, ConnectsASerialPendulumOnDemand) {
+    FWRoot root;
+    auto* serial = new SerialPendulum(QStringLiteral("serial"), &root);
+    PendulumExperiment* e = smallExperiment(root, serial);
+    // A missing device: the error names it.
+    serial->devicePath = QStringLiteral("/nonexistent/ttyFGC");
+    const std::string missing = messageOf([&] { e->run(); });
+    EXPECT_NE(missing.find("/nonexistent/ttyFGC"), std::string::npos) << missing;
+    EXPECT_FALSE(serial->isOpen());
+    // A pseudo-terminal that sends nothing: the experiment connects, then
+    // exploration gives up on the silent device and says why.
+    const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+    ASSERT_GE(master, 0);
+    ASSERT_TRUE(::grantpt(master) == 0 && ::unlockpt(master) == 0);
+    serial->devicePath = QString::fromLocal8Bit(::ptsname(master));
+    std::vector<QString> log;
+    const std::string silent = messageOf([&] { e->run([&](const QString& line) { log.push_back(line); }); });
+    EXPECT_TRUE(serial->isOpen());
+    ASSERT_FALSE(log.empty());
+    EXPECT_EQ(log.front(), QStringLiteral("connecting to 'serial'"));
+    EXPECT_NE(silent.find("exploration stopped after 0 of"), std::string::npos) << silent;
+    serial->disconnectDevice();
+    EXPECT_FALSE(serial->isOpen());
+    ::close(master);
 }
 
 TEST(PendulumExperiment, ClearMessagesForBrokenSetups) {

@@ -27,8 +27,14 @@
 #include "trainers/GraphTrainer.h"
 
 #include <QApplication>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QtTest>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdlib>
 
 #include <memory>
 
@@ -61,6 +67,7 @@ private slots:
     void pendulumViewShowsTheStateAfterSetState();
     void pendulumControllerRunsLiveAndRecords();
     void pendulumControllerMissingIsShown();
+    void serialPendulumConnectsFromItsView();
     void tracePlotFollowsTheRecording();
     void encodingViewShowsTheMessage();
     void encodingViewShowsAnEmptyRange();
@@ -156,6 +163,41 @@ void LearningViewsTest::pendulumControllerMissingIsShown() {
     QVERIFY(serialView);
     QVERIFY2(serialView->shownStatus().contains(serial->status()), qPrintable(serialView->shownStatus()));
     QVERIFY(serialView->shownStatus().contains(QStringLiteral("SerialPendulum")));
+}
+
+void LearningViewsTest::serialPendulumConnectsFromItsView() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    auto* simulated = new SimulatedPendulum(QStringLiteral("sim"), window.context()->root());
+    auto simView = createView<PendulumVisualizer>(simulated, QString(), window.context());
+    QVERIFY(!simView->findChild<QPushButton*>(QStringLiteral("connectDevice"))->isVisibleTo(simView.get()));
+
+    auto* serial = new SerialPendulum(QStringLiteral("serial"), window.context()->root());
+    serial->devicePath = QStringLiteral("/nonexistent/ttyFGC");
+    auto view = createView<PendulumVisualizer>(serial, QString(), window.context());
+    auto* button = view->findChild<QPushButton*>(QStringLiteral("connectDevice"));
+    QVERIFY(button && button->isVisibleTo(view.get()));
+    QCOMPARE(button->text(), QStringLiteral("Connect"));
+    // A missing device: a clear error, still disconnected.
+    QTest::mouseClick(button, Qt::LeftButton);
+    QVERIFY2(view->lastError().startsWith(QStringLiteral("Cannot connect")), qPrintable(view->lastError()));
+    QVERIFY2(view->lastError().contains(QStringLiteral("/nonexistent/ttyFGC")), qPrintable(view->lastError()));
+    QVERIFY(!serial->isOpen());
+    QCOMPARE(button->text(), QStringLiteral("Connect"));
+
+    // A pseudo-terminal stands in for the pendulum's USB serial port.
+    const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+    QVERIFY(master >= 0);
+    QVERIFY(::grantpt(master) == 0 && ::unlockpt(master) == 0);
+    serial->devicePath = QString::fromLocal8Bit(::ptsname(master));
+    QTest::mouseClick(button, Qt::LeftButton);
+    QVERIFY2(view->lastError().isEmpty(), qPrintable(view->lastError()));
+    QVERIFY(serial->isOpen());
+    QCOMPARE(button->text(), QStringLiteral("Disconnect"));
+    QTest::mouseClick(button, Qt::LeftButton);
+    QVERIFY(!serial->isOpen());
+    QCOMPARE(button->text(), QStringLiteral("Connect"));
+    ::close(master);
 }
 
 void LearningViewsTest::tracePlotFollowsTheRecording() {

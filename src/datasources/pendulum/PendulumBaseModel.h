@@ -63,6 +63,14 @@ public:
     virtual bool isOperational() const { return true; }
     // A one-line human-readable state: "ok", "no data for 250 ms", ...
     virtual QString status() const;
+    // Pendulums on a device (the serial one) must be connected before they
+    // can run: the GUI shows Connect / Disconnect for them, and experiments
+    // and the live controller connect on demand. connectDevice() throws
+    // FWError (naming the device) when it cannot; both are no-ops when
+    // already in that state, and for pendulums without a device.
+    virtual bool needsConnection() const { return false; }
+    virtual void connectDevice() {}
+    virtual void disconnectDevice() {}
     /// @}
 
     /// @name Recording

@@ -73,6 +73,11 @@ public:
     Observation currentObservation() const override;
     bool lastStepObserved() const override { return lastStepObserved_; }
     bool isOperational() const override { return isOpen(); }
+    bool needsConnection() const override { return true; }
+    void connectDevice() override {
+        if (!isOpen()) open();
+    }
+    void disconnectDevice() override { close(); }
     QString status() const override { return status_; }
     /// @}
 

@@ -131,7 +131,7 @@ private:
 PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* parentWidget)
     : BasicSerializableVisualizer(pendulum, parentWidget), drawing_(new Drawing(this)), values_(new QLabel),
       status_(new QLabel), errorLabel_(new QLabel), targetSlider_(new QSlider(Qt::Horizontal)),
-      run_(new QPushButton(tr("Run controller"))) {
+      run_(new QPushButton(tr("Run controller"))), connect_(new QPushButton(tr("Connect"))) {
     values_->setObjectName(QStringLiteral("pendulumValues"));
     status_->setObjectName(QStringLiteral("pendulumStatus"));
     errorLabel_->setObjectName(QStringLiteral("pendulumError"));
@@ -143,6 +143,10 @@ PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* par
     targetSlider_->setToolTip(tr("Target angle (degrees)"));
     run_->setCheckable(true);
     run_->setObjectName(QStringLiteral("runController"));
+    connect_->setObjectName(QStringLiteral("connectDevice"));
+    connect_->setToolTip(tr("Open or close the pendulum's device (experiments and the controller also connect "
+                            "on demand)"));
+    connect_->setVisible(pendulum && pendulum->needsConnection());
 
     getLayout()->addWidget(drawing_, 1);
     getLayout()->addWidget(values_);
@@ -150,6 +154,7 @@ PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* par
     row->addWidget(new QLabel(tr("Target")));
     row->addWidget(targetSlider_, 1);
     row->addWidget(run_);
+    row->addWidget(connect_);
     getLayout()->addLayout(row);
     getLayout()->addWidget(status_);
     getLayout()->addWidget(errorLabel_);
@@ -159,6 +164,10 @@ PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* par
     });
     connect(run_, &QPushButton::toggled, this, [this](bool on) {
         if (on != isControllerRunning()) setControllerRunning(on);
+    });
+    connect(connect_, &QPushButton::clicked, this, [this] {
+        auto* p = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
+        if (p) setDeviceConnected(!p->isOperational());
     });
     timer_.setInterval(controlIntervalMs);
     connect(&timer_, &QTimer::timeout, this, &PendulumVisualizer::controlStep);
@@ -200,6 +209,7 @@ void PendulumVisualizer::refresh() {
                          .arg(motor_, 0, 'f', 2)
                          .arg(target_, 0, 'f', 0)
                          .arg(pendulum->recordedSteps()));
+    connect_->setText(pendulum->isOperational() ? tr("Disconnect") : tr("Connect"));
     status_->setText(tr("%1 '%2': %3%4")
                          .arg(pendulum->getType(), pendulum->name(), pendulum->status(),
                               isControllerRunning() ? tr(" — controller running") : QString()));
@@ -253,6 +263,10 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
         run_->setChecked(false);
         return false;
     }
+    if (!setDeviceConnected(true)) {
+        run_->setChecked(false);
+        return false;
+    }
     showError(QString());
     controller->resetPolicy();
     // The graph answers the controller's queries: no structural edits meanwhile.
@@ -263,6 +277,25 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
     }
     run_->setChecked(true);
     timer_.start();
+    refresh();
+    return true;
+}
+
+bool PendulumVisualizer::setDeviceConnected(bool on) {
+    auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
+    if (!pendulum || !pendulum->needsConnection() || pendulum->isOperational() == on) return true;
+    if (!on && isControllerRunning()) setControllerRunning(false);  // never drive a closing port
+    try {
+        if (on)
+            pendulum->connectDevice();
+        else
+            pendulum->disconnectDevice();
+    } catch (const FWError& e) {
+        showError(tr("Cannot connect: %1").arg(QString::fromStdString(e.what())));
+        refresh();
+        return false;
+    }
+    showError(QString());
     refresh();
     return true;
 }

@@ -16,6 +16,9 @@ class QSlider;
 // connection state). Registered for PendulumBaseModel, so both the
 // simulated and the serial pendulum get it.
 //
+// A pendulum on a device (the serial one) also gets Connect / Disconnect;
+// "Run controller" connects it on demand.
+//
 // "Run controller" closes the loop live on the GUI thread: every 50 ms the
 // PendulumController of this pendulum chooses a command for the current
 // observation and the target the user sets with the slider or by clicking
@@ -45,6 +48,10 @@ public:
     // Starts or stops the closed loop; false (with an error shown) when the
     // setup has no PendulumController for this pendulum.
     bool setControllerRunning(bool on);
+    // Connects or disconnects a pendulum on a device (Connect button); true
+    // when it is in that state afterwards, else the error is shown. No-op
+    // for a simulated pendulum.
+    bool setDeviceConnected(bool on);
     // One control step now (what the timer does).
     void controlStep();
     // The controller that "Run controller" uses (its pendulum is this one,
@@ -62,6 +69,7 @@ private:
     QLabel* errorLabel_;
     QSlider* targetSlider_;
     QPushButton* run_;
+    QPushButton* connect_;  // only for pendulums on a device
     QTimer timer_;
     double angle_ = 0;
     double motor_ = 0;
