@@ -390,8 +390,10 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
         int iterations = 1;
         if (method == Method::Exact || method == Method::ExactMap) {
             const bool maxProduct = method == Method::ExactMap;
+            // infer prints variable marginals only: no factor beliefs (on
+            // DBN_11 they were a third of the run).
             ExactResult exact = JunctionTree(m).run(
-                evidence, maxProduct ? JunctionTree::Mode::MaxProduct : JunctionTree::Mode::SumProduct);
+                evidence, maxProduct ? JunctionTree::Mode::MaxProduct : JunctionTree::Mode::SumProduct, false);
             marginals = std::move(maxProduct ? exact.maxMarginals : exact.marginals);
             map = std::move(exact.map);
             logZ = exact.logZ;

@@ -31,7 +31,7 @@ InferenceResults::GraphResult solve(const InferenceJob& job, const std::function
     InferenceResults::GraphResult out;
     out.method = job.method;
     if (job.exact) {
-        const ExactResult exact = JunctionTree(job.model).run(job.evidence, JunctionTree::Mode::SumProduct);
+        const ExactResult exact = JunctionTree(job.model).run(job.evidence, JunctionTree::Mode::SumProduct, false);
         for (std::size_t v = 0; v < exact.marginals.size(); ++v) out.marginals[job.variableIds[v]] = exact.marginals[v];
         out.converged = true;
         out.logZ = exact.logZ;

@@ -4,10 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <memory>
+#include <new>
 #include <set>
 #include <tuple>
+
+#include <sys/mman.h>
 
 namespace {
 
@@ -71,6 +75,33 @@ void reduceAligned(const int* dims, const std::size_t* strides, std::size_t axes
         else
             for (std::size_t e = 0; e < n; ++e) s[off[e]] += b[e];
     });
+}
+
+// The clique tables of a large tree are hundreds of MB that are written
+// once per run: with 4 KiB pages, the first touch of each page (a page
+// fault) took a quarter of a DBN_11 run. Ask Linux for transparent huge
+// pages (2 MiB) for such buffers; elsewhere, or if refused, it is an
+// ordinary allocation.
+struct FreeDeleter {
+    void operator()(double* p) const { std::free(p); }
+};
+using TableBuffer = std::unique_ptr<double[], FreeDeleter>;
+
+TableBuffer allocateTables(std::size_t entries) {
+    constexpr std::size_t kHugePage = std::size_t{2} << 20;
+    const std::size_t bytes = std::max<std::size_t>(entries, 1) * sizeof(double);
+    if (bytes < 4 * kHugePage) {
+        auto* p = static_cast<double*>(std::malloc(bytes));
+        if (!p) throw std::bad_alloc();
+        return TableBuffer(p);
+    }
+    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    auto* p = static_cast<double*>(std::aligned_alloc(kHugePage, rounded));
+    if (!p) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure just means small pages
+#endif
+    return TableBuffer(p);
 }
 
 FWError zeroProbability() {
@@ -371,9 +402,12 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     };
 
     // Every entry is written before it is read: no need to zero 10^8 of them.
-    std::unique_ptr<double[]> tableStore(new double[tableBuffer_]);
+    const TableBuffer tableStore = allocateTables(tableBuffer_);
     double* const tableData = tableStore.get();
-    std::vector<double> up(sepBuffer_, 0.0);
+    // Messages up the tree, per separator; each is written by collect
+    // before distribute reads it.
+    const TableBuffer upStore = allocateTables(sepBuffer_);
+    double* const upData = upStore.get();
     double logScale = 0.0;
     for (std::size_t f = 0; f < model_.factors.size(); ++f)
         if (factorClique_[f] < 0) {  // a constant factor (no variables)
@@ -419,7 +453,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
             logScale += std::log(norm);
             continue;
         }
-        double* u = up.data() + c.sepOffset;
+        double* u = upData + c.sepOffset;
         for (std::size_t j = 0; j < m; ++j) u[j] = reduce(t + j * cv, cv);
         const double norm = reduce(u, m);
         if (!(norm > 0.0)) throw zeroProbability();
@@ -445,7 +479,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
             const double* tp = tableData + p.offset;
             sep.assign(m, 0.0);
             reduceAligned(p.dims.data(), c.parentToSep.data(), p.dims.size(), tp, sep.data(), mx);
-            const double* u = up.data() + c.sepOffset;
+            const double* u = upData + c.sepOffset;
             for (std::size_t j = 0; j < m; ++j) {
                 const double r = u[j] > 0.0 ? sep[j] / u[j] : 0.0;
                 for (std::size_t x = 0; x < cv; ++x) t[j * cv + x] *= r;
