@@ -379,6 +379,69 @@ void JunctionTree::buildCliques(const std::vector<int>& order, const std::vector
     for (auto& list : attached_)
         std::stable_sort(list.begin(), list.end(),
                          [](const Attached& a, const Attached& b) { return a.firstAxis > b.firstAxis; });
+    groupPotentialItems();
+}
+
+void JunctionTree::groupPotentialItems() {
+    // A group table is multiplied into the clique like one item, by a pass
+    // over the part of the clique from its fastest axis on; building it
+    // costs its size per member. Kept to a size that stays in cache.
+    constexpr std::size_t kMaxGroupEntries = 4096;
+    groups_.assign(cliques_.size(), {});
+    largestGroup_ = 0;
+    for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
+        const Clique& c = cliques_[ci];
+        const std::vector<Attached>& items = attached_[ci];
+        auto stridesOf = [&](const Attached& item) -> const std::vector<std::size_t>& {
+            return item.variable ? varStrides_[us(item.index)] : factorStrides_[us(item.index)];
+        };
+        std::vector<std::vector<char>> uses;  // per group, per clique axis
+        std::vector<PotentialGroup>& groups = groups_[ci];
+        // Fastest first axis first: those items cost the longest passes.
+        for (std::size_t m = items.size(); m-- > 0;) {
+            const std::vector<std::size_t>& st = stridesOf(items[m]);
+            int best = -1;
+            std::size_t bestSize = 0;
+            for (std::size_t g = 0; g < groups.size(); ++g) {
+                std::size_t size = 1;
+                for (std::size_t a = 0; a < c.dims.size(); ++a)
+                    if (uses[g][a] || st[a] != 0) size *= us(c.dims[a]);
+                if (size <= kMaxGroupEntries && (best < 0 || size < bestSize)) {
+                    best = static_cast<int>(g);
+                    bestSize = size;
+                }
+            }
+            if (best < 0) {
+                groups.emplace_back();
+                uses.emplace_back(c.dims.size(), 0);
+                best = static_cast<int>(groups.size()) - 1;
+            }
+            groups[us(best)].members.push_back(m);
+            for (std::size_t a = 0; a < c.dims.size(); ++a)
+                if (st[a] != 0) uses[us(best)][a] = 1;
+        }
+        for (std::size_t g = 0; g < groups.size(); ++g) {
+            PotentialGroup& group = groups[g];
+            group.cliqueStrides.assign(c.dims.size(), 0);
+            for (std::size_t a = 0; a < c.dims.size(); ++a)
+                if (uses[g][a]) {
+                    group.cliqueStrides[a] = group.size;
+                    group.axes.push_back(static_cast<int>(a));
+                    group.size *= us(c.dims[a]);
+                }
+            group.firstAxis = group.axes.front();  // every item has a variable
+            for (std::size_t m : group.members) {
+                std::vector<std::size_t> ms;
+                for (int a : group.axes) ms.push_back(stridesOf(items[m])[us(a)]);
+                group.memberStrides.push_back(std::move(ms));
+            }
+            if (group.members.size() > 1) largestGroup_ = std::max(largestGroup_, group.size);
+        }
+        // By descending first axis, as the potentials are built.
+        std::stable_sort(groups.begin(), groups.end(), [](const PotentialGroup& a, const PotentialGroup& b) {
+            return a.firstAxis > b.firstAxis;
+        });
+    }
 }
 
 ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBeliefs) const {
@@ -420,10 +483,15 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     // is k or slower, is a table over axes k..K-1; P_k is P_{k+1} repeated
     // along axis k, times the items whose first axis is k. Each item so
     // walks only the part of the table its axes span.
+    // Items are multiplied in groups (groupPotentialItems): a group of one
+    // goes in directly, a larger one through its small product table.
+    std::vector<double> groupTable(largestGroup_);
+    std::vector<int> groupDims;
     for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
         const Clique& c = cliques_[ci];
         double* t = tableData + c.offset;
         const std::vector<Attached>& items = attached_[ci];
+        const std::vector<PotentialGroup>& groups = groups_[ci];
         std::size_t len = 1, next = 0;
         t[0] = 1.0;
         for (std::size_t k = c.dims.size(); k-- > 0;) {
@@ -433,11 +501,29 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
                 for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = value;
             }
             len *= ck;
-            for (; next < items.size() && us(items[next].firstAxis) == k; ++next) {
-                const std::vector<double>* source = tableOf(items[next]);
-                if (!source) continue;
-                multiplyAligned(c.dims.data() + k, stridesOf(items[next]).data() + k, c.dims.size() - k, t,
-                                source->data());
+            for (; next < groups.size() && us(groups[next].firstAxis) == k; ++next) {
+                const PotentialGroup& group = groups[next];
+                if (group.members.size() == 1) {
+                    const Attached& item = items[group.members[0]];
+                    if (const std::vector<double>* source = tableOf(item))
+                        multiplyAligned(c.dims.data() + k, stridesOf(item).data() + k, c.dims.size() - k, t,
+                                        source->data());
+                    continue;
+                }
+                groupDims.clear();
+                for (int a : group.axes) groupDims.push_back(c.dims[us(a)]);
+                std::fill_n(groupTable.begin(), group.size, 1.0);
+                bool any = false;
+                for (std::size_t m = 0; m < group.members.size(); ++m) {
+                    const std::vector<double>* source = tableOf(items[group.members[m]]);
+                    if (!source) continue;
+                    multiplyAligned(groupDims.data(), group.memberStrides[m].data(), groupDims.size(),
+                                    groupTable.data(), source->data());
+                    any = true;
+                }
+                if (any)
+                    multiplyAligned(c.dims.data() + k, group.cliqueStrides.data() + k, c.dims.size() - k, t,
+                                    groupTable.data());
             }
         }
     }

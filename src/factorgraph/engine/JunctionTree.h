@@ -77,6 +77,23 @@ private:
         bool variable;  // evidence (in) and marginal (out) of a variable
     };
     std::vector<std::vector<Attached>> attached_;
+    // Per clique, the attached items grouped for building the potential:
+    // a group's items are first multiplied into a small table over the
+    // union of their axes, which then takes one pass over the clique
+    // instead of one per item (DBN_11: ~20 pairwise factors per clique of
+    // 2^21 entries).
+    struct PotentialGroup {
+        int firstAxis = 0;                      // the group's fastest clique axis
+        std::vector<int> axes;                  // clique axes of the group table, fastest first
+        std::size_t size = 1;                   // entries of the group table
+        std::vector<std::size_t> cliqueStrides;  // per clique axis: stride in the group table (0 if absent)
+        std::vector<std::size_t> members;       // indices into attached_ of the clique
+        // Per member, per group axis: the stride in the member's own table.
+        std::vector<std::vector<std::size_t>> memberStrides;
+    };
+    void groupPotentialItems();
+    std::vector<std::vector<PotentialGroup>> groups_;
+    std::size_t largestGroup_ = 0;
     std::size_t tableBuffer_ = 0, sepBuffer_ = 0;
     int width_ = 0;
     double entries_ = 0.0;
