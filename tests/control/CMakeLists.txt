@@ -24,3 +24,17 @@ if(TARGET fgcontrol-cli)
     set_tests_properties(experiment_pendulum-${x} PROPERTIES LABELS slow TIMEOUT 600)
   endforeach()
 endif()
+
+# The serial example end to end against the pendulum emulator on a
+# pseudo-terminal (real time: about 70 s), label "slow" as above.
+if(TARGET fgcontrol-cli AND TARGET fgcontrol-pendulum-emulator)
+  add_test(NAME experiment_pendulum-serial
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/RunSerialExample.sh
+                   $<TARGET_FILE:fgcontrol-pendulum-emulator> $<TARGET_FILE:fgcontrol-cli>
+                   ${PROJECT_SOURCE_DIR}/examples/pendulum-serial.xml
+                   ${CMAKE_CURRENT_BINARY_DIR}/experiment-serial)
+  set_tests_properties(experiment_pendulum-serial PROPERTIES LABELS slow TIMEOUT 300)
+  # In the default run: the example at least loads (with its .data).
+  add_test(NAME example_pendulum-serial_loads
+           COMMAND $<TARGET_FILE:fgcontrol-cli> info ${PROJECT_SOURCE_DIR}/examples/pendulum-serial.xml)
+endif()

@@ -1,0 +1,224 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075">
+ <object type="SerialPendulum" name="pendulum" id="1000076">
+  <section class="DataModel">
+   <double name="stepSeconds">0.05</double>
+   <int name="recordedSteps">0</int>
+  </section>
+  <section class="PendulumBaseModel">
+   <double name="futureShiftSeconds">0.2</double>
+   <double name="maximumSpeed">350</double>
+   <bool name="recording">false</bool>
+   <int name="recordedTimesteps">0</int>
+   <int name="timeStepsUsedForTraining">0</int>
+   <double name="explorationChangeProbability">0.1</double>
+   <int64 name="explorationSeed">7</int64>
+   <int name="explorationAngleBins">12</int>
+   <int name="explorationSpeedBins">9</int>
+   <int name="explorationMotorBins">13</int>
+  </section>
+  <section class="SerialPendulum">
+   <string name="devicePath">/tmp/fgc-pendulum</string>
+   <int name="baudRate">115200</int>
+   <double name="potentiometerAOffsetDegrees">0</double>
+   <double name="potentiometerBOffsetDegrees">180</double>
+   <double name="electricalRangeDegrees">340</double>
+   <int name="fullScaleReading">4095</int>
+   <double name="switchMarginDegrees">40</double>
+   <double name="hysteresisDegrees">10</double>
+   <double name="speedFilterSeconds">0.02</double>
+   <int name="stallTimeoutMilliseconds">200</int>
+  </section>
+  <object type="DataVariable" name="A" id="1000077">
+   <section class="DataVariable">
+    <string name="quantity">angle</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">0</double>
+    <double name="maximum">360</double>
+    <int name="states">12</int>
+    <bool name="circular">true</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="S" id="1000078">
+   <section class="DataVariable">
+    <string name="quantity">speed</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-350</double>
+    <double name="maximum">350</double>
+    <int name="states">9</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="M" id="1000079">
+   <section class="DataVariable">
+    <string name="quantity">motor</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-1.0833333333333333</double>
+    <double name="maximum">1.0833333333333333</double>
+    <int name="states">13</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">circularMean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A+1" id="1000080">
+   <section class="DataVariable">
+    <string name="quantity">angle</string>
+    <int name="timeShift">4</int>
+    <double name="minimum">0</double>
+    <double name="maximum">360</double>
+    <int name="states">12</int>
+    <bool name="circular">true</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+ </object>
+ <object type="FactorGraph" name="graph" id="1000081">
+  <section class="FactorGraph">
+   <enum name="method">bp</enum>
+   <enum name="schedule">sequential</enum>
+   <double name="damping">0</double>
+   <double name="tolerance">1e-09</double>
+   <int name="maxIterations">10000</int>
+   <int name="threads">1</int>
+  </section>
+  <object type="VariableNode" name="A" id="1000082">
+   <section class="Node">
+    <point name="position" x="-200" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">12</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000077"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A+1" id="1000083">
+   <section class="Node">
+    <point name="position" x="-200" y="200"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">12</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000080"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="S" id="1000084">
+   <section class="Node">
+    <point name="position" x="200" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">9</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000078"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="M" id="1000085">
+   <section class="Node">
+    <point name="position" x="200" y="200"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">13</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000079"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="P(A,A+1,S,M)" id="1000087">
+   <section class="Node">
+    <point name="position" x="0" y="100"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">4</int>
+    <reference name="variable0" id="1000082"/>
+    <reference name="variable1" id="1000083"/>
+    <reference name="variable2" id="1000084"/>
+    <reference name="variable3" id="1000085"/>
+    <ints name="shape">12 12 9 13</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="trainer" id="1000086">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000081"/>
+   <reference name="dataModel" id="1000076"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="CountingTrainer" name="counting" id="1000088">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000087"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="CountingTrainer">
+    <double name="pseudoCount">0</double>
+   </section>
+  </object>
+ </object>
+ <object type="PendulumController" name="controller" id="1000089">
+  <section class="PendulumController">
+   <reference name="graph" id="1000081"/>
+   <reference name="pendulum" id="1000076"/>
+   <string name="angleVariable">A</string>
+   <string name="speedVariable">S</string>
+   <string name="motorVariable">M</string>
+   <string name="futureAngleVariable">A+1</string>
+   <string name="futureSpeedVariable"></string>
+   <double name="targetSpeed">0</double>
+   <double name="defaultMotorCommand">0</double>
+   <bool name="defaultTowardsTarget">false</bool>
+   <double name="flatTolerance">1e-09</double>
+   <double name="minimumEvidenceProbability">0</double>
+  </section>
+ </object>
+ <object type="PidController" name="PID" id="1000090">
+  <section class="PidController">
+   <double name="proportionalGain">0.02</double>
+   <double name="integralGain">0.01</double>
+   <double name="derivativeGain">0.002</double>
+   <double name="stepSeconds">0.05</double>
+  </section>
+ </object>
+ <object type="PendulumEvaluation" name="evaluation" id="1000091">
+  <section class="PendulumEvaluation">
+   <int name="targetCount">20</int>
+   <double name="intervalSeconds">2.5</double>
+   <double name="finalWindowSeconds">1</double>
+   <int64 name="targetSeed">2012</int64>
+  </section>
+ </object>
+ <object type="PendulumExperiment" name="pendulum-serial" id="1000092">
+  <section class="PendulumExperiment">
+   <reference name="pendulum" id="1000076"/>
+   <reference name="graph" id="1000081"/>
+   <reference name="trainer" id="1000086"/>
+   <reference name="controller" id="1000089"/>
+   <reference name="pid" id="1000090"/>
+   <reference name="evaluation" id="1000091"/>
+   <string name="experimentType">single-factor</string>
+   <string name="description">Fig. 3.2: one factor P(A,A+1,S,M), single-state inputs, default command 0</string>
+   <int name="trainingPoints">1200</int>
+   <int name="trainingRounds">1</int>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <string name="cpdOutputVariable"></string>
+  </section>
+ </object>
+ <gui/>
+</fgcontrol-setup>
