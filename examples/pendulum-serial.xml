@@ -7,7 +7,7 @@
   </section>
   <section class="PendulumBaseModel">
    <double name="futureShiftSeconds">0.2</double>
-   <double name="maximumSpeed">350</double>
+   <double name="maximumSpeed">720</double>
    <bool name="recording">false</bool>
    <int name="recordedTimesteps">0</int>
    <int name="timeStepsUsedForTraining">0</int>
@@ -46,8 +46,8 @@
    <section class="DataVariable">
     <string name="quantity">speed</string>
     <int name="timeShift">0</int>
-    <double name="minimum">-350</double>
-    <double name="maximum">350</double>
+    <double name="minimum">-720</double>
+    <double name="maximum">720</double>
     <int name="states">9</int>
     <bool name="circular">false</bool>
     <enum name="encoding">singleState</enum>
