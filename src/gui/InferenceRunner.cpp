@@ -27,11 +27,12 @@ struct InferenceJob {
     std::vector<qint64> factorIds;    // model factor index -> id
 };
 
-InferenceResults::GraphResult solve(const InferenceJob& job, const std::function<bool(int, double)>& onSweep) {
+InferenceResults::GraphResult solve(const InferenceJob& job, const std::function<bool(int, double)>& onSweep,
+                                    const std::atomic<bool>& stop) {
     InferenceResults::GraphResult out;
     out.method = job.method;
     if (job.exact) {
-        const ExactResult exact = JunctionTree(job.model).run(job.evidence, JunctionTree::Mode::SumProduct, false);
+        const ExactResult exact = JunctionTree(job.model).run(job.evidence, JunctionTree::Mode::SumProduct, false, &stop);
         for (std::size_t v = 0; v < exact.marginals.size(); ++v) out.marginals[job.variableIds[v]] = exact.marginals[v];
         out.converged = true;
         out.logZ = exact.logZ;
@@ -114,10 +115,10 @@ bool InferenceRunner::start(FactorGraph* graph) {
         }
         return !stop->load(std::memory_order_relaxed);
     };
-    watcher_.setFuture(QtConcurrent::run([job, onSweep]() {
+    watcher_.setFuture(QtConcurrent::run([job, onSweep, stop = stopRequested_]() {
         Outcome outcome;
         try {
-            outcome.result = solve(job, onSweep);
+            outcome.result = solve(job, onSweep, *stop);
         } catch (const FWError& e) {
             outcome.error = QString::fromStdString(e.what());
         } catch (const std::exception& e) {

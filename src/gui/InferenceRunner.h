@@ -19,8 +19,8 @@ class FactorGraph;
 // structural edits of it are refused. BP reports each sweep
 // (BPOptions::onSweep): the runner passes that on as progress (at most
 // every 100 ms) and, after Cancel, tells the engine to stop at the end of
-// the sweep; the stopped run's result is discarded. The junction tree is
-// not interruptible; its result is discarded when it arrives.
+// the sweep; the stopped run's result is discarded. The junction tree
+// polls the same flag between cliques.
 class InferenceRunner : public QObject {
     Q_OBJECT
 public:

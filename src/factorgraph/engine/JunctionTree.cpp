@@ -444,8 +444,14 @@ void JunctionTree::groupPotentialItems() {
     }
 }
 
-ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBeliefs) const {
+ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBeliefs,
+                              const std::atomic<bool>* stop) const {
     ExactInference::checkEvidence(model_, evidence);
+    // Polled once per clique and pass: a clique is at most 2e8 entries, so
+    // a request is noticed within a fraction of a second.
+    auto checkStop = [stop] {
+        if (stop && stop->load(std::memory_order_relaxed)) throw FWError("exact inference cancelled");
+    };
     const bool mx = mode == Mode::MaxProduct;
     const std::size_t nv = model_.variables.size();
     auto reduce = [mx](const double* p, std::size_t count) {
@@ -488,6 +494,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     std::vector<double> groupTable(largestGroup_);
     std::vector<int> groupDims;
     for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
+        checkStop();
         const Clique& c = cliques_[ci];
         double* t = tableData + c.offset;
         const std::vector<Attached>& items = attached_[ci];
@@ -531,6 +538,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     // Collect (children before parents): sum or max the residual variables
     // out, normalise, multiply into the parent.
     for (const Clique& c : cliques_) {
+        checkStop();
         const double* t = tableData + c.offset;
         const std::size_t cv = c.residualSize, m = c.size / cv;
         if (c.parent < 0) {
@@ -557,6 +565,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     // too, and the ratio is taken as 0.
     std::vector<double> sep;
     for (auto it = cliques_.rbegin(); it != cliques_.rend(); ++it) {
+        checkStop();
         const Clique& c = *it;
         double* t = tableData + c.offset;
         const std::size_t cv = c.residualSize, m = c.size / cv;
@@ -587,6 +596,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     if (wantFactors) r.factorBeliefs.resize(model_.factors.size());
     std::vector<double> reduced;
     for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
+        checkStop();
         const Clique& c = cliques_[ci];
         const std::vector<Attached>& items = attached_[ci];
         reduced.assign(tableData + c.offset, tableData + c.offset + c.size);
@@ -622,6 +632,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     // assigned, and its max-marginal picks the residual variables jointly.
     r.map.assign(nv, 0);
     for (auto it = cliques_.rbegin(); it != cliques_.rend(); ++it) {
+        checkStop();
         const Clique& c = *it;
         const double* t = tableData + c.offset;
         std::size_t j = 0, stride = 1;

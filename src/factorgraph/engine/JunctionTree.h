@@ -3,6 +3,7 @@
 #include "factorgraph/engine/DiscreteModel.h"
 #include "factorgraph/engine/ExactInference.h"
 
+#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -32,7 +33,10 @@ public:
     // Throws FWError on malformed evidence and when the evidence has
     // probability zero. Fields of the other mode are left empty, and so are
     // the factor beliefs unless asked for (they cost a pass per factor).
-    ExactResult run(const Evidence& evidence, Mode mode, bool factorBeliefs = true) const;
+    // `stop`, if given, is polled between cliques (another thread may set
+    // it): once true, run throws FWError "exact inference cancelled".
+    ExactResult run(const Evidence& evidence, Mode mode, bool factorBeliefs = true,
+                    const std::atomic<bool>* stop = nullptr) const;
 
     // Largest clique (number of variables) minus one, and the total clique
     // table entries: what the elimination order achieved.

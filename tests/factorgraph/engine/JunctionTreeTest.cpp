@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <cmath>
 #include <random>
 
@@ -199,6 +201,36 @@ TEST(JunctionTree, GridHasTheWidthOfItsShortSide) {
     const JunctionTree jt(m);
     EXPECT_LE(jt.width(), 6);
     EXPECT_GE(jt.width(), 5);
+}
+
+TEST(JunctionTree, AStopFlagCancelsTheRun) {
+    // A 10 x 10 grid: many cliques, each pass checks the flag.
+    DiscreteModel m;
+    const int side = 10;
+    for (int i = 0; i < side * side; ++i) m.variables.push_back({"g" + std::to_string(i), 2});
+    for (int r = 0; r < side; ++r)
+        for (int c = 0; c < side; ++c) {
+            const int v = r * side + c;
+            if (c + 1 < side) m.factors.push_back({{v, v + 1}, {2, 1, 1, 2}, false});
+            if (r + 1 < side) m.factors.push_back({{v, v + side}, {2, 1, 1, 2}, false});
+        }
+    const JunctionTree jt(m);
+    std::atomic<bool> stop{false};
+    // Not set: the same result as without a flag.
+    const ExactResult a = jt.run({}, JunctionTree::Mode::SumProduct, false, &stop);
+    const ExactResult b = jt.run({}, JunctionTree::Mode::SumProduct, false);
+    EXPECT_EQ(a.marginals, b.marginals);
+    EXPECT_EQ(a.logZ, b.logZ);
+    // Set (as by the GUI's Cancel from another thread): a clear error.
+    stop = true;
+    for (JunctionTree::Mode mode : {JunctionTree::Mode::SumProduct, JunctionTree::Mode::MaxProduct}) {
+        try {
+            jt.run({}, mode, true, &stop);
+            ADD_FAILURE() << "a cancelled run returned";
+        } catch (const FWError& e) {
+            EXPECT_NE(std::string(e.what()).find("exact inference cancelled"), std::string::npos) << e.what();
+        }
+    }
 }
 
 }  // namespace
