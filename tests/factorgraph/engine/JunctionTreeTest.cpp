@@ -187,17 +187,24 @@ TEST(JunctionTree, RefusesTreesAboveTheSizeLimit) {
     expectEqualsEnumeration(small, {});
 }
 
-TEST(JunctionTree, GridHasTheWidthOfItsShortSide) {
-    // Min-fill on a 5 x 12 grid finds width 5 (one row of the short side, plus one).
+// A rows x cols grid of binary variables, the same pairwise table along
+// each row and another along each column.
+DiscreteModel binaryGrid(int rows, int cols, const std::vector<double>& alongRow,
+                         const std::vector<double>& alongColumn) {
     DiscreteModel m;
-    const int rows = 5, cols = 12;
     for (int i = 0; i < rows * cols; ++i) m.variables.push_back({"g" + std::to_string(i), 2});
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const int v = r * cols + c;
-            if (c + 1 < cols) m.factors.push_back({{v, v + 1}, {1, 2, 3, 4}, false});
-            if (r + 1 < rows) m.factors.push_back({{v, v + cols}, {4, 3, 2, 1}, false});
+            if (c + 1 < cols) m.factors.push_back({{v, v + 1}, alongRow, false});
+            if (r + 1 < rows) m.factors.push_back({{v, v + cols}, alongColumn, false});
         }
+    return m;
+}
+
+TEST(JunctionTree, GridHasTheWidthOfItsShortSide) {
+    // Min-fill on a 5 x 12 grid finds width 5 (one row of the short side, plus one).
+    const DiscreteModel m = binaryGrid(5, 12, {1, 2, 3, 4}, {4, 3, 2, 1});
     const JunctionTree jt(m);
     EXPECT_LE(jt.width(), 6);
     EXPECT_GE(jt.width(), 5);
@@ -205,15 +212,7 @@ TEST(JunctionTree, GridHasTheWidthOfItsShortSide) {
 
 TEST(JunctionTree, AStopFlagCancelsTheRun) {
     // A 10 x 10 grid: many cliques, each pass checks the flag.
-    DiscreteModel m;
-    const int side = 10;
-    for (int i = 0; i < side * side; ++i) m.variables.push_back({"g" + std::to_string(i), 2});
-    for (int r = 0; r < side; ++r)
-        for (int c = 0; c < side; ++c) {
-            const int v = r * side + c;
-            if (c + 1 < side) m.factors.push_back({{v, v + 1}, {2, 1, 1, 2}, false});
-            if (r + 1 < side) m.factors.push_back({{v, v + side}, {2, 1, 1, 2}, false});
-        }
+    const DiscreteModel m = binaryGrid(10, 10, {2, 1, 1, 2}, {2, 1, 1, 2});
     const JunctionTree jt(m);
     std::atomic<bool> stop{false};
     // Not set: the same result as without a flag.
