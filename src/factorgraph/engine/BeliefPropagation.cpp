@@ -717,14 +717,22 @@ double BeliefPropagation::updateFactorBeliefAny(int f, Work& w) {
     return diff;
 }
 
+void BeliefPropagation::updateVariableChunk(int t) {
+    Work& w = *work_[us(t)];
+    double m = 0.0;
+    for (int v = varChunk_[us(t)]; v < varChunk_[us(t) + 1]; ++v) m = std::max(m, updateVariableAny(v, w));
+    threadDiff_[us(t) * kDiffStride] = m;
+}
+
+double BeliefPropagation::largestThreadDiff() const {
+    double m = 0.0;
+    for (std::size_t t = 0; t < work_.size(); ++t) m = std::max(m, threadDiff_[t * kDiffStride]);
+    return m;
+}
+
 double BeliefPropagation::beliefsAll() {
     double* diffs = threadDiff_.data();
-    auto job = [&](int t) {
-        Work& w = *work_[us(t)];
-        double m = 0.0;
-        for (int v = varChunk_[us(t)]; v < varChunk_[us(t) + 1]; ++v) m = std::max(m, updateVariableAny(v, w));
-        diffs[us(t) * kDiffStride] = m;
-    };
+    auto job = [this](int t) { updateVariableChunk(t); };
     auto jobF = [&](int t) {
         Work& w = *work_[us(t)];
         double m = diffs[us(t) * kDiffStride];
@@ -739,9 +747,7 @@ double BeliefPropagation::beliefsAll() {
         job(0);
         if (options_.factorBeliefs) jobF(0);
     }
-    double m = 0.0;
-    for (std::size_t t = 0; t < work_.size(); ++t) m = std::max(m, diffs[t * kDiffStride]);
-    return m;
+    return largestThreadDiff();
 }
 
 void BeliefPropagation::sweepSequential(Work& w) {
@@ -822,9 +828,8 @@ void BeliefPropagation::runLoopy(Result& result) {
 // messages (reading v2f_), variables (f2v_ -> v2f_ and variable beliefs),
 // factor beliefs (reading v2f_). On grids a pass takes only tens of
 // microseconds, so each hand-over and each wait for the slower thread
-// shows. The
-// factor beliefs of sweep k and the factor messages of sweep k + 1 read the
-// same v2f_ and write different buffers, so one pass does both, block by
+// shows. The factor beliefs of sweep k and the factor messages of sweep
+// k + 1 read the same v2f_ and write different buffers, so one pass does both, block by
 // block (a block's messages and tables are still in cache for the second
 // half). Whether sweep k converged is known only after that pass: if it
 // did, the new messages in f2vNew_ are dropped (not swapped in) and so are
@@ -834,12 +839,8 @@ void BeliefPropagation::runLoopyPooled(Result& result) {
     const int threads = pool_->size();
     double* diffs = threadDiff_.data();
     std::vector<std::exception_ptr> beliefError(us(threads)), updateError(us(threads));
-    auto variables = [&](int t) {  // errors go through ThreadPool::run (lowest thread first)
-        Work& w = *work_[us(t)];
-        double m = 0.0;
-        for (int v = varChunk_[us(t)]; v < varChunk_[us(t) + 1]; ++v) m = std::max(m, updateVariableAny(v, w));
-        diffs[us(t) * kDiffStride] = m;
-    };
+    // Errors of the variable pass go through ThreadPool::run (lowest thread first).
+    auto variables = [this](int t) { updateVariableChunk(t); };
     bool update = true;  // whether the pass also computes the next sweep's messages
     constexpr int kBlock = 256;  // factors: a block's data stays in cache between the two halves
     auto factors = [&](int t) {
@@ -870,11 +871,6 @@ void BeliefPropagation::runLoopyPooled(Result& result) {
         }
         diffs[us(t) * kDiffStride] = m;
     };
-    auto maxDiff = [&] {
-        double m = 0.0;
-        for (int t = 0; t < threads; ++t) m = std::max(m, diffs[us(t) * kDiffStride]);
-        return m;
-    };
     const std::function<void(int)> variablesJob = variables, factorsJob = factors;
     // Beliefs of the initial messages (as libDAI; their change is not
     // tested) together with the first sweep's messages.
@@ -892,7 +888,7 @@ void BeliefPropagation::runLoopyPooled(Result& result) {
         const bool last = it >= options_.maxIterations;
         if (!options_.factorBeliefs) {
             // The stopping rule is known already: nothing to drop.
-            diff = maxDiff();
+            diff = largestThreadDiff();
             const bool goOn = !options_.onSweep || options_.onSweep(it, diff);
             if (diff <= options_.tolerance) {
                 result.converged = true;
@@ -908,7 +904,7 @@ void BeliefPropagation::runLoopyPooled(Result& result) {
         sweepsDone_ = it;
         pool_->run(factorsJob);
         rethrowFirst(beliefError);
-        diff = maxDiff();
+        diff = largestThreadDiff();
         const bool goOn = !options_.factorBeliefs || !options_.onSweep || options_.onSweep(it, diff);
         if (diff <= options_.tolerance) {
             result.converged = true;

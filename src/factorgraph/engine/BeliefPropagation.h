@@ -134,6 +134,10 @@ private:
     void updateFactor(int f, Work& w, const double* old, double* dst, double damping, int onlyAxis);
     double updateFactorBelief(int f, Work& w);
     double beliefsAll();  // variables then factors, threaded in the parallel schedule
+    // Thread t's variables (messages to factors and beliefs); its largest
+    // belief change goes to threadDiff_. largestThreadDiff: over all threads.
+    void updateVariableChunk(int t);
+    double largestThreadDiff() const;
     double treeLogZ() const;
     double betheLogZ();  // libDAI's Bethe approximation
     double betheFactorTerm(int f, Work& w) const;

@@ -47,33 +47,22 @@ void BeliefPropagation::decodeMap(Result& result) {
     // Forest: fix each root at its max-marginal's argmax, then let every
     // factor (parents first) pick its children's states jointly from its
     // slice at the parent's state, weighted by the children's subtree
-    // messages. One joint choice per factor keeps ties consistent.
-    std::vector<int> state(FactorKernels::kMaxDegree);
+    // messages. One joint choice per factor keeps ties consistent. (In BFS
+    // order a factor's parent is its only fixed variable.)
+    std::vector<char> fixed(us(nv), 0);
+    for (const int r : treeRoots_) fixed[us(r)] = 1;
+    std::vector<int> bestState(FactorKernels::kMaxDegree);
     for (const int f : treeOrder_) {
         const int d = graph_.degree(f);
-        const int p = parentAxis_[us(f)];
         const int* vars = graph_.factorVariables(f);
-        const int* dims = graph_.factorDims(f);
-        const double* t = graph_.table(f);
-        const double* in[FactorKernels::kMaxDegree];
-        for (int a = 0; a < d; ++a) in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
-        std::fill(state.begin(), state.end(), 0);
-        double best = -1.0;
-        std::vector<int> bestState(us(d), 0);
-        for (std::size_t i = 0, n = graph_.tableSize(f); i < n; ++i) {
-            if (state[us(p)] == x[us(vars[p])]) {
-                double s = t[i];
-                for (int a = 0; a < d; ++a)
-                    if (a != p) s *= in[a][state[us(a)]];
-                if (s > best) {
-                    best = s;
-                    std::copy(state.begin(), state.begin() + d, bestState.begin());
-                }
-            }
-            for (int a = 0; a < d && ++state[us(a)] == dims[a]; ++a) state[us(a)] = 0;
-        }
+        const double* weight[FactorKernels::kMaxDegree];
+        for (int a = 0; a < d; ++a) weight[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+        bestAgreeingEntry(f, x, fixed, weight, bestState);
         for (int a = 0; a < d; ++a)
-            if (a != p) x[us(vars[a])] = bestState[us(a)];
+            if (a != parentAxis_[us(f)]) {
+                x[us(vars[a])] = bestState[us(a)];
+                fixed[us(vars[a])] = 1;
+            }
     }
 }
 
