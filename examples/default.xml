@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000001" rootId="1000000">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000001" rootId="1000000" dataRevision="036a4899-3dc3-49c1-890e-32c38d26b46a">
  <object type="FactorGraph" name="sprinkler" id="1000001">
   <section class="FactorGraph">
    <enum name="method">bp</enum>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000003" rootId="1000017">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000003" rootId="1000017" dataRevision="b4406123-563e-40bd-997b-90516f8aa0ab">
  <object type="FactorGraph" name="grid 4x4" id="1000018">
   <section class="FactorGraph">
    <enum name="method">bp</enum>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075" dataRevision="ed756f45-68cb-4a00-8716-48caed04471c">
  <object type="SimulatedPendulum" name="pendulum" id="1000076">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000011" rootId="1000093">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000011" rootId="1000093" dataRevision="c68c3418-7f49-4926-b5df-51af4ffa567d">
  <object type="SimulatedPendulum" name="pendulum" id="1000094">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>

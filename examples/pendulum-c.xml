@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000012" rootId="1000111">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000012" rootId="1000111" dataRevision="76a46357-e6b2-4416-8c9d-cc4da0edf6b3">
  <object type="SimulatedPendulum" name="pendulum" id="1000112">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>

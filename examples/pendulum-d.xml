@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000013" rootId="1000129">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000013" rootId="1000129" dataRevision="2d077c49-1aa5-4f68-b7c2-80304c343adf">
  <object type="SimulatedPendulum" name="pendulum" id="1000130">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>

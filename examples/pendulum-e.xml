@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000014" rootId="1000147">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000014" rootId="1000147" dataRevision="d67d9c58-b42a-4ca9-9a6e-4d5ffa1c8773">
  <object type="SimulatedPendulum" name="pendulum" id="1000148">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000099" rootId="1000188">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000099" rootId="1000188" dataRevision="8f1663ff-8ae0-4e17-9180-dacfd27afe5b">
  <object type="SimulatedPendulum" name="hidden pendulum" id="1000189">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>

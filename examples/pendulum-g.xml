@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000015" rootId="1000168">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000015" rootId="1000168" dataRevision="2b7795ec-d95d-4fa4-ac35-70b7bb524d45">
  <object type="SimulatedPendulum" name="pendulum" id="1000169">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075" dataRevision="fe71501f-409a-44b6-9691-80c926db3b85">
  <object type="SerialPendulum" name="pendulum" id="1000076">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>

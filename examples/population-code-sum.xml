@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000002" rootId="1000011">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000002" rootId="1000011" dataRevision="40a26ff4-7514-45f5-95a2-a7dcf0ba7f01">
  <object type="FactorGraph" name="population code sum" id="1000012">
   <section class="FactorGraph">
    <enum name="method">bp</enum>

@@ -24,7 +24,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const QByteArray bytes(reinterpret_cast<const char*>(data), static_cast<int>(size));
     try {
-        FWSetupFile::dataFromBytes(*setup, bytes, QStringLiteral("fuzz.data"));
+        FWSetupFile::dataFromBytes(*setup, bytes, QStringLiteral("fuzz.data"), nullptr,
+                                   FWSetupFile::RevisionCheck::SetupOnly);
     } catch (const FWError&) {
         if (FWSetupFile::toData(*setup) != original) {
             std::fprintf(stderr, "fuzz_setup_data: a refused file changed the setup\n");

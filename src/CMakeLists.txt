@@ -1,4 +1,5 @@
 # Layers, lowest first; a layer may only use the ones above it in this list.
+add_subdirectory(storage)
 add_subdirectory(framework)
 add_subdirectory(factorgraph)
 foreach(layer datasources trainers control)

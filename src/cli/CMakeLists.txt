@@ -2,11 +2,12 @@
 # that tests call them in-process.
 add_library(fgc_cli STATIC
   CliMain.cpp
+  CliOptions.cpp
   SetupCommands.cpp
   ModelCommands.cpp
   RunCommand.cpp
 )
-target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_examplemodule fgc_control)
+target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_examplemodule fgc_control PRIVATE fgc_storage)
 
 add_executable(fgcontrol-cli main.cpp)
 target_link_libraries(fgcontrol-cli PRIVATE fgc_cli)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "framework/FWSetupFile.h"
+
 #include <QStringList>
 
 #include <iosfwd>
@@ -18,6 +20,11 @@ int resave(const QStringList& args, std::ostream& out, std::ostream& err);
 int convert(const QStringList& args, std::ostream& out, std::ostream& err);
 int infer(const QStringList& args, std::ostream& out, std::ostream& err);
 int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err);
+
+// Opens a setup for a command (FWSetupFile::open; --no-data: the XML
+// alone, an empty dataPath: the one beside the XML) and notes on `err` any
+// .data blocks that matched no object.
+FWSetupFile::OpenedSetup openSetup(const QString& xml, bool noData, const QString& dataPath, std::ostream& err);
 
 // Dispatches argv-style arguments ("fgcontrol-cli", "info", ...).
 int run(const QStringList& arguments, std::ostream& out, std::ostream& err);

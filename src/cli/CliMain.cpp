@@ -13,19 +13,25 @@ const char usage[] =
     "usage: fgcontrol-cli COMMAND [ARGS]\n"
     "commands:\n"
     "  list-types                        every registered class: TYPE, PARENT, instantiable|abstract\n"
-    "  info SETUP.xml [--data F] [--params]\n"
+    "  info SETUP.xml [--data F|--no-data] [--params]\n"
     "                                    the object tree; --params adds each object's parameters\n"
     "  resave IN.xml OUT.xml             load IN.xml (+ IN.data) and save as OUT.xml + OUT.data\n"
     "  convert IN OUT                    between .fg, .uai (read only) and setups (.xml + .data)\n"
     "  infer MODEL [options]             marginals, logZ and MAP of a .fg, .uai or setup .xml\n"
     "                                    (fgcontrol-cli infer --help lists the options)\n"
-    "  run SETUP.xml [--results OUT.json] train and evaluate the setup's experiments (run --help)\n";
+    "  run SETUP.xml [--results OUT.json] train and evaluate the setup's experiments (run --help)\n"
+    "Commands that read a setup need its .data when the XML names one; --no-data\n"
+    "reads the XML alone. Exit status: 0 success, 2 bad input, usage or I/O error.\n";
 }
 
 int run(const QStringList& arguments, std::ostream& out, std::ostream& err) {
-    if (arguments.size() < 2 || arguments[1] == QLatin1String("--help") || arguments[1] == QLatin1String("-h")) {
-        (arguments.size() < 2 ? err : out) << usage;
-        return arguments.size() < 2 ? exitBadInput : exitOk;
+    if (arguments.size() < 2) {
+        err << "fgcontrol-cli: no command given (fgcontrol-cli --help lists the commands)\n";
+        return exitBadInput;
+    }
+    if (arguments[1] == QLatin1String("--help") || arguments[1] == QLatin1String("-h")) {
+        out << usage;
+        return exitOk;
     }
     static const std::map<QString, std::function<int(const QStringList&, std::ostream&, std::ostream&)>> commands = {
         {QStringLiteral("list-types"), listTypes}, {QStringLiteral("info"), info},
@@ -34,16 +40,22 @@ int run(const QStringList& arguments, std::ostream& out, std::ostream& err) {
     };
     auto it = commands.find(arguments[1]);
     if (it == commands.end()) {
-        err << "fgcontrol-cli: unknown command '" << arguments[1].toStdString() << "'\n" << usage;
+        err << FWError("fgcontrol-cli: unknown command '" + arguments[1].toStdString() +
+                           "' (fgcontrol-cli --help lists the commands)")
+                   .what()
+            << "\n";
         return exitBadInput;
     }
     try {
         return it->second(arguments.mid(2), out, err);
     } catch (const FWError& e) {
-        err << "fgcontrol-cli: " << e.what() << "\n";
+        err << "fgcontrol-cli " << arguments[1].toStdString() << ": " << e.what() << "\n";
         return exitBadInput;
     } catch (const std::bad_alloc&) {
-        err << "fgcontrol-cli: out of memory\n";
+        err << "fgcontrol-cli " << arguments[1].toStdString() << ": out of memory\n";
+        return exitBadInput;
+    } catch (const std::exception& e) {
+        err << "fgcontrol-cli " << arguments[1].toStdString() << ": " << FWError::oneLine(e.what()) << "\n";
         return exitBadInput;
     }
 }

@@ -2,6 +2,8 @@
 // .fg, a .uai or a setup (.xml + .data).
 #include "cli/CliCommands.h"
 
+#include "cli/CliOptions.h"
+
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/VariableNode.h"
 #include "factorgraph/engine/BeliefPropagation.h"
@@ -37,6 +39,7 @@ const char convertUsage[] =
     "  OUT: MODEL.fg, or SETUP.xml (writes SETUP.xml and SETUP.data holding one\n"
     "       FactorGraph named after IN's base name); writing .uai is not supported\n"
     "  --graph NAME   the FactorGraph of a setup IN (default: the only one)\n"
+    "  --no-data      read a setup IN without its .data file\n"
     "Labels and tables are kept exactly (a setup's variable names are the labels).\n"
     "A .fg cannot hold variables that no factor uses, CPD flags, or labels that\n"
     "are not distinct non-negative integers (then variables are numbered by index).\n";
@@ -47,7 +50,7 @@ const char inferUsage[] =
     "options (also as --option=VALUE):\n"
     "  --method M                  bp: sum-product BP (default); maxprod: max-product\n"
     "                              BP; exact: exact marginals and logZ by a junction\n"
-    "                              tree (min-fill; refused above 2e8 clique entries);\n"
+    "                              tree (min-fill; refused above --max-entries);\n"
     "                              exact-map: the exact MAP by max-product on that tree\n"
     "  --evidence L=S,L=S,...      clamp variable label L to state S (0-based)\n"
     "  --evid FILE.evid            UAI evidence file (variables by label = UAI index)\n"
@@ -58,7 +61,10 @@ const char inferUsage[] =
     "  --threads N                 worker threads for the parallel schedule, 1..64 (default 1)\n"
     "  --loopy                     iterate also on trees (as libDAI) instead of the exact\n"
     "                              two-pass schedule BP uses on forests\n"
+    "  --max-entries N             exact, exact-map: largest junction tree allowed, in table\n"
+    "                              entries (default: half the machine's memory in doubles)\n"
     "  --graph NAME                the FactorGraph of a setup (default: the only one)\n"
+    "  --no-data                   a setup's XML alone, without its .data file\n"
     "Evidence: a setup's VariableNode evidence is used; --evid and then --evidence\n"
     "replace it variable by variable.\n"
     "Output (tab-separated, numbers with 17 significant digits):\n"
@@ -101,19 +107,19 @@ struct LoadedModel {
     QString graphName;
 };
 
-LoadedModel loadModel(const QString& path, const QString& graphName) {
+LoadedModel loadModel(const QString& path, const QString& graphName, bool noData, std::ostream& err) {
     LoadedModel loaded;
     const Format format = formatOf(path, "model");
     if (format != Format::Setup && !graphName.isEmpty())
         throw FWError("--graph applies only to a setup (.xml), not to " + s(path));
+    if (format != Format::Setup && noData) throw FWError("--no-data applies only to a setup (.xml), not to " + s(path));
     if (format == Format::Fg) {
         loaded.model = readFgFile(s(path));
     } else if (format == Format::Uai) {
         loaded.model = readUaiFile(s(path));
     } else {
         if (!QFileInfo::exists(path)) throw FWError::inFile(s(path), -1, "cannot open the file for reading");
-        const QString data = FWSetupFile::dataPathFor(path);
-        std::unique_ptr<FWRoot> root = FWSetupFile::load(path, QFileInfo::exists(data) ? data : QString());
+        std::unique_ptr<FWRoot> root = openSetup(path, noData, QString(), err).root;
         std::vector<FactorGraph*> graphs;
         collectGraphs(*root, graphs);
         FactorGraph* chosen = nullptr;
@@ -148,55 +154,6 @@ LoadedModel loadModel(const QString& path, const QString& graphName) {
     return loaded;
 }
 
-// Options: "--name VALUE" or "--name=VALUE".
-struct ArgReader {
-    const QStringList& args;
-    int i = 0;
-    QString name, value;
-    bool hasInlineValue = false;
-
-    explicit ArgReader(const QStringList& a) : args(a) {}
-
-    // Reads the value of the current option (inline or the next argument).
-    std::string takeValue() {
-        if (hasInlineValue) return s(value);
-        if (i + 1 >= args.size()) throw FWError("option " + s(name) + " needs a value");
-        return s(args[++i]);
-    }
-};
-
-void splitOption(ArgReader& r) {
-    const QString& a = r.args[r.i];
-    const int eq = a.indexOf(QLatin1Char('='));
-    r.hasInlineValue = a.startsWith(QLatin1String("--")) && eq > 2;
-    r.name = r.hasInlineValue ? a.left(eq) : a;
-    r.value = r.hasInlineValue ? a.mid(eq + 1) : QString();
-}
-
-FWError badValue(const std::string& option, const std::string& value, const std::string& expected) {
-    FWErrorLocation where;
-    where.parameter = option;
-    return FWError("bad value '" + value + "' (expected " + expected + ")", where);
-}
-
-double parseDouble(const std::string& option, const std::string& text, const std::string& expected) {
-    if (text.empty()) throw badValue(option, text, expected);
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (*end != '\0' || errno == ERANGE || !std::isfinite(v)) throw badValue(option, text, expected);
-    return v;
-}
-
-long parseInt(const std::string& option, const std::string& text, long lo, long hi, const std::string& expected) {
-    if (text.empty()) throw badValue(option, text, expected);
-    errno = 0;
-    char* end = nullptr;
-    const long v = std::strtol(text.c_str(), &end, 10);
-    if (*end != '\0' || errno == ERANGE || v < lo || v > hi) throw badValue(option, text, expected);
-    return v;
-}
-
 std::string number(double v) {
     if (std::isnan(v)) return "nan";
     if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -215,165 +172,156 @@ void overlay(Evidence& base, const Evidence& over, std::size_t n) {
 }  // namespace
 
 int convert(const QStringList& args, std::ostream& out, std::ostream& err) {
-    QString in, outPath, graphName;
-    try {
-        ArgReader r(args);
-        for (; r.i < args.size(); ++r.i) {
-            splitOption(r);
-            if (r.name == QLatin1String("--help") || r.name == QLatin1String("-h")) {
-                out << convertUsage;
-                return exitOk;
-            } else if (r.name == QLatin1String("--graph")) {
-                graphName = QString::fromStdString(r.takeValue());
-            } else if (r.name.startsWith(QLatin1String("-")) && r.name.size() > 1) {
-                err << "fgcontrol-cli convert: unknown option '" << s(r.args[r.i])
-                    << "' (fgcontrol-cli convert --help shows the usage)\n";
-                return exitBadInput;
-            } else if (in.isEmpty()) {
-                in = r.args[r.i];
-            } else if (outPath.isEmpty()) {
-                outPath = r.args[r.i];
-            } else {
-                err << "fgcontrol-cli convert: too many arguments (fgcontrol-cli convert --help shows the usage)\n";
-                return exitBadInput;
-            }
-        }
-        if (in.isEmpty() || outPath.isEmpty()) {
-            err << "fgcontrol-cli convert: needs IN and OUT (fgcontrol-cli convert --help shows the usage)\n";
-            return exitBadInput;
-        }
-        const Format outFormat = formatOf(outPath, "output");
-        if (outFormat == Format::Uai) throw FWError(s(outPath) + ": writing .uai is not supported");
-        formatOf(in, "input");
-        const LoadedModel loaded = loadModel(in, graphName);
-        std::string report;
-        if (outFormat == Format::Fg) {
-            std::vector<bool> used(loaded.model.variables.size(), false);
-            bool cpd = false;
-            for (const DiscreteFactor& f : loaded.model.factors) {
-                cpd = cpd || f.cpd;
-                for (int v : f.variables) used[static_cast<std::size_t>(v)] = true;
-            }
-            std::size_t unused = 0;
-            for (bool u : used) unused += u ? 0 : 1;
-            writeFgFile(s(outPath), loaded.model);
-            report = "wrote " + s(outPath) + "\n";
-            if (!fgLabelsUsable(loaded.model))
-                err << "convert: note: the labels are not distinct non-negative integers; " << s(outPath)
-                    << " numbers the variables by their index instead\n";
-            if (unused > 0)
-                err << "convert: note: " << unused << " variable(s) that no factor uses are not in " << s(outPath)
-                    << "\n";
-            if (cpd) err << "convert: note: the factors' CPD flags are not stored in " << s(outPath) << "\n";
-        } else {
-            FWRoot root;
-            auto* graph = new FactorGraph(QFileInfo(in).completeBaseName(), &root);
-            graph->appendModel(loaded.model);
-            const QString data = FWSetupFile::dataPathFor(outPath);
-            FWSetupFile::save(root, outPath, data);
-            report = "wrote " + s(outPath) + " and " + s(data) + "\n";
-        }
-        out << report;
+    const ParsedOptions options = parseOptions(QStringLiteral("convert"), args,
+                                               {{QStringLiteral("--graph"), OptionSpec::Kind::Value},
+                                                {QStringLiteral("--no-data"), OptionSpec::Kind::Flag}});
+    if (options.helpRequested()) {
+        out << convertUsage;
         return exitOk;
-    } catch (const FWError& e) {
-        err << "fgcontrol-cli convert: " << e.what() << "\n";
-        return exitBadInput;
-    } catch (const std::bad_alloc&) {
-        err << "fgcontrol-cli convert: out of memory\n";
-        return exitBadInput;
-    } catch (const std::exception& e) {
-        err << "fgcontrol-cli convert: " << e.what() << "\n";
+    }
+    if (options.positional().size() != 2) {
+        err << "fgcontrol-cli convert: "
+            << (options.positional().size() < 2 ? "needs IN and OUT" : "too many arguments")
+            << " (fgcontrol-cli convert --help shows the usage)\n";
         return exitBadInput;
     }
+    const QString in = options.positional()[0], outPath = options.positional()[1];
+    const QString graphName = options.value(QStringLiteral("--graph"));
+    if (options.has(QStringLiteral("--graph")) && graphName.isEmpty())
+        throwBadValue(QStringLiteral("--graph"), "", "a FactorGraph name");
+    const Format outFormat = formatOf(outPath, "output");
+    if (outFormat == Format::Uai) throw FWError(s(outPath) + ": writing .uai is not supported");
+    formatOf(in, "input");
+    const LoadedModel loaded = loadModel(in, graphName, options.has(QStringLiteral("--no-data")), err);
+    std::string report;
+    if (outFormat == Format::Fg) {
+        std::vector<bool> used(loaded.model.variables.size(), false);
+        bool cpd = false;
+        for (const DiscreteFactor& f : loaded.model.factors) {
+            cpd = cpd || f.cpd;
+            for (int v : f.variables) used[static_cast<std::size_t>(v)] = true;
+        }
+        std::size_t unused = 0;
+        for (bool u : used) unused += u ? 0 : 1;
+        writeFgFile(s(outPath), loaded.model);
+        report = "wrote " + s(outPath) + "\n";
+        if (!fgLabelsUsable(loaded.model))
+            err << "convert: note: the labels are not distinct non-negative integers; " << s(outPath)
+                << " numbers the variables by their index instead\n";
+        if (unused > 0)
+            err << "convert: note: " << unused << " variable(s) that no factor uses are not in " << s(outPath)
+                << "\n";
+        if (cpd) err << "convert: note: the factors' CPD flags are not stored in " << s(outPath) << "\n";
+    } else {
+        FWRoot root;
+        auto* graph = new FactorGraph(QFileInfo(in).completeBaseName(), &root);
+        graph->appendModel(loaded.model);
+        const QString data = FWSetupFile::dataPathFor(outPath);
+        FWSetupFile::save(root, outPath, data);
+        report = "wrote " + s(outPath) + " and " + s(data) + "\n";
+    }
+    out << report;
+    return exitOk;
 }
 
 int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
     enum class Method { Bp, Exact, ExactMap, MaxProd };
+    const ParsedOptions o = parseOptions(
+        QStringLiteral("infer"), args,
+        {{QStringLiteral("--method"), OptionSpec::Kind::Value},
+         {QStringLiteral("--evidence"), OptionSpec::Kind::Value},
+         {QStringLiteral("--evid"), OptionSpec::Kind::Value},
+         {QStringLiteral("--schedule"), OptionSpec::Kind::Value},
+         {QStringLiteral("--damping"), OptionSpec::Kind::Value},
+         {QStringLiteral("--tol"), OptionSpec::Kind::Value},
+         {QStringLiteral("--max-iter"), OptionSpec::Kind::Value},
+         {QStringLiteral("--threads"), OptionSpec::Kind::Value},
+         {QStringLiteral("--max-entries"), OptionSpec::Kind::Value},
+         {QStringLiteral("--loopy"), OptionSpec::Kind::Flag},
+         {QStringLiteral("--no-data"), OptionSpec::Kind::Flag},
+         {QStringLiteral("--graph"), OptionSpec::Kind::Value}});
+    if (o.helpRequested()) {
+        out << inferUsage;
+        return exitOk;
+    }
+    if (o.positional().isEmpty()) {
+        err << "fgcontrol-cli infer: no model given (fgcontrol-cli infer --help shows the usage)\n";
+        return exitBadInput;
+    }
+    if (o.positional().size() > 1) {
+        err << "fgcontrol-cli infer: more than one model given ('" << s(o.positional()[0]) << "', '"
+            << s(o.positional()[1]) << "')\n";
+        return exitBadInput;
+    }
+    const QString model = o.positional().front();
+
+    Method method = Method::Bp;
+    BPOptions options;
+    options.schedule = BPOptions::Schedule::Sequential;
+    options.damping = 0.0;
+    options.tolerance = 1e-9;
+    options.maxIterations = 10000;
+    options.threads = 1;
+    options.returnFactorBeliefs = false;
+    double maxEntries = 0;  // the junction tree's default (half the machine's memory)
+    if (o.has(QStringLiteral("--method"))) {
+        const std::string v = o.text(QStringLiteral("--method"));
+        if (v == "bp")
+            method = Method::Bp;
+        else if (v == "exact")
+            method = Method::Exact;
+        else if (v == "exact-map")
+            method = Method::ExactMap;
+        else if (v == "maxprod")
+            method = Method::MaxProd;
+        else
+            throwBadValue(QStringLiteral("--method"), v, "bp, maxprod, exact or exact-map");
+    }
+    const bool evidenceGiven = o.has(QStringLiteral("--evidence"));
+    const std::string evidenceSpec = o.text(QStringLiteral("--evidence"));
+    const QString evidFile = o.value(QStringLiteral("--evid"));
+    if (o.has(QStringLiteral("--evid")) && evidFile.isEmpty()) throwBadValue(QStringLiteral("--evid"), "", "a file name");
+    if (o.has(QStringLiteral("--schedule"))) {
+        const std::string v = o.text(QStringLiteral("--schedule"));
+        if (v == "seq" || v == "sequential")
+            options.schedule = BPOptions::Schedule::Sequential;
+        else if (v == "parallel" || v == "parall")
+            options.schedule = BPOptions::Schedule::Parallel;
+        else
+            throwBadValue(QStringLiteral("--schedule"), v, "seq or parallel");
+    }
+    if (o.has(QStringLiteral("--damping"))) {
+        const std::string v = o.text(QStringLiteral("--damping"));
+        options.damping = parseDoubleValue(QStringLiteral("--damping"), v, "a number in [0, 1)");
+        if (!(options.damping >= 0.0 && options.damping < 1.0))
+            throwBadValue(QStringLiteral("--damping"), v, "a number in [0, 1)");
+    }
+    if (o.has(QStringLiteral("--tol"))) {
+        const std::string v = o.text(QStringLiteral("--tol"));
+        options.tolerance = parseDoubleValue(QStringLiteral("--tol"), v, "a number >= 0");
+        if (!(options.tolerance >= 0.0)) throwBadValue(QStringLiteral("--tol"), v, "a number >= 0");
+    }
+    if (o.has(QStringLiteral("--max-iter")))
+        options.maxIterations = static_cast<int>(parseIntegerValue(QStringLiteral("--max-iter"),
+                                                                   o.text(QStringLiteral("--max-iter")), 1,
+                                                                   std::numeric_limits<int>::max(),
+                                                                   "an integer in 1..2147483647"));
+    if (o.has(QStringLiteral("--threads")))
+        options.threads = static_cast<int>(parseIntegerValue(
+            QStringLiteral("--threads"), o.text(QStringLiteral("--threads")), 1, 64, "an integer in 1..64"));
+    if (o.has(QStringLiteral("--max-entries")))
+        maxEntries = static_cast<double>(parseIntegerValue(QStringLiteral("--max-entries"),
+                                                           o.text(QStringLiteral("--max-entries")), 1,
+                                                           std::numeric_limits<long long>::max(),
+                                                           "a positive integer"));
+    if (o.has(QStringLiteral("--loopy"))) options.exactOnTrees = false;
+    const QString graphName = o.value(QStringLiteral("--graph"));
+    if (o.has(QStringLiteral("--graph")) && graphName.isEmpty())
+        throwBadValue(QStringLiteral("--graph"), "", "a FactorGraph name");
+
+    LoadedModel loaded = loadModel(model, graphName, o.has(QStringLiteral("--no-data")), err);
+    // From here on every error is about this model: name its file.
     try {
-        QString model, graphName, evidFile;
-        std::string evidenceSpec;
-        bool evidenceGiven = false;
-        Method method = Method::Bp;
-        BPOptions options;
-        options.schedule = BPOptions::Schedule::Sequential;
-        options.damping = 0.0;
-        options.tolerance = 1e-9;
-        options.maxIterations = 10000;
-        options.threads = 1;
-        options.returnFactorBeliefs = false;
-
-        ArgReader r(args);
-        for (; r.i < args.size(); ++r.i) {
-            splitOption(r);
-            const QString& n = r.name;
-            if (n == QLatin1String("--help") || n == QLatin1String("-h")) {
-                out << inferUsage;
-                return exitOk;
-            } else if (n == QLatin1String("--method")) {
-                const std::string v = r.takeValue();
-                if (v == "bp")
-                    method = Method::Bp;
-                else if (v == "exact")
-                    method = Method::Exact;
-                else if (v == "exact-map")
-                    method = Method::ExactMap;
-                else if (v == "maxprod")
-                    method = Method::MaxProd;
-                else
-                    throw badValue("--method", v, "bp, maxprod, exact or exact-map");
-            } else if (n == QLatin1String("--evidence")) {
-                if (evidenceGiven) throw FWError("--evidence given twice (list every item in one)");
-                evidenceSpec = r.takeValue();
-                evidenceGiven = true;
-            } else if (n == QLatin1String("--evid")) {
-                if (!evidFile.isEmpty()) throw FWError("--evid given twice");
-                evidFile = QString::fromStdString(r.takeValue());
-                if (evidFile.isEmpty()) throw badValue("--evid", "", "a file name");
-            } else if (n == QLatin1String("--schedule")) {
-                const std::string v = r.takeValue();
-                if (v == "seq" || v == "sequential")
-                    options.schedule = BPOptions::Schedule::Sequential;
-                else if (v == "parallel" || v == "parall")
-                    options.schedule = BPOptions::Schedule::Parallel;
-                else
-                    throw badValue("--schedule", v, "seq or parallel");
-            } else if (n == QLatin1String("--damping")) {
-                const std::string v = r.takeValue();
-                options.damping = parseDouble("--damping", v, "a number in [0, 1)");
-                if (!(options.damping >= 0.0 && options.damping < 1.0))
-                    throw badValue("--damping", v, "a number in [0, 1)");
-            } else if (n == QLatin1String("--tol")) {
-                const std::string v = r.takeValue();
-                options.tolerance = parseDouble("--tol", v, "a number >= 0");
-                if (!(options.tolerance >= 0.0)) throw badValue("--tol", v, "a number >= 0");
-            } else if (n == QLatin1String("--max-iter")) {
-                options.maxIterations = static_cast<int>(
-                    parseInt("--max-iter", r.takeValue(), 1, std::numeric_limits<int>::max(), "an integer >= 1"));
-            } else if (n == QLatin1String("--threads")) {
-                options.threads = static_cast<int>(parseInt("--threads", r.takeValue(), 1, 64, "an integer in 1..64"));
-            } else if (n == QLatin1String("--loopy") && !r.hasInlineValue) {
-                options.exactOnTrees = false;
-            } else if (n == QLatin1String("--graph")) {
-                graphName = QString::fromStdString(r.takeValue());
-                if (graphName.isEmpty()) throw badValue("--graph", "", "a FactorGraph name");
-            } else if (n.startsWith(QLatin1String("-")) && n.size() > 1) {
-                err << "fgcontrol-cli infer: unknown option '" << s(r.args[r.i])
-                    << "' (fgcontrol-cli infer --help lists the options)\n";
-                return exitBadInput;
-            } else if (model.isEmpty()) {
-                model = r.args[r.i];
-            } else {
-                err << "fgcontrol-cli infer: more than one model given ('" << s(model) << "', '" << s(r.args[r.i])
-                    << "')\n";
-                return exitBadInput;
-            }
-        }
-        if (model.isEmpty()) {
-            err << "fgcontrol-cli infer: no model given (fgcontrol-cli infer --help shows the usage)\n";
-            return exitBadInput;
-        }
-
-        LoadedModel loaded = loadModel(model, graphName);
         const DiscreteModel& m = loaded.model;
         const std::size_t n = m.variables.size();
         Evidence evidence = loaded.evidence;
@@ -392,7 +340,7 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
             const bool maxProduct = method == Method::ExactMap;
             // infer prints variable marginals only: no factor beliefs (on
             // DBN_11 they were a third of the run).
-            ExactResult exact = JunctionTree(m).run(
+            ExactResult exact = JunctionTree(m, maxEntries).run(
                 evidence, maxProduct ? JunctionTree::Mode::MaxProduct : JunctionTree::Mode::SumProduct, false);
             marginals = std::move(maxProduct ? exact.maxMarginals : exact.marginals);
             map = std::move(exact.map);
@@ -432,14 +380,11 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
         out << text;
         return exitOk;
     } catch (const FWError& e) {
-        err << "fgcontrol-cli infer: " << e.what() << "\n";
-        return exitBadInput;
+        FWError::Location where;
+        where.file = s(model);
+        throw e.within(where);
     } catch (const std::bad_alloc&) {
-        err << "fgcontrol-cli infer: out of memory\n";
-        return exitBadInput;
-    } catch (const std::exception& e) {
-        err << "fgcontrol-cli infer: " << e.what() << "\n";
-        return exitBadInput;
+        throw FWError::inFile(s(model), -1, "not enough memory for inference on this model");
     }
 }
 

@@ -1,17 +1,21 @@
 // run: the experiments of a setup, with their numbers.
 #include "cli/CliCommands.h"
 
+#include "cli/CliOptions.h"
+
 #include "control/PendulumExperiment.h"
 #include "framework/FWError.h"
 #include "framework/FWSetupFile.h"
+#include "storage/AtomicFile.h"
 
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 
+#include <limits>
 #include <ostream>
+#include <sstream>
 
 namespace Cli {
 
@@ -29,14 +33,8 @@ const char runUsage[] =
     "                DIR/NAME-field.csv (Fig. 3.6: the command inferred at speed 0 for a 24 x 24\n"
     "                grid of current and target angles) per experiment\n";
 
-bool writeText(const QString& path, const QByteArray& text, std::ostream& err) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(text) != text.size() || !file.commit()) {
-        err << "fgcontrol-cli run: " << path.toStdString() << ": cannot write: " << file.errorString().toStdString()
-            << "\n";
-        return false;
-    }
-    return true;
+void writeText(const QString& path, const QByteArray& text) {
+    writeFileAtomically(path.toStdString(), std::string_view(text.constData(), static_cast<std::size_t>(text.size())));
 }
 
 QByteArray seriesCsv(const PendulumExperiment& e) {
@@ -67,50 +65,37 @@ QByteArray fieldCsv(PendulumExperiment& e) {
 }
 
 int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err) {
-    QString setup, results, only, saveAs, series;
-    int targets = -1;
-    bool quiet = false;
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& a = args[i];
-        auto value = [&](QString& into) {
-            if (i + 1 >= args.size()) return false;
-            into = args[++i];
-            return true;
-        };
-        if (a == QLatin1String("--help")) {
-            out << runUsage;
-            return exitOk;
-        } else if (a == QLatin1String("--results")) {
-            if (!value(results)) break;
-        } else if (a == QLatin1String("--experiment")) {
-            if (!value(only)) break;
-        } else if (a == QLatin1String("--save")) {
-            if (!value(saveAs)) break;
-        } else if (a == QLatin1String("--series")) {
-            if (!value(series)) break;
-        } else if (a == QLatin1String("--targets")) {
-            QString t;
-            bool ok = false;
-            if (value(t)) targets = t.toInt(&ok);
-            if (!ok || targets < 1) {
-                err << "fgcontrol-cli run: --targets needs a positive integer\n";
-                return exitBadInput;
-            }
-        } else if (a == QLatin1String("--quiet")) {
-            quiet = true;
-        } else if (setup.isEmpty() && !a.startsWith(QLatin1String("--"))) {
-            setup = a;
-        } else {
-            err << "fgcontrol-cli run: unexpected argument '" << a.toStdString() << "'\n" << runUsage;
-            return exitBadInput;
-        }
+    const ParsedOptions options = parseOptions(QStringLiteral("run"), args,
+                                               {{QStringLiteral("--results"), OptionSpec::Kind::Value},
+                                                {QStringLiteral("--experiment"), OptionSpec::Kind::Value},
+                                                {QStringLiteral("--save"), OptionSpec::Kind::Value},
+                                                {QStringLiteral("--series"), OptionSpec::Kind::Value},
+                                                {QStringLiteral("--targets"), OptionSpec::Kind::Value},
+                                                {QStringLiteral("--quiet"), OptionSpec::Kind::Flag},
+                                                {QStringLiteral("--no-data"), OptionSpec::Kind::Flag}});
+    if (options.helpRequested()) {
+        out << runUsage;
+        return exitOk;
     }
-    if (setup.isEmpty()) {
-        err << runUsage;
+    if (options.positional().size() != 1) {
+        err << "fgcontrol-cli run: needs exactly one SETUP.xml (fgcontrol-cli run --help shows the usage)\n";
         return exitBadInput;
     }
-    const QString data = FWSetupFile::dataPathFor(setup);
-    std::unique_ptr<FWRoot> root = FWSetupFile::load(setup, QFileInfo::exists(data) ? data : QString());
+    const QString setup = options.positional().front();
+    const QString results = options.value(QStringLiteral("--results"));
+    const QString only = options.value(QStringLiteral("--experiment"));
+    const QString saveAs = options.value(QStringLiteral("--save"));
+    const QString series = options.value(QStringLiteral("--series"));
+    for (const char* name : {"--results", "--save", "--series", "--experiment"})
+        if (options.has(QLatin1String(name)) && options.value(QLatin1String(name)).isEmpty())
+            throwBadValue(QLatin1String(name), "", name == std::string("--experiment") ? "a name" : "a file name");
+    const int targets = options.has(QStringLiteral("--targets"))
+                            ? static_cast<int>(parseIntegerValue(QStringLiteral("--targets"),
+                                                                 options.text(QStringLiteral("--targets")), 1,
+                                                                 std::numeric_limits<int>::max(), "a positive integer"))
+                            : -1;
+    const bool quiet = options.has(QStringLiteral("--quiet"));
+    std::unique_ptr<FWRoot> root = openSetup(setup, options.has(QStringLiteral("--no-data")), QString(), err).root;
 
     std::vector<PendulumExperiment*> experiments;
     for (FWSerializable* s : root->findByType(QStringLiteral("PendulumExperiment")))
@@ -123,6 +108,7 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
     }
 
     QJsonArray reports;
+    std::string summary;
     for (PendulumExperiment* e : experiments) {
         if (targets > 0 && e->evaluation) e->evaluation->targetCount = targets;
         if (!quiet) err << "== " << e->name().toStdString() << "\n";
@@ -143,30 +129,28 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
             const QDir dir(series);
             QString base = e->name();
             base.replace(QLatin1Char(' '), QLatin1Char('_'));
-            if (!writeText(dir.filePath(base + QStringLiteral("-series.csv")), seriesCsv(*e), err) ||
-                !writeText(dir.filePath(base + QStringLiteral("-field.csv")), fieldCsv(*e), err))
-                return exitBadInput;
+            writeText(dir.filePath(base + QStringLiteral("-series.csv")), seriesCsv(*e));
+            writeText(dir.filePath(base + QStringLiteral("-field.csv")), fieldCsv(*e));
         }
         QJsonObject report;
         report[QStringLiteral("name")] = e->name();
         report[QStringLiteral("type")] = e->experimentType;
         report[QStringLiteral("metrics")] = e->metrics();
         reports.append(report);
-        out << e->name().toStdString() << "\taverage_angle_deviation_deg\t"
-            << e->metrics().value(QStringLiteral("average_angle_deviation_deg")).toDouble() << "\n";
+        // Printed only once every file is written: a failed write leaves
+        // nothing on stdout that looks like a result.
+        std::ostringstream line;
+        line << e->name().toStdString() << "\taverage_angle_deviation_deg\t"
+             << e->metrics().value(QStringLiteral("average_angle_deviation_deg")).toDouble() << "\n";
+        summary += line.str();
     }
     if (!results.isEmpty()) {
         QJsonObject top;
         top[QStringLiteral("experiments")] = reports;
-        QSaveFile file(results);
-        const QByteArray json = QJsonDocument(top).toJson(QJsonDocument::Indented);
-        if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
-            err << "fgcontrol-cli run: " << results.toStdString() << ": cannot write: " << file.errorString().toStdString()
-                << "\n";
-            return exitBadInput;
-        }
+        writeText(results, QJsonDocument(top).toJson(QJsonDocument::Indented));
     }
     if (!saveAs.isEmpty()) FWSetupFile::save(*root, saveAs, FWSetupFile::dataPathFor(saveAs));
+    out << summary;
     return exitOk;
 }
 

@@ -1,6 +1,8 @@
 // list-types, info and resave: the commands that work on setups as a whole.
 #include "cli/CliCommands.h"
 
+#include "cli/CliOptions.h"
+
 #include "framework/FWError.h"
 #include "framework/FWParameterTree.h"
 #include "framework/FWSerializableFactory.h"
@@ -9,6 +11,7 @@
 #include <QFileInfo>
 
 #include <ostream>
+#include <sstream>
 
 namespace Cli {
 
@@ -31,17 +34,26 @@ void printTree(FWSerializable& object, int depth, bool params, std::ostream& out
     for (FWSerializable* child : object.children()) printTree(*child, depth + 1, params, out);
 }
 
-// The .data beside an .xml, if it exists.
-QString existingDataFor(const QString& xml) {
-    const QString data = FWSetupFile::dataPathFor(xml);
-    return QFileInfo::exists(data) ? data : QString();
-}
-
 }  // namespace
 
+FWSetupFile::OpenedSetup openSetup(const QString& xml, bool noData, const QString& dataPath, std::ostream& err) {
+    FWSetupFile::OpenedSetup opened =
+        FWSetupFile::open(xml, noData ? FWSetupFile::DataUse::Ignore : FWSetupFile::DataUse::Required, dataPath);
+    if (!opened.skippedBlocks.isEmpty())
+        err << "fgcontrol-cli: note: " << s(opened.dataRead) << ": skipped " << opened.skippedBlocks.size()
+            << " block(s) for objects the setup does not have: " << s(opened.skippedBlocks.join(QStringLiteral(", ")))
+            << "\n";
+    return opened;
+}
+
 int listTypes(const QStringList& args, std::ostream& out, std::ostream& err) {
-    if (!args.isEmpty()) {
-        err << "usage: fgcontrol-cli list-types\n";
+    const ParsedOptions options = parseOptions(QStringLiteral("list-types"), args, {});
+    if (options.helpRequested()) {
+        out << "usage: fgcontrol-cli list-types\n";
+        return exitOk;
+    }
+    if (!options.positional().isEmpty()) {
+        err << "fgcontrol-cli list-types: takes no arguments\n";
         return exitBadInput;
     }
     const FWSerializableFactory& factory = FWSerializableFactory::instance();
@@ -52,41 +64,54 @@ int listTypes(const QStringList& args, std::ostream& out, std::ostream& err) {
 }
 
 int info(const QStringList& args, std::ostream& out, std::ostream& err) {
-    QString xml, data;
-    bool params = false, dataGiven = false;
-    for (int i = 0; i < args.size(); ++i) {
-        if (args[i] == QLatin1String("--params")) {
-            params = true;
-        } else if (args[i] == QLatin1String("--data") && i + 1 < args.size()) {
-            data = args[++i];
-            dataGiven = true;
-        } else if (xml.isEmpty() && !args[i].startsWith(QLatin1String("--"))) {
-            xml = args[i];
-        } else {
-            err << "usage: fgcontrol-cli info SETUP.xml [--data SETUP.data] [--params]\n";
-            return exitBadInput;
-        }
+    const char usage[] =
+        "usage: fgcontrol-cli info SETUP.xml [--data SETUP.data | --no-data] [--params]\n"
+        "  the object tree (TYPE, NAME, ID per line); --params adds each object's parameters;\n"
+        "  --data reads another .data file, --no-data reads the XML alone\n";
+    const ParsedOptions options =
+        parseOptions(QStringLiteral("info"), args,
+                     {{QStringLiteral("--data"), OptionSpec::Kind::Value},
+                      {QStringLiteral("--params"), OptionSpec::Kind::Flag},
+                      {QStringLiteral("--no-data"), OptionSpec::Kind::Flag}});
+    if (options.helpRequested()) {
+        out << usage;
+        return exitOk;
     }
-    if (xml.isEmpty()) {
-        err << "usage: fgcontrol-cli info SETUP.xml [--data SETUP.data] [--params]\n";
+    if (options.positional().size() != 1) {
+        err << "fgcontrol-cli info: needs exactly one SETUP.xml (fgcontrol-cli info --help shows the usage)\n";
         return exitBadInput;
     }
-    if (!dataGiven) data = existingDataFor(xml);
-    std::unique_ptr<FWRoot> root = FWSetupFile::load(xml, data);
-    out << "setup\t" << s(xml) << "\t" << s(root->setupUid()) << "\n";
-    for (FWSerializable* child : root->children()) printTree(*child, 0, params, out);
+    if (options.has(QStringLiteral("--data")) && options.has(QStringLiteral("--no-data"))) {
+        err << "fgcontrol-cli info: --data and --no-data contradict each other\n";
+        return exitBadInput;
+    }
+    const QString xml = options.positional().front();
+    const FWSetupFile::OpenedSetup opened =
+        openSetup(xml, options.has(QStringLiteral("--no-data")), options.value(QStringLiteral("--data")), err);
+    std::string text = "setup\t" + s(xml) + "\t" + s(opened.root->setupUid()) + "\n";
+    std::ostringstream tree;
+    for (FWSerializable* child : opened.root->children())
+        printTree(*child, 0, options.has(QStringLiteral("--params")), tree);
+    out << text << tree.str();
     return exitOk;
 }
 
 int resave(const QStringList& args, std::ostream& out, std::ostream& err) {
-    if (args.size() != 2) {
-        err << "usage: fgcontrol-cli resave IN.xml OUT.xml\n";
+    const ParsedOptions options =
+        parseOptions(QStringLiteral("resave"), args, {{QStringLiteral("--no-data"), OptionSpec::Kind::Flag}});
+    if (options.helpRequested()) {
+        out << "usage: fgcontrol-cli resave IN.xml OUT.xml [--no-data]\n";
+        return exitOk;
+    }
+    if (options.positional().size() != 2) {
+        err << "fgcontrol-cli resave: needs IN.xml and OUT.xml (fgcontrol-cli resave --help shows the usage)\n";
         return exitBadInput;
     }
-    std::unique_ptr<FWRoot> root = FWSetupFile::load(args[0], existingDataFor(args[0]));
-    const QString outData = FWSetupFile::dataPathFor(args[1]);
-    FWSetupFile::save(*root, args[1], outData);
-    out << "wrote " << s(args[1]) << " and " << s(outData) << "\n";
+    const QString in = options.positional()[0], outXml = options.positional()[1];
+    const FWSetupFile::OpenedSetup opened = openSetup(in, options.has(QStringLiteral("--no-data")), QString(), err);
+    const QString outData = FWSetupFile::dataPathFor(outXml);
+    FWSetupFile::save(*opened.root, outXml, outData);
+    out << "wrote " << s(outXml) << " and " << s(outData) << "\n";
     return exitOk;
 }
 

@@ -38,8 +38,10 @@ void DataModel::serializeData(FWParameterSynchronizationInterface& archive) {
                     throw FWError("recorded value at step " + std::to_string(i / columnCount()) + ", column " +
                                       std::to_string(i % columnCount()) + " is not a finite number",
                                   errorLocation("trace"));
+            // declaredSteps_ stays: it now equals the trace's length, and a
+            // restore of the earlier (empty) trace after a failed load must
+            // leave the declaration as the XML made it.
             trace_ = std::move(t);
-            declaredSteps_ = -1;
         }
     }
 }
@@ -107,10 +109,12 @@ void DataModel::appendDataPoint(const std::vector<double>& values) {
                               "' is not a finite number; the data point was not recorded",
                           errorLocation("trace"));
     trace_.insert(trace_.end(), values.begin(), values.end());
+    declaredSteps_ = -1;
 }
 
 void DataModel::clearTrace() {
     trace_.clear();
+    declaredSteps_ = -1;
     contentsChanged();
 }
 

@@ -69,7 +69,7 @@ private:
 
     double stepSeconds_ = 0.05;
     std::vector<double> trace_;
-    int declaredSteps_ = -1;  // the length the XML announced, until the .data arrives
+    int declaredSteps_ = -1;  // the length the XML announced, until the trace changes
 };
 
 // A DataModel whose quantities are named by the user: for recorded or

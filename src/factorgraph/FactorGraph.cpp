@@ -15,6 +15,8 @@ FactorGraph::FactorGraph(const QString& name, FWSerializable* parent) : FWConnec
 
 FactorGraph::~FactorGraph() = default;
 
+bool FactorGraph::acceptsParent(const FWSerializable& parent) const { return !dynamic_cast<const Node*>(&parent); }
+
 void FactorGraph::serializeParameters(FWParameterSynchronizationInterface& archive) {
     FWConnectorClass::serializeParameters(archive);
     if (archive.openSection(QStringLiteral("FactorGraph")) == ARCHIVE_OK) {

@@ -28,6 +28,8 @@ public:
 
     QString getType() const override { return QStringLiteral("FactorGraph"); }
     void serializeParameters(FWParameterSynchronizationInterface& archive) override;
+    // Not inside a node of another graph.
+    bool acceptsParent(const FWSerializable& parent) const override;
 
     /// @name Nodes
     /// @{

@@ -3,6 +3,7 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/VariableNode.h"
 #include "factorgraph/engine/TableOps.h"
+#include "framework/FWAllocationBudget.h"
 #include "framework/FWSerializableFactory.h"
 
 #include <algorithm>
@@ -63,6 +64,17 @@ void FactorNode::serializeParameters(FWParameterSynchronizationInterface& archiv
             const bool fromFile = std::any_of(refs.begin(), refs.end(),
                                               [](const FWSerializableReference& r) { return r.pendingId() != 0; });
             if (fromFile) {
+                // The declared shape is charged to the load's budget now,
+                // before any factor of the file allocates its table; the
+                // relink checks it against the variables.
+                if (!shape.empty()) {
+                    if (product(shape) > tableLimit)
+                        throw FWError("the table would have " + std::to_string(product(shape)) +
+                                          " entries, more than the " + std::to_string(tableLimit) +
+                                          " one factor may have",
+                                      errorLocation("shape"));
+                    FWAllocationBudget::charge(static_cast<std::int64_t>(product(shape)), errorLocation("shape"));
+                }
                 pendingConnections_ = std::move(refs);
                 loadedShape_ = std::move(shape);
             }
@@ -94,7 +106,13 @@ void FactorNode::establishConnections() {
     for (VariableNode* v : vars) shape.push_back(v->states());
     if (!loadedShape_.empty() && loadedShape_ != shape)
         throw FWError("the stored shape does not match the connected variables' state counts", errorLocation("shape"));
-    if (product(shape) > tableLimit) throw FWError("table would be too large", errorLocation("shape"));
+    if (product(shape) > tableLimit)
+        throw FWError("the table would have " + std::to_string(product(shape)) + " entries, more than the " +
+                          std::to_string(tableLimit) + " one factor may have",
+                      errorLocation("shape"));
+    // Charged here only when the file declared no shape (see serializeParameters).
+    if (loadedShape_.empty())
+        FWAllocationBudget::charge(static_cast<std::int64_t>(product(shape)), errorLocation("shape"));
     variables_ = std::move(vars);
     pendingConnections_.clear();
     loadedShape_.clear();

@@ -22,3 +22,5 @@ void Node::setPosition(const QPointF& position) {
     position_ = position;
     contentsChanged();
 }
+
+bool Node::acceptsParent(const FWSerializable& parent) const { return dynamic_cast<const FactorGraph*>(&parent); }

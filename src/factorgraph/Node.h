@@ -14,6 +14,8 @@ public:
     explicit Node(const QString& name = QString(), FWSerializable* parent = nullptr);
 
     void serializeParameters(FWParameterSynchronizationInterface& archive) override;
+    // A node belongs to a FactorGraph.
+    bool acceptsParent(const FWSerializable& parent) const override;
 
     // The graph this node belongs to (its parent), or nullptr.
     FactorGraph* graph() const;

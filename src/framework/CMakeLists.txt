@@ -1,7 +1,9 @@
 # The reflective serialization framework (Chapter 2.4). Qt Core + Xml only.
 add_library(fgc_framework SHARED
   ExtendedConnectorClass.cpp
+  FWAllocationBudget.cpp
   FWBinaryArchive.cpp
+  FWIdIndex.cpp
   FWParameterTree.cpp
   FWPropertiesModel.cpp
   FWQDomLoadingArchive.cpp
@@ -13,4 +15,4 @@ add_library(fgc_framework SHARED
   FWSetupFile.cpp
 )
 target_compile_definitions(fgc_framework PRIVATE FGC_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(fgc_framework PUBLIC Qt5::Core Qt5::Xml PRIVATE ZLIB::ZLIB)
+target_link_libraries(fgc_framework PUBLIC Qt5::Core Qt5::Xml PRIVATE ZLIB::ZLIB fgc_storage)

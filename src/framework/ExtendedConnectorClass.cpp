@@ -34,19 +34,29 @@ ExtendedConnectorClass::~ExtendedConnectorClass() {
     linkOwners().owners.erase(this);
 }
 
-void ExtendedConnectorClass::nullLinksTo(FWSerializable* target) {
+void ExtendedConnectorClass::nullLinksIntoSubtree(FWSerializable* top) {
+    std::unordered_set<const FWSerializable*> doomed;
+    std::vector<const FWSerializable*> pending{top};
+    while (!pending.empty()) {
+        const FWSerializable* object = pending.back();
+        pending.pop_back();
+        doomed.insert(object);
+        pending.insert(pending.end(), object->children().begin(), object->children().end());
+    }
     std::vector<ExtendedConnectorClass*> changed;
     {
         std::lock_guard<std::mutex> lock(linkOwners().mutex);
         for (ExtendedConnectorClass* owner : linkOwners().owners) {
             bool hit = false;
             for (ConnectedSerializable& link : owner->links_) {
-                if (link.get() == target) {
+                FWSerializable* target = link.get();
+                if (target && doomed.count(target)) {
                     link.set(nullptr);
                     hit = true;
                 }
             }
-            if (hit) changed.push_back(owner);
+            // Owners that go too need no notification.
+            if (hit && !doomed.count(owner)) changed.push_back(owner);
         }
     }
     for (ExtendedConnectorClass* owner : changed) owner->contentsChanged();

@@ -58,8 +58,10 @@ public:
 
     void establishConnections() override;
 
-    // Called by ~FWSerializable: nulls every declared link to `target`.
-    static void nullLinksTo(FWSerializable* target);
+    // Called by ~FWSerializable of the top object of a deletion: nulls every
+    // declared link to `top` or anything below it, in one pass over the
+    // link owners.
+    static void nullLinksIntoSubtree(FWSerializable* top);
 
 private:
     void synchronizeLink(FWParameterSynchronizationInterface& archive, const void* address);

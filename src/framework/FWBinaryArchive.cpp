@@ -382,7 +382,7 @@ void FWBinaryLoadingArchive::synchronizeArray(const QString& name, std::vector<d
     const Entry* e = find(name, FWBinaryTag::Doubles);
     if (!e) return;
     // Checked before allocating: the structure (XML) fixes the size.
-    if (static_cast<quint64>(e->count) != expectedSize)
+    if (!trustShapes_ && static_cast<quint64>(e->count) != expectedSize)
         fail(e->valueOffset, name,
              "stored array has " + std::to_string(e->count) + " entries, but its shape needs " +
                  std::to_string(expectedSize));

@@ -47,6 +47,12 @@ public:
     FWBinaryLoadingArchive(QByteArray payload, std::string fileName, qint64 baseOffset, qint64 objectId,
                            QString objectType);
 
+    // A payload this process saved from the same object a moment ago (the
+    // backup restored after a failed load): array shapes are not checked
+    // against what the structure declares, because the object may have
+    // declared a shape its old data never had.
+    void trustShapes() { trustShapes_ = true; }
+
     bool isLoading() const override { return true; }
     int openSection(const QString& name) override;
     void closeSection() override;
@@ -70,6 +76,7 @@ private:
     void checkRange(const Entry& e, const QString& name, double value, const FWParameterOptions& options) const;
 
     QByteArray payload_;
+    bool trustShapes_ = false;
     std::string fileName_;
     qint64 baseOffset_;
     qint64 objectId_;

@@ -52,6 +52,31 @@ public:
         return FWError(problem, l);
     }
 
+    // Control characters copied from the input (a name with a newline, say)
+    // are shown escaped, so that every message is exactly one line.
+    static std::string oneLine(const std::string& text) {
+        std::string out;
+        out.reserve(text.size());
+        for (const char c : text) {
+            const auto u = static_cast<unsigned char>(c);
+            if (c == '\n') {
+                out += "\\n";
+            } else if (c == '\r') {
+                out += "\\r";
+            } else if (c == '\t') {
+                out += "\\t";
+            } else if (u < 0x20 || u == 0x7f) {
+                static const char hex[] = "0123456789abcdef";
+                out += "\\x";
+                out += hex[u >> 4];
+                out += hex[u & 15];
+            } else {
+                out += c;
+            }
+        }
+        return out;
+    }
+
 private:
     // "file:line:column: object 12 (FactorNode), parameter 'x': problem"
     static std::string format(const std::string& problem, const Location& w) {
@@ -77,8 +102,9 @@ private:
             s += w.objectType + (w.parameter.empty() ? ": " : ", ");
         }
         if (!w.parameter.empty()) s += "parameter '" + w.parameter + "': ";
-        return s + problem;
+        return oneLine(s + problem);
     }
+
 
     std::string problem_;
     Location where_;

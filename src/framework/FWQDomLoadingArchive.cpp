@@ -3,8 +3,18 @@
 #include "framework/FWError.h"
 #include "framework/FWSerializableReference.h"
 
+#include <QRegularExpression>
+
 #include <cmath>
 #include <limits>
+
+namespace {
+// XML's white space (space, tab, CR, LF) separates list items, as in xs:list.
+const QRegularExpression& xmlWhiteSpace() {
+    static const QRegularExpression ws(QStringLiteral("[ \\t\\r\\n]+"));
+    return ws;
+}
+}  // namespace
 
 FWQDomLoadingArchive::FWQDomLoadingArchive(QDomElement objectElement, std::string fileName, qint64 objectId,
                                            QString objectType)
@@ -160,7 +170,7 @@ void FWQDomLoadingArchive::synchronize(const QString& name, QStringList& value, 
 void FWQDomLoadingArchive::synchronize(const QString& name, std::vector<int>& value, const FWParameterOptions& options) {
     QDomElement e = find(name, QStringLiteral("ints"));
     if (e.isNull()) return;
-    const QStringList parts = e.text().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    const QStringList parts = e.text().split(xmlWhiteSpace(), Qt::SkipEmptyParts);
     std::vector<int> v;
     v.reserve(static_cast<std::size_t>(parts.size()));
     for (int i = 0; i < parts.size(); ++i) {
@@ -178,7 +188,7 @@ void FWQDomLoadingArchive::synchronize(const QString& name, std::vector<double>&
                                        const FWParameterOptions& options) {
     QDomElement e = find(name, QStringLiteral("doubles"));
     if (e.isNull()) return;
-    const QStringList parts = e.text().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    const QStringList parts = e.text().split(xmlWhiteSpace(), Qt::SkipEmptyParts);
     std::vector<double> v;
     v.reserve(static_cast<std::size_t>(parts.size()));
     for (int i = 0; i < parts.size(); ++i) {

@@ -19,10 +19,18 @@ public:
     const QString& setupUid() const { return setupUid_; }
     void setSetupUid(const QString& uid) { setupUid_ = uid; }
 
+    // Which save of the setup this tree was last read from or written as: a
+    // fresh random id per save, stored in both the XML and the .data file, so
+    // that a loader can tell the .data of this save from that of another
+    // (docs/file-formats.md, "Saving"). Empty for a setup never saved.
+    const QString& dataRevision() const { return dataRevision_; }
+    void setDataRevision(const QString& revision) { dataRevision_ = revision; }
+
     QMap<QString, QString>& guiLayout() { return guiLayout_; }
     const QMap<QString, QString>& guiLayout() const { return guiLayout_; }
 
 private:
     QString setupUid_;
+    QString dataRevision_;
     QMap<QString, QString> guiLayout_;
 };

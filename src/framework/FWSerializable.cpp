@@ -1,12 +1,14 @@
 #include "framework/FWSerializable.h"
 
 #include "framework/ExtendedConnectorClass.h"
+#include "framework/FWIdIndex.h"
 #include "framework/FWSerializableFactory.h"
 
 #include "framework/FWSerializableReference.h"
 
 #include <algorithm>
 #include <atomic>
+#include <iterator>
 #include <mutex>
 #include <unordered_set>
 
@@ -41,9 +43,13 @@ bool FWSerializable::isAlive(const FWSerializable* object) {
 }
 
 FWSerializable::~FWSerializable() {
+    // The top of a deletion nulls every link into its whole subtree in one
+    // pass over the link owners; the objects below it skip that (their
+    // parent is being destroyed), so closing a setup takes linear time.
+    const bool topOfDeletion = !parent_ || !parent_->destroying_;
     destroying_ = true;
-    // Children first, newest first, so that links between siblings are
-    // nulled before their targets' parent disappears.
+    if (topOfDeletion) ExtendedConnectorClass::nullLinksIntoSubtree(this);
+    // Children newest first: each is then the last of its siblings.
     while (!children_.empty()) {
         FWSerializable* child = children_.back();
         delete child;  // removes itself from children_
@@ -55,7 +61,6 @@ FWSerializable::~FWSerializable() {
         w.erase(std::remove(w.begin(), w.end(), this), w.end());
         o->serializableDestroyed(this);
     }
-    ExtendedConnectorClass::nullLinksTo(this);
     detachFromParent();
     std::lock_guard<std::mutex> lock(liveObjects().mutex);
     liveObjects().objects.erase(this);
@@ -128,7 +133,9 @@ void FWSerializable::detachFromParent() {
     FWSerializable* p = parent_;
     parent_ = nullptr;
     auto& siblings = p->children_;
-    siblings.erase(std::remove(siblings.begin(), siblings.end(), this), siblings.end());
+    // From the back: a parent deletes its children newest first.
+    const auto it = std::find(siblings.rbegin(), siblings.rend(), this);
+    if (it != siblings.rend()) siblings.erase(std::next(it).base());
     if (!p->destroying_) p->childrenChanged();
 }
 
@@ -152,6 +159,7 @@ void FWSerializable::forEachDescendant(const std::function<void(FWSerializable*)
 }
 
 FWSerializable* FWSerializable::findById(qint64 id) {
+    if (const FWIdIndex* index = FWIdIndex::activeFor(this)) return index->find(id);
     if (id_ == id) return this;
     for (FWSerializable* c : children_)
         if (FWSerializable* f = c->findById(id)) return f;

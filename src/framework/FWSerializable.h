@@ -36,6 +36,12 @@ public:
     // Called after every object of a loaded setup exists: resolve references.
     // Throws FWError when a reference cannot be resolved.
     virtual void establishConnections();
+    // May this object live under `parent`? Loaders refuse a file that puts
+    // it elsewhere (a variable outside a graph, a graph inside a node).
+    virtual bool acceptsParent(const FWSerializable& parent) const {
+        (void)parent;
+        return true;
+    }
     /// @}
 
     /// @name Identity

@@ -1,15 +1,20 @@
 #include "framework/FWSetupFile.h"
 
+#include "framework/FWAllocationBudget.h"
 #include "framework/FWBinaryArchive.h"
 #include "framework/FWError.h"
+#include "framework/FWIdIndex.h"
+#include "framework/FWMemoryLimits.h"
 #include "framework/FWQDomLoadingArchive.h"
 #include "framework/FWQDomSavingArchive.h"
 #include "framework/FWSerializableFactory.h"
+#include "storage/AtomicFile.h"
 
 #include <QDomDocument>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
+#include <QUuid>
+#include <QXmlStreamReader>
 #include <QXmlStreamWriter>
 #include <QtEndian>
 
@@ -18,6 +23,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace {
@@ -114,8 +120,12 @@ struct XmlLoader {
         if (!ids.insert(id).second) fail(e, "duplicate object id " + std::to_string(id), id, type);
         lineOfId[id] = e.lineNumber();
 
-        FWSerializable* object = factory.create(type, e.attribute(QStringLiteral("name")), &parent);
-        if (!object) fail(e, "could not create an object of type '" + str(type) + "'", id, type);
+        std::unique_ptr<FWSerializable> made(factory.create(type, e.attribute(QStringLiteral("name")), nullptr));
+        if (!made) fail(e, "could not create an object of type '" + str(type) + "'", id, type);
+        if (!made->acceptsParent(parent))
+            fail(e, "a " + str(type) + " cannot be placed inside a " + str(parent.getType()), id, type);
+        FWSerializable* object = made.release();
+        object->setParent(&parent);
         object->setId(id);
         FWQDomLoadingArchive archive(e, str(file), id, type);
         try {
@@ -206,7 +216,13 @@ public:
         return s;
     }
 
-    std::vector<DataBlock> readAll(const QString& expectedUid) {
+    struct Header {
+        QString uid;
+        QString revision;  // empty in version 1 files
+        qint64 revisionOffset = -1;
+    };
+
+    Header readHeader(const QString& expectedUid) {
         need(8, "the magic number");
         if (std::memcmp(bytes_.constData(), dataMagic, 8) != 0) fail(0, "not an FGControl .data file (wrong magic number)");
         pos_ = 8;
@@ -214,11 +230,26 @@ public:
         if (version == 0 || version > FWSetupFile::dataFormatVersion)
             fail(8, "unsupported .data format version " + std::to_string(version) + " (this FGControl reads up to " +
                         std::to_string(FWSetupFile::dataFormatVersion) + ")");
+        Header header;
         const qint64 uidOffset = pos_;
-        const QString uid = readString("the setup id", 256);
-        if (!expectedUid.isEmpty() && uid != expectedUid)
-            fail(uidOffset, "this .data file belongs to another setup (setup id " + str(uid) + ", expected " +
+        header.uid = readString("the setup id", 256);
+        if (!expectedUid.isEmpty() && header.uid != expectedUid)
+            fail(uidOffset, "this .data file belongs to another setup (setup id " + str(header.uid) + ", expected " +
                                 str(expectedUid) + ")");
+        if (version >= 2) {
+            header.revisionOffset = pos_;
+            header.revision = readString("the save revision", 256);
+        }
+        return header;
+    }
+
+    std::vector<DataBlock> readAll(const QString& expectedUid, const QString& expectedRevision) {
+        const Header header = readHeader(expectedUid);
+        if (!expectedRevision.isEmpty() && header.revision != expectedRevision)
+            fail(header.revisionOffset < 0 ? 8 : header.revisionOffset,
+                 "this .data file belongs to another save of the setup (revision " +
+                     (header.revision.isEmpty() ? std::string("none") : str(header.revision)) + ", the XML names " +
+                     str(expectedRevision) + ")");
         const quint32 count = read<quint32>("the block count");
         // The smallest block is 8 + 4 + 8 + 4 bytes: refuse counts the file cannot hold.
         if (count > static_cast<quint64>(bytes_.size() - pos_) / 24)
@@ -238,7 +269,8 @@ public:
                                      " bytes, past the end of the file",
                      b.id);
             b.payloadOffset = pos_;
-            b.payload = bytes_.mid(static_cast<int>(pos_), static_cast<int>(length));
+            // A view, not a copy: the file's bytes outlive the blocks.
+            b.payload = QByteArray::fromRawData(bytes_.constData() + pos_, static_cast<int>(length));
             pos_ += static_cast<qint64>(length);
             if (crcOf(b.payload) != crc)
                 fail(blockStart, "checksum mismatch in the block for object " + std::to_string(b.id) + " (" +
@@ -262,15 +294,40 @@ QByteArray readWholeFile(const QString& path) {
     QFile f(path);
     if (!f.exists()) throw fileError(path, "file not found");
     if (!f.open(QIODevice::ReadOnly)) throw fileError(path, "cannot open: " + str(f.errorString()));
-    return f.readAll();
+    QByteArray bytes = f.readAll();
+    if (f.error() != QFileDevice::NoError) throw fileError(path, "cannot read: " + str(f.errorString()));
+    return bytes;
 }
 
-void writeAtomically(QSaveFile& file, const QString& path, const QByteArray& bytes) {
-    if (!file.open(QIODevice::WriteOnly)) throw fileError(path, "cannot write: " + str(file.errorString()));
-    if (file.write(bytes) != bytes.size()) {
-        const std::string why = str(file.errorString());
-        file.cancelWriting();
-        throw fileError(path, "write failed: " + why);
+void writeAtomically(const QString& path, const QByteArray& bytes) {
+    writeFileAtomically(str(path), std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+}
+
+// QDom builds its tree recursively: a document nested deeper than the stack
+// allows would crash it. One non-recursive pass with the stricter stream
+// reader refuses such a file first, and also what QDom would accept
+// silently (an undeclared entity becomes an empty string there).
+void checkXml(const QByteArray& xml, const QString& file) {
+    QXmlStreamReader reader(xml);
+    auto failHere = [&](const std::string& problem) {
+        FWError::Location where;
+        where.file = str(file);
+        where.line = reader.lineNumber();
+        where.column = reader.columnNumber();
+        throw FWError(problem, where);
+    };
+    int depth = 0;
+    while (!reader.atEnd()) {
+        const QXmlStreamReader::TokenType token = reader.readNext();
+        if (token == QXmlStreamReader::StartElement && ++depth > FWSetupFile::maxXmlDepth)
+            failHere("elements nested deeper than " + std::to_string(FWSetupFile::maxXmlDepth) +
+                     " levels (a setup needs far fewer; the file is damaged or not a setup)");
+        if (token == QXmlStreamReader::EndElement) --depth;
+    }
+    if (reader.hasError()) {
+        QString message = reader.errorString();
+        if (message.endsWith(QLatin1Char('.'))) message.chop(1);
+        failHere("malformed XML: " + str(message));
     }
 }
 
@@ -293,6 +350,7 @@ QByteArray toXml(FWRoot& root) {
     top.setAttribute(QStringLiteral("application"), QString::fromLatin1(applicationName));
     top.setAttribute(QStringLiteral("setupUid"), root.setupUid());
     top.setAttribute(QStringLiteral("rootId"), QString::number(root.id()));
+    if (!root.dataRevision().isEmpty()) top.setAttribute(QStringLiteral("dataRevision"), root.dataRevision());
     doc.appendChild(top);
     for (FWSerializable* child : root.children()) saveObject(doc, top, *child);
     QDomElement gui = doc.createElement(QStringLiteral("gui"));
@@ -315,6 +373,7 @@ QByteArray toXml(FWRoot& root) {
 }
 
 std::unique_ptr<FWRoot> fromXml(const QByteArray& xml, const QString& file) {
+    checkXml(xml, file);
     QDomDocument doc;
     QString message;
     int line = 0, column = 0;
@@ -337,8 +396,12 @@ std::unique_ptr<FWRoot> fromXml(const QByteArray& xml, const QString& file) {
                              " was written by a newer FGControl; this one reads up to version " +
                              std::to_string(xmlFormatVersion));
 
+    // Objects allocate their tables as they are linked: the whole file gets
+    // one budget, checked before each allocation.
+    FWAllocationBudget budget(FWMemoryLimits::maxEntriesPerFile());
     auto root = std::make_unique<FWRoot>();
     if (top.hasAttribute(QStringLiteral("setupUid"))) root->setSetupUid(top.attribute(QStringLiteral("setupUid")));
+    root->setDataRevision(top.attribute(QStringLiteral("dataRevision")));
     if (top.hasAttribute(QStringLiteral("rootId"))) {
         const qint64 rootId = top.attribute(QStringLiteral("rootId")).toLongLong(&ok);
         if (!ok || rootId <= 0) loader.fail(top, "rootId is not a positive integer");
@@ -346,7 +409,10 @@ std::unique_ptr<FWRoot> fromXml(const QByteArray& xml, const QString& file) {
         loader.ids.insert(rootId);
     }
     loader.loadChildren(top, *root);
-    establishAll(*root, loader);
+    {
+        const FWIdIndex index(*root);
+        establishAll(*root, loader);
+    }
 
     const QDomElement gui = top.firstChildElement(QStringLiteral("gui"));
     for (QDomElement s = gui.firstChildElement(QStringLiteral("setting")); !s.isNull();
@@ -376,16 +442,22 @@ QByteArray toData(FWRoot& root) {
     const QByteArray uid = root.setupUid().toUtf8();
     put<quint32>(out, static_cast<quint32>(uid.size()));
     out.append(uid);
+    const QByteArray revision = root.dataRevision().toUtf8();
+    put<quint32>(out, static_cast<quint32>(revision.size()));
+    out.append(revision);
     put<quint32>(out, count);
     out.append(body);
     return out;
 }
 
-void dataFromBytes(FWRoot& root, const QByteArray& data, const QString& file, QStringList* skipped) {
+void dataFromBytes(FWRoot& root, const QByteArray& data, const QString& file, QStringList* skipped,
+                   RevisionCheck check) {
     DataReader reader(data, file);
-    const std::vector<DataBlock> blocks = reader.readAll(root.setupUid());
+    const std::vector<DataBlock> blocks =
+        reader.readAll(root.setupUid(), check == RevisionCheck::SameSave ? root.dataRevision() : QString());
 
     // Match first, apply second: a type mismatch is found before anything changes.
+    const FWIdIndex index(root);
     std::vector<std::pair<FWSerializable*, const DataBlock*>> targets;
     for (const DataBlock& b : blocks) {
         FWSerializable* object = root.findById(b.id);
@@ -415,11 +487,19 @@ void dataFromBytes(FWRoot& root, const QByteArray& data, const QString& file, QS
             targets[applied].first->serializeData(archive);
         }
     } catch (const FWError& error) {
-        // Undo what was applied (and the partly applied block itself).
+        // Undo what was applied (and the partly applied block itself). The
+        // backups are this process's own bytes: their shapes are trusted, and
+        // the error reported is the first one, never one from the undo.
         for (std::size_t i = 0; i <= applied && i < targets.size(); ++i) {
             FWBinaryLoadingArchive restore(backups[i], str(file), 0, targets[i].first->id(),
                                            targets[i].first->getType());
-            targets[i].first->serializeData(restore);
+            restore.trustShapes();
+            try {
+                targets[i].first->serializeData(restore);
+            } catch (const FWError&) {
+                // Cannot happen for a payload the object wrote itself; the
+                // original error is what the user needs either way.
+            }
         }
         FWError::Location where;
         where.file = str(file);
@@ -428,25 +508,102 @@ void dataFromBytes(FWRoot& root, const QByteArray& data, const QString& file, QS
     for (auto& t : targets) t.first->contentsChanged();
 }
 
-void save(FWRoot& root, const QString& xmlPath, const QString& dataPath) {
-    const QByteArray xml = toXml(root);
-    const QByteArray data = toData(root);
-    QSaveFile dataFile(dataPath);
-    writeAtomically(dataFile, dataPath, data);
-    QSaveFile xmlFile(xmlPath);
-    writeAtomically(xmlFile, xmlPath, xml);
-    if (!dataFile.commit()) throw fileError(dataPath, "could not replace the file: " + str(dataFile.errorString()));
-    if (!xmlFile.commit()) throw fileError(xmlPath, "could not replace the file: " + str(xmlFile.errorString()));
+QString pendingDataPathFor(const QString& dataPath) { return dataPath + QStringLiteral(".new"); }
+
+void save(FWRoot& root, const QString& xmlPath, const QString& dataPath, const SaveStepHook& afterStep) {
+    // The pair is replaced in three atomic steps; after a kill between any two
+    // of them the XML on disk names the revision of a complete .data that is
+    // still there (docs/file-formats.md, "Saving"):
+    //   1. the new .data goes to DATA.new (the old DATA stays),
+    //   2. the new XML, naming the new revision, replaces the old XML,
+    //   3. DATA.new replaces DATA.
+    // A .data path that cannot be replaced by a file would fail only at the
+    // last step, after the XML is in place: refuse it first.
+    if (QFileInfo(dataPath).isDir()) throw fileError(dataPath, "cannot save: is a directory");
+    if (QFileInfo(xmlPath).isDir()) throw fileError(xmlPath, "cannot save: is a directory");
+    const QString previousRevision = root.dataRevision();
+    root.setDataRevision(QUuid::createUuid().toString(QUuid::WithoutBraces));
+    const QString pending = pendingDataPathFor(dataPath);
+    bool xmlReplaced = false;
+    try {
+        const QByteArray xml = toXml(root);
+        const QByteArray data = toData(root);
+        {
+            // Errors name the file the user asked for, not the helper file.
+            AtomicFile pendingFile(str(pending), str(dataPath));
+            pendingFile.write(data.constData(), static_cast<std::size_t>(data.size()));
+            pendingFile.commit();
+        }
+        if (afterStep) afterStep(SaveStep::PendingDataWritten);
+        writeAtomically(xmlPath, xml);
+        xmlReplaced = true;
+        if (afterStep) afterStep(SaveStep::XmlReplaced);
+        renameDurably(str(pending), str(dataPath));
+        if (afterStep) afterStep(SaveStep::DataReplaced);
+    } catch (...) {
+        if (!xmlReplaced) {
+            root.setDataRevision(previousRevision);
+            QFile::remove(pending);
+        }
+        throw;
+    }
+}
+
+OpenedSetup open(const QString& xmlPath, DataUse use, const QString& dataPathOrEmpty) {
+    OpenedSetup opened;
+    opened.root = fromXml(readWholeFile(xmlPath), xmlPath);
+    if (use == DataUse::Ignore) return opened;
+    const QString dataPath = dataPathOrEmpty.isEmpty() ? dataPathFor(xmlPath) : dataPathOrEmpty;
+    FWRoot& root = *opened.root;
+    if (root.dataRevision().isEmpty()) {
+        // Written by hand or by an FGControl before save revisions: the
+        // .data is optional and matched by setup id alone.
+        if (!QFileInfo::exists(dataPath)) return opened;
+        dataFromBytes(root, readWholeFile(dataPath), dataPath, &opened.skippedBlocks, RevisionCheck::SetupOnly);
+        opened.dataRead = dataPath;
+        return opened;
+    }
+    // The XML names its save: the .data of that save is DATA, or DATA.new
+    // when a save was interrupted after its XML was in place.
+    const QString pending = pendingDataPathFor(dataPath);
+    const bool haveData = QFileInfo::exists(dataPath), havePending = QFileInfo::exists(pending);
+    if (!haveData && !havePending) {
+        FWError::Location where;
+        where.file = str(dataPath);
+        throw MissingDataError("file not found; the setup keeps its tables and recorded data there (to read the "
+                               "XML alone: --no-data, or Open without data in the editor)",
+                               where);
+    }
+    std::optional<FWError> firstError;
+    for (const QString& candidate : {dataPath, pending}) {
+        if (!QFileInfo::exists(candidate)) continue;
+        const QByteArray bytes = readWholeFile(candidate);
+        DataReader peek(bytes, candidate);
+        QString revision;
+        try {
+            revision = peek.readHeader(root.setupUid()).revision;
+        } catch (const FWError& e) {
+            if (!firstError) firstError = e;
+            continue;
+        }
+        if (revision != root.dataRevision()) continue;
+        dataFromBytes(root, bytes, candidate, &opened.skippedBlocks, RevisionCheck::SameSave);
+        opened.dataRead = candidate;
+        return opened;
+    }
+    if (firstError) throw *firstError;
+    throw fileError(haveData ? dataPath : pending,
+                    "belongs to another save of this setup (the XML names revision " + str(root.dataRevision()) +
+                        "); the XML and .data were not saved together");
 }
 
 std::unique_ptr<FWRoot> load(const QString& xmlPath, const QString& dataPath) {
-    std::unique_ptr<FWRoot> root = fromXml(readWholeFile(xmlPath), xmlPath);
-    if (!dataPath.isEmpty()) dataFromBytes(*root, readWholeFile(dataPath), dataPath);
-    return root;
+    if (dataPath.isEmpty()) return fromXml(readWholeFile(xmlPath), xmlPath);
+    return std::move(open(xmlPath, DataUse::Required, dataPath).root);
 }
 
 void loadData(FWRoot& root, const QString& dataPath, QStringList* skipped) {
-    dataFromBytes(root, readWholeFile(dataPath), dataPath, skipped);
+    dataFromBytes(root, readWholeFile(dataPath), dataPath, skipped, RevisionCheck::SetupOnly);
 }
 
 }  // namespace FWSetupFile

@@ -1,13 +1,15 @@
 #include "gui/BasicSerializableVisualizer.h"
 
+#include "framework/FWError.h"
 #include "framework/FWSerializable.h"
 #include "gui/ChangeCoalescer.h"
+#include "gui/ImageFiles.h"
 
 #include <QContextMenuEvent>
 #include <QFileDialog>
 #include <QMenu>
+#include <QMessageBox>
 #include <QPainter>
-#include <QSvgGenerator>
 #include <QVBoxLayout>
 
 BasicSerializableVisualizer::BasicSerializableVisualizer(FWSerializable* serializable, QWidget* parentWidget)
@@ -34,17 +36,8 @@ void BasicSerializableVisualizer::serializableDestroyed(FWSerializable* serializ
     emit connectedSerializableDestroyed();
 }
 
-bool BasicSerializableVisualizer::exportSvg(const QString& path) {
-    QSvgGenerator generator;
-    generator.setFileName(path);
-    generator.setSize(size());
-    generator.setViewBox(rect());
-    generator.setTitle(serializable_ ? serializable_->name() : QString());
-    generator.setDescription(QStringLiteral("Exported from FGControl"));
-    QPainter painter;
-    if (!painter.begin(&generator)) return false;
-    render(&painter);
-    return painter.end();
+void BasicSerializableVisualizer::exportSvg(const QString& path) {
+    ImageFiles::saveSvg(*this, serializable_ ? serializable_->name() : QString(), path);
 }
 
 void BasicSerializableVisualizer::contextMenuEvent(QContextMenuEvent* event) {
@@ -52,5 +45,10 @@ void BasicSerializableVisualizer::contextMenuEvent(QContextMenuEvent* event) {
     QAction* exportAction = menu.addAction(tr("Export as SVG..."));
     if (menu.exec(event->globalPos()) != exportAction) return;
     const QString path = QFileDialog::getSaveFileName(this, tr("Export figure"), QString(), tr("SVG files (*.svg)"));
-    if (!path.isEmpty()) exportSvg(path);
+    if (path.isEmpty()) return;
+    try {
+        exportSvg(path);
+    } catch (const FWError& e) {
+        QMessageBox::critical(this, tr("Cannot export"), QString::fromStdString(e.what()));
+    }
 }

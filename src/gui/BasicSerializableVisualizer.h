@@ -34,7 +34,8 @@ public:
     // How many coalesced deliveries reached serializableChanged (tests).
     int deliveries() const { return deliveries_; }
 
-    bool exportSvg(const QString& path);
+    // Throws FWError naming the file (ImageFiles::saveSvg).
+    void exportSvg(const QString& path);
 
     void serializableChanged(FWSerializable* serializable) override { (void)serializable; }
     void serializableDestroyed(FWSerializable* serializable) override;

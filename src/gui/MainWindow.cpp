@@ -6,6 +6,7 @@
 #include "gui/BasicSerializableVisualizer.h"
 #include "gui/ConfigurationScene.h"
 #include "gui/EditorContext.h"
+#include "gui/ImageFiles.h"
 #include "gui/InferenceResults.h"
 #include "gui/InferenceRunner.h"
 #include "gui/PropertiesWindow.h"
@@ -99,11 +100,14 @@ MainWindow::MainWindow(QWidget* parent)
         if (loadCancelled_) return;
         setJobRunning(false, QString());
         if (!root) {
-            showError(tr("Cannot open %1").arg(QFileInfo(loadingPath_).fileName()), outcome.error);
+            if (outcome.dataMissing)
+                askToOpenWithoutData(loadingPath_, outcome.error);
+            else
+                showError(tr("Cannot open %1").arg(QFileInfo(loadingPath_).fileName()), outcome.error);
             emit openFinished(false);
             return;
         }
-        installLoadedRoot(std::move(root), loadingPath_);
+        installLoadedRoot(std::move(root), loadingPath_, outcome.dataRead);
         emit openFinished(true);
     });
 
@@ -150,6 +154,12 @@ void MainWindow::createActions() {
     newAction->setShortcut(QKeySequence::New);
     QAction* openAction = file->addAction(icon("open"), tr("&Open..."), this, &MainWindow::open);
     openAction->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Open &without data..."), this, [this] {
+        if (!maybeSave()) return;
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open a setup's XML alone"),
+                                                          QFileInfo(path_).path(), tr("Setups (*.xml)"));
+        if (!path.isEmpty()) openFile(path, FWSetupFile::DataUse::Ignore);
+    });
     recentMenu_ = file->addMenu(tr("Open &recent"));
     QAction* saveAction = file->addAction(icon("save"), tr("&Save"), this, &MainWindow::save);
     saveAction->setShortcut(QKeySequence::Save);
@@ -339,7 +349,25 @@ void MainWindow::open() {
     if (!path.isEmpty()) openFile(path);
 }
 
-void MainWindow::openFile(const QString& path) {
+void MainWindow::askToOpenWithoutData(const QString& path, const QString& message) {
+    lastError_ = message;
+    setStatus(tr("Cannot open %1: %2").arg(QFileInfo(path).fileName(), message));
+    // Window-modal and non-blocking, so that a test can answer it as a user would.
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot open %1").arg(QFileInfo(path).fileName()),
+                                tr("%1\n\nOpen the XML alone? Its factor tables are then uniform and its recorded "
+                                   "data empty; saving writes a new .data file.")
+                                    .arg(message),
+                                QMessageBox::Cancel, this);
+    box->setObjectName(QStringLiteral("missingDataQuestion"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    QPushButton* withoutData = box->addButton(tr("Open Without Data"), QMessageBox::AcceptRole);
+    withoutData->setObjectName(QStringLiteral("openWithoutData"));
+    connect(withoutData, &QPushButton::clicked, this, [this, path] { openFile(path, FWSetupFile::DataUse::Ignore); });
+    box->setWindowModality(Qt::WindowModal);
+    box->open();
+}
+
+void MainWindow::openFile(const QString& path, FWSetupFile::DataUse use) {
     if (path.endsWith(QLatin1String(".data"), Qt::CaseInsensitive)) {
         // Non-structural data into the current setup (§2.3.1): all or nothing.
         if (context_->canvasGraph() && context_->refuseIfBusy(context_->canvasGraph(), tr("load data"))) {
@@ -371,15 +399,18 @@ void MainWindow::openFile(const QString& path) {
     }
     loadingPath_ = path;
     loadCancelled_ = false;
-    const QString dataPath = FWSetupFile::dataPathFor(path);
-    const QString data = QFileInfo::exists(dataPath) ? dataPath : QString();
     setJobRunning(true, tr("Loading %1...").arg(QFileInfo(path).fileName()));
-    // FWSetupFile::load builds a new tree aside; the current setup is not
+    // FWSetupFile::open builds a new tree aside; the current setup is not
     // touched until it succeeded.
-    loader_.setFuture(QtConcurrent::run([path, data]() {
+    loader_.setFuture(QtConcurrent::run([path, use]() {
         LoadOutcome outcome;
         try {
-            outcome.root = FWSetupFile::load(path, data).release();
+            FWSetupFile::OpenedSetup opened = FWSetupFile::open(path, use);
+            outcome.dataRead = opened.dataRead;
+            outcome.root = opened.root.release();
+        } catch (const FWSetupFile::MissingDataError& e) {
+            outcome.error = QString::fromStdString(e.what());
+            outcome.dataMissing = true;
         } catch (const FWError& e) {
             outcome.error = QString::fromStdString(e.what());
         } catch (const std::exception& e) {
@@ -389,11 +420,11 @@ void MainWindow::openFile(const QString& path) {
     }));
 }
 
-bool MainWindow::openFileAndWait(const QString& path) {
+bool MainWindow::openFileAndWait(const QString& path, FWSetupFile::DataUse use) {
     bool result = false;
     QMetaObject::Connection c = connect(this, &MainWindow::openFinished, this, [&result](bool ok) { result = ok; });
     lastError_.clear();
-    openFile(path);
+    openFile(path, use);
     if (loader_.isRunning() || loader_.isStarted()) {
         loader_.waitForFinished();
         QApplication::processEvents();  // delivers QFutureWatcher::finished
@@ -404,7 +435,7 @@ bool MainWindow::openFileAndWait(const QString& path) {
     return result;
 }
 
-void MainWindow::installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path) {
+void MainWindow::installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path, const QString& dataRead) {
     for (const QPointer<QDockWidget>& d : visualizerDocks_) delete d.data();
     visualizerDocks_.clear();
     for (const QPointer<QDockWidget>& d : childInspectors_) delete d.data();
@@ -415,7 +446,11 @@ void MainWindow::installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& 
     restoreLayout();
     addRecentFile(path);
     updateTitle();
-    setStatus(tr("Opened %1 and %2").arg(path, FWSetupFile::dataPathFor(path)));
+    // Say what was really read: the XML alone is not the same setup.
+    if (!dataRead.isEmpty())
+        setStatus(tr("Opened %1 and %2").arg(path, dataRead));
+    else
+        setStatus(tr("Opened %1 without data (no .data file read)").arg(path));
 }
 
 void MainWindow::storeLayout() {
@@ -550,7 +585,7 @@ void MainWindow::runInference() {
     runner_->start(graph);
 }
 
-bool MainWindow::screenshot(const QString& path) {
+void MainWindow::screenshot(const QString& path) {
     QApplication::processEvents();
-    return grab().save(path, "PNG");
+    ImageFiles::savePng(grab(), path);
 }

@@ -4,6 +4,8 @@
 #include <QMainWindow>
 #include <QPointer>
 
+#include "framework/FWSetupFile.h"
+
 #include <memory>
 
 class BasicSerializableVisualizer;
@@ -51,11 +53,13 @@ public:
     /// @name Files
     /// @{
     void newSetup();
-    // An .xml replaces the setup (loaded on a worker thread); a .data loads
-    // data into the current setup. Returns at once; openFinished follows.
-    void openFile(const QString& path);
+    // An .xml replaces the setup (loaded on a worker thread) with its .data
+    // (DataUse::Ignore: the XML alone); a .data loads data into the current
+    // setup. Returns at once; openFinished follows. A missing .data asks
+    // whether to open the XML alone (the box "missingDataQuestion").
+    void openFile(const QString& path, FWSetupFile::DataUse use = FWSetupFile::DataUse::Required);
     // Opens and waits (tests, the command line). False: lastError() says why.
-    bool openFileAndWait(const QString& path);
+    bool openFileAndWait(const QString& path, FWSetupFile::DataUse use = FWSetupFile::DataUse::Required);
     bool saveTo(const QString& xmlPath);
     /// @}
 
@@ -69,7 +73,8 @@ public:
 
     void runInference();
     // Lays the window out at `size` and renders it to a PNG.
-    bool screenshot(const QString& path);
+    // The window as PNG; throws FWError naming the file.
+    void screenshot(const QString& path);
 
 signals:
     void openFinished(bool ok);
@@ -91,7 +96,8 @@ private:
     void setStatus(const QString& message);
     void storeLayout();
     void restoreLayout();
-    void installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path);
+    void installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path, const QString& dataRead);
+    void askToOpenWithoutData(const QString& path, const QString& message);
     void setJobRunning(bool running, const QString& what);
 
     EditorContext* context_;
@@ -118,6 +124,8 @@ private:
     struct LoadOutcome {
         FWRoot* root = nullptr;  // owned by whoever takes the outcome
         QString error;
+        bool dataMissing = false;  // the XML names a .data that is not there
+        QString dataRead;          // the .data file read, if any
     };
     QFutureWatcher<LoadOutcome> loader_;
     QString loadingPath_;

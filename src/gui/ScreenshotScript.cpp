@@ -7,6 +7,7 @@
 #include "factorgraph/VariableNode.h"
 #include "gui/CreateObjectDialog.h"
 #include "gui/EditorContext.h"
+#include "gui/ImageFiles.h"
 #include "gui/InferenceRunner.h"
 #include "gui/MainWindow.h"
 #include "gui/PropertiesWindow.h"
@@ -39,7 +40,13 @@ void collect(FWSerializable* object, std::vector<T*>& out) {
 bool savePng(QWidget* widget, const QString& path) {
     widget->show();
     settle();
-    return widget->grab().save(path, "PNG");
+    try {
+        ImageFiles::savePng(widget->grab(), path);
+    } catch (const FWError& e) {
+        QTextStream(stderr) << "fgcontrol: " << e.what() << "\n";
+        return false;
+    }
+    return true;
 }
 }  // namespace
 
@@ -49,7 +56,8 @@ int ScreenshotScript::run(MainWindow& window) const {
     window.resize(size);
     window.show();
     settle();
-    if (!setup.isEmpty() && !window.openFileAndWait(setup)) {
+    if (!setup.isEmpty() &&
+        !window.openFileAndWait(setup, noData ? FWSetupFile::DataUse::Ignore : FWSetupFile::DataUse::Required)) {
         err << "fgcontrol: " << window.lastError() << "\n";
         return 2;
     }
@@ -107,7 +115,7 @@ int ScreenshotScript::run(MainWindow& window) const {
     window.canvasView()->zoomToFit();
     settle();
 
-    if (part == QLatin1String("main")) return window.screenshot(output) ? 0 : 1;
+    if (part == QLatin1String("main")) return savePng(&window, output) ? 0 : 1;
     if (part == QLatin1String("properties")) return savePng(window.properties(), output) ? 0 : 1;
     if (part == QLatin1String("configuration"))
         return savePng(window.findChild<QDockWidget*>(QStringLiteral("configuration")), output) ? 0 : 1;

@@ -23,6 +23,7 @@ struct ScreenshotScript {
     int messageDisplays = 0;   // drop this many message displays
     int explore = 0;           // every pendulum explores (and records) this many steps first
     int train = 0;             // then every GraphTrainer trains this many rounds
+    bool noData = false;       // open the setup's XML alone (--no-data)
 
     // Returns the process exit code (0 ok, 2 the setup did not open, 1 other).
     int run(MainWindow& window) const;

@@ -38,7 +38,9 @@ int main(int argc, char** argv) {
     const QCommandLineOption train(QStringLiteral("train"),
                                    QStringLiteral("Then train every GraphTrainer N rounds before the screenshot."),
                                    QStringLiteral("N"), QStringLiteral("0"));
-    parser.addOptions({screenshot, size, part, select, visualize, infer, messages, explore, train});
+    const QCommandLineOption noData(QStringLiteral("no-data"),
+                                    QStringLiteral("Open the setup's XML alone, without its .data file."));
+    parser.addOptions({screenshot, size, part, select, visualize, infer, messages, explore, train, noData});
     parser.process(app);
 
     MainWindow window;
@@ -56,9 +58,12 @@ int main(int argc, char** argv) {
         script.messageDisplays = parser.value(messages).toInt();
         script.explore = parser.value(explore).toInt();
         script.train = parser.value(train).toInt();
+        script.noData = parser.isSet(noData);
         return script.run(window);
     }
     window.show();
-    if (!positional.isEmpty()) window.openFile(positional.first());
+    if (!positional.isEmpty())
+        window.openFile(positional.first(),
+                        parser.isSet(noData) ? FWSetupFile::DataUse::Ignore : FWSetupFile::DataUse::Required);
     return app.exec();
 }

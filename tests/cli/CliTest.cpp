@@ -92,7 +92,8 @@ TEST_F(CliTempDir, ConvertFgToSetupThenInfoAndResave) {
     EXPECT_NE(r.out.find("[FactorGraph]"), std::string::npos);
     EXPECT_NE(r.out.find("method = "), std::string::npos);
 
-    // A resave of a resaved file is byte-identical.
+    // A resave of a resaved file is byte-identical but for the save revision
+    // each save draws anew.
     const std::string b = path("b.xml"), c = path("c.xml");
     ASSERT_EQ(cli({"resave", q(xml), q(b)}).rc, 0);
     r = cli({"resave", q(b), q(c)});
@@ -100,10 +101,11 @@ TEST_F(CliTempDir, ConvertFgToSetupThenInfoAndResave) {
     EXPECT_EQ(r.out, "wrote " + c + " and " + path("c.data") + "\n");
     const std::string bx = readAll(b), cx = readAll(c);
     EXPECT_FALSE(bx.empty());
-    EXPECT_EQ(bx, cx);
+    EXPECT_NE(bx, cx);
+    EXPECT_EQ(withoutSaveRevision(bx), withoutSaveRevision(cx));
     const std::string bd = readAll(path("b.data")), cd = readAll(path("c.data"));
     EXPECT_FALSE(bd.empty());
-    EXPECT_EQ(bd, cd);
+    EXPECT_EQ(dataWithoutSaveRevision(bd), dataWithoutSaveRevision(cd));
 
     // The resaved setup still infers the same as the .fg.
     const CliResult a = cli({"infer", q(libdai("alarm.fg"))});
@@ -452,19 +454,28 @@ TEST_F(CliTempDir, BadInputGivesExit2AndOneMessage) {
 }
 
 TEST_F(CliTempDir, ExactRefusesHugeJunctionTree) {
-    // A complete graph on 30 binary variables: one clique of 2^30 entries.
-    std::string text = "435\n";
-    for (int a = 0; a < 30; ++a)
-        for (int b = a + 1; b < 30; ++b)
+    // A complete graph on 40 binary variables: one clique of 2^40 entries,
+    // beyond the default limit (half the machine's memory) of any machine.
+    std::string text = "780\n";
+    for (int a = 0; a < 40; ++a)
+        for (int b = a + 1; b < 40; ++b)
             text += "\n2\n" + std::to_string(a) + " " + std::to_string(b) + "\n2 2\n4\n0 1\n1 2\n2 2\n3 1\n";
-    const std::string fg = path("complete30.fg");
+    const std::string fg = path("complete40.fg");
     writeAll(fg, text);
     for (const char* method : {"exact", "exact-map"}) {
         const CliResult r = cli({"infer", q(fg), "--method", method});
         EXPECT_EQ(r.rc, 2);
         EXPECT_TRUE(r.out.empty());
         EXPECT_NE(r.err.find("exact inference refused"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(fg), std::string::npos) << r.err;
     }
+    // --max-entries lowers (or raises) the limit.
+    const std::string alarm = dataDir() + "/libdai/alarm.fg";
+    const CliResult low = cli({"infer", q(alarm), "--method", "exact", "--max-entries", "10"});
+    EXPECT_EQ(low.rc, 2);
+    EXPECT_NE(low.err.find("limit 10,"), std::string::npos) << low.err;
+    EXPECT_EQ(cli({"infer", q(alarm), "--method", "exact", "--max-entries=100000000"}).rc, 0);
+    EXPECT_EQ(cli({"infer", q(alarm), "--method", "exact", "--max-entries", "0"}).rc, 2);
     // BP still runs on it.
     EXPECT_EQ(cli({"infer", q(fg), "--max-iter", "5"}).rc, 0);
 }

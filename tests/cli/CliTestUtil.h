@@ -164,6 +164,31 @@ inline std::string readAll(const std::string& path) {
     return s.str();
 }
 
+// A setup XML with its dataRevision attribute's value blanked: every save
+// draws a new revision, everything else is deterministic.
+inline std::string withoutSaveRevision(std::string xml) {
+    const std::string key = "dataRevision=\"";
+    const std::size_t at = xml.find(key);
+    if (at == std::string::npos) return xml;
+    const std::size_t end = xml.find('"', at + key.size());
+    return xml.erase(at + key.size(), end - at - key.size());
+}
+
+// The same for a .data file (format version 2: the revision string follows
+// the setup id in the header).
+inline std::string dataWithoutSaveRevision(std::string data) {
+    auto u32 = [&](std::size_t at) {
+        return static_cast<std::size_t>(static_cast<unsigned char>(data[at])) |
+               static_cast<std::size_t>(static_cast<unsigned char>(data[at + 1])) << 8 |
+               static_cast<std::size_t>(static_cast<unsigned char>(data[at + 2])) << 16 |
+               static_cast<std::size_t>(static_cast<unsigned char>(data[at + 3])) << 24;
+    };
+    if (data.size() < 16) return data;
+    const std::size_t revisionAt = 16 + u32(12);
+    if (data.size() < revisionAt + 4) return data;
+    return data.erase(revisionAt, 4 + u32(revisionAt));
+}
+
 inline void writeAll(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     out << text;

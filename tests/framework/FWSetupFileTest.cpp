@@ -278,7 +278,8 @@ struct DataFixture : ::testing::Test {
     // Offset of the first block's payload.
     int payloadStart() const {
         const int uidLength = static_cast<int>(qFromLittleEndian<quint32>(data.constData() + 12));
-        const int blocks = 16 + uidLength + 4;
+        const int revisionLength = static_cast<int>(qFromLittleEndian<quint32>(data.constData() + 16 + uidLength));
+        const int blocks = 16 + uidLength + 4 + revisionLength + 4;
         const int typeLength = static_cast<int>(qFromLittleEndian<quint32>(data.constData() + blocks + 8));
         return blocks + 8 + 4 + typeLength + 8 + 4;
     }

@@ -11,9 +11,14 @@
 #include "gui/canvas/FactorGraphScene.h"
 #include "gui/canvas/MessageDisplayItem.h"
 #include "gui/commands/FactorContentsCommand.h"
+#include "support/SmallTmpfs.h"
 
 #include <QFile>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QRegularExpression>
+#include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -27,6 +32,8 @@ private slots:
     void loadErrorIsReportedAndTheCurrentSetupStays();
     void openingADataFileLoadsDataIntoTheCurrentSetup();
     void titleShowsNameAndModifiedMarker();
+    void aMissingDataFileAsksAndOpensTheXmlAloneOnRequest();
+    void saveAndExportsOnAFullDiskKeepThePreviousFiles();
 };
 
 namespace {
@@ -37,6 +44,10 @@ QByteArray withoutGui(QByteArray xml) {
 QByteArray readFile(const QString& path) {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+// Every save draws a new revision; the rest of the XML is deterministic.
+QByteArray withoutRevision(QByteArray xml) {
+    return QString::fromUtf8(xml).remove(QRegularExpression(QStringLiteral(" dataRevision=\"[^\"]*\""))).toUtf8();
 }
 }  // namespace
 
@@ -79,8 +90,12 @@ void FilesTest::saveAndReopenGivesTheSameSetupAndLayout() {
     QCOMPARE(window.canvas()->messageDisplays().first()->variableId(), variableId);
     // Saving again gives the same objects and data.
     QVERIFY(window.saveTo(second));
-    QCOMPARE(withoutGui(readFile(second)), withoutGui(readFile(first)));
-    QCOMPARE(readFile(FWSetupFile::dataPathFor(second)), readFile(FWSetupFile::dataPathFor(first)));
+    QCOMPARE(withoutRevision(withoutGui(readFile(second))), withoutRevision(withoutGui(readFile(first))));
+    // The .data files differ only in the revision each save writes.
+    const QByteArray firstData = readFile(FWSetupFile::dataPathFor(first));
+    const QByteArray secondData = readFile(FWSetupFile::dataPathFor(second));
+    QCOMPARE(secondData.size(), firstData.size());
+    QVERIFY(FWSetupFile::open(second).dataRead == FWSetupFile::dataPathFor(second));
 }
 
 void FilesTest::loadErrorIsReportedAndTheCurrentSetupStays() {
@@ -141,6 +156,75 @@ void FilesTest::titleShowsNameAndModifiedMarker() {
     QVERIFY(!window.isWindowModified());
     QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
     QVERIFY(window.windowTitle().startsWith(QStringLiteral("default")));
+}
+
+void FilesTest::aMissingDataFileAsksAndOpensTheXmlAloneOnRequest() {
+    QTemporaryDir dir;
+    MainWindow window;
+    GuiTest::prepare(window);
+    const QString path = dir.filePath(QStringLiteral("lonely.xml"));
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+    QVERIFY(window.saveTo(path));
+    QVERIFY(QFile::remove(FWSetupFile::dataPathFor(path)));
+    FWRoot* before = window.context()->root();
+
+    // The user opens the XML: the editor refuses to load uniform tables
+    // silently and asks instead.
+    QVERIFY(!window.openFileAndWait(path));
+    QVERIFY2(window.lastError().contains(QStringLiteral("lonely.data")), qPrintable(window.lastError()));
+    QCOMPARE(window.context()->root(), before);
+    QMessageBox* question = nullptr;
+    QTRY_VERIFY((question = window.findChild<QMessageBox*>(QStringLiteral("missingDataQuestion"))) != nullptr);
+    auto* withoutData = question->findChild<QPushButton*>(QStringLiteral("openWithoutData"));
+    QVERIFY(withoutData);
+    QSignalSpy opened(&window, &MainWindow::openFinished);
+    QTest::mouseClick(withoutData, Qt::LeftButton);
+    QTRY_COMPARE(opened.count(), 1);
+    QCOMPARE(opened.first().first().toBool(), true);
+    QVERIFY(window.context()->root() != before);
+    auto* status = window.statusBar();
+    QVERIFY2(status->currentMessage().contains(QStringLiteral("without data")), qPrintable(status->currentMessage()));
+}
+
+void FilesTest::saveAndExportsOnAFullDiskKeepThePreviousFiles() {
+    SmallTmpfs disk(1 << 20);
+    if (!disk.mounted()) QSKIP(disk.whyNot().c_str());
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+    const QString xml = disk.filePath(QStringLiteral("s.xml")), svg = disk.filePath(QStringLiteral("f.svg"));
+    QVERIFY(window.saveTo(xml));
+    FactorNode* f = window.context()->canvasGraph()->factors().front();
+    QVERIFY(window.openVisualizer(f, QStringLiteral("contents")));
+    BasicSerializableVisualizer* view = window.visualizers().first();
+    view->exportSvg(svg);
+    const QByteArray xmlBefore = readFile(xml), dataBefore = readFile(FWSetupFile::dataPathFor(xml)),
+                     svgBefore = readFile(svg);
+    QVERIFY(!svgBefore.isEmpty());
+    disk.fill();
+
+    // An edit, then Save: refused with "disk full", the files as they were.
+    QVERIFY(window.context()->push(FactorContentsCommand::setTable(window.context(), f->id(), QStringLiteral("halves"),
+                                                                   std::vector<double>(f->tableSize(), 0.5))));
+    QVERIFY(!window.saveTo(xml));
+    QVERIFY2(window.lastError().contains(QStringLiteral("disk full")), qPrintable(window.lastError()));
+    QVERIFY(window.isWindowModified());
+    QCOMPARE(readFile(xml), xmlBefore);
+    QCOMPARE(readFile(FWSetupFile::dataPathFor(xml)), dataBefore);
+    try {
+        view->exportSvg(svg);
+        QFAIL("the SVG export reported success on a full disk");
+    } catch (const FWError& e) {
+        QVERIFY2(QString::fromStdString(e.what()).contains(QStringLiteral("disk full")), e.what());
+    }
+    QCOMPARE(readFile(svg), svgBefore);
+    try {
+        window.screenshot(disk.filePath(QStringLiteral("shot.png")));
+        QFAIL("the screenshot reported success on a full disk");
+    } catch (const FWError& e) {
+        QVERIFY2(QString::fromStdString(e.what()).contains(QStringLiteral("disk full")), e.what());
+    }
+    QVERIFY(!QFile::exists(disk.filePath(QStringLiteral("shot.png"))));
 }
 
 std::unique_ptr<QObject> makeFilesTest() { return std::make_unique<FilesTest>(); }

@@ -16,6 +16,7 @@
 //       Renders an SVG to PNG (to look at a figure without a browser).
 //
 // Run with QT_QPA_PLATFORM=offscreen on a machine without a display.
+#include <QBuffer>
 #include <QFile>
 #include <QGuiApplication>
 #include <QJsonArray>
@@ -26,6 +27,9 @@
 #include <QSvgGenerator>
 #include <QSvgRenderer>
 #include <QImage>
+
+#include "framework/FWError.h"
+#include "storage/AtomicFile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -147,11 +151,17 @@ private:
     QRectF area_;
 };
 
+// Drawn into memory; finish() writes the file through AtomicFile, so a full
+// disk never leaves a truncated figure in place of the previous one.
 struct Svg {
+    QByteArray bytes;
+    QBuffer buffer{&bytes};
     QSvgGenerator generator;
     QPainter painter;
-    Svg(const QString& path, QSize size, const QString& title) {
-        generator.setFileName(path);
+    QString path;
+    Svg(const QString& file, QSize size, const QString& title) : path(file) {
+        buffer.open(QIODevice::WriteOnly);
+        generator.setOutputDevice(&buffer);
         generator.setSize(size);
         generator.setViewBox(QRect(QPoint(0, 0), size));
         generator.setTitle(title);
@@ -160,7 +170,15 @@ struct Svg {
         painter.setRenderHint(QPainter::Antialiasing);
         painter.fillRect(QRect(QPoint(0, 0), size), Qt::white);
     }
-    ~Svg() { painter.end(); }
+    void finish() {
+        if (!painter.end()) throw Failure{path.toStdString() + ": cannot render the figure"};
+        try {
+            writeFileAtomically(path.toStdString(),
+                                std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+        } catch (const FWError& e) {
+            throw Failure{e.what()};
+        }
+    }
 };
 
 void deviationPlot(const QString& in, const QString& out, double from, double to, const QString& title) {
@@ -203,6 +221,7 @@ void deviationPlot(const QString& in, const QString& out, double from, double to
     if (pid) entries.emplace_back(QStringLiteral("PID baseline"), pidPen);
     entries.emplace_back(QStringLiteral("new target"), QPen(QColor(200, 200, 255), 1));
     chart.legend(entries);
+    svg.finish();
 }
 
 void fieldPlot(const QString& in, const QString& out, const QString& title) {
@@ -245,6 +264,7 @@ void fieldPlot(const QString& in, const QString& out, const QString& title) {
     p.setPen(QPen(QColor(180, 180, 180), 1, Qt::DashLine));
     p.drawLine(chart.at(0, 0), chart.at(360, 360));
     chart.axes(title, QStringLiteral("current angle (degrees)"), QStringLiteral("target angle (degrees)"), 60, 60);
+    svg.finish();
 }
 
 void likelihoodPlot(const QString& out, const QStringList& inputs, const QString& title, double perPoint) {
@@ -306,6 +326,7 @@ void likelihoodPlot(const QString& out, const QStringList& inputs, const QString
                perPoint == 1 ? QStringLiteral("log-likelihood of the training data")
                              : QStringLiteral("average log-likelihood per data point"));
     chart.legend(entries, true);  // the curves rise to the top
+    svg.finish();
 }
 
 void toPng(const QString& in, const QString& out) {
@@ -316,7 +337,15 @@ void toPng(const QString& in, const QString& out) {
     QPainter p(&image);
     renderer.render(&p);
     p.end();
-    if (!image.save(out)) throw Failure{out.toStdString() + ": cannot write"};
+    QByteArray png;
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    if (!image.save(&buffer, "PNG")) throw Failure{out.toStdString() + ": cannot encode the image as PNG"};
+    try {
+        writeFileAtomically(out.toStdString(), std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
+    } catch (const FWError& e) {
+        throw Failure{e.what()};
+    }
 }
 
 const char usage[] =

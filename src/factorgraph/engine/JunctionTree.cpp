@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <memory>
@@ -12,6 +13,7 @@
 #include <tuple>
 
 #include <sys/mman.h>
+#include <unistd.h>
 
 namespace {
 
@@ -192,7 +194,22 @@ Elimination greedyElimination(const DiscreteModel& model, Heuristic heuristic) {
 
 }  // namespace
 
+double JunctionTree::defaultMaxTableEntries() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || pageSize <= 0) return 2e8;  // unknown machine: 1.6 GB of tables
+    return std::floor(static_cast<double>(pages) * static_cast<double>(pageSize) / 2.0 / sizeof(double));
+}
+
+namespace {
+std::string integerText(double v) {
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.0f", v);
+    return buffer;
+}
+}  // namespace
+
 JunctionTree::JunctionTree(const DiscreteModel& model, double maxTableEntries) : model_(model) {
+    if (!(maxTableEntries > 0)) maxTableEntries = defaultMaxTableEntries();
     model.validate();
     Elimination best;
     double bestEntries = std::numeric_limits<double>::infinity();
@@ -213,9 +230,10 @@ JunctionTree::JunctionTree(const DiscreteModel& model, double maxTableEntries) :
     if (!(entries_ <= std::min(maxTableEntries, 1e15))) {
         std::size_t largest = 0;
         for (const Clique& c : cliques_) largest = std::max(largest, c.size);
-        throw FWError("exact inference refused: the junction tree needs " + std::to_string(entries_) +
+        throw FWError("exact inference refused: the junction tree needs " + integerText(entries_) +
                       " table entries (largest clique: " + std::to_string(width_ + 1) + " variables, " +
-                      std::to_string(largest) + " entries; limit " + std::to_string(maxTableEntries) + ")");
+                      std::to_string(largest) + " entries; limit " + integerText(maxTableEntries) +
+                      ", raise it with --max-entries)");
     }
 }
 

@@ -20,15 +20,19 @@
 // normalisers summed, so long chains do not underflow.
 class JunctionTree {
 public:
-    // 2·10^8 doubles = 1.6 GB of clique tables.
-    static constexpr double kDefaultMaxTableEntries = 2e8;
+    // The default limit on clique table entries: as many doubles as fill half
+    // of the machine's physical memory (the other half is left for the model,
+    // the messages and everything else running), e.g. 1.6·10^9 on 24 GiB.
+    static double defaultMaxTableEntries();
 
     enum class Mode {
         SumProduct,  // marginals, factorBeliefs, logZ
         MaxProduct,  // maxMarginals, map (ties: lowest state), mapLogScore; logZ = mapLogScore
     };
 
-    explicit JunctionTree(const DiscreteModel& model, double maxTableEntries = kDefaultMaxTableEntries);
+    // Throws FWError when the tree would need more than maxTableEntries
+    // (<= 0: defaultMaxTableEntries()) clique table entries.
+    explicit JunctionTree(const DiscreteModel& model, double maxTableEntries = 0);
 
     // Throws FWError on malformed evidence and when the evidence has
     // probability zero. Fields of the other mode are left empty, and so are

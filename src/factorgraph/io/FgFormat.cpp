@@ -1,5 +1,7 @@
 #include "factorgraph/io/FgFormat.h"
 
+#include "storage/AtomicFile.h"
+
 #include <climits>
 #include <cmath>
 #include <fstream>
@@ -7,6 +9,7 @@
 #include <new>
 #include <ostream>
 #include <set>
+#include <sstream>
 #include <unordered_set>
 #include <vector>
 
@@ -75,7 +78,8 @@ private:
     PendingFactor readFactor() {
         PendingFactor f;
         const std::int64_t n =
-            s_.readInteger([&] { return expect("the number of variables"); }, 0, INT_MAX, "an integer >= 0");
+            s_.readInteger([&] { return expect("the number of variables"); }, 0, INT_MAX,
+                           "an integer from 0 to 2147483647");
         s_.needTokens(2 * static_cast<std::uint64_t>(n) + 1, where(), std::to_string(n) + " variables");
         f.labels.reserve(static_cast<std::size_t>(n));
         std::unordered_set<std::int64_t> seen;
@@ -93,7 +97,7 @@ private:
         for (std::int64_t label : f.labels) {
             const std::int64_t states = s_.readInteger(
                 [&] { return expect("the cardinality of variable " + std::to_string(label)); }, 1, INT_MAX,
-                "an integer >= 1");
+                "an integer from 1 to 2147483647");
             auto [it, fresh] =
                 labels_.try_emplace(label, LabelUse{static_cast<int>(states), factorNo_, s_.lastLine()});
             if (!fresh && it->second.states != states)
@@ -235,17 +239,17 @@ void writeFg(std::ostream& out, const DiscreteModel& model, const FgWriteOptions
 }
 
 void writeFgFile(const std::string& path, const DiscreteModel& model, const FgWriteOptions& options) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) throw FWError::inFile(path, -1, "cannot open the file for writing");
+    // Written aside and renamed over `path` (AtomicFile): a kill or a full
+    // disk while writing leaves the previous file as it was.
+    std::ostringstream text;
     try {
-        writeFg(out, model, options);
-        out.close();
-        if (!out) throw FWError("writing the .fg file failed");
+        writeFg(text, model, options);
     } catch (const FWError& e) {
         FWError::Location where;
         where.file = path;
         throw e.within(where);
     }
+    writeFileAtomically(path, text.str());
 }
 
 bool sameModel(const DiscreteModel& a, const DiscreteModel& b, std::string* difference) {

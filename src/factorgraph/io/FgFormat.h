@@ -6,9 +6,10 @@
 
 #include "factorgraph/engine/DiscreteModel.h"
 #include "framework/FWError.h"  // thrown by everything here
+#include "framework/FWMemoryLimits.h"
 
 // libDAI's factor-graph file format (.fg), see docs/file-formats.md
-// ("Interchange formats") and shared/benchmarks/FORMAT.md.
+// ("Interchange formats").
 //
 // Reading: variables are ordered by ascending numeric label (the order in
 // which `infer` prints them); factors keep the file order and each factor's
@@ -16,11 +17,14 @@
 // is. Labels become their canonical decimal string ("007" -> "7").
 // Every problem is an FWError naming the file and the line.
 
-// Size limits checked before anything is allocated. The defaults refuse only
-// absurd files; the fuzzers use smaller ones.
+// Size limits checked before anything is allocated (docs/file-formats.md,
+// "Limits"): by default what one file may ask for, FWMemoryLimits::
+// maxEntriesPerFile() (2^27 entries, less on a small machine); the fuzzers
+// use smaller ones.
 struct ReadLimits {
-    std::int64_t maxFactorEntries = std::int64_t(1) << 31;  // one table
-    std::int64_t maxTotalEntries = std::int64_t(1) << 31;   // all tables together
+    std::int64_t maxFactorEntries = FWMemoryLimits::maxEntriesPerFile();  // one table
+    std::int64_t maxTotalEntries = FWMemoryLimits::maxEntriesPerFile();   // all tables and variable states together
+    std::int64_t maxVariableStates = std::int64_t(1) << 20;                // one variable, as in a setup's VariableNode
 };
 
 DiscreteModel readFg(std::istream& in, const std::string& fileName, const ReadLimits& limits = {});

@@ -33,25 +33,36 @@ DiscreteModel parseUai(TextScanner& s, const ReadLimits& limits) {
 
     DiscreteModel model;
     const std::int64_t nvars = s.readInteger([] { return Expect{"the header", "the number of variables"}; }, 0,
-                                             INT_MAX, "an integer >= 0");
+                                             INT_MAX, "an integer from 0 to 2147483647");
     s.needTokens(static_cast<std::uint64_t>(nvars) + 1, "the header", std::to_string(nvars) + " variables");
     model.variables.reserve(static_cast<std::size_t>(nvars));
+    // Every variable's states count too: inference keeps a belief and
+    // messages of that length per variable.
+    std::int64_t total = 0;
     for (std::int64_t v = 0; v < nvars; ++v) {
         const std::int64_t states = s.readInteger(
             [&] { return Expect{"the header", "the cardinality of variable " + std::to_string(v)}; }, 1, INT_MAX,
-            "an integer >= 1");
+            "an integer from 1 to 2147483647");
+        if (states > limits.maxVariableStates)
+            throw s.error(s.lastLine(), "the header: variable " + std::to_string(v) + " has " + std::to_string(states) +
+                                            " states, more than " + std::to_string(limits.maxVariableStates) +
+                                            " (the limit)");
+        if (states > limits.maxTotalEntries - total)
+            throw s.error(s.lastLine(), "the header: variable " + std::to_string(v) + " has " + std::to_string(states) +
+                                            " states; with the others that is more than " +
+                                            std::to_string(limits.maxTotalEntries) + " entries in all (the limit)");
+        total += states;
         model.variables.push_back(DiscreteVariable{std::to_string(v), static_cast<int>(states)});
     }
 
     const std::int64_t nfun = s.readInteger([] { return Expect{"the header", "the number of functions"}; }, 0,
-                                            INT_MAX, "an integer >= 0");
+                                            INT_MAX, "an integer from 0 to 2147483647");
     // Each function needs a scope size and a table size at least.
     s.needTokens(2 * static_cast<std::uint64_t>(nfun), "the header", std::to_string(nfun) + " functions");
     auto function = [&](std::int64_t i) { return "function " + std::to_string(i + 1) + " of " + std::to_string(nfun); };
 
     model.factors.resize(static_cast<std::size_t>(nfun));
     std::vector<std::int64_t> sizes(static_cast<std::size_t>(nfun));
-    std::int64_t total = 0;
     for (std::int64_t i = 0; i < nfun; ++i) {
         const std::string scope = "the scope of " + function(i);
         const std::int64_t k =
@@ -148,7 +159,7 @@ std::vector<EvidItem> parseEvid(const std::string& text, const std::string& file
         where = "the evidence sample";
     }
     const std::int64_t n = s.readInteger([&] { return Expect{where, "the number of observed variables"}; }, 0,
-                                         INT_MAX, "an integer >= 0");
+                                         INT_MAX, "an integer from 0 to 2147483647");
     s.needTokens(2 * static_cast<std::uint64_t>(n), where, std::to_string(n) + " observed variables");
     std::vector<EvidItem> items;
     items.reserve(static_cast<std::size_t>(n));

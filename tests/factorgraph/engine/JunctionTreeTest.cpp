@@ -166,17 +166,34 @@ TEST(JunctionTree, ZeroProbabilityAndBadEvidenceGiveClearErrors) {
 }
 
 TEST(JunctionTree, RefusesTreesAboveTheSizeLimit) {
-    // A complete graph on 30 binary variables needs a clique of 2^30 entries.
-    DiscreteModel m;
-    for (int v = 0; v < 30; ++v) m.variables.push_back({"x" + std::to_string(v), 2});
-    for (int a = 0; a < 30; ++a)
-        for (int b = a + 1; b < 30; ++b) m.factors.push_back({{a, b}, {1, 2, 2, 1}, false});
+    // A complete graph on n binary variables needs a clique of 2^n entries.
+    auto complete = [](int n) {
+        DiscreteModel m;
+        for (int v = 0; v < n; ++v) m.variables.push_back({"x" + std::to_string(v), 2});
+        for (int a = 0; a < n; ++a)
+            for (int b = a + 1; b < n; ++b) m.factors.push_back({{a, b}, {1, 2, 2, 1}, false});
+        return m;
+    };
+    // 2^40 doubles are 8 TiB: more than half of any machine this runs on.
     try {
-        JunctionTree jt(m);
-        FAIL() << "a 2^30-entry clique was accepted";
+        JunctionTree jt(complete(40));
+        FAIL() << "a 2^40-entry clique was accepted with the default limit";
     } catch (const FWError& e) {
         EXPECT_NE(std::string(e.what()).find("exact inference refused"), std::string::npos) << e.what();
     }
+    // An explicit limit below the tree's size refuses it, and the counts are
+    // printed as integers.
+    try {
+        JunctionTree jt(complete(20), 1000000);
+        FAIL() << "a 2^20-entry clique was accepted under a limit of 10^6";
+    } catch (const FWError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("limit 1000000,"), std::string::npos) << m;
+        EXPECT_EQ(m.find(".000000"), std::string::npos) << m;
+        EXPECT_EQ(m.find("e+"), std::string::npos) << m;
+    }
+    EXPECT_NO_THROW(JunctionTree(complete(20), 4e6));
+    EXPECT_GE(JunctionTree::defaultMaxTableEntries(), 1e6);
     // The same with a limit that fits works, and the width is the clique size - 1.
     DiscreteModel small;
     for (int v = 0; v < 6; ++v) small.variables.push_back({"x" + std::to_string(v), 2});

@@ -305,7 +305,9 @@ TEST(FgReadErrors, InconsistentCardinalityNamesBothFactors) {
     expectFgError("2\n\n1\n3\n2\n0\n\n1\n3\n4\n0\n", 10, "variable 3 has 4 states here but 2 in factor 1 (line 5)");
 }
 
-TEST(FgReadErrors, CardinalityBelowOne) { expectFgError("1\n\n1\n0\n0\n0\n", 5, "expected an integer >= 1"); }
+TEST(FgReadErrors, CardinalityBelowOne) {
+    expectFgError("1\n\n1\n0\n0\n0\n", 5, "expected an integer from 1 to 2147483647");
+}
 
 TEST(FgReadErrors, IndexOutsideTheTable) {
     expectFgError("1\n\n2\n0 1\n2 3\n1\n6 1\n", 7, "index 6 of entry 1 of 1 is outside the table (0..5)");
@@ -329,8 +331,16 @@ TEST(FgRead, TinyValuesUnderflowToZero) {
 }
 
 TEST(FgReadErrors, TableLargerThanTheLimitIsRefusedBeforeAllocating) {
-    // 65536^2 = 2^32 entries, more than 2^31: refused although nothing is listed.
-    expectFgError("1\n\n2\n0 1\n65536 65536\n0\n", 5, "more than 2147483648 entries");
+    // 65536^2 = 2^32 entries: refused although nothing is listed.
+    const std::string limit = "more than " + std::to_string(ReadLimits().maxFactorEntries) + " entries (the limit)";
+    expectFgError("1\n\n2\n0 1\n65536 65536\n0\n", 5, limit);
+    // One line of 28 binary variables asks for 2^28 entries (2 GiB).
+    std::string labels, states;
+    for (int v = 0; v < 28; ++v) {
+        labels += (v ? " " : "") + std::to_string(v);
+        states += v ? " 2" : "2";
+    }
+    expectFgError("1\n\n28\n" + labels + "\n" + states + "\n0\n", 5, limit);
 }
 
 TEST(FgReadErrors, TableSizeOverflowIsCaught) {

@@ -194,7 +194,14 @@ TEST(UaiReadErrors, NonIntegerCardinality) {
     expectUaiError("MARKOV\n2\n2 x\n", 3, "expected the cardinality of variable 1");
 }
 
-TEST(UaiReadErrors, CardinalityBelowOne) { expectUaiError("MARKOV\n1\n0\n0\n", 3, "expected an integer >= 1"); }
+TEST(UaiReadErrors, CardinalityBelowOne) {
+    expectUaiError("MARKOV\n1\n0\n0\n", 3, "expected an integer from 1 to 2147483647");
+}
+
+TEST(UaiReadErrors, AVariableWithAbsurdlyManyStatesIsRefusedBeforeAllocating) {
+    // 22 bytes asking for one variable of 2^27 states.
+    expectUaiError("MARKOV\n1\n134217728\n0\n", 3, "has 134217728 states, more than 1048576 (the limit)");
+}
 
 TEST(UaiReadErrors, ScopeVariableOutOfRange) {
     expectUaiError("MARKOV\n2\n2 2\n1\n2 0 2\n4\n1 1 1 1\n", 5, "variable 2 of 2 is 2");
@@ -236,7 +243,9 @@ TEST(UaiReadErrors, TrailingText) {
 }
 
 TEST(UaiReadErrors, TableLargerThanTheLimit) {
-    expectUaiError("MARKOV\n2\n65536 65536\n1\n2 0 1\n0\n", 5, "more than 2147483648 entries");
+    // 65536 states are within one variable's limit, 65536^2 entries are not.
+    expectUaiError("MARKOV\n2\n65536 65536\n1\n2 0 1\n0\n", 5,
+                   "more than " + std::to_string(ReadLimits().maxFactorEntries) + " entries (the limit)");
 }
 
 TEST(UaiReadErrors, TableLargerThanTheRestOfTheFile) {

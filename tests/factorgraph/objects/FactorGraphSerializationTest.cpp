@@ -144,3 +144,44 @@ TEST(RegisteredTypes, EveryInstantiableTypeRoundTripsWithNonDefaultValues) {
 }
 
 }  // namespace
+
+// A small XML that asks for far more table memory than one file may: ten
+// factors over the same 27 binary variables (2^27 entries each) are refused
+// at the second factor, before its table is allocated, naming the object.
+TEST(FactorGraphSerialization, ASetupAskingForTooManyEntriesIsRefusedBeforeAllocating) {
+    std::string xml = "<fgcontrol-setup formatVersion=\"1\">\n<object type=\"FactorGraph\" name=\"g\" id=\"1\">\n";
+    std::string references, shape;
+    for (int v = 0; v < 27; ++v) {
+        xml += "<object type=\"VariableNode\" name=\"v" + std::to_string(v) + "\" id=\"" + std::to_string(100 + v) +
+               "\"><section class=\"VariableNode\"><int name=\"states\">2</int></section></object>\n";
+        references += "<reference name=\"variable" + std::to_string(v) + "\" id=\"" + std::to_string(100 + v) + "\"/>";
+        shape += v ? " 2" : "2";
+    }
+    for (int f = 0; f < 10; ++f)
+        xml += "<object type=\"FactorNode\" name=\"f" + std::to_string(f) + "\" id=\"" + std::to_string(200 + f) +
+               "\"><section class=\"FactorNode\"><int name=\"connections\">27</int>" + references +
+               "<ints name=\"shape\">" + shape + "</ints></section></object>\n";
+    xml += "</object>\n</fgcontrol-setup>\n";
+    ASSERT_LT(xml.size(), 40000u);
+    const std::string m = messageOf([&] { FWSetupFile::fromXml(QByteArray::fromStdString(xml), "huge.xml"); });
+    EXPECT_NE(m.find("huge.xml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("object 201 (FactorNode)"), std::string::npos) << m;
+    EXPECT_NE(m.find("table entries in all"), std::string::npos) << m;
+}
+
+TEST(FactorGraphSerialization, NodesLiveOnlyInsideAGraph) {
+    const std::string m = messageOf([] {
+        FWSetupFile::fromXml("<fgcontrol-setup formatVersion=\"1\">\n<object type=\"VariableNode\" name=\"v\" id=\"2\">\n"
+                             "<object type=\"FactorGraph\" name=\"g\" id=\"3\"/>\n</object>\n</fgcontrol-setup>\n",
+                             "nested.xml");
+    });
+    EXPECT_NE(m.find("nested.xml:2:"), std::string::npos) << m;
+    EXPECT_NE(m.find("a VariableNode cannot be placed inside a FWRoot"), std::string::npos) << m;
+    const std::string inner = messageOf([] {
+        FWSetupFile::fromXml("<fgcontrol-setup formatVersion=\"1\">\n<object type=\"FactorGraph\" name=\"g\" id=\"2\">\n"
+                             "<object type=\"VariableNode\" name=\"v\" id=\"3\">\n<object type=\"FactorGraph\" "
+                             "name=\"h\" id=\"4\"/>\n</object>\n</object>\n</fgcontrol-setup>\n",
+                             "nested.xml");
+    });
+    EXPECT_NE(inner.find("a FactorGraph cannot be placed inside a VariableNode"), std::string::npos) << inner;
+}

@@ -1,0 +1,2 @@
+add_executable(fgbench_setups setups_bench.cpp)
+target_link_libraries(fgbench_setups PRIVATE fgc_factorgraph benchmark::benchmark)
