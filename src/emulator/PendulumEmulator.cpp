@@ -78,6 +78,8 @@ std::string PendulumEmulator::usage() {
            "driven by a simulated pendulum in real time, and prints the slave device path on stdout.\n"
            "  --link PATH              also create the symlink PATH to the slave device\n"
            "  --garbage-every N        insert 1..8 random bytes after every Nth frame\n"
+           "  --garbage-after-ms T     from T ms after the start on, send only random bytes (7 a\n"
+           "                           millisecond, a frame's worth) instead of frames: a garbled line\n"
            "  --stall-after-ms T       stop sending frames T ms after the start ...\n"
            "  --stall-ms D             ... for D ms (the pendulum keeps moving)\n"
            "  --exit-after-ms T        end after T ms: the device disappears\n"
@@ -108,6 +110,8 @@ bool PendulumEmulator::parseArguments(int argc, char** argv, Options& options, s
             options.linkPath = value;
         else if (option == "--garbage-every")
             ok = parseLong(value, 0, options.garbageEvery);
+        else if (option == "--garbage-after-ms")
+            ok = parseLong(value, 0, options.garbageOnlyAfterMilliseconds);
         else if (option == "--stall-after-ms")
             ok = parseLong(value, 0, options.stallAfterMilliseconds);
         else if (option == "--stall-ms")
@@ -226,16 +230,26 @@ int PendulumEmulator::run() {
             const bool stalled = options_.stallAfterMilliseconds >= 0 && elapsed >= options_.stallAfterMilliseconds &&
                                  elapsed < options_.stallAfterMilliseconds + options_.stallMilliseconds;
             if (stalled) continue;
-            const auto readings = potentiometers.readingsFor(pendulum.angleDegrees());
-            PendulumProtocol::SensorReading reading;
-            reading.sequence = sequence++;
-            reading.potentiometerA = static_cast<std::uint16_t>(readings[0]);
-            reading.potentiometerB = static_cast<std::uint16_t>(readings[1]);
-            const auto bytes = PendulumProtocol::encodeSensorFrame(reading);
-            outgoing.insert(outgoing.end(), bytes.begin(), bytes.end());
-            if (options_.garbageEvery > 0 && frame % options_.garbageEvery == 0) {
-                const int count = 1 + static_cast<int>(garbageRandom() % 8);
-                for (int i = 0; i < count; ++i) outgoing.push_back(static_cast<std::uint8_t>(garbageRandom()));
+            const bool garbled =
+                options_.garbageOnlyAfterMilliseconds >= 0 && elapsed >= options_.garbageOnlyAfterMilliseconds;
+            if (garbled) {
+                // A frame's worth of random bytes instead of the frame (a false
+                // frame among them is rare: about 6 in 10^8 per byte,
+                // docs/serial-protocol.md).
+                for (std::size_t i = 0; i < PendulumProtocol::sensorFrameSize; ++i)
+                    outgoing.push_back(static_cast<std::uint8_t>(garbageRandom()));
+            } else {
+                const auto readings = potentiometers.readingsFor(pendulum.angleDegrees());
+                PendulumProtocol::SensorReading reading;
+                reading.sequence = sequence++;
+                reading.potentiometerA = static_cast<std::uint16_t>(readings[0]);
+                reading.potentiometerB = static_cast<std::uint16_t>(readings[1]);
+                const auto bytes = PendulumProtocol::encodeSensorFrame(reading);
+                outgoing.insert(outgoing.end(), bytes.begin(), bytes.end());
+                if (options_.garbageEvery > 0 && frame % options_.garbageEvery == 0) {
+                    const int count = 1 + static_cast<int>(garbageRandom() % 8);
+                    for (int i = 0; i < count; ++i) outgoing.push_back(static_cast<std::uint8_t>(garbageRandom()));
+                }
             }
             const ssize_t written = ::write(master, outgoing.data(), outgoing.size());
             // A client that does not read (or none at all) fills the line's
