@@ -344,7 +344,9 @@ TEST(PendulumExperiment, ConnectsASerialPendulumOnDemand) {
     EXPECT_TRUE(serial->isOpen());
     ASSERT_FALSE(log.empty());
     EXPECT_EQ(log.front(), QStringLiteral("connecting to 'serial'"));
-    EXPECT_NE(silent.find("exploration stopped after 0 of"), std::string::npos) << silent;
+    EXPECT_NE(silent.find("exploration stopped at step"), std::string::npos) << silent;
+    EXPECT_NE(silent.find("(0 of "), std::string::npos) << silent;
+    EXPECT_NE(silent.find("no data for"), std::string::npos) << silent;
     serial->disconnectDevice();
     EXPECT_FALSE(serial->isOpen());
     ::close(master);

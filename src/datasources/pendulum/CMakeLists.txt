@@ -6,6 +6,7 @@ pkg_check_modules(LIBSERIAL REQUIRED IMPORTED_TARGET libserial)
 
 add_library(fgc_pendulum SHARED
   PendulumBaseModel.cpp
+  PendulumDeviceWatch.cpp
   PendulumFrameDecoder.cpp
   PendulumProtocol.cpp
   PotentiometerAngleDecoder.cpp

@@ -1,6 +1,7 @@
 #include "datasources/pendulum/PendulumBaseModel.h"
 
 #include "datasources/DataVariable.h"
+#include "datasources/pendulum/PendulumDeviceWatch.h"
 #include "framework/FWError.h"
 #include "framework/FWParameterSynchronizationInterface.h"
 #include "framework/FWSerializableFactory.h"
@@ -15,11 +16,6 @@ const QString angleVariable = QStringLiteral("A");
 const QString speedVariable = QStringLiteral("S");
 const QString motorVariable = QStringLiteral("M");
 const QString futureAngleVariable = QStringLiteral("A+1");
-
-// One second of steps without an observation ends an exploration run: the
-// device is gone or stalled, and recording stale values would poison the
-// training data.
-constexpr double explorationGiveUpSeconds = 1.0;
 }  // namespace
 
 PendulumBaseModel::PendulumBaseModel(const QString& name, FWSerializable* parent) : DataModel(name, parent) {}
@@ -189,15 +185,17 @@ int PendulumBaseModel::explore(int steps) {
                                       static_cast<std::size_t>(explorationMotorBins);
     if (visits_.size() != histogramSize) visits_.assign(histogramSize, 0);
 
+    // A dead device (PendulumDeviceWatch) ends the exploration with an
+    // error; stale values never enter the trace (a step records only an
+    // observation it made), and what was recorded stays.
+    PendulumDeviceWatch watch(*this, "exploration");
     const bool wasRecording = recording_;
     recording_ = true;
-    const int giveUpAfter = std::max(1, static_cast<int>(std::lround(explorationGiveUpSeconds / stepSeconds())));
     const int startSteps = recordedSteps();
-    int missedInARow = 0;
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::vector<double> weights(static_cast<std::size_t>(explorationMotorBins));
     try {
-        while (recordedSteps() - startSteps < steps && isOperational() && missedInARow < giveUpAfter) {
+        while (recordedSteps() - startSteps < steps) {
             const Observation now = currentObservation();
             if (unit(explorationRandom_) < explorationChangeProbability) {
                 // Bias towards the commands least applied in this state bin.
@@ -210,15 +208,13 @@ int PendulumBaseModel::explore(int steps) {
             const int appliedBin = motorBinOf(motorCommand(), explorationMotorBins);
             const int before = recordedSteps();
             step();
-            if (recordedSteps() > before) {
+            if (recordedSteps() > before)
                 ++visits_[histogramIndex(now.angleDegrees, now.speedDegreesPerSecond, appliedBin)];
-                missedInARow = 0;
-            } else {
-                ++missedInARow;
-            }
+            watch.afterStep(recordedSteps() - startSteps, steps, "data points recorded");
         }
     } catch (...) {
         recording_ = wasRecording;
+        contentsChanged();
         throw;
     }
     recording_ = wasRecording;

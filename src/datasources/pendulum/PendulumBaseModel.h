@@ -116,9 +116,11 @@ public:
     // Restarts the random sequence and clears the visit histogram.
     void setExplorationSeed(qint64 seed);
     // Runs the exploration function until `steps` data points have been
-    // recorded (recording is on meanwhile, whatever isRecording() says).
-    // Stops early when the model stops being operational or one second of
-    // steps passes without an observation; returns the number recorded.
+    // recorded (recording is on meanwhile, whatever isRecording() says);
+    // returns the number recorded. A dead device (not operational, or
+    // stalled or garbled for longer than PendulumDeviceWatch tolerates)
+    // throws FWError naming the step and the device's status; the points
+    // recorded until then are kept.
     int explore(int steps);
     // Forgets the visit histogram and restarts the random sequence.
     void resetExploration();

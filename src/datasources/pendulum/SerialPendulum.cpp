@@ -169,6 +169,7 @@ void SerialPendulum::open() {
     haveLastFrame_ = false;
     speed_ = 0;
     framesLost_ = 0;
+    discardedAtLastFrame_ = decoder_.bytesDiscarded();
     lastFrameTime_ = Clock::now();
     stepClockRunning_ = false;
     lastStepObserved_ = false;
@@ -294,6 +295,7 @@ void SerialPendulum::handleReading(const PendulumProtocol::SensorReading& readin
     lastFrameTime_ = now;
     haveLastFrame_ = true;
     hasObservation_ = true;
+    discardedAtLastFrame_ = decoder_.bytesDiscarded();
 }
 
 void SerialPendulum::readAvailable() {
@@ -353,12 +355,18 @@ void SerialPendulum::updateStallStatus() {
     }
     const auto silent =
         std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - lastFrameTime_).count();
-    if (silent > stallTimeoutMilliseconds)
+    if (silent > stallTimeoutMilliseconds) {
         status_ = QStringLiteral("no data for %1 ms from %2").arg(silent).arg(devicePath);
-    else if (!hasObservation_)
+        // Bytes that arrive without forming a frame: not silence, garbage.
+        const std::uint64_t garbage = decoder_.bytesDiscarded() - discardedAtLastFrame_;
+        if (garbage > 0)
+            status_ += QStringLiteral(": %1 bytes arrived but no valid frame (a garbled line or the wrong baud rate?)")
+                           .arg(garbage);
+    } else if (!hasObservation_) {
         status_ = QStringLiteral("connected, waiting for data");
-    else
+    } else {
         status_ = QStringLiteral("ok");
+    }
 }
 
 bool SerialPendulum::waitForObservation(int milliseconds) {

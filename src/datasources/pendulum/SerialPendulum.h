@@ -24,10 +24,13 @@ class SerialPort;
 // angle and speed as the next observation.
 //
 // Nothing on the serial path throws once open() succeeded: a stall (no
-// frame for stallTimeoutMilliseconds) shows as status() "no data for N ms",
-// a disappearing device as "disconnected: ..." (the port is closed). Steps
-// during either record nothing, so stale values never enter the trace, and
-// the recorded trace is always kept.
+// valid frame for stallTimeoutMilliseconds) shows as status() "no data for
+// N ms" (which says so when bytes did arrive but none formed a frame: a
+// garbled line, a wrong baud rate), a disappearing device as "disconnected:
+// ..." (the port is closed). Steps during either record nothing and report
+// lastStepObserved() false, so stale values never enter the trace, and the
+// recorded trace is always kept. Runs (exploration, evaluation) decide from
+// that when the device is dead and stop with an error: PendulumDeviceWatch.
 class SerialPendulum : public PendulumBaseModel {
 public:
     explicit SerialPendulum(const QString& name = QString(), FWSerializable* parent = nullptr);
@@ -113,6 +116,7 @@ private:
     std::uint8_t lastSequence_ = 0;
     double lastAngle_ = 0;
     std::uint64_t framesLost_ = 0;
+    std::uint64_t discardedAtLastFrame_ = 0;  // decoder_.bytesDiscarded() then
     Clock::time_point lastFrameTime_{};
     Clock::time_point nextStepDue_{};
     bool stepClockRunning_ = false;

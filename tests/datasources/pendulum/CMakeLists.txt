@@ -3,6 +3,7 @@ add_executable(test_pendulum
   PendulumProtocolTest.cpp
   SimulatedPendulumTest.cpp
   SerialPendulumEndToEndTest.cpp
+  DeadDeviceTest.cpp
   PendulumRoundTripTest.cpp
 )
 target_link_libraries(test_pendulum PRIVATE fgc_pendulum Qt5::Core GTest::gtest)

@@ -14,7 +14,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace {
 
@@ -155,10 +158,11 @@ TEST(SerialPendulumEndToEnd, TheDeviceDisappearingMidRunKeepsTheTrace) {
     const int kept = pendulum.recordedSteps();
     EXPECT_GT(kept, 5);
     EXPECT_TRUE(pendulum.status().contains(QString::number(kept))) << pendulum.status().toStdString();
-    // Everything keeps working without the device, and nothing is lost.
+    // Everything keeps working without the device, and nothing is lost;
+    // exploring refuses to start.
     pendulum.setMotorCommand(0.3);
     pendulum.step();
-    EXPECT_EQ(pendulum.explore(10), 0);
+    EXPECT_THROW(pendulum.explore(10), FWError);
     EXPECT_EQ(pendulum.recordedSteps(), kept);
     EXPECT_THROW(pendulum.open(), FWError);  // the pseudo-terminal is gone
     EXPECT_EQ(pendulum.recordedSteps(), kept);
@@ -172,6 +176,95 @@ TEST(SerialPendulumEndToEnd, ExplorationOverTheSerialLine) {
     pendulum.explorationChangeProbability = 0.5;
     EXPECT_EQ(pendulum.explore(20), 20);
     EXPECT_EQ(pendulum.recordedSteps(), 20);
+}
+
+// The error of a run on a dead device, and the points it says it recorded.
+struct DeadDevice {
+    std::string message;
+    int recorded = -1;  // "(N of M data points recorded)"
+};
+
+DeadDevice exploreUntilItFails(SerialPendulum& pendulum, int steps) {
+    DeadDevice dead;
+    try {
+        pendulum.explore(steps);
+        dead.message = "(no error)";
+        return dead;
+    } catch (const FWError& e) {
+        dead.message = e.what();
+    }
+    const std::size_t at = dead.message.find(" data points recorded");
+    const std::size_t open = dead.message.rfind('(', at);
+    if (at != std::string::npos && open != std::string::npos)
+        dead.recorded = std::atoi(dead.message.c_str() + open + 1);
+    return dead;
+}
+
+// Steps with recording on, so that a trace exists before the fault.
+void recordSteps(SerialPendulum& pendulum, int steps) {
+    pendulum.setRecording(true);
+    for (int i = 0; i < steps; ++i) pendulum.step();
+    pendulum.setRecording(false);
+}
+
+bool contains(const std::string& text, const char* part) { return text.find(part) != std::string::npos; }
+
+TEST(SerialPendulumEndToEnd, ExplorationStopsWithAnErrorWhenTheDataStalls) {
+    EmulatorProcess emulator({"--stall-after-ms", "2000", "--stall-ms", "600000"});
+    ASSERT_FALSE(emulator.device().isEmpty());
+    SerialPendulum pendulum;
+    pendulum.stallTimeoutMilliseconds = 100;
+    ASSERT_TRUE(connect(pendulum, emulator.device())) << pendulum.status().toStdString();
+    recordSteps(pendulum, 10);
+    const int before = pendulum.recordedSteps();
+    ASSERT_GE(before, 1);
+    // 1000 steps would take 50 s: the stall ends it long before.
+    const DeadDevice dead = exploreUntilItFails(pendulum, 1000);
+    EXPECT_TRUE(contains(dead.message, "exploration stopped at step")) << dead.message;
+    EXPECT_TRUE(contains(dead.message, "s into the phase: no data for")) << dead.message;
+    EXPECT_TRUE(contains(dead.message, "SerialPendulum")) << dead.message;
+    // What was recorded stays, the message counts it right, and the motor is off.
+    ASSERT_GE(dead.recorded, 0) << dead.message;
+    EXPECT_LT(dead.recorded, 1000);
+    EXPECT_EQ(pendulum.recordedSteps(), before + dead.recorded);
+    EXPECT_FALSE(pendulum.isRecording());
+    EXPECT_EQ(pendulum.motorCommand(), 0.0);
+    EXPECT_TRUE(pendulum.isOpen());
+}
+
+TEST(SerialPendulumEndToEnd, ExplorationStopsWithAnErrorWhenTheDeviceVanishes) {
+    EmulatorProcess emulator({"--exit-after-ms", "2000"});
+    ASSERT_FALSE(emulator.device().isEmpty());
+    SerialPendulum pendulum;
+    ASSERT_TRUE(connect(pendulum, emulator.device())) << pendulum.status().toStdString();
+    recordSteps(pendulum, 10);
+    const int before = pendulum.recordedSteps();
+    const DeadDevice dead = exploreUntilItFails(pendulum, 1000);
+    EXPECT_TRUE(contains(dead.message, "exploration")) << dead.message;
+    EXPECT_TRUE(contains(dead.message, "disconnected")) << dead.message;
+    ASSERT_GE(dead.recorded, 0) << dead.message;
+    EXPECT_EQ(pendulum.recordedSteps(), before + dead.recorded);
+    EXPECT_FALSE(pendulum.isOperational());
+}
+
+TEST(SerialPendulumEndToEnd, AGarbageOnlyStreamIsRefused) {
+    // Bytes flow all the time, but never a frame (a wrong baud rate looks so).
+    EmulatorProcess emulator({"--garbage-after-ms", "0", "--seed", "5"});
+    ASSERT_FALSE(emulator.device().isEmpty());
+    SerialPendulum pendulum;
+    pendulum.stallTimeoutMilliseconds = 100;
+    pendulum.devicePath = emulator.device();
+    pendulum.open();
+    EXPECT_FALSE(pendulum.waitForObservation(300));
+    const DeadDevice dead = exploreUntilItFails(pendulum, 100);
+    EXPECT_TRUE(contains(dead.message, "exploration stopped at step")) << dead.message;
+    EXPECT_TRUE(contains(dead.message, "no data for")) << dead.message;
+    EXPECT_TRUE(contains(dead.message, "no valid frame")) << dead.message;
+    // Random bytes form a false frame about once in 10^7 bytes (a few
+    // thousand a second arrive here): at most one stray point, never a trace.
+    EXPECT_LE(pendulum.recordedSteps(), 1) << dead.message;
+    EXPECT_EQ(pendulum.recordedSteps(), std::max(dead.recorded, 0)) << dead.message;
+    EXPECT_GT(pendulum.bytesDiscarded(), 1000u);
 }
 
 TEST(SerialPendulumEndToEnd, ASecondOpenOfABusyDeviceIsRefused) {
