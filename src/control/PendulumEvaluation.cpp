@@ -1,6 +1,7 @@
 #include "control/PendulumEvaluation.h"
 
 #include "control/PendulumController.h"
+#include "datasources/pendulum/PendulumDeviceWatch.h"
 #include "datasources/pendulum/SimulatedPendulum.h"
 #include "framework/FWError.h"
 #include "framework/FWParameterSynchronizationInterface.h"
@@ -37,16 +38,14 @@ std::vector<double> PendulumEvaluation::targetSequence() const {
 }
 
 PendulumEvaluation::Result PendulumEvaluation::run(PendulumBaseModel& pendulum, PendulumPolicy& policy,
-                                                   const Progress& progress, const std::atomic<bool>* cancel) const {
+                                                   const Progress& progress, const std::atomic<bool>* cancel,
+                                                   const std::string& phase) const {
     const double step = pendulum.stepSeconds();
     const int stepsPerTarget = std::max(1, static_cast<int>(std::lround(intervalSeconds / step)));
     const int windowSteps = std::clamp(static_cast<int>(std::lround(finalWindowSeconds / step)), 1, stepsPerTarget);
-    if (!pendulum.isOperational()) {
-        FWError::Location where;
-        where.objectId = pendulum.id();
-        where.objectType = pendulum.getType().toStdString();
-        throw FWError("the pendulum cannot run: " + pendulum.status().toStdString(), where);
-    }
+    // Throws at once when the pendulum cannot run, and below when its device
+    // dies (stalls, vanishes, sends only garbage).
+    PendulumDeviceWatch watch(pendulum, phase);
     QElapsedTimer timer;
     timer.start();
     // A simulated pendulum starts hanging still with the motor off, whatever
@@ -55,41 +54,62 @@ PendulumEvaluation::Result PendulumEvaluation::run(PendulumBaseModel& pendulum, 
         sim->setMotorCommand(0);
         sim->setState(0, 0);
     }
-    const bool wasRecording = pendulum.isRecording();
+    // Recording is paused, and resumed however the run ends.
+    struct RecordingPause {
+        PendulumBaseModel& pendulum;
+        const bool wasRecording;
+        ~RecordingPause() { pendulum.setRecording(wasRecording); }
+    } pause{pendulum, pendulum.isRecording()};
     pendulum.setRecording(false);
     policy.resetPolicy();
     auto* controller = dynamic_cast<PendulumController*>(&policy);
 
     Result r;
     const std::vector<double> targets = targetSequence();
+    const int totalSteps = static_cast<int>(targets.size()) * stepsPerTarget;
     double total = 0;
     int step_index = 0;
+    // Whether currentObservation() holds a reading of the last step (not
+    // one frozen by a stalled device).
+    bool observed = true;
     for (std::size_t t = 0; t < targets.size(); ++t) {
         if (cancel && cancel->load()) {
             r.completed = false;
             break;
         }
         double windowSum = 0;
+        int windowObserved = 0;
         for (int k = 0; k < stepsPerTarget; ++k, ++step_index) {
+            // A stale reading steers nothing: the last command is held.
             const PendulumBaseModel::Observation seen = pendulum.currentObservation();
-            const double command = policy.chooseCommand(seen, targets[t]);
-            if (controller && controller->lastWasDefault()) ++r.defaultCommands;
+            const double command = observed ? policy.chooseCommand(seen, targets[t]) : pendulum.motorCommand();
+            const bool usedDefault = observed && controller && controller->lastWasDefault();
             pendulum.setMotorCommand(command);
             pendulum.step();
+            observed = watch.afterStep(step_index + 1, totalSteps);
+            // A step without an observation enters no metric.
+            if (!observed) continue;
+            if (usedDefault) ++r.defaultCommands;
             const PendulumBaseModel::Observation now = pendulum.currentObservation();
             const double deviation = std::abs(angleDifferenceDegrees(now.angleDegrees, targets[t]));
-            if (k >= stepsPerTarget - windowSteps) windowSum += deviation;
+            if (k >= stepsPerTarget - windowSteps) {
+                windowSum += deviation;
+                ++windowObserved;
+            }
             r.seconds.push_back((step_index + 1) * step);
             r.angles.push_back(now.angleDegrees);
             r.targets.push_back(targets[t]);
             r.commands.push_back(command);
             r.deviations.push_back(deviation);
         }
-        r.intervalDeviations.push_back(windowSum / windowSteps);
-        total += r.intervalDeviations.back();
+        // A window without a single observation (a device that hiccuped
+        // through all of it) measures nothing: left out of the average.
+        if (windowObserved > 0) {
+            r.intervalDeviations.push_back(windowSum / windowObserved);
+            total += r.intervalDeviations.back();
+        }
         if (progress) progress(static_cast<int>(t) + 1, static_cast<int>(targets.size()));
     }
-    pendulum.setRecording(wasRecording);
     r.averageDeviationDegrees = r.intervalDeviations.empty() ? 0 : total / static_cast<double>(r.intervalDeviations.size());
     r.wallSeconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     return r;

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <functional>
+#include <string>
 #include <vector>
 
 // The evaluation protocol of §3.2.8: `targetCount` random target angles
@@ -40,6 +41,12 @@ public:
 
     // Runs `policy` on `pendulum` from rest (a simulated pendulum is reset to
     // hang still; a real one starts where it is). Recording is paused.
+    // A dead device (PendulumDeviceWatch: not operational, or stalled or
+    // garbled for longer than it tolerates) throws FWError whose message
+    // starts with `phase` and names the step and the device's status; the
+    // motor is stopped. Steps without an observation enter no metric (an
+    // interval whose final window saw none is left out of the average), and
+    // the policy is not asked about a stale reading: the command is held.
     Result run(PendulumBaseModel& pendulum, PendulumPolicy& policy, const Progress& progress = {},
-               const std::atomic<bool>* cancel = nullptr) const;
+               const std::atomic<bool>* cancel = nullptr, const std::string& phase = "evaluation") const;
 };

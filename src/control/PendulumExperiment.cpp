@@ -68,7 +68,10 @@ void PendulumExperiment::run(const Log& log, const std::atomic<bool>* cancel) {
     auto say = [&](const QString& line) {
         if (log) log(line);
     };
+    // A run that fails leaves no results behind, not even an earlier run's.
     metrics_ = QJsonObject();
+    controllerResult_ = PendulumEvaluation::Result();
+    pidResult_ = PendulumEvaluation::Result();
     QElapsedTimer timer, whole;
     whole.start();
 
@@ -85,11 +88,14 @@ void PendulumExperiment::run(const Log& log, const std::atomic<bool>* cancel) {
         timer.start();
         const int missing = needed - pendulum->recordedSteps();
         say(QStringLiteral("exploring: %1 data steps").arg(missing));
+        // A dead device throws (PendulumDeviceWatch); the points recorded
+        // until then stay in the trace.
         const int got = pendulum->explore(missing);
         explorationSeconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
         if (got < missing)
             throw FWError("exploration stopped after " + std::to_string(got) + " of " + std::to_string(missing) +
-                          " steps: " + pendulum->status().toStdString());
+                              " steps: " + pendulum->status().toStdString(),
+                          pendulum->errorLocation());
     }
 
     // Values outside a variable's range are clamped into its edge states;
@@ -134,10 +140,11 @@ void PendulumExperiment::run(const Log& log, const std::atomic<bool>* cancel) {
 
     // 4. Evaluation, controller and baseline on the same targets.
     say(QStringLiteral("evaluating the controller on %1 targets").arg(evaluation->targetCount));
-    controllerResult_ = evaluation->run(*pendulum, *controller, {}, cancel);
+    // A dead device throws here too, before any metric is set.
+    controllerResult_ = evaluation->run(*pendulum, *controller, {}, cancel, "evaluation of the controller");
     say(QStringLiteral("average angle deviation %1 deg").arg(controllerResult_.averageDeviationDegrees, 0, 'f', 2));
     if (pid) {
-        pidResult_ = evaluation->run(*pendulum, *pid, {}, cancel);
+        pidResult_ = evaluation->run(*pendulum, *pid, {}, cancel, "evaluation of the PID baseline");
         say(QStringLiteral("PID: average angle deviation %1 deg").arg(pidResult_.averageDeviationDegrees, 0, 'f', 2));
     }
 

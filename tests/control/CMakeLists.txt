@@ -1,5 +1,9 @@
 add_executable(test_control ControlTest.cpp)
 target_link_libraries(test_control PRIVATE fgc_control GTest::gtest_main)
+# The serial tests run the pendulum emulator from its build location.
+add_dependencies(test_control fgcontrol-pendulum-emulator)
+target_compile_definitions(test_control PRIVATE
+  FGC_PENDULUM_EMULATOR="$<TARGET_FILE:fgcontrol-pendulum-emulator>")
 gtest_discover_tests(test_control)
 
 # The experiments (a)-(e) end to end with the full 500 targets, each checked

@@ -16,6 +16,8 @@
 #include "framework/FWError.h"
 #include "framework/FWRoot.h"
 #include "framework/FWSetupFile.h"
+#include "support/PendulumEmulatorProcess.h"
+#include "support/ScriptedPendulum.h"
 #include "trainers/CountingTrainer.h"
 #include "trainers/GraphTrainer.h"
 
@@ -27,9 +29,11 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <chrono>
 #include <cstdlib>
 #include <memory>
 #include <numeric>
+#include <thread>
 
 namespace {
 
@@ -224,6 +228,91 @@ TEST(PendulumEvaluation, DeviationIsMeasuredOverTheFinalSecond) {
 
 namespace {
 
+// Remembers every observation it is asked about; a constant command.
+struct RecordingPolicy : PendulumPolicy {
+    std::vector<double> seenAngles;
+    double chooseCommand(const PendulumBaseModel::Observation& observation, double) override {
+        seenAngles.push_back(observation.angleDegrees);
+        return 0.25;
+    }
+};
+
+std::set<int> stepsFromTo(int first, int last) {
+    std::set<int> steps;
+    for (int k = first; k <= last; ++k) steps.insert(k);
+    return steps;
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+// A device that misses a few steps (fewer than PendulumDeviceWatch
+// tolerates): those steps enter no metric, and the policy never steers on
+// their frozen readings.
+TEST(PendulumEvaluation, StepsWithoutAnObservationEnterNoMetric) {
+    ScriptedPendulum p;
+    p.unobserved = {5, 6, 7, 45, 46};  // 45, 46: in the final second of target 1
+    RecordingPolicy policy;
+    PendulumEvaluation e;
+    e.targetCount = 2;
+    const PendulumEvaluation::Result r = e.run(p, policy);
+    const std::size_t perTarget = 50;
+    EXPECT_EQ(r.deviations.size(), 2 * perTarget - 5);
+    EXPECT_EQ(r.angles.size(), r.deviations.size());
+    EXPECT_EQ(r.seconds.size(), r.deviations.size());
+    for (double a : r.angles) EXPECT_NE(a, ScriptedPendulum::frozenMarker);
+    for (double a : policy.seenAngles) EXPECT_NE(a, ScriptedPendulum::frozenMarker);
+    // Asked once per step that follows an observed one (the first step
+    // follows the start): 100 steps, 5 of them after a missed one.
+    EXPECT_EQ(policy.seenAngles.size(), 2 * perTarget - 5);
+    // Each interval averages the observed steps of its final second (steps
+    // 31..50 and 81..100, 1-based).
+    ASSERT_EQ(r.intervalDeviations.size(), 2u);
+    for (int t = 0; t < 2; ++t) {
+        double sum = 0;
+        int n = 0;
+        for (std::size_t i = 0; i < r.seconds.size(); ++i) {
+            const long k = std::lround(r.seconds[i] / 0.05);
+            if (k > t * 50 + 30 && k <= t * 50 + 50) {
+                sum += r.deviations[i];
+                ++n;
+            }
+        }
+        EXPECT_EQ(n, t == 0 ? 18 : 20);
+        EXPECT_NEAR(r.intervalDeviations[static_cast<std::size_t>(t)], sum / n, 1e-12);
+    }
+    EXPECT_NEAR(r.averageDeviationDegrees, (r.intervalDeviations[0] + r.intervalDeviations[1]) / 2, 1e-12);
+}
+
+TEST(PendulumEvaluation, ADeadDeviceStopsItWithAnError) {
+    ScriptedPendulum p;
+    p.setRecording(true);
+    for (int i = 0; i < 10; ++i) p.step();
+    const int trace = p.recordedSteps();
+    p.unobserved = stepsFromTo(p.steps() + 70, 100000);
+    RecordingPolicy policy;
+    PendulumEvaluation e;
+    e.targetCount = 4;
+    const std::string m = messageOf([&] { e.run(p, policy); });
+    // Evaluation step 70 is the first missed, the 6th in a row (75) ends it.
+    EXPECT_TRUE(has(m, "evaluation stopped at step 75 of 200, ")) << m;
+    EXPECT_TRUE(has(m, " s into the phase: no data (scripted)")) << m;
+    EXPECT_EQ(p.recordedSteps(), trace);
+    EXPECT_TRUE(p.isRecording());
+    EXPECT_EQ(p.motorCommand(), 0.0);
+    // Disconnected: at once, and the next run does not start.
+    ScriptedPendulum q;
+    q.disconnectAt = 30;
+    const std::string gone = messageOf([&] { e.run(q, policy); });
+    EXPECT_TRUE(has(gone, "evaluation stopped at step 30 of 200, ")) << gone;
+    EXPECT_TRUE(has(gone, "disconnected (scripted)")) << gone;
+    const std::string again = messageOf([&] { e.run(q, policy); });
+    EXPECT_TRUE(has(again, "disconnected (scripted)")) << again;
+}
+
+namespace {
+
 // A small single-factor experiment like examples/pendulum-a, on a new
 // simulated pendulum unless one (a child of root) is given.
 PendulumExperiment* smallExperiment(FWRoot& root, PendulumBaseModel* pendulum = nullptr) {
@@ -394,4 +483,92 @@ TEST(PendulumExperiment, ClearMessagesForBrokenSetups) {
         const std::string m = messageOf([&] { e->run(); });
         EXPECT_NE(m.find("no variable node is linked to the CPD output variable 'Motor'"), std::string::npos) << m;
     }
+}
+
+namespace {
+
+const std::string emulator = FGC_PENDULUM_EMULATOR;
+
+// A serial pendulum on the emulator, connected and streaming.
+bool connectToEmulator(SerialPendulum& serial, const PendulumEmulatorProcess& device) {
+    if (device.device().empty()) return false;
+    serial.devicePath = QString::fromStdString(device.device());
+    serial.open();
+    return serial.waitForObservation(5000);
+}
+
+}  // namespace
+
+// The hostile user's case: the device stalls in the middle of an
+// evaluation. The run stops with an error naming the stall, not with the
+// frozen readings as a result; the trace recorded before stays.
+TEST(SerialEvaluation, AStallMidEvaluationStopsItAndKeepsTheTrace) {
+    PendulumEmulatorProcess device(emulator, {});
+    SerialPendulum serial;
+    serial.stallTimeoutMilliseconds = 100;
+    ASSERT_TRUE(connectToEmulator(serial, device)) << serial.status().toStdString();
+    serial.setRecording(true);
+    for (int i = 0; i < 10; ++i) serial.step();
+    serial.setRecording(false);
+    const int trace = serial.recordedSteps();
+    ASSERT_GT(trace, 0);
+
+    PidController pid;
+    PendulumEvaluation evaluation;
+    evaluation.targetCount = 4;  // 10 s when nothing stops it
+    int targetsDone = 0;
+    // After the first target the device stops sending (frozen, not gone).
+    const std::string m = messageOf([&] {
+        evaluation.run(serial, pid, [&](int target, int) {
+            targetsDone = target;
+            if (target == 1) device.freeze();
+        });
+    });
+    device.thaw();
+    EXPECT_EQ(targetsDone, 1) << m;
+    EXPECT_TRUE(has(m, "evaluation stopped at step ")) << m;
+    EXPECT_TRUE(has(m, " of 200, ")) << m;
+    EXPECT_TRUE(has(m, " s into the phase: no data for ")) << m;
+    EXPECT_TRUE(has(m, "SerialPendulum")) << m;
+    // Past the first target (50 steps), a few steps into the stall.
+    const std::size_t at = m.find("stopped at step ");
+    ASSERT_NE(at, std::string::npos) << m;
+    const int step = std::atoi(m.c_str() + at + 16);
+    EXPECT_GT(step, 50) << m;
+    EXPECT_LT(step, 200) << m;
+    EXPECT_EQ(serial.recordedSteps(), trace);
+    EXPECT_EQ(serial.motorCommand(), 0.0);
+    EXPECT_TRUE(serial.isOpen());
+}
+
+// The device vanishes (the emulator ends) while the experiment evaluates
+// the controller: the run stops with "disconnected", names the phase, sets
+// no metric and keeps the explored trace.
+TEST(SerialExperiment, TheDeviceVanishingMidEvaluationStopsTheRun) {
+    PendulumEmulatorProcess device(emulator, {});
+    ASSERT_FALSE(device.device().empty());
+    FWRoot root;
+    auto* serial = new SerialPendulum(QStringLiteral("serial"), &root);
+    serial->devicePath = QString::fromStdString(device.device());
+    PendulumExperiment* e = smallExperiment(root, serial);
+    e->trainingPoints = 40;      // 2.2 s of exploration
+    e->evaluation->targetCount = 8;  // 20 s of evaluation when nothing stops it
+    std::thread unplug;
+    const std::string m = messageOf([&] {
+        e->run([&](const QString& line) {
+            // A second into the evaluation, the device disappears.
+            if (line.startsWith(QStringLiteral("evaluating the controller")) && !unplug.joinable())
+                unplug = std::thread([&] {
+                    std::this_thread::sleep_for(std::chrono::seconds(1));
+                    device.end();
+                });
+        });
+    });
+    if (unplug.joinable()) unplug.join();
+    EXPECT_TRUE(has(m, "evaluation of the controller stopped at step ")) << m;
+    EXPECT_TRUE(has(m, " of 400, ")) << m;
+    EXPECT_TRUE(has(m, "disconnected")) << m;
+    EXPECT_TRUE(e->metrics().isEmpty());
+    EXPECT_GE(serial->recordedSteps(), 40 + serial->maxTimeShift());
+    EXPECT_FALSE(serial->isOpen());
 }
