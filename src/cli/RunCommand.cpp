@@ -133,7 +133,16 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
         } catch (const FWError& error) {
             FWError::Location where;
             where.file = setup.toStdString();
-            throw error.within(where);
+            if (saveAs.isEmpty()) throw error.within(where);
+            // A failed run (a dead device) keeps what it recorded: --save
+            // still writes it, and the one-line error says so.
+            std::string saved = "; the setup with the data recorded so far is saved as " + saveAs.toStdString();
+            try {
+                FWSetupFile::save(*root, saveAs, FWSetupFile::dataPathFor(saveAs));
+            } catch (const FWError& saving) {
+                saved = "; saving the setup failed too: " + std::string(saving.what());
+            }
+            throw FWError(error.problem() + saved, error.where()).within(where);
         }
         if (!series.isEmpty()) {
             if (!QDir().mkpath(series)) {
