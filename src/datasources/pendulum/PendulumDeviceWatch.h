@@ -44,8 +44,6 @@ public:
     // the device is dead.
     bool afterStep(int done, int total, const char* unit = "");
 
-    int steps() const { return steps_; }
-
 private:
     [[noreturn]] void fail(int done, int total, const char* unit);
 
