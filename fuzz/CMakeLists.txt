@@ -46,6 +46,10 @@ foreach(source ${FGC_FUZZ_SOURCES})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   list(APPEND FGC_FUZZ_TARGETS ${name})
 endforeach()
+# The option parser lives in the CLI; its fuzzer compiles just that file.
+if(TARGET fuzz_cli_options)
+  target_sources(fuzz_cli_options PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/CliOptions.cpp)
+endif()
 # `make fuzzers` builds every target above.
 add_custom_target(fuzzers DEPENDS ${FGC_FUZZ_TARGETS})
 message(STATUS "libFuzzer targets: ${FGC_FUZZ_TARGETS}")

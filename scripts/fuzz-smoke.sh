@@ -4,16 +4,18 @@
 # (fuzz/corpus/<name without the fuzz_ prefix>/, if it exists). Nothing is
 # written into the repository except the build directory.
 #
-# usage: scripts/fuzz-smoke.sh [SECONDS_PER_TARGET]   (default 20)
-# environment: FUZZ_BUILD_DIR (default <repo>/build-fuzz), FUZZ_JOBS (default 2)
+# usage: scripts/fuzz-smoke.sh [SECONDS_PER_TARGET]   (default: $FGC_FUZZ_SECONDS, else 20)
+# environment: FGC_FUZZ_SECONDS, FUZZ_BUILD_DIR (default <repo>/build-fuzz), FUZZ_JOBS (default 2)
+# The long run of docs/performance.md ("Fuzzing"): scripts/fuzz-smoke.sh 900
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
-seconds="${1:-20}"
+seconds="${1:-${FGC_FUZZ_SECONDS:-20}}"
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -ge 1 ]] || { echo "fuzz-smoke.sh: SECONDS must be a positive integer" >&2; exit 2; }
 build="${FUZZ_BUILD_DIR:-$here/build-fuzz}"
 jobs="${FUZZ_JOBS:-2}"
 command -v clang++ >/dev/null || { echo "fuzz-smoke.sh: clang++ not found" >&2; exit 2; }
 
+# ccache, when installed, is picked up by the top-level CMakeLists.txt.
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DFGC_BUILD_FUZZERS=ON -DFGC_BUILD_TESTS=OFF -DFGC_BUILD_GUI=OFF -DFGC_BUILD_BENCHMARKS=OFF >/dev/null

@@ -24,6 +24,6 @@ ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1
   ctest --test-dir build-sanitize -j "$jobs" -LE slow --timeout 1200
 
 echo "== fuzz smoke run"
-FGC_FUZZ_SECONDS="${FGC_FUZZ_SECONDS:-15}" scripts/fuzz-smoke.sh
+FGC_FUZZ_SECONDS="${FGC_FUZZ_SECONDS:-20}" scripts/fuzz-smoke.sh
 
 echo "== all tests passed"

@@ -26,6 +26,7 @@ void FactorGraph::serializeParameters(FWParameterSynchronizationInterface& archi
         archive.synchronize(QStringLiteral("tolerance"), tolerance_, FWParameterOptions::range(0, 1));
         archive.synchronize(QStringLiteral("maxIterations"), maxIterations_, FWParameterOptions::range(1, 1e7));
         archive.synchronize(QStringLiteral("threads"), threads_, FWParameterOptions::range(1, 64));
+        archive.synchronize(QStringLiteral("maxExactEntries"), maxExactEntries_, FWParameterOptions::range(0, 1e15));
         archive.closeSection();
     }
 }
@@ -178,7 +179,7 @@ const BPResult& FactorGraph::runInference() {
         if (method_ == Method::Exact) {
             bp_.reset();
             const DiscreteModel model = toDiscreteModel();
-            const JunctionTree tree(model);
+            const JunctionTree tree(model, static_cast<double>(maxExactEntries_));
             const ExactResult exact = tree.run(evidence, JunctionTree::Mode::SumProduct);
             result_ = BPResult();
             result_.marginals = exact.marginals;

@@ -57,6 +57,9 @@ public:
     void setMethod(Method m) { method_ = m; }
     BPOptions bpOptions() const;
     void setBpOptions(const BPOptions& options);
+    // The largest junction tree exact inference may build, in table entries;
+    // 0: JunctionTree::defaultMaxTableEntries() (half the machine's memory).
+    qint64 maxExactEntries() const { return maxExactEntries_; }
 
     // Runs the configured method with the current evidence, keeps the
     // result and the final messages, and notifies observers. Throws FWError.
@@ -91,6 +94,7 @@ private:
     double tolerance_ = 1e-9;
     int maxIterations_ = 10000;
     int threads_ = 1;
+    qint64 maxExactEntries_ = 0;
 
     std::unique_ptr<CompiledGraph> compiled_;
     std::unique_ptr<BeliefPropagation> bp_;

@@ -23,6 +23,7 @@ struct InferenceJob {
     BPOptions options;
     bool exact = false;
     QString method;
+    double maxExactEntries = 0;       // 0: the junction tree's default
     std::vector<qint64> variableIds;  // model variable index -> id
     std::vector<qint64> factorIds;    // model factor index -> id
 };
@@ -32,7 +33,8 @@ InferenceResults::GraphResult solve(const InferenceJob& job, const std::function
     InferenceResults::GraphResult out;
     out.method = job.method;
     if (job.exact) {
-        const ExactResult exact = JunctionTree(job.model).run(job.evidence, JunctionTree::Mode::SumProduct, false, &stop);
+        const ExactResult exact = JunctionTree(job.model, job.maxExactEntries)
+                                      .run(job.evidence, JunctionTree::Mode::SumProduct, false, &stop);
         for (std::size_t v = 0; v < exact.marginals.size(); ++v) out.marginals[job.variableIds[v]] = exact.marginals[v];
         out.converged = true;
         out.logZ = exact.logZ;
@@ -89,6 +91,7 @@ bool InferenceRunner::start(FactorGraph* graph) {
         return false;
     }
     job.exact = graph->method() == FactorGraph::Method::Exact;
+    job.maxExactEntries = static_cast<double>(graph->maxExactEntries());
     job.method = job.exact ? QStringLiteral("exact")
                            : (graph->method() == FactorGraph::Method::MaxProduct ? QStringLiteral("max-product")
                                                                                   : QStringLiteral("belief propagation"));

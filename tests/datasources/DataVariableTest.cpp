@@ -171,4 +171,35 @@ TEST(DataModel, NanInALoadedTraceIsRefusedAndTheRecordingKept) {
     EXPECT_EQ(model->trace(), std::vector<double>({1.0, 2.0}));
 }
 
+// A later block that fails undoes the earlier ones, and the error reported
+// is that block's, not one from the undo (which used to complain that the
+// first model's restored, empty trace did not fit its declared length).
+TEST(DataModel, AFailingLaterBlockIsTheErrorReportedAndEveryModelIsRestored) {
+    FWRoot root;
+    auto* first = new RecordedDataModel("first", &root);
+    auto* second = new RecordedDataModel("second", &root);
+    for (double v : {1.0, 2.0}) {
+        first->appendDataPoint({v});
+        second->appendDataPoint({v});
+    }
+    const QByteArray xml = FWSetupFile::toXml(root), good = FWSetupFile::toData(root);
+    const_cast<std::vector<double>&>(second->trace())[1] = std::nan("");
+    const QByteArray bad = FWSetupFile::toData(root);
+
+    // Fresh from the XML: both traces are declared (2 steps) but empty.
+    auto loaded = FWSetupFile::fromXml(xml, "two.xml");
+    try {
+        FWSetupFile::dataFromBytes(*loaded, bad, "two.data");
+        FAIL() << "a NaN was accepted";
+    } catch (const FWError& e) {
+        EXPECT_NE(std::string(e.what()).find("step 1"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("not a finite number"), std::string::npos) << e.what();
+    }
+    for (const char* name : {"first", "second"})
+        EXPECT_TRUE(dynamic_cast<RecordedDataModel*>(loaded->findByName(name))->trace().empty()) << name;
+    // The declared lengths survived the undo: the right data still loads.
+    FWSetupFile::dataFromBytes(*loaded, good, "two.data");
+    EXPECT_EQ(dynamic_cast<RecordedDataModel*>(loaded->findByName("first"))->trace(), std::vector<double>({1.0, 2.0}));
+}
+
 }  // namespace

@@ -185,3 +185,23 @@ TEST(FactorGraphSerialization, NodesLiveOnlyInsideAGraph) {
     });
     EXPECT_NE(inner.find("a FactorGraph cannot be placed inside a VariableNode"), std::string::npos) << inner;
 }
+
+// The junction-tree limit is a parameter of the graph (the editor's
+// properties window): a small one refuses exact inference, 0 is the
+// machine's default.
+TEST(FactorGraphSerialization, TheExactInferenceLimitIsAGraphParameter) {
+    auto root = FWSetupFile::load(QStringLiteral(FGC_SOURCE_DIR "/examples/default.xml"),
+                                  QStringLiteral(FGC_SOURCE_DIR "/examples/default.data"));
+    QByteArray xml = FWSetupFile::toXml(*root);
+    xml.replace("<enum name=\"method\">bp</enum>", "<enum name=\"method\">exact</enum>");
+    xml.replace("<int64 name=\"maxExactEntries\">0</int64>", "<int64 name=\"maxExactEntries\">5</int64>");
+    auto limited = FWSetupFile::fromXml(xml, QStringLiteral("limited.xml"));
+    auto* graph = dynamic_cast<FactorGraph*>(limited->findByName(QStringLiteral("sprinkler")));
+    ASSERT_TRUE(graph);
+    EXPECT_EQ(graph->maxExactEntries(), 5);
+    const std::string m = messageOf([&] { graph->runInference(); });
+    EXPECT_NE(m.find("limit 5;"), std::string::npos) << m;
+    xml.replace("<int64 name=\"maxExactEntries\">5</int64>", "<int64 name=\"maxExactEntries\">0</int64>");
+    auto unlimited = FWSetupFile::fromXml(xml, QStringLiteral("default-limit.xml"));
+    EXPECT_NO_THROW(dynamic_cast<FactorGraph*>(unlimited->findByName(QStringLiteral("sprinkler")))->runInference());
+}
