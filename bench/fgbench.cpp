@@ -1,5 +1,5 @@
 // fgbench: timings of the inference engine, comparable with the libDAI
-// figures in /work/shared/benchmarks/libdai/TIMINGS.md (see docs/performance.md).
+// figures in tests/data/libdai/TIMINGS.md (see docs/performance.md).
 //
 // Counter "ns_per_em" = nanoseconds per table entry per outgoing message
 // = time / (sweeps x sum over factors of table size x degree).

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Compares fgcontrol-cli infer with the libDAI reference results in
 # tests/data/libdai/reference and tests/data/uai/reference (layout:
-# shared/benchmarks/FORMAT.md §2) and prints a Markdown table.
+# the reference TSV layout of tests/data/libdai/README.md) and prints a Markdown table.
 #
 # usage: scripts/compare-libdai.sh [FGCONTROL-CLI]   (default: build/src/cli/fgcontrol-cli)
 #

@@ -1,4 +1,4 @@
-// Training speed (issue 5 §7): one EM round over 10^4 data points on the
+// Training speed: one EM round over 10^4 data points on the
 // pendulum model (e) — the factorisation of Fig. 3.9, F(A, A+1, H) G(H, S, M)
 // with A, A+1: 36 states, M: 21, S: 11, H: 11 — and, for comparison, one
 // counting round on the single-factor model (a) of Fig. 3.2.

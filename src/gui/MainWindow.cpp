@@ -107,7 +107,7 @@ MainWindow::MainWindow(QWidget* parent)
             emit openFinished(false);
             return;
         }
-        installLoadedRoot(std::move(root), loadingPath_, outcome.dataRead);
+        installLoadedRoot(std::move(root), loadingPath_, outcome.dataRead, outcome.skippedBlocks);
         emit openFinished(true);
     });
 
@@ -407,6 +407,7 @@ void MainWindow::openFile(const QString& path, FWSetupFile::DataUse use) {
         try {
             FWSetupFile::OpenedSetup opened = FWSetupFile::open(path, use);
             outcome.dataRead = opened.dataRead;
+            outcome.skippedBlocks = opened.skippedBlocks.size();
             outcome.root = opened.root.release();
         } catch (const FWSetupFile::MissingDataError& e) {
             outcome.error = QString::fromStdString(e.what());
@@ -435,7 +436,8 @@ bool MainWindow::openFileAndWait(const QString& path, FWSetupFile::DataUse use) 
     return result;
 }
 
-void MainWindow::installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path, const QString& dataRead) {
+void MainWindow::installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path, const QString& dataRead,
+                                   int skippedBlocks) {
     for (const QPointer<QDockWidget>& d : visualizerDocks_) delete d.data();
     visualizerDocks_.clear();
     for (const QPointer<QDockWidget>& d : childInspectors_) delete d.data();
@@ -447,7 +449,11 @@ void MainWindow::installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& 
     addRecentFile(path);
     updateTitle();
     // Say what was really read: the XML alone is not the same setup.
-    if (!dataRead.isEmpty())
+    if (!dataRead.isEmpty() && skippedBlocks > 0)
+        setStatus(tr("Opened %1 and %2 (%3 blocks for unknown objects skipped)")
+                      .arg(path, dataRead)
+                      .arg(skippedBlocks));
+    else if (!dataRead.isEmpty())
         setStatus(tr("Opened %1 and %2").arg(path, dataRead));
     else
         setStatus(tr("Opened %1 without data (no .data file read)").arg(path));

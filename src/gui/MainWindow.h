@@ -96,7 +96,8 @@ private:
     void setStatus(const QString& message);
     void storeLayout();
     void restoreLayout();
-    void installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path, const QString& dataRead);
+    void installLoadedRoot(std::unique_ptr<FWRoot> root, const QString& path, const QString& dataRead,
+                           int skippedBlocks);
     void askToOpenWithoutData(const QString& path, const QString& message);
     void setJobRunning(bool running, const QString& what);
 
@@ -126,6 +127,7 @@ private:
         QString error;
         bool dataMissing = false;  // the XML names a .data that is not there
         QString dataRead;          // the .data file read, if any
+        int skippedBlocks = 0;     // .data blocks for objects the XML does not have
     };
     QFutureWatcher<LoadOutcome> loader_;
     QString loadingPath_;

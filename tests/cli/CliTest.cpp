@@ -473,7 +473,7 @@ TEST_F(CliTempDir, ExactRefusesHugeJunctionTree) {
     const std::string alarm = dataDir() + "/libdai/alarm.fg";
     const CliResult low = cli({"infer", q(alarm), "--method", "exact", "--max-entries", "10"});
     EXPECT_EQ(low.rc, 2);
-    EXPECT_NE(low.err.find("limit 10,"), std::string::npos) << low.err;
+    EXPECT_NE(low.err.find("limit 10;"), std::string::npos) << low.err;
     EXPECT_EQ(cli({"infer", q(alarm), "--method", "exact", "--max-entries=100000000"}).rc, 0);
     EXPECT_EQ(cli({"infer", q(alarm), "--method", "exact", "--max-entries", "0"}).rc, 2);
     // BP still runs on it.

@@ -121,7 +121,7 @@ inline InferOutput parseInfer(const std::string& text) {
     return o;
 }
 
-// A reference TSV (shared/benchmarks/FORMAT.md §2).
+// A reference TSV (layout: tests/data/libdai/README.md).
 struct Reference {
     bool exists = false;
     std::map<std::string, std::string> meta;

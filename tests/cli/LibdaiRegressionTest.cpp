@@ -1,6 +1,6 @@
 // Regression against libDAI: `fgcontrol-cli infer` (in-process) on every
 // model of tests/data/libdai and tests/data/uai/fg that has reference TSVs
-// (layout: shared/benchmarks/FORMAT.md §2), and on the UAI instances with
+// (layout: tests/data/libdai/README.md), and on the UAI instances with
 // their .evid against the competition's exact .MAR / .PR.
 //
 // Our BP runs with --loopy for the bp_* comparisons: libDAI iterates on trees

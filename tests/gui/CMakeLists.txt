@@ -19,7 +19,7 @@ foreach(suite canvas configuration coalescing factordialog files properties)
     TIMEOUT 120)
 endforeach()
 
-# Learning and pendulum views (issue 5 §6): their own executable.
+# Learning and pendulum views: their own executable.
 add_executable(test_gui_learning LearningViewsTest.cpp GuiTestSupport.cpp)
 target_link_libraries(test_gui_learning PRIVATE fgc_gui Qt5::Test)
 target_include_directories(test_gui_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -27,3 +27,8 @@ add_test(NAME gui.learning COMMAND test_gui_learning)
 set_tests_properties(gui.learning PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FGC_EXAMPLES=${CMAKE_SOURCE_DIR}/examples"
   TIMEOUT 180)
+
+add_test(NAME gui.screenshot_without_data
+  COMMAND ${CMAKE_COMMAND} -DFGCONTROL=$<TARGET_FILE:fgcontrol> -DEXAMPLE=${CMAKE_SOURCE_DIR}/examples/default.xml
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/screenshot-without-data -P ${CMAKE_CURRENT_SOURCE_DIR}/ScreenshotWithoutData.cmake)
+set_tests_properties(gui.screenshot_without_data PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)

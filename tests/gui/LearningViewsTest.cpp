@@ -1,4 +1,4 @@
-// The learning and pendulum views (issue 5 §6): each visualizer comes from
+// The learning and pendulum views: each visualizer comes from
 // the registry for its model type and shows the model's data; the trainer
 // dock trains on a worker thread, can be stopped, and shows errors.
 #include "GuiTestSupport.h"

@@ -188,7 +188,7 @@ TEST(JunctionTree, RefusesTreesAboveTheSizeLimit) {
         FAIL() << "a 2^20-entry clique was accepted under a limit of 10^6";
     } catch (const FWError& e) {
         const std::string m = e.what();
-        EXPECT_NE(m.find("limit 1000000,"), std::string::npos) << m;
+        EXPECT_NE(m.find("limit 1000000;"), std::string::npos) << m;
         EXPECT_EQ(m.find(".000000"), std::string::npos) << m;
         EXPECT_EQ(m.find("e+"), std::string::npos) << m;
     }
