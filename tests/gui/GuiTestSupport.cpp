@@ -35,7 +35,7 @@ void prepare(MainWindow& window) {
     window.setInteractive(false);
     window.resize(MainWindow::defaultWidth, MainWindow::defaultHeight);
     window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window) || true);
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
     QApplication::processEvents();
 }
 

@@ -12,10 +12,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -342,21 +345,47 @@ TEST(SerialPendulum, AFileThatIsNoSerialPortIsRefused) {
 }
 
 TEST(SerialPendulum, PermissionDeniedIsAClearError) {
-    if (::geteuid() == 0) GTEST_SKIP() << "root may open anything";
     QTemporaryDir dir;
     const QString path = dir.filePath("locked");
     QFile file(path);
     ASSERT_TRUE(file.open(QIODevice::WriteOnly));
     file.close();
     file.setPermissions(QFileDevice::Permissions());
-    SerialPendulum pendulum;
-    pendulum.devicePath = path;
-    try {
-        pendulum.open();
-        FAIL();
-    } catch (const FWError& e) {
-        EXPECT_NE(std::string(e.what()).find("permission denied"), std::string::npos) << e.what();
+    auto deniedMessage = [&]() -> std::string {
+        SerialPendulum pendulum;
+        pendulum.devicePath = path;
+        try {
+            pendulum.open();
+        } catch (const FWError& e) {
+            return e.what();
+        }
+        return "(opened)";
+    };
+    if (::geteuid() != 0) {
+        const std::string m = deniedMessage();
+        EXPECT_NE(m.find("permission denied"), std::string::npos) << m;
+        return;
     }
+    // Root may open anything (CI runs as root): try as the unprivileged user
+    // `nobody` in a child process instead; it may enter the directory but
+    // not open the file.
+    ASSERT_TRUE(QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner |
+                                                      QFileDevice::ExeOwner | QFileDevice::ExeGroup |
+                                                      QFileDevice::ExeOther));
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(3);
+        const std::string m = deniedMessage();
+        if (m.find("permission denied") != std::string::npos) ::_exit(0);
+        std::fprintf(stderr, "as nobody: %s\n", m.c_str());
+        ::_exit(1);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "as user nobody, opening a file without permissions did not say "
+                                         "'permission denied' (3: could not drop privileges)";
 }
 
 }  // namespace
