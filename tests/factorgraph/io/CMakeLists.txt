@@ -2,6 +2,7 @@ add_executable(test_io
   FgFormatTest.cpp
   UaiFormatTest.cpp
   EvidenceTest.cpp
+  FgWriteKillTest.cpp
 )
 target_link_libraries(test_io PRIVATE fgc_io GTest::gtest_main)
 # The model files the tests read live in the repository (tests/data).
