@@ -4,6 +4,4 @@ add_library(fgc_datasources SHARED
   DataVariable.cpp
 )
 target_link_libraries(fgc_datasources PUBLIC fgc_factorgraph)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pendulum/CMakeLists.txt)
-  add_subdirectory(pendulum)
-endif()
+add_subdirectory(pendulum)

@@ -1,8 +1,5 @@
-foreach(part engine io)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(engine)
+add_subdirectory(io)
 
 # The editable factor graph: FWSerializable nodes over the engine.
 add_library(fgc_factorgraph SHARED
