@@ -124,24 +124,7 @@ TEST(Foo, LinksToAFactorGraphAndRoundTrips) {
     EXPECT_EQ(lfoo->factorGraph, nullptr);
 }
 
-TEST(RegisteredTypes, EveryInstantiableTypeRoundTripsWithNonDefaultValues) {
-    // Each registered type, created through the factory, with a non-default
-    // name, saved, loaded and saved again: identical files.
-    FWRoot root;
-    auto* g = new FactorGraph(QStringLiteral("graph"), &root);
-    buildRandomGraph(*g, 3, 3, 9);
-    g->setMethod(FactorGraph::Method::Exact);
-    auto* foo = new Foo(QStringLiteral("foo"), &root);
-    foo->content = QStringLiteral("non-default");
-    foo->factorGraph = g;
-    for (const QString& type : FWSerializableFactory::instance().subclassesOf(QStringLiteral("FWConnectorClass"), true))
-        if (!root.findByType(type).size()) FWSerializableFactory::instance().create(type, "made " + type, &root);
-    auto loaded = roundTrip(root);
-    EXPECT_EQ(FWSetupFile::toXml(*loaded), FWSetupFile::toXml(root));
-    EXPECT_EQ(FWSetupFile::toData(*loaded), FWSetupFile::toData(root));
-    for (const QString& type : FWSerializableFactory::instance().subclassesOf(QStringLiteral("FWConnectorClass"), true))
-        EXPECT_FALSE(loaded->findByType(type).empty()) << type.toStdString();
-}
+// Every registered class of every library: tests/control/EveryTypeRoundTripTest.cpp.
 
 }  // namespace
 
