@@ -12,11 +12,14 @@ gtest_discover_tests(test_control)
 # against its bound (docs/results-pendulum.md). Label "slow": not in the
 # default run (scripts/test.sh runs ctest -LE slow); run them with
 #   ctest --test-dir build -L slow
-# The bounds are the issue's goals ((d) <= 9.5, (e) <= 12.5) and the
-# dissertation's ordering a > c > b > d, split at fixed values between
-# neighbours: the runs are deterministic (seeded exploration and targets).
+# The bounds come from the dissertation's figures on the real pendulum
+# ((a)-(d) §3.2.8, (e) §3.6.1: 49°, 11.2°, 15.9°, 9.5°, 12.5°), not from
+# our own runs: (d) and (e) must reach the dissertation's figure; (b) and (c)
+# may be at most 25 % worse (a simulator, not the real pendulum, and other
+# exploration data); (a), the controller that fails, must fail at least as
+# clearly (no better than 75 % of 49°).
 if(TARGET fgcontrol-cli)
-  foreach(spec "a;40;1000" "b;0;13.3" "c;13.3;16" "d;0;9.5" "e;0;12.5")
+  foreach(spec "a;36.75;1000" "b;0;14.0" "c;0;19.9" "d;0;9.5" "e;0;12.5")
     list(GET spec 0 x)
     list(GET spec 1 lo)
     list(GET spec 2 hi)
