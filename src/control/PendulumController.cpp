@@ -61,9 +61,7 @@ VariableNode* PendulumController::nodeOf(const DataVariable* v) const {
 }
 
 void PendulumController::validate() const {
-    FWError::Location where;
-    where.objectId = id();
-    where.objectType = "PendulumController";
+    FWError::Location where = errorLocation();
     if (!graph) throw FWError("no factor graph is linked", where);
     if (!pendulum) throw FWError("no pendulum is linked", where);
     QStringList names = {angleVariable, speedVariable, motorVariable, futureAngleVariable};

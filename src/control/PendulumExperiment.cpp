@@ -52,9 +52,7 @@ void PendulumExperiment::serializeParameters(FWParameterSynchronizationInterface
 }
 
 void PendulumExperiment::validate() const {
-    FWError::Location where;
-    where.objectId = id();
-    where.objectType = "PendulumExperiment";
+    FWError::Location where = errorLocation();
     if (!pendulum) throw FWError("no pendulum is linked", where);
     if (!graph) throw FWError("no factor graph is linked", where);
     if (!trainer) throw FWError("no graph trainer is linked", where);

@@ -35,9 +35,7 @@ void DataVariable::serializeParameters(FWParameterSynchronizationInterface& arch
 DataModel* DataVariable::model() const { return dynamic_cast<DataModel*>(parent()); }
 
 void DataVariable::validate() const {
-    FWError::Location where;
-    where.objectId = id();
-    where.objectType = "DataVariable";
+    FWError::Location where = errorLocation();
     if (!(maximum > minimum) || !std::isfinite(minimum) || !std::isfinite(maximum)) {
         where.parameter = "maximum";
         throw FWError("the range [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "] is empty", where);
@@ -107,9 +105,7 @@ std::vector<double> DataVariable::encode(double x) const {
 double DataVariable::decode(const std::vector<double>& message) const {
     validate();
     if (static_cast<int>(message.size()) != states) {
-        FWError::Location where;
-        where.objectId = id();
-        where.objectType = "DataVariable";
+        FWError::Location where = errorLocation();
         throw FWError("cannot decode a message of " + std::to_string(message.size()) + " entries with " +
                           std::to_string(states) + " states",
                       where);
@@ -152,10 +148,7 @@ void DataVariable::clearValue() { hasValue_ = false; }
 std::vector<double> DataVariable::evidenceFor(const VariableNode& variable) const {
     if (!hasValue_) return {};
     if (variable.states() != states) {
-        FWError::Location where;
-        where.objectId = id();
-        where.objectType = "DataVariable";
-        where.parameter = "states";
+        FWError::Location where = errorLocation("states");
         throw FWError("'" + name().toStdString() + "' encodes " + std::to_string(states) + " states, but variable '" +
                           variable.name().toStdString() + "' has " + std::to_string(variable.states()),
                       where);

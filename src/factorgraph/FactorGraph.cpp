@@ -196,9 +196,7 @@ const BPResult& FactorGraph::runInference() {
             result_ = bp_->run(evidence);
         }
     } catch (const FWError& e) {
-        FWError::Location where;
-        where.objectId = id();
-        where.objectType = getType().toStdString();
+        FWError::Location where = errorLocation();
         throw e.within(where);
     }
     hasResult_ = true;

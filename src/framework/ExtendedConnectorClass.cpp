@@ -70,10 +70,7 @@ ExtendedConnectorClass::ConnectedSerializable* ExtendedConnectorClass::findLink(
 
 void ExtendedConnectorClass::setConnectedSerializable(const QString& linkName, FWSerializable* target) {
     ConnectedSerializable* link = findLink(linkName);
-    FWError::Location where;
-    where.objectId = id();
-    where.objectType = getType().toStdString();
-    where.parameter = linkName.toStdString();
+    FWError::Location where = errorLocation(linkName.toStdString());
     if (!link) throw FWError("no such link", where);
     if (target && !target->inherits(link->type))
         throw FWError("cannot link to a " + target->getType().toStdString() + ", a " + link->type.toStdString() +
@@ -109,10 +106,7 @@ void ExtendedConnectorClass::establishConnections() {
         if (link.reference.pendingId() == 0) continue;
         FWSerializable* target = link.reference.resolve(root(), link.type, this, link.name);
         if (!link.set(target)) {
-            FWError::Location where;
-            where.objectId = id();
-            where.objectType = getType().toStdString();
-            where.parameter = link.name.toStdString();
+            FWError::Location where = errorLocation(link.name.toStdString());
             throw FWError("target " + std::to_string(target->id()) + " has the wrong class", where);
         }
     }

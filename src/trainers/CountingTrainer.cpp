@@ -23,10 +23,7 @@ void CountingTrainer::serializeParameters(FWParameterSynchronizationInterface& a
 
 void CountingTrainer::setPseudoCount(double count) {
     if (!std::isfinite(count) || count < 0) {
-        FWError::Location where;
-        where.objectId = id();
-        where.objectType = getType().toStdString();
-        where.parameter = "pseudoCount";
+        FWError::Location where = errorLocation("pseudoCount");
         throw FWError("the pseudo-count must be a finite number >= 0", where);
     }
     pseudoCount_ = count;

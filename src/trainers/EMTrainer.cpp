@@ -20,10 +20,7 @@ void EMTrainer::serializeParameters(FWParameterSynchronizationInterface& archive
 
 void EMTrainer::setMinimumEntry(double minimum) {
     if (!(minimum > 0.0 && minimum < 1.0)) {
-        FWError::Location where;
-        where.objectId = id();
-        where.objectType = getType().toStdString();
-        where.parameter = "minimumEntry";
+        FWError::Location where = errorLocation("minimumEntry");
         throw FWError("the lower bound of the entries must lie in (0, 1)", where);
     }
     minimumEntry_ = minimum;

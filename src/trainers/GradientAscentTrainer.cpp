@@ -26,10 +26,7 @@ void GradientAscentTrainer::serializeParameters(FWParameterSynchronizationInterf
 }
 
 void GradientAscentTrainer::badValue(const char* parameter, const std::string& problem) const {
-    FWError::Location where;
-    where.objectId = id();
-    where.objectType = getType().toStdString();
-    where.parameter = parameter;
+    FWError::Location where = errorLocation(parameter);
     throw FWError(problem, where);
 }
 

@@ -63,13 +63,7 @@ void GraphTrainer::serializeParameters(FWParameterSynchronizationInterface& arch
     }
 }
 
-FWError::Location GraphTrainer::here(const char* parameter) const {
-    FWError::Location where;
-    where.objectId = id();
-    where.objectType = getType().toStdString();
-    where.parameter = parameter;
-    return where;
-}
+FWError::Location GraphTrainer::here(const char* parameter) const { return errorLocation(parameter); }
 
 void GraphTrainer::setGraph(FactorGraph* graph) { setConnectedSerializable(QStringLiteral("graph"), graph); }
 void GraphTrainer::setDataModel(DataModel* model) { setConnectedSerializable(QStringLiteral("dataModel"), model); }
