@@ -299,10 +299,6 @@ QByteArray readWholeFile(const QString& path) {
     return bytes;
 }
 
-void writeAtomically(const QString& path, const QByteArray& bytes) {
-    writeFileAtomically(str(path), std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
-}
-
 // QDom builds its tree recursively: a document nested deeper than the stack
 // allows would crash it. One non-recursive pass with the stricter stream
 // reader refuses such a file first, and also what QDom would accept
@@ -535,7 +531,18 @@ void save(FWRoot& root, const QString& xmlPath, const QString& dataPath, const S
             pendingFile.commit();
         }
         if (afterStep) afterStep(SaveStep::PendingDataWritten);
-        writeAtomically(xmlPath, xml);
+        {
+            AtomicFile xmlFile(str(xmlPath));
+            xmlFile.write(xml.constData(), static_cast<std::size_t>(xml.size()));
+            try {
+                xmlFile.commit();
+            } catch (...) {
+                // Renamed but not made durable: the new XML is in place and
+                // needs its pending .data.
+                xmlReplaced = xmlFile.replaced();
+                throw;
+            }
+        }
         xmlReplaced = true;
         if (afterStep) afterStep(SaveStep::XmlReplaced);
         renameDurably(str(pending), str(dataPath));

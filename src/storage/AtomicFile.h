@@ -37,6 +37,10 @@ public:
     // target is unchanged; commit() must not be called twice.
     void commit();
 
+    // True once the rename over the target happened (commit() may still
+    // throw afterwards, when the directory cannot be synced).
+    bool replaced() const { return committed_; }
+
     // The target as given.
     const std::string& path() const { return path_; }
 
