@@ -8,13 +8,17 @@ set(CMAKE_AUTORCC ON)
 # Every view class registers itself with ViewRegistry at load time, so the
 # views form a shared library (a static one would drop unreferenced views).
 file(GLOB FGC_GUI_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/configuration/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/properties/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/factortable/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/jobs/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/canvas/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/visualizers/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dialogs/*.cpp
 )
-list(REMOVE_ITEM FGC_GUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 
 add_library(fgc_gui SHARED ${FGC_GUI_SOURCES} ${CMAKE_SOURCE_DIR}/resources/fgcontrol.qrc)
 target_link_libraries(fgc_gui

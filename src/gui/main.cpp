@@ -1,5 +1,5 @@
-#include "gui/MainWindow.h"
-#include "gui/ScreenshotScript.h"
+#include "gui/app/MainWindow.h"
+#include "gui/app/ScreenshotScript.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gui/InferenceResults.h"
+#include "gui/jobs/InferenceResults.h"
 
 #include <QGraphicsItem>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gui/SubtreeSnapshot.h"
+#include "gui/commands/SubtreeSnapshot.h"
 #include "gui/commands/EditorCommand.h"
 
 #include <utility>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gui/SubtreeSnapshot.h"
+#include "gui/commands/SubtreeSnapshot.h"
 #include "gui/commands/EditorCommand.h"
 
 // Deletes an object and its children; undo recreates them with the same

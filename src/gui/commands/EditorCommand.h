@@ -1,7 +1,7 @@
 #pragma once
 
 #include "framework/FWError.h"
-#include "gui/EditorContext.h"
+#include "gui/app/EditorContext.h"
 
 #include <QUndoCommand>
 

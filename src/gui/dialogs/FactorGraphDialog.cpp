@@ -2,8 +2,8 @@
 
 #include "factorgraph/FactorGraph.h"
 #include "framework/FWPropertiesModel.h"
-#include "gui/EditorContext.h"
-#include "gui/ViewRegistry.h"
+#include "gui/app/EditorContext.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QBoxLayout>
 #include <QComboBox>

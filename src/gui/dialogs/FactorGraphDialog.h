@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gui/SerializableDialog.h"
+#include "gui/dialogs/SerializableDialog.h"
 
 class FactorGraph;
 class QComboBox;

@@ -2,11 +2,11 @@
 
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
-#include "gui/ChangeCoalescer.h"
-#include "gui/FactorExpression.h"
-#include "gui/FactorTableWidget.h"
-#include "gui/EditorContext.h"
-#include "gui/ViewRegistry.h"
+#include "gui/app/ChangeCoalescer.h"
+#include "gui/factortable/FactorExpression.h"
+#include "gui/factortable/FactorTableWidget.h"
+#include "gui/app/EditorContext.h"
+#include "gui/views/ViewRegistry.h"
 #include "gui/commands/FactorContentsCommand.h"
 
 #include <QBoxLayout>

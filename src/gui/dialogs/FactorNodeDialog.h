@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gui/ExtendedConnectorClassDialog.h"
+#include "gui/dialogs/ExtendedConnectorClassDialog.h"
 
 class FactorNode;
 class FactorTableWidget;

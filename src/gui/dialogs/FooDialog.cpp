@@ -1,7 +1,7 @@
 #include "gui/dialogs/FooDialog.h"
 
 #include "examplemodule/Foo.h"
-#include "gui/ViewRegistry.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QBoxLayout>
 #include <QLineEdit>

@@ -2,7 +2,7 @@
 
 #include "factorgraph/EvidenceSource.h"
 #include "factorgraph/VariableNode.h"
-#include "gui/ViewRegistry.h"
+#include "gui/views/ViewRegistry.h"
 #include "gui/commands/EvidenceCommand.h"
 #include "gui/commands/ResizeVariableCommand.h"
 

@@ -2,7 +2,7 @@
 
 #include "datasources/DataVariable.h"
 #include "framework/FWError.h"
-#include "gui/ViewRegistry.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QLabel>
 #include <QSlider>

@@ -4,8 +4,8 @@
 #include "framework/FWError.h"
 #include "framework/FWRoot.h"
 #include "framework/FWSetupFile.h"
-#include "gui/EditorContext.h"
-#include "gui/ViewRegistry.h"
+#include "gui/app/EditorContext.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

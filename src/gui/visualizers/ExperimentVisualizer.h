@@ -1,7 +1,7 @@
 #pragma once
 
 #include "control/PendulumEvaluation.h"
-#include "gui/BasicSerializableVisualizer.h"
+#include "gui/views/BasicSerializableVisualizer.h"
 
 #include <QFutureWatcher>
 #include <QJsonObject>

@@ -1,8 +1,8 @@
 #include "gui/visualizers/FactorContentsVisualizer.h"
 
 #include "factorgraph/FactorNode.h"
-#include "gui/FactorTableWidget.h"
-#include "gui/ViewRegistry.h"
+#include "gui/factortable/FactorTableWidget.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QVBoxLayout>
 

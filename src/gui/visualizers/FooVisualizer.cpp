@@ -1,7 +1,7 @@
 #include "gui/visualizers/FooVisualizer.h"
 
 #include "examplemodule/Foo.h"
-#include "gui/ViewRegistry.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QLabel>
 #include <QVBoxLayout>

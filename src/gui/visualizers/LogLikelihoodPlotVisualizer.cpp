@@ -1,6 +1,6 @@
 #include "gui/visualizers/LogLikelihoodPlotVisualizer.h"
 
-#include "gui/ViewRegistry.h"
+#include "gui/views/ViewRegistry.h"
 #include "trainers/GraphTrainer.h"
 
 #include <QVBoxLayout>

@@ -5,8 +5,8 @@
 #include "datasources/pendulum/SimulatedPendulum.h"
 #include "factorgraph/FactorGraph.h"
 #include "framework/FWError.h"
-#include "gui/EditorContext.h"
-#include "gui/ViewRegistry.h"
+#include "gui/app/EditorContext.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QHBoxLayout>
 #include <QLabel>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gui/BasicSerializableVisualizer.h"
+#include "gui/views/BasicSerializableVisualizer.h"
 
 #include <QTimer>
 

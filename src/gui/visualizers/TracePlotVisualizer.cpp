@@ -1,7 +1,7 @@
 #include "gui/visualizers/TracePlotVisualizer.h"
 
 #include "datasources/DataModel.h"
-#include "gui/ViewRegistry.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QHBoxLayout>
 #include <QLabel>

@@ -2,9 +2,9 @@
 
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/VariableNode.h"
-#include "gui/EditorContext.h"
-#include "gui/InferenceResults.h"
-#include "gui/ViewRegistry.h"
+#include "gui/app/EditorContext.h"
+#include "gui/jobs/InferenceResults.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QVBoxLayout>
 #include <QtCharts/QBarCategoryAxis>

@@ -1,8 +1,8 @@
-#include "gui/PropertiesDialog.h"
+#include "gui/dialogs/PropertiesDialog.h"
 
 #include "framework/FWSerializable.h"
-#include "gui/PropertiesWindow.h"
-#include "gui/ViewRegistry.h"
+#include "gui/properties/PropertiesWindow.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QBoxLayout>
 

@@ -1,9 +1,9 @@
-#include "gui/PropertiesWindow.h"
+#include "gui/properties/PropertiesWindow.h"
 
 #include "factorgraph/VariableNode.h"
 #include "framework/FWPropertiesModel.h"
-#include "gui/EditorContext.h"
-#include "gui/PropertyDelegate.h"
+#include "gui/app/EditorContext.h"
+#include "gui/properties/PropertyDelegate.h"
 #include "gui/commands/PropertyChangeCommand.h"
 #include "gui/commands/RenameCommand.h"
 #include "gui/commands/ResizeVariableCommand.h"

@@ -1,10 +1,10 @@
-#include "gui/ViewRegistry.h"
+#include "gui/views/ViewRegistry.h"
 
 #include "framework/FWSerializable.h"
 #include "framework/FWSerializableFactory.h"
-#include "gui/BasicSerializableVisualizer.h"
-#include "gui/ConfigurationItem.h"
-#include "gui/SerializableDialog.h"
+#include "gui/views/BasicSerializableVisualizer.h"
+#include "gui/configuration/ConfigurationItem.h"
+#include "gui/dialogs/SerializableDialog.h"
 
 #include <QMenu>
 

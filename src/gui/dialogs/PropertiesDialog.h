@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gui/ExtendedConnectorClassDialog.h"
+#include "gui/dialogs/ExtendedConnectorClassDialog.h"
 
 // The dialog of any object without one of its own: its links (if it has
 // any) and its parameters in an editable properties tree.

@@ -1,10 +1,10 @@
-#include "gui/SerializableDialog.h"
+#include "gui/dialogs/SerializableDialog.h"
 
 #include "framework/FWError.h"
 #include "framework/FWPropertiesModel.h"
 #include "framework/FWSerializable.h"
-#include "gui/ChangeCoalescer.h"
-#include "gui/EditorContext.h"
+#include "gui/app/ChangeCoalescer.h"
+#include "gui/app/EditorContext.h"
 #include "gui/commands/PropertyChangeCommand.h"
 
 #include <QDialogButtonBox>

@@ -1,8 +1,8 @@
-#include "gui/ParameterVisualizer.h"
+#include "gui/views/ParameterVisualizer.h"
 
 #include "framework/FWParameterTree.h"
 #include "framework/FWSerializable.h"
-#include "gui/ViewRegistry.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QTreeWidget>
 #include <QVBoxLayout>

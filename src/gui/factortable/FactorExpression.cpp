@@ -1,4 +1,4 @@
-#include "gui/FactorExpression.h"
+#include "gui/factortable/FactorExpression.h"
 
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"

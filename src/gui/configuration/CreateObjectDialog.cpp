@@ -1,4 +1,4 @@
-#include "gui/CreateObjectDialog.h"
+#include "gui/configuration/CreateObjectDialog.h"
 
 #include "framework/FWSerializableFactory.h"
 

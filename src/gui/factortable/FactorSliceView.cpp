@@ -1,4 +1,4 @@
-#include "gui/FactorSliceView.h"
+#include "gui/factortable/FactorSliceView.h"
 
 #include <QMouseEvent>
 #include <QPainter>

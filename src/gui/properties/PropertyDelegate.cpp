@@ -1,4 +1,4 @@
-#include "gui/PropertyDelegate.h"
+#include "gui/properties/PropertyDelegate.h"
 
 #include "framework/FWPropertiesModel.h"
 

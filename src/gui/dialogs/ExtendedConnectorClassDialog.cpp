@@ -1,4 +1,4 @@
-#include "gui/ExtendedConnectorClassDialog.h"
+#include "gui/dialogs/ExtendedConnectorClassDialog.h"
 
 #include "framework/ExtendedConnectorClass.h"
 #include "gui/commands/SetLinkCommand.h"

@@ -1,4 +1,4 @@
-#include "gui/SubtreeSnapshot.h"
+#include "gui/commands/SubtreeSnapshot.h"
 
 #include "framework/ExtendedConnectorClass.h"
 #include "framework/FWBinaryArchive.h"

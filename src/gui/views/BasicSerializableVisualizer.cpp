@@ -1,9 +1,9 @@
-#include "gui/BasicSerializableVisualizer.h"
+#include "gui/views/BasicSerializableVisualizer.h"
 
 #include "framework/FWError.h"
 #include "framework/FWSerializable.h"
-#include "gui/ChangeCoalescer.h"
-#include "gui/ImageFiles.h"
+#include "gui/app/ChangeCoalescer.h"
+#include "gui/app/ImageFiles.h"
 
 #include <QContextMenuEvent>
 #include <QFileDialog>

@@ -1,4 +1,4 @@
-#include "gui/ZoomableView.h"
+#include "gui/app/ZoomableView.h"
 
 #include <QMouseEvent>
 #include <QScrollBar>

@@ -1,4 +1,4 @@
-#include "gui/InferenceRunner.h"
+#include "gui/jobs/InferenceRunner.h"
 
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
@@ -7,7 +7,7 @@
 #include "factorgraph/engine/CompiledGraph.h"
 #include "factorgraph/engine/JunctionTree.h"
 #include "framework/FWError.h"
-#include "gui/EditorContext.h"
+#include "gui/app/EditorContext.h"
 
 #include <QElapsedTimer>
 #include <QtConcurrent/QtConcurrentRun>

@@ -1,4 +1,4 @@
-#include "gui/ChangeCoalescer.h"
+#include "gui/app/ChangeCoalescer.h"
 
 #include "framework/FWSerializable.h"
 

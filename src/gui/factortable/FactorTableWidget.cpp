@@ -1,8 +1,8 @@
-#include "gui/FactorTableWidget.h"
+#include "gui/factortable/FactorTableWidget.h"
 
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
-#include "gui/FactorSliceView.h"
+#include "gui/factortable/FactorSliceView.h"
 
 #include <QComboBox>
 #include <QFormLayout>

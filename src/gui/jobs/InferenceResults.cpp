@@ -1,4 +1,4 @@
-#include "gui/InferenceResults.h"
+#include "gui/jobs/InferenceResults.h"
 
 void InferenceResults::store(qint64 graphId, GraphResult result) {
     results_[graphId] = std::move(result);

@@ -1,4 +1,4 @@
-#include "gui/ImageFiles.h"
+#include "gui/app/ImageFiles.h"
 
 #include "framework/FWError.h"
 #include "storage/AtomicFile.h"

@@ -1,8 +1,8 @@
-#include "gui/EditorContext.h"
+#include "gui/app/EditorContext.h"
 
 #include "factorgraph/FactorGraph.h"
 #include "framework/FWError.h"
-#include "gui/InferenceResults.h"
+#include "gui/jobs/InferenceResults.h"
 
 #include <QUndoStack>
 

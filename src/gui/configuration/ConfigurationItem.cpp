@@ -1,4 +1,4 @@
-#include "gui/ConfigurationItem.h"
+#include "gui/configuration/ConfigurationItem.h"
 
 #include "framework/FWSerializable.h"
 
