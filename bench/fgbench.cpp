@@ -187,7 +187,7 @@ double entryMessages(const CompiledGraph& g) {
 
 // smallPaths = false: every factor through the generic kernels (the engine
 // before the small-factor paths), for old/new comparisons in one run.
-void wholeGraph(benchmark::State& state, const DiscreteModel& (*modelFn)(), BPOptions::Schedule schedule, int threads,
+void wholeGraph(benchmark::State& state, const DiscreteModel& (*modelFn)(), const std::string& schedule, int threads,
                 bool exactOnTrees, int maxSweeps, bool smallPaths = true) {
     CompiledGraph g(modelFn());  // models are built on first use, not at start-up
     BPOptions o;
@@ -203,7 +203,7 @@ void wholeGraph(benchmark::State& state, const DiscreteModel& (*modelFn)(), BPOp
     double seconds = 0.0;
     for (auto _ : state) {
         const auto t0 = std::chrono::steady_clock::now();
-        const BPResult r = bp.run();  // includes set-up, beliefs, logZ and copying the results
+        const InferenceResult r = bp.run();  // includes set-up, beliefs, logZ and copying the results
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         done = r.iterations;
         benchmark::DoNotOptimize(r.logZ);
@@ -252,7 +252,6 @@ void registerAll() {
         benchmark::RegisterBenchmark(("factor_max/" + shapeName(dims)).c_str(),
                                      [dims](benchmark::State& s) { factorMessages(s, dims, true); });
     }
-    using S = BPOptions::Schedule;
     struct G {
         const char* name;
         const DiscreteModel& (*model)();
@@ -266,16 +265,19 @@ void registerAll() {
             const std::string suffix = small ? "" : "/generic";
             benchmark::RegisterBenchmark((base + "/seq/t1" + suffix).c_str(),
                                          [m, sw, small](benchmark::State& s) {
-                                             wholeGraph(s, m, S::Sequential, 1, true, sw, small);
+                                             wholeGraph(s, m, "seq", 1, true, sw, small);
                                          })
                 ->Unit(benchmark::kMillisecond);
             for (int t : {1, 2})
                 benchmark::RegisterBenchmark((base + "/par/t" + std::to_string(t) + suffix).c_str(),
                                              [m, sw, t, small](benchmark::State& s) {
-                                                 wholeGraph(s, m, S::Parallel, t, true, sw, small);
+                                                 wholeGraph(s, m, "parallel", t, true, sw, small);
                                              })
                     ->Unit(benchmark::kMillisecond);
         }
+        benchmark::RegisterBenchmark((base + "/residual/t1").c_str(),
+                                     [m, sw](benchmark::State& s) { wholeGraph(s, m, "residual", 1, true, sw); })
+            ->Unit(benchmark::kMillisecond);
     }
     for (const G& gr : {G{"tree_2000x3_c10to20", bigTree, 7}, G{"single_36x36x11x21", single, 2},
                         G{"hidden_36x36x11x21_h11", hidden, 3}, G{"pendulum_12x12x9x13", pendulum, 2}}) {
@@ -283,11 +285,11 @@ void registerAll() {
         const int sw = gr.sweeps;
         // Forest pass (what run() does by default: exact, one sweep) ...
         benchmark::RegisterBenchmark((std::string("graph/") + gr.name + "/exact_pass").c_str(),
-                                     [m](benchmark::State& s) { wholeGraph(s, m, S::Sequential, 1, true, 1); })
+                                     [m](benchmark::State& s) { wholeGraph(s, m, "seq", 1, true, 1); })
             ->Unit(benchmark::kMillisecond);
         // ... and libDAI-style sequential sweeps, the like-for-like comparison.
         benchmark::RegisterBenchmark((std::string("graph/") + gr.name + "/seq_sweeps").c_str(),
-                                     [m, sw](benchmark::State& s) { wholeGraph(s, m, S::Sequential, 1, false, sw); })
+                                     [m, sw](benchmark::State& s) { wholeGraph(s, m, "seq", 1, false, sw); })
             ->Unit(benchmark::kMillisecond);
     }
 }

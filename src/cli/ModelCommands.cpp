@@ -6,9 +6,8 @@
 
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/VariableNode.h"
-#include "factorgraph/engine/BeliefPropagation.h"
+#include "factorgraph/engine/InferenceRegistry.h"
 #include "factorgraph/engine/CompiledGraph.h"
-#include "factorgraph/engine/JunctionTree.h"
 #include "factorgraph/io/FgFormat.h"
 #include "factorgraph/io/UaiFormat.h"
 #include "framework/FWError.h"
@@ -48,13 +47,18 @@ const char inferUsage[] =
     "usage: fgcontrol-cli infer MODEL [options]\n"
     "  MODEL                 MODEL.fg, MODEL.uai or SETUP.xml (+ SETUP.data)\n"
     "options (also as --option=VALUE):\n"
-    "  --method M                  bp: sum-product BP (default); maxprod: max-product\n"
+    "  --method M[SETTINGS]        bp: sum-product BP (default); maxprod: max-product\n"
     "                              BP; exact: exact marginals and logZ by a junction\n"
     "                              tree (min-fill; refused above --max-entries);\n"
-    "                              exact-map: the exact MAP by max-product on that tree\n"
+    "                              exact-map: the exact MAP by max-product on that tree.\n"
+    "                              With settings, e.g. 'bp[schedule=residual,tol=1e-12]'\n"
+    "                              (keys: bp, maxprod: schedule, tol, maxiter, damping,\n"
+    "                              threads, loopy; exact, exact-map: maxentries). The flags\n"
+    "                              below are shorthands for keys and win over them.\n"
     "  --evidence L=S,L=S,...      clamp variable label L to state S (0-based)\n"
     "  --evid FILE.evid            UAI evidence file (variables by label = UAI index)\n"
-    "  --schedule seq|parallel     BP update schedule (default seq: libDAI SEQFIX)\n"
+    "  --schedule seq|parallel|residual   BP update schedule (schedule=; default seq:\n"
+    "                              libDAI SEQFIX; residual: residual BP)\n"
     "  --damping X                 in [0, 1) (default 0)\n"
     "  --tol X                     stop when no belief changes by more than X (default 1e-9)\n"
     "  --max-iter N                at most N sweeps, N >= 1 (default 10000)\n"
@@ -225,7 +229,6 @@ int convert(const QStringList& args, std::ostream& out, std::ostream& err) {
 }
 
 int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
-    enum class Method { Bp, Exact, ExactMap, MaxProd };
     const ParsedOptions o = parseOptions(
         QStringLiteral("infer"), args,
         {{QStringLiteral("--method"), OptionSpec::Kind::Value},
@@ -255,66 +258,44 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
     }
     const QString model = o.positional().front();
 
-    Method method = Method::Bp;
-    BPOptions options;
-    options.schedule = BPOptions::Schedule::Sequential;
-    options.damping = 0.0;
-    options.tolerance = 1e-9;
-    options.maxIterations = 10000;
-    options.threads = 1;
-    options.returnFactorBeliefs = false;
-    double maxEntries = 0;  // the junction tree's default (half the machine's memory)
-    if (o.has(QStringLiteral("--method"))) {
-        const std::string v = o.text(QStringLiteral("--method"));
-        if (v == "bp")
-            method = Method::Bp;
-        else if (v == "exact")
-            method = Method::Exact;
-        else if (v == "exact-map")
-            method = Method::ExactMap;
-        else if (v == "maxprod")
-            method = Method::MaxProd;
-        else
-            throwBadValue(QStringLiteral("--method"), v, "bp, maxprod, exact or exact-map");
+    // One settings value: --method's text, then the shorthand flags as keys
+    // (a flag for a key the method does not have is refused by the registry).
+    auto refuse = [](const char* option, const std::string& value, const std::string& why) {
+        FWErrorLocation where;
+        where.parameter = option;
+        throw FWError("bad value '" + value + "' (" + why + ")", where);
+    };
+    InferenceSettings settings(std::string("bp"));
+    try {
+        if (o.has(QStringLiteral("--method"))) settings = InferenceSettings::parse(o.text(QStringLiteral("--method")));
+        settings = InferenceRegistry::canonical(settings);
+    } catch (const FWError& e) {
+        refuse("--method", o.text(QStringLiteral("--method")), e.problem());
     }
+    auto shorthand = [&](const char* flag, const char* key, const std::string& value) {
+        InferenceSettings changed = settings;
+        changed.set(key, value);
+        try {
+            settings = InferenceRegistry::canonical(changed);
+        } catch (const FWError& e) {
+            for (const InferenceRegistry::Setting& known : InferenceRegistry::find(settings.method())->settings)
+                if (known.key == key) refuse(flag, value, "expected " + known.allowed());
+            refuse(flag, value, e.problem());
+        }
+    };
+    for (const auto& [flag, key] : std::vector<std::pair<const char*, const char*>>{{"--schedule", "schedule"},
+                                                                                    {"--damping", "damping"},
+                                                                                    {"--tol", "tol"},
+                                                                                    {"--max-iter", "maxiter"},
+                                                                                    {"--threads", "threads"},
+                                                                                    {"--max-entries", "maxentries"}})
+        if (o.has(QString::fromLatin1(flag))) shorthand(flag, key, o.text(QString::fromLatin1(flag)));
+    if (o.has(QStringLiteral("--loopy"))) shorthand("--loopy", "loopy", "1");
+    const InferenceRegistry::Method& method = *InferenceRegistry::find(settings.method());
     const bool evidenceGiven = o.has(QStringLiteral("--evidence"));
     const std::string evidenceSpec = o.text(QStringLiteral("--evidence"));
     const QString evidFile = o.value(QStringLiteral("--evid"));
     if (o.has(QStringLiteral("--evid")) && evidFile.isEmpty()) throwBadValue(QStringLiteral("--evid"), "", "a file name");
-    if (o.has(QStringLiteral("--schedule"))) {
-        const std::string v = o.text(QStringLiteral("--schedule"));
-        if (v == "seq" || v == "sequential")
-            options.schedule = BPOptions::Schedule::Sequential;
-        else if (v == "parallel" || v == "parall")
-            options.schedule = BPOptions::Schedule::Parallel;
-        else
-            throwBadValue(QStringLiteral("--schedule"), v, "seq or parallel");
-    }
-    if (o.has(QStringLiteral("--damping"))) {
-        const std::string v = o.text(QStringLiteral("--damping"));
-        options.damping = parseDoubleValue(QStringLiteral("--damping"), v, "a number in [0, 1)");
-        if (!(options.damping >= 0.0 && options.damping < 1.0))
-            throwBadValue(QStringLiteral("--damping"), v, "a number in [0, 1)");
-    }
-    if (o.has(QStringLiteral("--tol"))) {
-        const std::string v = o.text(QStringLiteral("--tol"));
-        options.tolerance = parseDoubleValue(QStringLiteral("--tol"), v, "a number >= 0");
-        if (!(options.tolerance >= 0.0)) throwBadValue(QStringLiteral("--tol"), v, "a number >= 0");
-    }
-    if (o.has(QStringLiteral("--max-iter")))
-        options.maxIterations = static_cast<int>(parseIntegerValue(QStringLiteral("--max-iter"),
-                                                                   o.text(QStringLiteral("--max-iter")), 1,
-                                                                   std::numeric_limits<int>::max(),
-                                                                   "an integer in 1..2147483647"));
-    if (o.has(QStringLiteral("--threads")))
-        options.threads = static_cast<int>(parseIntegerValue(
-            QStringLiteral("--threads"), o.text(QStringLiteral("--threads")), 1, 64, "an integer in 1..64"));
-    if (o.has(QStringLiteral("--max-entries")))
-        maxEntries = static_cast<double>(parseIntegerValue(QStringLiteral("--max-entries"),
-                                                           o.text(QStringLiteral("--max-entries")), 1,
-                                                           std::numeric_limits<long long>::max(),
-                                                           "a positive integer"));
-    if (o.has(QStringLiteral("--loopy"))) options.exactOnTrees = false;
     const QString graphName = o.value(QStringLiteral("--graph"));
     if (o.has(QStringLiteral("--graph")) && graphName.isEmpty())
         throwBadValue(QStringLiteral("--graph"), "", "a FactorGraph name");
@@ -331,31 +312,11 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
         for (const auto& e : evidence) anyEvidence = anyEvidence || !e.empty();
         if (!anyEvidence) evidence.clear();
 
-        std::vector<std::vector<double>> marginals;
-        std::vector<int> map;
-        double logZ = 0.0;
-        bool converged = true;
-        int iterations = 1;
-        if (method == Method::Exact || method == Method::ExactMap) {
-            const bool maxProduct = method == Method::ExactMap;
-            // infer prints variable marginals only: no factor beliefs (on
-            // DBN_11 they were a third of the run).
-            ExactResult exact = JunctionTree(m, maxEntries).run(
-                evidence, maxProduct ? JunctionTree::Mode::MaxProduct : JunctionTree::Mode::SumProduct, false);
-            marginals = std::move(maxProduct ? exact.maxMarginals : exact.marginals);
-            map = std::move(exact.map);
-            logZ = exact.logZ;
-        } else {
-            options.maxProduct = method == Method::MaxProd;
-            const CompiledGraph graph(m);
-            BeliefPropagation bp(graph, options);
-            BPResult result = bp.run(evidence);
-            marginals = std::move(result.marginals);
-            map = std::move(result.map);
-            logZ = result.logZ;
-            converged = result.converged;
-            iterations = result.iterations;
-        }
+        const CompiledGraph graph(m);
+        InferenceResult result = InferenceRegistry::create(settings, graph)->run(evidence);
+        const std::vector<std::vector<double>>& marginals = result.marginals;
+        const std::vector<int>& map = result.map;
+        const double logZ = result.logZ;
 
         std::string text = "logZ\t" + number(logZ) + "\n";
         for (std::size_t v = 0; v < n; ++v) {
@@ -368,7 +329,7 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
             }
             text += '\n';
         }
-        if (method == Method::MaxProd || method == Method::ExactMap) {
+        if (method.decodesMap) {
             text += "map\t";
             for (std::size_t v = 0; v < map.size(); ++v) {
                 if (v) text += ' ';
@@ -376,7 +337,8 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
             }
             text += '\n';
         }
-        text += std::string("converged\t") + (converged ? "yes" : "no") + "\t" + std::to_string(iterations) + "\n";
+        text += std::string("converged\t") + (result.converged ? "yes" : "no") + "\t" +
+                std::to_string(result.iterations) + "\n";
         out << text;
         return exitOk;
     } catch (const FWError& e) {

@@ -2,7 +2,7 @@
 
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
-#include "factorgraph/engine/JunctionTree.h"
+#include "factorgraph/engine/InferenceRegistry.h"
 #include "framework/FWError.h"
 #include "framework/FWParameterSynchronizationInterface.h"
 #include "framework/FWSerializableFactory.h"
@@ -11,7 +11,8 @@
 
 REGISTER_SERIALIZABLE(FactorGraph, FWConnectorClass)
 
-FactorGraph::FactorGraph(const QString& name, FWSerializable* parent) : FWConnectorClass(name, parent) {}
+FactorGraph::FactorGraph(const QString& name, FWSerializable* parent)
+    : FWConnectorClass(name, parent), inference_(InferenceRegistry::canonical("bp")) {}
 
 FactorGraph::~FactorGraph() = default;
 
@@ -20,15 +21,68 @@ bool FactorGraph::acceptsParent(const FWSerializable& parent) const { return !dy
 void FactorGraph::serializeParameters(FWParameterSynchronizationInterface& archive) {
     FWConnectorClass::serializeParameters(archive);
     if (archive.openSection(QStringLiteral("FactorGraph")) == ARCHIVE_OK) {
-        archive.synchronize(QStringLiteral("method"), method_, {"bp", "maxprod", "exact"});
-        archive.synchronize(QStringLiteral("schedule"), schedule_, {"sequential", "parallel"});
-        archive.synchronize(QStringLiteral("damping"), damping_, FWParameterOptions::range(0, 0.999));
-        archive.synchronize(QStringLiteral("tolerance"), tolerance_, FWParameterOptions::range(0, 1));
-        archive.synchronize(QStringLiteral("maxIterations"), maxIterations_, FWParameterOptions::range(1, 1e7));
-        archive.synchronize(QStringLiteral("threads"), threads_, FWParameterOptions::range(1, 64));
-        archive.synchronize(QStringLiteral("maxExactEntries"), maxExactEntries_, FWParameterOptions::range(0, 1e15));
+        // Loading: empty stays empty when the file has no `inference`.
+        QString text = archive.isLoading() ? QString() : QString::fromStdString(inference_.toString());
+        archive.synchronize(QStringLiteral("inference"), text);
+        if (archive.isLoading()) {
+            if (!text.isEmpty()) {
+                try {
+                    setInference(text.toStdString());
+                } catch (const FWError& e) {
+                    FWError::Location where;
+                    where.parameter = "inference";
+                    throw e.within(where);
+                }
+            } else {
+                readSeparateSettings(archive);
+            }
+        }
         archive.closeSection();
     }
+}
+
+void FactorGraph::readSeparateSettings(FWParameterSynchronizationInterface& archive) {
+    enum class Method { None = -1, Bp, MaxProd, Exact } method = Method::None;
+    enum class Schedule { Sequential, Parallel } schedule = Schedule::Sequential;
+    archive.synchronize(QStringLiteral("method"), method, {"bp", "maxprod", "exact"});
+    if (method == Method::None) return;  // neither form: keep the settings
+    BPOptions o;
+    qint64 maxExactEntries = 0;
+    archive.synchronize(QStringLiteral("schedule"), schedule, {"sequential", "parallel"});
+    archive.synchronize(QStringLiteral("damping"), o.damping, FWParameterOptions::range(0, 0.999));
+    archive.synchronize(QStringLiteral("tolerance"), o.tolerance, FWParameterOptions::range(0, 1));
+    archive.synchronize(QStringLiteral("maxIterations"), o.maxIterations, FWParameterOptions::range(1, 1e7));
+    archive.synchronize(QStringLiteral("threads"), o.threads, FWParameterOptions::range(1, 64));
+    archive.synchronize(QStringLiteral("maxExactEntries"), maxExactEntries, FWParameterOptions::range(0, 1e15));
+    if (method == Method::Exact) {
+        InferenceSettings exact("exact");
+        exact.set("maxentries", std::to_string(maxExactEntries));
+        setInference(exact);
+        return;
+    }
+    o.schedule = schedule == Schedule::Sequential ? "seq" : "parallel";
+    o.maxProduct = method == Method::MaxProd;
+    inference_ = InferenceRegistry::fromBpOptions(o);
+}
+
+void FactorGraph::setInference(const InferenceSettings& settings) {
+    try {
+        inference_ = InferenceRegistry::canonical(settings);
+    } catch (const FWError& e) {
+        throw e.within(errorLocation());
+    }
+    algorithm_.reset();
+    hasResult_ = false;
+}
+
+void FactorGraph::setInference(const std::string& text) {
+    InferenceSettings parsed;
+    try {
+        parsed = InferenceSettings::parse(text);
+    } catch (const FWError& e) {
+        throw e.within(errorLocation());
+    }
+    setInference(parsed);
 }
 
 std::vector<VariableNode*> FactorGraph::variables() const { return childrenOfType<VariableNode>(); }
@@ -107,31 +161,17 @@ Evidence FactorGraph::collectEvidence() const {
 }
 
 BPOptions FactorGraph::bpOptions() const {
-    BPOptions o;
-    o.schedule = schedule_ == Schedule::Sequential ? BPOptions::Schedule::Sequential : BPOptions::Schedule::Parallel;
-    o.damping = damping_;
-    o.tolerance = tolerance_;
-    o.maxIterations = maxIterations_;
-    o.threads = threads_;
-    o.maxProduct = method_ == Method::MaxProduct;
-    return o;
+    const std::string& m = inference_.method();
+    return m == "bp" || m == "maxprod" ? InferenceRegistry::bpOptions(inference_) : BPOptions();
 }
 
 void FactorGraph::setBpOptions(const BPOptions& o) {
-    schedule_ = o.schedule == BPOptions::Schedule::Sequential ? Schedule::Sequential : Schedule::Parallel;
-    damping_ = o.damping;
-    tolerance_ = o.tolerance;
-    maxIterations_ = o.maxIterations;
-    threads_ = o.threads;
-    if (o.maxProduct)
-        method_ = Method::MaxProduct;
-    else if (method_ == Method::MaxProduct)
-        method_ = Method::BeliefPropagation;
+    setInference(InferenceRegistry::fromBpOptions(o));
     contentsChanged();
 }
 
 void FactorGraph::structureChanged() {
-    bp_.reset();
+    algorithm_.reset();
     compiled_.reset();
     variableIndex_.clear();
     factorIndex_.clear();
@@ -171,33 +211,17 @@ int FactorGraph::indexOf(const FactorNode* f) const {
     return it == factorIndex_.end() ? -1 : it->second;
 }
 
-const BPResult& FactorGraph::runInference() {
+const InferenceResult& FactorGraph::runInference() {
     hasResult_ = false;
-    const CompiledGraph& graph = compiled();
-    const Evidence evidence = collectEvidence();
     try {
-        if (method_ == Method::Exact) {
-            bp_.reset();
-            const DiscreteModel model = toDiscreteModel();
-            const JunctionTree tree(model, static_cast<double>(maxExactEntries_));
-            const ExactResult exact = tree.run(evidence, JunctionTree::Mode::SumProduct);
-            result_ = BPResult();
-            result_.marginals = exact.marginals;
-            result_.factorBeliefs = exact.factorBeliefs;
-            result_.logZ = exact.logZ;
-            result_.converged = true;
-            result_.exact = true;
-            result_.map = tree.run(evidence, JunctionTree::Mode::MaxProduct).map;
-        } else {
-            if (!bp_)
-                bp_ = std::make_unique<BeliefPropagation>(graph, bpOptions());
-            else
-                bp_->setOptions(bpOptions());
-            result_ = bp_->run(evidence);
-        }
+        const CompiledGraph& graph = compiled();
+        const Evidence evidence = collectEvidence();
+        if (!algorithm_) algorithm_ = InferenceRegistry::create(inference_, graph);
+        InferenceControl control;
+        control.factorBeliefs = true;
+        result_ = algorithm_->run(evidence, control);
     } catch (const FWError& e) {
-        FWError::Location where = errorLocation();
-        throw e.within(where);
+        throw e.within(errorLocation());
     }
     hasResult_ = true;
     contentsChanged();
@@ -219,15 +243,15 @@ std::vector<double> FactorGraph::factorBelief(const FactorNode* f) const {
 std::vector<double> FactorGraph::factorToVariableMessage(const FactorNode* f, const VariableNode* v) const {
     const int fi = indexOf(f);
     const int axis = f ? f->axisOf(v) : -1;
-    if (!hasResult_ || !bp_ || fi < 0 || axis < 0) return {};
-    const MessageView m = bp_->factorToVariable(bp_->edgeOf(fi, axis));
+    if (!hasResult_ || !algorithm_ || !algorithm_->hasMessages() || fi < 0 || axis < 0) return {};
+    const MessageView m = algorithm_->factorToVariable(compiled_->edge(fi, axis));
     return std::vector<double>(m.begin(), m.end());
 }
 
 std::vector<double> FactorGraph::variableToFactorMessage(const VariableNode* v, const FactorNode* f) const {
     const int fi = indexOf(f);
     const int axis = f ? f->axisOf(v) : -1;
-    if (!hasResult_ || !bp_ || fi < 0 || axis < 0) return {};
-    const MessageView m = bp_->variableToFactor(bp_->edgeOf(fi, axis));
+    if (!hasResult_ || !algorithm_ || !algorithm_->hasMessages() || fi < 0 || axis < 0) return {};
+    const MessageView m = algorithm_->variableToFactor(compiled_->edge(fi, axis));
     return std::vector<double>(m.begin(), m.end());
 }

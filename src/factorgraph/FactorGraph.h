@@ -1,8 +1,9 @@
 #pragma once
 
-#include "factorgraph/engine/BeliefPropagation.h"
 #include "factorgraph/engine/CompiledGraph.h"
 #include "factorgraph/engine/DiscreteModel.h"
+#include "factorgraph/engine/InferenceAlgorithm.h"
+#include "factorgraph/engine/bp/BPOptions.h"
 #include "framework/FWConnectorClass.h"
 
 #include <QPointF>
@@ -20,9 +21,6 @@ class VariableNode;
 // updated in place after a table edit.
 class FactorGraph : public FWConnectorClass {
 public:
-    enum class Method { BeliefPropagation, MaxProduct, Exact };
-    enum class Schedule { Sequential, Parallel };
-
     explicit FactorGraph(const QString& name = QString(), FWSerializable* parent = nullptr);
     ~FactorGraph() override;
 
@@ -51,25 +49,29 @@ public:
     Evidence collectEvidence() const;
     /// @}
 
-    /// @name Inference settings (parameters) and results
+    /// @name Inference settings (the parameter `inference`) and results
     /// @{
-    Method method() const { return method_; }
-    void setMethod(Method m) { method_ = m; }
+    // Canonical (InferenceRegistry::canonical), e.g.
+    // bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0].
+    const InferenceSettings& inference() const { return inference_; }
+    // Checks and canonicalises; throws FWError naming the graph.
+    void setInference(const InferenceSettings& settings);
+    void setInference(const std::string& text);
+    // The BP part of the settings (defaults when the method is not BP):
+    // what trainers run on this graph.
     BPOptions bpOptions() const;
+    // The BP settings with the method bp or maxprod (options.maxProduct).
     void setBpOptions(const BPOptions& options);
-    // The largest junction tree exact inference may build, in table entries;
-    // 0: JunctionTree::defaultMaxTableEntries() (half the machine's memory).
-    qint64 maxExactEntries() const { return maxExactEntries_; }
 
     // Runs the configured method with the current evidence, keeps the
     // result and the final messages, and notifies observers. Throws FWError.
-    const BPResult& runInference();
+    const InferenceResult& runInference();
     bool hasResult() const { return hasResult_; }
-    const BPResult& lastResult() const { return result_; }
+    const InferenceResult& lastResult() const { return result_; }
     // Empty when there is no current result for the node.
     std::vector<double> marginal(const VariableNode* v) const;
     std::vector<double> factorBelief(const FactorNode* f) const;
-    // Messages of the last BP run (empty for exact inference or without a run).
+    // Messages of the last run (empty for methods without messages, or without a run).
     std::vector<double> factorToVariableMessage(const FactorNode* f, const VariableNode* v) const;
     std::vector<double> variableToFactorMessage(const VariableNode* v, const FactorNode* f) const;
     /// @}
@@ -88,18 +90,16 @@ protected:
     void childrenChanged() override { structureChanged(); }
 
 private:
-    Method method_ = Method::BeliefPropagation;
-    Schedule schedule_ = Schedule::Sequential;
-    double damping_ = 0.0;
-    double tolerance_ = 1e-9;
-    int maxIterations_ = 10000;
-    int threads_ = 1;
-    qint64 maxExactEntries_ = 0;
+    // Setup files before the settings became one value stored the method
+    // and its options as separate parameters: read them once.
+    void readSeparateSettings(FWParameterSynchronizationInterface& archive);
+
+    InferenceSettings inference_;
 
     std::unique_ptr<CompiledGraph> compiled_;
-    std::unique_ptr<BeliefPropagation> bp_;
+    std::unique_ptr<InferenceAlgorithm> algorithm_;  // for compiled_, with inference_
     std::map<const VariableNode*, int> variableIndex_;
     std::map<const FactorNode*, int> factorIndex_;
-    BPResult result_;
+    InferenceResult result_;
     bool hasResult_ = false;
 };

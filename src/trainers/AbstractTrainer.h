@@ -46,7 +46,7 @@ public:
     virtual bool isBatchTrainer() const = 0;
 
     virtual void beginBatch(int dataPoints) = 0;
-    virtual void dataPoint(const BPResult& clamped, const FactorBelief& belief) = 0;
+    virtual void dataPoint(const InferenceResult& clamped, const FactorBelief& belief) = 0;
     virtual void endBatch(const MessageView& unclampedBelief) = 0;
 
 protected:

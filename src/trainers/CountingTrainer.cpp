@@ -32,7 +32,7 @@ void CountingTrainer::setPseudoCount(double count) {
 
 void CountingTrainer::beginBatch(int) { histogram_.assign(factor()->tableSize(), 0.0); }
 
-void CountingTrainer::dataPoint(const BPResult&, const FactorBelief& belief) { belief.addTo(histogram_.data()); }
+void CountingTrainer::dataPoint(const InferenceResult&, const FactorBelief& belief) { belief.addTo(histogram_.data()); }
 
 void CountingTrainer::endBatch(const MessageView&) {
     for (double& h : histogram_) h += pseudoCount_;

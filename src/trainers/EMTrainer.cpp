@@ -32,7 +32,7 @@ void EMTrainer::beginBatch(int) {
     points_ = 0;
 }
 
-void EMTrainer::dataPoint(const BPResult&, const FactorBelief& belief) {
+void EMTrainer::dataPoint(const InferenceResult&, const FactorBelief& belief) {
     belief.addTo(clampedSum_.data());
     ++points_;
 }

@@ -65,7 +65,7 @@ void GradientAscentTrainer::beginBatch(int) {
     points_ = 0;
 }
 
-void GradientAscentTrainer::dataPoint(const BPResult&, const FactorBelief& belief) {
+void GradientAscentTrainer::dataPoint(const InferenceResult&, const FactorBelief& belief) {
     belief.addTo(clampedSum_.data());
     ++points_;
 }

@@ -212,7 +212,7 @@ GraphTrainer::RoundReport GraphTrainer::runBatch(const Plan& plan, bool update, 
     const std::size_t slots = plan.slotFactors.size();
     double unclampedLogZ = 0.0;
     try {
-        const BPResult unclamped = bp.run(Evidence());
+        const InferenceResult unclamped = bp.run(Evidence());
         unclampedLogZ = unclamped.logZ;
         report.exact = unclamped.exact;
     } catch (const FWError& e) {
@@ -262,7 +262,7 @@ GraphTrainer::RoundReport GraphTrainer::runBatch(const Plan& plan, bool update, 
                                   " got no evidence from its data variable " + quoted(node->evidenceSourceObject()),
                               here());
         }
-        BPResult clamped;
+        InferenceResult clamped;
         try {
             clamped = bp.run(evidence);
         } catch (const FWError& error) {

@@ -90,7 +90,7 @@ TEST_F(CliTempDir, ConvertFgToSetupThenInfoAndResave) {
     r = cli({"info", q(xml), "--params"});
     ASSERT_EQ(r.rc, 0) << r.err;
     EXPECT_NE(r.out.find("[FactorGraph]"), std::string::npos);
-    EXPECT_NE(r.out.find("method = "), std::string::npos);
+    EXPECT_NE(r.out.find("inference = bp[schedule=seq,"), std::string::npos) << r.out;
 
     // A resave of a resaved file is byte-identical but for the save revision
     // each save draws anew.
@@ -475,7 +475,14 @@ TEST_F(CliTempDir, ExactRefusesHugeJunctionTree) {
     EXPECT_EQ(low.rc, 2);
     EXPECT_NE(low.err.find("limit 10;"), std::string::npos) << low.err;
     EXPECT_EQ(cli({"infer", q(alarm), "--method", "exact", "--max-entries=100000000"}).rc, 0);
-    EXPECT_EQ(cli({"infer", q(alarm), "--method", "exact", "--max-entries", "0"}).rc, 2);
+    // 0 is the default limit (half the machine's memory), as maxentries=0.
+    EXPECT_EQ(cli({"infer", q(alarm), "--method", "exact", "--max-entries", "0"}).rc, 0);
+    EXPECT_EQ(cli({"infer", q(alarm), "--method", "exact", "--max-entries", "-1"}).rc, 2);
+    // The full form carries the same settings; a shorthand flag wins over its key.
+    const CliResult full = cli({"infer", q(alarm), "--method", "exact[maxentries=10]"});
+    EXPECT_EQ(full.rc, 2);
+    EXPECT_NE(full.err.find("limit 10;"), std::string::npos) << full.err;
+    EXPECT_EQ(cli({"infer", q(alarm), "--method", "exact[maxentries=10]", "--max-entries", "0"}).rc, 0);
     // BP still runs on it.
     EXPECT_EQ(cli({"infer", q(fg), "--max-iter", "5"}).rc, 0);
 }

@@ -5,11 +5,11 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
-#include "gui/EditorContext.h"
-#include "gui/InferenceResults.h"
-#include "gui/InferenceRunner.h"
-#include "gui/MainWindow.h"
-#include "gui/ZoomableView.h"
+#include "gui/app/EditorContext.h"
+#include "gui/jobs/InferenceResults.h"
+#include "gui/jobs/InferenceRunner.h"
+#include "gui/app/MainWindow.h"
+#include "gui/app/ZoomableView.h"
 #include "gui/canvas/ConnectionItem.h"
 #include "gui/canvas/FactorGraphScene.h"
 #include "gui/canvas/MessageDisplayItem.h"
@@ -273,7 +273,7 @@ void CanvasTest::longInferenceShowsProgressAndCancelStopsIt() {
     for (const auto& pair : {std::vector<int>{0, 1}, {1, 2}, {0, 2}}) m.factors.push_back({pair, {0.01, 1, 1, 0.01}});
     m.factors.push_back({{0}, {0.7, 0.3}});
     g->appendModel(m);
-    g->setMethod(FactorGraph::Method::MaxProduct);
+    g->setInference("maxprod");
     BPOptions options = g->bpOptions();
     options.maxIterations = 2'000'000'000;  // many minutes of sweeps
     g->setBpOptions(options);

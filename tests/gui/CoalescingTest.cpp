@@ -6,10 +6,10 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
-#include "gui/BasicSerializableVisualizer.h"
-#include "gui/ChangeCoalescer.h"
-#include "gui/EditorContext.h"
-#include "gui/MainWindow.h"
+#include "gui/views/BasicSerializableVisualizer.h"
+#include "gui/app/ChangeCoalescer.h"
+#include "gui/app/EditorContext.h"
+#include "gui/app/MainWindow.h"
 
 #include <QtTest>
 

@@ -4,12 +4,12 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
-#include "gui/EditorContext.h"
-#include "gui/FactorExpression.h"
-#include "gui/FactorSliceView.h"
-#include "gui/FactorTableWidget.h"
-#include "gui/MainWindow.h"
-#include "gui/ViewRegistry.h"
+#include "gui/app/EditorContext.h"
+#include "gui/factortable/FactorExpression.h"
+#include "gui/factortable/FactorSliceView.h"
+#include "gui/factortable/FactorTableWidget.h"
+#include "gui/app/MainWindow.h"
+#include "gui/views/ViewRegistry.h"
 #include "gui/dialogs/FactorNodeDialog.h"
 
 #include <QLabel>

@@ -1,6 +1,6 @@
 #include "GuiTestSupport.h"
 
-#include "gui/MainWindow.h"
+#include "gui/app/MainWindow.h"
 
 #include <QApplication>
 #include <QDir>

@@ -3,12 +3,14 @@
 
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
+#include "datasources/DataModel.h"
+#include "datasources/DataVariable.h"
 #include "factorgraph/VariableNode.h"
 #include "framework/FWPropertiesModel.h"
-#include "gui/EditorContext.h"
-#include "gui/MainWindow.h"
-#include "gui/PropertiesWindow.h"
-#include "gui/PropertyDelegate.h"
+#include "gui/app/EditorContext.h"
+#include "gui/app/MainWindow.h"
+#include "gui/properties/PropertiesWindow.h"
+#include "gui/properties/PropertyDelegate.h"
 
 #include <QComboBox>
 #include <QSpinBox>
@@ -88,15 +90,23 @@ void PropertiesTest::renameAndEnumEditsAreUndoable() {
     FWPropertiesModel* model = window.properties()->model();
     QVERIFY(model->setData(find(model, QStringLiteral("object"), QStringLiteral("name")), QStringLiteral("renamed")));
     QCOMPARE(g->name(), QStringLiteral("renamed"));
-    QVERIFY(model->setData(find(model, QStringLiteral("FactorGraph"), QStringLiteral("method")), QStringLiteral("exact")));
-    QCOMPARE(g->method(), FactorGraph::Method::Exact);
-    QVERIFY(model->setData(find(model, QStringLiteral("FactorGraph"), QStringLiteral("damping")), 0.25));
+    const QModelIndex inference = find(model, QStringLiteral("FactorGraph"), QStringLiteral("inference"));
+    QVERIFY(model->setData(inference, QStringLiteral("exact")));
+    QCOMPARE(g->inference().toString(), std::string("exact[maxentries=0]"));
+    QVERIFY(model->setData(find(model, QStringLiteral("FactorGraph"), QStringLiteral("inference")),
+                           QStringLiteral("BP[damping=0.25, schedule=residual]")));
     QCOMPARE(g->bpOptions().damping, 0.25);
+    QCOMPARE(g->bpOptions().schedule, std::string("residual"));
+    // A malformed or unknown setting is refused whole: nothing changes, no undo step.
+    QVERIFY(!model->setData(find(model, QStringLiteral("FactorGraph"), QStringLiteral("inference")),
+                            QStringLiteral("bp[schedule=sideways]")));
+    QCOMPARE(g->bpOptions().schedule, std::string("residual"));
     QUndoStack* stack = window.context()->undoStack();
     QCOMPARE(stack->count(), 3);
     stack->undo();
     stack->undo();
-    QCOMPARE(g->method(), FactorGraph::Method::BeliefPropagation);
+    QCOMPARE(g->inference().method(), std::string("bp"));
+    QCOMPARE(g->bpOptions().damping, 0.0);
     stack->undo();
     QCOMPARE(g->name(), QStringLiteral("graph"));
 }
@@ -109,15 +119,20 @@ void PropertiesTest::delegateOffersSpinAndComboEditors() {
     FWPropertiesModel* model = window.properties()->model();
     PropertyDelegate delegate;
     QStyleOptionViewItem option;
-    std::unique_ptr<QWidget> combo(delegate.createEditor(nullptr, option, find(model, QStringLiteral("FactorGraph"), QStringLiteral("method"))));
-    QVERIFY(qobject_cast<QComboBox*>(combo.get()));
-    std::unique_ptr<QWidget> spin(delegate.createEditor(nullptr, option, find(model, QStringLiteral("FactorGraph"), QStringLiteral("maxIterations"))));
+    VariableNode* v = g->addVariable(QStringLiteral("v"), 2);
+    window.context()->select(v);
+    std::unique_ptr<QWidget> spin(delegate.createEditor(nullptr, option, find(model, QStringLiteral("VariableNode"), QStringLiteral("states"))));
     auto* box = qobject_cast<QSpinBox*>(spin.get());
     QVERIFY(box);
-    box->setValue(77);
-    delegate.setModelData(box, model, find(model, QStringLiteral("FactorGraph"), QStringLiteral("maxIterations")));
-    QCOMPARE(g->bpOptions().maxIterations, 77);
+    box->setValue(7);
+    delegate.setModelData(box, model, find(model, QStringLiteral("VariableNode"), QStringLiteral("states")));
+    QCOMPARE(v->states(), 7);
     QCOMPARE(window.context()->undoStack()->count(), 1);
+    auto* data = new RecordedDataModel(QStringLiteral("data"), window.context()->root());
+    auto* variable = new DataVariable(QStringLiteral("angle"), data);
+    window.context()->select(variable);
+    std::unique_ptr<QWidget> combo(delegate.createEditor(nullptr, option, find(model, QStringLiteral("DataVariable"), QStringLiteral("decoder"))));
+    QVERIFY(qobject_cast<QComboBox*>(combo.get()));
 }
 
 std::unique_ptr<QObject> makePropertiesTest() { return std::make_unique<PropertiesTest>(); }

@@ -24,7 +24,7 @@ void presentBatch(AbstractTrainer& trainer, const std::vector<double>& averageBe
     FactorBelief belief;
     belief.setDense(averageBelief.data(), averageBelief.size());
     trainer.beginBatch(1);
-    trainer.dataPoint(BPResult(), belief);
+    trainer.dataPoint(InferenceResult(), belief);
     trainer.endBatch(MessageView{marginal.data(), marginal.size()});
 }
 

@@ -4,7 +4,18 @@ add_library(fgc_engine STATIC
   CompiledGraph.cpp
   FactorKernels.cpp
   BeliefPropagation.cpp
-  BeliefPropagationMap.cpp
+  BuiltInAlgorithms.cpp
+  InferenceRegistry.cpp
+  InferenceSettings.cpp
+  bp/BPCore.cpp
+  bp/BPSmallFactors.cpp
+  bp/BetheFreeEnergy.cpp
+  bp/ForestPass.cpp
+  bp/LoopySchedule.cpp
+  bp/MapDecoder.cpp
+  bp/ParallelSchedule.cpp
+  bp/ResidualSchedule.cpp
+  bp/SequentialSchedule.cpp
   ExactInference.cpp
   JunctionTree.cpp
   MapSearch.cpp

@@ -1,17 +1,18 @@
 #include "gui/dialogs/FactorGraphDialog.h"
 
 #include "factorgraph/FactorGraph.h"
+#include "factorgraph/engine/InferenceRegistry.h"
+#include "framework/FWError.h"
 #include "framework/FWPropertiesModel.h"
 #include "gui/app/EditorContext.h"
 #include "gui/views/ViewRegistry.h"
 
 #include <QBoxLayout>
 #include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
 #include <QMenu>
-#include <QSpinBox>
+#include <QLineEdit>
 
 REGISTER_DIALOG(FactorGraph, FactorGraphDialog)
 
@@ -36,46 +37,107 @@ const char section[] = "FactorGraph";
 FactorGraphDialog::FactorGraphDialog(FactorGraph* graph, QWidget* parentWidget) : SerializableDialog(graph, parentWidget) {}
 
 void FactorGraphDialog::addControls(QBoxLayout* layout) {
-    FWSerializable* g = getSerializable();
-    auto value = [g](const char* name) { return FWPropertiesModel::currentValue(g, QLatin1String(section), QLatin1String(name)); };
-    auto* form = new QFormLayout;
+    auto* g = dynamic_cast<FactorGraph*>(getSerializable());
+    auto* top = new QFormLayout;
     method_ = new QComboBox(this);
-    method_->addItems({QStringLiteral("bp"), QStringLiteral("maxprod"), QStringLiteral("exact")});
-    method_->setCurrentText(value("method").toString());
-    schedule_ = new QComboBox(this);
-    schedule_->addItems({QStringLiteral("sequential"), QStringLiteral("parallel")});
-    schedule_->setCurrentText(value("schedule").toString());
-    damping_ = new QDoubleSpinBox(this);
-    damping_->setRange(0, 0.999);
-    damping_->setDecimals(3);
-    damping_->setSingleStep(0.05);
-    damping_->setValue(value("damping").toDouble());
-    tolerance_ = new QDoubleSpinBox(this);
-    tolerance_->setRange(0, 1);
-    tolerance_->setDecimals(12);
-    tolerance_->setValue(value("tolerance").toDouble());
-    maxIterations_ = new QSpinBox(this);
-    maxIterations_->setRange(1, 10000000);
-    maxIterations_->setValue(value("maxIterations").toInt());
-    threads_ = new QSpinBox(this);
-    threads_->setRange(1, 64);
-    threads_->setValue(value("threads").toInt());
-    form->addRow(tr("Method:"), method_);
-    form->addRow(tr("Schedule:"), schedule_);
-    form->addRow(tr("Damping:"), damping_);
-    form->addRow(tr("Tolerance:"), tolerance_);
-    form->addRow(tr("Max. iterations:"), maxIterations_);
-    form->addRow(tr("Threads (parallel schedule):"), threads_);
+    for (const InferenceRegistry::Method& m : InferenceRegistry::methods()) {
+        method_->addItem(QString::fromStdString(m.name));
+        method_->setItemData(method_->count() - 1, QString::fromStdString(m.summary), Qt::ToolTipRole);
+    }
+    top->addRow(tr("Method:"), method_);
+    settingsForm_ = new QFormLayout;
+    text_ = new QLineEdit(this);
+    text_->setObjectName(QStringLiteral("inferenceSettingsText"));
+    text_->setToolTip(tr("The same settings as one value, as in the setup file and fgcontrol-cli infer --method"));
     layout->addWidget(new QLabel(tr("Run inference with F5; the results appear in every message display and belief view."), this));
-    layout->addLayout(form);
+    layout->addLayout(top);
+    layout->addLayout(settingsForm_);
+    auto* textRow = new QFormLayout;
+    textRow->addRow(tr("Settings:"), text_);
+    layout->addLayout(textRow);
+    showSettings(g ? g->inference() : InferenceRegistry::canonical("bp"));
+    connect(method_, &QComboBox::currentTextChanged, this, [this](const QString& name) {
+        if (updating_) return;
+        showSettings(InferenceRegistry::canonical(name.toStdString()));
+    });
+    connect(text_, &QLineEdit::editingFinished, this, &FactorGraphDialog::applyText);
+}
+
+void FactorGraphDialog::showSettings(const InferenceSettings& settings) {
+    updating_ = true;
+    method_->setCurrentText(QString::fromStdString(settings.method()));
+    while (settingsForm_->rowCount() > 0) settingsForm_->removeRow(0);
+    controls_.clear();
+    const InferenceRegistry::Method* m = InferenceRegistry::find(settings.method());
+    for (const InferenceRegistry::Setting& s : m->settings) {
+        const QString value = QString::fromStdString(*settings.find(s.key));
+        QWidget* control = nullptr;
+        if (s.kind == InferenceRegistry::Setting::Kind::Choice) {
+            auto* combo = new QComboBox(this);
+            for (const auto& names : s.choices) combo->addItem(QString::fromStdString(names.front()));
+            combo->setCurrentText(value);
+            connect(combo, &QComboBox::currentTextChanged, this, &FactorGraphDialog::updateText);
+            control = combo;
+        } else {
+            auto* edit = new QLineEdit(value, this);
+            connect(edit, &QLineEdit::textEdited, this, &FactorGraphDialog::updateText);
+            control = edit;
+        }
+        control->setObjectName(QString::fromStdString(s.key));
+        control->setToolTip(QString::fromStdString(s.summary + " (" + s.allowed() + ")"));
+        controls_[s.key] = control;
+        settingsForm_->addRow(QString::fromStdString(s.key) + QLatin1Char(':'), control);
+    }
+    text_->setText(QString::fromStdString(settings.toString()));
+    updating_ = false;
+}
+
+InferenceSettings FactorGraphDialog::currentSettings() const {
+    InferenceSettings s(method_->currentText().toStdString());
+    for (const auto& [key, control] : controls_) {
+        QString value;
+        if (auto* combo = qobject_cast<QComboBox*>(control))
+            value = combo->currentText();
+        else if (auto* edit = qobject_cast<QLineEdit*>(control))
+            value = edit->text().trimmed();
+        s.set(key, value.toStdString());
+    }
+    return InferenceRegistry::canonical(s);
+}
+
+void FactorGraphDialog::updateText() {
+    if (updating_) return;
+    try {
+        text_->setText(QString::fromStdString(currentSettings().toString()));
+        text_->setStyleSheet(QString());
+    } catch (const FWError& e) {
+        text_->setStyleSheet(QStringLiteral("color: #b00020"));
+        text_->setToolTip(QString::fromStdString(e.what()));
+    }
+}
+
+void FactorGraphDialog::applyText() {
+    try {
+        showSettings(InferenceRegistry::canonical(text_->text().trimmed().toStdString()));
+        text_->setStyleSheet(QString());
+    } catch (const FWError& e) {
+        text_->setStyleSheet(QStringLiteral("color: #b00020"));
+        text_->setToolTip(QString::fromStdString(e.what()));
+    }
 }
 
 bool FactorGraphDialog::evaluateControls() {
-    const QString s = QLatin1String(section);
-    return applyParameter(s, QStringLiteral("method"), method_->currentText()) &&
-           applyParameter(s, QStringLiteral("schedule"), schedule_->currentText()) &&
-           applyParameter(s, QStringLiteral("damping"), damping_->value()) &&
-           applyParameter(s, QStringLiteral("tolerance"), tolerance_->value()) &&
-           applyParameter(s, QStringLiteral("maxIterations"), maxIterations_->value()) &&
-           applyParameter(s, QStringLiteral("threads"), threads_->value()) && SerializableDialog::evaluateControls();
+    InferenceSettings settings;
+    try {
+        // The text wins when it was edited last and is valid.
+        const InferenceSettings fromControls = currentSettings();
+        settings = fromControls;
+        const std::string typed = text_->text().trimmed().toStdString();
+        if (typed != fromControls.toString()) settings = InferenceRegistry::canonical(typed);
+    } catch (const FWError& e) {
+        reportProblem(QString::fromStdString(e.what()));
+        return false;
+    }
+    return applyParameter(QLatin1String(section), QStringLiteral("inference"), QString::fromStdString(settings.toString())) &&
+           SerializableDialog::evaluateControls();
 }

@@ -3,9 +3,8 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
-#include "factorgraph/engine/BeliefPropagation.h"
 #include "factorgraph/engine/CompiledGraph.h"
-#include "factorgraph/engine/JunctionTree.h"
+#include "factorgraph/engine/InferenceRegistry.h"
 #include "framework/FWError.h"
 #include "gui/app/EditorContext.h"
 
@@ -20,43 +19,30 @@ namespace {
 struct InferenceJob {
     DiscreteModel model;
     Evidence evidence;
-    BPOptions options;
-    bool exact = false;
-    QString method;
-    double maxExactEntries = 0;       // 0: the junction tree's default
+    InferenceSettings settings;
     std::vector<qint64> variableIds;  // model variable index -> id
     std::vector<qint64> factorIds;    // model factor index -> id
 };
 
-InferenceResults::GraphResult solve(const InferenceJob& job, const std::function<bool(int, double)>& onSweep,
-                                    const std::atomic<bool>& stop) {
-    InferenceResults::GraphResult out;
-    out.method = job.method;
-    if (job.exact) {
-        const ExactResult exact = JunctionTree(job.model, job.maxExactEntries)
-                                      .run(job.evidence, JunctionTree::Mode::SumProduct, false, &stop);
-        for (std::size_t v = 0; v < exact.marginals.size(); ++v) out.marginals[job.variableIds[v]] = exact.marginals[v];
-        out.converged = true;
-        out.logZ = exact.logZ;
-        return out;
-    }
+InferenceResults::GraphResult solve(const InferenceJob& job, const InferenceControl& control) {
     const CompiledGraph graph(job.model);
-    BPOptions options = job.options;
-    options.returnFactorBeliefs = false;
-    options.onSweep = onSweep;
-    BeliefPropagation bp(graph, options);
-    const BPResult result = bp.run(job.evidence);
+    const std::unique_ptr<InferenceAlgorithm> algorithm = InferenceRegistry::create(job.settings, graph);
+    const InferenceResult result = algorithm->run(job.evidence, control);
+    InferenceResults::GraphResult out;
+    out.method = QString::fromStdString(job.settings.toString());
     for (std::size_t v = 0; v < result.marginals.size(); ++v) out.marginals[job.variableIds[v]] = result.marginals[v];
-    for (std::size_t f = 0; f < job.model.factors.size(); ++f) {
-        const DiscreteFactor& factor = job.model.factors[f];
-        for (std::size_t axis = 0; axis < factor.variables.size(); ++axis) {
-            const int edge = bp.edgeOf(static_cast<int>(f), static_cast<int>(axis));
-            const std::pair<qint64, qint64> key(job.factorIds[f],
-                                                job.variableIds[static_cast<std::size_t>(factor.variables[axis])]);
-            const MessageView f2v = bp.factorToVariable(edge);
-            const MessageView v2f = bp.variableToFactor(edge);
-            out.factorToVariable[key] = std::vector<double>(f2v.begin(), f2v.end());
-            out.variableToFactor[key] = std::vector<double>(v2f.begin(), v2f.end());
+    if (algorithm->hasMessages()) {
+        for (std::size_t f = 0; f < job.model.factors.size(); ++f) {
+            const DiscreteFactor& factor = job.model.factors[f];
+            for (std::size_t axis = 0; axis < factor.variables.size(); ++axis) {
+                const int edge = graph.edge(static_cast<int>(f), static_cast<int>(axis));
+                const std::pair<qint64, qint64> key(job.factorIds[f],
+                                                    job.variableIds[static_cast<std::size_t>(factor.variables[axis])]);
+                const MessageView f2v = algorithm->factorToVariable(edge);
+                const MessageView v2f = algorithm->variableToFactor(edge);
+                out.factorToVariable[key] = std::vector<double>(f2v.begin(), f2v.end());
+                out.variableToFactor[key] = std::vector<double>(v2f.begin(), v2f.end());
+            }
         }
     }
     out.converged = result.converged;
@@ -85,16 +71,11 @@ bool InferenceRunner::start(FactorGraph* graph) {
     try {
         job.model = graph->toDiscreteModel();
         job.evidence = graph->collectEvidence();
-        job.options = graph->bpOptions();
+        job.settings = graph->inference();
     } catch (const FWError& e) {
         emit finished(false, QString::fromStdString(e.what()));
         return false;
     }
-    job.exact = graph->method() == FactorGraph::Method::Exact;
-    job.maxExactEntries = static_cast<double>(graph->maxExactEntries());
-    job.method = job.exact ? QStringLiteral("exact")
-                           : (graph->method() == FactorGraph::Method::MaxProduct ? QStringLiteral("max-product")
-                                                                                  : QStringLiteral("belief propagation"));
     for (VariableNode* v : graph->variables()) job.variableIds.push_back(v->id());
     for (FactorNode* f : graph->factors()) job.factorIds.push_back(f->id());
 
@@ -121,7 +102,10 @@ bool InferenceRunner::start(FactorGraph* graph) {
     watcher_.setFuture(QtConcurrent::run([job, onSweep, stop = stopRequested_]() {
         Outcome outcome;
         try {
-            outcome.result = solve(job, onSweep, *stop);
+            InferenceControl control;
+            control.onSweep = onSweep;
+            control.stop = stop.get();
+            outcome.result = solve(job, control);
         } catch (const FWError& e) {
             outcome.error = QString::fromStdString(e.what());
         } catch (const std::exception& e) {

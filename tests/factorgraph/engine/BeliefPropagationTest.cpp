@@ -14,7 +14,8 @@
 
 namespace {
 
-using Schedule = BPOptions::Schedule;
+using Schedule = std::string;
+const Schedule kSequential = "seq", kParallel = "parallel", kResidual = "residual";
 
 void expectNear(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b, double tol) {
     ASSERT_EQ(a.size(), b.size());
@@ -66,7 +67,7 @@ TEST(BeliefPropagation, TreeMarginalsFactorBeliefsAndLogZEqualEnumeration) {
         CompiledGraph g(m);
         ASSERT_TRUE(g.isForest());
         BeliefPropagation bp(g);
-        const BPResult r = bp.run();
+        const InferenceResult r = bp.run();
         const ExactResult ex = ExactInference::run(m);
         EXPECT_TRUE(r.exact);
         EXPECT_TRUE(r.converged);
@@ -81,12 +82,12 @@ TEST(BeliefPropagation, IterativeSchedulesOnTreesConvergeToTheExactMarginals) {
     const DiscreteModel m = testmodels::randomTree(7, 10);
     CompiledGraph g(m);
     const ExactResult ex = ExactInference::run(m);
-    for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+    for (Schedule s : {kSequential, kParallel}) {
         BPOptions o;
         o.exactOnTrees = false;
         o.schedule = s;
         BeliefPropagation bp(g, o);
-        const BPResult r = bp.run();
+        const InferenceResult r = bp.run();
         EXPECT_TRUE(r.converged);
         EXPECT_FALSE(r.exact);
         expectNear(r.marginals, ex.marginals, 1e-8);
@@ -99,13 +100,13 @@ TEST(BeliefPropagation, LoopyFixedPointSatisfiesItsOwnMessageEquations) {
         const DiscreteModel m = testmodels::randomLoopy(seed, 8, 5);
         CompiledGraph g(m);
         ASSERT_FALSE(g.isForest());
-        for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+        for (Schedule s : {kSequential, kParallel}) {
             BPOptions o;
             o.schedule = s;
             o.tolerance = 1e-12;
-            o.damping = s == Schedule::Parallel ? 0.3 : 0.0;
+            o.damping = s == kParallel ? 0.3 : 0.0;
             BeliefPropagation bp(g, o);
-            const BPResult r = bp.run();
+            const InferenceResult r = bp.run();
             ASSERT_TRUE(r.converged) << "seed " << seed;
             for (int f = 0; f < g.factorCount(); ++f) {
                 const DiscreteFactor& fac = m.factors[static_cast<std::size_t>(f)];
@@ -148,9 +149,9 @@ TEST(BeliefPropagation, DampingConvergesToTheSameFixedPoint) {
     CompiledGraph g(m);
     BPOptions o;
     o.tolerance = 1e-12;
-    const BPResult plain = BeliefPropagation(g, o).run();
+    const InferenceResult plain = BeliefPropagation(g, o).run();
     o.damping = 0.6;
-    const BPResult damped = BeliefPropagation(g, o).run();
+    const InferenceResult damped = BeliefPropagation(g, o).run();
     ASSERT_TRUE(plain.converged);
     ASSERT_TRUE(damped.converged);
     EXPECT_GT(damped.iterations, plain.iterations);
@@ -163,9 +164,9 @@ TEST(BeliefPropagation, SequentialAndParallelSchedulesReachTheSameFixedPoint) {
     CompiledGraph g(m);
     BPOptions o;
     o.tolerance = 1e-12;
-    const BPResult a = BeliefPropagation(g, o).run();
-    o.schedule = Schedule::Parallel;
-    const BPResult b = BeliefPropagation(g, o).run();
+    const InferenceResult a = BeliefPropagation(g, o).run();
+    o.schedule = kParallel;
+    const InferenceResult b = BeliefPropagation(g, o).run();
     ASSERT_TRUE(a.converged && b.converged);
     expectNear(a.marginals, b.marginals, 1e-9);
     expectNear(a.factorBeliefs, b.factorBeliefs, 1e-9);
@@ -179,10 +180,10 @@ void expectSameWithThreads(const CompiledGraph& g, BPOptions o, int threads, con
     SCOPED_TRACE(what + ", " + std::to_string(threads) + " threads");
     o.threads = 1;
     BeliefPropagation one(g, o);
-    const BPResult r1 = one.run();
+    const InferenceResult r1 = one.run();
     o.threads = threads;
     BeliefPropagation many(g, o);
-    const BPResult r2 = many.run();
+    const InferenceResult r2 = many.run();
     EXPECT_EQ(r1.converged, r2.converged);
     EXPECT_EQ(r1.iterations, r2.iterations);
     EXPECT_EQ(r1.marginals, r2.marginals);
@@ -195,7 +196,7 @@ void expectSameWithThreads(const CompiledGraph& g, BPOptions o, int threads, con
         ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin())) << "edge " << e;
     }
     // A second run on the same object (buffers reused) gives the same again.
-    const BPResult again = many.run();
+    const InferenceResult again = many.run();
     EXPECT_EQ(again.iterations, r1.iterations);
     EXPECT_EQ(again.marginals, r1.marginals);
 }
@@ -216,7 +217,7 @@ TEST(BeliefPropagation, ThreadsGiveBitIdenticalResultsInEveryConfiguration) {
                     for (bool factorBeliefs : {true, false})
                         for (int maxIterations : {1, 4, 200}) {  // stopped early; converged or not
                             BPOptions o;
-                            o.schedule = Schedule::Parallel;
+                            o.schedule = kParallel;
                             o.damping = damping;
                             o.maxProduct = maxProduct;
                             o.factorBeliefs = factorBeliefs;
@@ -233,11 +234,11 @@ TEST(BeliefPropagation, ThreadsGiveBitIdenticalResultsInEveryConfiguration) {
 TEST(BeliefPropagation, OnSweepReportsEverySweepAndStopsTheRunWhenAsked) {
     const DiscreteModel m = grid(10, 10, 3, 12);
     CompiledGraph g(m);
-    for (Schedule schedule : {Schedule::Sequential, Schedule::Parallel})
+    for (Schedule schedule : {kSequential, kParallel})
         for (int threads : {1, 2})
             for (bool factorBeliefs : {true, false}) {
-                if (schedule == Schedule::Sequential && threads > 1) continue;
-                SCOPED_TRACE(std::string(schedule == Schedule::Parallel ? "parallel" : "sequential") + ", " +
+                if (schedule == kSequential && threads > 1) continue;
+                SCOPED_TRACE(std::string(schedule == kParallel ? "parallel" : "sequential") + ", " +
                              std::to_string(threads) + " threads" + (factorBeliefs ? ", factor beliefs" : ""));
                 BPOptions o;
                 o.schedule = schedule;
@@ -250,7 +251,7 @@ TEST(BeliefPropagation, OnSweepReportsEverySweepAndStopsTheRunWhenAsked) {
                     calls.emplace_back(it, diff);
                     return true;
                 };
-                const BPResult full = BeliefPropagation(g, o).run();
+                const InferenceResult full = BeliefPropagation(g, o).run();
                 ASSERT_TRUE(full.converged);
                 EXPECT_FALSE(full.stopped);
                 ASSERT_EQ(calls.size(), static_cast<std::size_t>(full.iterations));
@@ -258,10 +259,10 @@ TEST(BeliefPropagation, OnSweepReportsEverySweepAndStopsTheRunWhenAsked) {
                 EXPECT_EQ(calls.back().second, full.maxDiff);
                 // Stopping after 4 sweeps gives what a 4-sweep limit gives.
                 o.onSweep = [](int it, double) { return it < 4; };
-                const BPResult stopped = BeliefPropagation(g, o).run();
+                const InferenceResult stopped = BeliefPropagation(g, o).run();
                 o.onSweep = nullptr;
                 o.maxIterations = 4;
-                const BPResult limited = BeliefPropagation(g, o).run();
+                const InferenceResult limited = BeliefPropagation(g, o).run();
                 EXPECT_TRUE(stopped.stopped);
                 EXPECT_FALSE(stopped.converged);
                 EXPECT_FALSE(limited.stopped);
@@ -288,7 +289,7 @@ TEST(BeliefPropagation, ThreadsReportTheSameErrorAsOneThread) {
     CompiledGraph g(m);
     for (bool factorBeliefs : {true, false}) {
         BPOptions o;
-        o.schedule = Schedule::Parallel;
+        o.schedule = kParallel;
         o.factorBeliefs = factorBeliefs;
         std::string expected;
         try {
@@ -318,7 +319,7 @@ TEST(BeliefPropagation, MaxProductMapOnTreesHasTheOptimalScoreEvenWithTies) {
         CompiledGraph g(m);
         BPOptions o;
         o.maxProduct = true;
-        const BPResult r = BeliefPropagation(g, o).run();
+        const InferenceResult r = BeliefPropagation(g, o).run();
         const ExactResult ex = ExactInference::run(m);
         ASSERT_EQ(r.map.size(), m.variables.size());
         EXPECT_NEAR(ExactInference::logScore(m, {}, r.map), ex.mapLogScore, 1e-9) << "seed " << seed;
@@ -332,7 +333,7 @@ TEST(BeliefPropagation, ClampingEvidenceEqualsConditioningByEnumeration) {
         const DiscreteModel m = testmodels::randomTree(seed, 6);
         const Evidence ev = randomEvidence(m, seed, true);
         CompiledGraph g(m);
-        const BPResult r = BeliefPropagation(g).run(ev);
+        const InferenceResult r = BeliefPropagation(g).run(ev);
         const ExactResult ex = ExactInference::run(m, ev);
         expectNear(r.marginals, ex.marginals, 1e-9);
         expectNear(r.factorBeliefs, ex.factorBeliefs, 1e-9);
@@ -344,7 +345,7 @@ TEST(BeliefPropagation, SoftEvidenceMultipliesLikelihoodsIntoTheVariables) {
     const DiscreteModel m = testmodels::randomTree(21, 6);
     const Evidence ev = randomEvidence(m, 5, false);
     CompiledGraph g(m);
-    const BPResult r = BeliefPropagation(g).run(ev);
+    const InferenceResult r = BeliefPropagation(g).run(ev);
     const ExactResult ex = ExactInference::run(m, ev);
     expectNear(r.marginals, ex.marginals, 1e-9);
     EXPECT_NEAR(r.logZ, ex.logZ, 1e-9);
@@ -352,7 +353,7 @@ TEST(BeliefPropagation, SoftEvidenceMultipliesLikelihoodsIntoTheVariables) {
     // point close to the exact marginals.
     const DiscreteModel lm = testmodels::randomLoopy(3, 7, 3);
     CompiledGraph lg(lm);
-    const BPResult lr = BeliefPropagation(lg).run(randomEvidence(lm, 8, false));
+    const InferenceResult lr = BeliefPropagation(lg).run(randomEvidence(lm, 8, false));
     EXPECT_TRUE(lr.converged);
     expectNear(lr.marginals, ExactInference::run(lm, randomEvidence(lm, 8, false)).marginals, 0.05);
 }
@@ -369,7 +370,7 @@ TEST(BeliefPropagation, CpdFactorGivesTheExpectedConditionalOfEquation37) {
     Evidence ev(2);
     ev[0] = {0.0, 0.5, 0.5, 0.0};
     CompiledGraph g(m);
-    const BPResult r = BeliefPropagation(g).run(ev);
+    const InferenceResult r = BeliefPropagation(g).run(ev);
     // eq. 3.7: sum_i m(i) P(B | A = a_i), P(B | A) the row-normalised table.
     std::vector<double> expected(3, 0.0);
     for (int a = 0; a < 4; ++a) {
@@ -384,7 +385,7 @@ TEST(BeliefPropagation, CpdFactorGivesTheExpectedConditionalOfEquation37) {
     // (0.025, 0.125, 0.1) / 0.25 = (0.1, 0.5, 0.4).
     m.factors[0].cpd = false;
     CompiledGraph plain(m);
-    const BPResult p = BeliefPropagation(plain).run(ev);
+    const InferenceResult p = BeliefPropagation(plain).run(ev);
     EXPECT_NEAR(p.marginals[1][0], 0.1, 1e-12);
     EXPECT_NEAR(p.marginals[1][2], 0.4, 1e-12);
 }
@@ -405,7 +406,7 @@ TEST(BeliefPropagation, CpdFactorOfDegreeThreeUsesOneNormalisedTablePerOutputAxi
     ev[0] = {0.3, 0.7};
     ev[1] = {0.2, 0.5, 0.3};
     CompiledGraph g(m);
-    const BPResult r = BeliefPropagation(g).run(ev);
+    const InferenceResult r = BeliefPropagation(g).run(ev);
     std::vector<double> expected(2, 0.0);
     for (int a = 0; a < 2; ++a)
         for (int b = 0; b < 3; ++b) {
@@ -427,7 +428,7 @@ TEST(BeliefPropagation, LongChainDoesNotUnderflow) {
     for (int i = 0; i < n; ++i) m.variables.push_back({"x" + std::to_string(i), 2});
     for (int i = 0; i + 1 < n; ++i) m.factors.push_back({{i, i + 1}, {a, b, b, a}, false});
     CompiledGraph g(m);
-    const BPResult r = BeliefPropagation(g).run();
+    const InferenceResult r = BeliefPropagation(g).run();
     ASSERT_TRUE(std::isfinite(r.logZ));
     // Z = 2 (a + b)^(n - 1) for this symmetric chain.
     EXPECT_NEAR(r.logZ, std::log(2.0) + (n - 1) * std::log(a + b), 1e-6);
@@ -439,7 +440,7 @@ TEST(BeliefPropagation, LongChainDoesNotUnderflow) {
     // Clamping one end propagates without underflow either.
     Evidence ev(static_cast<std::size_t>(n));
     ev[0] = {1.0, 0.0};
-    const BPResult c = BeliefPropagation(g).run(ev);
+    const InferenceResult c = BeliefPropagation(g).run(ev);
     EXPECT_NEAR(c.marginals[1][0], a / (a + b), 1e-12);
     EXPECT_TRUE(std::isfinite(c.logZ));
 }
@@ -483,7 +484,7 @@ TEST(BeliefPropagation, HandlesIsolatedVariablesAndConstantFactors) {
     CompiledGraph g(m);
     Evidence ev(m.variables.size());
     ev.back() = {1.0, 3.0, 0.0};
-    const BPResult r = BeliefPropagation(g).run(ev);
+    const InferenceResult r = BeliefPropagation(g).run(ev);
     const ExactResult ex = ExactInference::run(m, ev);
     expectNear(r.marginals, ex.marginals, 1e-9);
     EXPECT_NEAR(r.logZ, ex.logZ, 1e-9);
@@ -497,7 +498,7 @@ TEST(BeliefPropagation, SetFactorTableIsSeenByTheNextRun) {
     std::mt19937 rng(99);
     m.factors[1].table = testmodels::randomTable(rng, m.factors[1].table.size());
     g.setFactorTable(1, m.factors[1].table.data());
-    const BPResult r = bp.run();
+    const InferenceResult r = bp.run();
     expectNear(r.marginals, ExactInference::run(m).marginals, 1e-9);
 }
 
@@ -524,7 +525,7 @@ DiscreteModel smallFactorGraph(unsigned seed, bool cpd) {
 
 // sameSweeps: with tolerance 0 one path may hit an exact (bitwise) fixed
 // point and stop while the other keeps changing in the last bit.
-void expectSameResults(const BPResult& a, const BPResult& b, double tol, bool sameSweeps = true) {
+void expectSameResults(const InferenceResult& a, const InferenceResult& b, double tol, bool sameSweeps = true) {
     if (sameSweeps) {
         EXPECT_EQ(a.iterations, b.iterations);
         EXPECT_EQ(a.converged, b.converged);
@@ -539,7 +540,7 @@ TEST(BeliefPropagation, SmallFactorPathsEqualTheGenericKernels) {
     int cases = 0;
     for (unsigned seed = 1; seed <= 4; ++seed)
         for (bool cpd : {false, true})
-            for (Schedule s : {Schedule::Sequential, Schedule::Parallel})
+            for (Schedule s : {kSequential, kParallel})
                 for (bool maxProduct : {false, true})
                     for (double damping : {0.0, 0.4})
                         for (bool withEvidence : {false, true}) {
@@ -556,9 +557,9 @@ TEST(BeliefPropagation, SmallFactorPathsEqualTheGenericKernels) {
                             generic.setSmallFactorPaths(false);
                             EXPECT_TRUE(fast.smallFactorPaths());
                             const Evidence ev = withEvidence ? randomEvidence(m, seed, seed % 2 == 0) : Evidence{};
-                            const BPResult a = fast.run(ev), b = generic.run(ev);
+                            const InferenceResult a = fast.run(ev), b = generic.run(ev);
                             SCOPED_TRACE("seed " + std::to_string(seed) + " cpd " + std::to_string(cpd) + " parallel " +
-                                         std::to_string(s == Schedule::Parallel) + " max " + std::to_string(maxProduct) +
+                                         std::to_string(s == kParallel) + " max " + std::to_string(maxProduct) +
                                          " damping " + std::to_string(damping) + " evidence " + std::to_string(withEvidence));
                             expectSameResults(a, b, 1e-12, false);
                             if (a.iterations == b.iterations) {
@@ -578,13 +579,13 @@ TEST(BeliefPropagation, SmallFactorPathsStopAtTheSameSweepOnTheGrids) {
     for (int states : {2, 3}) {
         const DiscreteModel m = grid(10, 10, states, 30 + static_cast<unsigned>(states));
         CompiledGraph g(m);
-        for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+        for (Schedule s : {kSequential, kParallel}) {
             BPOptions o;
             o.schedule = s;
             o.tolerance = 1e-9;
             BeliefPropagation fast(g, o), generic(g, o);
             generic.setSmallFactorPaths(false);
-            const BPResult a = fast.run(), b = generic.run();
+            const InferenceResult a = fast.run(), b = generic.run();
             ASSERT_TRUE(a.converged);
             expectSameResults(a, b, 1e-12);
         }
@@ -602,7 +603,7 @@ TEST(BeliefPropagation, SmallFactorPathsFallBackOnTinyProductsAndExtremeEvidence
         m.factors.push_back({{v}, {1.0, 1e-200}, false});
     }
     CompiledGraph g(m);
-    for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+    for (Schedule s : {kSequential, kParallel}) {
         for (bool hugeEvidence : {false, true}) {
             BPOptions o;
             o.schedule = s;
@@ -613,7 +614,7 @@ TEST(BeliefPropagation, SmallFactorPathsFallBackOnTinyProductsAndExtremeEvidence
             Evidence ev(m.variables.size());
             ev[8] = {1e-40, 2e-40};
             if (hugeEvidence) ev[7] = {1e200, 3e200};
-            const BPResult a = fast.run(ev), b = generic.run(ev);
+            const InferenceResult a = fast.run(ev), b = generic.run(ev);
             for (const auto& p : a.marginals)
                 for (double x : p) ASSERT_TRUE(std::isfinite(x));
             expectSameResults(a, b, 1e-12, false);
@@ -633,7 +634,7 @@ TEST(BeliefPropagation, SmallFactorPathsReportZeroEvidenceClearly) {
     Evidence ev(3);
     ev[0] = {1, 0};
     ev[1] = {0, 1};
-    for (Schedule s : {Schedule::Sequential, Schedule::Parallel}) {
+    for (Schedule s : {kSequential, kParallel}) {
         BPOptions o;
         o.schedule = s;
         try {
@@ -686,7 +687,7 @@ TEST(BeliefPropagation, AFactorWithItsOwnMessageRuleUsesIt) {
     // A small pairwise factor would normally take the fast path; with a rule
     // it must not, on trees and loopy graphs, in both schedules.
     for (bool loopy : {false, true})
-        for (auto schedule : {BPOptions::Schedule::Sequential, BPOptions::Schedule::Parallel}) {
+        for (auto schedule : {kSequential, kParallel}) {
             DiscreteModel m;
             m.variables = {{"a", 2}, {"b", 2}, {"c", 2}};
             auto rule = std::make_shared<PreferFirstState>();
@@ -707,7 +708,7 @@ TEST(BeliefPropagation, AFactorWithItsOwnMessageRuleUsesIt) {
             CompiledGraph g(m);
             BPOptions o;
             o.schedule = schedule;
-            const BPResult r = BeliefPropagation(g, o).run();
+            const InferenceResult r = BeliefPropagation(g, o).run();
             EXPECT_GT(rule->calls, 0);
             EXPECT_NEAR(r.marginals[0][0], 0.75, 1e-12) << loopy;
             EXPECT_NEAR(r.marginals[1][0], 0.75, 1e-12) << loopy;

@@ -2,6 +2,8 @@ add_executable(test_engine
   CompiledGraphTest.cpp
   FactorKernelsTest.cpp
   BeliefPropagationTest.cpp
+  InferenceRegistryTest.cpp
+  ResidualScheduleTest.cpp
   ExactInferenceTest.cpp
   JunctionTreeTest.cpp
   MapSearchTest.cpp

@@ -183,7 +183,7 @@ TEST(FactorGraphInference, ObjectsGiveTheEnginesExactMarginalsOnATree) {
     g.addFactor("fbc", {b, c})->fillRandom(2);
     g.addFactor("fa", {a})->fillRandom(3);
     c->clamp(1);
-    const BPResult& r = g.runInference();
+    const InferenceResult& r = g.runInference();
     const ExactResult exact = ExactInference::run(g.toDiscreteModel(), g.collectEvidence());
     for (std::size_t i = 0; i < 3; ++i)
         for (std::size_t s = 0; s < exact.marginals[i].size(); ++s)
@@ -215,9 +215,9 @@ TEST(FactorGraphInference, ExactAndMaxProductMethods) {
     VariableNode* a = g.addVariable("a", 2);
     VariableNode* b = g.addVariable("b", 2);
     g.addFactor("f", {a, b})->setTable({1, 2, 3, 10});
-    g.setMethod(FactorGraph::Method::Exact);
+    g.setInference("exact");
     EXPECT_NEAR(g.runInference().marginals[0][1], 12.0 / 16.0, 1e-15);
-    g.setMethod(FactorGraph::Method::MaxProduct);
+    g.setInference("maxprod");
     EXPECT_EQ(g.runInference().map, std::vector<int>({1, 1}));
 }
 

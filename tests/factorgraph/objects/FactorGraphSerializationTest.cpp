@@ -1,5 +1,6 @@
 #include "FactorGraphTestUtil.h"
 
+#include "factorgraph/engine/InferenceRegistry.h"
 #include "examplemodule/Foo.h"
 #include "framework/FWError.h"
 #include "framework/FWSerializableFactory.h"
@@ -20,7 +21,7 @@ TEST(FactorGraphSerialization, GraphRoundTripKeepsStructureTablesAndEvidence) {
     g->variables()[2]->setObserved(true);
     g->variables()[3]->setPosition(QPointF(12.5, -3));
     g->factors()[0]->setCpdMode(true);
-    g->setMethod(FactorGraph::Method::MaxProduct);
+    g->setInference("maxprod");
     auto loaded = roundTrip(root);
     EXPECT_EQ(FWSetupFile::toXml(*loaded), FWSetupFile::toXml(root));
     EXPECT_EQ(FWSetupFile::toData(*loaded), FWSetupFile::toData(root));
@@ -38,7 +39,8 @@ TEST(FactorGraphSerialization, GraphRoundTripKeepsStructureTablesAndEvidence) {
     EXPECT_TRUE(lg->variables()[2]->observed());
     EXPECT_EQ(lg->variables()[3]->position(), QPointF(12.5, -3));
     EXPECT_TRUE(lg->factors()[0]->cpdMode());
-    EXPECT_EQ(lg->method(), FactorGraph::Method::MaxProduct);
+    EXPECT_EQ(lg->inference().toString(), g->inference().toString());
+    EXPECT_EQ(lg->inference().method(), "maxprod");
 }
 
 TEST(FactorGraphSerialization, XmlWithoutDataGivesUniformTablesOfTheRightShape) {
@@ -176,15 +178,63 @@ TEST(FactorGraphSerialization, TheExactInferenceLimitIsAGraphParameter) {
     auto root = FWSetupFile::load(QStringLiteral(FGC_SOURCE_DIR "/examples/default.xml"),
                                   QStringLiteral(FGC_SOURCE_DIR "/examples/default.data"));
     QByteArray xml = FWSetupFile::toXml(*root);
-    xml.replace("<enum name=\"method\">bp</enum>", "<enum name=\"method\">exact</enum>");
-    xml.replace("<int64 name=\"maxExactEntries\">0</int64>", "<int64 name=\"maxExactEntries\">5</int64>");
+    const QByteArray bp = "<string name=\"inference\">" +
+                          QByteArray::fromStdString(InferenceRegistry::canonical("bp").toString()) + "</string>";
+    ASSERT_TRUE(xml.contains(bp)) << xml.toStdString();
+    xml.replace(bp, "<string name=\"inference\">exact[maxentries=5]</string>");
     auto limited = FWSetupFile::fromXml(xml, QStringLiteral("limited.xml"));
     auto* graph = dynamic_cast<FactorGraph*>(limited->findByName(QStringLiteral("sprinkler")));
     ASSERT_TRUE(graph);
-    EXPECT_EQ(graph->maxExactEntries(), 5);
+    EXPECT_EQ(InferenceRegistry::maxExactEntries(graph->inference()), 5);
     const std::string m = messageOf([&] { graph->runInference(); });
     EXPECT_NE(m.find("limit 5;"), std::string::npos) << m;
-    xml.replace("<int64 name=\"maxExactEntries\">5</int64>", "<int64 name=\"maxExactEntries\">0</int64>");
+    xml.replace("exact[maxentries=5]", "exact[maxentries=0]");
     auto unlimited = FWSetupFile::fromXml(xml, QStringLiteral("default-limit.xml"));
     EXPECT_NO_THROW(dynamic_cast<FactorGraph*>(unlimited->findByName(QStringLiteral("sprinkler")))->runInference());
 }
+
+namespace {
+
+// A setup written before the settings became one value: its separate
+// parameters are read into `inference`.
+TEST(FactorGraphSerialization, SeparateSettingsOfOlderFilesAreRead) {
+    auto root = FWSetupFile::load(QStringLiteral(FGC_SOURCE_DIR "/examples/default.xml"),
+                                  QStringLiteral(FGC_SOURCE_DIR "/examples/default.data"));
+    const QByteArray xml = FWSetupFile::toXml(*root);
+    const QByteArray current = "<string name=\"inference\">" +
+                               QByteArray::fromStdString(InferenceRegistry::canonical("bp").toString()) + "</string>";
+    ASSERT_TRUE(xml.contains(current));
+    auto graphIn = [&](const QByteArray& section) {
+        QByteArray old = xml;
+        old.replace(current, section);
+        static std::vector<std::unique_ptr<FWRoot>> keep;
+        keep.push_back(FWSetupFile::fromXml(old, QStringLiteral("old.xml")));
+        return dynamic_cast<FactorGraph*>(keep.back()->findByName(QStringLiteral("sprinkler")));
+    };
+    FactorGraph* g = graphIn("<enum name=\"method\">maxprod</enum><enum name=\"schedule\">parallel</enum>"
+                             "<double name=\"damping\">0.25</double><double name=\"tolerance\">1e-06</double>"
+                             "<int name=\"maxIterations\">50</int><int name=\"threads\">2</int>"
+                             "<int64 name=\"maxExactEntries\">0</int64>");
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->inference().toString(),
+              "maxprod[schedule=parallel,tol=1e-06,maxiter=50,damping=0.25,threads=2,loopy=0]");
+    g = graphIn("<enum name=\"method\">exact</enum><int64 name=\"maxExactEntries\">5</int64>");
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->inference().toString(), "exact[maxentries=5]");
+    // The next save writes the one value.
+    EXPECT_TRUE(FWSetupFile::toXml(*dynamic_cast<FWRoot*>(g->root())).contains("<string name=\"inference\">exact[maxentries=5]</string>"));
+}
+
+TEST(FactorGraphSerialization, BadInferenceSettingsNameFileGraphAndParameter) {
+    auto root = FWSetupFile::load(QStringLiteral(FGC_SOURCE_DIR "/examples/default.xml"),
+                                  QStringLiteral(FGC_SOURCE_DIR "/examples/default.data"));
+    QByteArray xml = FWSetupFile::toXml(*root);
+    xml.replace(QByteArray::fromStdString(InferenceRegistry::canonical("bp").toString()), "bp[schedule=sideways]");
+    const std::string m = messageOf([&] { FWSetupFile::fromXml(xml, QStringLiteral("bad.xml")); });
+    EXPECT_NE(m.find("bad.xml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("inference"), std::string::npos) << m;
+    EXPECT_NE(m.find("schedule='sideways' is not seq, parallel or residual"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+}
+
+}  // namespace

@@ -1,17 +1,16 @@
-// BeliefPropagation's MAP decoding (max-product): the exact decode on
-// forests and the decoders for loopy graphs. Split from
-// BeliefPropagation.cpp, which holds the message passing.
-#include "factorgraph/engine/BeliefPropagation.h"
+#include "factorgraph/engine/bp/MapDecoder.h"
 
 #include "factorgraph/engine/FactorKernels.h"
 #include "factorgraph/engine/MapSearch.h"
+#include "factorgraph/engine/bp/BPCore.h"
+#include "factorgraph/engine/bp/ForestPass.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace {
+using bp::us;
 
-std::size_t us(int i) { return static_cast<std::size_t>(i); }
+namespace {
 
 std::size_t argmaxFirst(const double* p, std::size_t n) {
     std::size_t best = 0;
@@ -22,9 +21,12 @@ std::size_t argmaxFirst(const double* p, std::size_t n) {
 
 }  // namespace
 
-double BeliefPropagation::logScore(const std::vector<int>& x) const {
+MapDecoder::MapDecoder(const BPCore& core, const ForestPass& forest)
+    : core_(core), forest_(forest), graph_(core.graph()) {}
+
+double MapDecoder::logScore(const std::vector<int>& x) const {
     double s = 0.0;
-    for (int v = 0; v < graph_.variableCount(); ++v) s += std::log(evidence_[varOffset_[us(v)] + us(x[us(v)])]);
+    for (int v = 0; v < graph_.variableCount(); ++v) s += std::log(core_.evidence()[core_.variableOffset(v) + us(x[us(v)])]);
     for (int f = 0; f < graph_.factorCount(); ++f) {
         std::size_t idx = 0;
         for (int a = 0; a < graph_.degree(f); ++a)
@@ -34,14 +36,14 @@ double BeliefPropagation::logScore(const std::vector<int>& x) const {
     return s;
 }
 
-void BeliefPropagation::decodeMap(Result& result) {
+void MapDecoder::decode(InferenceResult& result) const {
     const int nv = graph_.variableCount();
     std::vector<int>& x = result.map;
     x.assign(us(nv), 0);
     for (int v = 0; v < nv; ++v)
-        x[us(v)] = static_cast<int>(argmaxFirst(varBelief_.data() + varOffset_[us(v)], us(graph_.states(v))));
+        x[us(v)] = static_cast<int>(argmaxFirst(core_.variableBeliefs() + core_.variableOffset(v), us(graph_.states(v))));
     if (!result.exact) {
-        decodeLoopyMap(x);
+        decodeLoopy(x);
         return;
     }
     // Forest: fix each root at its max-marginal's argmax, then let every
@@ -50,16 +52,16 @@ void BeliefPropagation::decodeMap(Result& result) {
     // messages. One joint choice per factor keeps ties consistent. (In BFS
     // order a factor's parent is its only fixed variable.)
     std::vector<char> fixed(us(nv), 0);
-    for (const int r : treeRoots_) fixed[us(r)] = 1;
+    for (const int r : forest_.roots()) fixed[us(r)] = 1;
     std::vector<int> bestState(FactorKernels::kMaxDegree);
-    for (const int f : treeOrder_) {
+    for (const int f : forest_.order()) {
         const int d = graph_.degree(f);
         const int* vars = graph_.factorVariables(f);
         const double* weight[FactorKernels::kMaxDegree];
-        for (int a = 0; a < d; ++a) weight[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+        for (int a = 0; a < d; ++a) weight[a] = core_.v2f() + graph_.messageOffset(graph_.firstEdge(f) + a);
         bestAgreeingEntry(f, x, fixed, weight, bestState);
         for (int a = 0; a < d; ++a)
-            if (a != parentAxis_[us(f)]) {
+            if (a != forest_.parentAxis(f)) {
                 x[us(vars[a])] = bestState[us(a)];
                 fixed[us(vars[a])] = 1;
             }
@@ -70,7 +72,7 @@ void BeliefPropagation::decodeMap(Result& result) {
 // each free axis a, among the entries that agree with the fixed variables;
 // its states go to best. Returns that score (-1 when the factor has no
 // entries, which does not happen for a valid graph).
-double BeliefPropagation::bestAgreeingEntry(int f, const std::vector<int>& x, const std::vector<char>& fixed,
+double MapDecoder::bestAgreeingEntry(int f, const std::vector<int>& x, const std::vector<char>& fixed,
                                             const double* const* weight, std::vector<int>& best) const {
     const int d = graph_.degree(f);
     const int* vars = graph_.factorVariables(f);
@@ -106,14 +108,14 @@ double BeliefPropagation::bestAgreeingEntry(int f, const std::vector<int>& x, co
 // assignment with the higher score is kept. Each is then repaired by a
 // bounded search if it still has probability zero (MapSearch.h), and
 // improved by iterated conditional modes, which never lowers the score.
-void BeliefPropagation::decodeLoopyMap(std::vector<int>& x) const {
+void MapDecoder::decodeLoopy(std::vector<int>& x) const {
     std::vector<int> alongGraph = x, inModelOrder = x;
     decodeAlongGraph(alongGraph);
     decodeInModelOrder(inModelOrder);
     auto finish = [this](std::vector<int>& candidate) {
         if (std::isinf(logScore(candidate))) {
             constexpr std::size_t kSearchBudget = 20'000'000;  // table entries: well under a second
-            MapSearch::findPositiveAssignment({graph_, evidence_.data(), varBelief_.data(), varOffset_}, candidate,
+            MapSearch::findPositiveAssignment({graph_, core_.evidence(), core_.variableBeliefs(), core_.variableOffsets()}, candidate,
                                               kSearchBudget);
         }
         improveSingleVariables(candidate);
@@ -129,7 +131,7 @@ void BeliefPropagation::decodeLoopyMap(std::vector<int>& x) const {
 // factors of the variables it fixes come next, so a factor's choice is
 // constrained by the neighbours fixed just before it (libDAI's findMaximum
 // walks the graph the same way).
-void BeliefPropagation::decodeAlongGraph(std::vector<int>& x) const {
+void MapDecoder::decodeAlongGraph(std::vector<int>& x) const {
     const int nv = graph_.variableCount();
     std::vector<char> fixed(us(nv), 0), visited(us(graph_.factorCount()), 0);
     std::vector<int> pending;  // factors to visit (a stack: depth-first)
@@ -150,7 +152,7 @@ void BeliefPropagation::decodeAlongGraph(std::vector<int>& x) const {
             visited[us(f)] = 1;
             const int d = graph_.degree(f);
             const double* weight[FactorKernels::kMaxDegree];
-            for (int a = 0; a < d; ++a) weight[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
+            for (int a = 0; a < d; ++a) weight[a] = core_.v2f() + graph_.messageOffset(graph_.firstEdge(f) + a);
             bestAgreeingEntry(f, x, fixed, weight, bestState);  // some entry agrees: fixed variables have one state
             const int* vars = graph_.factorVariables(f);
             for (int a = 0; a < d; ++a)
@@ -161,14 +163,14 @@ void BeliefPropagation::decodeAlongGraph(std::vector<int>& x) const {
 
 // Factors in model order, scored by the table times the free variables'
 // max-marginals.
-void BeliefPropagation::decodeInModelOrder(std::vector<int>& x) const {
+void MapDecoder::decodeInModelOrder(std::vector<int>& x) const {
     std::vector<char> fixed(us(graph_.variableCount()), 0);
     std::vector<int> bestState(FactorKernels::kMaxDegree);
     for (int f = 0; f < graph_.factorCount(); ++f) {
         const int d = graph_.degree(f);
         const int* vars = graph_.factorVariables(f);
         const double* weight[FactorKernels::kMaxDegree];
-        for (int a = 0; a < d; ++a) weight[a] = varBelief_.data() + varOffset_[us(vars[a])];
+        for (int a = 0; a < d; ++a) weight[a] = core_.variableBeliefs() + core_.variableOffset(vars[a]);
         if (bestAgreeingEntry(f, x, fixed, weight, bestState) < 0.0) continue;
         for (int a = 0; a < d; ++a) {
             x[us(vars[a])] = bestState[us(a)];
@@ -181,7 +183,7 @@ void BeliefPropagation::decodeInModelOrder(std::vector<int>& x) const {
 // variable's terms (evidence and factors) are zero, then when the log of
 // the product of the non-zero ones is larger, so that an assignment of
 // probability zero can still be repaired step by step.
-void BeliefPropagation::improveSingleVariables(std::vector<int>& x) const {
+void MapDecoder::improveSingleVariables(std::vector<int>& x) const {
     const int nv = graph_.variableCount();
     struct Score {
         int zeros = 0;
@@ -196,7 +198,7 @@ void BeliefPropagation::improveSingleVariables(std::vector<int>& x) const {
     };
     auto localScore = [&](int v) {
         Score s;
-        addTerm(s, evidence_[varOffset_[us(v)] + us(x[us(v)])]);
+        addTerm(s, core_.evidence()[core_.variableOffset(v) + us(x[us(v)])]);
         for (const int* p = graph_.variableEdgesBegin(v); p != graph_.variableEdgesEnd(v); ++p) {
             const int f = graph_.edgeFactor(*p);
             const int* vars = graph_.factorVariables(f);

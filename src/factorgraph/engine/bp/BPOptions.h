@@ -1,0 +1,32 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+// Settings of one belief-propagation run. The textual form of the same
+// settings ("bp[schedule=seq,tol=1e-09,...]") is InferenceSettings; the
+// registry (InferenceRegistry.h) converts between the two.
+struct BPOptions {
+    // A loopy schedule by name (LoopySchedule.h lists them): "seq" (libDAI
+    // SEQFIX: factors in model order, each factor's messages applied at
+    // once), "parallel" (flooding: all new messages from the old ones),
+    // "residual" (residual BP: always the message that would change most).
+    std::string schedule = "seq";
+    double damping = 0.0;       // in [0, 1): new = (1 - damping) * computed + damping * old
+    double tolerance = 1e-9;    // stop when no belief changes by more than this (L-inf)
+    int maxIterations = 10000;  // sweeps
+    int threads = 1;            // worker threads for the parallel schedule (results bit-identical)
+    bool maxProduct = false;    // max-product instead of sum-product
+    bool exactOnTrees = true;   // forests: one leaf->root->leaf pass, exact
+    bool factorBeliefs = true;  // compute factor beliefs and include them in the stopping rule (libDAI)
+    // Copy the factor beliefs into the result (else read them with
+    // BeliefPropagation::factorBelief(f): no copy of a large graph's tables).
+    bool returnFactorBeliefs = true;
+    // Called on the calling thread after every sweep of the iterative
+    // schedules with the sweeps done so far and the largest belief change
+    // of the last one (progress display). Returning false stops a run that
+    // would otherwise go on (InferenceResult::stopped); the results are then
+    // those of the last sweep. The exact forest pass, one pass, does not
+    // call it.
+    std::function<bool(int iterations, double maxDiff)> onSweep;
+};
