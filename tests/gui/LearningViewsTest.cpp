@@ -29,6 +29,7 @@
 #include <QApplication>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <fcntl.h>
@@ -311,6 +312,27 @@ void LearningViewsTest::trainerDockTrainsNRoundsOnAWorker() {
     QCOMPARE(dock->plot()->pointCount(), n);
     QVERIFY(dock->shownLogLikelihood().contains(QString::number(trainer->logLikelihoodHistory().back(), 'g', 8)));
     QCOMPARE(pendulum->recordedSteps(), recorded);  // the data is kept
+
+    // The run is one undo step: undo restores the tables and the trainer's
+    // state before it, redo the trained ones.
+    const std::vector<double> trained = factor->table();
+    QUndoStack* stack = window.context()->undoStack();
+    QVERIFY(stack->undoText().startsWith(QStringLiteral("Train 'trainer'")));
+    QVERIFY(window.context()->undo());
+    QCOMPARE(factor->table(), tableBefore);
+    QCOMPARE(trainer->stepsDone(), 0);
+    QVERIFY(trainer->logLikelihoodHistory().empty());
+    QVERIFY(window.context()->redo());
+    QCOMPARE(factor->table(), trained);
+    QCOMPARE(trainer->stepsDone(), n);
+    QCOMPARE(int(trainer->logLikelihoodHistory().size()), n);
+    // While a job uses the graph, its undo is refused in one place.
+    window.context()->setBusy(trainer->graph()->id(), true);
+    QVERIFY(!window.context()->undo());
+    QCOMPARE(factor->table(), trained);
+    window.context()->setBusy(trainer->graph()->id(), false);
+    QVERIFY(window.context()->undo());
+    QCOMPARE(factor->table(), tableBefore);
 }
 
 void LearningViewsTest::trainerDockStopCancels() {

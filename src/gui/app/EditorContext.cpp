@@ -1,5 +1,7 @@
 #include "gui/app/EditorContext.h"
 
+#include "gui/commands/EditorCommand.h"
+
 #include "factorgraph/FactorGraph.h"
 #include "framework/FWError.h"
 #include "gui/jobs/InferenceResults.h"
@@ -82,6 +84,41 @@ bool EditorContext::isBusy(const FWSerializable* object) const {
 bool EditorContext::refuseIfBusy(const FWSerializable* object, const QString& what) {
     if (!isBusy(object)) return false;
     emit statusMessage(QStringLiteral("Cannot %1 now: '%2' is in use by a running job").arg(what, object->name()));
+    return true;
+}
+
+bool EditorContext::undo() { return stepHistory(true); }
+bool EditorContext::redo() { return stepHistory(false); }
+
+bool EditorContext::stepHistory(bool back) {
+    const int index = back ? undoStack_->index() - 1 : undoStack_->index();
+    if (index < 0 || index >= undoStack_->count()) return false;
+    const QUndoCommand* command = undoStack_->command(index);
+    const QString what = back ? QStringLiteral("undo") : QStringLiteral("redo");
+    if (!busy_.isEmpty()) {
+        const auto* editorCommand = dynamic_cast<const EditorCommand*>(command);
+        const std::vector<qint64> ids = editorCommand ? editorCommand->objects() : std::vector<qint64>();
+        QString user;
+        for (qint64 id : ids)
+            if (const FWSerializable* o = findById(id); o && isBusy(o)) user = o->name();
+        if (ids.empty() || !user.isEmpty()) {
+            emit statusMessage(user.isEmpty()
+                                   ? QStringLiteral("Cannot %1 '%2' now: a job is running").arg(what, command->text())
+                                   : QStringLiteral("Cannot %1 '%2' now: '%3' is in use by a running job")
+                                         .arg(what, command->text(), user));
+            return false;
+        }
+    }
+    try {
+        if (back)
+            undoStack_->undo();
+        else
+            undoStack_->redo();
+    } catch (const FWError& e) {
+        emit statusMessage(QString::fromStdString(e.what()));
+        emit modelEdited();
+        return false;
+    }
     return true;
 }
 

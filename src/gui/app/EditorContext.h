@@ -48,6 +48,12 @@ public:
     bool isBusy(const FWSerializable* object) const;
     // Emits a status message and returns true when `object` may not change now.
     bool refuseIfBusy(const FWSerializable* object, const QString& what);
+    // Undo and redo under the busy rule, the one place it is enforced for
+    // them: refused (with a status message, returning false) while a job
+    // uses an object the command changes, or, for a command that does not
+    // say what it changes, while any job runs.
+    bool undo();
+    bool redo();
     /// @}
 
     // The graph the canvas edits (nullptr when the setup has none).
@@ -83,6 +89,8 @@ private:
     InferenceResults* results_;
     qint64 selectedId_ = 0;
     qint64 canvasGraphId_ = 0;
+    bool stepHistory(bool back);
+
     QSet<qint64> busy_;
     QString lastRefusal_;
 };

@@ -175,17 +175,11 @@ void MainWindow::createActions() {
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QUndoStack* stack = context_->undoStack();
-    // Own actions rather than QUndoStack::createUndoAction: undo must be
-    // refused while a worker uses the graph.
-    undoAction_ = edit->addAction(icon("undo"), tr("&Undo"), this, [this, stack] {
-        if (context_->canvasGraph() && context_->refuseIfBusy(context_->canvasGraph(), tr("undo"))) return;
-        stack->undo();
-    });
+    // Own actions rather than QUndoStack::createUndoAction: undo and redo
+    // follow the busy rule (EditorContext::undo).
+    undoAction_ = edit->addAction(icon("undo"), tr("&Undo"), this, [this] { context_->undo(); });
     undoAction_->setShortcut(QKeySequence::Undo);
-    redoAction_ = edit->addAction(icon("redo"), tr("&Redo"), this, [this, stack] {
-        if (context_->canvasGraph() && context_->refuseIfBusy(context_->canvasGraph(), tr("redo"))) return;
-        stack->redo();
-    });
+    redoAction_ = edit->addAction(icon("redo"), tr("&Redo"), this, [this] { context_->redo(); });
     redoAction_->setShortcut(QKeySequence::Redo);
     auto updateUndo = [this, stack] {
         undoAction_->setEnabled(stack->canUndo());

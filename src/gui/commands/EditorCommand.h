@@ -5,6 +5,8 @@
 
 #include <QUndoCommand>
 
+#include <vector>
+
 // Merge ids for commands that merge with their successor (Tiled's scheme:
 // one central list, so two kinds never collide).
 enum class CommandMergeId { MoveNodes = 1, MoveObjectItems = 2 };
@@ -15,6 +17,11 @@ enum class CommandMergeId { MoveNodes = 1, MoveObjectItems = 2 };
 class EditorCommand : public QUndoCommand {
 public:
     EditorCommand(EditorContext* context, const QString& text) : QUndoCommand(text), context_(context) {}
+
+    // The objects the command changes, by id, for the busy rule
+    // (EditorContext::undo / redo refuse while a job uses one of them).
+    // Empty: not known, so any running job blocks its undo and redo.
+    virtual std::vector<qint64> objects() const { return {}; }
 
 protected:
     EditorContext* context() const { return context_; }

@@ -1,5 +1,7 @@
 #include "gui/visualizers/GraphTrainerVisualizer.h"
 
+#include "framework/FWParameterSnapshot.h"
+
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "framework/FWError.h"
@@ -28,81 +30,6 @@
 
 REGISTER_VISUALIZER(GraphTrainer, GraphTrainerVisualizer, "trainer", "Training (Start / Stop / N steps)")
 
-namespace {
-// Copies an object's parameters into another object of the same class:
-// record() runs the source's serializeParameters, apply() the target's,
-// overwriting every number, flag, enum and number list by (section, name).
-// Links and strings are left alone (the target keeps its own links). Both
-// passes present themselves as saving archives, so no object takes the
-// loading side path (relinking, resizing, ...).
-class ParameterCopy : public FWParameterSynchronizationInterface {
-public:
-    using Value = std::variant<bool, int, qint64, double, std::vector<int>, std::vector<double>>;
-
-    void record(FWSerializable* source) {
-        applying_ = false;
-        values_.clear();
-        path_.clear();
-        source->serializeParameters(*this);
-    }
-    void apply(FWSerializable* target) {
-        applying_ = true;
-        path_.clear();
-        target->serializeParameters(*this);
-    }
-
-    bool isLoading() const override { return false; }
-    int openSection(const QString& name) override {
-        path_.push_back(name);
-        return ARCHIVE_OK;
-    }
-    void closeSection() override {
-        if (!path_.isEmpty()) path_.removeLast();
-    }
-    void synchronize(const QString& n, bool& v, const FWParameterOptions&) override { sync(n, v); }
-    void synchronize(const QString& n, int& v, const FWParameterOptions&) override { sync(n, v); }
-    void synchronize(const QString& n, qint64& v, const FWParameterOptions&) override { sync(n, v); }
-    void synchronize(const QString& n, double& v, const FWParameterOptions&) override { sync(n, v); }
-    void synchronize(const QString&, QString&, const FWParameterOptions&) override {}
-    void synchronize(const QString&, QPointF&, const FWParameterOptions&) override {}
-    void synchronize(const QString&, QSizeF&, const FWParameterOptions&) override {}
-    void synchronize(const QString&, QStringList&, const FWParameterOptions&) override {}
-    void synchronize(const QString& n, std::vector<int>& v, const FWParameterOptions&) override { sync(n, v); }
-    void synchronize(const QString& n, std::vector<double>& v, const FWParameterOptions&) override { sync(n, v); }
-    void synchronize(const QString&, FWSerializableReference&, const FWParameterOptions&) override {}
-    void synchronizeEnum(const QString& n, int& v, const QStringList&, const FWParameterOptions&) override {
-        sync(n, v);
-    }
-    void synchronizeArray(const QString& n, std::vector<double>& v, std::size_t expected) override {
-        if (applying_) {
-            auto it = values_.find(key(n));
-            if (it == values_.end()) return;
-            const auto* stored = std::get_if<std::vector<double>>(&it->second);
-            if (stored && stored->size() == expected) v = *stored;
-        } else {
-            values_[key(n)] = v;
-        }
-    }
-    using FWParameterSynchronizationInterface::synchronize;
-
-private:
-    QString key(const QString& name) const { return path_.join(QLatin1Char('/')) + QLatin1Char('/') + name; }
-    template <class T>
-    void sync(const QString& name, T& value) {
-        if (!applying_) {
-            values_[key(name)] = value;
-            return;
-        }
-        auto it = values_.find(key(name));
-        if (it == values_.end()) return;
-        if (const T* stored = std::get_if<T>(&it->second)) value = *stored;
-    }
-
-    bool applying_ = false;
-    QStringList path_;
-    std::map<QString, Value> values_;
-};
-}  // namespace
 
 GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorContext* context, QWidget* parentWidget)
     : BasicSerializableVisualizer(trainer, parentWidget), title_(new QLabel), startButton_(new QPushButton(tr("Start"))),
@@ -203,6 +130,7 @@ bool GraphTrainerVisualizer::start(int rounds) {
         if (!copyTrainer || !copyTrainer->graph()) throw FWError("the setup could not be copied for training");
         copy_ = std::move(copy);
         copyTrainer_ = copyTrainer;
+        before_ = TrainedState::of(t);
     } catch (const FWError& e) {
         showError(tr("Cannot train '%1': %2").arg(t->name(), QString::fromStdString(e.what())));
         emit trainingFinished(false, error_);
@@ -298,14 +226,11 @@ void GraphTrainerVisualizer::copyBack() {
         if (target->table() != f->table()) target->setTable(f->table());
     }
     // The trainers' own state: history, steps done, learning rates, turns.
-    ParameterCopy copy;
-    copy.record(copyTrainer_);
-    copy.apply(real);
+    FWParameterSnapshot::of(copyTrainer_).applyTo(real);
     for (AbstractTrainer* child : copyTrainer_->trainers()) {
         FWSerializable* target = real->findById(child->id());
         if (!target || target->getType() != child->getType()) continue;
-        copy.record(child);
-        copy.apply(target);
+        FWParameterSnapshot::of(child).applyTo(target);
         target->contentsChanged();
     }
     real->contentsChanged();
@@ -323,6 +248,11 @@ void GraphTrainerVisualizer::finish(bool ok, const QString& message) {
     copyTrainer_ = nullptr;
     copy_.reset();
     releaseBusy();
+    // The rounds that came back are one undo step (tables and trainer state).
+    if (roundsDone_ > 0 && context() && trainer())
+        context()->push(new TrainingCommand(context(), tr("Train '%1' (%2 rounds)").arg(trainer()->name()).arg(roundsDone_),
+                                            std::move(before_), TrainedState::of(trainer())));
+    before_ = TrainedState();
     progress_->setRange(0, std::max(1, roundsAsked_ > 0 ? roundsAsked_ : roundsDone_));
     progress_->setValue(roundsDone_);
     if (ok) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "gui/commands/TrainingCommand.h"
 #include "gui/views/BasicSerializableVisualizer.h"
 #include "trainers/GraphTrainer.h"
 
@@ -85,6 +86,7 @@ private:
 
     QFutureWatcher<Outcome> watcher_;
     std::unique_ptr<FWRoot> copy_;
+    TrainedState before_;  // for the run's undo step
     GraphTrainer* copyTrainer_ = nullptr;
     std::shared_ptr<std::atomic<bool>> cancel_;
     bool running_ = false;
