@@ -8,11 +8,12 @@ add_executable(test_gui
   CoalescingTest.cpp
   FactorDialogTest.cpp
   FilesTest.cpp
+  JobRunnerTest.cpp
   PropertiesTest.cpp
 )
 target_link_libraries(test_gui PRIVATE fgc_gui Qt5::Test)
 target_include_directories(test_gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(suite canvas configuration coalescing factordialog files properties)
+foreach(suite canvas configuration coalescing factordialog files jobs properties)
   add_test(NAME gui.${suite} COMMAND test_gui ${suite})
   set_tests_properties(gui.${suite} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FGC_EXAMPLES=${CMAKE_SOURCE_DIR}/examples"

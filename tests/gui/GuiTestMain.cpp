@@ -10,6 +10,7 @@ std::unique_ptr<QObject> makeConfigurationTest();
 std::unique_ptr<QObject> makeCoalescingTest();
 std::unique_ptr<QObject> makeFactorDialogTest();
 std::unique_ptr<QObject> makeFilesTest();
+std::unique_ptr<QObject> makeJobRunnerTest();
 std::unique_ptr<QObject> makePropertiesTest();
 
 // `test_gui SUITE [QTest options]` runs one suite; without a suite, all.
@@ -19,7 +20,8 @@ int main(int argc, char** argv) {
     const std::map<QString, std::function<std::unique_ptr<QObject>()>> suites = {
         {QStringLiteral("canvas"), makeCanvasTest},         {QStringLiteral("configuration"), makeConfigurationTest},
         {QStringLiteral("coalescing"), makeCoalescingTest}, {QStringLiteral("factordialog"), makeFactorDialogTest},
-        {QStringLiteral("files"), makeFilesTest},           {QStringLiteral("properties"), makePropertiesTest}};
+        {QStringLiteral("files"), makeFilesTest},           {QStringLiteral("jobs"), makeJobRunnerTest},
+        {QStringLiteral("properties"), makePropertiesTest}};
     QStringList args = QApplication::arguments();
     const QString chosen = args.size() > 1 && suites.count(args[1]) ? args.takeAt(1) : QString();
     int failures = 0;

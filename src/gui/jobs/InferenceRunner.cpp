@@ -8,10 +8,7 @@
 #include "framework/FWError.h"
 #include "gui/app/EditorContext.h"
 
-#include <QElapsedTimer>
-#include <QtConcurrent/QtConcurrentRun>
-
-#include <functional>
+#include <memory>
 
 namespace {
 // Everything the worker needs, copied on the GUI thread: the worker never
@@ -52,13 +49,12 @@ InferenceResults::GraphResult solve(const InferenceJob& job, const InferenceCont
 }
 }  // namespace
 
-InferenceRunner::InferenceRunner(EditorContext* context, QObject* parent) : QObject(parent), context_(context) {
-    connect(&watcher_, &QFutureWatcherBase::finished, this, &InferenceRunner::deliver);
-}
-
-InferenceRunner::~InferenceRunner() {
-    if (stopRequested_) stopRequested_->store(true, std::memory_order_relaxed);  // BP stops after its sweep
-    watcher_.waitForFinished();
+InferenceRunner::InferenceRunner(EditorContext* context, QObject* parent)
+    : QObject(parent), context_(context), jobs_(context) {
+    connect(&jobs_, &JobRunner::progress, this, &InferenceRunner::progress);
+    connect(&jobs_, &JobRunner::finished, this, [this](bool ok, const QString& message) {
+        emit finished(ok, ok ? summary_ : message);
+    });
 }
 
 bool InferenceRunner::start(FactorGraph* graph) {
@@ -67,89 +63,43 @@ bool InferenceRunner::start(FactorGraph* graph) {
         context_->showStatus(QStringLiteral("Inference is already running"));
         return false;
     }
-    InferenceJob job;
+    auto job = std::make_shared<InferenceJob>();
     try {
-        job.model = graph->toDiscreteModel();
-        job.evidence = graph->collectEvidence();
-        job.settings = graph->inference();
+        job->model = graph->toDiscreteModel();
+        job->evidence = graph->collectEvidence();
+        job->settings = graph->inference();
     } catch (const FWError& e) {
         emit finished(false, QString::fromStdString(e.what()));
         return false;
     }
-    for (VariableNode* v : graph->variables()) job.variableIds.push_back(v->id());
-    for (FactorNode* f : graph->factors()) job.factorIds.push_back(f->id());
-
-    graphId_ = graph->id();
-    cancelled_ = false;
-    const unsigned serial = ++runSerial_;
-    stopRequested_ = std::make_shared<std::atomic<bool>>(false);
-    context_->setBusy(graphId_, true);
-    // Runs on the worker: progress goes to the GUI thread as a queued call
-    // (dropped by Qt if the runner is gone), the stop flag comes back.
-    auto onSweep = [this, serial, stop = stopRequested_, clock = std::make_shared<QElapsedTimer>()](int it,
-                                                                                                   double diff) {
-        if (!clock->isValid() || clock->elapsed() >= 100) {
-            clock->start();
-            QMetaObject::invokeMethod(
-                this,
-                [this, serial, it, diff] {
-                    if (serial == runSerial_ && isRunning() && !cancelled_) emit progress(it, diff);
-                },
-                Qt::QueuedConnection);
-        }
-        return !stop->load(std::memory_order_relaxed);
+    for (VariableNode* v : graph->variables()) job->variableIds.push_back(v->id());
+    for (FactorNode* f : graph->factors()) job->factorIds.push_back(f->id());
+    const qint64 graphId = graph->id();
+    graphName_ = graph->name();
+    JobRunner::Job spec;
+    spec.title = QStringLiteral("Inference on '%1'").arg(graphName_);
+    spec.busy = {graphId};
+    spec.cancel = JobRunner::Cancel::DropResult;
+    spec.step = [this, job, graphId](const std::atomic<bool>& cancel) -> JobRunner::Delivery {
+        InferenceControl control;
+        control.stop = &cancel;
+        control.onSweep = [this](int iterations, double maxDiff) {
+            jobs_.reportProgress(iterations, maxDiff);
+            return true;
+        };
+        auto result = std::make_shared<InferenceResults::GraphResult>(solve(*job, control));
+        return [this, result, graphId] {
+            auto* g = dynamic_cast<FactorGraph*>(context_->findById(graphId));
+            if (!g) throw FWError("the graph was deleted during inference");
+            summary_ = QStringLiteral("Inference on '%1' (%2): %3, %4 iterations, log Z = %5")
+                           .arg(g->name(), result->method,
+                                result->converged ? QStringLiteral("converged") : QStringLiteral("not converged"))
+                           .arg(result->iterations)
+                           .arg(result->logZ, 0, 'g', 6);
+            context_->results()->store(graphId, *result);
+        };
     };
-    watcher_.setFuture(QtConcurrent::run([job, onSweep, stop = stopRequested_]() {
-        Outcome outcome;
-        try {
-            InferenceControl control;
-            control.onSweep = onSweep;
-            control.stop = stop.get();
-            outcome.result = solve(job, control);
-        } catch (const FWError& e) {
-            outcome.error = QString::fromStdString(e.what());
-        } catch (const std::exception& e) {
-            outcome.error = QString::fromLocal8Bit(e.what());
-        }
-        return outcome;
-    }));
-    emit started(graph->name());
+    if (!jobs_.start(std::move(spec))) return false;
+    emit started(graphName_);
     return true;
-}
-
-void InferenceRunner::cancel() {
-    if (!isRunning()) return;
-    cancelled_ = true;
-    stopRequested_->store(true, std::memory_order_relaxed);
-    // Free the graph for editing at once; the result is dropped on arrival.
-    context_->setBusy(graphId_, false);
-    emit finished(false, QStringLiteral("Inference cancelled"));
-}
-
-void InferenceRunner::waitForFinished() {
-    watcher_.waitForFinished();
-    deliver();
-}
-
-void InferenceRunner::deliver() {
-    if (!isRunning()) return;
-    const qint64 id = graphId_;
-    graphId_ = 0;
-    if (cancelled_) return;
-    context_->setBusy(id, false);
-    const Outcome outcome = watcher_.result();
-    if (!outcome.error.isEmpty()) {
-        emit finished(false, outcome.error);
-        return;
-    }
-    auto* graph = dynamic_cast<FactorGraph*>(context_->findById(id));
-    if (!graph) return;
-    const QString summary = QStringLiteral("Inference on '%1' (%2): %3, %4 iterations, log Z = %5")
-                                .arg(graph->name(), outcome.result.method,
-                                     outcome.result.converged ? QStringLiteral("converged")
-                                                              : QStringLiteral("not converged"))
-                                .arg(outcome.result.iterations)
-                                .arg(outcome.result.logZ, 0, 'g', 6);
-    context_->results()->store(id, outcome.result);
-    emit finished(true, summary);
 }

@@ -8,7 +8,6 @@
 #include "gui/views/ViewRegistry.h"
 
 #include <QCoreApplication>
-#include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QJsonArray>
@@ -18,18 +17,23 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
-#include <QThread>
 #include <QVBoxLayout>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cmath>
 
 using namespace QtCharts;
+
+// What a run hands to the view.
+struct ExperimentOutcome {
+    QJsonObject metrics;
+    PendulumEvaluation::Result controller;
+    PendulumEvaluation::Result pid;
+};
 
 REGISTER_VISUALIZER(PendulumExperiment, ExperimentVisualizer, "experiment", "Experiment (run, metrics, deviation)")
 
@@ -37,8 +41,7 @@ ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidg
     : BasicSerializableVisualizer(experiment, parentWidget), run_(new QPushButton(tr("Run experiment"))),
       cancel_(new QPushButton(tr("Cancel"))), progress_(new QProgressBar), metricsTable_(new QTableWidget(0, 2)),
       log_(new QPlainTextEdit), errorLabel_(new QLabel), chart_(new QChart), controllerSeries_(new QLineSeries),
-      pidSeries_(new QLineSeries), time_(new QValueAxis), deviation_(new QValueAxis),
-      cancelFlag_(std::make_shared<std::atomic<bool>>(false)) {
+      pidSeries_(new QLineSeries), time_(new QValueAxis), deviation_(new QValueAxis) {
     run_->setObjectName(QStringLiteral("runExperiment"));
     cancel_->setObjectName(QStringLiteral("cancelExperiment"));
     cancel_->setEnabled(false);
@@ -89,7 +92,6 @@ ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidg
 
     connect(run_, &QPushButton::clicked, this, [this] { start(); });
     connect(cancel_, &QPushButton::clicked, this, &ExperimentVisualizer::cancel);
-    connect(&watcher_, &QFutureWatcherBase::finished, this, &ExperimentVisualizer::delivered);
     if (experiment) {
         metrics_ = experiment->metrics();
         showResults();
@@ -97,8 +99,7 @@ ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidg
 }
 
 ExperimentVisualizer::~ExperimentVisualizer() {
-    cancelFlag_->store(true);
-    watcher_.waitForFinished();
+    if (jobs_) disconnect(jobs_, nullptr, this, nullptr);
 }
 
 int ExperimentVisualizer::deviationPoints() const { return controllerSeries_->count(); }
@@ -107,89 +108,82 @@ bool ExperimentVisualizer::start() {
     auto* experiment = dynamic_cast<PendulumExperiment*>(getConnectedSerializable());
     if (!experiment || running_) return false;
     std::shared_ptr<FWRoot> copy;
-    qint64 id = experiment->id();
+    const qint64 id = experiment->id();
     try {
         experiment->validate();
-        auto* root = dynamic_cast<FWRoot*>(experiment->root());
-        if (!root) throw FWError("the experiment is not part of a setup");
-        std::unique_ptr<FWRoot> made = FWSetupFile::fromXml(FWSetupFile::toXml(*root), QStringLiteral("(experiment copy)"));
-        FWSetupFile::dataFromBytes(*made, FWSetupFile::toData(*root), QStringLiteral("(experiment copy)"));
-        copy = std::move(made);
+        copy = JobRunner::copySetup(experiment, QStringLiteral("(experiment copy)"));
     } catch (const FWError& e) {
         showError(tr("Cannot run '%1': %2").arg(experiment->name(), QString::fromStdString(e.what())));
         emit experimentFinished(false, error_);
         return false;
     }
+    if (!jobs_) {
+        jobs_ = new JobRunner(context(), this);
+        connect(jobs_, &JobRunner::finished, this, &ExperimentVisualizer::ended);
+    }
     showError(QString());
     log_->clear();
     running_ = true;
-    cancelFlag_->store(false);
     run_->setEnabled(false);
     cancel_->setEnabled(true);
     progress_->setRange(0, 0);
     if (context()) context()->showStatus(tr("Running experiment '%1'…").arg(experiment->name()));
-    std::shared_ptr<std::atomic<bool>> cancel = cancelFlag_;
     QPointer<ExperimentVisualizer> self(this);
-    watcher_.setFuture(QtConcurrent::run([copy, id, cancel, self]() {
-        Outcome out;
-        try {
-            auto* e = dynamic_cast<PendulumExperiment*>(copy->findById(id));
-            if (!e) throw FWError("the experiment could not be copied");
-            // Log lines reach the view through its event queue (GUI thread).
-            e->run(
-                [self](const QString& line) {
-                    QMetaObject::invokeMethod(
-                        QCoreApplication::instance(),
-                        [self, line] {
-                            if (self) self->appendLog(line);
-                        },
-                        Qt::QueuedConnection);
-                },
-                cancel.get());
-            out.metrics = e->metrics();
-            out.controller = e->controllerResult();
-            out.pid = e->pidResult();
-        } catch (const FWError& err) {
-            out.error = QString::fromStdString(err.what());
-        } catch (const std::exception& err) {
-            out.error = QString::fromLocal8Bit(err.what());
-        }
-        return out;
-    }));
+    JobRunner::Job job;
+    job.title = tr("Experiment '%1'").arg(experiment->name());
+    job.cancel = JobRunner::Cancel::FinishStep;  // the run stops at its next check and reports it
+    job.step = [copy, id, self, this](const std::atomic<bool>& cancel) -> JobRunner::Delivery {
+        auto* e = dynamic_cast<PendulumExperiment*>(copy->findById(id));
+        if (!e) throw FWError("the experiment could not be copied");
+        // Log lines reach the view through its event queue (GUI thread).
+        e->run(
+            [self](const QString& line) {
+                QMetaObject::invokeMethod(
+                    QCoreApplication::instance(),
+                    [self, line] {
+                        if (self) self->appendLog(line);
+                    },
+                    Qt::QueuedConnection);
+            },
+            &cancel);
+        auto out = std::make_shared<ExperimentOutcome>();
+        out->metrics = e->metrics();
+        out->controller = e->controllerResult();
+        out->pid = e->pidResult();
+        return [this, out] { delivered(*out); };
+    };
+    jobs_->start(std::move(job));
     return true;
 }
 
 void ExperimentVisualizer::cancel() {
-    if (!running_) return;
-    cancelFlag_->store(true);
+    if (!running_ || !jobs_) return;
+    jobs_->cancel();
     cancel_->setEnabled(false);
 }
 
-bool ExperimentVisualizer::waitUntilIdle(int timeoutMs) {
-    QElapsedTimer clock;
-    clock.start();
-    while (running_ && clock.elapsed() < timeoutMs) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        if (running_) QThread::msleep(1);
-    }
-    return !running_;
-}
+bool ExperimentVisualizer::waitUntilIdle(int timeoutMs) { return !jobs_ || (jobs_->waitUntilIdle(timeoutMs) && !running_); }
 
 void ExperimentVisualizer::appendLog(const QString& line) { log_->appendPlainText(line); }
 
-void ExperimentVisualizer::delivered() {
-    if (!running_) return;
+void ExperimentVisualizer::ended(bool ok, const QString& message) {
     running_ = false;
     run_->setEnabled(true);
     cancel_->setEnabled(false);
     progress_->setRange(0, 1);
-    const Outcome out = watcher_.result();
-    if (!out.error.isEmpty()) {
+    if (!ok) {
         progress_->setValue(0);
-        showError(tr("Experiment stopped: %1").arg(out.error));
+        showError(tr("Experiment stopped: %1").arg(message));
         emit experimentFinished(false, error_);
         return;
     }
+    const double avg = metrics_.value(QStringLiteral("average_angle_deviation_deg")).toDouble();
+    const QString done = tr("Experiment done: average angle deviation %1°").arg(avg, 0, 'f', 2);
+    if (context()) context()->showStatus(done);
+    emit experimentFinished(true, done);
+}
+
+void ExperimentVisualizer::delivered(const ExperimentOutcome& out) {
     progress_->setValue(1);
     metrics_ = out.metrics;
     auto fill = [](QLineSeries* s, const PendulumEvaluation::Result& r) {
@@ -203,10 +197,6 @@ void ExperimentVisualizer::delivered() {
     const double end = std::max(fill(controllerSeries_, out.controller), fill(pidSeries_, out.pid));
     time_->setRange(0, std::max(1.0, end));
     showResults();
-    const double avg = metrics_.value(QStringLiteral("average_angle_deviation_deg")).toDouble();
-    const QString message = tr("Experiment done: average angle deviation %1°").arg(avg, 0, 'f', 2);
-    if (context()) context()->showStatus(message);
-    emit experimentFinished(true, message);
 }
 
 void ExperimentVisualizer::showResults() {

@@ -1,15 +1,17 @@
 #pragma once
 
+#include "gui/jobs/JobRunner.h"
+
 #include "control/PendulumEvaluation.h"
 #include "gui/views/BasicSerializableVisualizer.h"
 
-#include <QFutureWatcher>
 #include <QJsonObject>
 
 #include <atomic>
 #include <memory>
 
 class PendulumExperiment;
+struct ExperimentOutcome;
 class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
@@ -49,13 +51,8 @@ signals:
     void experimentFinished(bool ok, const QString& message);
 
 private:
-    struct Outcome {
-        QJsonObject metrics;
-        PendulumEvaluation::Result controller;
-        PendulumEvaluation::Result pid;
-        QString error;
-    };
-    void delivered();
+    void delivered(const struct ExperimentOutcome& out);
+    void ended(bool ok, const QString& message);
     void appendLog(const QString& line);
     void showResults();
     void showError(const QString& message);
@@ -73,8 +70,7 @@ private:
     QtCharts::QValueAxis* time_;
     QtCharts::QValueAxis* deviation_;
 
-    QFutureWatcher<Outcome> watcher_;
-    std::shared_ptr<std::atomic<bool>> cancelFlag_;
+    JobRunner* jobs_ = nullptr;  // made at the first run (the context is set after construction)
     bool running_ = false;
     QJsonObject metrics_;
     QString error_;

@@ -15,18 +15,14 @@
 #include "trainers/AbstractTrainer.h"
 
 #include <QCoreApplication>
-#include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QThread>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <map>
-#include <variant>
 
 REGISTER_VISUALIZER(GraphTrainer, GraphTrainerVisualizer, "trainer", "Training (Start / Stop / N steps)")
 
@@ -35,7 +31,7 @@ GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorCont
     : BasicSerializableVisualizer(trainer, parentWidget), title_(new QLabel), startButton_(new QPushButton(tr("Start"))),
       stopButton_(new QPushButton(tr("Stop"))), steps_(new QSpinBox), trainN_(new QPushButton(tr("Train N"))),
       progress_(new QProgressBar), lastLL_(new QLabel), state_(new QLabel), errorLabel_(new QLabel),
-      plot_(new LogLikelihoodPlotVisualizer(trainer, this)), cancel_(std::make_shared<std::atomic<bool>>(false)) {
+      plot_(new LogLikelihoodPlotVisualizer(trainer, this)), jobs_(new JobRunner(context, this)) {
     setContext(context);
     startButton_->setObjectName(QStringLiteral("startTraining"));
     startButton_->setToolTip(tr("Train continuously until Stop"));
@@ -72,7 +68,16 @@ GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorCont
     connect(startButton_, &QPushButton::clicked, this, [this] { startContinuous(); });
     connect(stopButton_, &QPushButton::clicked, this, &GraphTrainerVisualizer::stop);
     connect(trainN_, &QPushButton::clicked, this, [this] { trainSteps(); });
-    connect(&watcher_, &QFutureWatcherBase::finished, this, &GraphTrainerVisualizer::roundFinished);
+    connect(jobs_, &JobRunner::finished, this, [this](bool ok, const QString& message) {
+        if (!ok) {
+            finish(false, tr("Training stopped after %1 rounds: %2").arg(roundsDone_).arg(message));
+        } else if (stopRequested_ || roundStopped_) {
+            finish(true, tr("Training stopped after %1 rounds").arg(roundsDone_));
+        } else {
+            finish(true,
+                   tr("Trained %1 rounds; log-likelihood %2").arg(roundsDone_).arg(lastLogLikelihood_, 0, 'g', 8));
+        }
+    });
     if (trainer) {
         trainerId_ = trainer->id();
         const std::vector<double>& h = trainer->logLikelihoodHistory();
@@ -85,17 +90,7 @@ GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorCont
 }
 
 GraphTrainerVisualizer::~GraphTrainerVisualizer() {
-    cancel_->store(true);
-    watcher_.waitForFinished();
-    if (running_) releaseBusy();
-}
-
-void GraphTrainerVisualizer::releaseBusy() {
-    if (!context()) return;
-    if (graphId_) context()->setBusy(graphId_, false);
-    if (markedTrainer_) context()->setBusy(trainerId_, false);
-    graphId_ = 0;
-    markedTrainer_ = false;
+    disconnect(jobs_, nullptr, this, nullptr);  // the runner's end must not reach a half-destroyed dock
 }
 
 GraphTrainer* GraphTrainerVisualizer::trainer() const {
@@ -118,14 +113,7 @@ bool GraphTrainerVisualizer::start(int rounds) {
     }
     try {
         t->validate();
-        FWSerializable* rootObject = t->root();
-        auto* root = dynamic_cast<FWRoot*>(rootObject);
-        if (!root) throw FWError("the trainer is not part of a setup");
-        // The worker's copy: same ids, same data.
-        const QByteArray xml = FWSetupFile::toXml(*root);
-        const QByteArray data = FWSetupFile::toData(*root);
-        std::unique_ptr<FWRoot> copy = FWSetupFile::fromXml(xml, QStringLiteral("(training copy)"));
-        FWSetupFile::dataFromBytes(*copy, data, QStringLiteral("(training copy)"));
+        std::shared_ptr<FWRoot> copy = JobRunner::copySetup(t, QStringLiteral("(training copy)"));
         auto* copyTrainer = dynamic_cast<GraphTrainer*>(copy->findById(t->id()));
         if (!copyTrainer || !copyTrainer->graph()) throw FWError("the setup could not be copied for training");
         copy_ = std::move(copy);
@@ -137,17 +125,10 @@ bool GraphTrainerVisualizer::start(int rounds) {
         return false;
     }
     showError(QString());
-    // Busy marks are a set, not counters: mark (and later free) only what
-    // no other job (inference, the live controller) has marked already.
     trainerId_ = t->id();
-    graphId_ = t->graph() && context() && !context()->isBusy(t->graph()) ? t->graph()->id() : 0;
-    markedTrainer_ = context() && !context()->isBusy(t);
-    if (context()) {
-        if (graphId_) context()->setBusy(graphId_, true);
-        if (markedTrainer_) context()->setBusy(trainerId_, true);
-    }
     running_ = true;
     stopRequested_ = false;
+    roundStopped_ = false;
     roundsAsked_ = std::max(0, rounds);
     roundsDone_ = 0;
     if (roundsAsked_ > 0) {
@@ -156,62 +137,37 @@ bool GraphTrainerVisualizer::start(int rounds) {
     } else {
         progress_->setRange(0, 0);  // busy indicator
     }
+    JobRunner::Job job;
+    job.title = tr("Training '%1'").arg(t->name());
+    job.busy = {t->id()};
+    if (t->graph()) job.busy.push_back(t->graph()->id());
+    job.cancel = JobRunner::Cancel::FinishStep;
+    GraphTrainer* worker = copyTrainer_;
+    std::shared_ptr<FWRoot> keep = copy_;  // alive while a step runs, whatever the dock does
+    job.step = [this, worker, keep](const std::atomic<bool>& cancel) -> JobRunner::Delivery {
+        const GraphTrainer::RoundReport report = worker->trainRound(&cancel);
+        return [this, report] { roundDelivered(report); };
+    };
+    job.another = [this] { return !stopRequested_ && !roundStopped_ && (roundsAsked_ == 0 || roundsDone_ < roundsAsked_); };
     if (context())
         context()->showStatus(roundsAsked_ > 0 ? tr("Training '%1': %2 rounds").arg(t->name()).arg(roundsAsked_)
                                                : tr("Training '%1' until Stop").arg(t->name()));
     updateControls();
-    runNextRound();
+    jobs_->start(std::move(job));
     return true;
 }
 
-void GraphTrainerVisualizer::runNextRound() {
-    cancel_->store(false);
-    GraphTrainer* worker = copyTrainer_;
-    std::shared_ptr<std::atomic<bool>> cancel = cancel_;
-    watcher_.setFuture(QtConcurrent::run([worker, cancel]() {
-        Outcome outcome;
-        try {
-            outcome.report = worker->trainRound(cancel.get());
-        } catch (const FWError& e) {
-            outcome.error = QString::fromStdString(e.what());
-        } catch (const std::exception& e) {
-            outcome.error = QString::fromLocal8Bit(e.what());
-        }
-        return outcome;
-    }));
-}
-
-void GraphTrainerVisualizer::roundFinished() {
-    if (!running_) return;
-    const Outcome outcome = watcher_.result();
-    if (!outcome.error.isEmpty()) {
-        finish(false, tr("Training stopped after %1 rounds: %2").arg(roundsDone_).arg(outcome.error));
-        return;
-    }
-    if (!outcome.report.completed) {
-        finish(true, tr("Training stopped after %1 rounds").arg(roundsDone_));
+void GraphTrainerVisualizer::roundDelivered(const GraphTrainer::RoundReport& report) {
+    if (!report.completed) {
+        roundStopped_ = true;
         return;
     }
     ++roundsDone_;
-    lastLogLikelihood_ = outcome.report.logLikelihood;
+    lastLogLikelihood_ = report.logLikelihood;
     haveLogLikelihood_ = true;
-    try {
-        copyBack();
-    } catch (const FWError& e) {
-        finish(false, tr("Training stopped: %1").arg(QString::fromStdString(e.what())));
-        return;
-    }
+    copyBack();  // an FWError ends the job with its message
     if (roundsAsked_ > 0) progress_->setValue(roundsDone_);
     updateControls();
-    if (stopRequested_) {
-        finish(true, tr("Training stopped after %1 rounds").arg(roundsDone_));
-        return;
-    }
-    if (roundsAsked_ > 0 && roundsDone_ >= roundsAsked_) {
-        finish(true, tr("Trained %1 rounds; log-likelihood %2").arg(roundsDone_).arg(lastLogLikelihood_, 0, 'g', 8));
-        return;
-    }
-    runNextRound();
 }
 
 void GraphTrainerVisualizer::copyBack() {
@@ -239,7 +195,7 @@ void GraphTrainerVisualizer::copyBack() {
 void GraphTrainerVisualizer::stop() {
     if (!running_) return;
     stopRequested_ = true;
-    cancel_->store(true);
+    jobs_->cancel();
     updateControls();
 }
 
@@ -247,7 +203,6 @@ void GraphTrainerVisualizer::finish(bool ok, const QString& message) {
     running_ = false;
     copyTrainer_ = nullptr;
     copy_.reset();
-    releaseBusy();
     // The rounds that came back are one undo step (tables and trainer state).
     if (roundsDone_ > 0 && context() && trainer())
         context()->push(new TrainingCommand(context(), tr("Train '%1' (%2 rounds)").arg(trainer()->name()).arg(roundsDone_),
@@ -265,15 +220,7 @@ void GraphTrainerVisualizer::finish(bool ok, const QString& message) {
     emit trainingFinished(ok, message);
 }
 
-bool GraphTrainerVisualizer::waitUntilIdle(int timeoutMs) {
-    QElapsedTimer clock;
-    clock.start();
-    while (running_ && clock.elapsed() < timeoutMs) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        if (running_) QThread::msleep(1);
-    }
-    return !running_;
-}
+bool GraphTrainerVisualizer::waitUntilIdle(int timeoutMs) { return jobs_->waitUntilIdle(timeoutMs) && !running_; }
 
 void GraphTrainerVisualizer::showError(const QString& message) {
     error_ = message;

@@ -1,12 +1,10 @@
 #pragma once
 
 #include "gui/commands/TrainingCommand.h"
+#include "gui/jobs/JobRunner.h"
 #include "gui/views/BasicSerializableVisualizer.h"
 #include "trainers/GraphTrainer.h"
 
-#include <QFutureWatcher>
-
-#include <atomic>
 #include <memory>
 
 class FWRoot;
@@ -20,18 +18,16 @@ class QSpinBox;
 // Stop, "N steps" and Train N, a progress bar, the last round's
 // log-likelihood and the log-likelihood plot.
 //
-// Training runs on a worker thread and never touches a model object the
-// GUI thread sees: at the start the whole setup is copied (its XML and
-// .data forms, ids kept), the copy's trainer trains one round at a time on
-// the worker, and after each round — on the GUI thread, while the worker is
-// idle — the trained factor tables and the trainers' parameters (steps
-// done, log-likelihood history, learning-rate state, ...) are copied back
-// into the setup, which then notifies its views as usual. Meanwhile the
-// graph and the trainer are busy in the EditorContext, so structural edits
-// of them are refused (as during inference). Stop sets the cancel flag the
-// trainer checks between data points: the round in progress stops before
-// any update. An FWError from a round is shown here and in the status bar;
-// the rounds already done stay.
+// Training is a job (JobRunner) on a copy of the setup (ids kept): the
+// copy's trainer trains one round per step on the worker, and after each
+// round — on the GUI thread, while the worker is idle — the trained factor
+// tables and the trainers' parameters (steps done, log-likelihood history,
+// learning-rate state, ...) are copied back into the setup, which then
+// notifies its views as usual. Meanwhile the graph and the trainer are
+// busy. Stop sets the cancel flag the trainer checks between data points:
+// the round in progress stops before any update. An FWError from a round
+// is shown here and in the status bar; the rounds already done stay. The
+// whole run is one undo step (TrainingCommand).
 class GraphTrainerVisualizer : public BasicSerializableVisualizer {
     Q_OBJECT
 public:
@@ -60,17 +56,12 @@ signals:
     void trainingFinished(bool ok, const QString& message);
 
 private:
-    struct Outcome {
-        GraphTrainer::RoundReport report;
-        QString error;
-    };
-    void runNextRound();
-    void roundFinished();
+    // GUI thread, after each round: counts it and copies it back.
+    void roundDelivered(const GraphTrainer::RoundReport& report);
     void finish(bool ok, const QString& message);
     void copyBack();
     void showError(const QString& message);
     void updateControls();
-    void releaseBusy();
     GraphTrainer* trainer() const;
 
     QLabel* title_;
@@ -84,18 +75,16 @@ private:
     QLabel* errorLabel_;
     LogLikelihoodPlotVisualizer* plot_;
 
-    QFutureWatcher<Outcome> watcher_;
-    std::unique_ptr<FWRoot> copy_;
-    TrainedState before_;  // for the run's undo step
+    JobRunner* jobs_;
+    std::shared_ptr<FWRoot> copy_;  // the worker's setup
+    TrainedState before_;           // for the run's undo step
     GraphTrainer* copyTrainer_ = nullptr;
-    std::shared_ptr<std::atomic<bool>> cancel_;
     bool running_ = false;
     bool stopRequested_ = false;
-    int roundsAsked_ = 0;  // 0: continuous
+    bool roundStopped_ = false;  // the last round was cut short by Stop
+    int roundsAsked_ = 0;        // 0: continuous
     int roundsDone_ = 0;
     qint64 trainerId_ = 0;
-    qint64 graphId_ = 0;      // marked busy by this dock (0: not marked)
-    bool markedTrainer_ = false;
     double lastLogLikelihood_ = 0;
     bool haveLogLikelihood_ = false;
     QString error_;
