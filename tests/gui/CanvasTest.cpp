@@ -51,10 +51,10 @@ void CanvasTest::buildGraphWithTheMouseAndUndoEveryStep() {
     ZoomableView* view = window.canvasView();
     view->centerOn(0, 0);
 
-    scene->setMode(FactorGraphScene::Mode::AddVariable);
+    scene->setAddMode(QStringLiteral("VariableNode"));
     GuiTest::click(view, QPointF(-150, 0));
     GuiTest::click(view, QPointF(150, 0));
-    scene->setMode(FactorGraphScene::Mode::AddFactor);
+    scene->setAddMode(QStringLiteral("FactorNode"));
     GuiTest::click(view, QPointF(0, 0));
     FactorGraph* g = graphOf(window);
     QCOMPARE(int(g->variables().size()), 2);
@@ -224,10 +224,10 @@ void CanvasTest::evidenceFromTheContextMenuIsUndoable() {
     QVERIFY(clampTo2);
     clampTo2->trigger();
     QCOMPARE(v->clampedState(), 2);
-    QVERIFY(window.canvas()->itemFor(v->id())->hasEvidence());
+    QVERIFY(window.canvas()->itemFor(v->id())->isHighlighted());
     window.context()->undoStack()->undo();
     QVERIFY(v->localEvidence().empty());
-    QVERIFY(!window.canvas()->itemFor(v->id())->hasEvidence());
+    QVERIFY(!window.canvas()->itemFor(v->id())->isHighlighted());
 }
 
 void CanvasTest::structuralEditsAreRefusedWhileInferenceRuns() {

@@ -6,6 +6,7 @@
 #include <memory>
 
 std::unique_ptr<QObject> makeCanvasTest();
+std::unique_ptr<QObject> makeCanvasRegistryTest();
 std::unique_ptr<QObject> makeConfigurationTest();
 std::unique_ptr<QObject> makeCoalescingTest();
 std::unique_ptr<QObject> makeFactorDialogTest();
@@ -17,7 +18,8 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("FGControlTests"));
     const std::map<QString, std::function<std::unique_ptr<QObject>()>> suites = {
-        {QStringLiteral("canvas"), makeCanvasTest},         {QStringLiteral("configuration"), makeConfigurationTest},
+        {QStringLiteral("canvas"), makeCanvasTest},
+        {QStringLiteral("canvasregistry"), makeCanvasRegistryTest},         {QStringLiteral("configuration"), makeConfigurationTest},
         {QStringLiteral("coalescing"), makeCoalescingTest}, {QStringLiteral("factordialog"), makeFactorDialogTest},
         {QStringLiteral("files"), makeFilesTest},           {QStringLiteral("properties"), makePropertiesTest}};
     QStringList args = QApplication::arguments();

@@ -13,6 +13,7 @@
 #include "gui/dialogs/SerializableDialog.h"
 #include "gui/views/ViewRegistry.h"
 #include "gui/app/ZoomableView.h"
+#include "gui/canvas/CanvasRegistry.h"
 #include "gui/canvas/FactorGraphScene.h"
 
 #include <QAction>
@@ -32,6 +33,8 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QtConcurrent/QtConcurrentRun>
+
+#include <functional>
 
 namespace {
 const char layoutGeometry[] = "window/geometry";
@@ -209,31 +212,40 @@ void MainWindow::createActions() {
 
     QMenu* view = menuBar()->addMenu(tr("&Canvas"));
     modes_ = new QActionGroup(this);
-    const struct {
-        const char* iconName;
-        const char* text;
-        FactorGraphScene::Mode mode;
-        const char* key;
-    } modes[] = {{"hand", "Select and move", FactorGraphScene::Mode::Select, "S"},
-                 {"add-factor", "Add factor nodes", FactorGraphScene::Mode::AddFactor, "F"},
-                 {"add-variable", "Add variable nodes", FactorGraphScene::Mode::AddVariable, "V"},
-                 {"connect", "Connect nodes", FactorGraphScene::Mode::Connect, "C"}};
-    for (const auto& m : modes) {
-        QAction* a = view->addAction(icon(m.iconName), tr(m.text));
+    // The modes: select, one "add" mode per node type of the palette
+    // (CanvasRegistry), connect. An action's data says which mode it is:
+    // "select", "connect" or the node type name.
+    auto addMode = [this, view, tools](const QIcon& modeIcon, const QString& text, const QString& tooltip,
+                                       const QString& key, const QString& which, std::function<void()> enter) {
+        QAction* a = view->addAction(modeIcon, text);
         a->setCheckable(true);
-        a->setShortcut(QKeySequence(QLatin1String(m.key)));
+        if (!tooltip.isEmpty()) a->setToolTip(tooltip);
+        if (!key.isEmpty()) a->setShortcut(QKeySequence(key));
         a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
         canvasView_->addAction(a);
-        a->setData(static_cast<int>(m.mode));
-        a->setChecked(m.mode == FactorGraphScene::Mode::Select);
+        a->setData(which);
         modes_->addAction(a);
         tools->addAction(a);
-        const FactorGraphScene::Mode mode = m.mode;
-        connect(a, &QAction::triggered, this, [this, mode] { canvas_->setMode(mode); });
+        connect(a, &QAction::triggered, this, std::move(enter));
+        return a;
+    };
+    addMode(icon("hand"), tr("Select and move"), QString(), QStringLiteral("S"), QStringLiteral("select"),
+            [this] { canvas_->setMode(FactorGraphScene::Mode::Select); })
+        ->setChecked(true);
+    for (const CanvasRegistry::PaletteEntry& e : CanvasRegistry::instance().palette()) {
+        const QString type = e.type;
+        addMode(CanvasRegistry::instance().iconFor(e), e.label.isEmpty() ? tr("Add %1").arg(type) : e.label, e.tooltip,
+                e.shortcut, type, [this, type] { canvas_->setAddMode(type); });
     }
-    connect(canvas_, &FactorGraphScene::modeChanged, this, [this](FactorGraphScene::Mode mode) {
-        for (QAction* a : modes_->actions()) a->setChecked(a->data().toInt() == static_cast<int>(mode));
-    });
+    addMode(icon("connect"), tr("Connect nodes"), QString(), QStringLiteral("C"), QStringLiteral("connect"),
+            [this] { canvas_->setMode(FactorGraphScene::Mode::Connect); });
+    connect(canvas_, &FactorGraphScene::modeChanged, this,
+            [this](FactorGraphScene::Mode mode, const QString& nodeType) {
+                const QString which = mode == FactorGraphScene::Mode::Select    ? QStringLiteral("select")
+                                      : mode == FactorGraphScene::Mode::Connect ? QStringLiteral("connect")
+                                                                                : nodeType;
+                for (QAction* a : modes_->actions()) a->setChecked(a->data().toString() == which);
+            });
     tools->addSeparator();
     view->addSeparator();
     QAction* zoomIn = view->addAction(icon("zoom-in"), tr("Zoom in"), this, [this] { canvasView_->zoomBy(1.25); });
@@ -595,3 +607,5 @@ void MainWindow::screenshot(const QString& path) {
     QApplication::processEvents();
     ImageFiles::savePng(grab(), path);
 }
+
+QList<QAction*> MainWindow::canvasModeActions() const { return modes_->actions(); }

@@ -40,6 +40,9 @@ public:
     EditorContext* context() const { return context_; }
     FactorGraphScene* canvas() const { return canvas_; }
     ZoomableView* canvasView() const { return canvasView_; }
+    // The canvas mode actions (Canvas menu, toolbar): select, one per palette
+    // entry (data: the node type), connect.
+    QList<QAction*> canvasModeActions() const;
     ConfigurationScene* configuration() const { return configuration_; }
     PropertiesWindow* properties() const { return properties_; }
     InferenceRunner* inference() const { return runner_; }

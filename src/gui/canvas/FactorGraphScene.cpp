@@ -8,6 +8,7 @@
 #include "gui/configuration/CreateObjectDialog.h"
 #include "gui/app/EditorContext.h"
 #include "gui/views/ViewRegistry.h"
+#include "gui/canvas/CanvasRegistry.h"
 #include "gui/canvas/ConnectionItem.h"
 #include "gui/canvas/MessageDisplayItem.h"
 #include "gui/canvas/NodeItem.h"
@@ -73,10 +74,24 @@ FactorGraph* FactorGraphScene::graph() const { return context_->canvasGraph(); }
 
 void FactorGraphScene::setMode(Mode mode) {
     if (mode == mode_) return;
+    if (mode == Mode::AddNode && addType_.isEmpty()) return;  // setAddMode names the type
     mode_ = mode;
     for (NodeItem* n : nodes_) n->setFlag(QGraphicsItem::ItemIsMovable, mode == Mode::Select);
     for (QGraphicsView* v : views()) v->setDragMode(mode == Mode::Select ? QGraphicsView::RubberBandDrag : QGraphicsView::NoDrag);
-    emit modeChanged(mode);
+    emit modeChanged(mode, addNodeType());
+}
+
+void FactorGraphScene::setAddMode(const QString& nodeType) {
+    if (!FWSerializableFactory::instance().isA(nodeType, QStringLiteral("Node")) ||
+        FWSerializableFactory::instance().isAbstract(nodeType))
+        return;
+    if (mode_ == Mode::AddNode && addType_ == nodeType) return;
+    addType_ = nodeType;
+    if (mode_ == Mode::AddNode) {
+        emit modeChanged(mode_, addType_);
+        return;
+    }
+    setMode(Mode::AddNode);
 }
 
 void FactorGraphScene::setShowBeliefs(bool show) {
@@ -108,7 +123,7 @@ void FactorGraphScene::sync() {
             coalescer_->watch(node);
             NodeItem* item = nodes_.value(node->id());
             if (!item) {
-                item = new NodeItem(node->id(), dynamic_cast<FactorNode*>(node) != nullptr);
+                item = CanvasRegistry::instance().createItem(node->getType(), node->id());
                 item->setFlag(QGraphicsItem::ItemIsMovable, mode_ == Mode::Select);
                 addItem(item);
                 nodes_.insert(node->id(), item);
@@ -161,7 +176,7 @@ void FactorGraphScene::refreshResults() {
     const qint64 graphId = g ? g->id() : 0;
     InferenceResults* results = context_->results();
     for (NodeItem* n : nodes_)
-        n->setBelief(showBeliefs_ && !n->isFactor() ? results->marginal(graphId, n->nodeId()) : std::vector<double>());
+        n->setBelief(showBeliefs_ && n->showsBelief() ? results->marginal(graphId, n->nodeId()) : std::vector<double>());
     for (MessageDisplayItem* m : messageDisplays())
         m->setValues(results->message(graphId, m->factorId(), m->variableId(), m->direction()));
 }
@@ -204,9 +219,18 @@ QString FactorGraphScene::uniqueName(const QString& stem) const {
 qint64 FactorGraphScene::createNode(const QString& type, const QPointF& at, const QString& name) {
     FactorGraph* g = graph();
     if (!g || refuseIfBusy(tr("add a node"))) return 0;
-    const bool factor = FWSerializableFactory::instance().isA(type, QStringLiteral("FactorNode"));
-    const QString chosen = name.isEmpty() ? uniqueName(factor ? QStringLiteral("f") : QStringLiteral("x")) : name;
-    auto* command = new CreateNodeCommand(context_, g->id(), type, chosen, at);
+    const CanvasRegistry::PaletteEntry* entry = CanvasRegistry::instance().paletteEntryFor(type);
+    const QString prefix = entry && !entry->namePrefix.isEmpty() ? entry->namePrefix : QStringLiteral("n");
+    const QString chosen = name.isEmpty() ? uniqueName(prefix) : name;
+    CreateNodeCommand::Initializer initialize;
+    if (entry && entry->initialize) {
+        CanvasRegistry::Creation creation;
+        creation.context = context_;
+        for (QGraphicsItem* item : selectedItems())
+            if (auto* n = dynamic_cast<NodeItem*>(item)) creation.selectedNodeIds.push_back(n->nodeId());
+        initialize = [init = entry->initialize, creation](Node* node) { init(node, creation); };
+    }
+    auto* command = new CreateNodeCommand(context_, g->id(), type, chosen, at, std::move(initialize));
     if (!context_->push(command)) return 0;
     return command->nodeId();
 }
@@ -326,9 +350,8 @@ void FactorGraphScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
         return;
     }
     if (event->button() == Qt::LeftButton) {
-        if (mode_ == Mode::AddFactor || mode_ == Mode::AddVariable) {
-            if (!nodeAt(at))
-                createNode(mode_ == Mode::AddFactor ? QStringLiteral("FactorNode") : QStringLiteral("VariableNode"), at);
+        if (mode_ == Mode::AddNode) {
+            if (!nodeAt(at)) createNode(addType_, at);
             event->accept();
             return;
         }
@@ -394,8 +417,10 @@ void FactorGraphScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) {
         return;
     }
     if (!graph() || connectionAt(event->scenePos())) return;
-    // Only node classes can live in a graph (§2.3.1).
-    CreateObjectDialog dialog({QStringLiteral("FactorNode"), QStringLiteral("VariableNode")}, {},
+    // Only node classes can live in a graph (§2.3.1): offer those of the palette.
+    QStringList types;
+    for (const CanvasRegistry::PaletteEntry& e : CanvasRegistry::instance().palette()) types << e.type;
+    CreateObjectDialog dialog(types, {},
                               views().isEmpty() ? nullptr : views().first());
     if (dialog.exec() != QDialog::Accepted || dialog.chosenType().isEmpty()) return;
     createNode(dialog.chosenType(), event->scenePos(), dialog.chosenName());
@@ -445,7 +470,7 @@ QMenu* FactorGraphScene::contextMenuAt(const QPointF& scenePos, QWidget* parent)
         menu->addAction(tr("Open dialog..."), this, [this, id] { context_->requestDialog(context_->findById(id)); });
         menu->addAction(tr("Create visualizer"), this,
                         [this, id] { context_->requestVisualizer(context_->findById(id), QString()); });
-        if (!n->isFactor()) {
+        if (dynamic_cast<VariableNode*>(context_->findById(id))) {
             menu->addSeparator();
             fillVariableMenu(menu, id);
         }
@@ -468,8 +493,10 @@ QMenu* FactorGraphScene::contextMenuAt(const QPointF& scenePos, QWidget* parent)
         delete menu;
         return nullptr;
     }
-    menu->addAction(tr("Add factor here"), this, [this, scenePos] { createNode(QStringLiteral("FactorNode"), scenePos); });
-    menu->addAction(tr("Add variable here"), this,
-                    [this, scenePos] { createNode(QStringLiteral("VariableNode"), scenePos); });
+    for (const CanvasRegistry::PaletteEntry& e : CanvasRegistry::instance().palette()) {
+        const QString type = e.type;
+        QAction* add = menu->addAction(tr("Add %1 here").arg(type), this, [this, type, scenePos] { createNode(type, scenePos); });
+        add->setToolTip(e.tooltip);
+    }
     return menu;
 }

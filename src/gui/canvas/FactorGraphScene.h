@@ -18,13 +18,14 @@ class QMenu;
 
 // The factor-graph editing area (§2.3.1 "Factor graph editing"). The scene
 // mirrors the canvas graph of the EditorContext: sync() makes one NodeItem
-// per node and one ConnectionItem per connection. Every gesture becomes an
+// per node (of the class CanvasRegistry has for the node's type) and one ConnectionItem per connection. Every gesture becomes an
 // undo command; the scene re-syncs after each (EditorContext::modelEdited)
 // and, coalesced, after any other change of the graph or its nodes.
 class FactorGraphScene : public QGraphicsScene {
     Q_OBJECT
 public:
-    enum class Mode { Select, AddFactor, AddVariable, Connect };
+    // AddNode adds nodes of addNodeType(), one of CanvasRegistry::palette().
+    enum class Mode { Select, AddNode, Connect };
     using Direction = InferenceResults::Direction;
 
     explicit FactorGraphScene(EditorContext* context, QObject* parent = nullptr);
@@ -33,6 +34,9 @@ public:
     FactorGraph* graph() const;
     Mode mode() const { return mode_; }
     void setMode(Mode mode);
+    // Switches to "add node of this type" (a type name of the palette).
+    void setAddMode(const QString& nodeType);
+    QString addNodeType() const { return mode_ == Mode::AddNode ? addType_ : QString(); }
     bool showBeliefs() const { return showBeliefs_; }
     void setShowBeliefs(bool show);
 
@@ -43,7 +47,9 @@ public:
 
     /// @name Operations behind the gestures (also used by tests and menus)
     /// @{
-    // An empty name picks a free one (x1, f2, ...).
+    // Any instantiable Node type, as one undo command; the type's palette
+    // entry (CanvasRegistry) gives the name prefix and completes the node,
+    // seeing the nodes selected now. An empty name picks a free one (x1, f2, ...).
     qint64 createNode(const QString& type, const QPointF& at, const QString& name = QString());
     bool connectNodes(qint64 a, qint64 b);
     // Deletes selected nodes, connections and message displays.
@@ -62,7 +68,8 @@ public:
     void commitMoves();
 
 signals:
-    void modeChanged(Mode mode);
+    // nodeType: the type added in Mode::AddNode, else empty.
+    void modeChanged(Mode mode, const QString& nodeType);
 
 protected:
     void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
@@ -83,6 +90,7 @@ private:
     EditorContext* context_;
     ChangeCoalescer* coalescer_;
     Mode mode_ = Mode::Select;
+    QString addType_;
     bool showBeliefs_ = true;
     bool syncing_ = false;
     QMap<qint64, NodeItem*> nodes_;

@@ -5,9 +5,9 @@
 #include "framework/FWSerializableFactory.h"
 
 CreateNodeCommand::CreateNodeCommand(EditorContext* context, qint64 graphId, const QString& type, const QString& name,
-                                     const QPointF& position)
+                                     const QPointF& position, Initializer initialize)
     : EditorCommand(context, QStringLiteral("Create %1 '%2'").arg(type, name)), graphId_(graphId), type_(type),
-      name_(name), position_(position) {}
+      name_(name), position_(position), initialize_(std::move(initialize)) {}
 
 void CreateNodeCommand::redo() {
     auto* graph = find<FactorGraph>(graphId_);
@@ -26,6 +26,14 @@ void CreateNodeCommand::redo() {
     else
         nodeId_ = node->id();
     node->setPosition(position_);
+    if (initialize_) {
+        try {
+            initialize_(node);
+        } catch (...) {
+            delete node;
+            throw;
+        }
+    }
     graph->contentsChanged();
 }
 

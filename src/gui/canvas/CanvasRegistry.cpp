@@ -1,0 +1,76 @@
+#include "gui/canvas/CanvasRegistry.h"
+
+#include "framework/FWSerializableFactory.h"
+#include "gui/canvas/NodeItem.h"
+
+#include <QPainter>
+#include <QPixmap>
+#include <QStyleOptionGraphicsItem>
+
+#include <algorithm>
+#include <memory>
+
+CanvasRegistry& CanvasRegistry::instance() {
+    static CanvasRegistry registry;
+    return registry;
+}
+
+bool CanvasRegistry::registerItem(const QString& type, ItemFactory factory) {
+    items_[type] = std::move(factory);
+    return true;
+}
+
+bool CanvasRegistry::registerPaletteEntry(PaletteEntry entry) {
+    const QString type = entry.type;
+    palette_[type] = std::move(entry);
+    return true;
+}
+
+NodeItem* CanvasRegistry::createItem(const QString& type, qint64 nodeId) const {
+    QStringList chain = FWSerializableFactory::instance().hierarchyOf(type);
+    if (chain.isEmpty()) chain << type;
+    for (auto t = chain.crbegin(); t != chain.crend(); ++t) {
+        auto it = items_.find(*t);
+        if (it != items_.end())
+            if (NodeItem* item = it->second(nodeId)) return item;
+    }
+    return new NodeItem(nodeId);
+}
+
+std::vector<CanvasRegistry::PaletteEntry> CanvasRegistry::palette() const {
+    std::vector<PaletteEntry> entries;
+    for (const QString& type : FWSerializableFactory::instance().subclassesOf(QStringLiteral("Node"), true)) {
+        auto it = palette_.find(type);
+        if (it != palette_.end()) entries.push_back(it->second);
+    }
+    std::stable_sort(entries.begin(), entries.end(), [](const PaletteEntry& a, const PaletteEntry& b) {
+        return a.order != b.order ? a.order < b.order : a.label < b.label;
+    });
+    return entries;
+}
+
+const CanvasRegistry::PaletteEntry* CanvasRegistry::paletteEntryFor(const QString& type) const {
+    const QStringList chain = FWSerializableFactory::instance().hierarchyOf(type);
+    for (auto t = chain.crbegin(); t != chain.crend(); ++t) {
+        auto it = palette_.find(*t);
+        if (it != palette_.end()) return &it->second;
+    }
+    auto it = palette_.find(type);
+    return it != palette_.end() ? &it->second : nullptr;
+}
+
+QIcon CanvasRegistry::iconFor(const PaletteEntry& entry) const {
+    if (!entry.iconName.isEmpty()) return QIcon(QStringLiteral(":/icons/%1.svg").arg(entry.iconName));
+    std::unique_ptr<NodeItem> item(createItem(entry.type, 0));
+    QPixmap pixmap(32, 32);
+    pixmap.fill(Qt::transparent);
+    QPainter painter(&pixmap);
+    const QRectF r = item->boundingRect();
+    const double scale = 30.0 / std::max(r.width(), r.height());
+    painter.translate(16, 16);
+    painter.scale(scale, scale);
+    QStyleOptionGraphicsItem option;
+    item->paint(&painter, &option, nullptr);
+    painter.end();
+    return QIcon(pixmap);
+}
