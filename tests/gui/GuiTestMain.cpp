@@ -6,6 +6,7 @@
 #include <memory>
 
 std::unique_ptr<QObject> makeCanvasTest();
+std::unique_ptr<QObject> makeCanvasRegistryTest();
 std::unique_ptr<QObject> makeConfigurationTest();
 std::unique_ptr<QObject> makeCoalescingTest();
 std::unique_ptr<QObject> makeFactorDialogTest();
@@ -18,9 +19,13 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("FGControlTests"));
     const std::map<QString, std::function<std::unique_ptr<QObject>()>> suites = {
-        {QStringLiteral("canvas"), makeCanvasTest},         {QStringLiteral("configuration"), makeConfigurationTest},
-        {QStringLiteral("coalescing"), makeCoalescingTest}, {QStringLiteral("factordialog"), makeFactorDialogTest},
-        {QStringLiteral("files"), makeFilesTest},           {QStringLiteral("jobs"), makeJobRunnerTest},
+        {QStringLiteral("canvas"), makeCanvasTest},
+        {QStringLiteral("canvasregistry"), makeCanvasRegistryTest},
+        {QStringLiteral("configuration"), makeConfigurationTest},
+        {QStringLiteral("coalescing"), makeCoalescingTest},
+        {QStringLiteral("factordialog"), makeFactorDialogTest},
+        {QStringLiteral("files"), makeFilesTest},
+        {QStringLiteral("jobs"), makeJobRunnerTest},
         {QStringLiteral("properties"), makePropertiesTest}};
     QStringList args = QApplication::arguments();
     const QString chosen = args.size() > 1 && suites.count(args[1]) ? args.takeAt(1) : QString();
