@@ -1,5 +1,6 @@
 # Controllers and experiments that close a loop (headless).
 add_library(fgc_control SHARED
+  ControlLoop.cpp
   PendulumController.cpp
   PendulumEvaluation.cpp
   PendulumExperiment.cpp

@@ -4,6 +4,7 @@ add_library(fgc_framework SHARED
   FWAllocationBudget.cpp
   FWBinaryArchive.cpp
   FWIdIndex.cpp
+  FWDeferredChanges.cpp
   FWParameterSnapshot.cpp
   FWParameterTree.cpp
   FWPropertiesModel.cpp

@@ -1,5 +1,7 @@
 #include "framework/FWSerializable.h"
 
+#include "framework/FWDeferredChanges.h"
+
 #include "framework/ExtendedConnectorClass.h"
 #include "framework/FWIdIndex.h"
 #include "framework/FWSerializableFactory.h"
@@ -205,6 +207,11 @@ FWSerializableObserver::~FWSerializableObserver() {
 }
 
 void FWSerializable::contentsChanged() {
+    // Off the GUI thread (the control loop): observers hear of it later, there.
+    if (FWDeferredChanges* deferred = FWDeferredChanges::current()) {
+        deferred->add(this);
+        return;
+    }
     // Copy: an observer may unregister itself (or others) while notified.
     const std::vector<FWSerializableObserver*> watchers = observers_;
     for (FWSerializableObserver* o : watchers) {

@@ -1,4 +1,4 @@
-add_executable(test_control ControlTest.cpp EveryTypeRoundTripTest.cpp)
+add_executable(test_control ControlTest.cpp ControlLoopTest.cpp EveryTypeRoundTripTest.cpp)
 # control is the top headless layer: with the example module, every model
 # library (and so every registered class) is linked here.
 target_link_libraries(test_control PRIVATE fgc_control fgc_examplemodule GTest::gtest_main)

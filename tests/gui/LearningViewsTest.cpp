@@ -132,10 +132,15 @@ void LearningViewsTest::pendulumControllerRunsLiveAndRecords() {
     FactorGraph* graph = view->findController()->graph;
     QVERIFY(graph);
     QVERIFY(window.context()->isBusy(graph));
-    QTRY_VERIFY_WITH_TIMEOUT(pendulum->recordedSteps() >= 4, 5000);
+    // The loop runs on its own thread; the pendulum and the controller are
+    // its while it runs, so the test reads the view's copy of its state.
+    QVERIFY(window.context()->isBusy(pendulum));
+    QTRY_VERIFY_WITH_TIMEOUT(view->loopSteps() >= 4, 5000);
     view->setControllerRunning(false);
     QVERIFY(!view->isControllerRunning());
     QVERIFY(!window.context()->isBusy(graph));
+    QVERIFY(!window.context()->isBusy(pendulum));
+    QVERIFY(pendulum->recordedSteps() >= 4);
     QVERIFY(pendulum->simulatedSeconds() > before);
     QVERIFY2(view->lastError().isEmpty(), qPrintable(view->lastError()));
 }

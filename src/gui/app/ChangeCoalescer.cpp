@@ -1,6 +1,9 @@
 #include "gui/app/ChangeCoalescer.h"
 
+#include "framework/FWDeferredChanges.h"
 #include "framework/FWSerializable.h"
+
+#include <mutex>
 
 ChangeCoalescer::ChangeCoalescer(QObject* parent) : QObject(parent) {
     timer_.setSingleShot(true);
@@ -32,6 +35,13 @@ void ChangeCoalescer::unwatchAll() {
 void ChangeCoalescer::flush() {
     timer_.stop();
     if (pending_.isEmpty()) return;
+    // Views read the objects in their slots: not while a control loop is
+    // changing them. Never wait for the loop's step: try at the next tick.
+    std::unique_lock<std::mutex> lock(FWModelLock::mutex(), std::try_to_lock);
+    if (!lock.owns_lock()) {
+        timer_.start();
+        return;
+    }
     const QList<FWSerializable*> objects = pending_.values();
     pending_.clear();
     ++deliveries_;

@@ -1,5 +1,9 @@
 #include "gui/visualizers/PendulumVisualizer.h"
 
+#include "control/ControlLoop.h"
+#include "framework/FWDeferredChanges.h"
+#include "gui/app/ChangeCoalescer.h"
+
 #include "control/PendulumController.h"
 #include "datasources/pendulum/PendulumBaseModel.h"
 #include "datasources/pendulum/SimulatedPendulum.h"
@@ -169,14 +173,56 @@ PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* par
         auto* p = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
         if (p) setDeviceConnected(!p->isOperational());
     });
-    timer_.setInterval(controlIntervalMs);
-    connect(&timer_, &QTimer::timeout, this, &PendulumVisualizer::controlStep);
+    display_.setInterval(ChangeCoalescer::intervalMs);
+    connect(&display_, &QTimer::timeout, this, &PendulumVisualizer::showLoop);
     refresh();
 }
 
 PendulumVisualizer::~PendulumVisualizer() {
-    timer_.stop();
-    if (busyGraphId_ && context()) context()->setBusy(busyGraphId_, false);
+    display_.stop();
+    if (loop_) loop_->stop();  // joins: nothing runs on the objects after this
+    releaseBusy();
+}
+
+bool PendulumVisualizer::isControllerRunning() const { return loop_ && loop_->isRunning(); }
+
+long long PendulumVisualizer::loopSteps() const { return loop_ ? loop_->state().steps : 0; }
+
+void PendulumVisualizer::releaseBusy() {
+    if (context())
+        for (qint64 id : busyIds_) context()->setBusy(id, false);
+    busyIds_.clear();
+}
+
+void PendulumVisualizer::showLoop() {
+    if (!loop_) return;
+    const ControlLoop::State state = loop_->state();
+    // Pass the loop's notifications on, between its steps only.
+    std::unique_lock<std::mutex> lock(FWModelLock::mutex(), std::try_to_lock);
+    if (lock.owns_lock() || !state.running) {
+        if (!lock.owns_lock()) lock.lock();  // the loop has ended: nothing holds it for long
+        for (FWSerializable* changed : loop_->changes().take()) changed->contentsChanged();
+    }
+    lock.unlock();
+    if (!state.running) {
+        display_.stop();
+        loop_->stop();
+        releaseBusy();
+        run_->setChecked(false);
+        if (!state.error.empty())
+            showError(tr("Controller stopped: %1").arg(QString::fromStdString(state.error)));
+        refresh();
+        return;
+    }
+    angle_ = wrap360(state.angleDegrees);
+    motor_ = state.motorCommand;
+    values_->setText(tr("angle %1°   speed %2°/s   motor %3   target %4°   loop %5 steps")
+                         .arg(angle_, 0, 'f', 1)
+                         .arg(state.speedDegreesPerSecond, 0, 'f', 1)
+                         .arg(motor_, 0, 'f', 2)
+                         .arg(target_, 0, 'f', 0)
+                         .arg(state.steps));
+    drawing_->update();
 }
 
 void PendulumVisualizer::serializableChanged(FWSerializable* serializable) {
@@ -186,6 +232,7 @@ void PendulumVisualizer::serializableChanged(FWSerializable* serializable) {
 
 void PendulumVisualizer::setTargetDegrees(double degrees) {
     target_ = wrap360(degrees);
+    if (loop_) loop_->setTargetDegrees(target_);
     const QSignalBlocker block(targetSlider_);
     targetSlider_->setValue(static_cast<int>(std::lround(target_)) % 360);
     refresh();
@@ -194,6 +241,7 @@ void PendulumVisualizer::setTargetDegrees(double degrees) {
 void PendulumVisualizer::refresh() {
     auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
     if (!pendulum) return;
+    if (isControllerRunning()) return;  // the loop owns the pendulum: showLoop displays it
     if (auto* sim = dynamic_cast<SimulatedPendulum*>(pendulum)) {
         angle_ = sim->angleDegrees();
         motor_ = sim->appliedMotorCommand();
@@ -242,13 +290,17 @@ PendulumController* PendulumVisualizer::findController() const {
 bool PendulumVisualizer::setControllerRunning(bool on) {
     const QSignalBlocker block(run_);
     if (!on) {
-        timer_.stop();
-        if (busyGraphId_ && context()) context()->setBusy(busyGraphId_, false);
-        busyGraphId_ = 0;
+        display_.stop();
+        if (loop_) {
+            loop_->stop();
+            for (FWSerializable* changed : loop_->changes().take()) changed->contentsChanged();
+        }
+        releaseBusy();
         run_->setChecked(false);
         refresh();
         return true;
     }
+    if (isControllerRunning()) return true;
     PendulumController* controller = findController();
     if (!controller) {
         showError(tr("No PendulumController in this setup drives '%1'; add one and link it to this pendulum")
@@ -269,14 +321,24 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
     }
     showError(QString());
     controller->resetPolicy();
-    // The graph answers the controller's queries: no structural edits meanwhile.
-    // (Left alone when another job has marked it already: that job frees it.)
-    if (controller->graph && context() && !context()->isBusy(controller->graph)) {
-        busyGraphId_ = controller->graph->id();
-        context()->setBusy(busyGraphId_, true);
+    // The loop thread owns the pendulum, the controller and its graph while
+    // it runs: no edits of them meanwhile. (What another job has marked
+    // already is left to that job to free.)
+    auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
+    if (context()) {
+        for (FWSerializable* used : {static_cast<FWSerializable*>(pendulum), static_cast<FWSerializable*>(controller),
+                                     static_cast<FWSerializable*>(controller->graph)}) {
+            if (used && !context()->isBusy(used)) {
+                context()->setBusy(used->id(), true);
+                busyIds_.push_back(used->id());
+            }
+        }
     }
+    loop_ = std::make_unique<ControlLoop>(*controller, *pendulum);
+    loop_->setTargetDegrees(target_);
+    loop_->start(std::chrono::microseconds(std::llround(pendulum->stepSeconds() * 1e6)));
     run_->setChecked(true);
-    timer_.start();
+    display_.start();
     refresh();
     return true;
 }
@@ -301,6 +363,7 @@ bool PendulumVisualizer::setDeviceConnected(bool on) {
 }
 
 void PendulumVisualizer::controlStep() {
+    if (isControllerRunning()) return;  // the loop steps
     auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
     PendulumController* controller = findController();
     if (!pendulum || !controller) {

@@ -4,6 +4,10 @@
 
 #include <QTimer>
 
+#include <memory>
+#include <vector>
+
+class ControlLoop;
 class PendulumBaseModel;
 class PendulumController;
 class QLabel;
@@ -19,12 +23,15 @@ class QSlider;
 // A pendulum on a device (the serial one) also gets Connect / Disconnect;
 // "Run controller" connects it on demand.
 //
-// "Run controller" closes the loop live on the GUI thread: every 50 ms the
-// PendulumController of this pendulum chooses a command for the current
-// observation and the target the user sets with the slider or by clicking
-// on the drawing; the command is applied and the pendulum steps. An FWError
-// stops the loop and is shown here and in the status bar; the recorded
-// trace stays as it is.
+// "Run controller" starts a ControlLoop (src/control) on its own thread:
+// every data step the PendulumController of this pendulum chooses a command
+// for the current observation and the target the user sets with the slider
+// or by clicking on the drawing; the command is applied and the pendulum
+// steps. The view only displays the loop: about 30 times a second it shows
+// the loop's state and passes the loop's deferred change notifications on
+// to the other views, never waiting for a step. Meanwhile the pendulum, the
+// controller and its graph are busy. An FWError stops the loop and is shown
+// here and in the status bar; the recorded trace stays as it is.
 class PendulumVisualizer : public BasicSerializableVisualizer {
     Q_OBJECT
 public:
@@ -44,7 +51,7 @@ public:
     QString shownStatus() const;
     QString lastError() const { return error_; }
 
-    bool isControllerRunning() const { return timer_.isActive(); }
+    bool isControllerRunning() const;
     // Starts or stops the closed loop; false (with an error shown) when the
     // setup has no PendulumController for this pendulum.
     bool setControllerRunning(bool on);
@@ -52,8 +59,10 @@ public:
     // when it is in that state afterwards, else the error is shown. No-op
     // for a simulated pendulum.
     bool setDeviceConnected(bool on);
-    // One control step now (what the timer does).
+    // One control step now on the GUI thread (the loop not running; tests).
     void controlStep();
+    // Steps the running (or last) loop has done.
+    long long loopSteps() const;
     // The controller that "Run controller" uses (its pendulum is this one,
     // or the only controller of the setup when none names a pendulum).
     PendulumController* findController() const;
@@ -62,6 +71,9 @@ private:
     class Drawing;
     void refresh();
     void showError(const QString& message);
+    // The display tick while the loop runs: state, deferred notifications, errors.
+    void showLoop();
+    void releaseBusy();
 
     Drawing* drawing_;
     QLabel* values_;
@@ -70,10 +82,11 @@ private:
     QSlider* targetSlider_;
     QPushButton* run_;
     QPushButton* connect_;  // only for pendulums on a device
-    QTimer timer_;
+    QTimer display_;
+    std::unique_ptr<ControlLoop> loop_;
+    std::vector<qint64> busyIds_;  // marked by this view for the loop
     double angle_ = 0;
     double motor_ = 0;
     double target_ = 180;
-    qint64 busyGraphId_ = 0;
     QString error_;
 };
