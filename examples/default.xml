@@ -1,13 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000001" rootId="1000000" dataRevision="036a4899-3dc3-49c1-890e-32c38d26b46a">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000001" rootId="1000000" dataRevision="0cc4953f-1eaa-439e-8857-77d829555eb6">
  <object type="FactorGraph" name="sprinkler" id="1000001">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="cloudy" id="1000002">
    <section class="Node">

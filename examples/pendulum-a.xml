@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075" dataRevision="ed756f45-68cb-4a00-8716-48caed04471c">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075" dataRevision="5cb6ea2a-76b4-437a-98d0-ab81d221fe65">
  <object type="SimulatedPendulum" name="pendulum" id="1000076">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -94,12 +94,7 @@
  </object>
  <object type="FactorGraph" name="graph" id="1000081">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000082">
    <section class="Node">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000011" rootId="1000093" dataRevision="c68c3418-7f49-4926-b5df-51af4ffa567d">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000011" rootId="1000093" dataRevision="3956215a-ee3d-4492-aac0-c1a524f67a0b">
  <object type="SimulatedPendulum" name="pendulum" id="1000094">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -94,12 +94,7 @@
  </object>
  <object type="FactorGraph" name="graph" id="1000099">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000100">
    <section class="Node">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000012" rootId="1000111" dataRevision="76a46357-e6b2-4416-8c9d-cc4da0edf6b3">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000012" rootId="1000111" dataRevision="0436e611-a696-4cba-bb89-f9a59d213022">
  <object type="SimulatedPendulum" name="pendulum" id="1000112">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -94,12 +94,7 @@
  </object>
  <object type="FactorGraph" name="graph" id="1000117">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000118">
    <section class="Node">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000013" rootId="1000129" dataRevision="2d077c49-1aa5-4f68-b7c2-80304c343adf">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000013" rootId="1000129" dataRevision="658b9bd8-1cc3-47b1-8aac-ddf5b62fcd2e">
  <object type="SimulatedPendulum" name="pendulum" id="1000130">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -94,12 +94,7 @@
  </object>
  <object type="FactorGraph" name="graph" id="1000135">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000136">
    <section class="Node">

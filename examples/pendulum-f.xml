@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000099" rootId="1000188" dataRevision="8f1663ff-8ae0-4e17-9180-dacfd27afe5b">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000099" rootId="1000188" dataRevision="c42bf598-67b3-4365-aa57-acef8118a6b2">
  <object type="SimulatedPendulum" name="hidden pendulum" id="1000189">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -94,12 +94,7 @@
  </object>
  <object type="FactorGraph" name="hidden graph" id="1000194">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000195">
    <section class="Node">
@@ -357,12 +352,7 @@
  </object>
  <object type="FactorGraph" name="mapping graph" id="1000214">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000215">
    <section class="Node">
@@ -752,12 +742,7 @@
  </object>
  <object type="FactorGraph" name="hidden high gravity graph" id="1000246">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000247">
    <section class="Node">
@@ -1015,12 +1000,7 @@
  </object>
  <object type="FactorGraph" name="mapping high gravity graph" id="1000266">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000267">
    <section class="Node">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000015" rootId="1000168" dataRevision="2b7795ec-d95d-4fa4-ac35-70b7bb524d45">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000015" rootId="1000168" dataRevision="7bb6ba8d-e3b7-41bc-b479-30bf1771c449">
  <object type="SimulatedPendulum" name="pendulum" id="1000169">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -107,12 +107,7 @@
  </object>
  <object type="FactorGraph" name="graph" id="1000175">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000176">
    <section class="Node">

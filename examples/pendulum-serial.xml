@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075" dataRevision="fe71501f-409a-44b6-9691-80c926db3b85">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075" dataRevision="35e76fec-2ad6-4937-b4e3-953434d2f74f">
  <object type="SerialPendulum" name="pendulum" id="1000076">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -84,12 +84,7 @@
  </object>
  <object type="FactorGraph" name="graph" id="1000081">
   <section class="FactorGraph">
-   <enum name="method">bp</enum>
-   <enum name="schedule">sequential</enum>
-   <double name="damping">0</double>
-   <double name="tolerance">1e-09</double>
-   <int name="maxIterations">10000</int>
-   <int name="threads">1</int>
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
   <object type="VariableNode" name="A" id="1000082">
    <section class="Node">
