@@ -506,6 +506,35 @@ void dataFromBytes(FWRoot& root, const QByteArray& data, const QString& file, QS
 
 QString pendingDataPathFor(const QString& dataPath) { return dataPath + QStringLiteral(".new"); }
 
+namespace {
+
+// The save revision the XML on disk names (its root's dataRevision), or
+// empty when there is none or the file does not read as a setup.
+QString revisionNamedOnDisk(const QString& xmlPath) {
+    QFile file(xmlPath);
+    if (!file.open(QIODevice::ReadOnly)) return QString();
+    QXmlStreamReader reader(&file);
+    while (!reader.atEnd())
+        if (reader.readNext() == QXmlStreamReader::StartElement)
+            return reader.attributes().value(QStringLiteral("dataRevision")).toString();
+    return QString();
+}
+
+// The save revision in a .data file's header, or empty.
+QString revisionOfData(const QString& path, const QString& setupUid) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return QString();
+    const QByteArray bytes = file.readAll();
+    try {
+        DataReader peek(bytes, path);
+        return peek.readHeader(setupUid).revision;
+    } catch (const FWError&) {
+        return QString();
+    }
+}
+
+}  // namespace
+
 void save(FWRoot& root, const QString& xmlPath, const QString& dataPath, const SaveStepHook& afterStep) {
     // The pair is replaced in three atomic steps; after a kill between any two
     // of them the XML on disk names the revision of a complete .data that is
@@ -517,9 +546,16 @@ void save(FWRoot& root, const QString& xmlPath, const QString& dataPath, const S
     // last step, after the XML is in place: refuse it first.
     if (QFileInfo(dataPath).isDir()) throw fileError(dataPath, "cannot save: is a directory");
     if (QFileInfo(xmlPath).isDir()) throw fileError(xmlPath, "cannot save: is a directory");
+    const QString pending = pendingDataPathFor(dataPath);
+    // A save killed between its steps 2 and 3 left an XML on disk that names
+    // DATA.new: finish it (step 3) before step 1 replaces DATA.new, or the
+    // pair on disk would name a .data that no longer exists.
+    if (QFileInfo::exists(pending)) {
+        const QString named = revisionNamedOnDisk(xmlPath);
+        if (!named.isEmpty() && named == revisionOfData(pending, root.setupUid())) renameDurably(str(pending), str(dataPath));
+    }
     const QString previousRevision = root.dataRevision();
     root.setDataRevision(QUuid::createUuid().toString(QUuid::WithoutBraces));
-    const QString pending = pendingDataPathFor(dataPath);
     bool xmlReplaced = false;
     try {
         const QByteArray xml = toXml(root);

@@ -156,6 +156,37 @@ TEST(SetupPair, AKillBetweenAnyTwoStepsLeavesALoadableSetup) {
     }
 }
 
+// Two interrupted saves in a row: the first is killed after its XML is in
+// place (the XML names DATA.new), the second before its XML. The second
+// must not lose the pending .data the XML on disk still names.
+TEST(SetupPair, ASaveAfterAnInterruptedOneKeepsThePendingData) {
+    QTemporaryDir dir;
+    const QString xml = dir.filePath(QStringLiteral("s.xml"));
+    const QString data = FWSetupFile::dataPathFor(xml);
+    FWSetupFile::save(*generationSetup(1, 64), xml, data);
+    auto killedAfter = [&](int generation, FWSetupFile::SaveStep stopAt) {
+        auto setup = generationSetup(generation, 64);
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            FWSetupFile::save(*setup, xml, data, [stopAt](FWSetupFile::SaveStep step) {
+                if (step == stopAt) ::raise(SIGKILL);
+            });
+            ::_exit(0);
+        }
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        ASSERT_TRUE(WIFSIGNALED(status)) << "the save was not interrupted";
+    };
+    killedAfter(2, FWSetupFile::SaveStep::XmlReplaced);
+    EXPECT_EQ(generationOnDisk(xml), 2);
+    killedAfter(3, FWSetupFile::SaveStep::PendingDataWritten);
+    EXPECT_EQ(generationOnDisk(xml), 2);
+    FWSetupFile::save(*generationSetup(4, 64), xml, data);
+    EXPECT_EQ(generationOnDisk(xml), 4);
+    EXPECT_FALSE(QFile::exists(FWSetupFile::pendingDataPathFor(data)));
+}
+
 TEST(SetupPair, KillsAtRandomInstantsNeverMixTwoSaves) {
     QTemporaryDir dir;
     const QString xml = dir.filePath(QStringLiteral("s.xml"));
