@@ -46,11 +46,8 @@ add_link_options(-Wl,--no-as-needed)
 
 set(CMAKE_AUTOMOC ON)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Xml Concurrent Test)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
-
-include_directories(${CMAKE_SOURCE_DIR}/src)
 
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -39,7 +39,7 @@ set(FGC_FUZZ_TARGETS "")
 foreach(source ${FGC_FUZZ_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE fgc_factorgraph fgc_io ${FGC_FUZZ_MODEL_LIBRARIES})
+  target_link_libraries(${name} PRIVATE fgc_factorgraph fgc_io fgc_error ${FGC_FUZZ_MODEL_LIBRARIES})
   # For targets that load files of the source tree (e.g. examples/default.xml).
   target_compile_definitions(${name} PRIVATE FGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)

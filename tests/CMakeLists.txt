@@ -1,5 +1,7 @@
-# Shared test helpers: #include "support/...".
-include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+# Shared test helpers (#include "support/..."): suites that use them link
+# fgc_test_support.
+add_library(fgc_test_support INTERFACE)
+target_include_directories(fgc_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # One test folder per source folder.
 foreach(dir

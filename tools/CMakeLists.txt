@@ -1,4 +1,4 @@
 # Developer tools (not installed).
 add_executable(fgc-make-examples make-examples.cpp)
-target_link_libraries(fgc-make-examples PRIVATE fgc_examplemodule fgc_control)
+target_link_libraries(fgc-make-examples PRIVATE fgc_examplemodule fgc_control fgc_error)
 add_subdirectory(plot)

@@ -7,7 +7,9 @@ add_library(fgc_cli STATIC
   ModelCommands.cpp
   RunCommand.cpp
 )
-target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_examplemodule fgc_control PRIVATE fgc_storage)
+target_include_directories(fgc_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# convert / infer read and write .fg and .uai (fgc_io).
+target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_examplemodule fgc_control PRIVATE fgc_error fgc_io fgc_storage)
 
 add_executable(fgcontrol-cli main.cpp)
 target_link_libraries(fgcontrol-cli PRIVATE fgc_cli)

@@ -5,4 +5,5 @@ add_library(fgc_control SHARED
   PendulumExperiment.cpp
   PidController.cpp
 )
-target_link_libraries(fgc_control PUBLIC fgc_trainers fgc_pendulum)
+target_include_directories(fgc_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fgc_control PUBLIC fgc_trainers fgc_pendulum PRIVATE fgc_error)

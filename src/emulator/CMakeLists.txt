@@ -4,4 +4,5 @@ add_executable(fgcontrol-pendulum-emulator
   main.cpp
   PendulumEmulator.cpp
 )
-target_link_libraries(fgcontrol-pendulum-emulator PRIVATE fgc_pendulum)
+target_include_directories(fgcontrol-pendulum-emulator PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fgcontrol-pendulum-emulator PRIVATE fgc_pendulum fgc_error)

@@ -8,4 +8,7 @@ add_library(fgc_factorgraph SHARED
   Node.cpp
   VariableNode.cpp
 )
-target_link_libraries(fgc_factorgraph PUBLIC fgc_framework fgc_engine fgc_io)
+target_include_directories(fgc_factorgraph PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# The file formats (fgc_io) are not used here: whoever reads or writes
+# .fg / .uai links fgc_io itself (the CLI, its tests, the fuzzers, fgbench).
+target_link_libraries(fgc_factorgraph PUBLIC fgc_framework fgc_engine fgc_error)

@@ -15,4 +15,5 @@ add_library(fgc_framework SHARED
   FWSetupFile.cpp
 )
 target_compile_definitions(fgc_framework PRIVATE FGC_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(fgc_framework PUBLIC Qt5::Core Qt5::Xml PRIVATE ZLIB::ZLIB fgc_storage)
+target_include_directories(fgc_framework PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fgc_framework PUBLIC fgc_error Qt5::Core Qt5::Xml PRIVATE ZLIB::ZLIB fgc_storage)

@@ -2,3 +2,4 @@
 # formats and the framework's setups write through it alike.
 add_library(fgc_storage STATIC AtomicFile.cpp)
 target_include_directories(fgc_storage PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fgc_storage PRIVATE fgc_error)

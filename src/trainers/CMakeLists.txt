@@ -8,4 +8,6 @@ add_library(fgc_trainers SHARED
   GradientAscentTrainer.cpp
   GraphTrainer.cpp
 )
-target_link_libraries(fgc_trainers PUBLIC fgc_datasources)
+target_include_directories(fgc_trainers PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# GraphTrainer.h includes FWError.h.
+target_link_libraries(fgc_trainers PUBLIC fgc_datasources fgc_error)

@@ -10,7 +10,7 @@ add_executable(test_gui
   FilesTest.cpp
   PropertiesTest.cpp
 )
-target_link_libraries(test_gui PRIVATE fgc_gui Qt5::Test)
+target_link_libraries(test_gui PRIVATE fgc_gui fgc_test_support Qt5::Test)
 target_include_directories(test_gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 foreach(suite canvas configuration coalescing factordialog files properties)
   add_test(NAME gui.${suite} COMMAND test_gui ${suite})

@@ -4,5 +4,5 @@ add_executable(test_trainers
   GraphTrainerTest.cpp
   LikelihoodMaximisationTest.cpp
 )
-target_link_libraries(test_trainers PRIVATE fgc_trainers GTest::gtest_main)
+target_link_libraries(test_trainers PRIVATE fgc_trainers fgc_error GTest::gtest_main)
 gtest_discover_tests(test_trainers)

@@ -13,4 +13,5 @@ add_library(fgc_pendulum SHARED
   SerialPendulum.cpp
   SimulatedPendulum.cpp
 )
-target_link_libraries(fgc_pendulum PUBLIC fgc_datasources PRIVATE PkgConfig::LIBSERIAL)
+target_include_directories(fgc_pendulum PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fgc_pendulum PUBLIC fgc_datasources PRIVATE fgc_error PkgConfig::LIBSERIAL)

@@ -11,7 +11,10 @@ add_library(fgc_engine STATIC
   TableOps.cpp
   ThreadPool.cpp
 )
-target_link_libraries(fgc_engine PUBLIC Eigen3::Eigen Threads::Threads)
+target_include_directories(fgc_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# The kernels are plain loops: no source includes Eigen, so nothing links it.
+# FWError is thrown from the sources only; no engine header includes it.
+target_link_libraries(fgc_engine PUBLIC Threads::Threads PRIVATE fgc_error)
 # '#pragma omp simd' only (no OpenMP runtime): lets the kernels' reductions
 # vectorise deterministically without -ffast-math.
 target_compile_options(fgc_engine PRIVATE -fopenmp-simd)

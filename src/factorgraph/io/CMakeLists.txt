@@ -6,4 +6,5 @@ add_library(fgc_io STATIC
   TextScanner.cpp
 )
 target_include_directories(fgc_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fgc_io PUBLIC fgc_engine PRIVATE fgc_storage)
+# The headers declare FWError-throwing functions over DiscreteModel.
+target_link_libraries(fgc_io PUBLIC fgc_engine fgc_error PRIVATE fgc_storage)

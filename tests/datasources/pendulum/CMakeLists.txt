@@ -6,7 +6,7 @@ add_executable(test_pendulum
   DeadDeviceTest.cpp
   PendulumRoundTripTest.cpp
 )
-target_link_libraries(test_pendulum PRIVATE fgc_pendulum Qt5::Core GTest::gtest)
+target_link_libraries(test_pendulum PRIVATE fgc_pendulum fgc_error fgc_test_support Qt5::Core GTest::gtest)
 # The end-to-end tests start the emulator from its build location.
 add_dependencies(test_pendulum fgcontrol-pendulum-emulator)
 target_compile_definitions(test_pendulum PRIVATE

@@ -7,5 +7,5 @@ add_executable(test_engine
   MapSearchTest.cpp
   TableOpsTest.cpp
 )
-target_link_libraries(test_engine PRIVATE fgc_engine GTest::gtest_main)
+target_link_libraries(test_engine PRIVATE fgc_engine fgc_error GTest::gtest_main)
 gtest_discover_tests(test_engine)
