@@ -9,6 +9,7 @@ foreach(dir
     factorgraph/engine factorgraph/io factorgraph/objects
     datasources datasources/pendulum
     trainers control
+    emulator
     cli)
   add_subdirectory(${dir})
 endforeach()

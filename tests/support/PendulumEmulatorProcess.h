@@ -96,6 +96,7 @@ public:
             int status = 0;
             const pid_t done = ::waitpid(pid_, &status, WNOHANG);
             if (done == pid_ || (done < 0 && errno != EINTR)) {
+                if (done == pid_) status_ = status;
                 ended_ = true;
                 return true;
             }
@@ -103,6 +104,12 @@ public:
             ::usleep(10000);
         }
     }
+
+    // Once it ended (end() or waitForExit() returned true): whether it
+    // exited by itself rather than by a signal, and its exit code (-1 when
+    // it did not exit normally).
+    bool exitedNormally() const { return ended_ && status_ >= 0 && WIFEXITED(status_); }
+    int exitCode() const { return exitedNormally() ? WEXITSTATUS(status_) : -1; }
 
 private:
     static long nowMilliseconds() {
@@ -114,5 +121,6 @@ private:
     pid_t pid_ = -1;
     int stdout_ = -1;
     bool ended_ = false;
+    int status_ = -1;  // waitpid's status once it ended
     std::string device_;
 };

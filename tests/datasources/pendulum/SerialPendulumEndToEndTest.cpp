@@ -6,7 +6,6 @@
 
 #include <QDir>
 #include <QFile>
-#include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
 
@@ -289,24 +288,6 @@ TEST(SerialPendulumEndToEnd, ASecondOpenOfABusyDeviceIsRefused) {
     first.close();
     second.open();  // free again
     EXPECT_TRUE(second.isOpen());
-}
-
-TEST(SerialPendulumEndToEnd, TheEmulatorEndsCleanlyOnSigtermAndRemovesItsLink) {
-    QTemporaryDir dir;
-    const QString link = dir.filePath("ttyPendulum");
-    EmulatorProcess emulator({"--link", link});
-    ASSERT_FALSE(emulator.device().isEmpty());
-    EXPECT_EQ(QFileInfo(link).symLinkTarget(), emulator.device());
-    SerialPendulum pendulum;
-    ASSERT_TRUE(connect(pendulum, link));
-    emulator.process().terminate();
-    ASSERT_TRUE(emulator.process().waitForFinished(3000));
-    EXPECT_EQ(emulator.process().exitStatus(), QProcess::NormalExit);
-    EXPECT_EQ(emulator.process().exitCode(), 0);
-    EXPECT_FALSE(QFileInfo::exists(link));
-    pendulum.step();
-    EXPECT_FALSE(pendulum.isOpen());
-    EXPECT_TRUE(pendulum.status().startsWith("disconnected")) << pendulum.status().toStdString();
 }
 
 TEST(SerialPendulum, AMissingDeviceIsAClearError) {
