@@ -156,9 +156,9 @@ constexpr double highGravity = 4.0 * 9.81;
 // together. Everything below `parent` is named with `prefix`.
 void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& prefix) {
     auto* pendulum = new SimulatedPendulum(prefix + QStringLiteral("pendulum"), &root);
-    pendulum->gravity = c.gravity;
-    pendulum->motorTorque = exampleMotorTorque;
-    pendulum->viscousFriction = exampleViscousFriction;
+    pendulum->setGravity(c.gravity);
+    pendulum->setMotorTorque(exampleMotorTorque);
+    pendulum->setViscousFriction(exampleViscousFriction);
     pendulum->setMaximumSpeed(exampleMaximumSpeed);
     pendulum->setExplorationSeed(7);
     std::vector<DataVariable*> dv = pendulum->createStandardVariables(c.angleStates, c.speedStates, c.motorStates);
@@ -166,23 +166,23 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
     DataVariable* S = dv[1];
     DataVariable* M = dv[2];
     DataVariable* A1 = dv[3];
-    M->decoder = DataVariable::Decoder::CircularMean;  // the unbiased selection of §3.2.6
+    M->setDecoder(DataVariable::Decoder::CircularMean);  // the unbiased selection of §3.2.6
     std::vector<DataVariable*> inputs = {A, S, A1};
     DataVariable* S1 = nullptr;
     if (c.futureSpeed) {
-        S1 = pendulum->addVariable(QStringLiteral("S+1"), QStringLiteral("speed"), c.speedStates, S->minimum,
-                                   S->maximum, false, pendulum->futureTimeShift());
+        S1 = pendulum->addVariable(QStringLiteral("S+1"), QStringLiteral("speed"), c.speedStates, S->minimum(),
+                                   S->maximum(), false, pendulum->futureTimeShift());
         inputs.push_back(S1);
     }
     if (c.populationCodes)
         for (DataVariable* v : inputs) {
-            v->encoding = DataVariable::Encoding::PopulationCode;
-            v->decay = v == A ? c.angleDecay : v == A1 ? c.targetDecay : c.speedDecay;
+            v->setEncoding(DataVariable::Encoding::PopulationCode);
+            v->setDecay(v == A ? c.angleDecay : v == A1 ? c.targetDecay : c.speedDecay);
         }
 
     auto* g = new FactorGraph(prefix + QStringLiteral("graph"), &root);
     auto observed = [&](DataVariable* v, QPointF at) {
-        VariableNode* node = g->addVariable(v->name(), v->states, at);
+        VariableNode* node = g->addVariable(v->name(), v->states(), at);
         node->setObserved(true);
         node->setEvidenceSource(v);
         return node;

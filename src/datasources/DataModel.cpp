@@ -65,14 +65,12 @@ DataVariable* DataModel::addVariable(const QString& name, const QString& quantit
                           quantities().join(QStringLiteral(", ")).toStdString() + ")",
                       errorLocation());
     auto* v = new DataVariable(name, this);
-    v->quantity = quantity;
-    v->states = states;
-    v->minimum = minimum;
-    v->maximum = maximum;
-    v->circular = circular;
-    v->timeShift = timeShift;
     try {
-        v->validate();
+        v->setQuantity(quantity);
+        v->setStates(states);
+        v->setRange(minimum, maximum);
+        v->setCircular(circular);
+        v->setTimeShift(timeShift);
     } catch (...) {
         delete v;
         throw;
@@ -90,7 +88,7 @@ DataVariable* DataModel::variable(const QString& name) const {
 
 int DataModel::maxTimeShift() const {
     int shift = 0;
-    for (DataVariable* v : variables()) shift = std::max(shift, v->timeShift);
+    for (DataVariable* v : variables()) shift = std::max(shift, v->timeShift());
     return shift;
 }
 
@@ -126,19 +124,19 @@ void DataModel::selectDataPoint(int index) {
                           ")",
                       errorLocation("trace"));
     for (DataVariable* v : variables()) {
-        const int column = columnOf(v->quantity);
+        const int column = columnOf(v->quantity());
         if (column < 0) {
             v->clearValue();
             continue;
         }
-        v->setValue(recorded(index + v->timeShift, column));
+        v->setValue(recorded(index + v->timeShift(), column));
     }
 }
 
 void DataModel::setLiveValues(const std::vector<double>& values) {
     for (DataVariable* v : variables()) {
-        const int column = columnOf(v->quantity);
-        if (v->timeShift != 0 || column < 0 || static_cast<std::size_t>(column) >= values.size())
+        const int column = columnOf(v->quantity());
+        if (v->timeShift() != 0 || column < 0 || static_cast<std::size_t>(column) >= values.size())
             v->clearValue();
         else
             v->setValue(values[static_cast<std::size_t>(column)]);
@@ -146,29 +144,30 @@ void DataModel::setLiveValues(const std::vector<double>& values) {
 }
 
 void DataModel::validate() const {
+    // A variable's own parameters are valid by construction (its setters);
+    // only its quantity depends on the model.
     for (DataVariable* v : variables()) {
-        if (columnOf(v->quantity) < 0)
+        if (columnOf(v->quantity()) < 0)
             throw FWError("data variable '" + v->name().toStdString() + "' refers to quantity '" +
-                              v->quantity.toStdString() + "', which this model does not have",
+                              v->quantity().toStdString() + "', which this model does not have",
                           errorLocation());
-        v->validate();
     }
 }
 
 QStringList DataModel::outOfRangeReport(int maxLines) const {
     QStringList lines;
     for (DataVariable* v : variables()) {
-        const int column = columnOf(v->quantity);
-        if (column < 0 || v->circular) continue;
+        const int column = columnOf(v->quantity());
+        if (column < 0 || v->circular()) continue;
         for (int step = 0; step < recordedSteps() && lines.size() < maxLines; ++step) {
             const double x = recorded(step, column);
-            if (x < v->minimum || x > v->maximum)
+            if (x < v->minimum() || x > v->maximum())
                 lines << QStringLiteral("step %1: %2 = %3 outside [%4, %5]")
                              .arg(step)
-                             .arg(v->quantity)
+                             .arg(v->quantity())
                              .arg(x)
-                             .arg(v->minimum)
-                             .arg(v->maximum);
+                             .arg(v->minimum())
+                             .arg(v->maximum());
         }
     }
     return lines;

@@ -30,6 +30,8 @@ public:
 
     /// @name Variables
     /// @{
+    // A new child variable; throws FWError (and adds nothing) for a quantity
+    // this model does not have or a value the variable's setters refuse.
     DataVariable* addVariable(const QString& name, const QString& quantity, int states, double minimum,
                               double maximum, bool circular = false, int timeShift = 0);
     std::vector<DataVariable*> variables() const;
@@ -57,8 +59,9 @@ public:
     void setLiveValues(const std::vector<double>& values);
     /// @}
 
-    // Checks the configuration: every variable's quantity exists and its
-    // range is valid. Throws FWError naming the object.
+    // Checks the configuration: every variable's quantity exists (the
+    // variables' own parameters are checked by their setters). Throws
+    // FWError naming the object.
     void validate() const;
     // Data steps whose value of a non-circular variable lies outside its
     // range (these are clamped when encoded), as "step 12: speed = 130 > 100".

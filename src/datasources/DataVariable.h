@@ -39,24 +39,43 @@ public:
     DataModel* model() const;
 
     /// @name Configuration
+    /// Each setter throws FWError naming this object and the parameter for a
+    /// value it cannot take, and the variable stays as it was. So the range
+    /// is always finite and non-empty and there is at least one state:
+    /// width() is always a positive number.
     /// @{
-    QString quantity;
-    int timeShift = 0;
-    double minimum = 0;
-    double maximum = 1;
-    int states = 10;
-    bool circular = false;
-    Encoding encoding = Encoding::SingleState;
-    double decay = 1.0;
-    Decoder decoder = Decoder::Mean;
+    // The name of the model's quantity this variable observes (the model
+    // checks that it has it: DataModel::validate).
+    const QString& quantity() const { return quantity_; }
+    void setQuantity(const QString& quantity);
+    // Data steps into the future, in [0, maximumTimeShift].
+    int timeShift() const { return timeShift_; }
+    void setTimeShift(int steps);
+    double minimum() const { return minimum_; }
+    double maximum() const { return maximum_; }
+    // Both finite, minimum < maximum, and maximum - minimum finite.
+    void setRange(double minimum, double maximum);
+    // In [1, maximumStates].
+    int states() const { return states_; }
+    void setStates(int states);
+    bool circular() const { return circular_; }
+    void setCircular(bool circular);
+    Encoding encoding() const { return encoding_; }
+    void setEncoding(Encoding encoding);
+    // The population code's decay, in [minimumDecay, maximumDecay].
+    double decay() const { return decay_; }
+    void setDecay(double decay);
+    Decoder decoder() const { return decoder_; }
+    void setDecoder(Decoder decoder);
     /// @}
 
-    // Throws FWError naming the object when the range is empty, states < 1,
-    // or decay <= 0.
-    void validate() const;
+    static constexpr int maximumStates = 1 << 16;
+    static constexpr int maximumTimeShift = 1000;
+    static constexpr double minimumDecay = 1e-9;
+    static constexpr double maximumDecay = 1e9;
 
-    double width() const { return (maximum - minimum) / states; }
-    double centre(int state) const { return minimum + (state + 0.5) * width(); }
+    double width() const { return (maximum_ - minimum_) / states_; }
+    double centre(int state) const { return minimum_ + (state + 0.5) * width(); }
     // The state whose interval holds x (clamped, or wrapped when circular).
     int stateOf(double x) const;
     std::vector<double> encode(double x) const;
@@ -77,6 +96,15 @@ public:
 private:
     double distance(double a, double b) const;
 
+    QString quantity_;
+    int timeShift_ = 0;
+    double minimum_ = 0;
+    double maximum_ = 1;
+    int states_ = 10;
+    bool circular_ = false;
+    Encoding encoding_ = Encoding::SingleState;
+    double decay_ = 1.0;
+    Decoder decoder_ = Decoder::Mean;
     double value_ = 0;
     bool hasValue_ = false;
 };

@@ -37,8 +37,8 @@ TEST(CliRunSerial, AStallingDeviceGivesExit2OneLineAndTheSaveKeepsTheTrace) {
     ASSERT_EQ(pendulums.size(), 1u);
     ASSERT_EQ(experiments.size(), 1u);
     auto* serial = static_cast<SerialPendulum*>(pendulums[0]);
-    serial->devicePath = QString::fromStdString(device.device());
-    serial->stallTimeoutMilliseconds = 100;
+    serial->setDevicePath(QString::fromStdString(device.device()));
+    serial->setStallTimeoutMilliseconds(100);
     static_cast<PendulumExperiment*>(experiments[0])->trainingPoints = 40;
     const QString setup = dir.filePath(QStringLiteral("serial.xml"));
     FWSetupFile::save(*root, setup, FWSetupFile::dataPathFor(setup));

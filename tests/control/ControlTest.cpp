@@ -51,11 +51,11 @@ struct HandMade {
         pendulum = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
         std::vector<DataVariable*> dv = pendulum->createStandardVariables(4, 2, 3);
         M = dv[2];
-        M->decoder = DataVariable::Decoder::Maximum;
+        M->setDecoder(DataVariable::Decoder::Maximum);
         graph = new FactorGraph(QStringLiteral("graph"), &root);
         std::vector<VariableNode*> nodes;
         for (DataVariable* v : {dv[0], dv[3], dv[1], dv[2]}) {  // A, A+1, S, M
-            VariableNode* n = graph->addVariable(v->name(), v->states);
+            VariableNode* n = graph->addVariable(v->name(), v->states());
             n->setObserved(true);
             n->setEvidenceSource(v);
             nodes.push_back(n);
@@ -120,9 +120,9 @@ TEST(PendulumController, PicksTheCommandedDirection) {
 
 TEST(PendulumController, DecodersOfTheMotorVariable) {
     HandMade h;
-    h.M->decoder = DataVariable::Decoder::Mean;
+    h.M->setDecoder(DataVariable::Decoder::Mean);
     EXPECT_NEAR(h.command(315, 45), 0.75 - 0.25, 1e-12);
-    h.M->decoder = DataVariable::Decoder::CircularMean;
+    h.M->setDecoder(DataVariable::Decoder::CircularMean);
     EXPECT_GT(h.command(315, 45), 0.5);  // unbiased towards the stronger response
 }
 
@@ -169,8 +169,8 @@ TEST(PidController, HoldsATargetOnTheSimulator) {
     for (double torque : {0.15, 0.6}) {
         FWRoot root;
         auto* p = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
-        p->motorTorque = torque;
-        p->viscousFriction = torque > 0.3 ? 0.1 : 0.008;
+        p->setMotorTorque(torque);
+        p->setViscousFriction(torque > 0.3 ? 0.1 : 0.008);
         PidController pid;
         p->setState(0, 0);
         for (double target : {90.0, 200.0, 300.0}) {
@@ -318,8 +318,8 @@ namespace {
 PendulumExperiment* smallExperiment(FWRoot& root, PendulumBaseModel* pendulum = nullptr) {
     if (!pendulum) {
         auto* sim = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
-        sim->motorTorque = 0.6;
-        sim->viscousFriction = 0.1;
+        sim->setMotorTorque(0.6);
+        sim->setViscousFriction(0.1);
         pendulum = sim;
     }
     pendulum->setMaximumSpeed(350);
@@ -328,7 +328,7 @@ PendulumExperiment* smallExperiment(FWRoot& root, PendulumBaseModel* pendulum = 
     auto* g = new FactorGraph(QStringLiteral("graph"), &root);
     std::vector<VariableNode*> nodes;
     for (DataVariable* v : {dv[0], dv[3], dv[1], dv[2]}) {
-        VariableNode* n = g->addVariable(v->name(), v->states);
+        VariableNode* n = g->addVariable(v->name(), v->states());
         n->setObserved(true);
         n->setEvidenceSource(v);
         nodes.push_back(n);
@@ -418,7 +418,7 @@ TEST(PendulumExperiment, ConnectsASerialPendulumOnDemand) {
     auto* serial = new SerialPendulum(QStringLiteral("serial"), &root);
     PendulumExperiment* e = smallExperiment(root, serial);
     // A missing device: the error names it.
-    serial->devicePath = QStringLiteral("/nonexistent/ttyFGC");
+    serial->setDevicePath(QStringLiteral("/nonexistent/ttyFGC"));
     const std::string missing = messageOf([&] { e->run(); });
     EXPECT_NE(missing.find("/nonexistent/ttyFGC"), std::string::npos) << missing;
     EXPECT_FALSE(serial->isOpen());
@@ -427,7 +427,7 @@ TEST(PendulumExperiment, ConnectsASerialPendulumOnDemand) {
     const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
     ASSERT_GE(master, 0);
     ASSERT_TRUE(::grantpt(master) == 0 && ::unlockpt(master) == 0);
-    serial->devicePath = QString::fromLocal8Bit(::ptsname(master));
+    serial->setDevicePath(QString::fromLocal8Bit(::ptsname(master)));
     std::vector<QString> log;
     const std::string silent = messageOf([&] { e->run([&](const QString& line) { log.push_back(line); }); });
     EXPECT_TRUE(serial->isOpen());
@@ -492,7 +492,7 @@ const std::string emulator = FGC_PENDULUM_EMULATOR;
 // A serial pendulum on the emulator, connected and streaming.
 bool connectToEmulator(SerialPendulum& serial, const PendulumEmulatorProcess& device) {
     if (device.device().empty()) return false;
-    serial.devicePath = QString::fromStdString(device.device());
+    serial.setDevicePath(QString::fromStdString(device.device()));
     serial.open();
     return serial.waitForObservation(5000);
 }
@@ -505,7 +505,7 @@ bool connectToEmulator(SerialPendulum& serial, const PendulumEmulatorProcess& de
 TEST(SerialEvaluation, AStallMidEvaluationStopsItAndKeepsTheTrace) {
     PendulumEmulatorProcess device(emulator, {});
     SerialPendulum serial;
-    serial.stallTimeoutMilliseconds = 100;
+    serial.setStallTimeoutMilliseconds(100);
     ASSERT_TRUE(connectToEmulator(serial, device)) << serial.status().toStdString();
     serial.setRecording(true);
     for (int i = 0; i < 10; ++i) serial.step();
@@ -549,7 +549,7 @@ TEST(SerialExperiment, TheDeviceVanishingMidEvaluationStopsTheRun) {
     ASSERT_FALSE(device.device().empty());
     FWRoot root;
     auto* serial = new SerialPendulum(QStringLiteral("serial"), &root);
-    serial->devicePath = QString::fromStdString(device.device());
+    serial->setDevicePath(QString::fromStdString(device.device()));
     PendulumExperiment* e = smallExperiment(root, serial);
     e->trainingPoints = 40;      // 2.2 s of exploration
     e->evaluation->targetCount = 8;  // 20 s of evaluation when nothing stops it

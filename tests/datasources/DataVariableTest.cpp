@@ -10,15 +10,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
+#include <utility>
 
 namespace {
 
 void makeAngle(DataVariable& v, int states, DataVariable::Encoding encoding) {
-    v.minimum = 0;
-    v.maximum = 360;
-    v.states = states;
-    v.circular = true;
-    v.encoding = encoding;
+    v.setRange(0, 360);
+    v.setStates(states);
+    v.setCircular(true);
+    v.setEncoding(encoding);
 }
 
 TEST(DataVariable, SingleStateEncodingPicksTheNearestCentre) {
@@ -32,7 +34,7 @@ TEST(DataVariable, SingleStateEncodingPicksTheNearestCentre) {
     const std::vector<double> m = v.encode(100);
     EXPECT_EQ(m[3], 1.0);
     EXPECT_EQ(std::accumulate(m.begin(), m.end(), 0.0), 1.0);
-    v.circular = false;
+    v.setCircular(false);
     EXPECT_EQ(v.stateOf(-50), 0);  // clamps
     EXPECT_EQ(v.stateOf(999), 11);
 }
@@ -40,7 +42,7 @@ TEST(DataVariable, SingleStateEncodingPicksTheNearestCentre) {
 TEST(DataVariable, PopulationCodeDecaysExponentiallyAroundTheValue) {
     DataVariable v;
     makeAngle(v, 12, DataVariable::Encoding::PopulationCode);
-    v.decay = 2;
+    v.setDecay(2);
     const std::vector<double> m = v.encode(15);  // on centre 0
     EXPECT_DOUBLE_EQ(m[0], 1.0);
     EXPECT_DOUBLE_EQ(m[1], std::exp(-2.0));
@@ -65,28 +67,133 @@ TEST(DataVariable, DecodersMaximumMeanAndCircularMean) {
     std::vector<double> m(12, 0.0);
     m[0] = 0.5;
     m[11] = 0.5;  // around 0 degrees
-    v.decoder = DataVariable::Decoder::Mean;
+    v.setDecoder(DataVariable::Decoder::Mean);
     EXPECT_NEAR(v.decode(m), 180, 1e-9);  // the mean is pulled to the middle (Fig. 3.3 b)
-    v.decoder = DataVariable::Decoder::CircularMean;
+    v.setDecoder(DataVariable::Decoder::CircularMean);
     const double c = v.decode(m);
     EXPECT_TRUE(std::abs(c) < 1e-9 || std::abs(c - 360) < 1e-9) << c;  // Fig. 3.3 d
     m[0] = 0.7;
     m[11] = 0.3;
-    v.decoder = DataVariable::Decoder::Maximum;
+    v.setDecoder(DataVariable::Decoder::Maximum);
     EXPECT_EQ(v.decode(m), 15);
     EXPECT_THROW(v.decode({1, 2}), FWError);
 }
 
 TEST(DataVariable, EmptyRangeIsAClearError) {
     DataVariable v;
-    v.minimum = 5;
-    v.maximum = 5;
     try {
-        v.encode(1);
+        v.setRange(5, 5);
         FAIL();
     } catch (const FWError& e) {
         EXPECT_NE(std::string(e.what()).find("is empty"), std::string::npos) << e.what();
     }
+}
+
+// The message of the FWError `f` throws ("" if it throws none).
+template <class F>
+std::string errorOf(F f) {
+    try {
+        f();
+    } catch (const FWError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// Every bad value is refused by its setter at once, with a one-line message
+// naming the object and the parameter, and the variable keeps its values.
+TEST(DataVariable, SettersRefuseBadValuesAtOnceNamingTheObject) {
+    DataVariable v("speed");
+    const std::string object = "object " + std::to_string(v.id()) + " (DataVariable)";
+    struct Case {
+        const char* parameter;
+        std::function<void()> set;
+    };
+    const Case cases[] = {
+        {"states", [&] { v.setStates(0); }},
+        {"states", [&] { v.setStates(-3); }},
+        {"states", [&] { v.setStates(DataVariable::maximumStates + 1); }},
+        {"maximum", [&] { v.setRange(1, 1); }},
+        {"maximum", [&] { v.setRange(2, 1); }},
+        {"minimum", [&] { v.setRange(std::nan(""), 1); }},
+        {"maximum", [&] { v.setRange(0, HUGE_VAL); }},
+        {"maximum", [&] { v.setRange(-1e308, 1e308); }},  // the width would overflow
+        {"decay", [&] { v.setDecay(0); }},
+        {"decay", [&] { v.setDecay(-1); }},
+        {"decay", [&] { v.setDecay(std::nan("")); }},
+        {"timeShift", [&] { v.setTimeShift(-1); }},
+        {"timeShift", [&] { v.setTimeShift(DataVariable::maximumTimeShift + 1); }},
+    };
+    for (const Case& c : cases) {
+        const std::string m = errorOf(c.set);
+        EXPECT_NE(m.find(object), std::string::npos) << m;
+        EXPECT_NE(m.find("parameter '" + std::string(c.parameter) + "'"), std::string::npos) << m;
+        EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+    EXPECT_EQ(v.states(), 10);
+    EXPECT_EQ(v.minimum(), 0);
+    EXPECT_EQ(v.maximum(), 1);
+    EXPECT_EQ(v.decay(), 1.0);
+    EXPECT_EQ(v.timeShift(), 0);
+    // The bounds themselves are fine.
+    v.setStates(1);
+    v.setStates(DataVariable::maximumStates);
+    v.setTimeShift(DataVariable::maximumTimeShift);
+    v.setDecay(DataVariable::minimumDecay);
+    v.setRange(-1, -0.5);
+}
+
+// Whatever the setters allow, width() is a positive finite number, so
+// nothing divides by zero (stateOf, encode, decode divide by it).
+TEST(DataVariable, WidthIsAlwaysPositive) {
+    DataVariable v;
+    for (int states : {1, 2, 7, DataVariable::maximumStates})
+        for (auto range : {std::pair<double, double>{0, 1}, {-1e-300, 1e-300}, {-1e300, 1e300}, {359.99, 360}}) {
+            v.setStates(states);
+            v.setRange(range.first, range.second);
+            EXPECT_GT(v.width(), 0) << states << " states over [" << range.first << ", " << range.second << "]";
+            EXPECT_TRUE(std::isfinite(v.width()));
+            EXPECT_GE(v.stateOf(range.first), 0);
+            EXPECT_LT(v.stateOf(range.second), states);
+        }
+    // A refused setting leaves the last good one.
+    v.setStates(4);
+    v.setRange(0, 8);
+    EXPECT_THROW(v.setStates(0), FWError);
+    EXPECT_THROW(v.setRange(8, 0), FWError);
+    EXPECT_EQ(v.width(), 2);
+}
+
+// A setup file with a bad value fails to load with one line that names the
+// file, the object and the parameter.
+TEST(DataVariable, ABadValueInASetupFileIsOneClearLine) {
+    FWRoot root;
+    auto* model = new RecordedDataModel("model", &root);
+    DataVariable* dv = model->addVariable("X", "x", 4, 0, 4);
+    const QString xml = QString::fromUtf8(FWSetupFile::toXml(root));
+    const std::string id = std::to_string(dv->id());
+    auto loadWith = [&](const QString& name, const QString& type, const QString& good, const QString& bad) {
+        const QString element = QStringLiteral("<%1 name=\"%2\">%3</%1>").arg(type, name, good);
+        EXPECT_TRUE(xml.contains(element)) << element.toStdString();
+        QString broken = xml;
+        broken.replace(element, QStringLiteral("<%1 name=\"%2\">%3</%1>").arg(type, name, bad));
+        return errorOf([&] { FWSetupFile::fromXml(broken.toUtf8(), "bad.xml"); });
+    };
+    // Refused by the loader's range ...
+    std::string m = loadWith("states", "int", "4", "0");
+    EXPECT_NE(m.find("bad.xml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("object " + id + " (DataVariable)"), std::string::npos) << m;
+    EXPECT_NE(m.find("parameter 'states'"), std::string::npos) << m;
+    // ... and by the setter, for what depends on two values.
+    m = loadWith("maximum", "double", "4", "-1");
+    EXPECT_NE(m.find("bad.xml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("object " + id + " (DataVariable)"), std::string::npos) << m;
+    EXPECT_NE(m.find("parameter 'maximum'"), std::string::npos) << m;
+    EXPECT_NE(m.find("is empty"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    m = loadWith("decay", "double", "1", "0");
+    EXPECT_NE(m.find("parameter 'decay'"), std::string::npos) << m;
+    EXPECT_NE(m.find("object " + id + " (DataVariable)"), std::string::npos) << m;
 }
 
 TEST(DataModel, TracesServeTimeShiftedDataPoints) {
@@ -131,8 +238,8 @@ TEST(DataModel, TraceAndLinksRoundTripThroughSetupFiles) {
     auto* model = new RecordedDataModel("model", &root);
     model->setQuantities({"x", "y"});
     DataVariable* dv = model->addVariable("X", "x", 4, 0, 4);
-    dv->encoding = DataVariable::Encoding::PopulationCode;
-    dv->decay = 0.7;
+    dv->setEncoding(DataVariable::Encoding::PopulationCode);
+    dv->setDecay(0.7);
     auto* g = new FactorGraph("g", &root);
     VariableNode* node = g->addVariable("x", 4);
     node->setEvidenceSource(dv);
@@ -147,7 +254,7 @@ TEST(DataModel, TraceAndLinksRoundTripThroughSetupFiles) {
     EXPECT_EQ(lm->quantities(), QStringList({"x", "y"}));
     auto* lnode = dynamic_cast<FactorGraph*>(loaded->findByName("g"))->variables()[0];
     EXPECT_EQ(lnode->evidenceSourceObject(), lm->variable("X"));
-    EXPECT_EQ(lm->variable("X")->encoding, DataVariable::Encoding::PopulationCode);
+    EXPECT_EQ(lm->variable("X")->encoding(), DataVariable::Encoding::PopulationCode);
 }
 
 TEST(DataModel, NanInALoadedTraceIsRefusedAndTheRecordingKept) {

@@ -225,7 +225,7 @@ TEST(PendulumEmulator, EndsCleanlyOnSigtermAndRemovesItsLink) {
     ASSERT_FALSE(emulator.device().empty());
     EXPECT_EQ(QFileInfo(link).symLinkTarget(), QString::fromStdString(emulator.device()));
     SerialPendulum pendulum;
-    pendulum.devicePath = link;
+    pendulum.setDevicePath(link);
     pendulum.open();
     ASSERT_TRUE(pendulum.waitForObservation(2000)) << pendulum.status().toStdString();
     ASSERT_TRUE(emulator.end());

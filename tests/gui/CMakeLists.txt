@@ -21,7 +21,7 @@ endforeach()
 
 # Learning and pendulum views: their own executable.
 add_executable(test_gui_learning LearningViewsTest.cpp GuiTestSupport.cpp)
-target_link_libraries(test_gui_learning PRIVATE fgc_gui Qt5::Test)
+target_link_libraries(test_gui_learning PRIVATE fgc_gui fgc_error Qt5::Test)
 target_include_directories(test_gui_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME gui.learning COMMAND test_gui_learning)
 set_tests_properties(gui.learning PROPERTIES

@@ -13,6 +13,7 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
+#include "framework/FWError.h"
 #include "gui/ChangeCoalescer.h"
 #include "gui/EditorContext.h"
 #include "gui/MainWindow.h"
@@ -70,7 +71,7 @@ private slots:
     void serialPendulumConnectsFromItsView();
     void tracePlotFollowsTheRecording();
     void encodingViewShowsTheMessage();
-    void encodingViewShowsAnEmptyRange();
+    void encodingViewNeverSeesAnEmptyRange();
     void trainerDockTrainsNRoundsOnAWorker();
     void trainerDockStopCancels();
     void trainerDockShowsAnErrorAndKeepsTheWindow();
@@ -173,7 +174,7 @@ void LearningViewsTest::serialPendulumConnectsFromItsView() {
     QVERIFY(!simView->findChild<QPushButton*>(QStringLiteral("connectDevice"))->isVisibleTo(simView.get()));
 
     auto* serial = new SerialPendulum(QStringLiteral("serial"), window.context()->root());
-    serial->devicePath = QStringLiteral("/nonexistent/ttyFGC");
+    serial->setDevicePath(QStringLiteral("/nonexistent/ttyFGC"));
     auto view = createView<PendulumVisualizer>(serial, QString(), window.context());
     auto* button = view->findChild<QPushButton*>(QStringLiteral("connectDevice"));
     QVERIFY(button && button->isVisibleTo(view.get()));
@@ -189,7 +190,7 @@ void LearningViewsTest::serialPendulumConnectsFromItsView() {
     const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
     QVERIFY(master >= 0);
     QVERIFY(::grantpt(master) == 0 && ::unlockpt(master) == 0);
-    serial->devicePath = QString::fromLocal8Bit(::ptsname(master));
+    serial->setDevicePath(QString::fromLocal8Bit(::ptsname(master)));
     QTest::mouseClick(button, Qt::LeftButton);
     QVERIFY2(view->lastError().isEmpty(), qPrintable(view->lastError()));
     QVERIFY(serial->isOpen());
@@ -234,8 +235,8 @@ void LearningViewsTest::encodingViewShowsTheMessage() {
     GuiTest::prepare(window);
     auto* model = new RecordedDataModel(QStringLiteral("data"), window.context()->root());
     DataVariable* v = model->addVariable(QStringLiteral("X"), QStringLiteral("x"), 8, -1.0, 1.0);
-    v->encoding = DataVariable::Encoding::PopulationCode;
-    v->decay = 0.5;
+    v->setEncoding(DataVariable::Encoding::PopulationCode);
+    v->setDecay(0.5);
     auto view = createView<DataVariableEncodingVisualizer>(v, QString(), window.context());
     QVERIFY(view);
     for (double x : {-1.0, -0.3, 0.0, 0.42, 1.0}) {
@@ -247,24 +248,31 @@ void LearningViewsTest::encodingViewShowsTheMessage() {
         QCOMPARE(view->decodedValue(), v->decode(expected));
     }
     // The encoding changes: the view follows.
-    v->encoding = DataVariable::Encoding::SingleState;
-    v->contentsChanged();
+    v->setEncoding(DataVariable::Encoding::SingleState);
     waitForCoalescedDelivery();
     view->setValue(0.42);
     QCOMPARE(view->shownBars().size(), std::size_t(8));
     QCOMPARE(view->shownBars()[static_cast<std::size_t>(v->stateOf(0.42))], 1.0);
 }
 
-void LearningViewsTest::encodingViewShowsAnEmptyRange() {
+// An empty range cannot be set (DataVariable::setRange refuses it), so the
+// view always has a message to show.
+void LearningViewsTest::encodingViewNeverSeesAnEmptyRange() {
     MainWindow window;
     GuiTest::prepare(window);
     auto* model = new RecordedDataModel(QStringLiteral("data"), window.context()->root());
     DataVariable* v = model->addVariable(QStringLiteral("X"), QStringLiteral("x"), 4, 0.0, 1.0);
-    v->maximum = v->minimum;  // an empty range
+    bool refused = false;
+    try {
+        v->setRange(v->minimum(), v->minimum());
+    } catch (const FWError&) {
+        refused = true;
+    }
+    QVERIFY(refused);
     auto view = createView<DataVariableEncodingVisualizer>(v, QString(), window.context());
     QVERIFY(view);
-    QVERIFY(!view->lastError().isEmpty());
-    QVERIFY(view->shownBars().empty());
+    QVERIFY2(view->lastError().isEmpty(), qPrintable(view->lastError()));
+    QCOMPARE(view->shownBars().size(), std::size_t(4));
 }
 
 void LearningViewsTest::trainerDockTrainsNRoundsOnAWorker() {

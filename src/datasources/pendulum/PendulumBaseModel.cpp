@@ -3,6 +3,7 @@
 #include "datasources/DataVariable.h"
 #include "datasources/pendulum/PendulumDeviceWatch.h"
 #include "framework/FWError.h"
+#include "framework/FWParameterCheck.h"
 #include "framework/FWParameterSynchronizationInterface.h"
 #include "framework/FWSerializableFactory.h"
 
@@ -36,24 +37,31 @@ void PendulumBaseModel::serializeParameters(FWParameterSynchronizationInterface&
         archive.synchronize(QStringLiteral("recording"), recording_);
         int recorded = recordedSteps();
         archive.synchronize(QStringLiteral("recordedTimesteps"), recorded, FWParameterOptions::readOnlyValue());
-        archive.synchronize(QStringLiteral("timeStepsUsedForTraining"), timeStepsUsedForTraining,
-                            FWParameterOptions::atLeast(0));
-        archive.synchronize(QStringLiteral("explorationChangeProbability"), explorationChangeProbability,
+        int trainingSteps = timeStepsUsedForTraining_;
+        archive.synchronize(QStringLiteral("timeStepsUsedForTraining"), trainingSteps, FWParameterOptions::atLeast(0));
+        double changeProbability = explorationChangeProbability_;
+        archive.synchronize(QStringLiteral("explorationChangeProbability"), changeProbability,
                             FWParameterOptions::range(0, 1));
         qint64 seed = explorationSeed_;
         archive.synchronize(QStringLiteral("explorationSeed"), seed);
-        archive.synchronize(QStringLiteral("explorationAngleBins"), explorationAngleBins,
-                            FWParameterOptions::range(1, 3600));
-        archive.synchronize(QStringLiteral("explorationSpeedBins"), explorationSpeedBins,
-                            FWParameterOptions::range(1, 1000));
-        archive.synchronize(QStringLiteral("explorationMotorBins"), explorationMotorBins,
-                            FWParameterOptions::range(2, 1000));
+        int angleBins = explorationAngleBins_, speedBins = explorationSpeedBins_, motorBins = explorationMotorBins_;
+        archive.synchronize(QStringLiteral("explorationAngleBins"), angleBins,
+                            FWParameterOptions::range(1, maximumExplorationAngleBins));
+        archive.synchronize(QStringLiteral("explorationSpeedBins"), speedBins,
+                            FWParameterOptions::range(1, maximumExplorationBins));
+        archive.synchronize(QStringLiteral("explorationMotorBins"), motorBins,
+                            FWParameterOptions::range(2, maximumExplorationBins));
         archive.closeSection();
         if (archive.isLoading()) {
             // The loaded variables carry their own time shifts; only the
             // parameter is restored here, not pushed into "A+1".
             futureShiftSeconds_ = shift;
             maximumSpeed_ = speed;
+            setTimeStepsUsedForTraining(trainingSteps);
+            setExplorationChangeProbability(changeProbability);
+            setExplorationAngleBins(angleBins);
+            setExplorationSpeedBins(speedBins);
+            setExplorationMotorBins(motorBins);
             if (seed != explorationSeed_) setExplorationSeed(seed);
         }
     }
@@ -62,8 +70,16 @@ void PendulumBaseModel::serializeParameters(FWParameterSynchronizationInterface&
 void PendulumBaseModel::setFutureShiftSeconds(double seconds) {
     if (!(seconds > 0) || !std::isfinite(seconds))
         throw FWError("the future shift must be a positive number of seconds", errorLocation("futureShiftSeconds"));
+    const double previous = futureShiftSeconds_;
     futureShiftSeconds_ = seconds;
-    if (DataVariable* future = variable(futureAngleVariable)) future->timeShift = futureTimeShift();
+    if (DataVariable* future = variable(futureAngleVariable)) {
+        try {
+            future->setTimeShift(futureTimeShift());
+        } catch (...) {
+            futureShiftSeconds_ = previous;  // a shift "A+1" cannot take
+            throw;
+        }
+    }
     contentsChanged();
 }
 
@@ -120,13 +136,11 @@ std::vector<DataVariable*> PendulumBaseModel::createStandardVariables(int angleS
             v = addVariable(spec.name, spec.quantity, spec.states, spec.minimum, spec.maximum, spec.circular,
                             spec.timeShift);
         } else {
-            v->quantity = spec.quantity;
-            v->states = spec.states;
-            v->minimum = spec.minimum;
-            v->maximum = spec.maximum;
-            v->circular = spec.circular;
-            v->timeShift = spec.timeShift;
-            v->contentsChanged();
+            v->setQuantity(spec.quantity);
+            v->setStates(spec.states);
+            v->setRange(spec.minimum, spec.maximum);
+            v->setCircular(spec.circular);
+            v->setTimeShift(spec.timeShift);
         }
         created.push_back(v);
     }
@@ -149,11 +163,46 @@ void PendulumBaseModel::resetExploration() {
     visits_.clear();
 }
 
-void PendulumBaseModel::checkExplorationBins() const {
-    if (explorationAngleBins < 1 || explorationSpeedBins < 1 || explorationMotorBins < 2)
-        throw FWError("exploration needs at least 1 angle bin, 1 speed bin and 2 motor bins", errorLocation());
-    if (!(explorationChangeProbability >= 0 && explorationChangeProbability <= 1))
-        throw FWError("the change probability must lie in [0, 1]", errorLocation("explorationChangeProbability"));
+void PendulumBaseModel::setTimeStepsUsedForTraining(int steps) {
+    if (steps < 0)
+        throw FWError("the number of time steps used for training must not be negative (0 = all), not " +
+                          std::to_string(steps),
+                      errorLocation("timeStepsUsedForTraining"));
+    if (steps == timeStepsUsedForTraining_) return;
+    timeStepsUsedForTraining_ = steps;
+    contentsChanged();
+}
+
+void PendulumBaseModel::setExplorationChangeProbability(double probability) {
+    FWParameterCheck::inRange(*this, "explorationChangeProbability", "the change probability", probability, 0, 1);
+    if (probability == explorationChangeProbability_) return;
+    explorationChangeProbability_ = probability;
+    contentsChanged();
+}
+
+void PendulumBaseModel::setExplorationBin(int& member, int bins) {
+    if (bins == member) return;
+    member = bins;
+    visits_.clear();  // the bins moved
+    contentsChanged();
+}
+
+void PendulumBaseModel::setExplorationAngleBins(int bins) {
+    FWParameterCheck::inRange(*this, "explorationAngleBins", "the number of angle bins", bins, 1,
+                              maximumExplorationAngleBins);
+    setExplorationBin(explorationAngleBins_, bins);
+}
+
+void PendulumBaseModel::setExplorationSpeedBins(int bins) {
+    FWParameterCheck::inRange(*this, "explorationSpeedBins", "the number of speed bins", bins, 1,
+                              maximumExplorationBins);
+    setExplorationBin(explorationSpeedBins_, bins);
+}
+
+void PendulumBaseModel::setExplorationMotorBins(int bins) {
+    FWParameterCheck::inRange(*this, "explorationMotorBins", "the number of motor bins", bins, 2,
+                              maximumExplorationBins);
+    setExplorationBin(explorationMotorBins_, bins);
 }
 
 std::size_t PendulumBaseModel::histogramIndex(double angleDegrees, double speedDegreesPerSecond,
@@ -161,28 +210,27 @@ std::size_t PendulumBaseModel::histogramIndex(double angleDegrees, double speedD
     double wrapped = std::fmod(angleDegrees, 360.0);
     if (wrapped < 0) wrapped += 360.0;
     const int angleBin =
-        std::clamp(static_cast<int>(wrapped / 360.0 * explorationAngleBins), 0, explorationAngleBins - 1);
+        std::clamp(static_cast<int>(wrapped / 360.0 * explorationAngleBins_), 0, explorationAngleBins_ - 1);
     const double speedPosition = (speedDegreesPerSecond + maximumSpeed_) / (2 * maximumSpeed_);
     const int speedBin = std::isfinite(speedPosition)
-                             ? std::clamp(static_cast<int>(speedPosition * explorationSpeedBins), 0,
-                                          explorationSpeedBins - 1)
+                             ? std::clamp(static_cast<int>(speedPosition * explorationSpeedBins_), 0,
+                                          explorationSpeedBins_ - 1)
                              : 0;
-    return (static_cast<std::size_t>(angleBin) * static_cast<std::size_t>(explorationSpeedBins) +
+    return (static_cast<std::size_t>(angleBin) * static_cast<std::size_t>(explorationSpeedBins_) +
             static_cast<std::size_t>(speedBin)) *
-               static_cast<std::size_t>(explorationMotorBins) +
+               static_cast<std::size_t>(explorationMotorBins_) +
            static_cast<std::size_t>(motorBin);
 }
 
 int PendulumBaseModel::explorationVisits(double angleDegrees, double speedDegreesPerSecond, int motorBin) const {
-    if (visits_.empty() || motorBin < 0 || motorBin >= explorationMotorBins) return 0;
+    if (visits_.empty() || motorBin < 0 || motorBin >= explorationMotorBins_) return 0;
     return visits_[histogramIndex(angleDegrees, speedDegreesPerSecond, motorBin)];
 }
 
 int PendulumBaseModel::explore(int steps) {
-    checkExplorationBins();
-    const std::size_t histogramSize = static_cast<std::size_t>(explorationAngleBins) *
-                                      static_cast<std::size_t>(explorationSpeedBins) *
-                                      static_cast<std::size_t>(explorationMotorBins);
+    const std::size_t histogramSize = static_cast<std::size_t>(explorationAngleBins_) *
+                                      static_cast<std::size_t>(explorationSpeedBins_) *
+                                      static_cast<std::size_t>(explorationMotorBins_);
     if (visits_.size() != histogramSize) visits_.assign(histogramSize, 0);
 
     // A dead device (PendulumDeviceWatch) ends the exploration with an
@@ -193,19 +241,19 @@ int PendulumBaseModel::explore(int steps) {
     recording_ = true;
     const int startSteps = recordedSteps();
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    std::vector<double> weights(static_cast<std::size_t>(explorationMotorBins));
+    std::vector<double> weights(static_cast<std::size_t>(explorationMotorBins_));
     try {
         while (recordedSteps() - startSteps < steps) {
             const Observation now = currentObservation();
-            if (unit(explorationRandom_) < explorationChangeProbability) {
+            if (unit(explorationRandom_) < explorationChangeProbability_) {
                 // Bias towards the commands least applied in this state bin.
-                for (int bin = 0; bin < explorationMotorBins; ++bin)
+                for (int bin = 0; bin < explorationMotorBins_; ++bin)
                     weights[static_cast<std::size_t>(bin)] =
                         1.0 / (1.0 + visits_[histogramIndex(now.angleDegrees, now.speedDegreesPerSecond, bin)]);
                 std::discrete_distribution<int> choose(weights.begin(), weights.end());
-                setMotorCommand(motorCommandOfBin(choose(explorationRandom_), explorationMotorBins));
+                setMotorCommand(motorCommandOfBin(choose(explorationRandom_), explorationMotorBins_));
             }
-            const int appliedBin = motorBinOf(motorCommand(), explorationMotorBins);
+            const int appliedBin = motorBinOf(motorCommand(), explorationMotorBins_);
             const int before = recordedSteps();
             step();
             if (recordedSteps() > before)

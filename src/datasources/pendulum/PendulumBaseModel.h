@@ -104,14 +104,29 @@ public:
     /// @}
 
     // How many of the recorded steps a trainer should use (0 = all; Fig. 2.4).
-    int timeStepsUsedForTraining = 0;
+    // The setter throws FWError for a negative number.
+    int timeStepsUsedForTraining() const { return timeStepsUsedForTraining_; }
+    void setTimeStepsUsedForTraining(int steps);
 
     /// @name Exploration (§3.2.2)
+    /// The setters throw FWError naming this object and the parameter for a
+    /// value outside the range given; the model stays as it was.
     /// @{
-    double explorationChangeProbability = 0.1;
-    int explorationAngleBins = 12;
-    int explorationSpeedBins = 9;
-    int explorationMotorBins = 13;
+    // The probability that a step changes the motor command, in [0, 1].
+    double explorationChangeProbability() const { return explorationChangeProbability_; }
+    void setExplorationChangeProbability(double probability);
+    // The bins of the visit histogram: angle [1, maximumExplorationAngleBins],
+    // speed [1, maximumExplorationBins], motor [2, maximumExplorationBins]
+    // (the motor bins are also the commands the exploration applies).
+    // Changing one forgets the histogram.
+    int explorationAngleBins() const { return explorationAngleBins_; }
+    void setExplorationAngleBins(int bins);
+    int explorationSpeedBins() const { return explorationSpeedBins_; }
+    void setExplorationSpeedBins(int bins);
+    int explorationMotorBins() const { return explorationMotorBins_; }
+    void setExplorationMotorBins(int bins);
+    static constexpr int maximumExplorationAngleBins = 3600;
+    static constexpr int maximumExplorationBins = 1000;
     qint64 explorationSeed() const { return explorationSeed_; }
     // Restarts the random sequence and clears the visit histogram.
     void setExplorationSeed(qint64 seed);
@@ -136,8 +151,13 @@ protected:
 
 private:
     std::size_t histogramIndex(double angleDegrees, double speedDegreesPerSecond, int motorBin) const;
-    void checkExplorationBins() const;
+    void setExplorationBin(int& member, int bins);
 
+    int timeStepsUsedForTraining_ = 0;
+    double explorationChangeProbability_ = 0.1;
+    int explorationAngleBins_ = 12;
+    int explorationSpeedBins_ = 9;
+    int explorationMotorBins_ = 13;
     double futureShiftSeconds_ = 0.2;
     double maximumSpeed_ = 600;
     bool recording_ = false;

@@ -1,6 +1,7 @@
 #include "datasources/pendulum/SerialPendulum.h"
 
 #include "framework/FWError.h"
+#include "framework/FWParameterCheck.h"
 #include "framework/FWParameterSynchronizationInterface.h"
 #include "framework/FWSerializableFactory.h"
 
@@ -17,19 +18,34 @@
 #include <cmath>
 #include <cstring>
 #include <thread>
+#include <vector>
 
 REGISTER_SERIALIZABLE(SerialPendulum, PendulumBaseModel)
 
 namespace {
-bool toLibSerialBaudRate(int baud, LibSerial::BaudRate& out) {
+constexpr double maximumSpeedFilterSeconds = 10;
+constexpr int maximumStallTimeoutMilliseconds = 3600000;
+
+// The rates libserial supports that the protocol can use.
+const std::vector<std::pair<int, LibSerial::BaudRate>>& baudRates() {
     using LibSerial::BaudRate;
-    static const std::pair<int, BaudRate> rates[] = {
+    static const std::vector<std::pair<int, BaudRate>> rates = {
         {9600, BaudRate::BAUD_9600},       {19200, BaudRate::BAUD_19200},   {38400, BaudRate::BAUD_38400},
         {57600, BaudRate::BAUD_57600},     {115200, BaudRate::BAUD_115200}, {230400, BaudRate::BAUD_230400},
         {460800, BaudRate::BAUD_460800},   {500000, BaudRate::BAUD_500000}, {576000, BaudRate::BAUD_576000},
         {921600, BaudRate::BAUD_921600},   {1000000, BaudRate::BAUD_1000000},
     };
-    for (const auto& rate : rates)
+    return rates;
+}
+
+std::string supportedBaudRates() {
+    std::string list;
+    for (const auto& rate : baudRates()) list += (list.empty() ? "" : ", ") + std::to_string(rate.first);
+    return list;
+}
+
+bool toLibSerialBaudRate(int baud, LibSerial::BaudRate& out) {
+    for (const auto& rate : baudRates())
         if (rate.first == baud) {
             out = rate.second;
             return true;
@@ -67,43 +83,107 @@ SerialPendulum::~SerialPendulum() {
 void SerialPendulum::serializeParameters(FWParameterSynchronizationInterface& archive) {
     PendulumBaseModel::serializeParameters(archive);
     if (archive.openSection(QStringLiteral("SerialPendulum")) == ARCHIVE_OK) {
-        archive.synchronize(QStringLiteral("devicePath"), devicePath);
-        archive.synchronize(QStringLiteral("baudRate"), baudRate, FWParameterOptions::range(1, 4000000));
-        archive.synchronize(QStringLiteral("potentiometerAOffsetDegrees"), calibration.offsetADegrees,
+        QString path = devicePath_;
+        int baud = baudRate_;
+        PotentiometerAngleDecoder::Calibration c = calibration_;
+        double speedFilter = speedFilterSeconds_;
+        int stallTimeout = stallTimeoutMilliseconds_;
+        archive.synchronize(QStringLiteral("devicePath"), path);
+        archive.synchronize(QStringLiteral("baudRate"), baud, FWParameterOptions::range(1, 4000000));
+        archive.synchronize(QStringLiteral("potentiometerAOffsetDegrees"), c.offsetADegrees,
                             FWParameterOptions::range(-360, 360));
-        archive.synchronize(QStringLiteral("potentiometerBOffsetDegrees"), calibration.offsetBDegrees,
+        archive.synchronize(QStringLiteral("potentiometerBOffsetDegrees"), c.offsetBDegrees,
                             FWParameterOptions::range(-360, 360));
-        archive.synchronize(QStringLiteral("electricalRangeDegrees"), calibration.electricalRangeDegrees,
+        archive.synchronize(QStringLiteral("electricalRangeDegrees"), c.electricalRangeDegrees,
                             FWParameterOptions::range(180, 360));
-        archive.synchronize(QStringLiteral("fullScaleReading"), calibration.fullScaleReading,
+        archive.synchronize(QStringLiteral("fullScaleReading"), c.fullScaleReading,
                             FWParameterOptions::range(1, PendulumProtocol::maximumReading));
-        archive.synchronize(QStringLiteral("switchMarginDegrees"), calibration.switchMarginDegrees,
+        archive.synchronize(QStringLiteral("switchMarginDegrees"), c.switchMarginDegrees,
                             FWParameterOptions::range(0, 180));
-        archive.synchronize(QStringLiteral("hysteresisDegrees"), calibration.hysteresisDegrees,
+        archive.synchronize(QStringLiteral("hysteresisDegrees"), c.hysteresisDegrees,
                             FWParameterOptions::range(0, 180));
-        archive.synchronize(QStringLiteral("speedFilterSeconds"), speedFilterSeconds,
-                            FWParameterOptions::range(0, 10));
-        archive.synchronize(QStringLiteral("stallTimeoutMilliseconds"), stallTimeoutMilliseconds,
-                            FWParameterOptions::range(1, 3600000));
+        archive.synchronize(QStringLiteral("speedFilterSeconds"), speedFilter,
+                            FWParameterOptions::range(0, maximumSpeedFilterSeconds));
+        archive.synchronize(QStringLiteral("stallTimeoutMilliseconds"), stallTimeout,
+                            FWParameterOptions::range(1, maximumStallTimeoutMilliseconds));
         archive.closeSection();
+        if (archive.isLoading()) {
+            setDevicePath(path);
+            setBaudRate(baud);
+            setCalibration(c);
+            setSpeedFilterSeconds(speedFilter);
+            setStallTimeoutMilliseconds(stallTimeout);
+        }
     }
 }
 
-std::string SerialPendulum::describe() const { return "serial device '" + devicePath.toStdString() + "'"; }
+void SerialPendulum::setDevicePath(const QString& path) {
+    FWParameterCheck::notEmpty(*this, "devicePath", "the serial device path", path);
+    if (path == devicePath_) return;
+    devicePath_ = path;
+    contentsChanged();
+}
+
+void SerialPendulum::setBaudRate(int baud) {
+    LibSerial::BaudRate rate{};
+    if (!toLibSerialBaudRate(baud, rate))
+        throw FWError("unsupported baud rate " + std::to_string(baud) + " (supported: " + supportedBaudRates() +
+                          "; use 115200 or faster: the stream needs 70000 baud)",
+                      errorLocation("baudRate"));
+    if (baud == baudRate_) return;
+    baudRate_ = baud;
+    contentsChanged();
+}
+
+void SerialPendulum::setCalibration(const PotentiometerAngleDecoder::Calibration& c) {
+    FWParameterCheck::inRange(*this, "potentiometerAOffsetDegrees", "the offset of potentiometer A",
+                              c.offsetADegrees, -360, 360);
+    FWParameterCheck::inRange(*this, "potentiometerBOffsetDegrees", "the offset of potentiometer B",
+                              c.offsetBDegrees, -360, 360);
+    FWParameterCheck::inRange(*this, "electricalRangeDegrees", "the electrical range", c.electricalRangeDegrees, 180,
+                              360);
+    FWParameterCheck::inRange(*this, "fullScaleReading", "the full-scale reading", c.fullScaleReading, 1,
+                              PendulumProtocol::maximumReading);
+    FWParameterCheck::inRange(*this, "switchMarginDegrees", "the switching margin", c.switchMarginDegrees, 0, 180);
+    FWParameterCheck::inRange(*this, "hysteresisDegrees", "the hysteresis", c.hysteresisDegrees, 0, 180);
+    if (const char* problem = PotentiometerAngleDecoder::problemWith(c); *problem)
+        throw FWError(std::string("unusable potentiometer calibration: ") + problem, errorLocation("calibration"));
+    const PotentiometerAngleDecoder::Calibration& o = calibration_;
+    if (c.offsetADegrees == o.offsetADegrees && c.offsetBDegrees == o.offsetBDegrees &&
+        c.electricalRangeDegrees == o.electricalRangeDegrees && c.fullScaleReading == o.fullScaleReading &&
+        c.switchMarginDegrees == o.switchMarginDegrees && c.hysteresisDegrees == o.hysteresisDegrees)
+        return;
+    calibration_ = c;
+    contentsChanged();
+}
+
+void SerialPendulum::setSpeedFilterSeconds(double seconds) {
+    FWParameterCheck::inRange(*this, "speedFilterSeconds", "the speed filter's time constant", seconds, 0,
+                              maximumSpeedFilterSeconds);
+    if (seconds == speedFilterSeconds_) return;
+    speedFilterSeconds_ = seconds;
+    contentsChanged();
+}
+
+void SerialPendulum::setStallTimeoutMilliseconds(int milliseconds) {
+    FWParameterCheck::inRange(*this, "stallTimeoutMilliseconds", "the stall timeout", milliseconds, 1,
+                              maximumStallTimeoutMilliseconds);
+    if (milliseconds == stallTimeoutMilliseconds_) return;
+    stallTimeoutMilliseconds_ = milliseconds;
+    contentsChanged();
+}
+
+std::string SerialPendulum::describe() const { return "serial device '" + devicePath_.toStdString() + "'"; }
 
 bool SerialPendulum::isOpen() const { return port_ && port_->IsOpen(); }
 
 void SerialPendulum::open() {
     if (isOpen()) throw FWError(describe() + " is already open", errorLocation("devicePath"));
-    const std::string path = devicePath.toStdString();
-    if (path.empty()) throw FWError("no serial device path is set", errorLocation("devicePath"));
-    if (const char* problem = PotentiometerAngleDecoder::problemWith(calibration); *problem)
-        throw FWError(std::string("unusable potentiometer calibration: ") + problem, errorLocation("calibration"));
+    // The path is not empty, the calibration usable and the baud rate
+    // supported: their setters see to that.
+    const std::string path = devicePath_.toStdString();
     LibSerial::BaudRate rate{};
-    if (!toLibSerialBaudRate(baudRate, rate))
-        throw FWError("unsupported baud rate " + std::to_string(baudRate) +
-                          " (use 115200 or faster: the stream needs 70000 baud)",
-                      errorLocation("baudRate"));
+    toLibSerialBaudRate(baudRate_, rate);
 
     // Check the two common mistakes first: they deserve a precise message
     // rather than libserial's generic "open failed".
@@ -164,7 +244,7 @@ void SerialPendulum::open() {
     }
 
     decoder_.reset();
-    angleDecoder_ = PotentiometerAngleDecoder(calibration);
+    angleDecoder_ = PotentiometerAngleDecoder(calibration_);
     hasObservation_ = false;
     haveLastFrame_ = false;
     speed_ = 0;
@@ -283,7 +363,7 @@ void SerialPendulum::handleReading(const PendulumProtocol::SensorReading& readin
             const double derivative = angleDifference(lastAngle_, angle) / dt;
             // First-order low-pass of the derivative (§3.2.1), exact for a
             // step of dt: alpha = 1 - exp(-dt / tau).
-            const double alpha = speedFilterSeconds > 0 ? 1 - std::exp(-dt / speedFilterSeconds) : 1.0;
+            const double alpha = speedFilterSeconds_ > 0 ? 1 - std::exp(-dt / speedFilterSeconds_) : 1.0;
             speed_ += alpha * (derivative - speed_);
         }
     } else if (!haveLastFrame_) {
@@ -355,8 +435,8 @@ void SerialPendulum::updateStallStatus() {
     }
     const auto silent =
         std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - lastFrameTime_).count();
-    if (silent > stallTimeoutMilliseconds) {
-        status_ = QStringLiteral("no data for %1 ms from %2").arg(silent).arg(devicePath);
+    if (silent > stallTimeoutMilliseconds_) {
+        status_ = QStringLiteral("no data for %1 ms from %2").arg(silent).arg(devicePath_);
         // Bytes that arrive without forming a frame: not silence, garbage.
         const std::uint64_t garbage = decoder_.bytesDiscarded() - discardedAtLastFrame_;
         if (garbage > 0)
@@ -379,7 +459,7 @@ bool SerialPendulum::waitForObservation(int milliseconds) {
 void SerialPendulum::step() {
     const auto fresh = [this] {
         return isOpen() && hasObservation_ &&
-               Clock::now() - lastFrameTime_ <= std::chrono::milliseconds(stallTimeoutMilliseconds);
+               Clock::now() - lastFrameTime_ <= std::chrono::milliseconds(stallTimeoutMilliseconds_);
     };
     if (fresh()) recordObservation(currentObservation());
     const auto stepLength = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stepSeconds()));

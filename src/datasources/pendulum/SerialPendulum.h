@@ -40,22 +40,37 @@ public:
     void serializeParameters(FWParameterSynchronizationInterface& archive) override;
 
     /// @name Parameters
+    /// The setters throw FWError naming this object and the parameter for a
+    /// value the pendulum cannot work with; it then stays as it was. They take
+    /// effect at the next open().
     /// @{
-    QString devicePath = QStringLiteral("/dev/ttyACM0");
-    int baudRate = 115200;  // 1000 frames/s x 7 bytes needs >= 70000 baud
-    PotentiometerAngleDecoder::Calibration calibration;
-    double speedFilterSeconds = 0.02;  // time constant of the speed low-pass
-    int stallTimeoutMilliseconds = 200;
+    // Not empty.
+    const QString& devicePath() const { return devicePath_; }
+    void setDevicePath(const QString& path);
+    // One of the rates the serial port supports (9600 ... 1000000); 1000
+    // frames/s x 7 bytes needs >= 70000 baud.
+    int baudRate() const { return baudRate_; }
+    void setBaudRate(int baud);
+    // Each field within its range (see serializeParameters) and usable
+    // together (PotentiometerAngleDecoder::problemWith).
+    const PotentiometerAngleDecoder::Calibration& calibration() const { return calibration_; }
+    void setCalibration(const PotentiometerAngleDecoder::Calibration& calibration);
+    // The time constant of the speed low-pass, in [0, 10] s (0 = none).
+    double speedFilterSeconds() const { return speedFilterSeconds_; }
+    void setSpeedFilterSeconds(double seconds);
+    // In [1, 3600000].
+    int stallTimeoutMilliseconds() const { return stallTimeoutMilliseconds_; }
+    void setStallTimeoutMilliseconds(int milliseconds);
     /// @}
 
     /// @name Connection
     /// @{
-    // Opens and locks devicePath (exclusive: TIOCEXCL and flock, so a second
-    // program cannot read half the frames), configures 8N1 raw at baudRate,
-    // sets the motor command to 0 and sends it (a reconnected pendulum must
-    // not resume an old torque). Throws FWError for a missing device, a busy
-    // one, denied permission, a file that is not a serial port, an
-    // unsupported baud rate or an unusable calibration.
+    // Opens and locks devicePath() (exclusive: TIOCEXCL and flock, so a
+    // second program cannot read half the frames), configures 8N1 raw at
+    // baudRate(), sets the motor command to 0 and sends it (a reconnected
+    // pendulum must not resume an old torque). Throws FWError for a missing
+    // device, a busy one, denied permission or a file that is not a serial
+    // port.
     void open();
     // Sends motor command 0 (when still possible) and closes the port.
     void close();
@@ -105,6 +120,11 @@ private:
     void updateStallStatus();
     std::string describe() const;
 
+    QString devicePath_ = QStringLiteral("/dev/ttyACM0");
+    int baudRate_ = 115200;
+    PotentiometerAngleDecoder::Calibration calibration_;
+    double speedFilterSeconds_ = 0.02;
+    int stallTimeoutMilliseconds_ = 200;
     std::unique_ptr<LibSerial::SerialPort> port_;
     PendulumFrameDecoder decoder_{PendulumProtocol::FrameKind::Sensor};
     PotentiometerAngleDecoder angleDecoder_;

@@ -38,27 +38,56 @@ public:
     void serializeParameters(FWParameterSynchronizationInterface& archive) override;
 
     /// @name Physical parameters (SI units)
+    /// The setters throw FWError naming this object and the parameter for a
+    /// value that is physically meaningless (the pendulum stays as it was):
+    /// mass, distance and inertia must be positive, the others must not be
+    /// negative; all at most maximumParameter.
     /// @{
-    double gravity = 9.81;               // m/s^2 ("gravity coefficient")
-    double bladeMass = 0.1;              // kg
-    double centreOfMassDistance = 0.1;   // m, shaft to the blade's centre of mass
-    double inertia = 0.003;              // kg m^2 about the shaft, blade and rotor
-    double motorTorque = 0.15;           // N m at command 1 ("motor coefficient")
-    double motorTimeConstant = 0.01;     // s, torque lag behind the command ("time constant")
-    double viscousFriction = 0.008;      // N m s/rad (bearing and motor back-EMF)
-    double coulombFriction = 0.003;      // N m (brushes, gear)
-    int updatesPerStep = 50;             // RK4 sub-steps per data step
+    double gravity() const { return gravity_; }  // m/s^2 ("gravity coefficient")
+    void setGravity(double metresPerSecondSquared);
+    double bladeMass() const { return bladeMass_; }  // kg
+    void setBladeMass(double kilograms);
+    // m, shaft to the blade's centre of mass
+    double centreOfMassDistance() const { return centreOfMassDistance_; }
+    void setCentreOfMassDistance(double metres);
+    double inertia() const { return inertia_; }  // kg m^2 about the shaft, blade and rotor
+    void setInertia(double kilogramSquareMetres);
+    double motorTorque() const { return motorTorque_; }  // N m at command 1 ("motor coefficient")
+    void setMotorTorque(double newtonMetres);
+    // s, torque lag behind the command ("time constant"); 0 = none
+    double motorTimeConstant() const { return motorTimeConstant_; }
+    void setMotorTimeConstant(double seconds);
+    double viscousFriction() const { return viscousFriction_; }  // N m s/rad (bearing and motor back-EMF)
+    void setViscousFriction(double newtonMetreSecondsPerRadian);
+    double coulombFriction() const { return coulombFriction_; }  // N m (brushes, gear)
+    void setCoulombFriction(double newtonMetres);
+    // RK4 sub-steps per data step, in [1, maximumUpdatesPerStep].
+    int updatesPerStep() const { return updatesPerStep_; }
+    void setUpdatesPerStep(int updates);
     /// @}
 
+    static constexpr double maximumParameter = 1e12;
+    static constexpr int maximumUpdatesPerStep = 100000;
+
     /// @name Imperfections of the real pendulum (§3.2.1)
+    /// Setters as above.
     /// @{
-    bool simulateLatency = false;
-    double latencyMinimumSeconds = 0.02;
-    double latencyMaximumSeconds = 0.08;
-    bool simulateReadoutJitter = false;
-    double readoutJitterSeconds = 0.005;  // observations at nominal time ± this
-    bool simulateAngleResolution = false;
-    double angleResolutionDegrees = 0.07;
+    bool simulateLatency() const { return simulateLatency_; }
+    void setSimulateLatency(bool on);
+    double latencyMinimumSeconds() const { return latencyMinimumSeconds_; }
+    double latencyMaximumSeconds() const { return latencyMaximumSeconds_; }
+    // 0 <= minimum <= maximum.
+    void setLatencyRange(double minimumSeconds, double maximumSeconds);
+    bool simulateReadoutJitter() const { return simulateReadoutJitter_; }
+    void setSimulateReadoutJitter(bool on);
+    // Observations at nominal time ± this; in [0, half a data step).
+    double readoutJitterSeconds() const { return readoutJitterSeconds_; }
+    void setReadoutJitterSeconds(double seconds);
+    bool simulateAngleResolution() const { return simulateAngleResolution_; }
+    void setSimulateAngleResolution(bool on);
+    // Positive.
+    double angleResolutionDegrees() const { return angleResolutionDegrees_; }
+    void setAngleResolutionDegrees(double degrees);
     qint64 noiseSeed() const { return noiseSeed_; }
     // Restarts the random sequences of latency and jitter.
     void setNoiseSeed(qint64 seed);
@@ -86,7 +115,7 @@ public:
     double motorTorqueFraction() const { return torqueFraction_; }
     double simulatedSeconds() const { return clock_; }
     // m g l, the largest gravity torque (N m).
-    double gravityTorque() const { return bladeMass * gravity * centreOfMassDistance; }
+    double gravityTorque() const { return bladeMass_ * gravity_ * centreOfMassDistance_; }
     // ½ I θ'² + m g l (1 − cos θ), zero at rest at the bottom (J).
     double mechanicalEnergy() const;
     /// @}
@@ -94,10 +123,13 @@ public:
     // Integrates `seconds` of motion (sub-steps of at most
     // stepSeconds() / updatesPerStep) without observing or recording: the
     // real-time emulator drives the simulation in 1 ms slices with it.
-    // Throws FWError when a parameter is physically meaningless.
+    // Throws FWError as validate() does.
     void advance(double seconds);
 
-    // Throws FWError naming the parameter when one is out of range.
+    // The one check the setters cannot make once and for all: the readout
+    // jitter must stay below half a data step, and the data step may change
+    // after the jitter was set (DataModel::setStepSeconds). Throws FWError
+    // naming the parameter.
     void validate() const;
 
 private:
@@ -105,7 +137,25 @@ private:
     double angularAcceleration(double thetaDegrees, double omegaDegrees) const;
     void applyDueCommands();
     void observe();
+    void setParameter(double& member, double value);
+    void setParameter(bool& member, bool value);
 
+    double gravity_ = 9.81;
+    double bladeMass_ = 0.1;
+    double centreOfMassDistance_ = 0.1;
+    double inertia_ = 0.003;
+    double motorTorque_ = 0.15;
+    double motorTimeConstant_ = 0.01;
+    double viscousFriction_ = 0.008;
+    double coulombFriction_ = 0.003;
+    int updatesPerStep_ = 50;
+    bool simulateLatency_ = false;
+    double latencyMinimumSeconds_ = 0.02;
+    double latencyMaximumSeconds_ = 0.08;
+    bool simulateReadoutJitter_ = false;
+    double readoutJitterSeconds_ = 0.005;
+    bool simulateAngleResolution_ = false;
+    double angleResolutionDegrees_ = 0.07;
     double theta_ = 0;  // degrees, wrapped to [0, 360)
     double omega_ = 0;  // degrees per second
     double commanded_ = 0;

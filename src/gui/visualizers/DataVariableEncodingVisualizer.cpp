@@ -73,11 +73,11 @@ DataVariableEncodingVisualizer::DataVariableEncodingVisualizer(DataVariable* var
     connect(slider_, &QSlider::valueChanged, this, [this](int position) {
         auto* v = dynamic_cast<DataVariable*>(getConnectedSerializable());
         if (!v) return;
-        value_ = v->minimum + (v->maximum - v->minimum) * position / sliderSteps;
+        value_ = v->minimum() + (v->maximum() - v->minimum()) * position / sliderSteps;
         valueSet_ = true;
         refresh();
     });
-    if (variable) value_ = 0.5 * (variable->minimum + variable->maximum);
+    if (variable) value_ = 0.5 * (variable->minimum() + variable->maximum());
     refresh();
 }
 
@@ -89,7 +89,7 @@ void DataVariableEncodingVisualizer::serializableChanged(FWSerializable* seriali
 void DataVariableEncodingVisualizer::setValue(double x) {
     auto* v = dynamic_cast<DataVariable*>(getConnectedSerializable());
     if (!v) return;
-    const double lo = std::min(v->minimum, v->maximum), hi = std::max(v->minimum, v->maximum);
+    const double lo = std::min(v->minimum(), v->maximum()), hi = std::max(v->minimum(), v->maximum());
     value_ = std::clamp(x, lo, hi);
     valueSet_ = true;
     refresh();
@@ -106,25 +106,24 @@ QString DataVariableEncodingVisualizer::shownText() const { return text_->text()
 void DataVariableEncodingVisualizer::refresh() {
     auto* v = dynamic_cast<DataVariable*>(getConnectedSerializable());
     if (!v) return;
-    const double lo = std::min(v->minimum, v->maximum), hi = std::max(v->minimum, v->maximum);
+    const double lo = std::min(v->minimum(), v->maximum()), hi = std::max(v->minimum(), v->maximum());
     if (!valueSet_ || !(value_ >= lo && value_ <= hi)) value_ = 0.5 * (lo + hi);
     {
         const QSignalBlocker block(slider_);
-        const double span = v->maximum - v->minimum;
-        slider_->setValue(span > 0 ? static_cast<int>(std::lround((value_ - v->minimum) / span * sliderSteps)) : 0);
+        const double span = v->maximum() - v->minimum();
+        slider_->setValue(span > 0 ? static_cast<int>(std::lround((value_ - v->minimum()) / span * sliderSteps)) : 0);
     }
     chart_->setTitle(tr("%1 (%2): %3 states, %4%5")
-                         .arg(v->name(), v->quantity)
-                         .arg(v->states)
-                         .arg(encodingName(v->encoding),
-                              v->encoding == DataVariable::Encoding::PopulationCode
-                                  ? tr(", decay %1").arg(v->decay)
+                         .arg(v->name(), v->quantity())
+                         .arg(v->states())
+                         .arg(encodingName(v->encoding()),
+                              v->encoding() == DataVariable::Encoding::PopulationCode
+                                  ? tr(", decay %1").arg(v->decay())
                                   : QString()));
     message_.clear();
     bars_->remove(0, bars_->count());
     states_->clear();
     try {
-        v->validate();
         message_ = v->encode(value_);
         decoded_ = v->decode(message_);
         error_.clear();
@@ -153,6 +152,6 @@ void DataVariableEncodingVisualizer::refresh() {
                        .arg(value_, 0, 'g', 6)
                        .arg(nearest)
                        .arg(v->centre(nearest), 0, 'g', 6)
-                       .arg(decoderName(v->decoder))
+                       .arg(decoderName(v->decoder()))
                        .arg(decoded_, 0, 'g', 6));
 }

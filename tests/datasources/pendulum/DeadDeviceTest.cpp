@@ -51,7 +51,7 @@ TEST(DeadDevice, ExplorationRidesOutAShortGapAndASlowStart) {
 
 TEST(DeadDevice, ExplorationStopsAfterTooManyUnobservedSteps) {
     ScriptedPendulum p;
-    p.explorationChangeProbability = 0.5;
+    p.setExplorationChangeProbability(0.5);
     p.setMotorCommand(0.5);
     p.unobserved = stepsFromTo(20, 1000);
     const std::string m = exploreMessage(p, 100);

@@ -55,7 +55,7 @@ double circularDistance(double a, double b) {
 }
 
 bool connect(SerialPendulum& pendulum, const QString& device) {
-    pendulum.devicePath = device;
+    pendulum.setDevicePath(device);
     pendulum.open();
     return pendulum.waitForObservation(2000);
 }
@@ -175,7 +175,7 @@ TEST(SerialPendulumEndToEnd, ExplorationOverTheSerialLine) {
     ASSERT_FALSE(emulator.device().isEmpty());
     SerialPendulum pendulum;
     ASSERT_TRUE(connect(pendulum, emulator.device()));
-    pendulum.explorationChangeProbability = 0.5;
+    pendulum.setExplorationChangeProbability(0.5);
     EXPECT_EQ(pendulum.explore(20), 20);
     EXPECT_EQ(pendulum.recordedSteps(), 20);
 }
@@ -215,7 +215,7 @@ TEST(SerialPendulumEndToEnd, ExplorationStopsWithAnErrorWhenTheDataStalls) {
     EmulatorProcess emulator({"--stall-after-ms", "2000", "--stall-ms", "600000"});
     ASSERT_FALSE(emulator.device().isEmpty());
     SerialPendulum pendulum;
-    pendulum.stallTimeoutMilliseconds = 100;
+    pendulum.setStallTimeoutMilliseconds(100);
     ASSERT_TRUE(connect(pendulum, emulator.device())) << pendulum.status().toStdString();
     recordSteps(pendulum, 10);
     const int before = pendulum.recordedSteps();
@@ -254,8 +254,8 @@ TEST(SerialPendulumEndToEnd, AGarbageOnlyStreamIsRefused) {
     EmulatorProcess emulator({"--garbage-after-ms", "0", "--seed", "5"});
     ASSERT_FALSE(emulator.device().isEmpty());
     SerialPendulum pendulum;
-    pendulum.stallTimeoutMilliseconds = 100;
-    pendulum.devicePath = emulator.device();
+    pendulum.setStallTimeoutMilliseconds(100);
+    pendulum.setDevicePath(emulator.device());
     pendulum.open();
     EXPECT_FALSE(pendulum.waitForObservation(300));
     const DeadDevice dead = exploreUntilItFails(pendulum, 100);
@@ -273,10 +273,10 @@ TEST(SerialPendulumEndToEnd, ASecondOpenOfABusyDeviceIsRefused) {
     EmulatorProcess emulator({});
     ASSERT_FALSE(emulator.device().isEmpty());
     SerialPendulum first;
-    first.devicePath = emulator.device();
+    first.setDevicePath(emulator.device());
     first.open();
     SerialPendulum second;
-    second.devicePath = emulator.device();
+    second.setDevicePath(emulator.device());
     try {
         second.open();
         FAIL() << "the second open succeeded";
@@ -292,7 +292,7 @@ TEST(SerialPendulumEndToEnd, ASecondOpenOfABusyDeviceIsRefused) {
 
 TEST(SerialPendulum, AMissingDeviceIsAClearError) {
     SerialPendulum pendulum;
-    pendulum.devicePath = "/dev/fgcontrol-no-such-pendulum";
+    pendulum.setDevicePath("/dev/fgcontrol-no-such-pendulum");
     try {
         pendulum.open();
         FAIL();
@@ -312,13 +312,12 @@ TEST(SerialPendulum, AFileThatIsNoSerialPortIsRefused) {
     ASSERT_TRUE(file.open(QIODevice::WriteOnly));
     file.close();
     SerialPendulum pendulum;
-    pendulum.devicePath = path;
+    pendulum.setDevicePath(path);
     EXPECT_THROW(pendulum.open(), FWError);
     EXPECT_FALSE(pendulum.isOpen());
-    pendulum.devicePath = "/dev/null";
-    pendulum.baudRate = 12345;
+    pendulum.setDevicePath("/dev/null");
     try {
-        pendulum.open();
+        pendulum.setBaudRate(12345);
         FAIL();
     } catch (const FWError& e) {
         EXPECT_NE(std::string(e.what()).find("baud"), std::string::npos) << e.what();
@@ -334,7 +333,7 @@ TEST(SerialPendulum, PermissionDeniedIsAClearError) {
     file.setPermissions(QFileDevice::Permissions());
     auto deniedMessage = [&]() -> std::string {
         SerialPendulum pendulum;
-        pendulum.devicePath = path;
+        pendulum.setDevicePath(path);
         try {
             pendulum.open();
         } catch (const FWError& e) {
