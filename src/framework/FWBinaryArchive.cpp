@@ -1,6 +1,7 @@
 #include "framework/FWBinaryArchive.h"
 
 #include "framework/FWError.h"
+#include "framework/FWParameterCheck.h"
 #include "framework/FWSerializableReference.h"
 
 #include <QtEndian>
@@ -280,7 +281,9 @@ void FWBinaryLoadingArchive::checkRange(const Entry& e, const QString& name, dou
                                         const FWParameterOptions& options) const {
     const bool bounded = std::isfinite(options.minimum) || std::isfinite(options.maximum);
     if (std::isnan(value) ? bounded : (value < options.minimum || value > options.maximum))
-        fail(e.valueOffset, name, "value " + std::to_string(value) + " is outside the allowed range");
+        fail(e.valueOffset, name,
+             "value " + FWParameterCheck::number(value) + " is outside the allowed range [" +
+                 FWParameterCheck::number(options.minimum) + ", " + FWParameterCheck::number(options.maximum) + "]");
 }
 
 int FWBinaryLoadingArchive::openSection(const QString& name) {

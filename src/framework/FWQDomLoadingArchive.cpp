@@ -1,6 +1,7 @@
 #include "framework/FWQDomLoadingArchive.h"
 
 #include "framework/FWError.h"
+#include "framework/FWParameterCheck.h"
 #include "framework/FWSerializableReference.h"
 
 #include <QRegularExpression>
@@ -84,8 +85,8 @@ void FWQDomLoadingArchive::checkRange(const QDomNode& node, const QString& name,
         fail(node, name, "value is not a number");
     if (value < options.minimum || value > options.maximum)
         fail(node, name,
-             "value " + std::to_string(value) + " is outside the allowed range [" + std::to_string(options.minimum) +
-                 ", " + std::to_string(options.maximum) + "]");
+             "value " + FWParameterCheck::number(value) + " is outside the allowed range [" +
+                 FWParameterCheck::number(options.minimum) + ", " + FWParameterCheck::number(options.maximum) + "]");
 }
 
 void FWQDomLoadingArchive::synchronize(const QString& name, bool& value, const FWParameterOptions&) {

@@ -193,6 +193,7 @@ TEST(DataVariable, ABadValueInASetupFileIsOneClearLine) {
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
     m = loadWith("decay", "double", "1", "0");
     EXPECT_NE(m.find("parameter 'decay'"), std::string::npos) << m;
+    EXPECT_NE(m.find("value 0 is outside the allowed range [1e-09, 1000000000]"), std::string::npos) << m;
     EXPECT_NE(m.find("object " + id + " (DataVariable)"), std::string::npos) << m;
 }
 
