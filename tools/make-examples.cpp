@@ -247,25 +247,25 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
         }
     }
     auto* controller = new PendulumController(prefix + QStringLiteral("controller"), &root);
-    controller->graph = g;
-    controller->pendulum = pendulum;
-    controller->defaultMotorCommand = c.defaultCommand;
-    controller->defaultTowardsTarget = c.defaultTowardsTarget;
-    controller->minimumEvidenceProbability = c.minimumEvidenceProbability;
-    if (S1) controller->futureSpeedVariable = QStringLiteral("S+1");
+    controller->setGraph(g);
+    controller->setPendulum(pendulum);
+    controller->setDefaultMotorCommand(c.defaultCommand);
+    controller->setDefaultTowardsTarget(c.defaultTowardsTarget);
+    controller->setMinimumEvidenceProbability(c.minimumEvidenceProbability);
+    if (S1) controller->setFutureSpeedVariable(QStringLiteral("S+1"));
     auto* pid = new PidController(prefix + QStringLiteral("PID"), &root);
     auto* evaluation = new PendulumEvaluation(prefix + QStringLiteral("evaluation"), &root);
     auto* e = new PendulumExperiment(c.name, &root);
-    e->pendulum = pendulum;
-    e->graph = g;
-    e->trainer = trainer;
-    e->controller = controller;
-    e->pid = pid;
-    e->evaluation = evaluation;
-    e->experimentType = c.type;
-    e->description = c.description;
-    e->trainingRounds = c.rounds;
-    if (c.cpd) e->cpdOutputVariable = QStringLiteral("M");
+    e->setPendulum(pendulum);
+    e->setGraph(g);
+    e->setTrainer(trainer);
+    e->setController(controller);
+    e->setPid(pid);
+    e->setEvaluation(evaluation);
+    e->setExperimentType(c.type);
+    e->setDescription(c.description);
+    e->setTrainingRounds(c.rounds);
+    if (c.cpd) e->setCpdOutputVariable(QStringLiteral("M"));
 }
 
 void pendulumExperiments(const QString& dir) {

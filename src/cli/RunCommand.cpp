@@ -110,7 +110,7 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
     QJsonArray reports;
     std::string summary;
     for (PendulumExperiment* e : experiments) {
-        if (targets > 0 && e->evaluation) e->evaluation->targetCount = targets;
+        if (targets > 0 && e->evaluation()) e->evaluation()->setTargetCount(targets);
         if (!quiet) err << "== " << e->name().toStdString() << "\n";
         try {
             e->run([&](const QString& line) {
@@ -143,7 +143,7 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
         }
         QJsonObject report;
         report[QStringLiteral("name")] = e->name();
-        report[QStringLiteral("type")] = e->experimentType;
+        report[QStringLiteral("type")] = e->experimentType();
         report[QStringLiteral("metrics")] = e->metrics();
         reports.append(report);
         // Printed only once every file is written: a failed write leaves

@@ -28,29 +28,53 @@ public:
     QString getType() const override { return QStringLiteral("PendulumController"); }
     void serializeParameters(FWParameterSynchronizationInterface& archive) override;
 
-    FactorGraph* graph = nullptr;
-    PendulumBaseModel* pendulum = nullptr;
+    /// @name Links and parameters
+    /// The setters throw FWError naming this object and the parameter for a
+    /// value outside the range given; the controller stays as it was.
+    /// @{
+    FactorGraph* graph() const { return graph_; }
+    void setGraph(FactorGraph* graph);
+    PendulumBaseModel* pendulum() const { return pendulum_; }
+    void setPendulum(PendulumBaseModel* pendulum);
 
-    QString angleVariable = QStringLiteral("A");
-    QString speedVariable = QStringLiteral("S");
-    QString motorVariable = QStringLiteral("M");
-    QString futureAngleVariable = QStringLiteral("A+1");
+    // The names of the pendulum's data variables the controller uses; not
+    // empty (whether they exist is checked by validate(): the pendulum may
+    // be linked or reconfigured later).
+    const QString& angleVariable() const { return angleVariable_; }
+    void setAngleVariable(const QString& name);
+    const QString& speedVariable() const { return speedVariable_; }
+    void setSpeedVariable(const QString& name);
+    const QString& motorVariable() const { return motorVariable_; }
+    void setMotorVariable(const QString& name);
+    const QString& futureAngleVariable() const { return futureAngleVariable_; }
+    void setFutureAngleVariable(const QString& name);
     // The five-variable model of §3.2.5: the future speed S+1 set to
-    // `targetSpeed` (0: come to rest at the target). Empty = not used.
-    QString futureSpeedVariable;
-    double targetSpeed = 0.0;
-    double defaultMotorCommand = 0.0;
+    // targetSpeed() (0: come to rest at the target). Empty = not used.
+    const QString& futureSpeedVariable() const { return futureSpeedVariable_; }
+    void setFutureSpeedVariable(const QString& name);
+    // Degrees per second, finite.
+    double targetSpeed() const { return targetSpeed_; }
+    void setTargetSpeed(double degreesPerSecond);
+    // In [-1, 1].
+    double defaultMotorCommand() const { return defaultMotorCommand_; }
+    void setDefaultMotorCommand(double command);
     // The default points towards the target: |defaultMotorCommand| with the
     // sign of the shortest way to the target (off: the constant default).
-    bool defaultTowardsTarget = false;
-    // A distribution whose max - min is at most this fraction of its max is flat.
-    double flatTolerance = 1e-9;
+    bool defaultTowardsTarget() const { return defaultTowardsTarget_; }
+    void setDefaultTowardsTarget(bool on);
+    // A distribution whose max - min is at most this fraction of its max is
+    // flat; in [0, 1].
+    double flatTolerance() const { return flatTolerance_; }
+    void setFlatTolerance(double tolerance);
     // The "no information" test for trained graphs whose tables never reach
     // zero (EM lower-bounds entries at 1e-9, so an unseen (A, A+1, S) gives a
     // prior-like, not a flat, P(M)): when the model's probability of the
     // evidence, p(A = a, A+1 = target, S = s [, S+1]) = Z(evidence) / Z, is
     // below this, the command is the default. 0 = off (the flat test only).
-    double minimumEvidenceProbability = 0.0;
+    // In [0, 1].
+    double minimumEvidenceProbability() const { return minimumEvidenceProbability_; }
+    void setMinimumEvidenceProbability(double probability);
+    /// @}
 
     // Checks links and variable names; throws FWError with a clear message.
     void validate() const;
@@ -71,6 +95,20 @@ private:
     double fallback(double angle, double target) const;
     double logZUnclamped();
 
+    void setVariableName(QString& member, const char* parameter, const QString& name, bool mayBeEmpty);
+
+    FactorGraph* graph_ = nullptr;
+    PendulumBaseModel* pendulum_ = nullptr;
+    QString angleVariable_ = QStringLiteral("A");
+    QString speedVariable_ = QStringLiteral("S");
+    QString motorVariable_ = QStringLiteral("M");
+    QString futureAngleVariable_ = QStringLiteral("A+1");
+    QString futureSpeedVariable_;
+    double targetSpeed_ = 0.0;
+    double defaultMotorCommand_ = 0.0;
+    bool defaultTowardsTarget_ = false;
+    double flatTolerance_ = 1e-9;
+    double minimumEvidenceProbability_ = 0.0;
     std::vector<double> lastDistribution_;
     bool lastWasDefault_ = false;
     double lastEvidenceProbability_ = 0.0;

@@ -4,6 +4,7 @@
 #include "datasources/pendulum/PendulumDeviceWatch.h"
 #include "datasources/pendulum/SimulatedPendulum.h"
 #include "framework/FWError.h"
+#include "framework/FWParameterCheck.h"
 #include "framework/FWParameterSynchronizationInterface.h"
 #include "framework/FWSerializableFactory.h"
 
@@ -19,20 +20,57 @@ PendulumEvaluation::PendulumEvaluation(const QString& name, FWSerializable* pare
 void PendulumEvaluation::serializeParameters(FWParameterSynchronizationInterface& archive) {
     FWConnectorClass::serializeParameters(archive);
     if (archive.openSection(QStringLiteral("PendulumEvaluation")) == ARCHIVE_OK) {
-        archive.synchronize(QStringLiteral("targetCount"), targetCount, FWParameterOptions::range(1, 1e6));
-        archive.synchronize(QStringLiteral("intervalSeconds"), intervalSeconds, FWParameterOptions::range(0.05, 3600));
-        archive.synchronize(QStringLiteral("finalWindowSeconds"), finalWindowSeconds,
-                            FWParameterOptions::range(0.05, 3600));
-        archive.synchronize(QStringLiteral("targetSeed"), targetSeed);
+        int targets = targetCount_;
+        double interval = intervalSeconds_, window = finalWindowSeconds_;
+        qint64 seed = targetSeed_;
+        const auto seconds = FWParameterOptions::range(minimumSeconds, maximumSeconds);
+        archive.synchronize(QStringLiteral("targetCount"), targets, FWParameterOptions::range(1, maximumTargetCount));
+        archive.synchronize(QStringLiteral("intervalSeconds"), interval, seconds);
+        archive.synchronize(QStringLiteral("finalWindowSeconds"), window, seconds);
+        archive.synchronize(QStringLiteral("targetSeed"), seed);
         archive.closeSection();
+        if (archive.isLoading()) {
+            setTargetCount(targets);
+            setIntervalSeconds(interval);
+            setFinalWindowSeconds(window);
+            setTargetSeed(seed);
+        }
     }
+}
+
+void PendulumEvaluation::setTargetCount(int targets) {
+    FWParameterCheck::inRange(*this, "targetCount", "the number of targets", targets, 1, maximumTargetCount);
+    if (targets == targetCount_) return;
+    targetCount_ = targets;
+    contentsChanged();
+}
+
+void PendulumEvaluation::setIntervalSeconds(double seconds) {
+    FWParameterCheck::inRange(*this, "intervalSeconds", "the interval", seconds, minimumSeconds, maximumSeconds);
+    if (seconds == intervalSeconds_) return;
+    intervalSeconds_ = seconds;
+    contentsChanged();
+}
+
+void PendulumEvaluation::setFinalWindowSeconds(double seconds) {
+    FWParameterCheck::inRange(*this, "finalWindowSeconds", "the final window", seconds, minimumSeconds,
+                              maximumSeconds);
+    if (seconds == finalWindowSeconds_) return;
+    finalWindowSeconds_ = seconds;
+    contentsChanged();
+}
+
+void PendulumEvaluation::setTargetSeed(qint64 seed) {
+    if (seed == targetSeed_) return;
+    targetSeed_ = seed;
+    contentsChanged();
 }
 
 std::vector<double> PendulumEvaluation::targetSequence() const {
     // Raw 53-bit draws, not std::uniform_real_distribution, so that the
     // sequence is the same with every standard library.
-    std::mt19937_64 random(static_cast<std::uint64_t>(targetSeed));
-    std::vector<double> targets(static_cast<std::size_t>(targetCount));
+    std::mt19937_64 random(static_cast<std::uint64_t>(targetSeed_));
+    std::vector<double> targets(static_cast<std::size_t>(targetCount_));
     for (double& t : targets) t = 360.0 * static_cast<double>(random() >> 11) * 0x1.0p-53;
     return targets;
 }
@@ -41,8 +79,8 @@ PendulumEvaluation::Result PendulumEvaluation::run(PendulumBaseModel& pendulum, 
                                                    const Progress& progress, const std::atomic<bool>* cancel,
                                                    const std::string& phase) const {
     const double step = pendulum.stepSeconds();
-    const int stepsPerTarget = std::max(1, static_cast<int>(std::lround(intervalSeconds / step)));
-    const int windowSteps = std::clamp(static_cast<int>(std::lround(finalWindowSeconds / step)), 1, stepsPerTarget);
+    const int stepsPerTarget = std::max(1, static_cast<int>(std::lround(intervalSeconds_ / step)));
+    const int windowSteps = std::clamp(static_cast<int>(std::lround(finalWindowSeconds_ / step)), 1, stepsPerTarget);
     // Throws at once when the pendulum cannot run, and below when its device
     // dies (stalls, vanishes, sends only garbage).
     PendulumDeviceWatch watch(pendulum, phase);

@@ -31,10 +31,27 @@ public:
     QString getType() const override { return QStringLiteral("PendulumEvaluation"); }
     void serializeParameters(FWParameterSynchronizationInterface& archive) override;
 
-    int targetCount = 500;
-    double intervalSeconds = 2.5;
-    double finalWindowSeconds = 1.0;
-    qint64 targetSeed = 2012;
+    /// @name Parameters
+    /// The setters throw FWError naming this object and the parameter for a
+    /// value outside the range given; the protocol stays as it was.
+    /// @{
+    // In [1, maximumTargetCount].
+    int targetCount() const { return targetCount_; }
+    void setTargetCount(int targets);
+    // Both in [minimumSeconds, maximumSeconds]; a window longer than the
+    // interval is the whole interval.
+    double intervalSeconds() const { return intervalSeconds_; }
+    void setIntervalSeconds(double seconds);
+    double finalWindowSeconds() const { return finalWindowSeconds_; }
+    void setFinalWindowSeconds(double seconds);
+    // Any value.
+    qint64 targetSeed() const { return targetSeed_; }
+    void setTargetSeed(qint64 seed);
+    /// @}
+
+    static constexpr int maximumTargetCount = 1000000;
+    static constexpr double minimumSeconds = 0.05;
+    static constexpr double maximumSeconds = 3600;
 
     // The target angles in degrees, [0, 360): the same for every run.
     std::vector<double> targetSequence() const;
@@ -49,4 +66,10 @@ public:
     // the policy is not asked about a stale reading: the command is held.
     Result run(PendulumBaseModel& pendulum, PendulumPolicy& policy, const Progress& progress = {},
                const std::atomic<bool>* cancel = nullptr, const std::string& phase = "evaluation") const;
+
+private:
+    int targetCount_ = 500;
+    double intervalSeconds_ = 2.5;
+    double finalWindowSeconds_ = 1.0;
+    qint64 targetSeed_ = 2012;
 };

@@ -13,14 +13,35 @@ public:
     QString getType() const override { return QStringLiteral("PidController"); }
     void serializeParameters(FWParameterSynchronizationInterface& archive) override;
 
-    double proportionalGain = 0.02;
-    double integralGain = 0.01;
-    double derivativeGain = 0.002;
-    double stepSeconds = 0.05;
+    /// @name Parameters
+    /// The setters throw FWError naming this object and the parameter for a
+    /// value outside the range given; the controller stays as it was.
+    /// @{
+    // Per degree (derivative: per degree per second), in [0, maximumGain].
+    double proportionalGain() const { return proportionalGain_; }
+    void setProportionalGain(double gain);
+    double integralGain() const { return integralGain_; }
+    void setIntegralGain(double gain);
+    double derivativeGain() const { return derivativeGain_; }
+    void setDerivativeGain(double gain);
+    // The integrator's time step, in [minimumStepSeconds, maximumStepSeconds].
+    double stepSeconds() const { return stepSeconds_; }
+    void setStepSeconds(double seconds);
+    /// @}
+
+    static constexpr double maximumGain = 100;
+    static constexpr double minimumStepSeconds = 1e-4;
+    static constexpr double maximumStepSeconds = 10;
 
     double chooseCommand(const PendulumBaseModel::Observation& observation, double targetDegrees) override;
     void resetPolicy() override;
 
 private:
+    void setGain(double& member, const char* parameter, double gain);
+
+    double proportionalGain_ = 0.02;
+    double integralGain_ = 0.01;
+    double derivativeGain_ = 0.002;
+    double stepSeconds_ = 0.05;
     double integral_ = 0;
 };

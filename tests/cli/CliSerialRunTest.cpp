@@ -39,7 +39,7 @@ TEST(CliRunSerial, AStallingDeviceGivesExit2OneLineAndTheSaveKeepsTheTrace) {
     auto* serial = static_cast<SerialPendulum*>(pendulums[0]);
     serial->setDevicePath(QString::fromStdString(device.device()));
     serial->setStallTimeoutMilliseconds(100);
-    static_cast<PendulumExperiment*>(experiments[0])->trainingPoints = 40;
+    static_cast<PendulumExperiment*>(experiments[0])->setTrainingPoints(40);
     const QString setup = dir.filePath(QStringLiteral("serial.xml"));
     FWSetupFile::save(*root, setup, FWSetupFile::dataPathFor(setup));
 

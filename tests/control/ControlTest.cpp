@@ -31,8 +31,10 @@
 #include <cmath>
 #include <chrono>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <numeric>
+#include <string>
 #include <thread>
 
 namespace {
@@ -79,9 +81,9 @@ struct HandMade {
             for (int m = 0; m < 3; ++m) at(0, 0, s, m) = 1;
         factor->setTable(table);
         controller = new PendulumController(QStringLiteral("controller"), &root);
-        controller->graph = graph;
-        controller->pendulum = pendulum;
-        controller->defaultMotorCommand = 0.5;
+        controller->setGraph(graph);
+        controller->setPendulum(pendulum);
+        controller->setDefaultMotorCommand(0.5);
     }
 
     double command(double angle, double target, double speed = 0) {
@@ -137,10 +139,10 @@ TEST(PendulumController, FlatOrUnsupportedGivesTheDefault) {
                 *std::max_element(h.controller->lastMotorDistribution().begin(),
                                   h.controller->lastMotorDistribution().end()) == 0);
     // Towards the target: |default| with the sign of the shortest way.
-    h.controller->defaultTowardsTarget = true;
+    h.controller->setDefaultTowardsTarget(true);
     EXPECT_DOUBLE_EQ(h.command(45, 315), -0.5);
     EXPECT_DOUBLE_EQ(h.command(225, 315), 0.5);
-    h.controller->defaultMotorCommand = -1;
+    h.controller->setDefaultMotorCommand(-1);
     EXPECT_DOUBLE_EQ(h.command(225, 315), 1.0);
 }
 
@@ -154,7 +156,7 @@ TEST(PendulumController, EvidenceTestCatchesLowerBoundedTables) {
     h.factor->setTable(table);
     EXPECT_DOUBLE_EQ(h.command(45, 315), 1.0);  // without the test: decoded from noise
     EXPECT_FALSE(h.controller->lastWasDefault());
-    h.controller->minimumEvidenceProbability = 1e-4;
+    h.controller->setMinimumEvidenceProbability(1e-4);
     h.controller->resetPolicy();
     EXPECT_DOUBLE_EQ(h.command(45, 315), 0.5);
     EXPECT_TRUE(h.controller->lastWasDefault());
@@ -187,17 +189,18 @@ TEST(PidController, HoldsATargetOnTheSimulator) {
 
 TEST(PendulumEvaluation, TargetsAreFixedBySeed) {
     PendulumEvaluation a, b;
-    a.targetCount = b.targetCount = 50;
+    a.setTargetCount(50);
+    b.setTargetCount(50);
     EXPECT_EQ(a.targetSequence(), b.targetSequence());
     for (double t : a.targetSequence()) {
         EXPECT_GE(t, 0.0);
         EXPECT_LT(t, 360.0);
     }
-    b.targetSeed = a.targetSeed + 1;
+    b.setTargetSeed(a.targetSeed() + 1);
     EXPECT_NE(a.targetSequence(), b.targetSequence());
     // A shorter run uses the first targets of the same sequence.
     PendulumEvaluation c;
-    c.targetCount = 10;
+    c.setTargetCount(10);
     const std::vector<double> all = a.targetSequence(), first = c.targetSequence();
     EXPECT_TRUE(std::equal(first.begin(), first.end(), all.begin()));
 }
@@ -207,7 +210,7 @@ TEST(PendulumEvaluation, DeviationIsMeasuredOverTheFinalSecond) {
     auto* p = new SimulatedPendulum(QStringLiteral("pendulum"), &root);
     PidController pid;
     PendulumEvaluation e;
-    e.targetCount = 6;
+    e.setTargetCount(6);
     const PendulumEvaluation::Result r = e.run(*p, pid);
     const std::size_t perTarget = 50, window = 20;  // 2.5 s and 1 s of 50 ms steps
     ASSERT_EQ(r.deviations.size(), 6 * perTarget);
@@ -255,7 +258,7 @@ TEST(PendulumEvaluation, StepsWithoutAnObservationEnterNoMetric) {
     p.unobserved = {5, 6, 7, 45, 46};  // 45, 46: in the final second of target 1
     RecordingPolicy policy;
     PendulumEvaluation e;
-    e.targetCount = 2;
+    e.setTargetCount(2);
     const PendulumEvaluation::Result r = e.run(p, policy);
     const std::size_t perTarget = 50;
     EXPECT_EQ(r.deviations.size(), 2 * perTarget - 5);
@@ -293,7 +296,7 @@ TEST(PendulumEvaluation, ADeadDeviceStopsItWithAnError) {
     p.unobserved = stepsFromTo(p.steps() + 70, 100000);
     RecordingPolicy policy;
     PendulumEvaluation e;
-    e.targetCount = 4;
+    e.setTargetCount(4);
     const std::string m = messageOf([&] { e.run(p, policy); });
     // Evaluation step 70 is the first missed, the 6th in a row (75) ends it.
     EXPECT_TRUE(has(m, "evaluation stopped at step 75 of 200, ")) << m;
@@ -339,22 +342,22 @@ PendulumExperiment* smallExperiment(FWRoot& root, PendulumBaseModel* pendulum = 
     trainer->setDataModel(pendulum);
     (new CountingTrainer(QStringLiteral("counting"), trainer))->setFactor(f);
     auto* controller = new PendulumController(QStringLiteral("controller"), &root);
-    controller->graph = g;
-    controller->pendulum = pendulum;
-    controller->defaultMotorCommand = 1.0;
-    controller->minimumEvidenceProbability = 1e-7;
+    controller->setGraph(g);
+    controller->setPendulum(pendulum);
+    controller->setDefaultMotorCommand(1.0);
+    controller->setMinimumEvidenceProbability(1e-7);
     auto* evaluation = new PendulumEvaluation(QStringLiteral("evaluation"), &root);
-    evaluation->targetCount = 4;
+    evaluation->setTargetCount(4);
     auto* e = new PendulumExperiment(QStringLiteral("small"), &root);
-    e->pendulum = pendulum;
-    e->graph = g;
-    e->trainer = trainer;
-    e->controller = controller;
-    e->pid = new PidController(QStringLiteral("PID"), &root);
-    e->evaluation = evaluation;
-    e->experimentType = QStringLiteral("single-factor");
-    e->trainingPoints = 2000;
-    e->cpdOutputVariable = QStringLiteral("M");
+    e->setPendulum(pendulum);
+    e->setGraph(g);
+    e->setTrainer(trainer);
+    e->setController(controller);
+    e->setPid(new PidController(QStringLiteral("PID"), &root));
+    e->setEvaluation(evaluation);
+    e->setExperimentType(QStringLiteral("single-factor"));
+    e->setTrainingPoints(2000);
+    e->setCpdOutputVariable(QStringLiteral("M"));
     return e;
 }
 
@@ -370,17 +373,17 @@ TEST(PendulumExperiment, RoundTripThroughTheSetupFile) {
     EXPECT_EQ(FWSetupFile::toXml(*copy), xml);
     auto* f = dynamic_cast<PendulumExperiment*>(copy->findByName(QStringLiteral("small")));
     ASSERT_NE(f, nullptr);
-    ASSERT_NE(f->controller, nullptr);
-    ASSERT_NE(f->pid, nullptr);
-    ASSERT_NE(f->evaluation, nullptr);
-    EXPECT_EQ(f->experimentType, QStringLiteral("single-factor"));
-    EXPECT_EQ(f->trainingPoints, 2000);
-    EXPECT_EQ(f->cpdOutputVariable, QStringLiteral("M"));
-    EXPECT_EQ(f->evaluation->targetCount, 4);
-    EXPECT_DOUBLE_EQ(f->controller->defaultMotorCommand, 1.0);
-    EXPECT_DOUBLE_EQ(f->controller->minimumEvidenceProbability, 1e-7);
-    EXPECT_EQ(f->controller->graph, f->graph);
-    EXPECT_EQ(f->controller->pendulum, f->pendulum);
+    ASSERT_NE(f->controller(), nullptr);
+    ASSERT_NE(f->pid(), nullptr);
+    ASSERT_NE(f->evaluation(), nullptr);
+    EXPECT_EQ(f->experimentType(), QStringLiteral("single-factor"));
+    EXPECT_EQ(f->trainingPoints(), 2000);
+    EXPECT_EQ(f->cpdOutputVariable(), QStringLiteral("M"));
+    EXPECT_EQ(f->evaluation()->targetCount(), 4);
+    EXPECT_DOUBLE_EQ(f->controller()->defaultMotorCommand(), 1.0);
+    EXPECT_DOUBLE_EQ(f->controller()->minimumEvidenceProbability(), 1e-7);
+    EXPECT_EQ(f->controller()->graph(), f->graph());
+    EXPECT_EQ(f->controller()->pendulum(), f->pendulum());
     EXPECT_NO_THROW(f->validate());
 
     // Both run the same way: the same exploration, training and targets.
@@ -449,7 +452,7 @@ TEST(PendulumExperiment, ClearMessagesForBrokenSetups) {
     {
         FWRoot root;
         PendulumExperiment* e = smallExperiment(root);
-        e->controller->angleVariable = QStringLiteral("angle");
+        e->controller()->setAngleVariable(QStringLiteral("angle"));
         const std::string m = messageOf([&] { e->validate(); });
         EXPECT_NE(m.find("the pendulum has no data variable 'angle'"), std::string::npos) << m;
         EXPECT_NE(messageOf([&] { e->run(); }).find("no data variable 'angle'"), std::string::npos);
@@ -457,29 +460,29 @@ TEST(PendulumExperiment, ClearMessagesForBrokenSetups) {
     {
         FWRoot root;
         PendulumExperiment* e = smallExperiment(root);
-        e->pendulum->addVariable(QStringLiteral("S+1"), QStringLiteral("speed"), 9, -350, 350, false, 4);
-        e->controller->futureSpeedVariable = QStringLiteral("S+1");
+        e->pendulum()->addVariable(QStringLiteral("S+1"), QStringLiteral("speed"), 9, -350, 350, false, 4);
+        e->controller()->setFutureSpeedVariable(QStringLiteral("S+1"));
         const std::string m = messageOf([&] { e->validate(); });
         EXPECT_NE(m.find("no variable node of the graph is linked to data variable 'S+1'"), std::string::npos) << m;
     }
     {
         FWRoot root;
         PendulumExperiment* e = smallExperiment(root);
-        e->trainer = nullptr;
+        e->setTrainer(nullptr);
         EXPECT_NE(messageOf([&] { e->run(); }).find("no graph trainer is linked"), std::string::npos);
         e = smallExperiment(root);
-        e->evaluation = nullptr;
+        e->setEvaluation(nullptr);
         EXPECT_NE(messageOf([&] { e->run(); }).find("no evaluation protocol is linked"), std::string::npos);
         e = smallExperiment(root);
-        e->controller->pendulum = nullptr;
+        e->controller()->setPendulum(nullptr);
         EXPECT_NE(messageOf([&] { e->run(); }).find("no pendulum is linked"), std::string::npos);
     }
     {
         FWRoot root;
         PendulumExperiment* e = smallExperiment(root);
-        e->cpdOutputVariable = QStringLiteral("Motor");
-        e->trainingPoints = 300;
-        e->evaluation->targetCount = 1;
+        e->setCpdOutputVariable(QStringLiteral("Motor"));
+        e->setTrainingPoints(300);
+        e->evaluation()->setTargetCount(1);
         const std::string m = messageOf([&] { e->run(); });
         EXPECT_NE(m.find("no variable node is linked to the CPD output variable 'Motor'"), std::string::npos) << m;
     }
@@ -502,6 +505,96 @@ bool connectToEmulator(SerialPendulum& serial, const PendulumEmulatorProcess& de
 // The hostile user's case: the device stalls in the middle of an
 // evaluation. The run stops with an error naming the stall, not with the
 // frozen readings as a result; the trace recorded before stays.
+// Every setter of the control classes refuses a bad value at once with one
+// line naming the object and the parameter; the object keeps its value.
+TEST(ControlParameters, SettersRefuseBadValuesAtOnceNamingTheObject) {
+    FWRoot root;
+    auto* controller = new PendulumController(QStringLiteral("controller"), &root);
+    auto* pid = new PidController(QStringLiteral("PID"), &root);
+    auto* evaluation = new PendulumEvaluation(QStringLiteral("evaluation"), &root);
+    auto* experiment = new PendulumExperiment(QStringLiteral("experiment"), &root);
+    auto* graph = new FactorGraph(QStringLiteral("graph"), &root);
+    struct Case {
+        FWSerializable* object;
+        const char* parameter;
+        std::function<void()> set;
+    };
+    const double nan = std::nan("");
+    const Case cases[] = {
+        {controller, "angleVariable", [&] { controller->setAngleVariable(QString()); }},
+        {controller, "speedVariable", [&] { controller->setSpeedVariable(QString()); }},
+        {controller, "motorVariable", [&] { controller->setMotorVariable(QString()); }},
+        {controller, "futureAngleVariable", [&] { controller->setFutureAngleVariable(QString()); }},
+        {controller, "targetSpeed", [&] { controller->setTargetSpeed(nan); }},
+        {controller, "defaultMotorCommand", [&] { controller->setDefaultMotorCommand(1.5); }},
+        {controller, "flatTolerance", [&] { controller->setFlatTolerance(-1e-9); }},
+        {controller, "minimumEvidenceProbability", [&] { controller->setMinimumEvidenceProbability(2); }},
+        {pid, "proportionalGain", [&] { pid->setProportionalGain(-0.1); }},
+        {pid, "integralGain", [&] { pid->setIntegralGain(nan); }},
+        {pid, "derivativeGain", [&] { pid->setDerivativeGain(1000); }},
+        {pid, "stepSeconds", [&] { pid->setStepSeconds(0); }},
+        {evaluation, "targetCount", [&] { evaluation->setTargetCount(0); }},
+        {evaluation, "intervalSeconds", [&] { evaluation->setIntervalSeconds(0.01); }},
+        {evaluation, "finalWindowSeconds", [&] { evaluation->setFinalWindowSeconds(nan); }},
+        {experiment, "trainingPoints", [&] { experiment->setTrainingPoints(0); }},
+        {experiment, "trainingRounds", [&] { experiment->setTrainingRounds(-1); }},
+        {experiment, "controller", [&] { experiment->setConnectedSerializable(QStringLiteral("controller"), graph); }},
+    };
+    for (const Case& c : cases) {
+        const std::string m = messageOf(c.set);
+        const std::string object =
+            "object " + std::to_string(c.object->id()) + " (" + c.object->getType().toStdString() + ")";
+        EXPECT_NE(m.find(object), std::string::npos) << m;
+        EXPECT_NE(m.find("parameter '" + std::string(c.parameter) + "'"), std::string::npos) << m;
+        EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+    const PendulumController freshController;
+    const PidController freshPid;
+    const PendulumEvaluation freshEvaluation;
+    EXPECT_EQ(controller->angleVariable(), freshController.angleVariable());
+    EXPECT_EQ(controller->defaultMotorCommand(), freshController.defaultMotorCommand());
+    EXPECT_EQ(pid->stepSeconds(), freshPid.stepSeconds());
+    EXPECT_EQ(evaluation->targetSequence(), freshEvaluation.targetSequence());
+    EXPECT_EQ(experiment->controller(), nullptr);
+    // The optional future speed may be empty, and the links take their types.
+    controller->setFutureSpeedVariable(QString());
+    controller->setGraph(graph);
+    experiment->setController(controller);
+    EXPECT_EQ(experiment->controller(), controller);
+}
+
+// A setup file with a value a setter refuses does not load: one line with
+// the file, the object and the parameter.
+TEST(ControlParameters, ABadValueInASetupFileIsOneClearLine) {
+    FWRoot root;
+    auto* controller = new PendulumController(QStringLiteral("controller"), &root);
+    auto* evaluation = new PendulumEvaluation(QStringLiteral("evaluation"), &root);
+    const QString xml = QString::fromUtf8(FWSetupFile::toXml(root));
+    auto loadWith = [&](const QString& from, const QString& to) {
+        EXPECT_TRUE(xml.contains(from)) << from.toStdString();
+        QString broken = xml;
+        broken.replace(from, to);
+        return messageOf([&] { FWSetupFile::fromXml(broken.toUtf8(), "bad.xml"); });
+    };
+    std::string m = loadWith(QStringLiteral("<string name=\"angleVariable\">A</string>"),
+                             QStringLiteral("<string name=\"angleVariable\"></string>"));
+    EXPECT_EQ(m.rfind("bad.xml:", 0), 0u) << m;
+    EXPECT_NE(m.find("object " + std::to_string(controller->id()) + " (PendulumController)"), std::string::npos) << m;
+    EXPECT_NE(m.find("parameter 'angleVariable'"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+
+    m = loadWith(QStringLiteral("<double name=\"targetSpeed\">0</double>"),
+                 QStringLiteral("<double name=\"targetSpeed\">nan</double>"));
+    EXPECT_EQ(m.rfind("bad.xml:", 0), 0u) << m;
+    EXPECT_NE(m.find("parameter 'targetSpeed'"), std::string::npos) << m;
+
+    m = loadWith(QStringLiteral("<int name=\"targetCount\">500</int>"),
+                 QStringLiteral("<int name=\"targetCount\">0</int>"));
+    EXPECT_EQ(m.rfind("bad.xml:", 0), 0u) << m;
+    EXPECT_NE(m.find("object " + std::to_string(evaluation->id()) + " (PendulumEvaluation)"), std::string::npos) << m;
+    EXPECT_NE(m.find("parameter 'targetCount'"), std::string::npos) << m;
+}
+
 TEST(SerialEvaluation, AStallMidEvaluationStopsItAndKeepsTheTrace) {
     PendulumEmulatorProcess device(emulator, {});
     SerialPendulum serial;
@@ -515,7 +608,7 @@ TEST(SerialEvaluation, AStallMidEvaluationStopsItAndKeepsTheTrace) {
 
     PidController pid;
     PendulumEvaluation evaluation;
-    evaluation.targetCount = 4;  // 10 s when nothing stops it
+    evaluation.setTargetCount(4);  // 10 s when nothing stops it
     int targetsDone = 0;
     // After the first target the device stops sending (frozen, not gone).
     const std::string m = messageOf([&] {
@@ -551,8 +644,8 @@ TEST(SerialExperiment, TheDeviceVanishingMidEvaluationStopsTheRun) {
     auto* serial = new SerialPendulum(QStringLiteral("serial"), &root);
     serial->setDevicePath(QString::fromStdString(device.device()));
     PendulumExperiment* e = smallExperiment(root, serial);
-    e->trainingPoints = 40;      // 2.2 s of exploration
-    e->evaluation->targetCount = 8;  // 20 s of evaluation when nothing stops it
+    e->setTrainingPoints(40);  // 2.2 s of exploration
+    e->evaluation()->setTargetCount(8);  // 20 s of evaluation when nothing stops it
     std::thread unplug;
     const std::string m = messageOf([&] {
         e->run([&](const QString& line) {

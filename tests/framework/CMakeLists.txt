@@ -5,5 +5,6 @@ add_executable(test_framework
   FWPropertiesModelTest.cpp
   SafeSaveTest.cpp
 )
-target_link_libraries(test_framework PRIVATE fgc_framework fgc_storage fgc_error fgc_test_support Qt5::Test GTest::gtest_main)
+target_link_libraries(test_framework PRIVATE
+  fgc_framework fgc_storage fgc_error fgc_test_support Qt5::Test GTest::gtest_main)
 gtest_discover_tests(test_framework)

@@ -129,7 +129,7 @@ void LearningViewsTest::pendulumControllerRunsLiveAndRecords() {
     const double before = pendulum->simulatedSeconds();
     QVERIFY2(view->setControllerRunning(true), qPrintable(view->lastError()));
     QVERIFY(view->isControllerRunning());
-    FactorGraph* graph = view->findController()->graph;
+    FactorGraph* graph = view->findController()->graph();
     QVERIFY(graph);
     QVERIFY(window.context()->isBusy(graph));
     QTRY_VERIFY_WITH_TIMEOUT(pendulum->recordedSteps() >= 4, 5000);
@@ -386,9 +386,9 @@ void LearningViewsTest::experimentRunsOnAWorkerAndShowsItsMetrics() {
     GuiTest::prepare(window);
     QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
     auto* experiment = findNamed<PendulumExperiment>(window.context()->root(), QStringLiteral("pendulum-a"));
-    QVERIFY(experiment && experiment->evaluation && experiment->pendulum);
-    experiment->trainingPoints = 300;
-    experiment->evaluation->targetCount = 3;
+    QVERIFY(experiment && experiment->evaluation() && experiment->pendulum());
+    experiment->setTrainingPoints(300);
+    experiment->evaluation()->setTargetCount(3);
     auto view = createView<ExperimentVisualizer>(experiment, QString(), window.context());
     QVERIFY(view);
     QSignalSpy finished(view.get(), &ExperimentVisualizer::experimentFinished);
@@ -400,7 +400,7 @@ void LearningViewsTest::experimentRunsOnAWorkerAndShowsItsMetrics() {
     QVERIFY(view->shownMetrics().contains(QStringLiteral("average_angle_deviation_deg")));
     // 3 targets of 2.5 s at 50 ms a step.
     QVERIFY2(view->deviationPoints() >= 3 * 50 - 3, qPrintable(QString::number(view->deviationPoints())));
-    QCOMPARE(experiment->pendulum->recordedSteps(), 0);  // the setup itself is unchanged
+    QCOMPARE(experiment->pendulum()->recordedSteps(), 0);  // the setup itself is unchanged
 }
 
 // Under ASan/LSan: Qt 5.15's offscreen platform plugin never frees the

@@ -232,10 +232,10 @@ PendulumController* PendulumVisualizer::findController() const {
     std::vector<PendulumController*> all;
     collectControllers(self->root(), all);
     for (PendulumController* c : all)
-        if (c->pendulum == self) return c;
+        if (c->pendulum() == self) return c;
     std::vector<PendulumController*> unbound;
     for (PendulumController* c : all)
-        if (!c->pendulum) unbound.push_back(c);
+        if (!c->pendulum()) unbound.push_back(c);
     return unbound.size() == 1 ? unbound.front() : nullptr;
 }
 
@@ -271,8 +271,8 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
     controller->resetPolicy();
     // The graph answers the controller's queries: no structural edits meanwhile.
     // (Left alone when another job has marked it already: that job frees it.)
-    if (controller->graph && context() && !context()->isBusy(controller->graph)) {
-        busyGraphId_ = controller->graph->id();
+    if (controller->graph() && context() && !context()->isBusy(controller->graph())) {
+        busyGraphId_ = controller->graph()->id();
         context()->setBusy(busyGraphId_, true);
     }
     run_->setChecked(true);
