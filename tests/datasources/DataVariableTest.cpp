@@ -4,6 +4,7 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/VariableNode.h"
 #include "framework/FWError.h"
+#include "framework/FWPropertiesModel.h"
 #include "framework/FWRoot.h"
 #include "framework/FWSetupFile.h"
 
@@ -162,6 +163,22 @@ TEST(DataVariable, WidthIsAlwaysPositive) {
     EXPECT_THROW(v.setStates(0), FWError);
     EXPECT_THROW(v.setRange(8, 0), FWError);
     EXPECT_EQ(v.width(), 2);
+}
+
+// The properties window writes one parameter through serializeParameters:
+// the setter refuses a bad edit with the same message, nothing changes.
+TEST(DataVariable, APropertiesEditGoesThroughTheSetter) {
+    DataVariable v;
+    v.setRange(0, 4);
+    QString error;
+    EXPECT_FALSE(FWPropertiesModel::applyEdit(&v, "DataVariable", "maximum", -1.0, &error));
+    EXPECT_TRUE(error.contains("parameter 'maximum'")) << error.toStdString();
+    EXPECT_TRUE(error.contains("is empty")) << error.toStdString();
+    EXPECT_EQ(v.maximum(), 4);
+    EXPECT_TRUE(FWPropertiesModel::applyEdit(&v, "DataVariable", "maximum", 8.0, &error))
+        << error.toStdString();
+    EXPECT_EQ(v.maximum(), 8);
+    EXPECT_EQ(v.width(), 0.8);
 }
 
 // A setup file with a bad value fails to load with one line that names the
