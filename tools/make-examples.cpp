@@ -156,9 +156,9 @@ constexpr double highGravity = 4.0 * 9.81;
 // together. Everything below `parent` is named with `prefix`.
 void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& prefix) {
     auto* pendulum = new SimulatedPendulum(prefix + QStringLiteral("pendulum"), &root);
-    pendulum->gravity = c.gravity;
-    pendulum->motorTorque = exampleMotorTorque;
-    pendulum->viscousFriction = exampleViscousFriction;
+    pendulum->setGravity(c.gravity);
+    pendulum->setMotorTorque(exampleMotorTorque);
+    pendulum->setViscousFriction(exampleViscousFriction);
     pendulum->setMaximumSpeed(exampleMaximumSpeed);
     pendulum->setExplorationSeed(7);
     std::vector<DataVariable*> dv = pendulum->createStandardVariables(c.angleStates, c.speedStates, c.motorStates);
@@ -166,23 +166,23 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
     DataVariable* S = dv[1];
     DataVariable* M = dv[2];
     DataVariable* A1 = dv[3];
-    M->decoder = DataVariable::Decoder::CircularMean;  // the unbiased selection of §3.2.6
+    M->setDecoder(DataVariable::Decoder::CircularMean);  // the unbiased selection of §3.2.6
     std::vector<DataVariable*> inputs = {A, S, A1};
     DataVariable* S1 = nullptr;
     if (c.futureSpeed) {
-        S1 = pendulum->addVariable(QStringLiteral("S+1"), QStringLiteral("speed"), c.speedStates, S->minimum,
-                                   S->maximum, false, pendulum->futureTimeShift());
+        S1 = pendulum->addVariable(QStringLiteral("S+1"), QStringLiteral("speed"), c.speedStates, S->minimum(),
+                                   S->maximum(), false, pendulum->futureTimeShift());
         inputs.push_back(S1);
     }
     if (c.populationCodes)
         for (DataVariable* v : inputs) {
-            v->encoding = DataVariable::Encoding::PopulationCode;
-            v->decay = v == A ? c.angleDecay : v == A1 ? c.targetDecay : c.speedDecay;
+            v->setEncoding(DataVariable::Encoding::PopulationCode);
+            v->setDecay(v == A ? c.angleDecay : v == A1 ? c.targetDecay : c.speedDecay);
         }
 
     auto* g = new FactorGraph(prefix + QStringLiteral("graph"), &root);
     auto observed = [&](DataVariable* v, QPointF at) {
-        VariableNode* node = g->addVariable(v->name(), v->states, at);
+        VariableNode* node = g->addVariable(v->name(), v->states(), at);
         node->setObserved(true);
         node->setEvidenceSource(v);
         return node;
@@ -247,25 +247,25 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
         }
     }
     auto* controller = new PendulumController(prefix + QStringLiteral("controller"), &root);
-    controller->graph = g;
-    controller->pendulum = pendulum;
-    controller->defaultMotorCommand = c.defaultCommand;
-    controller->defaultTowardsTarget = c.defaultTowardsTarget;
-    controller->minimumEvidenceProbability = c.minimumEvidenceProbability;
-    if (S1) controller->futureSpeedVariable = QStringLiteral("S+1");
+    controller->setGraph(g);
+    controller->setPendulum(pendulum);
+    controller->setDefaultMotorCommand(c.defaultCommand);
+    controller->setDefaultTowardsTarget(c.defaultTowardsTarget);
+    controller->setMinimumEvidenceProbability(c.minimumEvidenceProbability);
+    if (S1) controller->setFutureSpeedVariable(QStringLiteral("S+1"));
     auto* pid = new PidController(prefix + QStringLiteral("PID"), &root);
     auto* evaluation = new PendulumEvaluation(prefix + QStringLiteral("evaluation"), &root);
     auto* e = new PendulumExperiment(c.name, &root);
-    e->pendulum = pendulum;
-    e->graph = g;
-    e->trainer = trainer;
-    e->controller = controller;
-    e->pid = pid;
-    e->evaluation = evaluation;
-    e->experimentType = c.type;
-    e->description = c.description;
-    e->trainingRounds = c.rounds;
-    if (c.cpd) e->cpdOutputVariable = QStringLiteral("M");
+    e->setPendulum(pendulum);
+    e->setGraph(g);
+    e->setTrainer(trainer);
+    e->setController(controller);
+    e->setPid(pid);
+    e->setEvaluation(evaluation);
+    e->setExperimentType(c.type);
+    e->setDescription(c.description);
+    e->setTrainingRounds(c.rounds);
+    if (c.cpd) e->setCpdOutputVariable(QStringLiteral("M"));
 }
 
 void pendulumExperiments(const QString& dir) {

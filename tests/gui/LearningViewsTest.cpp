@@ -13,6 +13,7 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
+#include "framework/FWError.h"
 #include "gui/app/ChangeCoalescer.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
@@ -71,7 +72,7 @@ private slots:
     void serialPendulumConnectsFromItsView();
     void tracePlotFollowsTheRecording();
     void encodingViewShowsTheMessage();
-    void encodingViewShowsAnEmptyRange();
+    void encodingViewNeverSeesAnEmptyRange();
     void trainerDockTrainsNRoundsOnAWorker();
     void trainerDockStopCancels();
     void trainerDockShowsAnErrorAndKeepsTheWindow();
@@ -129,7 +130,7 @@ void LearningViewsTest::pendulumControllerRunsLiveAndRecords() {
     const double before = pendulum->simulatedSeconds();
     QVERIFY2(view->setControllerRunning(true), qPrintable(view->lastError()));
     QVERIFY(view->isControllerRunning());
-    FactorGraph* graph = view->findController()->graph;
+    FactorGraph* graph = view->findController()->graph();
     QVERIFY(graph);
     QVERIFY(window.context()->isBusy(graph));
     // The loop runs on its own thread; the pendulum and the controller are
@@ -179,7 +180,7 @@ void LearningViewsTest::serialPendulumConnectsFromItsView() {
     QVERIFY(!simView->findChild<QPushButton*>(QStringLiteral("connectDevice"))->isVisibleTo(simView.get()));
 
     auto* serial = new SerialPendulum(QStringLiteral("serial"), window.context()->root());
-    serial->devicePath = QStringLiteral("/nonexistent/ttyFGC");
+    serial->setDevicePath(QStringLiteral("/nonexistent/ttyFGC"));
     auto view = createView<PendulumVisualizer>(serial, QString(), window.context());
     auto* button = view->findChild<QPushButton*>(QStringLiteral("connectDevice"));
     QVERIFY(button && button->isVisibleTo(view.get()));
@@ -195,7 +196,7 @@ void LearningViewsTest::serialPendulumConnectsFromItsView() {
     const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
     QVERIFY(master >= 0);
     QVERIFY(::grantpt(master) == 0 && ::unlockpt(master) == 0);
-    serial->devicePath = QString::fromLocal8Bit(::ptsname(master));
+    serial->setDevicePath(QString::fromLocal8Bit(::ptsname(master)));
     QTest::mouseClick(button, Qt::LeftButton);
     QVERIFY2(view->lastError().isEmpty(), qPrintable(view->lastError()));
     QVERIFY(serial->isOpen());
@@ -240,8 +241,8 @@ void LearningViewsTest::encodingViewShowsTheMessage() {
     GuiTest::prepare(window);
     auto* model = new RecordedDataModel(QStringLiteral("data"), window.context()->root());
     DataVariable* v = model->addVariable(QStringLiteral("X"), QStringLiteral("x"), 8, -1.0, 1.0);
-    v->encoding = DataVariable::Encoding::PopulationCode;
-    v->decay = 0.5;
+    v->setEncoding(DataVariable::Encoding::PopulationCode);
+    v->setDecay(0.5);
     auto view = createView<DataVariableEncodingVisualizer>(v, QString(), window.context());
     QVERIFY(view);
     for (double x : {-1.0, -0.3, 0.0, 0.42, 1.0}) {
@@ -253,24 +254,31 @@ void LearningViewsTest::encodingViewShowsTheMessage() {
         QCOMPARE(view->decodedValue(), v->decode(expected));
     }
     // The encoding changes: the view follows.
-    v->encoding = DataVariable::Encoding::SingleState;
-    v->contentsChanged();
+    v->setEncoding(DataVariable::Encoding::SingleState);
     waitForCoalescedDelivery();
     view->setValue(0.42);
     QCOMPARE(view->shownBars().size(), std::size_t(8));
     QCOMPARE(view->shownBars()[static_cast<std::size_t>(v->stateOf(0.42))], 1.0);
 }
 
-void LearningViewsTest::encodingViewShowsAnEmptyRange() {
+// An empty range cannot be set (DataVariable::setRange refuses it), so the
+// view always has a message to show.
+void LearningViewsTest::encodingViewNeverSeesAnEmptyRange() {
     MainWindow window;
     GuiTest::prepare(window);
     auto* model = new RecordedDataModel(QStringLiteral("data"), window.context()->root());
     DataVariable* v = model->addVariable(QStringLiteral("X"), QStringLiteral("x"), 4, 0.0, 1.0);
-    v->maximum = v->minimum;  // an empty range
+    bool refused = false;
+    try {
+        v->setRange(v->minimum(), v->minimum());
+    } catch (const FWError&) {
+        refused = true;
+    }
+    QVERIFY(refused);
     auto view = createView<DataVariableEncodingVisualizer>(v, QString(), window.context());
     QVERIFY(view);
-    QVERIFY(!view->lastError().isEmpty());
-    QVERIFY(view->shownBars().empty());
+    QVERIFY2(view->lastError().isEmpty(), qPrintable(view->lastError()));
+    QCOMPARE(view->shownBars().size(), std::size_t(4));
 }
 
 void LearningViewsTest::trainerDockTrainsNRoundsOnAWorker() {
@@ -405,9 +413,9 @@ void LearningViewsTest::experimentRunsOnAWorkerAndShowsItsMetrics() {
     GuiTest::prepare(window);
     QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
     auto* experiment = findNamed<PendulumExperiment>(window.context()->root(), QStringLiteral("pendulum-a"));
-    QVERIFY(experiment && experiment->evaluation && experiment->pendulum);
-    experiment->trainingPoints = 300;
-    experiment->evaluation->targetCount = 3;
+    QVERIFY(experiment && experiment->evaluation() && experiment->pendulum());
+    experiment->setTrainingPoints(300);
+    experiment->evaluation()->setTargetCount(3);
     auto view = createView<ExperimentVisualizer>(experiment, QString(), window.context());
     QVERIFY(view);
     QSignalSpy finished(view.get(), &ExperimentVisualizer::experimentFinished);
@@ -419,7 +427,7 @@ void LearningViewsTest::experimentRunsOnAWorkerAndShowsItsMetrics() {
     QVERIFY(view->shownMetrics().contains(QStringLiteral("average_angle_deviation_deg")));
     // 3 targets of 2.5 s at 50 ms a step.
     QVERIFY2(view->deviationPoints() >= 3 * 50 - 3, qPrintable(QString::number(view->deviationPoints())));
-    QCOMPARE(experiment->pendulum->recordedSteps(), 0);  // the setup itself is unchanged
+    QCOMPARE(experiment->pendulum()->recordedSteps(), 0);  // the setup itself is unchanged
 }
 
 // Under ASan/LSan: Qt 5.15's offscreen platform plugin never frees the

@@ -280,10 +280,10 @@ PendulumController* PendulumVisualizer::findController() const {
     std::vector<PendulumController*> all;
     collectControllers(self->root(), all);
     for (PendulumController* c : all)
-        if (c->pendulum == self) return c;
+        if (c->pendulum() == self) return c;
     std::vector<PendulumController*> unbound;
     for (PendulumController* c : all)
-        if (!c->pendulum) unbound.push_back(c);
+        if (!c->pendulum()) unbound.push_back(c);
     return unbound.size() == 1 ? unbound.front() : nullptr;
 }
 
@@ -327,7 +327,7 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
     auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
     if (context()) {
         for (FWSerializable* used : {static_cast<FWSerializable*>(pendulum), static_cast<FWSerializable*>(controller),
-                                     static_cast<FWSerializable*>(controller->graph)}) {
+                                     static_cast<FWSerializable*>(controller->graph())}) {
             if (used && !context()->isBusy(used)) {
                 context()->setBusy(used->id(), true);
                 busyIds_.push_back(used->id());
