@@ -167,7 +167,7 @@ BPOptions FactorGraph::bpOptions() const {
 
 void FactorGraph::setBpOptions(const BPOptions& o) {
     setInference(InferenceRegistry::fromBpOptions(o));
-    contentsChanged();
+    reportChange(FWChange::Kind::ParameterChanged);
 }
 
 void FactorGraph::structureChanged() {
@@ -224,7 +224,7 @@ const InferenceResult& FactorGraph::runInference() {
         throw e.within(errorLocation());
     }
     hasResult_ = true;
-    contentsChanged();
+    reportChange(FWChange::Kind::DataChanged);  // the results
     return result_;
 }
 

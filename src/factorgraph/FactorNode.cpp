@@ -156,7 +156,7 @@ void FactorNode::connect(VariableNode* v, int position) {
     table_ = TableOps::addAxis(table_, dims(), position, v->states());
     variables_.insert(variables_.begin() + position, v);
     if (FactorGraph* g = graph()) g->structureChanged();
-    contentsChanged();
+    reportChange(FWChange::Kind::LinkChanged, v);
 }
 
 void FactorNode::disconnect(VariableNode* v) {
@@ -165,7 +165,7 @@ void FactorNode::disconnect(VariableNode* v) {
     table_ = TableOps::removeAxis(table_, dims(), axis);
     variables_.erase(variables_.begin() + axis);
     if (FactorGraph* g = graph()) g->structureChanged();
-    contentsChanged();
+    reportChange(FWChange::Kind::LinkChanged, v);
 }
 
 void FactorNode::reorderAxes(const std::vector<int>& newOrder) {
@@ -179,7 +179,7 @@ void FactorNode::reorderAxes(const std::vector<int>& newOrder) {
     for (int i : newOrder) vars.push_back(variables_[static_cast<std::size_t>(i)]);
     variables_ = std::move(vars);
     if (FactorGraph* g = graph()) g->structureChanged();
-    contentsChanged();
+    reportChange(FWChange::Kind::LinkChanged);  // the same links, in another order
 }
 
 void FactorNode::resizeAxisOf(VariableNode* v, int newStates) {
@@ -189,7 +189,7 @@ void FactorNode::resizeAxisOf(VariableNode* v, int newStates) {
     if (others * static_cast<std::size_t>(newStates) > tableLimit)
         throw FWError("resizing '" + v->name().toStdString() + "' would make the table too large", errorLocation("shape"));
     table_ = TableOps::resizeAxis(table_, dims(), axis, newStates);
-    contentsChanged();
+    reportChange(FWChange::Kind::DataChanged);
 }
 
 void FactorNode::setTable(std::vector<double> table) {
@@ -272,10 +272,10 @@ void FactorNode::setCpdMode(bool on) {
     if (on == cpd_) return;
     cpd_ = on;
     if (FactorGraph* g = graph()) g->structureChanged();
-    contentsChanged();
+    reportChange(FWChange::Kind::ParameterChanged);
 }
 
 void FactorNode::tableChanged() {
     if (FactorGraph* g = graph()) g->factorTableChanged(this);
-    contentsChanged();
+    reportChange(FWChange::Kind::DataChanged);
 }

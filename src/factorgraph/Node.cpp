@@ -20,7 +20,7 @@ FactorGraph* Node::graph() const { return dynamic_cast<FactorGraph*>(parent()); 
 void Node::setPosition(const QPointF& position) {
     if (position == position_) return;
     position_ = position;
-    contentsChanged();
+    reportChange(FWChange::Kind::ParameterChanged);
 }
 
 bool Node::acceptsParent(const FWSerializable& parent) const { return dynamic_cast<const FactorGraph*>(&parent); }

@@ -64,13 +64,13 @@ void VariableNode::setStates(int n) {
     // Evidence of the old size means nothing now.
     evidence_.clear();
     if (FactorGraph* g = graph()) g->structureChanged();
-    contentsChanged();
+    reportChange(FWChange::Kind::ParameterChanged);
 }
 
 void VariableNode::setObserved(bool observed) {
     if (observed == observed_) return;
     observed_ = observed;
-    contentsChanged();
+    reportChange(FWChange::Kind::ParameterChanged);
 }
 
 void VariableNode::checkEvidence(const std::vector<double>& e) const {
@@ -93,19 +93,19 @@ void VariableNode::clamp(int state) {
     std::vector<double> e(static_cast<std::size_t>(states_), 0.0);
     e[static_cast<std::size_t>(state)] = 1.0;
     evidence_ = std::move(e);
-    contentsChanged();
+    reportChange(FWChange::Kind::ParameterChanged);
 }
 
 void VariableNode::setSoftEvidence(const std::vector<double>& likelihood) {
     checkEvidence(likelihood);
     evidence_ = likelihood;
-    contentsChanged();
+    reportChange(FWChange::Kind::ParameterChanged);
 }
 
 void VariableNode::clearEvidence() {
     if (evidence_.empty()) return;
     evidence_.clear();
-    contentsChanged();
+    reportChange(FWChange::Kind::ParameterChanged);
 }
 
 int VariableNode::clampedState() const {

@@ -59,7 +59,7 @@ void ExtendedConnectorClass::nullLinksIntoSubtree(FWSerializable* top) {
             if (hit && !doomed.count(owner)) changed.push_back(owner);
         }
     }
-    for (ExtendedConnectorClass* owner : changed) owner->contentsChanged();
+    for (ExtendedConnectorClass* owner : changed) owner->reportChange(FWChange::Kind::LinkChanged);
 }
 
 ExtendedConnectorClass::ConnectedSerializable* ExtendedConnectorClass::findLink(const QString& name) {
@@ -78,7 +78,7 @@ void ExtendedConnectorClass::setConnectedSerializable(const QString& linkName, F
                       where);
     link->set(target);
     link->reference.set(target);
-    contentsChanged();
+    reportChange(FWChange::Kind::LinkChanged, target);
 }
 
 std::vector<FWSerializable*> ExtendedConnectorClass::candidatesFor(const QString& linkName) {

@@ -63,7 +63,7 @@ bool FWPropertiesModel::applyEdit(FWSerializable* object, const QString& section
         if (error) *error = QString::fromStdString(e.what());
         return false;
     }
-    object->contentsChanged();
+    object->reportChange(FWChange::Kind::ParameterChanged);
     return true;
 }
 
@@ -108,6 +108,13 @@ void FWPropertiesModel::refresh() {
 
 void FWPropertiesModel::serializableChanged(FWSerializable* serializable) {
     if (serializable == object_) refresh();
+}
+
+void FWPropertiesModel::changeReported(const FWChange& change) {
+    // Children are not parameters: adding or removing one leaves the
+    // sections as they are.
+    if (change.kind == FWChange::Kind::ChildAdded || change.kind == FWChange::Kind::ChildRemoved) return;
+    serializableChanged(change.object);
 }
 
 void FWPropertiesModel::serializableDestroyed(FWSerializable* serializable) {

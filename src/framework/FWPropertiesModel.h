@@ -61,6 +61,7 @@ public:
     static constexpr int IsSectionRole = Qt::UserRole + 3;
 
     void serializableChanged(FWSerializable* serializable) override;
+    void changeReported(const FWChange& change) override;
     void serializableDestroyed(FWSerializable* serializable) override;
 
     // The sections as shown (for tests and the GUI).

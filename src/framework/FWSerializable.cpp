@@ -7,6 +7,7 @@
 #include "framework/FWSerializableReference.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <iterator>
 #include <mutex>
@@ -81,8 +82,15 @@ FWErrorLocation FWSerializable::errorLocation(const std::string& parameter) cons
 FWSerializableReference FWSerializable::createReference() { return FWSerializableReference(this); }
 
 void FWSerializable::setId(qint64 id) {
+    const qint64 old = id_;
     id_ = id;
     reserveIdsUpTo(id);
+    if (old != id && parent_ && parent_->hasObservers()) {
+        // To a watcher that goes by id, the child under the old id went
+        // away and one under the new id came.
+        parent_->reportChange(FWChange::Kind::ChildRemoved, old);
+        parent_->reportChange(FWChange::Kind::ChildAdded, this);
+    }
 }
 
 void FWSerializable::reserveIdsUpTo(qint64 id) {
@@ -94,7 +102,7 @@ void FWSerializable::reserveIdsUpTo(qint64 id) {
 void FWSerializable::setName(const QString& name) {
     if (name == name_) return;
     name_ = name;
-    contentsChanged();
+    reportChange(FWChange::Kind::ParameterChanged);
 }
 
 void FWSerializable::setParent(FWSerializable* newParent) {
@@ -126,6 +134,9 @@ void FWSerializable::attachTo(FWSerializable* parent) {
     parent_ = parent;
     parent->children_.push_back(this);
     parent->childrenChanged();
+    // During the base-class constructor only the id and the address of
+    // this object are meaningful to the observers.
+    parent->reportChange(FWChange::Kind::ChildAdded, this);
 }
 
 void FWSerializable::detachFromParent() {
@@ -136,7 +147,10 @@ void FWSerializable::detachFromParent() {
     // From the back: a parent deletes its children newest first.
     const auto it = std::find(siblings.rbegin(), siblings.rend(), this);
     if (it != siblings.rend()) siblings.erase(std::next(it).base());
-    if (!p->destroying_) p->childrenChanged();
+    if (!p->destroying_) {
+        p->childrenChanged();
+        p->reportChange(FWChange::Kind::ChildRemoved, this);
+    }
 }
 
 FWSerializable* FWSerializable::root() {
@@ -204,10 +218,53 @@ FWSerializableObserver::~FWSerializableObserver() {
     for (FWSerializable* s : watched) s->removeObserver(this);
 }
 
-void FWSerializable::contentsChanged() {
+void FWSerializableObserver::changeReported(const FWChange& change) { serializableChanged(change.object); }
+
+void FWSerializable::contentsChanged() { deliver(nullptr); }
+
+void FWSerializable::reportChange(FWChange::Kind kind, FWSerializable* other) {
+    if (observers_.empty()) return;
+    const FWChange change{kind, this, id_, other, other ? other->id_ : 0};
+    deliver(&change);
+}
+
+void FWSerializable::reportChange(FWChange::Kind kind, qint64 otherId) {
+    if (observers_.empty()) return;
+    const FWChange change{kind, this, id_, nullptr, otherId};
+    deliver(&change);
+}
+
+void FWSerializable::deliver(const FWChange* change) {
+    if (observers_.empty()) return;
     // Copy: an observer may unregister itself (or others) while notified.
-    const std::vector<FWSerializableObserver*> watchers = observers_;
-    for (FWSerializableObserver* o : watchers) {
-        if (std::find(observers_.begin(), observers_.end(), o) != observers_.end()) o->serializableChanged(this);
+    // The usual handful of observers is copied onto the stack.
+    std::array<FWSerializableObserver*, 8> local{};
+    std::vector<FWSerializableObserver*> heap;
+    FWSerializableObserver* const* watchers = local.data();
+    const std::size_t count = observers_.size();
+    if (count <= local.size()) {
+        std::copy(observers_.begin(), observers_.end(), local.begin());
+    } else {
+        heap = observers_;
+        watchers = heap.data();
     }
+    for (std::size_t i = 0; i < count; ++i) {
+        FWSerializableObserver* o = watchers[i];
+        if (std::find(observers_.begin(), observers_.end(), o) == observers_.end()) continue;
+        if (change)
+            o->changeReported(*change);
+        else
+            o->serializableChanged(this);
+    }
+}
+
+const char* FWChange::kindName(Kind kind) {
+    switch (kind) {
+    case FWChange::Kind::ChildAdded: return "ChildAdded";
+    case FWChange::Kind::ChildRemoved: return "ChildRemoved";
+    case FWChange::Kind::LinkChanged: return "LinkChanged";
+    case FWChange::Kind::DataChanged: return "DataChanged";
+    case FWChange::Kind::ParameterChanged: return "ParameterChanged";
+    }
+    return "?";
 }

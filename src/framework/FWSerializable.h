@@ -47,7 +47,9 @@ public:
     /// @name Identity
     /// @{
     qint64 id() const { return id_; }
-    // Only loaders call this; ids must stay unique within a setup.
+    // Only loaders call this; ids must stay unique within a setup. An
+    // object that already has a parent reports itself to the parent's
+    // observers as removed under the old id and added under the new one.
     void setId(qint64 id);
     // "object ID (TYPE), parameter 'NAME'" for an FWError about this object.
     FWErrorLocation errorLocation(const std::string& parameter = std::string()) const;
@@ -89,8 +91,17 @@ public:
     /// @{
     void addObserver(FWSerializableObserver* observer);
     void removeObserver(FWSerializableObserver* observer);
-    // Tells every observer that this object changed (serializableChanged).
+    // Tells every observer that this object changed (serializableChanged),
+    // without saying what.
     void contentsChanged();
+    // Tells every observer what changed (changeReported; observers that do
+    // not override it get serializableChanged). `other` is the child or the
+    // linked object, if any. Costs nothing beyond a size check when nobody
+    // watches this object; never allocates for up to eight observers.
+    void reportChange(FWChange::Kind kind, FWSerializable* other = nullptr);
+    // The same with an id only, for a link whose target is already gone.
+    void reportChange(FWChange::Kind kind, qint64 otherId);
+    bool hasObservers() const { return !observers_.empty(); }
     /// @}
 
     // Ids handed to new objects start here (as in Fig. 2.4) and always stay
@@ -122,6 +133,7 @@ protected:
     virtual void childrenChanged() {}
 
 private:
+    void deliver(const FWChange* change);
     void attachTo(FWSerializable* parent);
     void detachFromParent();
 

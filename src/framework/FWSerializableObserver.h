@@ -1,5 +1,7 @@
 #pragma once
 
+#include "framework/FWChange.h"
+
 #include <vector>
 
 class FWSerializable;
@@ -17,6 +19,12 @@ public:
 
     // Called by FWSerializable::contentsChanged().
     virtual void serializableChanged(FWSerializable* serializable) = 0;
+    // Called by FWSerializable::reportChange() with what changed. The
+    // default forwards to serializableChanged(change.object), so an
+    // observer that does not care what changed sees every change as before.
+    // An observer that overrides this one gets typed changes here and
+    // untyped ones (contentsChanged()) in serializableChanged.
+    virtual void changeReported(const FWChange& change);
     // Called while `serializable` is being destroyed; only its address is
     // still meaningful. The observer is unregistered afterwards.
     virtual void serializableDestroyed(FWSerializable* serializable) { (void)serializable; }

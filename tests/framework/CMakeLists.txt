@@ -3,6 +3,7 @@ add_executable(test_framework
   FWSerializableTest.cpp
   FWSetupFileTest.cpp
   FWPropertiesModelTest.cpp
+  FWChangeTest.cpp
   SafeSaveTest.cpp
 )
 target_link_libraries(test_framework PRIVATE fgc_framework fgc_storage Qt5::Test GTest::gtest_main)

@@ -1,5 +1,6 @@
 add_executable(test_factorgraph_objects
   FactorGraphEditingTest.cpp
+  FactorGraphChangeTest.cpp
   FactorGraphSerializationTest.cpp
 )
 target_link_libraries(test_factorgraph_objects PRIVATE fgc_factorgraph fgc_examplemodule GTest::gtest_main)
