@@ -28,18 +28,22 @@
 #include <QRegularExpression>
 #include <QUndoStack>
 
+#include <map>
 #include <set>
 
 FactorGraphScene::FactorGraphScene(EditorContext* context, QObject* parent)
     : QGraphicsScene(parent), context_(context), coalescer_(new ChangeCoalescer(this)) {
     setSceneRect(-2000, -2000, 4000, 4000);
-    connect(coalescer_, &ChangeCoalescer::changed, this, &FactorGraphScene::sync);
-    connect(coalescer_, &ChangeCoalescer::watchedDestroyed, this, [this](FWSerializable*) {
-        // Called from inside the object's destructor: look at the tree
+    connect(coalescer_, &ChangeCoalescer::delivered, this, &FactorGraphScene::apply);
+    connect(coalescer_, &ChangeCoalescer::watchedDestroyed, this, [this](FWSerializable* object) {
+        // A deleted node is reported by its graph (ChildRemoved). The graph
+        // itself: called from inside its destructor, so look at the tree
         // only once the deletion is complete.
+        if (object != shownGraph_) return;
+        shownGraph_ = nullptr;
         QMetaObject::invokeMethod(this, [this] { sync(); }, Qt::QueuedConnection);
     });
-    connect(context_, &EditorContext::modelEdited, this, &FactorGraphScene::sync);
+    connect(context_, &EditorContext::modelEdited, this, &FactorGraphScene::editFinished);
     connect(context_, &EditorContext::canvasGraphChanged, this, [this] {
         for (MessageDisplayItem* m : messageDisplays()) delete m;
         sync();
@@ -111,8 +115,10 @@ QList<MessageDisplayItem*> FactorGraphScene::messageDisplays() const {
 }
 
 void FactorGraphScene::sync() {
+    ++fullSyncs_;
     syncing_ = true;
     FactorGraph* g = graph();
+    shownGraph_ = g;
     std::set<qint64> alive;
     if (g) {
         coalescer_->watch(g);
@@ -120,47 +126,26 @@ void FactorGraphScene::sync() {
             auto* node = dynamic_cast<Node*>(child);
             if (!node) continue;
             alive.insert(node->id());
-            coalescer_->watch(node);
-            NodeItem* item = nodes_.value(node->id());
-            if (!item) {
-                item = CanvasRegistry::instance().createItem(node->getType(), node->id());
-                item->setFlag(QGraphicsItem::ItemIsMovable, mode_ == Mode::Select);
-                addItem(item);
-                nodes_.insert(node->id(), item);
-            }
-            item->syncFrom(node);
+            ensureNodeItem(node)->syncFrom(node);
         }
     }
-    for (auto it = nodes_.begin(); it != nodes_.end();) {
-        if (alive.count(it.key())) {
-            ++it;
-            continue;
-        }
-        delete it.value();
-        it = nodes_.erase(it);
-    }
-    std::set<QPair<qint64, qint64>> liveConnections;
+    std::vector<qint64> gone;
+    for (auto it = nodes_.begin(); it != nodes_.end(); ++it)
+        if (!alive.count(it.key())) gone.push_back(it.key());
+    for (qint64 id : gone) removeNodeItem(id);
+    std::set<ConnectionKey> liveConnections;
     if (g)
         for (FactorNode* f : g->factors())
             for (VariableNode* v : f->variables()) {
-                const auto key = qMakePair(f->id(), v->id());
+                const ConnectionKey key = qMakePair(f->id(), v->id());
                 liveConnections.insert(key);
-                ConnectionItem* c = connections_.value(key);
-                if (!c) {
-                    c = new ConnectionItem(nodes_.value(f->id()), nodes_.value(v->id()));
-                    addItem(c);
-                    connections_.insert(key, c);
-                }
-                c->adjust();
+                addConnection(key);
+                if (ConnectionItem* c = connections_.value(key)) c->adjust();
             }
-    for (auto it = connections_.begin(); it != connections_.end();) {
-        if (liveConnections.count(it.key())) {
-            ++it;
-            continue;
-        }
-        delete it.value();
-        it = connections_.erase(it);
-    }
+    std::vector<ConnectionKey> broken;
+    for (auto it = connections_.begin(); it != connections_.end(); ++it)
+        if (!liveConnections.count(it.key())) broken.push_back(it.key());
+    for (const ConnectionKey& key : broken) removeConnection(key);
     for (MessageDisplayItem* m : messageDisplays()) {
         if (!liveConnections.count(qMakePair(m->factorId(), m->variableId())))
             delete m;
@@ -169,6 +154,196 @@ void FactorGraphScene::sync() {
     }
     syncing_ = false;
     refreshResults();
+}
+
+void FactorGraphScene::editFinished() {
+    // What the edit changed is pending in the coalescer; an edit that
+    // reported nothing (a refused gesture, say) rescans, so that items a
+    // gesture moved ahead of the model go back.
+    if (coalescer_->hasPending())
+        coalescer_->flush();
+    else
+        sync();
+}
+
+void FactorGraphScene::apply(const ChangeCoalescer::Batch& batch) {
+    FactorGraph* g = graph();
+    if (!g || g != shownGraph_ || batch.everything || batch.untyped.contains(g)) {
+        sync();
+        return;
+    }
+    // Membership per node id: the last word of the graph wins (a node
+    // added and removed within one delivery is not shown).
+    std::map<qint64, bool> membership;  // true: added
+    std::map<qint64, FWSerializable*> addedAs;
+    // Node id -> the node when the report gave a live pointer, else null
+    // (looked up by id below).
+    std::map<qint64, FWSerializable*> refresh;
+    std::map<qint64, FWSerializable*> relink;
+    auto isOurNode = [g](FWSerializable* o) { return o && o->parent() == g && dynamic_cast<Node*>(o); };
+    auto note = [](std::map<qint64, FWSerializable*>& into, qint64 id, FWSerializable* known) {
+        FWSerializable*& slot = into[id];
+        if (known) slot = known;
+    };
+    // `other` of a graph's report may be gone by now.
+    auto otherOf = [](const FWChange& c) { return FWSerializable::isAlive(c.other) ? c.other : nullptr; };
+    for (const FWChange& c : batch.changes) {
+        if (c.object == g) {
+            switch (c.kind) {
+            case FWChange::Kind::ChildAdded:
+                membership[c.otherId] = true;
+                addedAs[c.otherId] = c.other;
+                break;
+            case FWChange::Kind::ChildRemoved:
+                membership[c.otherId] = false;
+                break;
+            case FWChange::Kind::LinkChanged:
+                // A link among the children, at `other` (a factor) if named.
+                if (c.otherId) note(relink, c.otherId, otherOf(c));
+                break;
+            case FWChange::Kind::DataChanged:
+            case FWChange::Kind::ParameterChanged:
+                // The graph's own settings or results; or, when a child is
+                // named, that child.
+                if (c.otherId) note(refresh, c.otherId, otherOf(c));
+                break;
+            }
+            continue;
+        }
+        if (!isOurNode(c.object)) continue;
+        // A node's own report: its object is alive (the coalescer drops
+        // the reports of a deleted object).
+        if (c.kind == FWChange::Kind::LinkChanged) note(relink, c.objectId, c.object);
+        if (c.kind == FWChange::Kind::ChildAdded || c.kind == FWChange::Kind::ChildRemoved) continue;
+        note(refresh, c.objectId, c.object);
+    }
+    for (FWSerializable* o : batch.untyped) {
+        if (!isOurNode(o)) continue;
+        note(refresh, o->id(), o);
+        note(relink, o->id(), o);
+    }
+
+    syncing_ = true;
+    std::vector<NodeItem*> touched;
+    bool displaysAffected = false;
+    for (const auto& [id, added] : membership) {
+        if (!added) {
+            if (nodes_.contains(id)) {
+                removeNodeItem(id);
+                displaysAffected = true;
+            }
+            continue;
+        }
+        // The pointer of the report is only trusted while it is alive and
+        // still the child with that id; else look the id up.
+        FWSerializable* candidate = addedAs[id];
+        if (!FWSerializable::isAlive(candidate) || candidate->id() != id) candidate = g->findById(id);
+        if (!isOurNode(candidate)) continue;
+        auto* node = static_cast<Node*>(candidate);
+        NodeItem* item = ensureNodeItem(node);
+        item->syncFrom(node);
+        touched.push_back(item);
+        refresh.erase(id);
+        note(relink, id, node);
+    }
+    for (const auto& [id, known] : refresh) {
+        NodeItem* item = nodes_.value(id);
+        if (!item) continue;
+        FWSerializable* found = known && known->id() == id ? known : g->findById(id);
+        if (!isOurNode(found)) continue;
+        auto* node = static_cast<Node*>(found);
+        item->syncFrom(node);
+        adjustConnectionsOf(id);
+        touched.push_back(item);
+        displaysAffected = true;  // a name in a title may have changed
+    }
+    const std::size_t before = static_cast<std::size_t>(connections_.size());
+    for (const auto& [id, known] : relink) {
+        if (!nodes_.contains(id)) continue;
+        FWSerializable* found = known && known->id() == id ? known : g->findById(id);
+        if (auto* f = dynamic_cast<FactorNode*>(found); f && f->parent() == g) relinkFactor(f);
+    }
+    displaysAffected = displaysAffected || static_cast<std::size_t>(connections_.size()) < before;
+    if (displaysAffected)
+        for (MessageDisplayItem* m : messageDisplays()) {
+            if (!connections_.contains(qMakePair(m->factorId(), m->variableId())))
+                delete m;
+            else
+                m->setTitle(messageTitle(m->factorId(), m->variableId(), m->direction()));
+        }
+    syncing_ = false;
+    for (NodeItem* item : touched) refreshResultsOf(item);
+}
+
+NodeItem* FactorGraphScene::ensureNodeItem(Node* node) {
+    // Watched even when the item exists: a node deleted and restored
+    // within one delivery is a new object under the old id.
+    coalescer_->watch(node);
+    NodeItem* item = nodes_.value(node->id());
+    if (item) return item;
+    item = CanvasRegistry::instance().createItem(node->getType(), node->id());
+    item->setFlag(QGraphicsItem::ItemIsMovable, mode_ == Mode::Select);
+    addItem(item);
+    nodes_.insert(node->id(), item);
+    ++itemsCreated_;
+    return item;
+}
+
+void FactorGraphScene::removeNodeItem(qint64 nodeId) {
+    const QSet<ConnectionKey> links = linksOf_.value(nodeId);
+    for (const ConnectionKey& key : links) removeConnection(key);
+    linksOf_.remove(nodeId);
+    delete nodes_.take(nodeId);
+}
+
+void FactorGraphScene::relinkFactor(FactorNode* f) {
+    const qint64 factorId = f->id();
+    QSet<ConnectionKey> now;
+    for (VariableNode* v : f->variables()) now.insert(qMakePair(factorId, v->id()));
+    const QSet<ConnectionKey> shown = linksOf_.value(factorId);
+    for (const ConnectionKey& key : shown)
+        if (!now.contains(key)) removeConnection(key);
+    for (const ConnectionKey& key : now) addConnection(key);
+}
+
+void FactorGraphScene::addConnection(const ConnectionKey& key) {
+    if (connections_.contains(key)) return;
+    NodeItem* factor = nodes_.value(key.first);
+    NodeItem* variable = nodes_.value(key.second);
+    if (!factor || !variable) return;
+    auto* c = new ConnectionItem(factor, variable);
+    addItem(c);
+    connections_.insert(key, c);
+    linksOf_[key.first].insert(key);
+    linksOf_[key.second].insert(key);
+    ++itemsCreated_;
+    c->adjust();
+}
+
+void FactorGraphScene::removeConnection(const ConnectionKey& key) {
+    ConnectionItem* c = connections_.take(key);
+    if (!c) return;
+    if (messageDragFrom_ == c) messageDragFrom_ = nullptr;
+    for (qint64 end : {key.first, key.second}) {
+        auto it = linksOf_.find(end);
+        if (it == linksOf_.end()) continue;
+        it->remove(key);
+        if (it->isEmpty()) linksOf_.erase(it);
+    }
+    delete c;
+}
+
+void FactorGraphScene::adjustConnectionsOf(qint64 nodeId) {
+    const auto it = linksOf_.constFind(nodeId);
+    if (it == linksOf_.constEnd()) return;
+    for (const ConnectionKey& key : *it)
+        if (ConnectionItem* c = connections_.value(key)) c->adjust();
+}
+
+void FactorGraphScene::refreshResultsOf(NodeItem* item) {
+    FactorGraph* g = graph();
+    item->setBelief(showBeliefs_ && item->showsBelief() ? context_->results()->marginal(g ? g->id() : 0, item->nodeId())
+                                                          : std::vector<double>());
 }
 
 void FactorGraphScene::refreshResults() {
@@ -181,10 +356,7 @@ void FactorGraphScene::refreshResults() {
         m->setValues(results->message(graphId, m->factorId(), m->variableId(), m->direction()));
 }
 
-void FactorGraphScene::nodeItemMoved(NodeItem* item) {
-    for (ConnectionItem* c : connections_)
-        if (c->factorItem() == item || c->variableItem() == item) c->adjust();
-}
+void FactorGraphScene::nodeItemMoved(NodeItem* item) { adjustConnectionsOf(item->nodeId()); }
 
 void FactorGraphScene::commitMoves() {
     std::map<qint64, MoveNodesCommand::Move> moves;

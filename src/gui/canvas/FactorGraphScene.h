@@ -1,26 +1,38 @@
 #pragma once
 
+#include "gui/app/ChangeCoalescer.h"
 #include "gui/jobs/InferenceResults.h"
 
 #include <QGraphicsScene>
+#include <QHash>
 #include <QMap>
 #include <QPair>
+#include <QSet>
 
-class ChangeCoalescer;
 class ConnectionItem;
 class EditorContext;
 class FactorGraph;
+class FactorNode;
 class FWSerializable;
 class MessageDisplayItem;
+class Node;
 class NodeItem;
 class QGraphicsLineItem;
 class QMenu;
 
 // The factor-graph editing area (§2.3.1 "Factor graph editing"). The scene
-// mirrors the canvas graph of the EditorContext: sync() makes one NodeItem
-// per node (of the class CanvasRegistry has for the node's type) and one ConnectionItem per connection. Every gesture becomes an
-// undo command; the scene re-syncs after each (EditorContext::modelEdited)
-// and, coalesced, after any other change of the graph or its nodes.
+// mirrors the canvas graph of the EditorContext: one NodeItem per node (of
+// the class CanvasRegistry has for the node's type) and one ConnectionItem
+// per connection. Every gesture becomes an undo command.
+//
+// The scene follows the graph through a ChangeCoalescer (at most ~30
+// deliveries a second, flushed at once after each undo-stack change) and
+// updates from the typed changes of each delivery: a node added or removed
+// creates or deletes its item (and its connection items) only, a
+// connection made or broken touches that factor's connection items only, a
+// table or parameter edit re-reads that node's item only. sync(), the full
+// rescan, runs when the delivery cannot be followed: too many changes, an
+// untyped change of the graph itself, another graph, a new setup.
 class FactorGraphScene : public QGraphicsScene {
     Q_OBJECT
 public:
@@ -40,7 +52,11 @@ public:
     bool showBeliefs() const { return showBeliefs_; }
     void setShowBeliefs(bool show);
 
+    // The full rescan: every node and connection of the graph.
     void sync();
+    // Counters for tests: full rescans so far, items created so far.
+    int fullSyncs() const { return fullSyncs_; }
+    int itemsCreated() const { return itemsCreated_; }
     NodeItem* itemFor(qint64 nodeId) const { return nodes_.value(nodeId); }
     ConnectionItem* connectionItem(qint64 factorId, qint64 variableId) const;
     QList<MessageDisplayItem*> messageDisplays() const;
@@ -79,6 +95,20 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
 
 private:
+    using ConnectionKey = QPair<qint64, qint64>;  // factor id, variable id
+
+    // Follows one coalesced delivery (see the class comment).
+    void apply(const ChangeCoalescer::Batch& batch);
+    // After an undo-stack change: deliver what is pending now.
+    void editFinished();
+    NodeItem* ensureNodeItem(Node* node);
+    void removeNodeItem(qint64 nodeId);
+    // Makes the connection items of a factor of the graph match its variables.
+    void relinkFactor(FactorNode* factor);
+    void addConnection(const ConnectionKey& key);
+    void removeConnection(const ConnectionKey& key);
+    void adjustConnectionsOf(qint64 nodeId);
+    void refreshResultsOf(NodeItem* item);
     NodeItem* nodeAt(const QPointF& scenePos) const;
     ConnectionItem* connectionAt(const QPointF& scenePos) const;
     void refreshResults();
@@ -94,7 +124,13 @@ private:
     bool showBeliefs_ = true;
     bool syncing_ = false;
     QMap<qint64, NodeItem*> nodes_;
-    QMap<QPair<qint64, qint64>, ConnectionItem*> connections_;
+    QMap<ConnectionKey, ConnectionItem*> connections_;
+    // Per node id, the connections that touch it.
+    QHash<qint64, QSet<ConnectionKey>> linksOf_;
+    // The graph sync() last showed; deliveries about another one rescan.
+    FactorGraph* shownGraph_ = nullptr;
+    int fullSyncs_ = 0;
+    int itemsCreated_ = 0;
 
     // Connect mode: the rubber line from the pressed node.
     QGraphicsLineItem* connectLine_ = nullptr;

@@ -14,12 +14,12 @@ void ConnectCommand::redo() {
     setText(QStringLiteral("Connect '%1' to '%2'").arg(v->name(), f->name()));
     tableBefore_ = f->table();
     f->connect(v);
-    if (FactorGraph* g = f->graph()) g->contentsChanged();
+    if (FactorGraph* g = f->graph()) g->reportChange(FWChange::Kind::LinkChanged, f);
 }
 
 void ConnectCommand::undo() {
     auto* f = find<FactorNode>(factorId_);
     f->disconnect(find<VariableNode>(variableId_));
     f->setTable(tableBefore_);
-    if (FactorGraph* g = f->graph()) g->contentsChanged();
+    if (FactorGraph* g = f->graph()) g->reportChange(FWChange::Kind::LinkChanged, f);
 }

@@ -34,11 +34,11 @@ void CreateNodeCommand::redo() {
             throw;
         }
     }
-    graph->contentsChanged();
+    // The graph has reported the new child (ChildAdded) to its observers.
 }
 
 void CreateNodeCommand::undo() {
-    auto* graph = find<FactorGraph>(graphId_);
+    find<FactorGraph>(graphId_);  // throws when the graph is gone
+    // The graph reports the removal (ChildRemoved).
     delete find<Node>(nodeId_);
-    graph->contentsChanged();
 }

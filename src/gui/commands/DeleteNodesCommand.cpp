@@ -54,7 +54,8 @@ void DeleteNodesCommand::redo() {
     for (FactorNode* f : doomedFactors) delete f;
     // A deleted variable disconnects itself from every factor (summing out).
     for (VariableNode* v : doomedVariables) delete v;
-    graph->contentsChanged();
+    // The graph has reported each removal (ChildRemoved), the factors each
+    // broken connection (LinkChanged).
 }
 
 void DeleteNodesCommand::undo() {
@@ -82,5 +83,4 @@ void DeleteNodesCommand::undo() {
         }
         f->setTable(state.table);
     }
-    graph->contentsChanged();
 }

@@ -16,12 +16,12 @@ void DisconnectCommand::redo() {
     setText(QStringLiteral("Disconnect '%1' from '%2'").arg(v->name(), f->name()));
     tableBefore_ = f->table();
     f->disconnect(v);
-    if (FactorGraph* g = f->graph()) g->contentsChanged();
+    if (FactorGraph* g = f->graph()) g->reportChange(FWChange::Kind::LinkChanged, f);
 }
 
 void DisconnectCommand::undo() {
     auto* f = find<FactorNode>(factorId_);
     f->connect(find<VariableNode>(variableId_), axis_);
     f->setTable(tableBefore_);
-    if (FactorGraph* g = f->graph()) g->contentsChanged();
+    if (FactorGraph* g = f->graph()) g->reportChange(FWChange::Kind::LinkChanged, f);
 }

@@ -33,7 +33,7 @@ void EvidenceCommand::apply(const std::vector<double>& evidence) {
         v->clearEvidence();
     else
         v->setSoftEvidence(evidence);  // validates; a one-hot vector is a clamp
-    if (FactorGraph* g = v->graph()) g->contentsChanged();
+    if (FactorGraph* g = v->graph()) g->reportChange(FWChange::Kind::ParameterChanged, v);
 }
 
 void EvidenceCommand::redo() {

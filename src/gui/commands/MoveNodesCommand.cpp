@@ -13,7 +13,7 @@ void MoveNodesCommand::apply(bool forward) {
         node->setPosition(forward ? entry.second.to : entry.second.from);
         graph = node->graph();
     }
-    if (graph) graph->contentsChanged();
+    if (graph) graph->reportChange(FWChange::Kind::ParameterChanged);  // the nodes report their moves
 }
 
 void MoveNodesCommand::redo() { apply(true); }

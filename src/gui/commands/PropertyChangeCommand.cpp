@@ -12,7 +12,7 @@ void PropertyChangeCommand::apply(const QVariant& value) {
     FWSerializable* object = find<FWSerializable>(objectId_);
     QString error;
     if (!FWPropertiesModel::applyEdit(object, section_, parameter_, value, &error)) throw FWError(error.toStdString());
-    if (object->parent()) object->parent()->contentsChanged();
+    if (object->parent()) object->parent()->reportChange(FWChange::Kind::ParameterChanged, object);
 }
 
 void PropertyChangeCommand::redo() {

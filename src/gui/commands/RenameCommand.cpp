@@ -9,7 +9,7 @@ void RenameCommand::rename(const QString& name) {
     FWSerializable* object = find<FWSerializable>(objectId_);
     object->setName(name);
     // The parent shows its children's names (canvas, configuration window).
-    if (object->parent()) object->parent()->contentsChanged();
+    if (object->parent()) object->parent()->reportChange(FWChange::Kind::ParameterChanged, object);
 }
 
 void RenameCommand::redo() {

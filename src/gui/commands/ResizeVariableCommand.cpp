@@ -16,7 +16,7 @@ void ResizeVariableCommand::redo() {
     oldTables_.clear();
     for (FactorNode* f : v->connectedFactors()) oldTables_[f->id()] = f->table();
     v->setStates(newStates_);
-    if (FactorGraph* g = v->graph()) g->contentsChanged();
+    if (FactorGraph* g = v->graph()) g->reportChange(FWChange::Kind::ParameterChanged, v);
 }
 
 void ResizeVariableCommand::undo() {
@@ -24,5 +24,5 @@ void ResizeVariableCommand::undo() {
     v->setStates(oldStates_);
     for (const auto& entry : oldTables_) find<FactorNode>(entry.first)->setTable(entry.second);
     if (!oldEvidence_.empty()) v->setSoftEvidence(oldEvidence_);
-    if (FactorGraph* g = v->graph()) g->contentsChanged();
+    if (FactorGraph* g = v->graph()) g->reportChange(FWChange::Kind::ParameterChanged, v);
 }
