@@ -5,6 +5,7 @@ target_include_directories(fgc_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 
 # One test folder per source folder.
 foreach(dir
+    storage
     framework
     factorgraph/engine factorgraph/io factorgraph/objects
     datasources datasources/pendulum

@@ -6,9 +6,7 @@
 
 #include "framework/FWError.h"
 #include "framework/FWSetupFile.h"
-#include "storage/AtomicFile.h"
 
-#include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 
@@ -82,49 +80,6 @@ void runAndKill(const std::function<void()>& work, std::chrono::microseconds del
 }
 
 }  // namespace
-
-TEST(AtomicFile, ReplacesTheFileAndLeavesNoTemporaryFile) {
-    QTemporaryDir dir;
-    const std::string path = dir.filePath(QStringLiteral("a.txt")).toStdString();
-    writeFileAtomically(path, "first");
-    writeFileAtomically(path, "second");
-    EXPECT_EQ(readAll(QString::fromStdString(path)), QByteArray("second"));
-    EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("a.txt")});
-}
-
-TEST(AtomicFile, AnUncommittedWriteChangesNothing) {
-    QTemporaryDir dir;
-    const std::string path = dir.filePath(QStringLiteral("a.txt")).toStdString();
-    writeFileAtomically(path, "kept");
-    {
-        AtomicFile file(path);
-        file.write("half of something");
-    }  // destroyed without commit, as after an exception
-    EXPECT_EQ(readAll(QString::fromStdString(path)), QByteArray("kept"));
-    EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);
-}
-
-TEST(AtomicFile, KeepsTheModeOfTheFileItReplaces) {
-    QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("script.sh"));
-    writeFileAtomically(path.toStdString(), "one");
-    ASSERT_TRUE(QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner));
-    writeFileAtomically(path.toStdString(), "two");
-    EXPECT_TRUE(QFile::permissions(path) & QFile::ExeOwner);
-}
-
-TEST(AtomicFile, AMissingDirectoryIsNamed) {
-    QTemporaryDir dir;
-    const std::string path = dir.filePath(QStringLiteral("nowhere/a.txt")).toStdString();
-    const std::string m = messageOf([&] { writeFileAtomically(path, "x"); });
-    EXPECT_NE(m.find(path), std::string::npos) << m;
-    EXPECT_NE(m.find("no such directory"), std::string::npos) << m;
-}
-
-TEST(AtomicFile, DiskFullIsSaidInWords) {
-    EXPECT_EQ(describeFileError(ENOSPC), "disk full");
-    EXPECT_EQ(describeFileError(EDQUOT), "disk full");
-}
 
 TEST(SetupPair, AKillBetweenAnyTwoStepsLeavesALoadableSetup) {
     QTemporaryDir dir;

@@ -6,6 +6,8 @@
 #include "framework/FWRoot.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
+#include "gui/commands/RenameCommand.h"
+#include "factorgraph/VariableNode.h"
 #include "gui/jobs/JobRunner.h"
 
 #include <QSignalSpy>
@@ -23,6 +25,7 @@ private slots:
     void finishStepDeliversTheCancelledStep();
     void marksOfAnotherJobAreLeftAlone();
     void theSetupCopyKeepsIdsAndIsIndependent();
+    void editsUndoAndRedoOfABusyObjectAreRefusedInOnePlace();
 };
 
 namespace {
@@ -156,6 +159,23 @@ void JobRunnerTest::theSetupCopyKeepsIdsAndIsIndependent() {
     QCOMPARE(int(copied->variables().size()), int(f.graph->variables().size()));
     copied->addVariable(QStringLiteral("y"), 2);
     QCOMPARE(int(copied->variables().size()), int(f.graph->variables().size()) + 1);
+}
+
+void JobRunnerTest::editsUndoAndRedoOfABusyObjectAreRefusedInOnePlace() {
+    Fixture f;
+    VariableNode* v = f.graph->addVariable(QStringLiteral("x"), 2);
+    QVERIFY(f.context()->push(new RenameCommand(f.context(), v->id(), QStringLiteral("renamed"))));
+    f.context()->setBusy(f.graph->id(), true);  // a job uses the graph (and so its nodes)
+    QVERIFY(!f.context()->push(new RenameCommand(f.context(), v->id(), QStringLiteral("again"))));
+    QCOMPARE(v->name(), QStringLiteral("renamed"));
+    QVERIFY(f.context()->lastRefusal().contains(QStringLiteral("in use by a running job")));
+    QVERIFY(!f.context()->undo());
+    QCOMPARE(v->name(), QStringLiteral("renamed"));
+    f.context()->setBusy(f.graph->id(), false);
+    QVERIFY(f.context()->undo());
+    QCOMPARE(v->name(), QStringLiteral("x"));
+    QVERIFY(f.context()->redo());
+    QCOMPARE(v->name(), QStringLiteral("renamed"));
 }
 
 std::unique_ptr<QObject> makeJobRunnerTest() { return std::make_unique<JobRunnerTest>(); }

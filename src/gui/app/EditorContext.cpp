@@ -46,6 +46,22 @@ void EditorContext::replaceRoot(std::unique_ptr<FWRoot> root) {
 FWSerializable* EditorContext::findById(qint64 id) const { return id > 0 ? root_->findById(id) : nullptr; }
 
 bool EditorContext::push(QUndoCommand* command) {
+    // The busy rule for edits: a command that changes an object a job uses
+    // is refused before it runs.
+    const auto* editorCommand = dynamic_cast<const EditorCommand*>(command);
+    if (!busy_.isEmpty() && editorCommand && !editorCommand->appliedBeforePush()) {
+        for (qint64 id : editorCommand->objects()) {
+            const FWSerializable* o = findById(id);
+            if (o && isBusy(o)) {
+                lastRefusal_ = QStringLiteral("Cannot %1 now: '%2' is in use by a running job")
+                                   .arg(command->text().isEmpty() ? QStringLiteral("edit") : command->text(), o->name());
+                delete command;
+                emit statusMessage(lastRefusal_);
+                emit modelEdited();
+                return false;
+            }
+        }
+    }
     try {
         undoStack_->push(command);
         return true;

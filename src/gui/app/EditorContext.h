@@ -31,7 +31,8 @@ public:
     QUndoStack* undoStack() const { return undoStack_; }
     InferenceResults* results() const { return results_; }
 
-    // Runs the command (QUndoStack::push calls redo) and keeps it for undo.
+    // Runs the command (QUndoStack::push calls redo) and keeps it for undo;
+    // refused (false, status message) while a job uses an object it changes.
     // A command whose redo throws FWError is dropped; the message goes to
     // the status bar and false is returned.
     bool push(QUndoCommand* command);

@@ -25,6 +25,8 @@ public:
     qint64 nodeId() const { return nodeId_; }
     QString nodeType() const { return type_; }
 
+    std::vector<qint64> objects() const override { return {graphId_}; }
+
 private:
     qint64 graphId_;
     QString type_;

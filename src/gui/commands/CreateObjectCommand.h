@@ -11,6 +11,8 @@ public:
     void undo() override;
     qint64 objectId() const { return objectId_; }
 
+    std::vector<qint64> objects() const override { return {parentId_}; }
+
 private:
     qint64 parentId_;
     QString type_;

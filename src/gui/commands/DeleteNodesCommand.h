@@ -19,6 +19,12 @@ public:
     void redo() override;
     void undo() override;
 
+    std::vector<qint64> objects() const override {
+        std::vector<qint64> all{graphId_};
+        all.insert(all.end(), nodeIds_.begin(), nodeIds_.end());
+        return all;
+    }
+
 private:
     struct FactorState {
         qint64 factorId;

@@ -11,6 +11,8 @@ public:
     void redo() override;
     void undo() override;
 
+    std::vector<qint64> objects() const override { return {objectId_}; }
+
 private:
     qint64 objectId_;
     SubtreeSnapshot snapshot_;

@@ -12,6 +12,8 @@ public:
     void redo() override;
     void undo() override;
 
+    std::vector<qint64> objects() const override { return {factorId_, variableId_}; }
+
 private:
     qint64 factorId_;
     qint64 variableId_;

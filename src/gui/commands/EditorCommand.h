@@ -22,6 +22,9 @@ public:
     // (EditorContext::undo / redo refuse while a job uses one of them).
     // Empty: not known, so any running job blocks its undo and redo.
     virtual std::vector<qint64> objects() const { return {}; }
+    // True for a command pushed after its change was made (a finished
+    // training run): pushing it changes nothing, so no job can be in its way.
+    virtual bool appliedBeforePush() const { return false; }
 
 protected:
     EditorContext* context() const { return context_; }

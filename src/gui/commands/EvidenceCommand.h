@@ -13,6 +13,8 @@ public:
     void redo() override;
     void undo() override;
 
+    std::vector<qint64> objects() const override { return {variableId_}; }
+
 private:
     void apply(const std::vector<double>& evidence);
     qint64 variableId_;

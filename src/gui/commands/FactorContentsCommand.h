@@ -20,6 +20,8 @@ public:
     void redo() override;
     void undo() override;
 
+    std::vector<qint64> objects() const override { return {factorId_}; }
+
 private:
     qint64 factorId_;
     Operation operation_;

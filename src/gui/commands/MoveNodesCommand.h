@@ -20,6 +20,12 @@ public:
     int id() const override { return static_cast<int>(CommandMergeId::MoveNodes); }
     bool mergeWith(const QUndoCommand* other) override;
 
+    std::vector<qint64> objects() const override {
+        std::vector<qint64> all;
+        for (const auto& kv : moves_) all.push_back(kv.first);
+        return all;
+    }
+
 private:
     void apply(bool forward);
     std::map<qint64, Move> moves_;

@@ -14,6 +14,8 @@ public:
     void redo() override;
     void undo() override;
 
+    std::vector<qint64> objects() const override { return {objectId_}; }
+
 private:
     void apply(const QVariant& value);
     qint64 objectId_;

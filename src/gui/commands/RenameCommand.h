@@ -9,6 +9,8 @@ public:
     void redo() override;
     void undo() override;
 
+    std::vector<qint64> objects() const override { return {objectId_}; }
+
 private:
     void rename(const QString& name);
     qint64 objectId_;

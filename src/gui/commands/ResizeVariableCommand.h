@@ -14,6 +14,8 @@ public:
     void redo() override;
     void undo() override;
 
+    std::vector<qint64> objects() const override { return {variableId_}; }
+
 private:
     qint64 variableId_;
     int newStates_;

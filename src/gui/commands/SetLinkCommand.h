@@ -10,6 +10,8 @@ public:
     void redo() override;
     void undo() override;
 
+    std::vector<qint64> objects() const override { return {ownerId_}; }
+
 private:
     void apply(qint64 targetId);
     qint64 ownerId_;

@@ -29,6 +29,7 @@ public:
     void redo() override;
     void undo() override;
     std::vector<qint64> objects() const override;
+    bool appliedBeforePush() const override { return true; }
 
 private:
     TrainedState before_, after_;

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -114,15 +115,23 @@ TEST(SerialPendulumEndToEnd, GarbageBytesAreSkipped) {
     EXPECT_GT(pendulum.bytesDiscarded(), 100u);
 }
 
+// The device stops sending (frozen with SIGSTOP by the test, not by a
+// timer in the emulator: the test decides when, so a loaded machine cannot
+// move the stall past the steps that look for it) and later resumes.
 TEST(SerialPendulumEndToEnd, AStallIsReportedAndRecovers) {
-    EmulatorProcess emulator({"--stall-after-ms", "400", "--stall-ms", "1200"});
+    EmulatorProcess emulator({});
     ASSERT_FALSE(emulator.device().isEmpty());
     SerialPendulum pendulum;
+    pendulum.setStallTimeoutMilliseconds(100);
     ASSERT_TRUE(connect(pendulum, emulator.device()));
     pendulum.setRecording(true);
+    for (int i = 0; i < 5; ++i) pendulum.step();
+    ASSERT_EQ(pendulum.status(), "ok");
+    ::kill(static_cast<pid_t>(emulator.process().processId()), SIGSTOP);
     bool stallSeen = false;
     int recordedBeforeStall = 0;
-    for (int i = 0; i < 30 && !stallSeen; ++i) {
+    // 100 ms without a frame is 2 steps; 40 steps (2 s) is ample.
+    for (int i = 0; i < 40 && !stallSeen; ++i) {
         pendulum.step();
         if (pendulum.status().startsWith("no data for")) {
             stallSeen = true;
@@ -133,19 +142,17 @@ TEST(SerialPendulumEndToEnd, AStallIsReportedAndRecovers) {
     EXPECT_TRUE(pendulum.status().contains(" ms")) << pendulum.status().toStdString();
     EXPECT_FALSE(pendulum.lastStepObserved());
     EXPECT_TRUE(pendulum.isOpen());
+    // Frozen steps record nothing stale.
+    for (int i = 0; i < 5; ++i) pendulum.step();
+    EXPECT_EQ(pendulum.recordedSteps(), recordedBeforeStall);
+    ::kill(static_cast<pid_t>(emulator.process().processId()), SIGCONT);
     bool recovered = false;
-    int stalledSteps = 0;
     for (int i = 0; i < 40 && !recovered; ++i) {
         pendulum.step();
-        if (pendulum.status() == "ok")
-            recovered = true;
-        else
-            ++stalledSteps;
+        recovered = pendulum.status() == "ok";
     }
     EXPECT_TRUE(recovered) << pendulum.status().toStdString();
-    // No stale values were recorded while it stalled.
-    EXPECT_LE(pendulum.recordedSteps(), recordedBeforeStall + 1);
-    EXPECT_GT(stalledSteps, 5);
+    EXPECT_TRUE(pendulum.lastStepObserved());
 }
 
 TEST(SerialPendulumEndToEnd, TheDeviceDisappearingMidRunKeepsTheTrace) {
@@ -212,7 +219,7 @@ void recordSteps(SerialPendulum& pendulum, int steps) {
 bool contains(const std::string& text, const char* part) { return text.find(part) != std::string::npos; }
 
 TEST(SerialPendulumEndToEnd, ExplorationStopsWithAnErrorWhenTheDataStalls) {
-    EmulatorProcess emulator({"--stall-after-ms", "2000", "--stall-ms", "600000"});
+    EmulatorProcess emulator({});
     ASSERT_FALSE(emulator.device().isEmpty());
     SerialPendulum pendulum;
     pendulum.setStallTimeoutMilliseconds(100);
@@ -220,8 +227,11 @@ TEST(SerialPendulumEndToEnd, ExplorationStopsWithAnErrorWhenTheDataStalls) {
     recordSteps(pendulum, 10);
     const int before = pendulum.recordedSteps();
     ASSERT_GE(before, 1);
-    // 1000 steps would take 50 s: the stall ends it long before.
+    // The device stops sending now (SIGSTOP; the test decides when). 1000
+    // steps would take 50 s: the stall ends the exploration long before.
+    ::kill(static_cast<pid_t>(emulator.process().processId()), SIGSTOP);
     const DeadDevice dead = exploreUntilItFails(pendulum, 1000);
+    ::kill(static_cast<pid_t>(emulator.process().processId()), SIGCONT);
     EXPECT_TRUE(contains(dead.message, "exploration stopped at step")) << dead.message;
     EXPECT_TRUE(contains(dead.message, "s into the phase: no data for")) << dead.message;
     EXPECT_TRUE(contains(dead.message, "SerialPendulum")) << dead.message;
