@@ -10,8 +10,10 @@
 #include "gui/factortable/FactorTableWidget.h"
 #include "gui/app/MainWindow.h"
 #include "gui/views/ViewRegistry.h"
+#include "gui/dialogs/FactorGraphDialog.h"
 #include "gui/dialogs/FactorNodeDialog.h"
 
+#include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QUndoStack>
@@ -28,6 +30,7 @@ private slots:
     void normaliseAlongAnAxisMakesACpd();
     void fillsAndCellEditsAreOneUndoStepEach();
     void threeDimensionalFactorShowsSlices();
+    void graphDialogBuildsItsControlsFromTheRegistry();
 };
 
 namespace {
@@ -137,6 +140,41 @@ void FactorDialogTest::threeDimensionalFactorShowsSlices() {
     QCOMPARE(table->statesAt(4, 1)[2], 4);
     QCOMPARE(table->statesAt(4, 1)[0], 1);
     QVERIFY(table->sliceView()->cellRect(0, 0).isValid());
+}
+
+// The factor graph's dialog: one control per setting of the chosen method
+// (from the registry), the settings' text below, one undo step per OK.
+void FactorDialogTest::graphDialogBuildsItsControlsFromTheRegistry() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* graph = window.context()->canvasGraph();
+    std::unique_ptr<FactorGraphDialog> dialog(
+        dynamic_cast<FactorGraphDialog*>(ViewRegistry::instance().createDialog(graph, window.context(), &window)));
+    QVERIFY(dialog);
+    dialog->setUpControls();
+    auto* method = dialog->findChild<QComboBox*>(QStringLiteral("inferenceMethod"));
+    auto* text = dialog->findChild<QLineEdit*>(QStringLiteral("inferenceSettingsText"));
+    QVERIFY(method && text);
+    QCOMPARE(text->text(), QString::fromStdString(graph->inference().toString()));
+    auto* schedule = dialog->findChild<QComboBox*>(QStringLiteral("schedule"));
+    QVERIFY(schedule);
+    QVERIFY(schedule->findText(QStringLiteral("residual")) >= 0);
+    schedule->setCurrentText(QStringLiteral("residual"));
+    QVERIFY(text->text().contains(QStringLiteral("schedule=residual")));
+    // Another method: its own controls.
+    method->setCurrentText(QStringLiteral("exact"));
+    QVERIFY(!dialog->findChild<QComboBox*>(QStringLiteral("schedule")));
+    auto* entries = dialog->findChild<QLineEdit*>(QStringLiteral("maxentries"));
+    QVERIFY(entries);
+    entries->setText(QStringLiteral("5000"));
+    emit entries->textEdited(entries->text());  // as typing does: the text follows
+    QCOMPARE(text->text(), QStringLiteral("exact[maxentries=5000]"));
+    const int steps = window.context()->undoStack()->count();
+    dialog->accept();
+    QCOMPARE(graph->inference().toString(), std::string("exact[maxentries=5000]"));
+    QCOMPARE(window.context()->undoStack()->count(), steps + 1);
+    window.context()->undoStack()->undo();
+    QCOMPARE(graph->inference().method(), std::string("bp"));
 }
 
 std::unique_ptr<QObject> makeFactorDialogTest() { return std::make_unique<FactorDialogTest>(); }

@@ -40,6 +40,7 @@ void FactorGraphDialog::addControls(QBoxLayout* layout) {
     auto* g = dynamic_cast<FactorGraph*>(getSerializable());
     auto* top = new QFormLayout;
     method_ = new QComboBox(this);
+    method_->setObjectName(QStringLiteral("inferenceMethod"));
     for (const InferenceRegistry::Method& m : InferenceRegistry::methods()) {
         method_->addItem(QString::fromStdString(m.name));
         method_->setItemData(method_->count() - 1, QString::fromStdString(m.summary), Qt::ToolTipRole);
