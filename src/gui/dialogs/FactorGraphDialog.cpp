@@ -89,7 +89,7 @@ void FactorGraphDialog::showSettings(const InferenceSettings& settings) {
         controls_[s.key] = control;
         settingsForm_->addRow(QString::fromStdString(s.key) + QLatin1Char(':'), control);
     }
-    text_->setText(QString::fromStdString(settings.toString()));
+    setText(QString::fromStdString(settings.toString()));
     updating_ = false;
 }
 
@@ -109,7 +109,7 @@ InferenceSettings FactorGraphDialog::currentSettings() const {
 void FactorGraphDialog::updateText() {
     if (updating_) return;
     try {
-        text_->setText(QString::fromStdString(currentSettings().toString()));
+        setText(QString::fromStdString(currentSettings().toString()));
         text_->setStyleSheet(QString());
     } catch (const FWError& e) {
         text_->setStyleSheet(QStringLiteral("color: #b00020"));
@@ -125,6 +125,13 @@ void FactorGraphDialog::applyText() {
         text_->setStyleSheet(QStringLiteral("color: #b00020"));
         text_->setToolTip(QString::fromStdString(e.what()));
     }
+}
+
+void FactorGraphDialog::setText(const QString& text) {
+    text_->setText(text);
+    // The whole line in view, from its start (the method name first).
+    text_->setMinimumWidth(text_->fontMetrics().horizontalAdvance(text) + 24);
+    text_->setCursorPosition(0);
 }
 
 bool FactorGraphDialog::evaluateControls() {

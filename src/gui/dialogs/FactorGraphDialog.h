@@ -32,6 +32,7 @@ private:
     // Rebuilds the setting controls for `settings` (canonical).
     void showSettings(const InferenceSettings& settings);
     void updateText();
+    void setText(const QString& text);
     void applyText();
 
     QComboBox* method_ = nullptr;
