@@ -49,6 +49,8 @@ void ControlLoop::run(std::chrono::microseconds period) {
         if (due < now) due = now;
         std::this_thread::sleep_until(due);
     }
+    const std::lock_guard<std::mutex> lock(stateMutex_);
+    state_.running = false;
     running_.store(false);
 }
 

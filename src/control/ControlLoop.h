@@ -46,6 +46,9 @@ public:
     void start(std::chrono::microseconds period);
     // Asks the thread to stop after its step and joins it.
     void stop();
+    // Asks the thread to stop after its step and returns at once;
+    // state().running turns false when it has.
+    void requestStop() { stopRequested_.store(true); }
     bool isRunning() const { return running_.load(); }
 
     // One step on the calling thread (no thread; tests and scripts).

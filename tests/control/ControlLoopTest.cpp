@@ -85,6 +85,22 @@ TEST(ControlLoop, RunsOnItsOwnThreadAndDefersNotifications) {
     pendulum->removeObserver(&recorder);
 }
 
+TEST(ControlLoop, ARequestedStopReturnsAtOnceAndTheLoopEndsAfterItsStep) {
+    FWRoot root;
+    auto* pendulum = new SimulatedPendulum(QStringLiteral("p"), &root);
+    AlternatingPolicy policy;
+    ControlLoop loop(policy, *pendulum);
+    loop.start(std::chrono::microseconds(1000));
+    ASSERT_TRUE(eventually([&] { return loop.state().steps >= 2; }));
+    loop.requestStop();
+    ASSERT_TRUE(eventually([&] { return !loop.state().running; }));
+    EXPECT_FALSE(loop.isRunning());
+    const long long steps = loop.state().steps;
+    loop.stop();  // joins an ended thread
+    EXPECT_EQ(loop.state().steps, steps);
+    EXPECT_TRUE(loop.state().error.empty());
+}
+
 TEST(ControlLoop, AnErrorStopsTheLoopAndIsKept) {
     FWRoot root;
     auto* pendulum = new SimulatedPendulum(QStringLiteral("p"), &root);

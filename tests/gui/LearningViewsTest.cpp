@@ -137,9 +137,11 @@ void LearningViewsTest::pendulumControllerRunsLiveAndRecords() {
     // its while it runs, so the test reads the view's copy of its state.
     QVERIFY(window.context()->isBusy(pendulum));
     QTRY_VERIFY_WITH_TIMEOUT(view->loopSteps() >= 4, 5000);
-    view->setControllerRunning(false);
-    QVERIFY(!view->isControllerRunning());
-    QVERIFY(!window.context()->isBusy(graph));
+    // Stop returns at once; the loop ends after its step and the display
+    // tick frees what it used.
+    QVERIFY(view->setControllerRunning(false));
+    QTRY_VERIFY_WITH_TIMEOUT(!view->isControllerRunning(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.context()->isBusy(graph), 5000);
     QVERIFY(!window.context()->isBusy(pendulum));
     QVERIFY(pendulum->recordedSteps() >= 4);
     QVERIFY(pendulum->simulatedSeconds() > before);

@@ -197,22 +197,17 @@ void PendulumVisualizer::releaseBusy() {
 void PendulumVisualizer::showLoop() {
     if (!loop_) return;
     const ControlLoop::State state = loop_->state();
-    // Pass the loop's notifications on, between its steps only.
-    std::unique_lock<std::mutex> lock(FWModelLock::mutex(), std::try_to_lock);
-    if (lock.owns_lock() || !state.running) {
-        if (!lock.owns_lock()) lock.lock();  // the loop has ended: nothing holds it for long
-        for (FWSerializable* changed : loop_->changes().take()) changed->contentsChanged();
-    }
-    lock.unlock();
     if (!state.running) {
-        display_.stop();
-        loop_->stop();
-        releaseBusy();
-        run_->setChecked(false);
+        finishLoop();  // the thread has ended: nothing below waits
         if (!state.error.empty())
             showError(tr("Controller stopped: %1").arg(QString::fromStdString(state.error)));
-        refresh();
         return;
+    }
+    // Pass the loop's notifications on, between its steps only.
+    {
+        std::unique_lock<std::mutex> lock(FWModelLock::mutex(), std::try_to_lock);
+        if (lock.owns_lock())
+            for (FWSerializable* changed : loop_->changes().take()) changed->contentsChanged();
     }
     angle_ = wrap360(state.angleDegrees);
     motor_ = state.motorCommand;
@@ -223,6 +218,18 @@ void PendulumVisualizer::showLoop() {
                          .arg(target_, 0, 'f', 0)
                          .arg(state.steps));
     drawing_->update();
+}
+
+void PendulumVisualizer::finishLoop() {
+    display_.stop();
+    if (loop_) {
+        loop_->stop();  // joins a thread that has ended or ends after its step
+        for (FWSerializable* changed : loop_->changes().take()) changed->contentsChanged();
+    }
+    releaseBusy();
+    const QSignalBlocker block(run_);
+    run_->setChecked(false);
+    refresh();
 }
 
 void PendulumVisualizer::serializableChanged(FWSerializable* serializable) {
@@ -290,14 +297,15 @@ PendulumController* PendulumVisualizer::findController() const {
 bool PendulumVisualizer::setControllerRunning(bool on) {
     const QSignalBlocker block(run_);
     if (!on) {
-        display_.stop();
-        if (loop_) {
-            loop_->stop();
-            for (FWSerializable* changed : loop_->changes().take()) changed->contentsChanged();
+        if (isControllerRunning()) {
+            // The loop stops after its step; the display tick finishes it,
+            // so the window never waits for a serial pendulum's frame.
+            loop_->requestStop();
+            run_->setChecked(false);
+            status_->setText(tr("stopping the controller…"));
+            return true;
         }
-        releaseBusy();
-        run_->setChecked(false);
-        refresh();
+        finishLoop();
         return true;
     }
     if (isControllerRunning()) return true;
@@ -346,7 +354,7 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
 bool PendulumVisualizer::setDeviceConnected(bool on) {
     auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
     if (!pendulum || !pendulum->needsConnection() || pendulum->isOperational() == on) return true;
-    if (!on && isControllerRunning()) setControllerRunning(false);  // never drive a closing port
+    if (!on && loop_) finishLoop();  // never drive a closing port: wait for the loop's step
     try {
         if (on)
             pendulum->connectDevice();

@@ -53,7 +53,9 @@ public:
 
     bool isControllerRunning() const;
     // Starts or stops the closed loop; false (with an error shown) when the
-    // setup has no PendulumController for this pendulum.
+    // setup has no PendulumController for this pendulum. Stopping returns at
+    // once: the loop ends after its step (isControllerRunning() turns false
+    // and the objects are freed at the next display tick).
     bool setControllerRunning(bool on);
     // Connects or disconnects a pendulum on a device (Connect button); true
     // when it is in that state afterwards, else the error is shown. No-op
@@ -73,6 +75,9 @@ private:
     void showError(const QString& message);
     // The display tick while the loop runs: state, deferred notifications, errors.
     void showLoop();
+    // Ends the loop (joining its thread), passes its last notifications on
+    // and frees what it used.
+    void finishLoop();
     void releaseBusy();
 
     Drawing* drawing_;
