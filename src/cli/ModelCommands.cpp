@@ -279,7 +279,7 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
             settings = InferenceRegistry::canonical(changed);
         } catch (const FWError& e) {
             for (const InferenceRegistry::Setting& known : InferenceRegistry::find(settings.method())->settings)
-                if (known.key == key) refuse(flag, value, "expected " + known.allowed());
+                if (known.key == key) throwBadValue(QString::fromLatin1(flag), value, known.allowed());
             refuse(flag, value, e.problem());
         }
     };

@@ -233,7 +233,7 @@ JunctionTree::JunctionTree(const DiscreteModel& model, double maxTableEntries) :
         throw FWError("exact inference refused: the junction tree needs " + integerText(entries_) +
                       " table entries (largest clique: " + std::to_string(width_ + 1) + " variables, " +
                       std::to_string(largest) + " entries; limit " + integerText(maxTableEntries) +
-                      "; raise it with infer --max-entries or the graph's maxExactEntries)");
+                      "; raise it with infer --max-entries or the setting maxentries, e.g. exact[maxentries=N])");
     }
 }
 
