@@ -1,10 +1,16 @@
 # Controllers and experiments that close a loop (headless).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
 add_library(fgc_control SHARED
   ControlLoop.cpp
   PendulumController.cpp
   PendulumEvaluation.cpp
   PendulumExperiment.cpp
   PidController.cpp
+  hnn/HnnBatch.cpp
+  hnn/HnnExplorer.cpp
+  hnn/HnnWorldRun.cpp
+  hnn/PathPenalty.cpp
 )
 target_include_directories(fgc_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fgc_control PUBLIC fgc_trainers fgc_pendulum PRIVATE fgc_error)
+target_link_libraries(fgc_control PUBLIC fgc_trainers fgc_pendulum fgc_worlds PRIVATE fgc_error Eigen3::Eigen)

@@ -7,8 +7,14 @@ add_library(fgc_factorgraph SHARED
   FactorNode.cpp
   Node.cpp
   VariableNode.cpp
+  hnn/HnnNetwork.cpp
 )
 target_include_directories(fgc_factorgraph PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The file formats (fgc_io) are not used here: whoever reads or writes
 # .fg / .uai links fgc_io itself (the CLI, its tests, the fuzzers, fgbench).
 target_link_libraries(fgc_factorgraph PUBLIC fgc_framework fgc_engine fgc_error)
+# The HNN's message kernels use '#pragma omp simd' as the engine's do.
+target_compile_options(fgc_factorgraph PRIVATE -fopenmp-simd)
+# The HNN's dense contractions are matrix-vector products (Eigen's kernels).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(fgc_factorgraph PRIVATE Eigen3::Eigen)

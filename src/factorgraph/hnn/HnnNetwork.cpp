@@ -1,0 +1,203 @@
+#include "factorgraph/hnn/HnnNetwork.h"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <numeric>
+
+namespace {
+// Entries of a message below this do not contribute a term: keeps the
+// contractions proportional to the number of active states.
+constexpr double negligible = 1e-12;
+
+std::size_t sz(int n) { return static_cast<std::size_t>(n); }
+
+// x / sum(x), or all zeros when the sum is zero (an untrained instructor).
+void normalisedInto(const std::vector<double>& x, double weight, std::vector<double>& out) {
+    const double sum = std::accumulate(x.begin(), x.end(), 0.0);
+    if (!(sum > 0)) return;
+    const double f = weight / sum;
+    for (std::size_t i = 0; i < x.size(); ++i) out[i] += f * x[i];
+}
+
+}  // namespace
+
+void significantEntries(const std::vector<double>& x, std::vector<int>& indices) {
+    indices.clear();
+    double largest = 0;
+    for (const double v : x) largest = std::max(largest, v);
+    const double cutoff = std::max(negligible, HnnNetwork::relativeCutoff * largest);
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (x[i] > cutoff) indices.push_back(static_cast<int>(i));
+}
+
+namespace {
+// out_k = sum_{j,i} s_j p_i t[(j * rows + i) * columns + k] over the
+// significant entries of s and p: one matrix-vector product (Eigen's kernel)
+// with the weights s_j p_i, the others zero.
+void contract(const std::vector<double>& table, int slices, int rows, int columns, const std::vector<double>& s,
+              const std::vector<double>& p, std::vector<double>& out) {
+    thread_local std::vector<int> activeS, activeP;
+    thread_local Eigen::VectorXd weights;
+    significantEntries(s, activeS);
+    significantEntries(p, activeP);
+    weights.setZero(static_cast<Eigen::Index>(slices) * rows);
+    for (const int j : activeS)
+        for (const int i : activeP) weights[static_cast<Eigen::Index>(j) * rows + i] = s[sz(j)] * p[sz(i)];
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> t(
+        table.data(), static_cast<Eigen::Index>(slices) * rows, columns);
+    out.resize(sz(columns));
+    Eigen::Map<Eigen::VectorXd>(out.data(), columns).noalias() = t.transpose() * weights;
+}
+
+// out[k] += w * row[k], k < n.
+inline void axpy(double w, const double* row, double* out, int n) {
+#pragma omp simd
+    for (int k = 0; k < n; ++k) out[k] += w * row[k];
+}
+}  // namespace
+
+std::string HnnShape::problem() const {
+    if (positions < 1) return "the world has no positions";
+    if (actions < 1) return "the world has no actions";
+    if (levels.empty()) return "the network needs at least one level";
+    for (std::size_t h = 0; h < levels.size(); ++h)
+        if (levels[h] < 1 || levels[h] > 4096)
+            return "level " + std::to_string(h) + " must have between 1 and 4096 states, not " +
+                   std::to_string(levels[h]);
+    return {};
+}
+
+HnnMap::HnnMap(int inputCount, int outputCount)
+    : inputs(inputCount), outputs(outputCount), weights(sz(inputCount) * sz(outputCount), 1.0 / outputCount) {}
+
+void HnnMap::apply(const std::vector<double>& in, std::vector<double>& out) const {
+    out.assign(sz(outputs), 0.0);
+    thread_local std::vector<int> active;
+    significantEntries(in, active);
+    for (const int j : active) axpy(in[sz(j)], column(j), out.data(), outputs);
+}
+
+HnnNetwork::HnnNetwork(HnnShape shape) : shape_(std::move(shape)) {
+    const int levels = levelCount();
+    positionMaps_.emplace_back(shape_.positions, states(0));
+    destinationMaps_.emplace_back(shape_.positions, states(0));
+    for (int h = 0; h + 1 < levels; ++h) {
+        positionMaps_.emplace_back(states(h), states(h + 1));
+        destinationMaps_.emplace_back(states(h), states(h + 1));
+        instructors_.emplace_back(sz(states(h + 1)) * sz(states(h)) * sz(states(h)), 0.0);
+    }
+    actionInstructor_.assign(sz(states(0)) * sz(states(0)) * sz(shape_.actions), 0.0);
+}
+
+void HnnNetwork::sendDown(int level, const std::vector<double>& p, const std::vector<double>& sAbove,
+                          std::vector<double>& g) const {
+    contract(instructors_[sz(level)], states(level + 1), states(level), states(level), sAbove, p, g);
+}
+
+void HnnNetwork::combine(const std::vector<double>& d, const std::vector<double>& g, std::vector<double>& s) const {
+    s.assign(d.size(), 0.0);
+    normalisedInto(d, alpha_, s);
+    normalisedInto(g, 1.0 - alpha_, s);
+}
+
+void HnnNetwork::sendAction(const std::vector<double>& p0, const std::vector<double>& s0,
+                            std::vector<double>& a) const {
+    contract(actionInstructor_, states(0), states(0), shape_.actions, s0, p0, a);
+}
+
+void HnnNetwork::propagate(int position, int destination, Messages& m, bool withAction) const {
+    const int levels = levelCount();
+    m.p.resize(sz(levels));
+    m.d.resize(sz(levels));
+    m.s.resize(sz(levels));
+    m.g.resize(sz(std::max(0, levels - 1)));
+    const HnnMap& v = positionMaps_[0];
+    const HnnMap& w = destinationMaps_[0];
+    m.p[0].assign(v.column(position), v.column(position) + v.outputs);
+    m.d[0].assign(w.column(destination), w.column(destination) + w.outputs);
+    for (int h = 0; h + 1 < levels; ++h) {
+        positionMap(h).apply(m.p[sz(h)], m.p[sz(h + 1)]);
+        destinationMap(h).apply(m.d[sz(h)], m.d[sz(h + 1)]);
+    }
+    // The top level has no instructor above it: its subgoal is the destination.
+    m.s[sz(levels - 1)].assign(m.d[sz(levels - 1)].size(), 0.0);
+    normalisedInto(m.d[sz(levels - 1)], 1.0, m.s[sz(levels - 1)]);
+    for (int h = levels - 2; h >= 0; --h) {
+        sendDown(h, m.p[sz(h)], m.s[sz(h + 1)], m.g[sz(h)]);
+        combine(m.d[sz(h)], m.g[sz(h)], m.s[sz(h)]);
+    }
+    if (withAction) sendAction(m.p[0], m.s[0], m.a);
+}
+
+void HnnNetwork::actionMessagesForAllPairs(std::vector<double>& out) const {
+    const int levels = levelCount();
+    const int positions = shape_.positions;
+    const int actions = shape_.actions;
+    out.assign(sz(positions) * sz(positions) * sz(actions), 0.0);
+
+    // Codes of every position and destination at every level.
+    std::vector<std::vector<std::vector<double>>> pCode(sz(levels)), dCode(sz(levels));
+    for (int x = 0; x < positions; ++x) {
+        pCode[0].emplace_back(positionMaps_[0].column(x), positionMaps_[0].column(x) + states(0));
+        dCode[0].emplace_back(destinationMaps_[0].column(x), destinationMaps_[0].column(x) + states(0));
+    }
+    for (int h = 0; h + 1 < levels; ++h) {
+        pCode[sz(h + 1)].resize(sz(positions));
+        dCode[sz(h + 1)].resize(sz(positions));
+        for (int x = 0; x < positions; ++x) {
+            positionMap(h).apply(pCode[sz(h)][sz(x)], pCode[sz(h + 1)][sz(x)]);
+            destinationMap(h).apply(dCode[sz(h)][sz(x)], dCode[sz(h + 1)][sz(x)]);
+        }
+    }
+    std::vector<int> active;
+    // Per position, the instructors contracted with its code (independent of
+    // the destination): q(h)[x][j][k] = sum_i p_i(x) f_ijk, and the same for G.
+    std::vector<std::vector<double>> contracted(sz(std::max(0, levels - 1)));
+    for (int h = 0; h + 1 < levels; ++h) {
+        const int n = states(h);
+        const int above = states(h + 1);
+        std::vector<double>& q = contracted[sz(h)];
+        q.assign(sz(positions) * sz(above) * sz(n), 0.0);
+        for (int x = 0; x < positions; ++x) {
+            significantEntries(pCode[sz(h)][sz(x)], active);
+            for (int j = 0; j < above; ++j) {
+                double* row = q.data() + (sz(x) * sz(above) + sz(j)) * sz(n);
+                const double* slice = instructors_[sz(h)].data() + sz(j) * sz(n) * sz(n);
+                for (const int i : active) axpy(pCode[sz(h)][sz(x)][sz(i)], slice + sz(i) * sz(n), row, n);
+            }
+        }
+    }
+    const int n0 = states(0);
+    std::vector<double> actionContracted(sz(positions) * sz(n0) * sz(actions), 0.0);
+    for (int x = 0; x < positions; ++x) {
+        significantEntries(pCode[0][sz(x)], active);
+        for (int j = 0; j < n0; ++j) {
+            double* row = actionContracted.data() + (sz(x) * sz(n0) + sz(j)) * sz(actions);
+            const double* slice = actionInstructor_.data() + sz(j) * sz(n0) * sz(actions);
+            for (const int i : active) axpy(pCode[0][sz(x)][sz(i)], slice + sz(i) * sz(actions), row, actions);
+        }
+    }
+
+    std::vector<std::vector<double>> s(sz(levels)), g(sz(levels));
+    for (int destination = 0; destination < positions; ++destination) {
+        std::vector<double> top(sz(states(levels - 1)), 0.0);
+        normalisedInto(dCode[sz(levels - 1)][sz(destination)], 1.0, top);
+        for (int x = 0; x < positions; ++x) {
+            s[sz(levels - 1)] = top;
+            for (int h = levels - 2; h >= 0; --h) {
+                const int n = states(h);
+                const int above = states(h + 1);
+                g[sz(h)].assign(sz(n), 0.0);
+                const double* q = contracted[sz(h)].data() + sz(x) * sz(above) * sz(n);
+                significantEntries(s[sz(h + 1)], active);
+                for (const int j : active) axpy(s[sz(h + 1)][sz(j)], q + sz(j) * sz(n), g[sz(h)].data(), n);
+                combine(dCode[sz(h)][sz(destination)], g[sz(h)], s[sz(h)]);
+            }
+            double* a = out.data() + (sz(destination) * sz(positions) + sz(x)) * sz(actions);
+            const double* r = actionContracted.data() + sz(x) * sz(n0) * sz(actions);
+            significantEntries(s[0], active);
+            for (const int j : active) axpy(s[0][sz(j)], r + sz(j) * sz(actions), a, actions);
+        }
+    }
+}
