@@ -6,6 +6,7 @@ add_library(fgc_cli STATIC
   SetupCommands.cpp
   ModelCommands.cpp
   RunCommand.cpp
+  HnnRunCommand.cpp
 )
 target_include_directories(fgc_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # convert / infer read and write .fg and .uai (fgc_io).

@@ -20,6 +20,7 @@ int resave(const QStringList& args, std::ostream& out, std::ostream& err);
 int convert(const QStringList& args, std::ostream& out, std::ostream& err);
 int infer(const QStringList& args, std::ostream& out, std::ostream& err);
 int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err);
+int mergeResults(const QStringList& args, std::ostream& out, std::ostream& err);
 
 // Opens a setup for a command (FWSetupFile::open; --no-data: the XML
 // alone, an empty dataPath: the one beside the XML) and notes on `err` any

@@ -20,6 +20,7 @@ const char usage[] =
     "  infer MODEL [options]             marginals, logZ and MAP of a .fg, .uai or setup .xml\n"
     "                                    (fgcontrol-cli infer --help lists the options)\n"
     "  run SETUP.xml [--results OUT.json] train and evaluate the setup's experiments (run --help)\n"
+    "  merge OUT.json SHARD.json...      put together the results of `run --shard I/N` runs\n"
     "Commands that read a setup need its .data when the XML names one; --no-data\n"
     "reads the XML alone. Exit status: 0 success, 2 bad input, usage or I/O error.\n";
 }
@@ -37,6 +38,7 @@ int run(const QStringList& arguments, std::ostream& out, std::ostream& err) {
         {QStringLiteral("list-types"), listTypes}, {QStringLiteral("info"), info},
         {QStringLiteral("resave"), resave},        {QStringLiteral("convert"), convert},
         {QStringLiteral("infer"), infer},          {QStringLiteral("run"), runExperiments},
+        {QStringLiteral("merge"), mergeResults},
     };
     auto it = commands.find(arguments[1]);
     if (it == commands.end()) {

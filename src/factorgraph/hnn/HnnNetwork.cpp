@@ -12,12 +12,13 @@ constexpr double negligible = 1e-12;
 
 std::size_t sz(int n) { return static_cast<std::size_t>(n); }
 
-// x / sum(x), or all zeros when the sum is zero (an untrained instructor).
-void normalisedInto(const std::vector<double>& x, double weight, std::vector<double>& out) {
+// out += weight * x / sum(x); false (and nothing added) when x sums to 0.
+bool normalisedInto(const std::vector<double>& x, double weight, std::vector<double>& out) {
     const double sum = std::accumulate(x.begin(), x.end(), 0.0);
-    if (!(sum > 0)) return;
+    if (!(sum > 0)) return false;
     const double f = weight / sum;
     for (std::size_t i = 0; i < x.size(); ++i) out[i] += f * x[i];
+    return true;
 }
 
 }  // namespace
@@ -98,7 +99,10 @@ void HnnNetwork::sendDown(int level, const std::vector<double>& p, const std::ve
 void HnnNetwork::combine(const std::vector<double>& d, const std::vector<double>& g, std::vector<double>& s) const {
     s.assign(d.size(), 0.0);
     normalisedInto(d, alpha_, s);
-    normalisedInto(g, 1.0 - alpha_, s);
+    // An instructor that knows nothing yet (all zero) proposes every subgoal
+    // alike, as a belief propagation message must be non-zero somewhere.
+    if (!normalisedInto(g, 1.0 - alpha_, s))
+        for (double& x : s) x += (1.0 - alpha_) / static_cast<double>(s.size());
 }
 
 void HnnNetwork::sendAction(const std::vector<double>& p0, const std::vector<double>& s0,
