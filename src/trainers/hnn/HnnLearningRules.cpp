@@ -136,17 +136,12 @@ void InstructorRule::learn(std::vector<double>& f, const std::vector<double>& p,
 
 void ActionInstructorRule::learn(std::vector<double>& g, int states, int actions, const std::vector<double>& p,
                                  const std::vector<double>& s, int executedAction, double rate) const {
-    thread_local std::vector<int> activeP, activeS;
-    significantEntries(p, activeP);
-    significantEntries(s, activeS);
-    for (const int j : activeS) {
-        double* slice = g.data() + sz(j) * sz(states) * sz(actions);
-        for (const int i : activeP) {
-            // row += w (e_a - row): shrink the row, then add w at the action.
-            const double w = rate * s[sz(j)] * p[sz(i)];
-            double* row = slice + sz(i) * sz(actions);
-            for (int k = 0; k < actions; ++k) row[k] *= 1.0 - w;
-            row[executedAction] += w;
-        }
-    }
+    // The winning states, as for V and W: the pair the step was taken
+    // between. Soft codes would smear the step over neighbouring pairs.
+    const int i = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+    const int j = static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin());
+    // row += eta (e_a - row): shrink the row, then add eta at the action.
+    double* row = g.data() + (sz(j) * sz(states) + sz(i)) * sz(actions);
+    for (int k = 0; k < actions; ++k) row[k] *= 1.0 - rate;
+    row[executedAction] += rate;
 }

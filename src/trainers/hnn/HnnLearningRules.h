@@ -72,12 +72,13 @@ private:
 
 // G: the action instructor. The dissertation gives no rule for it; this one
 // follows the others in using only G's own messages: P(0)'s p, S(0)'s s and
-// A's message, which during training is the executed action (one-hot).
-// G's table estimates how likely action k is to have been the one taken
-// from state i towards subgoal j, by a delta rule weighted by how strongly
-// the pair (i, j) was present:
-//   g_ijk += eta * p_i * s_j * (a_k - g_ijk).
-// Pairs never seen keep 0 and so propose nothing (docs/models.md).
+// A's message, which during training is the executed action (one-hot). G's
+// table is the P(P, A, D) of Fig. 4.2a: for the winning states i* of p and
+// j* of s (during training s is mostly the next position's code), the row
+// g_{j* i* .} moves towards the executed action by a delta rule,
+//   g_{j* i* k} += eta * ([k = a] - g_{j* i* k}),
+// so that it estimates how often each action took the agent from i* to j*.
+// Pairs never seen keep 0 and propose nothing (docs/models.md).
 class ActionInstructorRule {
 public:
     void learn(std::vector<double>& g, int states, int actions, const std::vector<double>& p,
