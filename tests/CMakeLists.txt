@@ -8,7 +8,7 @@ foreach(dir
     storage
     framework
     factorgraph/engine factorgraph/io factorgraph/objects
-    datasources datasources/pendulum
+    datasources datasources/pendulum datasources/worlds
     trainers control
     emulator
     cli)

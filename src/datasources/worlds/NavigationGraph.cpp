@@ -49,7 +49,31 @@ std::vector<int> NavigationGraph::allDistances() const {
     return all;
 }
 
-bool NavigationGraph::isStronglyConnected() const { return positions > 0 && diameter() >= 0; }
+bool NavigationGraph::isStronglyConnected() const { return positions > 0 && connectivityProblem().empty(); }
+
+std::string NavigationGraph::connectivityProblem() const {
+    if (positions < 1) return "a world needs at least one position";
+    // Every position reaches 0 and 0 reaches every position: two searches
+    // instead of the diameter's N.
+    const std::vector<int> toZero = distancesTo(0);
+    for (int p = 0; p < positions; ++p)
+        if (toZero[static_cast<std::size_t>(p)] < 0)
+            return "position " + std::to_string(p) + " cannot reach position 0";
+    std::vector<char> reached(static_cast<std::size_t>(positions), 0);
+    std::vector<int> queue{0};
+    reached[0] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+        for (int k = 0; k < actions; ++k) {
+            const int to = nextOf(queue[head], k);
+            if (!reached[static_cast<std::size_t>(to)]) {
+                reached[static_cast<std::size_t>(to)] = 1;
+                queue.push_back(to);
+            }
+        }
+    for (int p = 0; p < positions; ++p)
+        if (!reached[static_cast<std::size_t>(p)]) return "position 0 cannot reach position " + std::to_string(p);
+    return {};
+}
 
 int NavigationGraph::diameter() const {
     int largest = 0;

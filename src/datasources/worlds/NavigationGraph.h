@@ -33,6 +33,10 @@ struct NavigationGraph {
     std::vector<int> allDistances() const;
     // Every position reaches every other one.
     bool isStronglyConnected() const;
+    // An empty string when the graph is strongly connected, else a witness:
+    // "position 7 cannot reach position 0" (or the other way round).
+    // Expects a well-formed table (problem() empty).
+    std::string connectivityProblem() const;
     // The largest shortest distance (-1 when not strongly connected).
     int diameter() const;
     // Actions k with next(i, k) == i, over all positions and actions.
