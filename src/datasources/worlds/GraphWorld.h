@@ -19,8 +19,8 @@ public:
     QString getType() const override { return QStringLiteral("GraphWorld"); }
     void serializeParameters(FWParameterSynchronizationInterface& archive) override;
 
-    static constexpr int maximumPositions = 1000;
-    static constexpr int maximumActions = 64;
+    static constexpr int maximumPositions = maximumRandomGraphPositions;
+    static constexpr int maximumActions = maximumRandomGraphActions;
 
     // The spec the table was generated from (its moveLimit and mixing are
     // the generator's defaults).

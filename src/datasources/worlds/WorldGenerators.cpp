@@ -32,9 +32,6 @@ std::string number(double value) {
     return s.str();
 }
 
-constexpr int maximumGraphPositions = 100000;
-constexpr int maximumGraphActions = 1000;
-
 long long edgeCount(const RandomGraphSpec& spec) {
     return (static_cast<long long>(spec.positions) * spec.actions - selfEdgeSlots(spec)) / 2;
 }
@@ -314,10 +311,12 @@ int selfEdgeSlots(const RandomGraphSpec& spec) {
 
 std::string randomGraphSpecProblem(const RandomGraphSpec& spec) {
     const int n = spec.positions, k = spec.actions, d = spec.diameter;
-    if (n < 1 || n > maximumGraphPositions)
-        return "positions: must lie in [1, " + std::to_string(maximumGraphPositions) + "], not " + std::to_string(n);
-    if (k < 1 || k > maximumGraphActions)
-        return "actions: must lie in [1, " + std::to_string(maximumGraphActions) + "], not " + std::to_string(k);
+    if (n < 1 || n > maximumRandomGraphPositions)
+        return "positions: must lie in [1, " + std::to_string(maximumRandomGraphPositions) + "], not " +
+               std::to_string(n);
+    if (k < 1 || k > maximumRandomGraphActions)
+        return "actions: must lie in [1, " + std::to_string(maximumRandomGraphActions) + "], not " +
+               std::to_string(k);
     if (!(spec.selfEdgeFraction >= 0 && spec.selfEdgeFraction < 1))
         return "selfEdgeFraction: must lie in [0, 1), not " + number(spec.selfEdgeFraction);
     const long long edges = edgeCount(spec);

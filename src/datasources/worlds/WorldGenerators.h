@@ -37,6 +37,11 @@ void randomShuffle(std::vector<T>& items, RandomEngine& random) {
 // self-edges (the agent stays), the others are the ends of real edges. The
 // graph is simple (no two edges join the same pair), connected, and its
 // diameter is `diameter` (0 = any).
+// The search keeps an N x N table of edge counts and computes the diameter
+// of every candidate: sizes are bounded.
+constexpr int maximumRandomGraphPositions = 1000;
+constexpr int maximumRandomGraphActions = 64;
+
 struct RandomGraphSpec {
     int positions = 36;
     int actions = 4;

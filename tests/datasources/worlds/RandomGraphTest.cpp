@@ -157,6 +157,8 @@ TEST(RandomGraph, ImpossibleSpecsAreRefusedNamingTheParameter) {
         return parameterOf([&] { randomNavigationGraph(spec, 1); });
     };
     EXPECT_EQ(with([](RandomGraphSpec& s) { s.positions = 0; }), "positions");
+    EXPECT_EQ(with([](RandomGraphSpec& s) { s.positions = maximumRandomGraphPositions + 1; }), "positions");
+    EXPECT_EQ(with([](RandomGraphSpec& s) { s.actions = maximumRandomGraphActions + 1; }), "actions");
     EXPECT_EQ(with([](RandomGraphSpec& s) { s.actions = 0; }), "actions");
     EXPECT_EQ(with([](RandomGraphSpec& s) { s.selfEdgeFraction = 1; }), "selfEdgeFraction");
     EXPECT_EQ(with([](RandomGraphSpec& s) { s.selfEdgeFraction = -0.1; }), "selfEdgeFraction");
