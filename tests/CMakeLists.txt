@@ -9,7 +9,7 @@ foreach(dir
     framework
     factorgraph/engine factorgraph/io factorgraph/objects
     datasources datasources/pendulum datasources/worlds
-    trainers control
+    trainers control control/hnn
     emulator
     cli)
   add_subdirectory(${dir})

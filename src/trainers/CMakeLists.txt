@@ -12,5 +12,5 @@ add_library(fgc_trainers SHARED
 )
 target_include_directories(fgc_trainers PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # GraphTrainer.h includes FWError.h.
-target_link_libraries(fgc_trainers PUBLIC fgc_datasources fgc_error)
+target_link_libraries(fgc_trainers PUBLIC fgc_datasources fgc_worlds fgc_error)
 target_compile_options(fgc_trainers PRIVATE -fopenmp-simd)

@@ -3,6 +3,7 @@
 add_executable(test_cli
   CliTest.cpp
   CliSerialRunTest.cpp
+  HnnCliTest.cpp
   LibdaiRegressionTest.cpp
   ReliabilityTest.cpp
 )

@@ -100,9 +100,13 @@ HnnWorldSummary summarise(int world, const HnnRunResult& result) {
 
 QJsonObject hnnBatchMetrics(const std::vector<HnnWorldSummary>& worlds, long trainingSteps, double seconds) {
     const std::vector<DistanceGroup>& groups = distanceGroups();
+    // In world order, so that sums (and so the figures to the last bit) do
+    // not depend on the order in which shards or threads delivered them.
     std::vector<const HnnWorldSummary*> converged;
     for (const HnnWorldSummary& w : worlds)
         if (w.converged) converged.push_back(&w);
+    std::sort(converged.begin(), converged.end(),
+              [](const HnnWorldSummary* a, const HnnWorldSummary* b) { return a->world < b->world; });
 
     // Means over the converged runs; a group no run has is left out.
     auto meanOf = [&](auto value) {

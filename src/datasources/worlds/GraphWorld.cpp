@@ -72,6 +72,14 @@ void GraphWorld::setGeneration(const RandomGraphSpec& spec, qint64 seed) {
     }
 }
 
+NavigationGraph GraphWorld::generatedGraph(std::uint64_t seed) const {
+    try {
+        return randomNavigationGraph(spec_, seed);
+    } catch (const FWError& e) {
+        throw FWError("with seed " + std::to_string(seed) + ": " + e.problem(), errorLocation("diameter"));
+    }
+}
+
 void GraphWorld::regenerate() {
     RandomGraphStats stats;
     NavigationGraph graph;

@@ -38,6 +38,7 @@ public:
     void setGeneration(const RandomGraphSpec& spec, qint64 seed);
 
     void regenerate() override;
+    NavigationGraph generatedGraph(std::uint64_t seed) const override;
     // What the move chain did the last time this world was generated.
     const RandomGraphStats& generationStats() const { return stats_; }
 

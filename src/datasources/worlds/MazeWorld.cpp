@@ -76,6 +76,10 @@ void MazeWorld::setGeneration(int width, int height, double loopFraction, qint64
     storeSeed(seed);
 }
 
+NavigationGraph MazeWorld::generatedGraph(std::uint64_t seed) const {
+    return mazeNavigationGraph(generateMaze(width(), height(), loopFraction_, seed));
+}
+
 void MazeWorld::regenerate() { setGeneration(width(), height(), loopFraction_, seed()); }
 
 void MazeWorld::setMazeText(const QString& text) {

@@ -34,6 +34,7 @@ public:
     void setLoopFraction(double fraction);
     void setGeneration(int width, int height, double loopFraction, qint64 seed);
     void regenerate() override;
+    NavigationGraph generatedGraph(std::uint64_t seed) const override;
     /// @}
 
     /// @name Editing

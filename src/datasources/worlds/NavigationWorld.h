@@ -44,6 +44,10 @@ public:
     // Builds the table anew from the parameters and seed(). Throws FWError
     // naming the parameter that cannot be met; the world stays as it was.
     virtual void regenerate() = 0;
+    // The table this world's parameters give with another seed, leaving the
+    // world as it is (the worlds of an experiment: world i from seed + i).
+    // Thread-safe. Throws FWError as regenerate() does.
+    virtual NavigationGraph generatedGraph(std::uint64_t seed) const = 0;
 
     // Where `action` at `position` leads, with trainingNoise(): one draw
     // from `random` decides whether the noise strikes (when it is above 0),

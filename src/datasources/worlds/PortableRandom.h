@@ -1,27 +1,23 @@
 #pragma once
 
-#include <cstdint>
-#include <random>
+#include "datasources/worlds/WorldGenerators.h"
 
-// Random numbers that are the same on every machine and standard library:
-// std::mt19937_64's output is fixed by the standard, its distributions are
-// not. Each world of an experiment is seeded from its index, so results do
-// not depend on threads, ranks or shards.
+#include <cstdint>
+
+// The draws an agent needs (uniform, below n, a chance, in proportion to
+// weights) from the worlds' portable engine (randomBelow, randomUnit: the
+// same numbers on every machine and standard library). Each world of an
+// experiment is seeded from its index, so results do not depend on
+// threads, ranks or shards.
 class PortableRandom {
 public:
     explicit PortableRandom(std::uint64_t seed = 1) : engine_(seed) {}
     void seed(std::uint64_t s) { engine_.seed(s); }
 
     // Uniform in [0, 1), 53 random bits.
-    double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-    // Uniform in [0, n), n >= 1 (rejection keeps it unbiased).
-    int below(int n) {
-        const std::uint64_t range = static_cast<std::uint64_t>(n);
-        const std::uint64_t limit = UINT64_MAX - UINT64_MAX % range;
-        std::uint64_t x = engine_();
-        while (x >= limit) x = engine_();
-        return static_cast<int>(x % range);
-    }
+    double uniform() { return randomUnit(engine_); }
+    // Uniform in [0, n), n >= 1.
+    int below(int n) { return static_cast<int>(randomBelow(engine_, static_cast<std::uint64_t>(n))); }
     // True with probability p.
     bool chance(double p) { return uniform() < p; }
     // An index drawn with probability proportional to weights[i] (all >= 0);
@@ -40,8 +36,8 @@ public:
             if (weights[i] > 0) return i;
         return n - 1;
     }
-    std::uint64_t raw() { return engine_(); }
+    RandomEngine& engine() { return engine_; }
 
 private:
-    std::mt19937_64 engine_;
+    RandomEngine engine_;
 };

@@ -1,0 +1,36 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="2c5de7e0-b5d9-4092-85f2-69deb16e8c39" rootId="1000000" dataRevision="ef9c3bfb-8ebb-42ba-badf-179c299420f6">
+ <object type="GraphWorld" name="world" id="1000001">
+  <section class="NavigationWorld">
+   <double name="trainingNoise">0.2</double>
+   <double name="evaluationNoise">0</double>
+   <int name="positionCount">36</int>
+   <int name="actionCount">4</int>
+  </section>
+  <section class="GraphWorld">
+   <int name="positions">36</int>
+   <int name="actionsPerPosition">4</int>
+   <double name="selfEdgeFraction">0.4</double>
+   <int name="diameter">16</int>
+   <int64 name="seed">1</int64>
+  </section>
+ </object>
+ <object type="HnnExperiment" name="hnn-noisy" id="1000002">
+  <section class="HnnExperiment">
+   <reference name="world" id="1000001"/>
+   <string name="experimentType">hnn-noisy</string>
+   <string name="description">Fig. 4.9: as hnn-random, but while exploring and training the executed action is a random one with probability 0.2; the evaluation uses the known outcomes</string>
+   <int name="worlds">1000</int>
+   <ints name="levels">36 18 6</ints>
+   <int64 name="trainingSteps">70000</int64>
+   <int64 name="evaluationInterval">2000</int64>
+   <int64 name="phaseTwoStart">35000</int64>
+   <double name="destinationWeight">0.9</double>
+   <double name="actionInstructorRate">0.05</double>
+   <int name="randomActions">3</int>
+   <int name="stepsPerGoal">72</int>
+   <int64 name="seed">1</int64>
+  </section>
+ </object>
+ <gui/>
+</fgcontrol-setup>
