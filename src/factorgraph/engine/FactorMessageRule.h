@@ -6,7 +6,11 @@
 // message passing behaviour": a factor with a rule computes its outgoing
 // messages with it instead of the sum-/max-product kernels (eq. A.8). The
 // hierarchical navigation network's nodes are the intended users. Beliefs
-// and logZ still use the factor's table.
+// and logZ still use the factor's table; its table may be all zero (or zero
+// under the incoming messages) where the rule's messages are not: the
+// factor's belief is then uniform and its share of the Bethe logZ zero,
+// instead of the refusal a standard factor gets. logZ of a graph with rules
+// is not the partition function of the tables in general.
 //
 // Rules must be deterministic and thread-safe (the parallel schedule calls
 // them from several threads for different factors).

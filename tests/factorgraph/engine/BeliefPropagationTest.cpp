@@ -714,3 +714,33 @@ TEST(BeliefPropagation, AFactorWithItsOwnMessageRuleUsesIt) {
             EXPECT_NEAR(r.marginals[1][0], 0.75, 1e-12) << loopy;
         }
 }
+
+TEST(BeliefPropagation, AFactorWithItsOwnRuleMayHaveAnAllZeroTable) {
+    // The rule's messages carry the information; the table is all zero (an
+    // instructor that has learnt nothing yet). Its belief is uniform rather
+    // than refused, and logZ stays finite. A standard factor is still refused.
+    for (bool loopy : {false, true})
+        for (auto schedule : {kSequential, kParallel}) {
+            DiscreteModel m;
+            m.variables = {{"a", 2}, {"b", 3}};
+            DiscreteFactor custom;
+            custom.variables = {0, 1};
+            custom.table.assign(6, 0.0);
+            DiscreteFactor link;
+            link.variables = {0, 1};
+            link.table = {1, 2, 3, 4, 5, 6};
+            m.factors = {custom, link};
+            m.rules = {std::make_shared<PreferFirstState>(), nullptr};
+            CompiledGraph g(m);
+            BPOptions o;
+            o.schedule = schedule;
+            o.exactOnTrees = !loopy;
+            const InferenceResult r = BeliefPropagation(g, o).run();
+            ASSERT_EQ(r.factorBeliefs[0].size(), 6u);
+            for (double x : r.factorBeliefs[0]) EXPECT_DOUBLE_EQ(x, 1.0 / 6) << loopy;
+            EXPECT_TRUE(std::isfinite(r.logZ)) << loopy;
+            m.rules.clear();
+            CompiledGraph standard(m);
+            EXPECT_THROW(BeliefPropagation(standard, o).run(), FWError) << loopy;
+        }
+}

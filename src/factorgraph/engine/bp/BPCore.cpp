@@ -314,7 +314,14 @@ double BPCore::updateFactorBelief(int f, Work& w) {
     FactorKernels::factorProduct(graph_.table(f), graph_.factorDims(f), d, in, nb, w.scratch.data());
     double s = 0.0;
     for (std::size_t i = 0; i < n; ++i) s += nb[i];
-    if (!(s > 0.0)) zeroMessage(f, -1);
+    if (!(s > 0.0)) {
+        // A factor with its own rule may hold a table that is zero where its
+        // rule sends uniform messages (FactorMessageRule.h): its belief is
+        // then uniform instead of a refusal.
+        if (!graph_.rule(f)) zeroMessage(f, -1);
+        std::fill(nb, nb + n, 1.0);
+        s = static_cast<double>(n);
+    }
     const double inv = 1.0 / s;
     double diff = 0.0;
     for (std::size_t i = 0; i < n; ++i) {

@@ -34,6 +34,9 @@ double factorTerm(const BPCore& core, int f, BPCore::Work& w) {
     FactorKernels::sumProduct(graph.table(f), dims, d, in, out, w.scratch.data(), -1);
     double z = 0.0;
     for (int x = 0; x < dims[0]; ++x) z += in[0][x] * out[0][x];
+    // A factor with its own rule and a table that is zero under the current
+    // messages (its belief is uniform, BPCore) adds nothing.
+    if (!(z > 0.0) && graph.rule(f)) return 0.0;
     double kl = -std::log(z);
     for (int a = 0; a < d; ++a)
         for (int x = 0; x < dims[a]; ++x) {
