@@ -7,7 +7,7 @@ target_include_directories(fgc_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 foreach(dir
     storage
     framework
-    factorgraph/engine factorgraph/io factorgraph/objects
+    factorgraph/engine factorgraph/io factorgraph/objects factorgraph/hnn
     datasources datasources/pendulum
     trainers control
     emulator

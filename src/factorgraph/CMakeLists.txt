@@ -7,7 +7,11 @@ add_library(fgc_factorgraph SHARED
   FactorNode.cpp
   Node.cpp
   VariableNode.cpp
+  hnn/HnnGraphBinding.cpp
+  hnn/HnnGraphBuilder.cpp
+  hnn/HnnMessageRules.cpp
   hnn/HnnNetwork.cpp
+  hnn/HnnNodes.cpp
 )
 target_include_directories(fgc_factorgraph PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The file formats (fgc_io) are not used here: whoever reads or writes
