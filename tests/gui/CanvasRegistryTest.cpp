@@ -92,15 +92,23 @@ private slots:
 void CanvasRegistryTest::paletteIsBuiltFromRegisteredNodeTypes() {
     QStringList types;
     for (const CanvasRegistry::PaletteEntry& e : CanvasRegistry::instance().palette()) types << e.type;
-    QCOMPARE(types, (QStringList{QStringLiteral("VariableNode"), QStringLiteral("FactorNode"),
-                                 QStringLiteral("TestBeaconNode")}));
+    // The built-in types, the test's beacon, then the HNN node types.
+    const QStringList hnn = {QStringLiteral("HnnPositionNode"),    QStringLiteral("HnnDestinationNode"),
+                             QStringLiteral("HnnSubgoalNode"),     QStringLiteral("HnnInstructionNode"),
+                             QStringLiteral("HnnActionNode"),      QStringLiteral("HnnPositionMapNode"),
+                             QStringLiteral("HnnDestinationMapNode"), QStringLiteral("HnnInstructorNode"),
+                             QStringLiteral("HnnSumNode"),         QStringLiteral("HnnActionInstructorNode")};
+    QCOMPARE(types, QStringList({QStringLiteral("VariableNode"), QStringLiteral("FactorNode"),
+                                 QStringLiteral("TestBeaconNode")}) +
+                        hnn);
 
     MainWindow window;
     GuiTest::prepare(window);
     QStringList modes;
     for (QAction* a : window.canvasModeActions()) modes << a->data().toString();
-    QCOMPARE(modes, (QStringList{QStringLiteral("select"), QStringLiteral("VariableNode"), QStringLiteral("FactorNode"),
-                                 QStringLiteral("TestBeaconNode"), QStringLiteral("connect")}));
+    QCOMPARE(modes, QStringList({QStringLiteral("select"), QStringLiteral("VariableNode"), QStringLiteral("FactorNode"),
+                                 QStringLiteral("TestBeaconNode")}) +
+                        hnn + QStringList({QStringLiteral("connect")}));
     QAction* beacon = window.canvasModeActions()[3];
     QCOMPARE(beacon->text(), QStringLiteral("Add beacons"));
     QCOMPARE(beacon->toolTip(), QStringLiteral("A test node type"));

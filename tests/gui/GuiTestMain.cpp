@@ -11,6 +11,7 @@ std::unique_ptr<QObject> makeConfigurationTest();
 std::unique_ptr<QObject> makeCoalescingTest();
 std::unique_ptr<QObject> makeFactorDialogTest();
 std::unique_ptr<QObject> makeFilesTest();
+std::unique_ptr<QObject> makeHnnCanvasTest();
 std::unique_ptr<QObject> makeJobRunnerTest();
 std::unique_ptr<QObject> makePropertiesTest();
 
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
         {QStringLiteral("coalescing"), makeCoalescingTest},
         {QStringLiteral("factordialog"), makeFactorDialogTest},
         {QStringLiteral("files"), makeFilesTest},
+        {QStringLiteral("hnncanvas"), makeHnnCanvasTest},
         {QStringLiteral("jobs"), makeJobRunnerTest},
         {QStringLiteral("properties"), makePropertiesTest}};
     QStringList args = QApplication::arguments();
