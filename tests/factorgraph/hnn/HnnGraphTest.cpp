@@ -69,7 +69,8 @@ void expectGraphMatchesNetwork(FactorGraph& graph, const HnnGraphBinding& b, con
     HnnGraphBinding(graph).setPositionAndDestination(position, destination);
     const InferenceResult& r = graph.runInference();
     EXPECT_TRUE(r.converged) << pair;
-    EXPECT_LE(r.iterations, 3) << pair;
+    // The factors are in the flow's order: one sweep, and one to confirm.
+    EXPECT_EQ(r.iterations, 2) << pair;
     HnnNetwork::Messages m;
     network.propagate(position, destination, m);
     const std::vector<double> a = normalised(m.a);
