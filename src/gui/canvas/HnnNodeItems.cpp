@@ -101,6 +101,9 @@ FGC_HNN_FACTOR_ITEM(HnnDestinationMapNode, 0xc2, 0xe5, 0xc4)
 FGC_HNN_FACTOR_ITEM(HnnInstructorNode, 0xb4, 0xdd, 0xb7)
 FGC_HNN_FACTOR_ITEM(HnnActionInstructorNode, 0x94, 0xcc, 0x98)
 
+#undef FGC_HNN_VARIABLE_ITEM
+#undef FGC_HNN_FACTOR_ITEM
+
 using HnnSumNodeItem = HnnSumItem;
 
 }  // namespace
@@ -133,8 +136,7 @@ CanvasRegistry::PaletteEntry entry(const char* label, const char* tooltip, const
 }
 
 // The rank of a variable among a factor's axes (smaller first), or -1 when
-// it is no axis of that factor kind; `descendingLevel` orders equal ranks by
-// level, highest first (a map's output is the level above its input).
+// it is no axis of that factor kind.
 using AxisRank = std::function<int(const VariableNode*)>;
 
 int levelOf(const VariableNode* v) {
@@ -143,9 +145,11 @@ int levelOf(const VariableNode* v) {
 }
 
 // A new factor is connected to the selected variables of its graph, in the
-// axis order its rule needs (selection order among equals), and takes its
-// level from them.
-CanvasRegistry::Initializer connectSelected(AxisRank rank, bool descendingLevel, std::function<int(const std::vector<VariableNode*>&)> level) {
+// axis order its rule needs (equal ranks: with `descendingLevel` the highest
+// level first, as a map's output is the level above its input; else in
+// selection order), and takes its level from them.
+CanvasRegistry::Initializer connectSelected(AxisRank rank, bool descendingLevel,
+                                            std::function<int(const std::vector<VariableNode*>&)> level) {
     return [rank, descendingLevel, level](Node* node, const CanvasRegistry::Creation& creation) {
         auto* f = dynamic_cast<FactorNode*>(node);
         if (!f || !creation.context) return;
