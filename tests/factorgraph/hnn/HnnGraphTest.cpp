@@ -141,6 +141,20 @@ TEST(HnnGraph, MaxProductSendsTheSameMessages) {
     expectNear(graph.factorToVariableMessage(b.actionInstructor(), b.action()), sumProduct, 1e-12, "G -> A");
 }
 
+TEST(HnnGraph, TheParallelScheduleOnTwoThreadsReachesTheSameFixedPoint) {
+    FactorGraph graph(QStringLiteral("hnn"));
+    buildHnnGraph(graph, 9, 4, {9, 4, 2});
+    HnnGraphBinding b(graph);
+    fillRandomTables(b, 33);
+    b.setPositionAndDestination(6, 2);
+    graph.runInference();
+    const std::vector<double> sequential = graph.factorToVariableMessage(b.actionInstructor(), b.action());
+    graph.setInference("bp[schedule=parallel,threads=2,loopy=1,tol=1e-12,maxiter=200]");
+    const InferenceResult& r = graph.runInference();
+    EXPECT_TRUE(r.converged);
+    expectNear(graph.factorToVariableMessage(b.actionInstructor(), b.action()), sequential, 1e-12, "G -> A");
+}
+
 TEST(HnnGraph, TheBuilderLaysOutNamesAndInitialisesAsTheCompiledNetwork) {
     FactorGraph graph(QStringLiteral("hnn"));
     buildHnnGraph(graph, 9, 4, {9, 4, 2}, 0.75);
