@@ -128,6 +128,14 @@ QJsonObject hnnBatchMetrics(const std::vector<HnnWorldSummary>& worlds, long tra
         if (!std::isnan(x)) byDistance[QLatin1String(groups[g].key)] = x;
     }
     metrics[QStringLiteral("final_penalty_by_distance")] = byDistance;
+    // Beside the mean, which one nearly trapped run can dominate: the median run.
+    std::vector<double> runMeans;
+    for (const HnnWorldSummary* w : converged) runMeans.push_back(w->meanPenalty);
+    std::sort(runMeans.begin(), runMeans.end());
+    metrics[QStringLiteral("median_penalty")] =
+        runMeans.empty() ? QJsonValue(QJsonValue::Null)
+                         : QJsonValue(runMeans.size() % 2 ? runMeans[runMeans.size() / 2]
+                                                          : 0.5 * (runMeans[runMeans.size() / 2 - 1] + runMeans[runMeans.size() / 2]));
     metrics[QStringLiteral("runs")] = static_cast<int>(worlds.size());
     metrics[QStringLiteral("runs_converged")] = static_cast<int>(converged.size());
 

@@ -8,6 +8,11 @@
 namespace {
 std::size_t sz(int n) { return static_cast<std::size_t>(n); }
 constexpr double infinity = std::numeric_limits<double>::infinity();
+// Transition probabilities below this count as impossible when deciding who
+// arrives: a walk that needs a 1e-12 chance to escape is not a path, and
+// keeping such states would leave eq. 4.15's system too ill-conditioned for
+// its solution to mean anything (negative lengths instead of 1e12).
+constexpr double impossible = 1e-12;
 
 // Marks every position from which one of the `seeds` can be reached along
 // edges with positive probability (breadth-first on the reversed support).
@@ -19,7 +24,7 @@ std::vector<char> reachingAny(const std::vector<double>& transition, int n, cons
     for (std::size_t head = 0; head < queue.size(); ++head) {
         const int to = queue[head];
         for (int from = 0; from < n; ++from)
-            if (!marked[sz(from)] && transition[sz(from) * sz(n) + sz(to)] > 0) {
+            if (!marked[sz(from)] && transition[sz(from) * sz(n) + sz(to)] > impossible) {
                 marked[sz(from)] = 1;
                 queue.push_back(from);
             }
@@ -100,11 +105,14 @@ PathPenalties evaluatePathPenalties(const NavigationGraph& world, const std::vec
             if (from == destination) continue;
             const int d = shortestDistances[sz(from) * sz(n) + sz(destination)];
             double& penalty = result.penalty[sz(from) * sz(n) + sz(destination)];
-            if (index[sz(from)] < 0 || !(d > 0)) {
+            // A length below one step or not finite means the solve lost
+            // its precision: that position does not arrive either.
+            const double length = index[sz(from)] < 0 ? infinity : lengths(index[sz(from)]);
+            if (!(d > 0) || !(length >= 1 - 1e-9) || !std::isfinite(length)) {
                 penalty = infinity;
                 result.allReached = false;
             } else {
-                penalty = lengths(index[sz(from)]) / d;
+                penalty = length / d;
             }
         }
     }

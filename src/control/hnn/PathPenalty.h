@@ -44,6 +44,8 @@ struct PathPenalties {
 // world's known outcomes: the intended action is executed with probability
 // 1 - noise, else a uniformly random one. Positions that do not reach j with
 // certainty get +infinity, never a NaN: they are found first on the support
-// of Gamma, and the linear system is solved on the others only.
+// of Gamma (transitions below 1e-12 count as impossible), and the linear
+// system is solved on the others only; a solution below one step (precision
+// lost in a nearly singular system) is +infinity too.
 PathPenalties evaluatePathPenalties(const NavigationGraph& world, const std::vector<double>& policy, double noise,
                                     const std::vector<int>& shortestDistances);

@@ -103,6 +103,22 @@ TEST(PathPenalty, APositionThatMayFallIntoATrapIsInfiniteToo) {
     EXPECT_TRUE(std::isinf(p.penalty[2 * 3 + 0]));
 }
 
+TEST(PathPenalty, AnEscapeTooUnlikelyToComputeIsNoPath) {
+    // From 1 towards 2 the step right has probability 1e-15, else the agent
+    // walks left to 0, which returns to 1. The expected length (~1e15
+    // steps) is beyond what the solve can resolve: infinite, not negative.
+    const NavigationGraph g = line3();
+    const auto policy = policyOf(3, 2, [](int from, int to) {
+        if (to == 2 && from == 1) return std::vector<double>{1 - 1e-15, 1e-15};
+        return from < to ? std::vector<double>{0, 1} : std::vector<double>{1, 0};
+    });
+    const PathPenalties p = evaluatePathPenalties(g, policy, 0.0, g.allDistances());
+    EXPECT_TRUE(std::isinf(p.penalty[1 * 3 + 2]));
+    EXPECT_TRUE(std::isinf(p.penalty[0 * 3 + 2]));
+    EXPECT_FALSE(p.allReached);
+    for (const double x : p.penalty) EXPECT_GE(x, 0.0);
+}
+
 TEST(PathPenalty, DistanceGroupsFollowFigure48) {
     EXPECT_EQ(distanceGroupOf(1), 0);
     EXPECT_EQ(distanceGroupOf(2), 1);
