@@ -10,6 +10,7 @@ add_library(fgc_control SHARED
   hnn/HnnBatch.cpp
   hnn/HnnExperiment.cpp
   hnn/HnnExplorer.cpp
+  hnn/HnnGraphTraining.cpp
   hnn/HnnWorldRun.cpp
   hnn/PathPenalty.cpp
 )

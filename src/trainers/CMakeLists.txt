@@ -9,6 +9,7 @@ add_library(fgc_trainers SHARED
   GraphTrainer.cpp
   hnn/HnnLearner.cpp
   hnn/HnnLearningRules.cpp
+  hnn/HnnTrainer.cpp
 )
 target_include_directories(fgc_trainers PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # GraphTrainer.h includes FWError.h.

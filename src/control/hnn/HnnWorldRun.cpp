@@ -5,9 +5,15 @@
 #include <cmath>
 
 HnnRunResult runHnnWorld(const NavigationGraph& world, const HnnRunSettings& settings, std::uint64_t seed,
-                         const std::atomic<bool>* cancel, const std::function<void(long)>& onEvaluation) {
+                         const std::atomic<bool>* cancel, const HnnEvaluationCallback& onEvaluation) {
     HnnNetwork network(HnnShape{world.positions, settings.levels, world.actions});
     network.setDestinationWeight(settings.destinationWeight);
+    return runHnnTraining(network, world, settings, seed, cancel, onEvaluation);
+}
+
+HnnRunResult runHnnTraining(HnnNetwork& network, const NavigationGraph& world, const HnnRunSettings& settings,
+                            std::uint64_t seed, const std::atomic<bool>* cancel,
+                            const HnnEvaluationCallback& onEvaluation) {
     HnnLearner learner(network, settings.learning);
     PortableRandom random(seed);
     HnnExplorer explorer(world, settings.exploration, random.below(world.positions));
@@ -20,7 +26,8 @@ HnnRunResult runHnnWorld(const NavigationGraph& world, const HnnRunSettings& set
         result.evaluationSteps.push_back(step);
         result.meanPenalty.push_back(result.final.mean);
         result.groupPenalty.push_back(result.final.groupMean);
-        if (onEvaluation) onEvaluation(step);
+        result.converged = result.final.allReached && std::isfinite(result.final.mean);
+        if (onEvaluation) onEvaluation(step, result);
     };
     for (long step = 1; step <= settings.trainingSteps; ++step) {
         if (cancel && cancel->load(std::memory_order_relaxed)) {
@@ -37,6 +44,5 @@ HnnRunResult runHnnWorld(const NavigationGraph& world, const HnnRunSettings& set
     }
     if (result.evaluationSteps.empty() || result.evaluationSteps.back() != settings.trainingSteps)
         evaluate(settings.trainingSteps);
-    result.converged = result.final.allReached && std::isfinite(result.final.mean);
     return result;
 }

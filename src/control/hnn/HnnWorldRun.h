@@ -33,7 +33,19 @@ struct HnnRunResult {
     bool cancelled = false;
 };
 
-// Deterministic in (world, settings, seed). `cancel` is polled between steps.
+// Called after each evaluation with the step and the result so far.
+using HnnEvaluationCallback = std::function<void(long step, const HnnRunResult& sofar)>;
+
+// Trains `network` (from whatever it has learned) for settings.trainingSteps
+// steps: the exploration controller picks actions, the world executes them
+// (with the training noise), the learner learns from each; evaluates every
+// settings.evaluationInterval steps and at the end. settings.levels and
+// destinationWeight are the network's own here. Deterministic in (network,
+// world, settings, seed); `cancel` is polled between steps.
+HnnRunResult runHnnTraining(HnnNetwork& network, const NavigationGraph& world, const HnnRunSettings& settings,
+                            std::uint64_t seed, const std::atomic<bool>* cancel = nullptr,
+                            const HnnEvaluationCallback& onEvaluation = {});
+
+// A new network of settings.levels, trained from scratch on the world.
 HnnRunResult runHnnWorld(const NavigationGraph& world, const HnnRunSettings& settings, std::uint64_t seed,
-                         const std::atomic<bool>* cancel = nullptr,
-                         const std::function<void(long step)>& onEvaluation = {});
+                         const std::atomic<bool>* cancel = nullptr, const HnnEvaluationCallback& onEvaluation = {});
