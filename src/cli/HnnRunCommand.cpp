@@ -100,7 +100,7 @@ QJsonObject runHnnExperiment(HnnExperiment& experiment, const HnnRunOptions& opt
     experiment.run(run, [&](const QString& line) {
         if (options.quiet) return;
         const std::lock_guard<std::mutex> guard(logLock);
-        err << "   " << line.toStdString() << "\n";
+        err << "   " << options.logPrefix.toStdString() << line.toStdString() << "\n";
     });
     QJsonObject report;
     report[QStringLiteral("name")] = experiment.name();
@@ -113,16 +113,7 @@ QJsonObject runHnnExperiment(HnnExperiment& experiment, const HnnRunOptions& opt
     return report;
 }
 
-int mergeResults(const QStringList& args, std::ostream& out, std::ostream& err) {
-    const ParsedOptions options = parseOptions(QStringLiteral("merge"), args, {});
-    if (options.helpRequested()) {
-        out << mergeUsage;
-        return exitOk;
-    }
-    if (options.positional().size() < 2) {
-        err << "fgcontrol-cli merge: needs OUT.json and at least one shard (fgcontrol-cli merge --help)\n";
-        return exitBadInput;
-    }
+QJsonArray mergeHnnReports(const std::vector<std::pair<QString, QJsonArray>>& parts) {
     struct Merged {
         QJsonObject report;
         std::map<int, HnnWorldSummary> worlds;
@@ -132,9 +123,8 @@ int mergeResults(const QStringList& args, std::ostream& out, std::ostream& err) 
     };
     std::map<QString, Merged> merged;
     std::vector<QString> order;
-    for (int f = 1; f < options.positional().size(); ++f) {
-        const QString path = options.positional()[f];
-        for (const QJsonValue& value : readJson(path).value(QStringLiteral("experiments")).toArray()) {
+    for (const auto& [part, experiments] : parts) {
+        for (const QJsonValue& value : experiments) {
             const QJsonObject e = value.toObject();
             const QString name = e.value(QStringLiteral("name")).toString();
             if (!e.value(QStringLiteral("worlds")).isArray()) continue;  // not an HNN experiment
@@ -149,21 +139,16 @@ int mergeResults(const QStringList& args, std::ostream& out, std::ostream& err) 
             m.trainingSteps = static_cast<long>(metrics.value(QStringLiteral("training_steps")).toDouble());
             for (const QJsonValue& w : e.value(QStringLiteral("worlds")).toArray()) {
                 HnnWorldSummary s =
-                    HnnWorldSummary::fromJson(w.toObject(), path.toStdString() + ": experiment '" + name.toStdString() + "'");
+                    HnnWorldSummary::fromJson(w.toObject(), part.toStdString() + ": experiment '" + name.toStdString() + "'");
                 if (m.worlds.count(s.world))
-                    throw FWError(path.toStdString() + ": experiment '" + name.toStdString() + "': world " +
+                    throw FWError(part.toStdString() + ": experiment '" + name.toStdString() + "': world " +
                                   std::to_string(s.world) + " is also in " + m.source[s.world].toStdString());
-                m.source[s.world] = path;
+                m.source[s.world] = part;
                 m.worlds.emplace(s.world, std::move(s));
             }
         }
     }
-    if (merged.empty()) {
-        err << "fgcontrol-cli merge: the shards hold no HNN experiment\n";
-        return exitBadInput;
-    }
     QJsonArray reports;
-    std::string summary;
     for (const QString& name : order) {
         Merged& m = merged[name];
         std::vector<HnnWorldSummary> worlds;
@@ -177,8 +162,36 @@ int mergeResults(const QStringList& args, std::ostream& out, std::ostream& err) 
         report[QStringLiteral("metrics")] = hnnBatchMetrics(worlds, m.trainingSteps, m.seconds);
         report[QStringLiteral("worlds")] = worldArray;
         reports.append(report);
-        summary += name.toStdString() + "\tfinal_penalty\t" +
-                   std::to_string(report[QStringLiteral("metrics")].toObject().value(QStringLiteral("final_penalty")).toDouble()) + "\n";
+    }
+    return reports;
+}
+
+int mergeResults(const QStringList& args, std::ostream& out, std::ostream& err) {
+    const ParsedOptions options = parseOptions(QStringLiteral("merge"), args, {});
+    if (options.helpRequested()) {
+        out << mergeUsage;
+        return exitOk;
+    }
+    if (options.positional().size() < 2) {
+        err << "fgcontrol-cli merge: needs OUT.json and at least one shard (fgcontrol-cli merge --help)\n";
+        return exitBadInput;
+    }
+    std::vector<std::pair<QString, QJsonArray>> parts;
+    for (int f = 1; f < options.positional().size(); ++f) {
+        const QString path = options.positional()[f];
+        parts.emplace_back(path, readJson(path).value(QStringLiteral("experiments")).toArray());
+    }
+    const QJsonArray reports = mergeHnnReports(parts);
+    if (reports.isEmpty()) {
+        err << "fgcontrol-cli merge: the shards hold no HNN experiment\n";
+        return exitBadInput;
+    }
+    std::string summary;
+    for (const QJsonValue& report : reports) {
+        const QJsonObject r = report.toObject();
+        summary += r.value(QStringLiteral("name")).toString().toStdString() + "\tfinal_penalty\t" +
+                   std::to_string(r.value(QStringLiteral("metrics")).toObject().value(QStringLiteral("final_penalty")).toDouble()) +
+                   "\n";
     }
     QJsonObject top;
     top[QStringLiteral("experiments")] = reports;
