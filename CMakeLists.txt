@@ -48,6 +48,15 @@ set(CMAKE_AUTOMOC ON)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Xml Concurrent Test)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# Optional: `mpirun -np N fgcontrol-cli run ...` spreads the HNN worlds over
+# the ranks (src/cli/MpiWorld.cpp). Only MPI's C API is used.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI QUIET COMPONENTS CXX)
+if(MPI_FOUND)
+  message(STATUS "MPI ${MPI_CXX_VERSION}: fgcontrol-cli runs under mpirun")
+else()
+  message(STATUS "MPI not found: fgcontrol-cli runs in one process (--shard I/N and merge still work)")
+endif()
 
 add_subdirectory(src)
 add_subdirectory(tools)

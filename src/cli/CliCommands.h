@@ -11,6 +11,8 @@
 // `err`, and returns the exit code: 0 success, 2 bad input or usage.
 namespace Cli {
 
+class MpiWorld;
+
 constexpr int exitOk = 0;
 constexpr int exitBadInput = 2;
 
@@ -20,6 +22,9 @@ int resave(const QStringList& args, std::ostream& out, std::ostream& err);
 int convert(const QStringList& args, std::ostream& out, std::ostream& err);
 int infer(const QStringList& args, std::ostream& out, std::ostream& err);
 int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err);
+// `run` among the ranks of `world` (the one above uses the process's: one
+// process, or the ranks of mpirun).
+int runExperimentsAmong(const QStringList& args, std::ostream& out, std::ostream& err, MpiWorld& world);
 int mergeResults(const QStringList& args, std::ostream& out, std::ostream& err);
 
 // Opens a setup for a command (FWSetupFile::open; --no-data: the XML

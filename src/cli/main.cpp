@@ -1,11 +1,18 @@
 #include "cli/CliCommands.h"
+#include "cli/MpiWorld.h"
 
 #include <QCoreApplication>
 
 #include <iostream>
 
 int main(int argc, char** argv) {
+    // Before anything else, as MPI asks; it does nothing unless mpirun
+    // started the process.
+    Cli::MpiSession mpi(argc, argv);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("fgcontrol-cli"));
-    return Cli::run(QCoreApplication::arguments(), std::cout, std::cerr);
+    const int status = Cli::run(QCoreApplication::arguments(), std::cout, std::cerr);
+    // Everything is out before MPI_Finalize lets mpirun end the job.
+    std::cout.flush();
+    return status;
 }
