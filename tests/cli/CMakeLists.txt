@@ -18,3 +18,21 @@ add_dependencies(test_cli fgcontrol-pendulum-emulator)
 # The whole suite takes a few seconds (the serial run about 5 s, a disk-full
 # run about 1 s); nothing needs the `slow` label.
 gtest_discover_tests(test_cli)
+
+# fgcontrol-cli under mpirun (a build with MPI and an mpirun to start it):
+# 2 ranks give one run's result; a failing rank ends every rank with status
+# 2 and one line, without a hang. OpenMPI refuses to run as root (CI) unless
+# told it may.
+if(MPI_FOUND AND TARGET fgcontrol-cli AND CMAKE_VERSION VERSION_GREATER_EQUAL 3.19)
+  find_program(FGC_MPIRUN NAMES mpirun mpiexec HINTS ${MPIEXEC_EXECUTABLE})
+  if(FGC_MPIRUN)
+    foreach(mode merge failure)
+      add_test(NAME cli_mpi_${mode}
+               COMMAND ${CMAKE_COMMAND} -DMPIRUN=${FGC_MPIRUN} -DCLI=$<TARGET_FILE:fgcontrol-cli>
+                       -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi-${mode}
+                       -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckMpiRun.cmake)
+      set_tests_properties(cli_mpi_${mode} PROPERTIES TIMEOUT 120
+                           ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+    endforeach()
+  endif()
+endif()

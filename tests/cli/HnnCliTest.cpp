@@ -3,6 +3,8 @@
 // shipped example.
 #include "CliTestUtil.h"
 
+#include "cli/MpiWorld.h"
+
 #include "control/hnn/HnnExperiment.h"
 #include "framework/FWSetupFile.h"
 
@@ -16,6 +18,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 using namespace CliTest;
 
@@ -48,6 +55,40 @@ protected:
     QTemporaryDir dir_;
     std::string setup_;
 };
+
+// One rank of a two-rank launch, in this process: rank 1 keeps the text it
+// sends, rank 0 receives its own and the one given.
+class TwoRanks : public Cli::MpiWorld {
+public:
+    TwoRanks(int rank, std::string fromRankOne = std::string(), int shared = Cli::exitOk)
+        : rank_(rank), fromRankOne_(std::move(fromRankOne)), shared_(shared) {}
+    int rank() const override { return rank_; }
+    int size() const override { return 2; }
+    int localSize() const override { return 2; }
+    std::vector<std::string> gatherAtRoot(const std::string& text) override {
+        if (rank_ == 1) {
+            sent = text;
+            return {};
+        }
+        return {text, fromRankOne_};
+    }
+    int shareFromRoot(int value) override { return rank_ == 0 ? value : shared_; }
+    std::string sent;
+
+private:
+    int rank_;
+    std::string fromRankOne_;
+    int shared_;
+};
+
+CliResult runAmong(Cli::MpiWorld& world, const QStringList& args) {
+    std::ostringstream out, err;
+    CliResult r;
+    r.rc = Cli::runExperimentsAmong(args, out, err, world);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
 
 }  // namespace
 
@@ -146,4 +187,95 @@ TEST_F(HnnCli, BadOptionsAreOneLineErrors) {
     const CliResult notResults = cli({"merge", q(path("m.json")), q(setup_)});
     EXPECT_EQ(notResults.rc, 2);
     EXPECT_NE(notResults.err.find("hnn.xml: byte"), std::string::npos) << notResults.err;
+}
+
+TEST_F(HnnCli, RanksGiveTheWholeRun) {
+    const CliResult plain = cli({"run", q(setup_), "--results", q(path("plain.json")), "--quiet"});
+    ASSERT_EQ(plain.rc, 0) << plain.err;
+    const QStringList args{q(setup_), "--results", q(path("ranks.json")), "--threads", "1"};
+    TwoRanks one(1);
+    const CliResult r1 = runAmong(one, args);
+    ASSERT_EQ(r1.rc, 0) << r1.err;
+    EXPECT_EQ(r1.out, "");
+    EXPECT_FALSE(QFile::exists(q(path("ranks.json"))));
+    EXPECT_NE(r1.err.find("   rank 1: 2 of 2 worlds done"), std::string::npos) << r1.err;  // worlds 1 and 3
+    TwoRanks zero(0, one.sent);
+    const CliResult r0 = runAmong(zero, args);
+    ASSERT_EQ(r0.rc, 0) << r0.err;
+    EXPECT_EQ(r0.out, plain.out);
+    const QJsonObject whole = experimentOf(path("plain.json")), merged = experimentOf(path("ranks.json"));
+    EXPECT_EQ(withoutSeconds(merged.value(QStringLiteral("metrics")).toObject()),
+              withoutSeconds(whole.value(QStringLiteral("metrics")).toObject()));
+    EXPECT_EQ(merged.value(QStringLiteral("worlds")), whole.value(QStringLiteral("worlds")));
+    EXPECT_FALSE(merged.contains(QStringLiteral("shard")));
+
+    // With --shard: rank r runs shard 1 + 2r of 4, and the result is shard 1/2.
+    TwoRanks shardOne(1);
+    ASSERT_EQ(runAmong(shardOne, {q(setup_), "--results", q(path("s.json")), "--shard", "1/2", "--quiet"}).rc, 0);
+    TwoRanks shardZero(0, shardOne.sent);
+    ASSERT_EQ(runAmong(shardZero, {q(setup_), "--results", q(path("s.json")), "--shard", "1/2", "--quiet"}).rc, 0);
+    const QJsonObject shard = experimentOf(path("s.json"));
+    EXPECT_EQ(shard.value(QStringLiteral("shard")).toString(), QStringLiteral("1/2"));
+    QJsonArray odd;
+    for (int w : {1, 3}) odd.append(whole.value(QStringLiteral("worlds")).toArray().at(w));
+    EXPECT_EQ(shard.value(QStringLiteral("worlds")).toArray(), odd);
+}
+
+TEST_F(HnnCli, AFailedRankFailsEveryRankWithOneLine) {
+    TwoRanks one(1, std::string(), Cli::exitBadInput);
+    const CliResult r1 = runAmong(one, {q(path("missing.xml")), "--results", q(path("r.json")), "--quiet"});
+    EXPECT_EQ(r1.rc, 2);
+    EXPECT_EQ(r1.out, "");
+    EXPECT_EQ(r1.err, "");
+    TwoRanks zero(0, one.sent);
+    const CliResult r0 = runAmong(zero, {q(setup_), "--results", q(path("r.json")), "--quiet"});
+    EXPECT_EQ(r0.rc, 2);
+    EXPECT_EQ(r0.out, "");
+    ASSERT_EQ(lines(r0.err).size(), 1u) << r0.err;
+    EXPECT_EQ(r0.err.rfind("fgcontrol-cli run: rank 1 of 2: ", 0), 0u) << r0.err;
+    EXPECT_NE(r0.err.find("missing.xml"), std::string::npos) << r0.err;
+    EXPECT_FALSE(QFile::exists(q(path("r.json"))));
+    // A rank whose message is garbled counts as failed too.
+    TwoRanks garbled(0, "not json");
+    const CliResult g = runAmong(garbled, {q(setup_), "--results", q(path("r.json")), "--quiet"});
+    EXPECT_EQ(g.rc, 2);
+    EXPECT_NE(g.err.find("rank 1 of 2: sent no report"), std::string::npos) << g.err;
+    // The usage, once.
+    TwoRanks helpOne(1);
+    EXPECT_EQ(runAmong(helpOne, {"--help"}).out, "");
+    TwoRanks helpZero(0);
+    EXPECT_NE(runAmong(helpZero, {"--help"}).out.find("mpirun -np N"), std::string::npos);
+}
+
+TEST_F(HnnCli, MpirunIsToldByTheEnvironment) {
+    const char* names[] = {"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "PMIX_RANK"};
+    for (const char* name : names) ASSERT_EQ(std::getenv(name), nullptr) << name << " is set: the tests run under mpirun";
+    EXPECT_FALSE(Cli::mpiLaunchFromEnvironment().byMpirun);
+    setenv("OMPI_COMM_WORLD_SIZE", "4", 1);
+    setenv("OMPI_COMM_WORLD_RANK", "2", 1);
+    Cli::MpiLaunch launch = Cli::mpiLaunchFromEnvironment();
+    EXPECT_TRUE(launch.byMpirun);
+    EXPECT_EQ(launch.rank, 2);
+    EXPECT_EQ(launch.size, 4);
+    // Started as several processes that this process cannot reach: rank 0
+    // says so, every rank fails, none runs a world.
+    const CliResult quietRank = cli({"run", q(setup_), "--results", q(path("r.json"))});
+    EXPECT_EQ(quietRank.rc, 2);
+    EXPECT_EQ(quietRank.err, "");
+    setenv("OMPI_COMM_WORLD_RANK", "0", 1);
+    const CliResult rankZero = cli({"run", q(setup_), "--results", q(path("r.json"))});
+    EXPECT_EQ(rankZero.rc, 2);
+    EXPECT_EQ(rankZero.err.rfind("fgcontrol-cli run: started by mpirun as 4 processes, but ", 0), 0u) << rankZero.err;
+    EXPECT_EQ(lines(rankZero.err).size(), 1u);
+    EXPECT_FALSE(QFile::exists(q(path("r.json"))));
+    unsetenv("OMPI_COMM_WORLD_SIZE");
+    unsetenv("OMPI_COMM_WORLD_RANK");
+    setenv("PMIX_RANK", "3", 1);
+    launch = Cli::mpiLaunchFromEnvironment();
+    EXPECT_TRUE(launch.byMpirun);
+    EXPECT_EQ(launch.rank, 3);
+    EXPECT_EQ(launch.size, 4);  // at least
+    unsetenv("PMIX_RANK");
+    EXPECT_FALSE(Cli::mpiLaunchFromEnvironment().byMpirun);
+    EXPECT_EQ(cli({"run", q(setup_), "--results", q(path("r.json")), "--quiet"}).rc, 0);
 }
