@@ -10,6 +10,7 @@ packages=(
   libserial-dev libmuparser-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  openmpi-bin libopenmpi-dev
   xvfb xauth python3
 )
 
