@@ -37,7 +37,7 @@ HnnRunSettings hnnRunSettingsOf(const HnnTrainer& trainer) {
 }
 
 HnnGraphTraining trainHnnGraph(const HnnTrainer& trainer, const std::atomic<bool>* cancel,
-                               const HnnEvaluationCallback& onEvaluation) {
+                               const HnnEvaluationCallback& onEvaluation, const HnnStepObserver& onStep) {
     const HnnGraphBinding binding = bindingOf(trainer);
     const HnnRunSettings settings = hnnRunSettingsOf(trainer);
     HnnGraphTraining out{binding.compile(), {}};
@@ -45,6 +45,6 @@ HnnGraphTraining trainHnnGraph(const HnnTrainer& trainer, const std::atomic<bool
     // not repeat the same exploration.
     const std::uint64_t seed = static_cast<std::uint64_t>(trainer.seed()) * 1000003ULL +
                                static_cast<std::uint64_t>(trainer.stepsTrained());
-    out.result = runHnnTraining(out.network, trainer.world()->graph(), settings, seed, cancel, onEvaluation);
+    out.result = runHnnTraining(out.network, trainer.world()->graph(), settings, seed, cancel, onEvaluation, onStep);
     return out;
 }

@@ -18,8 +18,9 @@ struct HnnGraphTraining {
 // HNN, takes each node's rule settings from its node trainer) and trains a
 // copy: the graph is not changed. Throws FWError naming the trainer for a
 // missing graph or world, or a graph without a complete HNN for the world.
+// `onStep` watches each step (runHnnTraining).
 HnnGraphTraining trainHnnGraph(const HnnTrainer& trainer, const std::atomic<bool>* cancel = nullptr,
-                               const HnnEvaluationCallback& onEvaluation = {});
+                               const HnnEvaluationCallback& onEvaluation = {}, const HnnStepObserver& onStep = {});
 
 // The run's settings as trainHnnGraph uses them (for views that show them).
 HnnRunSettings hnnRunSettingsOf(const HnnTrainer& trainer);

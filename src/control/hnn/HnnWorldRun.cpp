@@ -13,7 +13,7 @@ HnnRunResult runHnnWorld(const NavigationGraph& world, const HnnRunSettings& set
 
 HnnRunResult runHnnTraining(HnnNetwork& network, const NavigationGraph& world, const HnnRunSettings& settings,
                             std::uint64_t seed, const std::atomic<bool>* cancel,
-                            const HnnEvaluationCallback& onEvaluation) {
+                            const HnnEvaluationCallback& onEvaluation, const HnnStepObserver& onStep) {
     HnnLearner learner(network, settings.learning);
     PortableRandom random(seed);
     HnnExplorer explorer(world, settings.exploration, random.below(world.positions));
@@ -40,6 +40,7 @@ HnnRunResult runHnnTraining(HnnNetwork& network, const NavigationGraph& world, c
         const int to = world.nextOf(from, action);
         learner.learn(network, from, action, to, random);
         explorer.moved(to, random);
+        if (onStep) onStep(step, explorer.position(), explorer.goal());
         if (settings.evaluationInterval > 0 && step % settings.evaluationInterval == 0) evaluate(step);
     }
     if (result.evaluationSteps.empty() || result.evaluationSteps.back() != settings.trainingSteps)

@@ -35,16 +35,22 @@ struct HnnRunResult {
 
 // Called after each evaluation with the step and the result so far.
 using HnnEvaluationCallback = std::function<void(long step, const HnnRunResult& sofar)>;
+// Called after every training step (1-based) with where the agent is now and
+// the goal the exploration controller pursues (-1 during its random
+// actions): what a view needs to draw the agent. It runs on the training
+// thread once per step, so it must be cheap (record, do not draw).
+using HnnStepObserver = std::function<void(long step, int position, int goal)>;
 
 // Trains `network` (from whatever it has learned) for settings.trainingSteps
 // steps: the exploration controller picks actions, the world executes them
 // (with the training noise), the learner learns from each; evaluates every
 // settings.evaluationInterval steps and at the end. settings.levels and
 // destinationWeight are the network's own here. Deterministic in (network,
-// world, settings, seed); `cancel` is polled between steps.
+// world, settings, seed); `cancel` is polled between steps. `onStep`, when
+// given, watches every step without changing the run.
 HnnRunResult runHnnTraining(HnnNetwork& network, const NavigationGraph& world, const HnnRunSettings& settings,
                             std::uint64_t seed, const std::atomic<bool>* cancel = nullptr,
-                            const HnnEvaluationCallback& onEvaluation = {});
+                            const HnnEvaluationCallback& onEvaluation = {}, const HnnStepObserver& onStep = {});
 
 // A new network of settings.levels, trained from scratch on the world.
 HnnRunResult runHnnWorld(const NavigationGraph& world, const HnnRunSettings& settings, std::uint64_t seed,

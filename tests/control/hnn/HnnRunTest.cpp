@@ -56,6 +56,33 @@ TEST(HnnRun, IsDeterministicInItsSeed) {
     EXPECT_EQ(a.evaluationSteps, (std::vector<long>{500, 1000, 1500, 2000}));
 }
 
+TEST(HnnRun, AStepObserverSeesEveryStepAndChangesNothing) {
+    const NavigationGraph world = openGrid();
+    HnnNetwork watched(HnnShape{9, {9, 4, 2}, 4});
+    HnnNetwork plain(HnnShape{9, {9, 4, 2}, 4});
+    std::vector<long> steps;
+    std::vector<int> positions;
+    int badGoals = 0;
+    const HnnRunResult a = runHnnTraining(watched, world, smallRun(800), 3, nullptr, {},
+                                          [&](long step, int position, int goal) {
+                                              steps.push_back(step);
+                                              positions.push_back(position);
+                                              if (goal < -1 || goal >= world.positions) ++badGoals;
+                                          });
+    const HnnRunResult b = runHnnTraining(plain, world, smallRun(800), 3);
+    ASSERT_EQ(steps.size(), 800u);
+    for (std::size_t i = 0; i < steps.size(); ++i) EXPECT_EQ(steps[i], long(i) + 1);
+    // Each observed position is one move away from the one before.
+    for (std::size_t i = 1; i < positions.size(); ++i) {
+        bool oneMove = false;
+        for (int k = 0; k < world.actions; ++k) oneMove = oneMove || world.nextOf(positions[i - 1], k) == positions[i];
+        EXPECT_TRUE(oneMove) << i;
+    }
+    EXPECT_EQ(badGoals, 0);
+    EXPECT_EQ(a.policy, b.policy);
+    EXPECT_EQ(a.meanPenalty, b.meanPenalty);
+}
+
 TEST(HnnRun, TrainingBeatsTheUntrainedNetworkOnAnOpenGrid) {
     // Untrained, A's message is zero: the evaluation controller walks at
     // random. After training it must be clearly better than that walk.
