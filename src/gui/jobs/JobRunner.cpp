@@ -11,6 +11,7 @@
 #include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <chrono>
 
 namespace {
@@ -65,6 +66,7 @@ bool JobRunner::start(Job job) {
     running_ = true;
     ++serial_;
     cancel_ = std::make_shared<std::atomic<bool>>(false);
+    progressIntervalMs_ = std::max(1, job_.progressIntervalMs);
     emit started(job_.title);
     runStep();
     return true;
@@ -88,7 +90,8 @@ void JobRunner::runStep() {
 
 void JobRunner::reportProgress(int done, double value) {
     const long long now = nowMs();
-    if (now - lastProgressMs_->load(std::memory_order_relaxed) < 100) return;
+    if (now - lastProgressMs_->load(std::memory_order_relaxed) < progressIntervalMs_.load(std::memory_order_relaxed))
+        return;
     lastProgressMs_->store(now, std::memory_order_relaxed);
     const unsigned serial = serial_.load();
     QPointer<JobRunner> self(this);

@@ -26,7 +26,8 @@ class FWSerializable;
 //    copied back; `another` then decides whether a further step follows
 //    (training rounds);
 //  - progress: the worker may call reportProgress at any rate; the view
-//    gets at most ten signals a second;
+//    gets at most ten signals a second (a job may ask for more, such as
+//    the ~30 a second of a live drawing);
 //  - cancel: sets the flag the step polls; with Cancel::DropResult the job
 //    ends at once (marks released, the late result dropped), with
 //    Cancel::FinishStep the running step finishes and is delivered;
@@ -47,6 +48,7 @@ public:
         Step step;                   // on the worker
         std::function<bool()> another;  // on the GUI thread after a delivery; empty: one step
         Cancel cancel = Cancel::DropResult;
+        int progressIntervalMs = 100;  // the least time between two progress signals
     };
 
     // Without a context (views made outside an editor) nothing is marked busy.
@@ -64,7 +66,8 @@ public:
     bool waitUntilIdle(int timeoutMs);
 
     // Thread-safe: progress of the running step (done so far, a value such
-    // as the last belief change), throttled to 10 Hz.
+    // as the last belief change), throttled to the job's progressIntervalMs
+    // (10 Hz by default).
     void reportProgress(int done, double value);
 
     // A copy of the setup that `member` belongs to, ids kept, with its bulk
@@ -95,4 +98,5 @@ private:
     bool running_ = false;
     std::atomic<unsigned> serial_{0};  // progress of an earlier job is ignored (read by workers)
     std::shared_ptr<std::atomic<long long>> lastProgressMs_;
+    std::atomic<int> progressIntervalMs_{100};
 };
