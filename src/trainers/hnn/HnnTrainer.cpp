@@ -154,6 +154,11 @@ void HnnTrainer::setStepsPerGoal(int steps) {
     assignAndNotify(*this, stepsPerGoal_, steps);
 }
 void HnnTrainer::setSeed(qint64 seed) { assignAndNotify(*this, seed_, seed); }
+void HnnTrainer::setStepsTrained(long steps) {
+    if (steps < 0) throw FWError("the steps trained cannot be negative", errorLocation("stepsTrained"));
+    assignAndNotify(*this, stepsTrained_, steps);
+}
+
 void HnnTrainer::addStepsTrained(long steps) {
     if (steps <= 0) return;
     stepsTrained_ += steps;

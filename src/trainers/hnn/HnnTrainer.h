@@ -94,6 +94,8 @@ public:
     // Steps trained so far over all runs (read-only in the properties).
     long stepsTrained() const { return stepsTrained_; }
     void addStepsTrained(long steps);
+    // Sets the count back (undoing a training run); throws FWError when negative.
+    void setStepsTrained(long steps);
     /// @}
 
     static constexpr long maximumSteps = 1000000000L;
