@@ -4,17 +4,22 @@
 #include "control/PendulumEvaluation.h"
 #include "control/PendulumExperiment.h"
 #include "control/PidController.h"
+#include "control/hnn/HnnExperiment.h"
 #include "datasources/DataVariable.h"
 #include "datasources/pendulum/SimulatedPendulum.h"
+#include "datasources/worlds/GraphWorld.h"
+#include "datasources/worlds/MazeWorld.h"
 #include "examplemodule/Foo.h"
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
+#include "factorgraph/hnn/HnnGraphBuilder.h"
 #include "framework/FWError.h"
 #include "framework/FWSetupFile.h"
 #include "trainers/CountingTrainer.h"
 #include "trainers/EMTrainer.h"
 #include "trainers/GraphTrainer.h"
+#include "trainers/hnn/HnnTrainer.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -337,6 +342,63 @@ void pendulumExperiments(const QString& dir) {
 }
 }  // namespace
 
+// The experiments of §4.6 (Figs. 4.8, 4.9) and a maze of Fig. 4.5's kind;
+// and a maze with its HNN as a graph and a trainer, for the editor.
+void hnnExperiments(const QString& dir) {
+    struct Spec {
+        QString name, description;
+        bool maze;
+        double trainingNoise;
+        std::vector<int> levels;
+        int worlds;
+        QString uid;
+    };
+    const std::vector<Spec> specs = {
+        {QStringLiteral("hnn-random"),
+         QStringLiteral("Fig. 4.8: 1000 random undirected graphs (36 positions, degree 4, 40 % self-edges, "
+                        "diameter 16), an HNN with 36, 18 and 6 states per level trained for 70,000 steps each"),
+         false, 0.0, {36, 18, 6}, 1000, QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000201")},
+        {QStringLiteral("hnn-noisy"),
+         QStringLiteral("Fig. 4.9: as hnn-random, but while exploring and training the executed action is a "
+                        "random one with probability 0.2; the evaluation uses the known outcomes"),
+         false, 0.2, {36, 18, 6}, 1000, QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000202")},
+        {QStringLiteral("hnn-maze"),
+         QStringLiteral("Figs. 4.5/4.6: one 8 x 8 maze with loops, an HNN with 64, 32 and 12 states per level "
+                        "(12 soft regions at level 2, as in Fig. 4.6)"),
+         true, 0.0, {64, 32, 12}, 1, QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000203")},
+    };
+    for (const Spec& spec : specs) {
+        FWRoot root;
+        NavigationWorld* world = nullptr;
+        if (spec.maze) {
+            auto* maze = new MazeWorld(QStringLiteral("maze"), &root);
+            maze->setGeneration(8, 8, 0.15, 3);
+            world = maze;
+        } else {
+            world = new GraphWorld(QStringLiteral("world"), &root);  // §4.6's defaults, seed 1
+        }
+        world->setTrainingNoise(spec.trainingNoise);
+        auto* e = new HnnExperiment(spec.name, &root);
+        e->setWorld(world);
+        e->setExperimentType(spec.name);
+        e->setDescription(spec.description);
+        e->setWorlds(spec.worlds);
+        e->setLevels(spec.levels);
+        save(root, dir, spec.name, spec.uid);
+    }
+
+    FWRoot root;
+    auto* maze = new MazeWorld(QStringLiteral("maze"), &root);
+    maze->setGeneration(6, 6, 0.15, 5);
+    auto* graph = new FactorGraph(QStringLiteral("hnn"), &root);
+    buildHnnGraph(*graph, maze->positionCount(), maze->actionCount(), {36, 18, 6});
+    auto* trainer = new HnnTrainer(QStringLiteral("hnn trainer"), &root);
+    trainer->setGraph(graph);
+    trainer->setWorld(maze);
+    trainer->createNodeTrainers();
+    save(root, dir, QStringLiteral("hnn-maze-trainer"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000204"));
+}
+
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     if (argc != 2) {
@@ -349,6 +411,7 @@ int main(int argc, char** argv) {
         populationCodeSum(dir);
         grid(dir);
         pendulumExperiments(dir);
+        hnnExperiments(dir);
     } catch (const FWError& e) {
         std::cerr << "fgc-make-examples: " << e.what() << "\n";
         return 2;

@@ -81,7 +81,7 @@ TEST(RegisteredTypes, EveryInstantiableTypeOfEveryLibraryRoundTrips) {
     const QStringList types = factory.subclassesOf(QStringLiteral("FWConnectorClass"), true);
     // The model libraries are linked: their classes must be registered.
     for (const char* expected : {"RecordedDataModel", "SimulatedPendulum", "SerialPendulum", "GraphTrainer",
-                                 "PendulumController", "PendulumExperiment", "GraphWorld", "MazeWorld", "HnnExperiment"})
+                                 "PendulumController", "PendulumExperiment", "GraphWorld", "MazeWorld", "HnnExperiment", "HnnTrainer", "HnnMapTrainer"})
         EXPECT_TRUE(types.contains(QLatin1String(expected))) << expected;
     for (const QString& type : types) {
         if (!root.findByType(type).empty()) continue;
