@@ -34,6 +34,15 @@ public:
     // How many coalesced deliveries reached serializableChanged (tests).
     int deliveries() const { return deliveries_; }
 
+    // For `fgcontrol --screenshot --run`: a view that runs something of its
+    // own (a training run, an experiment) starts it with its current
+    // settings and returns when it has ended; true when it ran to the end.
+    // The others have nothing to run and return false.
+    virtual bool runAndWait(int timeoutMs) {
+        (void)timeoutMs;
+        return false;
+    }
+
     // Throws FWError naming the file (ImageFiles::saveSvg).
     void exportSvg(const QString& path);
 
