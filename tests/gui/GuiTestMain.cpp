@@ -12,6 +12,7 @@ std::unique_ptr<QObject> makeCoalescingTest();
 std::unique_ptr<QObject> makeFactorDialogTest();
 std::unique_ptr<QObject> makeFilesTest();
 std::unique_ptr<QObject> makeHnnCanvasTest();
+std::unique_ptr<QObject> makeHnnViewsTest();
 std::unique_ptr<QObject> makeJobRunnerTest();
 std::unique_ptr<QObject> makePropertiesTest();
 
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
         {QStringLiteral("factordialog"), makeFactorDialogTest},
         {QStringLiteral("files"), makeFilesTest},
         {QStringLiteral("hnncanvas"), makeHnnCanvasTest},
+        {QStringLiteral("hnnviews"), makeHnnViewsTest},
         {QStringLiteral("jobs"), makeJobRunnerTest},
         {QStringLiteral("properties"), makePropertiesTest}};
     QStringList args = QApplication::arguments();
