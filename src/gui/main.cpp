@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
                                   QStringLiteral("WxH"), QStringLiteral("1600x1000"));
     const QCommandLineOption part(QStringLiteral("part"),
                                   QStringLiteral("What --screenshot renders: main, factor-dialog, dialog, create-dialog, "
-                                                 "properties, configuration, visualizer."),
+                                                 "properties, configuration, visualizer (the first opened), visualizer:KIND."),
                                   QStringLiteral("PART"), QStringLiteral("main"));
     const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Select the object with this name."),
                                     QStringLiteral("NAME"));
@@ -38,9 +38,12 @@ int main(int argc, char** argv) {
     const QCommandLineOption train(QStringLiteral("train"),
                                    QStringLiteral("Then train every GraphTrainer N rounds before the screenshot."),
                                    QStringLiteral("N"), QStringLiteral("0"));
+    const QCommandLineOption runViews(QStringLiteral("run"),
+                                      QStringLiteral("Let the open visualizers run what they run (HNN training, "
+                                                     "experiments) and wait for the end before the screenshot."));
     const QCommandLineOption noData(QStringLiteral("no-data"),
                                     QStringLiteral("Open the setup's XML alone, without its .data file."));
-    parser.addOptions({screenshot, size, part, select, visualize, infer, messages, explore, train, noData});
+    parser.addOptions({screenshot, size, part, select, visualize, infer, messages, explore, train, runViews, noData});
     parser.process(app);
 
     MainWindow window;
@@ -59,6 +62,7 @@ int main(int argc, char** argv) {
         script.explore = parser.value(explore).toInt();
         script.train = parser.value(train).toInt();
         script.noData = parser.isSet(noData);
+        script.runViews = parser.isSet(runViews);
         return script.run(window);
     }
     window.show();

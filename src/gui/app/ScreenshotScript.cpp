@@ -6,12 +6,14 @@
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
 #include "gui/configuration/CreateObjectDialog.h"
+#include "gui/app/ChangeCoalescer.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/ImageFiles.h"
 #include "gui/jobs/InferenceRunner.h"
 #include "gui/app/MainWindow.h"
 #include "gui/properties/PropertiesWindow.h"
 #include "gui/dialogs/SerializableDialog.h"
+#include "gui/views/BasicSerializableVisualizer.h"
 #include "gui/views/ViewRegistry.h"
 #include "gui/app/ZoomableView.h"
 #include "gui/canvas/ConnectionItem.h"
@@ -21,6 +23,7 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QRegularExpression>
 #include <QTextStream>
 
@@ -91,6 +94,15 @@ int ScreenshotScript::run(MainWindow& window) const {
         if (colon <= 0) continue;
         if (FWSerializable* o = context->root()->findByName(name.left(colon))) window.openVisualizer(o, name.mid(colon + 1));
     }
+    if (runViews) {
+        // Training docks and experiment views run with their own settings;
+        // the others have nothing to run.
+        for (BasicSerializableVisualizer* v : window.visualizers()) v->runAndWait(3600 * 1000);
+        // The views hear of the run's changes through their coalescers.
+        QElapsedTimer clock;
+        clock.start();
+        while (clock.elapsed() < 4 * ChangeCoalescer::intervalMs) QApplication::processEvents(QEventLoop::AllEvents, 10);
+    }
     if (infer) {
         window.runInference();
         window.inference()->waitForFinished();
@@ -125,15 +137,26 @@ int ScreenshotScript::run(MainWindow& window) const {
         dialog.setName(QStringLiteral("myFoo"));
         return savePng(&dialog, output) ? 0 : 1;
     }
-    if (part == QLatin1String("visualizer")) {
+    if (part == QLatin1String("visualizer") || part.startsWith(QLatin1String("visualizer:"))) {
         QList<BasicSerializableVisualizer*> open = window.visualizers();
         if (open.isEmpty()) {
             err << "fgcontrol: no visualizer open (use --visualize NAME)\n";
             return 1;
         }
-        return savePng(window.findChildren<QDockWidget*>(QRegularExpression(QStringLiteral("^visualizer-"))).first(), output)
-                   ? 0
-                   : 1;
+        const QList<QDockWidget*> docks =
+            window.findChildren<QDockWidget*>(QRegularExpression(QStringLiteral("^visualizer-")));
+        const QString kind = part.section(QLatin1Char(':'), 1);
+        for (QDockWidget* dock : docks) {
+            const auto* v = qobject_cast<BasicSerializableVisualizer*>(dock->widget());
+            if (kind.isEmpty()) return savePng(dock, output) ? 0 : 1;
+            if (!v || v->kind() != kind) continue;
+            // A chosen view alone, at the size asked for.
+            dock->setFloating(true);
+            dock->resize(size);
+            return savePng(dock, output) ? 0 : 1;
+        }
+        err << "fgcontrol: no '" << kind << "' visualizer open\n";
+        return 1;
     }
     if (part == QLatin1String("dialog") || part == QLatin1String("factor-dialog")) {
         FWSerializable* target = selected;

@@ -15,7 +15,9 @@ struct ScreenshotScript {
     QString output;
     QString setup;
     QSize size{1600, 1000};
-    // main | factor-dialog | create-dialog | properties | configuration | visualizer
+    // main | factor-dialog | create-dialog | properties | configuration |
+    // visualizer (the first one opened, in its dock) | visualizer:KIND (the
+    // first of that kind, floated at `size`)
     QString part = QStringLiteral("main");
     QString select;            // object name to select (properties follow)
     QStringList visualize;     // object names to open visualizers for ("NAME:KIND" picks the kind)
@@ -24,6 +26,7 @@ struct ScreenshotScript {
     int explore = 0;           // every pendulum explores (and records) this many steps first
     int train = 0;             // then every GraphTrainer trains this many rounds
     bool noData = false;       // open the setup's XML alone (--no-data)
+    bool runViews = false;     // let the open visualizers run what they run (--run) and wait
 
     // Returns the process exit code (0 ok, 2 the setup did not open, 1 other).
     int run(MainWindow& window) const;
