@@ -11,6 +11,8 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/hnn/HnnGraphBinding.h"
+#include "factorgraph/hnn/HnnGraphBuilder.h"
+#include "framework/FWRoot.h"
 #include "gui/app/ChangeCoalescer.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
@@ -44,6 +46,7 @@ private slots:
     void trainerDockTrainsAsOneUndoStep();
     void trainerDockStopKeepsNothingAndShowsTheAgentLive();
     void softRegionsShowOnePanelPerStateAndFollowTraining();
+    void softRegionsOfAGraphWorldAreSmallGraphs();
     void experimentViewRunsTwoWorldsAndShowsItsMetrics();
 };
 
@@ -319,6 +322,7 @@ void HnnViewsTest::softRegionsShowOnePanelPerStateAndFollowTraining() {
     // Untrained, every state answers every position alike.
     QCOMPARE(view->shownActivation(0, 0), 1.0);
     QCOMPARE(view->shownActivation(view->panelCount() - 1, 35), 1.0);
+    QVERIFY2(view->statusText().contains(QStringLiteral("alike")), qPrintable(view->statusText()));
 
     typeInto(view->levelBox(), 0);
     QCOMPARE(view->panelCount(), binding.shape().levels[0]);
@@ -334,8 +338,49 @@ void HnnViewsTest::softRegionsShowOnePanelPerStateAndFollowTraining() {
     for (int s = 0; s < view->panelCount(); ++s)
         for (int p = 0; p < trainer->world()->positionCount(); ++p) lowest = std::min(lowest, view->shownActivation(s, p));
     QVERIFY2(lowest < 0.5, qPrintable(QString::number(lowest)));
+    QVERIFY(!view->statusText().contains(QStringLiteral("alike")));
     QCOMPARE(view->levelBox()->value(), 1);  // the chosen level stays
     QVERIFY(darkPixels(view->panels()) > 100);
+}
+
+void HnnViewsTest::softRegionsOfAGraphWorldAreSmallGraphs() {
+    // A setup built here, viewed outside an editor (no undo stack needed).
+    FWRoot root;
+    auto* world = new GraphWorld(QStringLiteral("graph"), &root);
+    RandomGraphSpec spec;
+    spec.positions = 12;
+    spec.diameter = 5;
+    world->setGeneration(spec, 3);
+    auto* graph = new FactorGraph(QStringLiteral("hnn"), &root);
+    buildHnnGraph(*graph, 12, 4, {12, 6, 3});
+    auto* trainer = new HnnTrainer(QStringLiteral("trainer"), &root);
+    trainer->setGraph(graph);
+    trainer->setWorld(world);
+    trainer->createNodeTrainers();
+    trainer->setTrainingSteps(2000);
+    trainer->setEvaluationInterval(0);
+    trainer->setPhaseTwoStart(1000);
+    std::unique_ptr<BasicSerializableVisualizer> base(
+        ViewRegistry::instance().createVisualizer(trainer, QStringLiteral("regions"), nullptr, nullptr));
+    auto* view = qobject_cast<HnnSoftRegionsVisualizer*>(base.get());
+    QVERIFY(view);
+    view->resize(600, 420);
+    view->show();
+    QCOMPARE(view->panelCount(), 3);
+    HnnGraphBinding(*graph).store(trainHnnGraph(*trainer).network);
+    waitForCoalescedDelivery();
+    QCOMPARE(view->panelCount(), 3);
+    // Each state has a position it answers most (1) and weaker ones.
+    for (int s = 0; s < 3; ++s) {
+        double top = 0, low = 1;
+        for (int p = 0; p < 12; ++p) {
+            top = std::max(top, view->shownActivation(s, p));
+            low = std::min(low, view->shownActivation(s, p));
+        }
+        QCOMPARE(top, 1.0);
+        QVERIFY(low < 1.0);
+    }
+    QVERIFY(darkPixels(view->panels()) > 50);
 }
 
 void HnnViewsTest::experimentViewRunsTwoWorldsAndShowsItsMetrics() {

@@ -180,9 +180,15 @@ void HnnSoftRegionsVisualizer::recompute() {
                             .arg(level)
                             .arg(positions)
                             .arg(world->name().toHtmlEscaped()));
-        status_->setText(t->stepsTrained() == 0
-                             ? tr("Untrained: every state responds to every position alike.")
-                             : tr("After %1 steps of training.").arg(t->stepsTrained()));
+        bool alike = true;
+        for (const std::vector<double>& a : activation_)
+            alike = alike && std::all_of(a.begin(), a.end(), [](double x) { return x > 1 - 1e-9; });
+        if (alike)
+            status_->setText(tr("Every state responds to every position alike (as before training)."));
+        else if (t->stepsTrained() > 0)
+            status_->setText(tr("After %1 steps of training.").arg(t->stepsTrained()));
+        else
+            status_->clear();
         panels_->update();
     } catch (const FWError& e) {
         activation_.clear();
