@@ -12,6 +12,11 @@
 //       Figs. 3.16 / 3.18: log_likelihood_per_round of the experiments in the
 //       results files (all, or the named ones); --per-point divides by N
 //       (the training points) to show the average log-likelihood.
+//   fgc-plot penalties RESULTS.json OUT.svg [--experiment NAME] [--title T]
+//       Figs. 4.8 / 4.9: the mean path penalty per goal-distance group over
+//       the training steps (penalty_curves of an HNN experiment), on a
+//       logarithmic axis (early penalties are orders of magnitude above the
+//       final ones).
 //   fgc-plot png IN.svg OUT.png
 //       Renders an SVG to PNG (to look at a figure without a browser).
 //
@@ -32,6 +37,7 @@
 #include "storage/AtomicFile.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -97,7 +103,8 @@ public:
                 area_.bottom() - (y - y0_) / (y1_ - y0_) * area_.height()};
     }
     const QRectF& area() const { return area_; }
-    void axes(const QString& title, const QString& xLabel, const QString& yLabel, double xStep = 0, double yStep = 0) {
+    void axes(const QString& title, const QString& xLabel, const QString& yLabel, double xStep = 0, double yStep = 0,
+              const std::function<QString(double)>& yText = {}) {
         p_.setPen(QPen(Qt::black, 1));
         p_.setBrush(Qt::NoBrush);
         p_.drawRect(area_);
@@ -116,7 +123,7 @@ public:
         for (double y = std::ceil(y0_ / yStep - 1e-9) * yStep; y <= y1_ + 1e-9 * yStep; y += yStep) {
             const QPointF q = at(x0_, y);
             p_.drawLine(q, q - QPointF(4, 0));
-            const QString s = QString::number(y, 'g', 6);
+            const QString s = yText ? yText(y) : QString::number(y, 'g', 6);
             p_.drawText(QPointF(q.x() - 7 - fm.horizontalAdvance(s), q.y() + 4), s);
         }
         p_.drawText(QPointF(area_.center().x() - fm.horizontalAdvance(xLabel) / 2, area_.bottom() + 38), xLabel);
@@ -329,6 +336,69 @@ void likelihoodPlot(const QString& out, const QStringList& inputs, const QString
     svg.finish();
 }
 
+void penaltyPlot(const QString& in, const QString& out, const QString& experiment, const QString& title) {
+    QFile file(in);
+    if (!file.open(QIODevice::ReadOnly)) throw Failure{in.toStdString() + ": cannot open"};
+    QJsonObject curves;
+    for (const QJsonValue& e : QJsonDocument::fromJson(file.readAll()).object().value("experiments").toArray())
+        if (experiment.isEmpty() || e.toObject().value("name").toString() == experiment) {
+            curves = e.toObject().value("metrics").toObject().value("penalty_curves").toObject();
+            if (!curves.isEmpty()) break;
+        }
+    if (curves.isEmpty()) throw Failure{in.toStdString() + ": no experiment with penalty_curves"};
+    std::vector<double> steps;
+    for (const QJsonValue& v : curves.value("steps").toArray()) steps.push_back(v.toDouble());
+    if (steps.empty()) throw Failure{in.toStdString() + ": the penalty curves have no steps"};
+    const char* groups[] = {"1", "2", "3-4", "5-8", "9-12", "13-16", "17+"};
+    // Penalties are >= 1; the axis shows log10 of them, capped at 10^4.
+    constexpr double cap = 4.0;
+    double top = 0.1;
+    std::vector<std::pair<QString, std::vector<double>>> series;
+    for (const char* g : groups) {
+        const QJsonArray values = curves.value(QLatin1String(g)).toArray();
+        if (values.isEmpty()) continue;
+        std::vector<double> y;
+        for (const QJsonValue& v : values) {
+            const double x = v.isNull() ? std::nan("") : std::min(cap, std::log10(std::max(1.0, v.toDouble())));
+            y.push_back(x);
+            if (std::isfinite(x)) top = std::max(top, x);
+        }
+        series.emplace_back(QString::fromLatin1(g), y);
+    }
+    const QSize size(760, 440);
+    Svg svg(out, size, title);
+    Chart chart(svg.painter, size, 0, steps.back(), 0, top * 1.05);
+    const QColor colours[] = {QColor(0, 0, 0), QColor(200, 60, 30), QColor(30, 110, 200), QColor(40, 150, 60),
+                              QColor(150, 60, 170), QColor(120, 120, 120), QColor(200, 150, 0)};
+    std::vector<std::pair<QString, QPen>> entries;
+    svg.painter.setClipRect(chart.area());
+    for (std::size_t k = 0; k < series.size(); ++k) {
+        QPainterPath path;
+        bool drawing = false;
+        for (std::size_t i = 0; i < series[k].second.size() && i < steps.size(); ++i) {
+            const double y = series[k].second[i];
+            if (!std::isfinite(y)) {
+                drawing = false;
+                continue;
+            }
+            const QPointF q = chart.at(steps[i], y);
+            if (!drawing) path.moveTo(q);
+            else path.lineTo(q);
+            drawing = true;
+        }
+        const QPen pen(colours[k % 7], 1.6);
+        svg.painter.setPen(pen);
+        svg.painter.setBrush(Qt::NoBrush);
+        svg.painter.drawPath(path);
+        entries.emplace_back(QStringLiteral("goal distance ") + series[k].first, pen);
+    }
+    svg.painter.setClipping(false);
+    chart.axes(title, QStringLiteral("training steps"), QStringLiteral("path penalty (log scale)"), 0,
+               top > 1.5 ? 0.5 : 0.1, [](double y) { return QString::number(std::pow(10.0, y), 'g', 3); });
+    chart.legend(entries);
+    svg.finish();
+}
+
 void toPng(const QString& in, const QString& out) {
     QSvgRenderer renderer(in);
     if (!renderer.isValid()) throw Failure{in.toStdString() + ": not a readable SVG"};
@@ -352,6 +422,7 @@ const char usage[] =
     "usage: fgc-plot deviation SERIES.csv OUT.svg [--from S] [--to S] [--title T]\n"
     "       fgc-plot field FIELD.csv OUT.svg [--title T]\n"
     "       fgc-plot likelihood OUT.svg RESULTS.json[:NAME,...]... [--title T] [--per-point N]\n"
+    "       fgc-plot penalties RESULTS.json OUT.svg [--experiment NAME] [--title T]\n"
     "       fgc-plot png IN.svg OUT.png\n";
 
 }  // namespace
@@ -359,14 +430,16 @@ const char usage[] =
 int main(int argc, char** argv) {
     QGuiApplication app(argc, argv);
     QStringList args = app.arguments().mid(1);
-    QString title;
+    QString title, experiment;
     double from = 0, to = 60, perPoint = 1;
     QStringList positional;
     for (int i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
-        if ((a == "--title" || a == "--from" || a == "--to" || a == "--per-point") && i + 1 < args.size()) {
+        if ((a == "--title" || a == "--from" || a == "--to" || a == "--per-point" || a == "--experiment") &&
+            i + 1 < args.size()) {
             const QString v = args[++i];
             if (a == "--title") title = v;
+            else if (a == "--experiment") experiment = v;
             else if (a == "--from") from = v.toDouble();
             else if (a == "--to") to = v.toDouble();
             else perPoint = std::max(1e-12, v.toDouble());
@@ -381,6 +454,8 @@ int main(int argc, char** argv) {
             fieldPlot(positional[1], positional[2], title);
         else if (positional.size() == 3 && positional[0] == "png")
             toPng(positional[1], positional[2]);
+        else if (positional.size() == 3 && positional[0] == "penalties")
+            penaltyPlot(positional[1], positional[2], experiment, title);
         else if (positional.size() >= 3 && positional[0] == "likelihood")
             likelihoodPlot(positional[1], positional.mid(2), title, perPoint);
         else {

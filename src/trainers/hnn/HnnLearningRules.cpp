@@ -12,7 +12,8 @@ constexpr double negligible = 1e-12;
 // The deviation below which a state's activity counts as constant: before
 // any statistics exist every deviation is measured against this.
 constexpr double smallestDeviation = 1e-9;
-// row = max(0, row + c * trace), elementwise.
+// row = max(0, row + c * trace), elementwise: the inner loop of F's
+// learning and most of a training step's time.
 void addClamped(double* row, double c, const double* trace, int n) {
 #pragma omp simd
     for (int k = 0; k < n; ++k) row[k] = std::max(0.0, row[k] + c * trace[k]);
