@@ -2,3 +2,4 @@
 add_executable(fgc-make-examples make-examples.cpp)
 target_link_libraries(fgc-make-examples PRIVATE fgc_examplemodule fgc_control fgc_error)
 add_subdirectory(plot)
+add_subdirectory(hnn)

@@ -46,4 +46,13 @@ inline void notEmpty(const FWSerializable& object, const char* parameter, const 
     if (value.isEmpty()) throw FWError(what + " must not be empty", object.errorLocation(parameter));
 }
 
+// Stores a checked value and reports the change (contentsChanged) only when
+// the value is new: the common tail of every validated setter.
+template <class T>
+void assign(FWSerializable& object, T& field, const T& value) {
+    if (field == value) return;
+    field = value;
+    object.contentsChanged();
+}
+
 }  // namespace FWParameterCheck

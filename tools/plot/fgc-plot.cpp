@@ -12,11 +12,11 @@
 //       Figs. 3.16 / 3.18: log_likelihood_per_round of the experiments in the
 //       results files (all, or the named ones); --per-point divides by N
 //       (the training points) to show the average log-likelihood.
-//   fgc-plot penalties RESULTS.json OUT.svg [--experiment NAME] [--title T]
+//   fgc-plot penalties RESULTS.json OUT.svg [--experiment NAME] [--median] [--title T]
 //       Figs. 4.8 / 4.9: the mean path penalty per goal-distance group over
-//       the training steps (penalty_curves of an HNN experiment), on a
-//       logarithmic axis (early penalties are orders of magnitude above the
-//       final ones).
+//       the training steps (penalty_curves of an HNN experiment; --median:
+//       the median over the runs, penalty_curves_median), on a logarithmic
+//       axis (early penalties are orders of magnitude above the final ones).
 //   fgc-plot png IN.svg OUT.png
 //       Renders an SVG to PNG (to look at a figure without a browser).
 //
@@ -336,16 +336,18 @@ void likelihoodPlot(const QString& out, const QStringList& inputs, const QString
     svg.finish();
 }
 
-void penaltyPlot(const QString& in, const QString& out, const QString& experiment, const QString& title) {
+void penaltyPlot(const QString& in, const QString& out, const QString& experiment, bool median,
+                 const QString& title) {
+    const QString key = median ? QStringLiteral("penalty_curves_median") : QStringLiteral("penalty_curves");
     QFile file(in);
     if (!file.open(QIODevice::ReadOnly)) throw Failure{in.toStdString() + ": cannot open"};
     QJsonObject curves;
     for (const QJsonValue& e : QJsonDocument::fromJson(file.readAll()).object().value("experiments").toArray())
         if (experiment.isEmpty() || e.toObject().value("name").toString() == experiment) {
-            curves = e.toObject().value("metrics").toObject().value("penalty_curves").toObject();
+            curves = e.toObject().value("metrics").toObject().value(key).toObject();
             if (!curves.isEmpty()) break;
         }
-    if (curves.isEmpty()) throw Failure{in.toStdString() + ": no experiment with penalty_curves"};
+    if (curves.isEmpty()) throw Failure{in.toStdString() + ": no experiment with " + key.toStdString()};
     std::vector<double> steps;
     for (const QJsonValue& v : curves.value("steps").toArray()) steps.push_back(v.toDouble());
     if (steps.empty()) throw Failure{in.toStdString() + ": the penalty curves have no steps"};
@@ -422,7 +424,7 @@ const char usage[] =
     "usage: fgc-plot deviation SERIES.csv OUT.svg [--from S] [--to S] [--title T]\n"
     "       fgc-plot field FIELD.csv OUT.svg [--title T]\n"
     "       fgc-plot likelihood OUT.svg RESULTS.json[:NAME,...]... [--title T] [--per-point N]\n"
-    "       fgc-plot penalties RESULTS.json OUT.svg [--experiment NAME] [--title T]\n"
+    "       fgc-plot penalties RESULTS.json OUT.svg [--experiment NAME] [--median] [--title T]\n"
     "       fgc-plot png IN.svg OUT.png\n";
 
 }  // namespace
@@ -431,6 +433,7 @@ int main(int argc, char** argv) {
     QGuiApplication app(argc, argv);
     QStringList args = app.arguments().mid(1);
     QString title, experiment;
+    bool median = false;
     double from = 0, to = 60, perPoint = 1;
     QStringList positional;
     for (int i = 0; i < args.size(); ++i) {
@@ -443,6 +446,8 @@ int main(int argc, char** argv) {
             else if (a == "--from") from = v.toDouble();
             else if (a == "--to") to = v.toDouble();
             else perPoint = std::max(1e-12, v.toDouble());
+        } else if (a == "--median") {
+            median = true;
         } else {
             positional << a;
         }
@@ -455,7 +460,7 @@ int main(int argc, char** argv) {
         else if (positional.size() == 3 && positional[0] == "png")
             toPng(positional[1], positional[2]);
         else if (positional.size() == 3 && positional[0] == "penalties")
-            penaltyPlot(positional[1], positional[2], experiment, title);
+            penaltyPlot(positional[1], positional[2], experiment, median, title);
         else if (positional.size() >= 3 && positional[0] == "likelihood")
             likelihoodPlot(positional[1], positional.mid(2), title, perPoint);
         else {

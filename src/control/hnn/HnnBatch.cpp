@@ -139,33 +139,56 @@ QJsonObject hnnBatchMetrics(const std::vector<HnnWorldSummary>& worlds, long tra
     metrics[QStringLiteral("runs")] = static_cast<int>(worlds.size());
     metrics[QStringLiteral("runs_converged")] = static_cast<int>(converged.size());
 
-    // Curves: every converged run has the same evaluation steps.
-    QJsonObject curves;
+    // Curves: every converged run has the same evaluation steps. The mean
+    // (penalty_curves) as in Figs. 4.8/4.9, and the median over the runs
+    // (penalty_curves_median), which one nearly trapped run cannot move.
+    QJsonObject curves, medianCurves;
+    auto medianOf = [&](auto value) {
+        std::vector<double> xs;
+        for (const HnnWorldSummary* w : converged) {
+            const double x = value(*w);
+            if (!std::isnan(x)) xs.push_back(x);
+        }
+        if (xs.empty()) return std::nan("");
+        std::sort(xs.begin(), xs.end());
+        const std::size_t m = xs.size() / 2;
+        return xs.size() % 2 ? xs[m] : 0.5 * (xs[m - 1] + xs[m]);
+    };
     if (!converged.empty()) {
         const std::vector<long>& steps = converged.front()->steps;
-        QJsonArray stepArray, all;
+        QJsonArray stepArray, all, allMedian;
         for (std::size_t e = 0; e < steps.size(); ++e) {
             stepArray.append(static_cast<double>(steps[e]));
-            all.append(number(meanOf([e](const HnnWorldSummary& w) {
+            const auto at = [e](const HnnWorldSummary& w) {
                 return e < w.curveMean.size() ? w.curveMean[e] : std::nan("");
-            })));
+            };
+            all.append(number(meanOf(at)));
+            allMedian.append(number(medianOf(at)));
         }
         curves[QStringLiteral("steps")] = stepArray;
         curves[QStringLiteral("all")] = all;
+        medianCurves[QStringLiteral("steps")] = stepArray;
+        medianCurves[QStringLiteral("all")] = allMedian;
         for (std::size_t g = 0; g < groups.size(); ++g) {
-            QJsonArray curve;
+            QJsonArray curve, medianCurve;
             bool any = false;
             for (std::size_t e = 0; e < steps.size(); ++e) {
-                const double x = meanOf([e, g](const HnnWorldSummary& w) {
+                const auto at = [e, g](const HnnWorldSummary& w) {
                     return e < w.curveGroups.size() ? w.curveGroups[e][g] : std::nan("");
-                });
+                };
+                const double x = meanOf(at);
                 any = any || !std::isnan(x);
                 curve.append(number(x));
+                medianCurve.append(number(medianOf(at)));
             }
-            if (any) curves[QLatin1String(groups[g].key)] = curve;
+            if (any) {
+                curves[QLatin1String(groups[g].key)] = curve;
+                medianCurves[QLatin1String(groups[g].key)] = medianCurve;
+            }
         }
     }
     metrics[QStringLiteral("penalty_curves")] = curves;
+    metrics[QStringLiteral("penalty_curves_median")] = medianCurves;
     metrics[QStringLiteral("training_steps")] = static_cast<double>(trainingSteps);
     metrics[QStringLiteral("seconds")] = seconds;
     return metrics;

@@ -60,21 +60,12 @@ void HnnExperiment::serializeParameters(FWParameterSynchronizationInterface& arc
 
 void HnnExperiment::setWorld(NavigationWorld* world) { setConnectedSerializable(QStringLiteral("world"), world); }
 
-namespace {
-template <class T>
-void assignAndNotify(HnnExperiment& e, T& field, const T& value) {
-    if (field == value) return;
-    field = value;
-    e.contentsChanged();
-}
-}  // namespace
-
-void HnnExperiment::setExperimentType(const QString& type) { assignAndNotify(*this, experimentType_, type); }
-void HnnExperiment::setDescription(const QString& text) { assignAndNotify(*this, description_, text); }
+void HnnExperiment::setExperimentType(const QString& type) { FWParameterCheck::assign(*this, experimentType_, type); }
+void HnnExperiment::setDescription(const QString& text) { FWParameterCheck::assign(*this, description_, text); }
 
 void HnnExperiment::setWorlds(int count) {
     FWParameterCheck::inRange(*this, "worlds", "the number of worlds", count, 1, maximumWorlds);
-    assignAndNotify(*this, worlds_, count);
+    FWParameterCheck::assign(*this, worlds_, count);
 }
 
 void HnnExperiment::setLevels(const std::vector<int>& statesPerLevel) {
@@ -84,49 +75,49 @@ void HnnExperiment::setLevels(const std::vector<int>& statesPerLevel) {
     for (std::size_t h = 0; h < statesPerLevel.size(); ++h)
         FWParameterCheck::inRange(*this, "levels", "the number of states of level " + std::to_string(h),
                                   statesPerLevel[h], 1, 4096);
-    assignAndNotify(*this, settings_.levels, statesPerLevel);
+    FWParameterCheck::assign(*this, settings_.levels, statesPerLevel);
 }
 
 void HnnExperiment::setTrainingSteps(long steps) {
     FWParameterCheck::inRange(*this, "trainingSteps", "the number of training steps", static_cast<double>(steps), 1,
                               static_cast<double>(maximumSteps));
-    assignAndNotify(*this, settings_.trainingSteps, steps);
+    FWParameterCheck::assign(*this, settings_.trainingSteps, steps);
 }
 
 void HnnExperiment::setEvaluationInterval(long steps) {
     FWParameterCheck::inRange(*this, "evaluationInterval", "the evaluation interval (0: only at the end)",
                               static_cast<double>(steps), 0, static_cast<double>(maximumSteps));
-    assignAndNotify(*this, settings_.evaluationInterval, steps);
+    FWParameterCheck::assign(*this, settings_.evaluationInterval, steps);
 }
 
 void HnnExperiment::setPhaseTwoStart(long step) {
     FWParameterCheck::inRange(*this, "phaseTwoStart", "the step at which phase 2 starts", static_cast<double>(step),
                               0, static_cast<double>(maximumSteps));
-    assignAndNotify(*this, settings_.learning.phaseTwoStart, step);
+    FWParameterCheck::assign(*this, settings_.learning.phaseTwoStart, step);
 }
 
 void HnnExperiment::setDestinationWeight(double alpha) {
     FWParameterCheck::inRange(*this, "destinationWeight", "the + node's destination weight", alpha, 0, 1);
-    assignAndNotify(*this, settings_.destinationWeight, alpha);
+    FWParameterCheck::assign(*this, settings_.destinationWeight, alpha);
 }
 
 void HnnExperiment::setActionInstructorRate(double rate) {
     FWParameterCheck::inRange(*this, "actionInstructorRate", "G's learning rate", rate, 0, 1);
-    assignAndNotify(*this, settings_.learning.actionInstructorRate, rate);
+    FWParameterCheck::assign(*this, settings_.learning.actionInstructorRate, rate);
 }
 
 void HnnExperiment::setRandomActions(int count) {
     FWParameterCheck::inRange(*this, "randomActions", "the number of random actions before a goal", count, 1,
                               1000000);
-    assignAndNotify(*this, settings_.exploration.randomActions, count);
+    FWParameterCheck::assign(*this, settings_.exploration.randomActions, count);
 }
 
 void HnnExperiment::setStepsPerGoal(int steps) {
     FWParameterCheck::inRange(*this, "stepsPerGoal", "the step limit per goal", steps, 1, 1000000);
-    assignAndNotify(*this, settings_.exploration.stepsPerGoal, steps);
+    FWParameterCheck::assign(*this, settings_.exploration.stepsPerGoal, steps);
 }
 
-void HnnExperiment::setSeed(qint64 seed) { assignAndNotify(*this, seed_, seed); }
+void HnnExperiment::setSeed(qint64 seed) { FWParameterCheck::assign(*this, seed_, seed); }
 
 HnnRunSettings HnnExperiment::runSettings() const {
     HnnRunSettings s = settings_;

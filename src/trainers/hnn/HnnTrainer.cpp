@@ -15,13 +15,6 @@ REGISTER_SERIALIZABLE(HnnInstructorTrainer, HnnNodeTrainer)
 REGISTER_SERIALIZABLE(HnnTrainer, ExtendedConnectorClass)
 
 namespace {
-template <class Object, class T>
-void assignAndNotify(Object& o, T& field, const T& value) {
-    if (field == value) return;
-    field = value;
-    o.contentsChanged();
-}
-
 void checkSteps(const FWSerializable& o, const char* parameter, const char* what, long steps, long lo) {
     FWParameterCheck::inRange(o, parameter, what, static_cast<double>(steps), static_cast<double>(lo),
                               static_cast<double>(HnnTrainer::maximumSteps));
@@ -43,7 +36,7 @@ void HnnNodeTrainer::serializeParameters(FWParameterSynchronizationInterface& ar
 }
 
 void HnnNodeTrainer::setNode(FactorNode* node) { setConnectedSerializable(QStringLiteral("node"), node); }
-void HnnNodeTrainer::setEnabled(bool enabled) { assignAndNotify(*this, enabled_, enabled); }
+void HnnNodeTrainer::setEnabled(bool enabled) { FWParameterCheck::assign(*this, enabled_, enabled); }
 
 HnnMapTrainer::HnnMapTrainer(const QString& name, FWSerializable* parent) : HnnNodeTrainer(name, parent) {}
 
@@ -91,7 +84,7 @@ void HnnInstructorTrainer::serializeParameters(FWParameterSynchronizationInterfa
 
 void HnnInstructorTrainer::setRate(double rate) {
     FWParameterCheck::inRange(*this, "rate", "the learning rate (eta)", rate, 0, 1);
-    assignAndNotify(*this, rate_, rate);
+    FWParameterCheck::assign(*this, rate_, rate);
 }
 
 HnnTrainer::HnnTrainer(const QString& name, FWSerializable* parent) : ExtendedConnectorClass(name, parent) {
@@ -135,25 +128,25 @@ void HnnTrainer::setWorld(NavigationWorld* world) { setConnectedSerializable(QSt
 
 void HnnTrainer::setTrainingSteps(long steps) {
     checkSteps(*this, "trainingSteps", "the steps per training run", steps, 1);
-    assignAndNotify(*this, trainingSteps_, steps);
+    FWParameterCheck::assign(*this, trainingSteps_, steps);
 }
 void HnnTrainer::setEvaluationInterval(long steps) {
     checkSteps(*this, "evaluationInterval", "the evaluation interval", steps, 0);
-    assignAndNotify(*this, evaluationInterval_, steps);
+    FWParameterCheck::assign(*this, evaluationInterval_, steps);
 }
 void HnnTrainer::setPhaseTwoStart(long step) {
     checkSteps(*this, "phaseTwoStart", "the step at which phase 2 starts", step, 0);
-    assignAndNotify(*this, phaseTwoStart_, step);
+    FWParameterCheck::assign(*this, phaseTwoStart_, step);
 }
 void HnnTrainer::setRandomActions(int count) {
     FWParameterCheck::inRange(*this, "randomActions", "the random actions before a goal", count, 1, 1000000);
-    assignAndNotify(*this, randomActions_, count);
+    FWParameterCheck::assign(*this, randomActions_, count);
 }
 void HnnTrainer::setStepsPerGoal(int steps) {
     FWParameterCheck::inRange(*this, "stepsPerGoal", "the step limit per goal", steps, 1, 1000000);
-    assignAndNotify(*this, stepsPerGoal_, steps);
+    FWParameterCheck::assign(*this, stepsPerGoal_, steps);
 }
-void HnnTrainer::setSeed(qint64 seed) { assignAndNotify(*this, seed_, seed); }
+void HnnTrainer::setSeed(qint64 seed) { FWParameterCheck::assign(*this, seed_, seed); }
 void HnnTrainer::addStepsTrained(long steps) {
     if (steps <= 0) return;
     stepsTrained_ += steps;
