@@ -70,10 +70,13 @@ void MazeWorld::setGeneration(int width, int height, double loopFraction, qint64
     FWParameterCheck::inRange(*this, "height", "the maze height", height, 1, maximumMazeSide);
     FWParameterCheck::inRange(*this, "loopFraction", "the loop fraction", loopFraction, 0, 1);
     Maze maze = generateMaze(width, height, loopFraction, static_cast<std::uint64_t>(seed));
-    setGraph(mazeNavigationGraph(maze), "mazeText");
+    NavigationGraph graph = mazeNavigationGraph(maze);
+    checkGraph(graph, "mazeText");
+    // Everything stored before setGraph announces the change.
     maze_ = std::move(maze);
     loopFraction_ = loopFraction;
     storeSeed(seed);
+    setGraph(std::move(graph), "mazeText");
 }
 
 NavigationGraph MazeWorld::generatedGraph(std::uint64_t seed) const {
@@ -105,8 +108,12 @@ void MazeWorld::setMaze(const Maze& maze) {
         throw FWError("the maze is not connected: " + cellName(maze, cut) + " cannot be reached from cell (0, 0)",
                       errorLocation("mazeText"));
     if (maze == maze_) return;
-    setGraph(mazeNavigationGraph(maze), "mazeText");
+    // The maze is stored before setGraph announces the change, so that an
+    // observer reading the world at once sees the new maze with its table.
+    NavigationGraph graph = mazeNavigationGraph(maze);
+    checkGraph(graph, "mazeText");
     maze_ = maze;
+    setGraph(std::move(graph), "mazeText");
 }
 
 int MazeWorld::actionTowards(int position, int neighbour) const {
