@@ -139,6 +139,12 @@ void HnnExperiment::run(const RunOptions& options, const Log& log, const std::at
     if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
         throw FWError("shard " + std::to_string(options.shard) + " of " + std::to_string(options.shards) +
                       " does not exist");
+    // The network's size is known once the world is: refuse it before any
+    // world is generated or any memory taken.
+    const NavigationGraph& first = world_->graph();
+    if (const std::string problem = HnnShape{first.positions, settings_.levels, first.actions}.problem();
+        !problem.empty())
+        throw FWError(problem, errorLocation("levels"));
     QElapsedTimer clock;
     clock.start();
     const int count = options.firstWorlds > 0 ? std::min(options.firstWorlds, worlds_) : worlds_;

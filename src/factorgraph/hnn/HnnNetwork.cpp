@@ -1,5 +1,7 @@
 #include "factorgraph/hnn/HnnNetwork.h"
 
+#include "framework/FWError.h"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -58,6 +60,16 @@ inline void axpy(double w, const double* row, double* out, int n) {
 }
 }  // namespace
 
+double HnnShape::parameterCount() const {
+    if (levels.empty()) return 0;
+    double count = 2.0 * positions * levels[0] + static_cast<double>(levels[0]) * levels[0] * actions;
+    for (std::size_t h = 0; h + 1 < levels.size(); ++h) {
+        const double n = levels[h], above = levels[h + 1];
+        count += 2.0 * n * above + above * n * n;
+    }
+    return count;
+}
+
 std::string HnnShape::problem() const {
     if (positions < 1) return "the world has no positions";
     if (actions < 1) return "the world has no actions";
@@ -66,6 +78,10 @@ std::string HnnShape::problem() const {
         if (levels[h] < 1 || levels[h] > 4096)
             return "level " + std::to_string(h) + " must have between 1 and 4096 states, not " +
                    std::to_string(levels[h]);
+    if (parameterCount() > maximumParameters)
+        return "a network of these levels for " + std::to_string(positions) + " positions would hold " +
+               std::to_string(static_cast<long long>(parameterCount())) + " numbers, more than the " +
+               std::to_string(static_cast<long long>(maximumParameters)) + " allowed";
     return {};
 }
 
@@ -80,6 +96,7 @@ void HnnMap::apply(const std::vector<double>& in, std::vector<double>& out) cons
 }
 
 HnnNetwork::HnnNetwork(HnnShape shape) : shape_(std::move(shape)) {
+    if (const std::string problem = shape_.problem(); !problem.empty()) throw FWError(problem);
     const int levels = levelCount();
     positionMaps_.emplace_back(shape_.positions, states(0));
     destinationMaps_.emplace_back(shape_.positions, states(0));

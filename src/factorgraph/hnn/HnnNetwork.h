@@ -18,8 +18,15 @@ struct HnnShape {
     int actions = 0;          // K: the length of A's message
 
     int levelCount() const { return static_cast<int>(levels.size()); }
-    // Empty when usable, else what is wrong ("level 1 has 0 states", ...).
+    // The numbers the network holds: maps, instructors and G.
+    double parameterCount() const;
+    // Empty when usable, else what is wrong ("level 1 has 0 states", a
+    // network beyond maximumParameters, ...).
     std::string problem() const;
+
+    // 2^26 numbers (512 MiB): far above §4.6's networks (about 40,000), far
+    // below what would exhaust a machine running one network per core.
+    static constexpr double maximumParameters = 67108864.0;
 };
 
 // A column-normalised map from `inputs` states to `outputs` states,
@@ -55,7 +62,8 @@ public:
     };
 
     // Every parameter at a constant (§4.6: no knowledge of the world): the
-    // maps uniform, the instructors zero.
+    // maps uniform, the instructors zero. Throws FWError when the shape has
+    // a problem().
     explicit HnnNetwork(HnnShape shape);
 
     const HnnShape& shape() const { return shape_; }

@@ -2,6 +2,7 @@
 // (eqs. 4.9-4.14 and G's), on networks small enough to follow by hand.
 #include "datasources/worlds/PortableRandom.h"
 #include "factorgraph/hnn/HnnNetwork.h"
+#include "framework/FWError.h"
 #include "trainers/hnn/HnnLearner.h"
 #include "trainers/hnn/HnnLearningRules.h"
 
@@ -80,6 +81,16 @@ TEST(HnnNetwork, AnUntrainedInstructorProposesEverySubgoalAlike) {
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(m.s[0][static_cast<std::size_t>(k)], 0.9 * 0.25 + 0.1 * 0.25, 1e-12);
     // G is zero: nothing proposed.
     EXPECT_EQ(m.a, std::vector<double>(2, 0.0));
+}
+
+TEST(HnnNetwork, ANetworkTooLargeIsRefusedBeforeAnyAllocation) {
+    const HnnShape huge{64, {64, 4000, 12}, 4};
+    EXPECT_GT(huge.parameterCount(), HnnShape::maximumParameters);
+    EXPECT_NE(huge.problem().find("more than the 67108864 allowed"), std::string::npos) << huge.problem();
+    EXPECT_THROW(HnnNetwork{huge}, FWError);
+    EXPECT_THROW(HnnNetwork(HnnShape{4, {4, 0}, 2}), FWError);
+    // §4.6's network: 36 positions, 36/18/6 states, 4 actions.
+    EXPECT_EQ(HnnShape({36, {36, 18, 6}, 4}).problem(), "");
 }
 
 TEST(ClusterRule, TheWinnerGainsTheTraceAndColumnsStayNormalised) {
