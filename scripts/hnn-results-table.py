@@ -26,6 +26,7 @@ def main():
     header = ["experiment", "runs", "converged", "final_penalty", "median_penalty"] + [f"d {g}" for g in GROUPS] + ["seconds"]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
+    notes = []
     for path in sys.argv[1:]:
         with open(path) as f:
             doc = json.load(f)
@@ -48,9 +49,11 @@ def main():
             def below(b):
                 return sum(1 for x in means if x <= b)
             q = lambda p: means[min(n - 1, int(p * n))]
-            print(f"\n{e['name']}: runs with mean penalty <= 1.05: {below(1.05)}, <= 1.1: {below(1.1)}, "
+            notes.append(f"{e['name']}: runs with mean penalty <= 1.05: {below(1.05)}, <= 1.1: {below(1.1)}, "
                   f"<= 1.5: {below(1.5)}, <= 2: {below(2)}, <= 10: {below(10)} of {n}; "
                   f"quartiles {fmt(q(0.25))}, {fmt(q(0.5))}, {fmt(q(0.75))}")
+    for note in notes:
+        print("\n" + note)
     return 0
 
 
