@@ -40,7 +40,7 @@ REGISTER_VISUALIZER(PendulumExperiment, ExperimentVisualizer, "experiment", "Exp
 ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidget* parentWidget)
     : BasicSerializableVisualizer(experiment, parentWidget), run_(new QPushButton(tr("Run experiment"))),
       cancel_(new QPushButton(tr("Cancel"))), progress_(new QProgressBar), metricsTable_(new QTableWidget(0, 2)),
-      log_(new QPlainTextEdit), errorLabel_(new QLabel), chart_(new QChart), controllerSeries_(new QLineSeries),
+      log_(new QPlainTextEdit), errorLabel_(new ErrorLine), chart_(new QChart), controllerSeries_(new QLineSeries),
       pidSeries_(new QLineSeries), time_(new QValueAxis), deviation_(new QValueAxis) {
     run_->setObjectName(QStringLiteral("runExperiment"));
     cancel_->setObjectName(QStringLiteral("cancelExperiment"));
@@ -55,9 +55,6 @@ ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidg
     log_->setReadOnly(true);
     log_->setMaximumBlockCount(500);
     log_->setMaximumHeight(90);
-    errorLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
-    errorLabel_->setWordWrap(true);
-    errorLabel_->hide();
 
     controllerSeries_->setName(tr("factor-graph controller"));
     pidSeries_->setName(tr("PID"));
@@ -114,7 +111,7 @@ bool ExperimentVisualizer::start() {
         copy = JobRunner::copySetup(experiment, QStringLiteral("(experiment copy)"));
     } catch (const FWError& e) {
         showError(tr("Cannot run '%1': %2").arg(experiment->name(), QString::fromStdString(e.what())));
-        emit experimentFinished(false, error_);
+        emit experimentFinished(false, errorLabel_->message());
         return false;
     }
     if (!jobs_) {
@@ -174,7 +171,7 @@ void ExperimentVisualizer::ended(bool ok, const QString& message) {
     if (!ok) {
         progress_->setValue(0);
         showError(tr("Experiment stopped: %1").arg(message));
-        emit experimentFinished(false, error_);
+        emit experimentFinished(false, errorLabel_->message());
         return;
     }
     const double avg = metrics_.value(QStringLiteral("average_angle_deviation_deg")).toDouble();
@@ -219,8 +216,5 @@ void ExperimentVisualizer::showResults() {
 }
 
 void ExperimentVisualizer::showError(const QString& message) {
-    error_ = message;
-    errorLabel_->setText(message);
-    errorLabel_->setVisible(!message.isEmpty());
-    if (!message.isEmpty() && context()) context()->showStatus(message);
+    errorLabel_->setMessage(message, context());
 }

@@ -4,6 +4,7 @@
 
 #include "control/PendulumEvaluation.h"
 #include "gui/views/BasicSerializableVisualizer.h"
+#include "gui/views/ErrorLine.h"
 
 #include <QJsonObject>
 
@@ -45,7 +46,7 @@ public:
 
     const QJsonObject& shownMetrics() const { return metrics_; }
     int deviationPoints() const;
-    QString lastError() const { return error_; }
+    QString lastError() const { return errorLabel_->message(); }
 
 signals:
     void experimentFinished(bool ok, const QString& message);
@@ -62,7 +63,7 @@ private:
     QProgressBar* progress_;
     QTableWidget* metricsTable_;
     QPlainTextEdit* log_;
-    QLabel* errorLabel_;
+    ErrorLine* errorLabel_;
     QtCharts::QChart* chart_;
     QtCharts::QChartView* view_;
     QtCharts::QLineSeries* controllerSeries_;
@@ -73,5 +74,4 @@ private:
     JobRunner* jobs_ = nullptr;  // made at the first run (the context is set after construction)
     bool running_ = false;
     QJsonObject metrics_;
-    QString error_;
 };

@@ -30,7 +30,7 @@ REGISTER_VISUALIZER(GraphTrainer, GraphTrainerVisualizer, "trainer", "Training (
 GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorContext* context, QWidget* parentWidget)
     : BasicSerializableVisualizer(trainer, parentWidget), title_(new QLabel), startButton_(new QPushButton(tr("Start"))),
       stopButton_(new QPushButton(tr("Stop"))), steps_(new QSpinBox), trainN_(new QPushButton(tr("Train N"))),
-      progress_(new QProgressBar), lastLL_(new QLabel), state_(new QLabel), errorLabel_(new QLabel),
+      progress_(new QProgressBar), lastLL_(new QLabel), state_(new QLabel), errorLabel_(new ErrorLine(QStringLiteral("trainingError"))),
       plot_(new LogLikelihoodPlotVisualizer(trainer, this)), jobs_(new JobRunner(context, this)) {
     setContext(context);
     startButton_->setObjectName(QStringLiteral("startTraining"));
@@ -45,10 +45,6 @@ GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorCont
     progress_->setRange(0, 1);
     progress_->setValue(0);
     lastLL_->setObjectName(QStringLiteral("lastLogLikelihood"));
-    errorLabel_->setObjectName(QStringLiteral("trainingError"));
-    errorLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
-    errorLabel_->setWordWrap(true);
-    errorLabel_->hide();
 
     getLayout()->addWidget(title_);
     auto* row = new QHBoxLayout;
@@ -121,7 +117,7 @@ bool GraphTrainerVisualizer::start(int rounds) {
         before_ = TrainedState::of(t);
     } catch (const FWError& e) {
         showError(tr("Cannot train '%1': %2").arg(t->name(), QString::fromStdString(e.what())));
-        emit trainingFinished(false, error_);
+        emit trainingFinished(false, errorLabel_->message());
         return false;
     }
     showError(QString());
@@ -223,13 +219,8 @@ void GraphTrainerVisualizer::finish(bool ok, const QString& message) {
 bool GraphTrainerVisualizer::waitUntilIdle(int timeoutMs) { return jobs_->waitUntilIdle(timeoutMs) && !running_; }
 
 void GraphTrainerVisualizer::showError(const QString& message) {
-    error_ = message;
-    errorLabel_->setText(message);
-    errorLabel_->setVisible(!message.isEmpty());
-    if (!message.isEmpty()) {
-        state_->setText(tr("Error"));
-        if (context()) context()->showStatus(message);
-    }
+    errorLabel_->setMessage(message, context());
+    if (!message.isEmpty()) state_->setText(tr("Error"));
 }
 
 QString GraphTrainerVisualizer::shownLogLikelihood() const { return lastLL_->text(); }
@@ -257,6 +248,6 @@ void GraphTrainerVisualizer::updateControls() {
                                                            : tr("training continuously: %1 rounds, %2 done in total")
                                                                  .arg(roundsDone_)
                                                                  .arg(t->stepsDone())));
-    else if (error_.isEmpty() && state_->text().isEmpty())
+    else if (errorLabel_->message().isEmpty() && state_->text().isEmpty())
         state_->setText(tr("idle — %1 rounds done").arg(t->stepsDone()));
 }

@@ -3,6 +3,7 @@
 #include "gui/commands/TrainingCommand.h"
 #include "gui/jobs/JobRunner.h"
 #include "gui/views/BasicSerializableVisualizer.h"
+#include "gui/views/ErrorLine.h"
 #include "trainers/GraphTrainer.h"
 
 #include <memory>
@@ -47,7 +48,7 @@ public:
     bool waitUntilIdle(int timeoutMs = 60000);
 
     int roundsThisRun() const { return roundsDone_; }
-    QString lastError() const { return error_; }
+    QString lastError() const { return errorLabel_->message(); }
     QString shownLogLikelihood() const;
     QSpinBox* stepsBox() const { return steps_; }
     LogLikelihoodPlotVisualizer* plot() const { return plot_; }
@@ -72,7 +73,7 @@ private:
     QProgressBar* progress_;
     QLabel* lastLL_;
     QLabel* state_;
-    QLabel* errorLabel_;
+    ErrorLine* errorLabel_;
     LogLikelihoodPlotVisualizer* plot_;
 
     JobRunner* jobs_;
@@ -87,5 +88,4 @@ private:
     qint64 trainerId_ = 0;
     double lastLogLikelihood_ = 0;
     bool haveLogLikelihood_ = false;
-    QString error_;
 };

@@ -58,7 +58,7 @@ HnnExperimentVisualizer::HnnExperimentVisualizer(HnnExperiment* experiment, Edit
                                                  QWidget* parentWidget)
     : BasicSerializableVisualizer(experiment, parentWidget), title_(new QLabel), worlds_(new QSpinBox),
       run_(new QPushButton(tr("Run"))), cancel_(new QPushButton(tr("Cancel"))), progress_(new QProgressBar),
-      errorLabel_(new QLabel), metricsTable_(new QTableWidget(0, 2)),
+      errorLabel_(new ErrorLine(QStringLiteral("experimentError"))), metricsTable_(new QTableWidget(0, 2)),
       chart_(new HnnPenaltyChart(tr("Mean path penalty by goal distance"), this)), log_(new QPlainTextEdit),
       jobs_(new JobRunner(context, this)) {
     setContext(context);
@@ -82,10 +82,6 @@ HnnExperimentVisualizer::HnnExperimentVisualizer(HnnExperiment* experiment, Edit
     log_->setReadOnly(true);
     log_->setMaximumBlockCount(500);
     log_->setMaximumHeight(70);
-    errorLabel_->setObjectName(QStringLiteral("experimentError"));
-    errorLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
-    errorLabel_->setWordWrap(true);
-    errorLabel_->hide();
     title_->setWordWrap(true);
 
     getLayout()->addWidget(title_);
@@ -156,7 +152,7 @@ bool HnnExperimentVisualizer::start() {
         if (!dynamic_cast<HnnExperiment*>(copy->findById(id))) throw FWError("the experiment could not be copied");
     } catch (const FWError& x) {
         showError(tr("Cannot run '%1': %2").arg(e->name(), QString::fromStdString(x.what())));
-        emit experimentFinished(false, error_);
+        emit experimentFinished(false, errorLabel_->message());
         return false;
     }
     showError(QString());
@@ -215,7 +211,7 @@ void HnnExperimentVisualizer::cancel() {
 bool HnnExperimentVisualizer::waitUntilIdle(int timeoutMs) { return jobs_->waitUntilIdle(timeoutMs) && !running_; }
 
 bool HnnExperimentVisualizer::runAndWait(int timeoutMs) {
-    return start() && waitUntilIdle(timeoutMs) && error_.isEmpty();
+    return start() && waitUntilIdle(timeoutMs) && errorLabel_->message().isEmpty();
 }
 
 void HnnExperimentVisualizer::ended(bool ok, const QString& message) {
@@ -224,7 +220,7 @@ void HnnExperimentVisualizer::ended(bool ok, const QString& message) {
     if (!ok) {
         showError(jobs_->cancelRequested() ? tr("Experiment cancelled; nothing to show")
                                            : tr("Experiment stopped: %1").arg(message));
-        emit experimentFinished(false, error_);
+        emit experimentFinished(false, errorLabel_->message());
         return;
     }
     const QString done = tr("Experiment done: %1 of %2 runs converged, final penalty %3")
@@ -280,8 +276,5 @@ void HnnExperimentVisualizer::showResults() {
 }
 
 void HnnExperimentVisualizer::showError(const QString& message) {
-    error_ = message;
-    errorLabel_->setText(message);
-    errorLabel_->setVisible(!message.isEmpty());
-    if (!message.isEmpty() && context()) context()->showStatus(message);
+    errorLabel_->setMessage(message, context());
 }

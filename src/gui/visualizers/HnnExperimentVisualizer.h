@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gui/views/BasicSerializableVisualizer.h"
+#include "gui/views/ErrorLine.h"
 
 #include <QJsonObject>
 
@@ -40,7 +41,7 @@ public:
     const QJsonObject& shownMetrics() const { return metrics_; }
     // The metrics table's value for a metric ("" when not shown).
     QString shownMetric(const QString& name) const;
-    QString lastError() const { return error_; }
+    QString lastError() const { return errorLabel_->message(); }
     QSpinBox* worldsBox() const { return worlds_; }
     QProgressBar* progressBar() const { return progress_; }
     HnnPenaltyChart* chart() const { return chart_; }
@@ -60,7 +61,7 @@ private:
     QPushButton* run_;
     QPushButton* cancel_;
     QProgressBar* progress_;
-    QLabel* errorLabel_;
+    ErrorLine* errorLabel_;
     QTableWidget* metricsTable_;
     HnnPenaltyChart* chart_;
     QPlainTextEdit* log_;
@@ -70,5 +71,4 @@ private:
     bool worldsEdited_ = false;
     int worldsAsked_ = 0;
     QJsonObject metrics_;
-    QString error_;
 };

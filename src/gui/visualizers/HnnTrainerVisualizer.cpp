@@ -54,7 +54,7 @@ constexpr int liveIntervalMs = 33;
 HnnTrainerVisualizer::HnnTrainerVisualizer(HnnTrainer* trainer, EditorContext* context, QWidget* parentWidget)
     : BasicSerializableVisualizer(trainer, parentWidget), title_(new QLabel), trainButton_(new QPushButton(tr("Train"))),
       stopButton_(new QPushButton(tr("Stop"))), steps_(new QSpinBox), progress_(new QProgressBar),
-      meanPenalty_(new QLabel), state_(new QLabel), errorLabel_(new QLabel),
+      meanPenalty_(new QLabel), state_(new QLabel), errorLabel_(new ErrorLine(QStringLiteral("hnnTrainingError"))),
       chart_(new HnnPenaltyChart(tr("Path penalty by goal distance"), this)), jobs_(new JobRunner(context, this)) {
     setContext(context);
     trainButton_->setObjectName(QStringLiteral("trainHnn"));
@@ -74,10 +74,6 @@ HnnTrainerVisualizer::HnnTrainerVisualizer(HnnTrainer* trainer, EditorContext* c
     meanPenalty_->setObjectName(QStringLiteral("hnnMeanPenalty"));
     state_->setObjectName(QStringLiteral("hnnTrainingState"));
     state_->setWordWrap(true);
-    errorLabel_->setObjectName(QStringLiteral("hnnTrainingError"));
-    errorLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
-    errorLabel_->setWordWrap(true);
-    errorLabel_->hide();
     chart_->setObjectName(QStringLiteral("hnnPenaltyChart"));
 
     title_->setWordWrap(true);
@@ -151,7 +147,7 @@ bool HnnTrainerVisualizer::train(long steps) {
         worker->setTrainingSteps(steps);  // the copy's, for this run
     } catch (const FWError& e) {
         showError(tr("Cannot train '%1': %2").arg(t->name(), QString::fromStdString(e.what())));
-        emit trainingFinished(false, error_);
+        emit trainingFinished(false, errorLabel_->message());
         return false;
     }
     showError(QString());
@@ -296,13 +292,8 @@ bool HnnTrainerVisualizer::waitUntilIdle(int timeoutMs) { return jobs_->waitUnti
 bool HnnTrainerVisualizer::runAndWait(int timeoutMs) { return train() && waitUntilIdle(timeoutMs) && stored_; }
 
 void HnnTrainerVisualizer::showError(const QString& message) {
-    error_ = message;
-    errorLabel_->setText(message);
-    errorLabel_->setVisible(!message.isEmpty());
-    if (!message.isEmpty()) {
-        state_->setText(tr("Error"));
-        if (context()) context()->showStatus(message);
-    }
+    errorLabel_->setMessage(message, context());
+    if (!message.isEmpty()) state_->setText(tr("Error"));
 }
 
 QString HnnTrainerVisualizer::shownMeanPenalty() const { return meanPenalty_->text(); }
@@ -327,6 +318,6 @@ void HnnTrainerVisualizer::updateControls() {
     if (running_)
         state_->setText(stopRequested_ ? tr("stopping…")
                                        : tr("training: %1 of %2 steps").arg(progress_->value()).arg(stepsAsked_));
-    else if (error_.isEmpty() && state_->text().isEmpty())
+    else if (errorLabel_->message().isEmpty() && state_->text().isEmpty())
         state_->setText(tr("idle"));
 }

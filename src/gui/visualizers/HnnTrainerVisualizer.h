@@ -3,6 +3,7 @@
 #include "gui/commands/HnnTrainingCommand.h"
 #include "gui/jobs/JobRunner.h"
 #include "gui/views/BasicSerializableVisualizer.h"
+#include "gui/views/ErrorLine.h"
 
 #include <memory>
 #include <vector>
@@ -48,7 +49,7 @@ public:
     bool waitUntilIdle(int timeoutMs = 60000);
     bool runAndWait(int timeoutMs) override;
 
-    QString lastError() const { return error_; }
+    QString lastError() const { return errorLabel_->message(); }
     QString lastMessage() const { return message_; }
     QString shownMeanPenalty() const;
     double lastMeanPenalty() const { return lastMean_; }
@@ -83,7 +84,7 @@ private:
     QProgressBar* progress_;
     QLabel* meanPenalty_;
     QLabel* state_;
-    QLabel* errorLabel_;
+    ErrorLine* errorLabel_;
     HnnPenaltyChart* chart_;
 
     JobRunner* jobs_;
@@ -99,5 +100,5 @@ private:
     int agentUpdates_ = 0;
     std::vector<Evaluation> history_;  // every evaluation of this dock's runs
     std::size_t historyShown_ = 0;
-    QString error_, message_;
+    QString message_;
 };

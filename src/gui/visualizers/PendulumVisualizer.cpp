@@ -134,14 +134,10 @@ private:
 
 PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* parentWidget)
     : BasicSerializableVisualizer(pendulum, parentWidget), drawing_(new Drawing(this)), values_(new QLabel),
-      status_(new QLabel), errorLabel_(new QLabel), targetSlider_(new QSlider(Qt::Horizontal)),
+      status_(new QLabel), errorLabel_(new ErrorLine(QStringLiteral("pendulumError"))), targetSlider_(new QSlider(Qt::Horizontal)),
       run_(new QPushButton(tr("Run controller"))), connect_(new QPushButton(tr("Connect"))) {
     values_->setObjectName(QStringLiteral("pendulumValues"));
     status_->setObjectName(QStringLiteral("pendulumStatus"));
-    errorLabel_->setObjectName(QStringLiteral("pendulumError"));
-    errorLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
-    errorLabel_->setWordWrap(true);
-    errorLabel_->hide();
     targetSlider_->setRange(0, 359);
     targetSlider_->setValue(static_cast<int>(target_));
     targetSlider_->setToolTip(tr("Target angle (degrees)"));
@@ -275,10 +271,7 @@ QString PendulumVisualizer::shownText() const { return values_->text(); }
 QString PendulumVisualizer::shownStatus() const { return status_->text(); }
 
 void PendulumVisualizer::showError(const QString& message) {
-    error_ = message;
-    errorLabel_->setText(message);
-    errorLabel_->setVisible(!message.isEmpty());
-    if (!message.isEmpty() && context()) context()->showStatus(message);
+    errorLabel_->setMessage(message, context());
 }
 
 PendulumController* PendulumVisualizer::findController() const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gui/views/BasicSerializableVisualizer.h"
+#include "gui/views/ErrorLine.h"
 
 #include <QTimer>
 
@@ -49,7 +50,7 @@ public:
     double shownMotorCommand() const { return motor_; }
     QString shownText() const;
     QString shownStatus() const;
-    QString lastError() const { return error_; }
+    QString lastError() const { return errorLabel_->message(); }
 
     bool isControllerRunning() const;
     // Starts or stops the closed loop; false (with an error shown) when the
@@ -83,7 +84,7 @@ private:
     Drawing* drawing_;
     QLabel* values_;
     QLabel* status_;
-    QLabel* errorLabel_;
+    ErrorLine* errorLabel_;
     QSlider* targetSlider_;
     QPushButton* run_;
     QPushButton* connect_;  // only for pendulums on a device
@@ -93,5 +94,4 @@ private:
     double angle_ = 0;
     double motor_ = 0;
     double target_ = 180;
-    QString error_;
 };
