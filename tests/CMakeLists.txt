@@ -8,7 +8,7 @@ foreach(dir
     storage
     framework
     factorgraph/engine factorgraph/io factorgraph/objects factorgraph/hnn
-    datasources datasources/pendulum datasources/worlds
+    datasources datasources/pendulum datasources/worlds datasources/katana
     trainers control control/hnn
     emulator
     cli)

@@ -135,13 +135,13 @@ int DataVariable::stateOf(double x) const {
     return std::clamp(s, 0, states_ - 1);
 }
 
-std::vector<double> DataVariable::encode(double x) const {
+std::vector<double> DataVariable::encode(double x, Encoding encoding, double decay) const {
     std::vector<double> message(static_cast<std::size_t>(states_), 0.0);
-    switch (encoding_) {
+    switch (encoding) {
     case Encoding::SingleState: message[static_cast<std::size_t>(stateOf(x))] = 1.0; break;
     case Encoding::PopulationCode:
         for (int i = 0; i < states_; ++i)
-            message[static_cast<std::size_t>(i)] = std::exp(-decay_ * distance(x, centre(i)) / width());
+            message[static_cast<std::size_t>(i)] = std::exp(-decay * distance(x, centre(i)) / width());
         break;
     case Encoding::Linear: {
         // Fractional position in units of centres: centre i sits at i.

@@ -78,7 +78,10 @@ public:
     double centre(int state) const { return minimum_ + (state + 0.5) * width(); }
     // The state whose interval holds x (clamped, or wrapped when circular).
     int stateOf(double x) const;
-    std::vector<double> encode(double x) const;
+    std::vector<double> encode(double x) const { return encode(x, encoding_, decay_); }
+    // x in another encoding than the variable's own (a controller feeding a
+    // population code to a variable trained on single states, §3.7.3).
+    std::vector<double> encode(double x, Encoding encoding, double decay) const;
     double decode(const std::vector<double>& message) const;
 
     /// @name The current value (set by the DataModel)
