@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev
+  liborocos-kdl-dev
   xvfb xauth python3
 )
 

@@ -9,7 +9,7 @@ foreach(dir
     framework
     factorgraph/engine factorgraph/io factorgraph/objects factorgraph/hnn
     datasources datasources/pendulum datasources/worlds datasources/katana
-    trainers control control/hnn
+    trainers control control/hnn control/katana
     emulator
     cli)
   add_subdirectory(${dir})

@@ -5,7 +5,12 @@
 #include "control/PendulumExperiment.h"
 #include "control/PidController.h"
 #include "control/hnn/HnnExperiment.h"
+#include "control/katana/KatanaController.h"
+#include "control/katana/KatanaEvaluation.h"
+#include "control/katana/KatanaExperiment.h"
+#include "control/katana/KatanaGraphBuilder.h"
 #include "datasources/DataVariable.h"
+#include "datasources/katana/SimulatedKatana.h"
 #include "datasources/pendulum/SimulatedPendulum.h"
 #include "datasources/worlds/GraphWorld.h"
 #include "datasources/worlds/MazeWorld.h"
@@ -399,6 +404,49 @@ void hnnExperiments(const QString& dir) {
     save(root, dir, QStringLiteral("hnn-maze-trainer"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000204"));
 }
 
+// One arm experiment of §3.7 on `arm`: the graph of Fig. 3.20 with the
+// given sizes, its EM trainer, the controller, the 200-target evaluation.
+void addKatanaExperiment(FWRoot& root, SimulatedKatana& arm, const KatanaGraphShape& shape, const QString& name,
+                         const QString& description) {
+    const QString prefix = name + QLatin1Char(' ');
+    const KatanaGraphParts parts = buildKatanaGraph(root, arm, shape, prefix);
+    auto* controller = new KatanaController(prefix + QStringLiteral("controller"), &root);
+    controller->setGraph(parts.graph);
+    controller->setArm(&arm);
+    auto* evaluation = new KatanaEvaluation(prefix + QStringLiteral("evaluation"), &root);
+    auto* e = new KatanaExperiment(name, &root);
+    e->setArm(&arm);
+    e->setGraph(parts.graph);
+    e->setTrainer(parts.trainer);
+    e->setController(controller);
+    e->setEvaluation(evaluation);
+    e->setDescription(description);
+}
+
+void katanaExperiments(const QString& dir) {
+    {
+        FWRoot root;
+        auto* arm = new SimulatedKatana(QStringLiteral("arm"), &root);
+        addKatanaExperiment(root, *arm, {10, 20, 15, 11}, QStringLiteral("katana-ik"),
+                            QStringLiteral("Fig. 3.20 / 3.22: X, Y, Z, A1-A4 at 10 states, H1 20, H2 15, "
+                                           "20,000 points of reaching movements"));
+        save(root, dir, QStringLiteral("katana-ik"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000301"));
+    }
+    // §3.7.4's sweeps: hidden sizes 5-30 at 10 observed states, and 20
+    // observed states (a second arm: its variables have 20 states).
+    FWRoot root;
+    auto* arm = new SimulatedKatana(QStringLiteral("arm"), &root);
+    for (const auto& [h1, h2] : {std::pair{5, 5}, std::pair{10, 10}, std::pair{20, 15}, std::pair{30, 30}})
+        addKatanaExperiment(root, *arm, {10, h1, h2, 11}, QStringLiteral("katana-h%1-%2").arg(h1).arg(h2),
+                            QStringLiteral("hidden sizes H1 %1, H2 %2; 10 observed states").arg(h1).arg(h2));
+    auto* fine = new SimulatedKatana(QStringLiteral("arm 20 states"), &root);
+    addKatanaExperiment(root, *arm, {10, 20, 15, 11, KatanaTopology::Separated}, QStringLiteral("katana-separated"),
+                        QStringLiteral("H1 20, H2 15; the Cartesian and the joint side meet only in H2"));
+    addKatanaExperiment(root, *fine, {20, 20, 15, 11}, QStringLiteral("katana-20-states"),
+                        QStringLiteral("H1 20, H2 15; 20 observed states"));
+    save(root, dir, QStringLiteral("katana-sweep"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000302"));
+}
+
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     if (argc != 2) {
@@ -412,6 +460,7 @@ int main(int argc, char** argv) {
         grid(dir);
         pendulumExperiments(dir);
         hnnExperiments(dir);
+        katanaExperiments(dir);
     } catch (const FWError& e) {
         std::cerr << "fgc-make-examples: " << e.what() << "\n";
         return 2;

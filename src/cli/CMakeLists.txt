@@ -7,6 +7,7 @@ add_library(fgc_cli STATIC
   ModelCommands.cpp
   RunCommand.cpp
   HnnRunCommand.cpp
+  KatanaRunCommand.cpp
   MpiWorld.cpp
 )
 target_include_directories(fgc_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -3,10 +3,12 @@
 
 #include "cli/CliOptions.h"
 #include "cli/HnnRunCommand.h"
+#include "cli/KatanaRunCommand.h"
 #include "cli/MpiWorld.h"
 
 #include "control/PendulumExperiment.h"
 #include "control/hnn/HnnExperiment.h"
+#include "control/katana/KatanaExperiment.h"
 #include "framework/FWError.h"
 #include "framework/FWSetupFile.h"
 #include "storage/AtomicFile.h"
@@ -30,18 +32,26 @@ const char runUsage[] =
     "usage: fgcontrol-cli run SETUP.xml [--results OUT.json] [--experiment NAME] [--targets N]\n"
     "                         [--save TRAINED.xml] [--series DIR] [--quiet]\n"
     "                         [--worlds N] [--shard I/N] [--threads N] [--export-policy DIR]\n"
+    "                         [--export-trials FILE.csv]\n"
     "  Runs every experiment of the setup (or the one named) and writes\n"
     "  {\"experiments\": [{\"name\", \"type\", \"metrics\", ...}]} to OUT.json.\n"
     "  A PendulumExperiment explores the pendulum for training data if its trace is short,\n"
     "  trains, and evaluates the controller and the PID baseline. An HnnExperiment trains one\n"
     "  HNN per world with the exploration controller and measures path penalties (eq. 4.15);\n"
-    "  its entry also lists every world's result (\"worlds\"), which `merge` reads.\n"
-    "  --targets N   evaluate on the first N targets only (default: the setup's, 500)\n"
+    "  its entry also lists every world's result (\"worlds\"), which `merge` reads. A\n"
+    "  KatanaExperiment records reaching movements if the arm's trace is short, trains the\n"
+    "  kinematics graph with EM, and evaluates the controller and the KDL baseline.\n"
+    "  --targets N   evaluate on the first N targets only (default: the setup's: 500 pendulum\n"
+    "                angles, 200 arm positions)\n"
     "  --save FILE   save the trained setup (FILE and its .data)\n"
     "  --series DIR  write DIR/NAME-series.csv (per data step: seconds, target, angle, deviation,\n"
     "                command, and the PID's angle, deviation, command) and\n"
     "                DIR/NAME-field.csv (Fig. 3.6: the command inferred at speed 0 for a 24 x 24\n"
-    "                grid of current and target angles) per experiment\n"
+    "                grid of current and target angles) per experiment; for an arm,\n"
+    "                DIR/NAME-trace.csv and NAME-trace-kdl.csv (per control call: seconds,\n"
+    "                target, distance_mm; the controller's and the KDL baseline's)\n"
+    "  --export-trials FILE.csv  Katana: one row per target (target_x,target_y,target_z,\n"
+    "                a1,a2,a3,a4,x,y,z,stopped_early; radians, mm), the baseline's in FILE-kdl.csv\n"
     "  --worlds N    HNN: run the first N worlds only, for a quick look\n"
     "  --shard I/N   HNN: run the worlds i with i % N == I (merge the shards' results with\n"
     "                `fgcontrol-cli merge`); the results do not depend on N\n"
@@ -96,6 +106,7 @@ const std::vector<OptionSpec> runOptions = {{QStringLiteral("--results"), Option
                                             {QStringLiteral("--shard"), OptionSpec::Kind::Value},
                                             {QStringLiteral("--threads"), OptionSpec::Kind::Value},
                                             {QStringLiteral("--export-policy"), OptionSpec::Kind::Value},
+                                            {QStringLiteral("--export-trials"), OptionSpec::Kind::Value},
                                             {QStringLiteral("--no-data"), OptionSpec::Kind::Flag}};
 
 // What `run` was asked to do.
@@ -104,6 +115,7 @@ struct RunRequest {
     int targets = -1;
     bool quiet = false, noData = false, threadsGiven = false;
     HnnRunOptions hnn;
+    KatanaRunOptions katana;
 };
 
 RunRequest parseRequest(const ParsedOptions& options) {
@@ -115,7 +127,7 @@ RunRequest parseRequest(const ParsedOptions& options) {
     r.only = options.value(QStringLiteral("--experiment"));
     r.saveAs = options.value(QStringLiteral("--save"));
     r.series = options.value(QStringLiteral("--series"));
-    for (const char* name : {"--results", "--save", "--series", "--experiment", "--export-policy"})
+    for (const char* name : {"--results", "--save", "--series", "--experiment", "--export-policy", "--export-trials"})
         if (options.has(QLatin1String(name)) && options.value(QLatin1String(name)).isEmpty())
             throwBadValue(QLatin1String(name), "", name == std::string("--experiment") ? "a name" : "a file name");
     if (options.has(QStringLiteral("--targets")))
@@ -125,6 +137,10 @@ RunRequest parseRequest(const ParsedOptions& options) {
     r.noData = options.has(QStringLiteral("--no-data"));
     r.hnn.quiet = r.quiet;
     r.hnn.exportPolicy = options.value(QStringLiteral("--export-policy"));
+    r.katana.exportTrials = options.value(QStringLiteral("--export-trials"));
+    r.katana.series = r.series;
+    r.katana.targets = r.targets;
+    r.katana.quiet = r.quiet;
     if (options.has(QStringLiteral("--worlds")))
         r.hnn.worlds = static_cast<int>(parseIntegerValue(QStringLiteral("--worlds"), options.text(QStringLiteral("--worlds")),
                                                           1, HnnExperiment::maximumWorlds, "a positive integer"));
@@ -142,6 +158,7 @@ struct LoadedSetup {
     std::unique_ptr<FWRoot> root;
     std::vector<PendulumExperiment*> pendulum;
     std::vector<HnnExperiment*> hnn;
+    std::vector<KatanaExperiment*> katana;
 };
 
 LoadedSetup loadSetup(const RunRequest& r, std::ostream& notes) {
@@ -151,9 +168,11 @@ LoadedSetup loadSetup(const RunRequest& r, std::ostream& notes) {
         if (r.only.isEmpty() || o->name() == r.only) s.pendulum.push_back(static_cast<PendulumExperiment*>(o));
     for (FWSerializable* o : s.root->findByType(QStringLiteral("HnnExperiment")))
         if (r.only.isEmpty() || o->name() == r.only) s.hnn.push_back(static_cast<HnnExperiment*>(o));
-    if (s.pendulum.empty() && s.hnn.empty())
+    for (FWSerializable* o : s.root->findByType(QStringLiteral("KatanaExperiment")))
+        if (r.only.isEmpty() || o->name() == r.only) s.katana.push_back(static_cast<KatanaExperiment*>(o));
+    if (s.pendulum.empty() && s.hnn.empty() && s.katana.empty())
         throw FWError(r.setup.toStdString() +
-                      (r.only.isEmpty() ? ": the setup holds no PendulumExperiment or HnnExperiment"
+                      (r.only.isEmpty() ? ": the setup holds no PendulumExperiment, HnnExperiment or KatanaExperiment"
                                         : ": no experiment named '" + r.only.toStdString() + "'"));
     return s;
 }
@@ -195,6 +214,16 @@ QJsonObject runPendulum(PendulumExperiment& e, const RunRequest& r, FWRoot& root
     return report;
 }
 
+QJsonObject runKatana(KatanaExperiment& e, const RunRequest& r, std::ostream& err) {
+    try {
+        return runKatanaExperiment(e, r.katana, err);
+    } catch (const FWError& error) {
+        FWError::Location where;
+        where.file = r.setup.toStdString();
+        throw error.within(where);
+    }
+}
+
 QJsonObject runHnn(HnnExperiment& e, const RunRequest& r, const HnnRunOptions& hnn, std::ostream& err) {
     try {
         return runHnnExperiment(e, hnn, err);
@@ -208,7 +237,8 @@ QJsonObject runHnn(HnnExperiment& e, const RunRequest& r, const HnnRunOptions& h
 // The summary line of an experiment's report: NAME<TAB>METRIC<TAB>VALUE.
 std::string summaryLine(const QJsonObject& report) {
     const bool hnn = report.contains(QStringLiteral("worlds"));
-    const char* metric = hnn ? "final_penalty" : "average_angle_deviation_deg";
+    const bool katana = report.value(QStringLiteral("type")).toString() == QLatin1String("katana");
+    const char* metric = hnn ? "final_penalty" : katana ? "median_final_error_mm" : "average_angle_deviation_deg";
     std::ostringstream line;
     line << report.value(QStringLiteral("name")).toString().toStdString() << "\t" << metric << "\t"
          << report.value(QStringLiteral("metrics")).toObject().value(QLatin1String(metric)).toDouble() << "\n";
@@ -233,6 +263,7 @@ int runInOneProcess(const ParsedOptions& options, std::ostream& out, std::ostrea
     LoadedSetup s = loadSetup(r, err);
     QJsonArray reports;
     for (PendulumExperiment* e : s.pendulum) reports.append(runPendulum(*e, r, *s.root, err));
+    for (KatanaExperiment* e : s.katana) reports.append(runKatana(*e, r, err));
     for (HnnExperiment* e : s.hnn) {
         if (!r.quiet) err << "== " << e->name().toStdString() << "\n";
         reports.append(runHnn(*e, r, r.hnn, err));
@@ -323,6 +354,7 @@ int runOnRanks(const QStringList& args, std::ostream& out, std::ostream& err, Mp
     // Rank 0 alone from here: a failure ends it with 2 (and so mpirun).
     QJsonArray reports;
     for (PendulumExperiment* e : s.pendulum) reports.append(runPendulum(*e, r, *s.root, err));
+    for (KatanaExperiment* e : s.katana) reports.append(runKatana(*e, r, err));
     for (const QJsonValue& v : merged) {
         QJsonObject report = v.toObject();
         if (r.hnn.shards > 1) report[QStringLiteral("shard")] = QStringLiteral("%1/%2").arg(r.hnn.shard).arg(r.hnn.shards);

@@ -4,6 +4,7 @@ add_executable(test_cli
   CliTest.cpp
   CliSerialRunTest.cpp
   HnnCliTest.cpp
+  KatanaCliTest.cpp
   LibdaiRegressionTest.cpp
   ReliabilityTest.cpp
 )

@@ -17,6 +17,10 @@
 //       the training steps (penalty_curves of an HNN experiment; --median:
 //       the median over the runs, penalty_curves_median), on a logarithmic
 //       axis (early penalties are orders of magnitude above the final ones).
+//   fgc-plot reach TRACE.csv OUT.svg [--compare TRACE2.csv] [--from S] [--to S] [--title T]
+//       Figs. 3.22 / 3.23: the arm tip's distance to its target over time
+//       (NAME-trace.csv of a Katana experiment, black; --compare: a second
+//       trace, e.g. NAME-trace-kdl.csv, grey), target changes as thin lines.
 //   fgc-plot png IN.svg OUT.png
 //       Renders an SVG to PNG (to look at a figure without a browser).
 //
@@ -401,6 +405,62 @@ void penaltyPlot(const QString& in, const QString& out, const QString& experimen
     svg.finish();
 }
 
+void reachPlot(const QString& in, const QString& compare, const QString& out, double from, double to,
+               const QString& title) {
+    struct Trace {
+        std::vector<double> seconds, target, distance;
+    };
+    auto load = [](const QString& path) {
+        const Table t = readCsv(path);
+        Trace trace{column(t, "seconds", path), column(t, "target", path), column(t, "distance_mm", path)};
+        if (trace.seconds.empty()) throw Failure{path.toStdString() + ": no rows"};
+        return trace;
+    };
+    const Trace main = load(in);
+    const bool second = !compare.isEmpty();
+    const Trace other = second ? load(compare) : Trace();
+    if (to <= from) to = main.seconds.back();
+    double top = 1;
+    for (const Trace* t : {&main, &other})
+        for (std::size_t i = 0; i < t->seconds.size(); ++i)
+            if (t->seconds[i] >= from && t->seconds[i] <= to) top = std::max(top, t->distance[i]);
+    top = std::ceil(top / 100) * 100;
+    const QSize size(900, 360);
+    Svg svg(out, size, title);
+    Chart chart(svg.painter, size, from, to, 0, top);
+    svg.painter.setClipRect(chart.area());
+    const QPen targetPen(QColor(200, 200, 255), 1);
+    svg.painter.setPen(targetPen);
+    for (std::size_t i = 1; i < main.seconds.size(); ++i)
+        if (main.target[i] != main.target[i - 1] && main.seconds[i] >= from && main.seconds[i] <= to)
+            svg.painter.drawLine(chart.at(main.seconds[i], 0), chart.at(main.seconds[i], top));
+    auto curve = [&](const Trace& t, const QPen& pen) {
+        QPainterPath path;
+        bool started = false;
+        for (std::size_t i = 0; i < t.seconds.size(); ++i) {
+            if (t.seconds[i] < from || t.seconds[i] > to) continue;
+            // A new target starts a new line (the distance jumps).
+            const bool jump = i > 0 && t.target[i] != t.target[i - 1];
+            if (!started || jump) path.moveTo(chart.at(t.seconds[i], t.distance[i]));
+            else path.lineTo(chart.at(t.seconds[i], t.distance[i]));
+            started = true;
+        }
+        svg.painter.setPen(pen);
+        svg.painter.setBrush(Qt::NoBrush);
+        svg.painter.drawPath(path);
+    };
+    const QPen otherPen(QColor(150, 150, 150), 1.2), mainPen(Qt::black, 1.4);
+    if (second) curve(other, otherPen);
+    curve(main, mainPen);
+    svg.painter.setClipping(false);
+    chart.axes(title, QStringLiteral("time (s)"), QStringLiteral("distance of the tip to the target (mm)"));
+    std::vector<std::pair<QString, QPen>> entries = {{QStringLiteral("factor-graph controller"), mainPen}};
+    if (second) entries.emplace_back(QStringLiteral("KDL baseline"), otherPen);
+    entries.emplace_back(QStringLiteral("new target"), targetPen);
+    chart.legend(entries);
+    svg.finish();
+}
+
 void toPng(const QString& in, const QString& out) {
     QSvgRenderer renderer(in);
     if (!renderer.isValid()) throw Failure{in.toStdString() + ": not a readable SVG"};
@@ -425,6 +485,7 @@ const char usage[] =
     "       fgc-plot field FIELD.csv OUT.svg [--title T]\n"
     "       fgc-plot likelihood OUT.svg RESULTS.json[:NAME,...]... [--title T] [--per-point N]\n"
     "       fgc-plot penalties RESULTS.json OUT.svg [--experiment NAME] [--median] [--title T]\n"
+    "       fgc-plot reach TRACE.csv OUT.svg [--compare TRACE2.csv] [--from S] [--to S] [--title T]\n"
     "       fgc-plot png IN.svg OUT.png\n";
 
 }  // namespace
@@ -432,17 +493,19 @@ const char usage[] =
 int main(int argc, char** argv) {
     QGuiApplication app(argc, argv);
     QStringList args = app.arguments().mid(1);
-    QString title, experiment;
+    QString title, experiment, compare;
     bool median = false;
     double from = 0, to = 60, perPoint = 1;
     QStringList positional;
     for (int i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
-        if ((a == "--title" || a == "--from" || a == "--to" || a == "--per-point" || a == "--experiment") &&
+        if ((a == "--title" || a == "--from" || a == "--to" || a == "--per-point" || a == "--experiment" ||
+             a == "--compare") &&
             i + 1 < args.size()) {
             const QString v = args[++i];
             if (a == "--title") title = v;
             else if (a == "--experiment") experiment = v;
+            else if (a == "--compare") compare = v;
             else if (a == "--from") from = v.toDouble();
             else if (a == "--to") to = v.toDouble();
             else perPoint = std::max(1e-12, v.toDouble());
@@ -457,6 +520,8 @@ int main(int argc, char** argv) {
             deviationPlot(positional[1], positional[2], from, to, title);
         else if (positional.size() == 3 && positional[0] == "field")
             fieldPlot(positional[1], positional[2], title);
+        else if (positional.size() == 3 && positional[0] == "reach")
+            reachPlot(positional[1], compare, positional[2], from, to, title);
         else if (positional.size() == 3 && positional[0] == "png")
             toPng(positional[1], positional[2]);
         else if (positional.size() == 3 && positional[0] == "penalties")

@@ -154,6 +154,21 @@ std::string collisionOf(const JointAngles& angles, const CollisionLimits& limits
     return {};
 }
 
+std::string workspaceProblem(const Point& target, const CollisionLimits& limits) {
+    const std::string where = "the target (" + millimetres(target.x) + ", " + millimetres(target.y) + ", " +
+                              millimetres(target.z) + ")";
+    if (!std::isfinite(target.x) || !std::isfinite(target.y) || !std::isfinite(target.z))
+        return "the target is not a finite point";
+    const double fromShoulder = distance(target, Point{});
+    if (fromShoulder > reach)
+        return where + " is " + millimetres(fromShoulder) + " from the shoulder, beyond the arm's reach of " +
+               millimetres(reach);
+    if (target.z < -basePlateDepth + limits.tableMargin)
+        return where + " lies below the lowest height the collision filter allows (" +
+               millimetres(-basePlateDepth + limits.tableMargin) + ")";
+    return {};
+}
+
 JointAngles interpolate(const JointAngles& from, const JointAngles& to, double t) {
     JointAngles q{};
     for (int j = 0; j < jointCount; ++j) q[j] = from[j] + t * (to[j] - from[j]);

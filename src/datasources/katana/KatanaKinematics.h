@@ -101,6 +101,11 @@ inline bool isSafe(const JointAngles& angles, const CollisionLimits& limits) {
     return collisionOf(angles, limits).empty();
 }
 
+// Empty when `target` can be the gripper centre of some configuration as far
+// as distance goes (within `reach` of the shoulder, above the table plus the
+// filter's margin, finite); otherwise why not, naming the point.
+std::string workspaceProblem(const Point& target, const CollisionLimits& limits);
+
 // The fraction t in [0, 1] of the straight joint-space path from `from` to
 // `to` up to which every configuration is safe, checked every
 // `stepRadians` of the largest joint change (the path is what the arm's

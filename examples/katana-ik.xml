@@ -1,0 +1,359 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000301" rootId="1000341" dataRevision="e222a55e-cd78-4237-a135-20e95da56246">
+ <object type="SimulatedKatana" name="arm" id="1000342">
+  <section class="DataModel">
+   <double name="stepSeconds">0.04</double>
+   <int name="recordedSteps">0</int>
+  </section>
+  <section class="KatanaBaseModel">
+   <double name="tableMargin">30</double>
+   <double name="baseColumnRadius">90</double>
+   <double name="selfClearance">60</double>
+   <bool name="recording">false</bool>
+   <int name="recordedTimesteps">0</int>
+  </section>
+  <section class="SimulatedKatana">
+   <double name="speedFraction">1</double>
+   <bool name="simulateEncoderResolution">true</bool>
+   <double name="angle1">3.0743769999999997</double>
+   <double name="angle2">1.016672</double>
+   <double name="angle3">3.0578024999999998</double>
+   <double name="angle4">3.063005</double>
+  </section>
+  <object type="DataVariable" name="X" id="1000343">
+   <section class="DataVariable">
+    <string name="quantity">x</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-631.8</double>
+    <double name="maximum">631.8</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="Y" id="1000344">
+   <section class="DataVariable">
+    <string name="quantity">y</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-631.8</double>
+    <double name="maximum">631.8</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="Z" id="1000345">
+   <section class="DataVariable">
+    <string name="quantity">z</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-171.5</double>
+    <double name="maximum">631.8</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A1" id="1000346">
+   <section class="DataVariable">
+    <string name="quantity">a1</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">0.116064</double>
+    <double name="maximum">6.03269</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A2" id="1000347">
+   <section class="DataVariable">
+    <string name="quantity">a2</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-0.135228</double>
+    <double name="maximum">2.168572</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A3" id="1000348">
+   <section class="DataVariable">
+    <string name="quantity">a3</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">0.919789</double>
+    <double name="maximum">5.195816</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A4" id="1000349">
+   <section class="DataVariable">
+    <string name="quantity">a4</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">1.108284</double>
+    <double name="maximum">5.017726</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+ </object>
+ <object type="FactorGraph" name="katana-ik graph" id="1000350">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="X" id="1000351">
+   <section class="Node">
+    <point name="position" x="-300" y="-80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000343"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Y" id="1000352">
+   <section class="Node">
+    <point name="position" x="-300" y="80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000344"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Z" id="1000353">
+   <section class="Node">
+    <point name="position" x="-100" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000345"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A1" id="1000354">
+   <section class="Node">
+    <point name="position" x="300" y="-160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000346"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A2" id="1000355">
+   <section class="Node">
+    <point name="position" x="300" y="-60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000347"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A3" id="1000356">
+   <section class="Node">
+    <point name="position" x="300" y="60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000348"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A4" id="1000357">
+   <section class="Node">
+    <point name="position" x="300" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000349"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H1" id="1000358">
+   <section class="Node">
+    <point name="position" x="-150" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H2" id="1000359">
+   <section class="Node">
+    <point name="position" x="80" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">15</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F1" id="1000361">
+   <section class="Node">
+    <point name="position" x="-230" y="0"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000351"/>
+    <reference name="variable1" id="1000352"/>
+    <reference name="variable2" id="1000358"/>
+    <ints name="shape">10 10 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F2" id="1000363">
+   <section class="Node">
+    <point name="position" x="-40" y="60"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000358"/>
+    <reference name="variable1" id="1000354"/>
+    <reference name="variable2" id="1000359"/>
+    <ints name="shape">20 10 15</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F3" id="1000365">
+   <section class="Node">
+    <point name="position" x="200" y="-110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000359"/>
+    <reference name="variable1" id="1000353"/>
+    <reference name="variable2" id="1000355"/>
+    <ints name="shape">15 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F4" id="1000367">
+   <section class="Node">
+    <point name="position" x="200" y="110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000359"/>
+    <reference name="variable1" id="1000356"/>
+    <reference name="variable2" id="1000357"/>
+    <ints name="shape">15 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="katana-ik trainer" id="1000360">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000350"/>
+   <reference name="dataModel" id="1000342"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F1" id="1000362">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000361"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F2" id="1000364">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000363"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F3" id="1000366">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000365"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F4" id="1000368">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000367"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="KatanaController" name="katana-ik controller" id="1000369">
+  <section class="KatanaController">
+   <reference name="graph" id="1000350"/>
+   <reference name="arm" id="1000342"/>
+   <int name="iterations">5</int>
+   <double name="assumedChangeDegrees">17</double>
+   <double name="angleDecay">1</double>
+  </section>
+ </object>
+ <object type="KatanaEvaluation" name="katana-ik evaluation" id="1000370">
+  <section class="KatanaEvaluation">
+   <int name="targetCount">200</int>
+   <int64 name="targetSeed">1</int64>
+   <double name="moveSeconds">0.3</double>
+   <double name="secondsPerTarget">10</double>
+   <double name="toleranceMillimetres">5</double>
+   <double name="progressMillimetres">1</double>
+   <int name="patienceDecisions">5</int>
+  </section>
+ </object>
+ <object type="KatanaExperiment" name="katana-ik" id="1000371">
+  <section class="KatanaExperiment">
+   <reference name="arm" id="1000342"/>
+   <reference name="graph" id="1000350"/>
+   <reference name="trainer" id="1000360"/>
+   <reference name="controller" id="1000369"/>
+   <reference name="evaluation" id="1000370"/>
+   <string name="description">Fig. 3.20 / 3.22: X, Y, Z, A1-A4 at 10 states, H1 20, H2 15, 20,000 points of reaching movements</string>
+   <int name="trainingPoints">20000</int>
+   <int name="trainingRounds">100</int>
+   <int64 name="recordingSeed">1</int64>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <bool name="runBaseline">true</bool>
+  </section>
+ </object>
+ <gui/>
+</fgcontrol-setup>

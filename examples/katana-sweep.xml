@@ -1,0 +1,1686 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000302" rootId="1000372" dataRevision="d39d8e19-0614-442d-a0c2-5ac2f2e70df1">
+ <object type="SimulatedKatana" name="arm" id="1000373">
+  <section class="DataModel">
+   <double name="stepSeconds">0.04</double>
+   <int name="recordedSteps">0</int>
+  </section>
+  <section class="KatanaBaseModel">
+   <double name="tableMargin">30</double>
+   <double name="baseColumnRadius">90</double>
+   <double name="selfClearance">60</double>
+   <bool name="recording">false</bool>
+   <int name="recordedTimesteps">0</int>
+  </section>
+  <section class="SimulatedKatana">
+   <double name="speedFraction">1</double>
+   <bool name="simulateEncoderResolution">true</bool>
+   <double name="angle1">3.0743769999999997</double>
+   <double name="angle2">1.016672</double>
+   <double name="angle3">3.0578024999999998</double>
+   <double name="angle4">3.063005</double>
+  </section>
+  <object type="DataVariable" name="X" id="1000374">
+   <section class="DataVariable">
+    <string name="quantity">x</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-631.8</double>
+    <double name="maximum">631.8</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="Y" id="1000375">
+   <section class="DataVariable">
+    <string name="quantity">y</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-631.8</double>
+    <double name="maximum">631.8</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="Z" id="1000376">
+   <section class="DataVariable">
+    <string name="quantity">z</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-171.5</double>
+    <double name="maximum">631.8</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A1" id="1000377">
+   <section class="DataVariable">
+    <string name="quantity">a1</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">0.116064</double>
+    <double name="maximum">6.03269</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A2" id="1000378">
+   <section class="DataVariable">
+    <string name="quantity">a2</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-0.135228</double>
+    <double name="maximum">2.168572</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A3" id="1000379">
+   <section class="DataVariable">
+    <string name="quantity">a3</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">0.919789</double>
+    <double name="maximum">5.195816</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A4" id="1000380">
+   <section class="DataVariable">
+    <string name="quantity">a4</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">1.108284</double>
+    <double name="maximum">5.017726</double>
+    <int name="states">10</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+ </object>
+ <object type="FactorGraph" name="katana-h5-5 graph" id="1000381">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="X" id="1000382">
+   <section class="Node">
+    <point name="position" x="-300" y="-80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000374"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Y" id="1000383">
+   <section class="Node">
+    <point name="position" x="-300" y="80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000375"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Z" id="1000384">
+   <section class="Node">
+    <point name="position" x="-100" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000376"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A1" id="1000385">
+   <section class="Node">
+    <point name="position" x="300" y="-160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000377"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A2" id="1000386">
+   <section class="Node">
+    <point name="position" x="300" y="-60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000378"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A3" id="1000387">
+   <section class="Node">
+    <point name="position" x="300" y="60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000379"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A4" id="1000388">
+   <section class="Node">
+    <point name="position" x="300" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000380"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H1" id="1000389">
+   <section class="Node">
+    <point name="position" x="-150" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">5</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H2" id="1000390">
+   <section class="Node">
+    <point name="position" x="80" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">5</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F1" id="1000392">
+   <section class="Node">
+    <point name="position" x="-230" y="0"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000382"/>
+    <reference name="variable1" id="1000383"/>
+    <reference name="variable2" id="1000389"/>
+    <ints name="shape">10 10 5</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F2" id="1000394">
+   <section class="Node">
+    <point name="position" x="-40" y="60"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000389"/>
+    <reference name="variable1" id="1000385"/>
+    <reference name="variable2" id="1000390"/>
+    <ints name="shape">5 10 5</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F3" id="1000396">
+   <section class="Node">
+    <point name="position" x="200" y="-110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000390"/>
+    <reference name="variable1" id="1000384"/>
+    <reference name="variable2" id="1000386"/>
+    <ints name="shape">5 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F4" id="1000398">
+   <section class="Node">
+    <point name="position" x="200" y="110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000390"/>
+    <reference name="variable1" id="1000387"/>
+    <reference name="variable2" id="1000388"/>
+    <ints name="shape">5 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="katana-h5-5 trainer" id="1000391">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000381"/>
+   <reference name="dataModel" id="1000373"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F1" id="1000393">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000392"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F2" id="1000395">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000394"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F3" id="1000397">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000396"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F4" id="1000399">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000398"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="KatanaController" name="katana-h5-5 controller" id="1000400">
+  <section class="KatanaController">
+   <reference name="graph" id="1000381"/>
+   <reference name="arm" id="1000373"/>
+   <int name="iterations">5</int>
+   <double name="assumedChangeDegrees">17</double>
+   <double name="angleDecay">1</double>
+  </section>
+ </object>
+ <object type="KatanaEvaluation" name="katana-h5-5 evaluation" id="1000401">
+  <section class="KatanaEvaluation">
+   <int name="targetCount">200</int>
+   <int64 name="targetSeed">1</int64>
+   <double name="moveSeconds">0.3</double>
+   <double name="secondsPerTarget">10</double>
+   <double name="toleranceMillimetres">5</double>
+   <double name="progressMillimetres">1</double>
+   <int name="patienceDecisions">5</int>
+  </section>
+ </object>
+ <object type="KatanaExperiment" name="katana-h5-5" id="1000402">
+  <section class="KatanaExperiment">
+   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000381"/>
+   <reference name="trainer" id="1000391"/>
+   <reference name="controller" id="1000400"/>
+   <reference name="evaluation" id="1000401"/>
+   <string name="description">hidden sizes H1 5, H2 5; 10 observed states</string>
+   <int name="trainingPoints">20000</int>
+   <int name="trainingRounds">100</int>
+   <int64 name="recordingSeed">1</int64>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <bool name="runBaseline">true</bool>
+  </section>
+ </object>
+ <object type="FactorGraph" name="katana-h10-10 graph" id="1000403">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="X" id="1000404">
+   <section class="Node">
+    <point name="position" x="-300" y="-80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000374"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Y" id="1000405">
+   <section class="Node">
+    <point name="position" x="-300" y="80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000375"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Z" id="1000406">
+   <section class="Node">
+    <point name="position" x="-100" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000376"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A1" id="1000407">
+   <section class="Node">
+    <point name="position" x="300" y="-160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000377"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A2" id="1000408">
+   <section class="Node">
+    <point name="position" x="300" y="-60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000378"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A3" id="1000409">
+   <section class="Node">
+    <point name="position" x="300" y="60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000379"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A4" id="1000410">
+   <section class="Node">
+    <point name="position" x="300" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000380"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H1" id="1000411">
+   <section class="Node">
+    <point name="position" x="-150" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H2" id="1000412">
+   <section class="Node">
+    <point name="position" x="80" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F1" id="1000414">
+   <section class="Node">
+    <point name="position" x="-230" y="0"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000404"/>
+    <reference name="variable1" id="1000405"/>
+    <reference name="variable2" id="1000411"/>
+    <ints name="shape">10 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F2" id="1000416">
+   <section class="Node">
+    <point name="position" x="-40" y="60"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000411"/>
+    <reference name="variable1" id="1000407"/>
+    <reference name="variable2" id="1000412"/>
+    <ints name="shape">10 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F3" id="1000418">
+   <section class="Node">
+    <point name="position" x="200" y="-110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000412"/>
+    <reference name="variable1" id="1000406"/>
+    <reference name="variable2" id="1000408"/>
+    <ints name="shape">10 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F4" id="1000420">
+   <section class="Node">
+    <point name="position" x="200" y="110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000412"/>
+    <reference name="variable1" id="1000409"/>
+    <reference name="variable2" id="1000410"/>
+    <ints name="shape">10 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="katana-h10-10 trainer" id="1000413">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000403"/>
+   <reference name="dataModel" id="1000373"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F1" id="1000415">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000414"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F2" id="1000417">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000416"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F3" id="1000419">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000418"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F4" id="1000421">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000420"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="KatanaController" name="katana-h10-10 controller" id="1000422">
+  <section class="KatanaController">
+   <reference name="graph" id="1000403"/>
+   <reference name="arm" id="1000373"/>
+   <int name="iterations">5</int>
+   <double name="assumedChangeDegrees">17</double>
+   <double name="angleDecay">1</double>
+  </section>
+ </object>
+ <object type="KatanaEvaluation" name="katana-h10-10 evaluation" id="1000423">
+  <section class="KatanaEvaluation">
+   <int name="targetCount">200</int>
+   <int64 name="targetSeed">1</int64>
+   <double name="moveSeconds">0.3</double>
+   <double name="secondsPerTarget">10</double>
+   <double name="toleranceMillimetres">5</double>
+   <double name="progressMillimetres">1</double>
+   <int name="patienceDecisions">5</int>
+  </section>
+ </object>
+ <object type="KatanaExperiment" name="katana-h10-10" id="1000424">
+  <section class="KatanaExperiment">
+   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000403"/>
+   <reference name="trainer" id="1000413"/>
+   <reference name="controller" id="1000422"/>
+   <reference name="evaluation" id="1000423"/>
+   <string name="description">hidden sizes H1 10, H2 10; 10 observed states</string>
+   <int name="trainingPoints">20000</int>
+   <int name="trainingRounds">100</int>
+   <int64 name="recordingSeed">1</int64>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <bool name="runBaseline">true</bool>
+  </section>
+ </object>
+ <object type="FactorGraph" name="katana-h20-15 graph" id="1000425">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="X" id="1000426">
+   <section class="Node">
+    <point name="position" x="-300" y="-80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000374"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Y" id="1000427">
+   <section class="Node">
+    <point name="position" x="-300" y="80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000375"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Z" id="1000428">
+   <section class="Node">
+    <point name="position" x="-100" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000376"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A1" id="1000429">
+   <section class="Node">
+    <point name="position" x="300" y="-160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000377"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A2" id="1000430">
+   <section class="Node">
+    <point name="position" x="300" y="-60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000378"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A3" id="1000431">
+   <section class="Node">
+    <point name="position" x="300" y="60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000379"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A4" id="1000432">
+   <section class="Node">
+    <point name="position" x="300" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000380"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H1" id="1000433">
+   <section class="Node">
+    <point name="position" x="-150" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H2" id="1000434">
+   <section class="Node">
+    <point name="position" x="80" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">15</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F1" id="1000436">
+   <section class="Node">
+    <point name="position" x="-230" y="0"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000426"/>
+    <reference name="variable1" id="1000427"/>
+    <reference name="variable2" id="1000433"/>
+    <ints name="shape">10 10 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F2" id="1000438">
+   <section class="Node">
+    <point name="position" x="-40" y="60"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000433"/>
+    <reference name="variable1" id="1000429"/>
+    <reference name="variable2" id="1000434"/>
+    <ints name="shape">20 10 15</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F3" id="1000440">
+   <section class="Node">
+    <point name="position" x="200" y="-110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000434"/>
+    <reference name="variable1" id="1000428"/>
+    <reference name="variable2" id="1000430"/>
+    <ints name="shape">15 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F4" id="1000442">
+   <section class="Node">
+    <point name="position" x="200" y="110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000434"/>
+    <reference name="variable1" id="1000431"/>
+    <reference name="variable2" id="1000432"/>
+    <ints name="shape">15 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="katana-h20-15 trainer" id="1000435">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000425"/>
+   <reference name="dataModel" id="1000373"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F1" id="1000437">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000436"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F2" id="1000439">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000438"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F3" id="1000441">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000440"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F4" id="1000443">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000442"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="KatanaController" name="katana-h20-15 controller" id="1000444">
+  <section class="KatanaController">
+   <reference name="graph" id="1000425"/>
+   <reference name="arm" id="1000373"/>
+   <int name="iterations">5</int>
+   <double name="assumedChangeDegrees">17</double>
+   <double name="angleDecay">1</double>
+  </section>
+ </object>
+ <object type="KatanaEvaluation" name="katana-h20-15 evaluation" id="1000445">
+  <section class="KatanaEvaluation">
+   <int name="targetCount">200</int>
+   <int64 name="targetSeed">1</int64>
+   <double name="moveSeconds">0.3</double>
+   <double name="secondsPerTarget">10</double>
+   <double name="toleranceMillimetres">5</double>
+   <double name="progressMillimetres">1</double>
+   <int name="patienceDecisions">5</int>
+  </section>
+ </object>
+ <object type="KatanaExperiment" name="katana-h20-15" id="1000446">
+  <section class="KatanaExperiment">
+   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000425"/>
+   <reference name="trainer" id="1000435"/>
+   <reference name="controller" id="1000444"/>
+   <reference name="evaluation" id="1000445"/>
+   <string name="description">hidden sizes H1 20, H2 15; 10 observed states</string>
+   <int name="trainingPoints">20000</int>
+   <int name="trainingRounds">100</int>
+   <int64 name="recordingSeed">1</int64>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <bool name="runBaseline">true</bool>
+  </section>
+ </object>
+ <object type="FactorGraph" name="katana-h30-30 graph" id="1000447">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="X" id="1000448">
+   <section class="Node">
+    <point name="position" x="-300" y="-80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000374"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Y" id="1000449">
+   <section class="Node">
+    <point name="position" x="-300" y="80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000375"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Z" id="1000450">
+   <section class="Node">
+    <point name="position" x="-100" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000376"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A1" id="1000451">
+   <section class="Node">
+    <point name="position" x="300" y="-160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000377"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A2" id="1000452">
+   <section class="Node">
+    <point name="position" x="300" y="-60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000378"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A3" id="1000453">
+   <section class="Node">
+    <point name="position" x="300" y="60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000379"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A4" id="1000454">
+   <section class="Node">
+    <point name="position" x="300" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000380"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H1" id="1000455">
+   <section class="Node">
+    <point name="position" x="-150" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">30</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H2" id="1000456">
+   <section class="Node">
+    <point name="position" x="80" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">30</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F1" id="1000458">
+   <section class="Node">
+    <point name="position" x="-230" y="0"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000448"/>
+    <reference name="variable1" id="1000449"/>
+    <reference name="variable2" id="1000455"/>
+    <ints name="shape">10 10 30</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F2" id="1000460">
+   <section class="Node">
+    <point name="position" x="-40" y="60"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000455"/>
+    <reference name="variable1" id="1000451"/>
+    <reference name="variable2" id="1000456"/>
+    <ints name="shape">30 10 30</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F3" id="1000462">
+   <section class="Node">
+    <point name="position" x="200" y="-110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000456"/>
+    <reference name="variable1" id="1000450"/>
+    <reference name="variable2" id="1000452"/>
+    <ints name="shape">30 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F4" id="1000464">
+   <section class="Node">
+    <point name="position" x="200" y="110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000456"/>
+    <reference name="variable1" id="1000453"/>
+    <reference name="variable2" id="1000454"/>
+    <ints name="shape">30 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="katana-h30-30 trainer" id="1000457">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000447"/>
+   <reference name="dataModel" id="1000373"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F1" id="1000459">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000458"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F2" id="1000461">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000460"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F3" id="1000463">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000462"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F4" id="1000465">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000464"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="KatanaController" name="katana-h30-30 controller" id="1000466">
+  <section class="KatanaController">
+   <reference name="graph" id="1000447"/>
+   <reference name="arm" id="1000373"/>
+   <int name="iterations">5</int>
+   <double name="assumedChangeDegrees">17</double>
+   <double name="angleDecay">1</double>
+  </section>
+ </object>
+ <object type="KatanaEvaluation" name="katana-h30-30 evaluation" id="1000467">
+  <section class="KatanaEvaluation">
+   <int name="targetCount">200</int>
+   <int64 name="targetSeed">1</int64>
+   <double name="moveSeconds">0.3</double>
+   <double name="secondsPerTarget">10</double>
+   <double name="toleranceMillimetres">5</double>
+   <double name="progressMillimetres">1</double>
+   <int name="patienceDecisions">5</int>
+  </section>
+ </object>
+ <object type="KatanaExperiment" name="katana-h30-30" id="1000468">
+  <section class="KatanaExperiment">
+   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000447"/>
+   <reference name="trainer" id="1000457"/>
+   <reference name="controller" id="1000466"/>
+   <reference name="evaluation" id="1000467"/>
+   <string name="description">hidden sizes H1 30, H2 30; 10 observed states</string>
+   <int name="trainingPoints">20000</int>
+   <int name="trainingRounds">100</int>
+   <int64 name="recordingSeed">1</int64>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <bool name="runBaseline">true</bool>
+  </section>
+ </object>
+ <object type="SimulatedKatana" name="arm 20 states" id="1000469">
+  <section class="DataModel">
+   <double name="stepSeconds">0.04</double>
+   <int name="recordedSteps">0</int>
+  </section>
+  <section class="KatanaBaseModel">
+   <double name="tableMargin">30</double>
+   <double name="baseColumnRadius">90</double>
+   <double name="selfClearance">60</double>
+   <bool name="recording">false</bool>
+   <int name="recordedTimesteps">0</int>
+  </section>
+  <section class="SimulatedKatana">
+   <double name="speedFraction">1</double>
+   <bool name="simulateEncoderResolution">true</bool>
+   <double name="angle1">3.0743769999999997</double>
+   <double name="angle2">1.016672</double>
+   <double name="angle3">3.0578024999999998</double>
+   <double name="angle4">3.063005</double>
+  </section>
+  <object type="DataVariable" name="X" id="1000492">
+   <section class="DataVariable">
+    <string name="quantity">x</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-631.8</double>
+    <double name="maximum">631.8</double>
+    <int name="states">20</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="Y" id="1000493">
+   <section class="DataVariable">
+    <string name="quantity">y</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-631.8</double>
+    <double name="maximum">631.8</double>
+    <int name="states">20</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="Z" id="1000494">
+   <section class="DataVariable">
+    <string name="quantity">z</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-171.5</double>
+    <double name="maximum">631.8</double>
+    <int name="states">20</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A1" id="1000495">
+   <section class="DataVariable">
+    <string name="quantity">a1</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">0.116064</double>
+    <double name="maximum">6.03269</double>
+    <int name="states">20</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A2" id="1000496">
+   <section class="DataVariable">
+    <string name="quantity">a2</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-0.135228</double>
+    <double name="maximum">2.168572</double>
+    <int name="states">20</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A3" id="1000497">
+   <section class="DataVariable">
+    <string name="quantity">a3</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">0.919789</double>
+    <double name="maximum">5.195816</double>
+    <int name="states">20</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A4" id="1000498">
+   <section class="DataVariable">
+    <string name="quantity">a4</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">1.108284</double>
+    <double name="maximum">5.017726</double>
+    <int name="states">20</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+ </object>
+ <object type="FactorGraph" name="katana-separated graph" id="1000470">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="X" id="1000471">
+   <section class="Node">
+    <point name="position" x="-300" y="-80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000374"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Y" id="1000472">
+   <section class="Node">
+    <point name="position" x="-300" y="80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000375"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Z" id="1000473">
+   <section class="Node">
+    <point name="position" x="-100" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000376"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A1" id="1000474">
+   <section class="Node">
+    <point name="position" x="300" y="-160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000377"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A2" id="1000475">
+   <section class="Node">
+    <point name="position" x="300" y="-60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000378"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A3" id="1000476">
+   <section class="Node">
+    <point name="position" x="300" y="60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000379"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A4" id="1000477">
+   <section class="Node">
+    <point name="position" x="300" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">10</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000380"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H1" id="1000478">
+   <section class="Node">
+    <point name="position" x="-150" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H2" id="1000479">
+   <section class="Node">
+    <point name="position" x="80" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">15</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F1" id="1000481">
+   <section class="Node">
+    <point name="position" x="-230" y="0"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000471"/>
+    <reference name="variable1" id="1000472"/>
+    <reference name="variable2" id="1000478"/>
+    <ints name="shape">10 10 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F2" id="1000483">
+   <section class="Node">
+    <point name="position" x="-40" y="60"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000478"/>
+    <reference name="variable1" id="1000473"/>
+    <reference name="variable2" id="1000479"/>
+    <ints name="shape">20 10 15</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F3" id="1000485">
+   <section class="Node">
+    <point name="position" x="200" y="-110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000479"/>
+    <reference name="variable1" id="1000474"/>
+    <reference name="variable2" id="1000475"/>
+    <ints name="shape">15 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F4" id="1000487">
+   <section class="Node">
+    <point name="position" x="200" y="110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000479"/>
+    <reference name="variable1" id="1000476"/>
+    <reference name="variable2" id="1000477"/>
+    <ints name="shape">15 10 10</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="katana-separated trainer" id="1000480">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000470"/>
+   <reference name="dataModel" id="1000373"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F1" id="1000482">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000481"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F2" id="1000484">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000483"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F3" id="1000486">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000485"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F4" id="1000488">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000487"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="KatanaController" name="katana-separated controller" id="1000489">
+  <section class="KatanaController">
+   <reference name="graph" id="1000470"/>
+   <reference name="arm" id="1000373"/>
+   <int name="iterations">5</int>
+   <double name="assumedChangeDegrees">17</double>
+   <double name="angleDecay">1</double>
+  </section>
+ </object>
+ <object type="KatanaEvaluation" name="katana-separated evaluation" id="1000490">
+  <section class="KatanaEvaluation">
+   <int name="targetCount">200</int>
+   <int64 name="targetSeed">1</int64>
+   <double name="moveSeconds">0.3</double>
+   <double name="secondsPerTarget">10</double>
+   <double name="toleranceMillimetres">5</double>
+   <double name="progressMillimetres">1</double>
+   <int name="patienceDecisions">5</int>
+  </section>
+ </object>
+ <object type="KatanaExperiment" name="katana-separated" id="1000491">
+  <section class="KatanaExperiment">
+   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000470"/>
+   <reference name="trainer" id="1000480"/>
+   <reference name="controller" id="1000489"/>
+   <reference name="evaluation" id="1000490"/>
+   <string name="description">H1 20, H2 15; the Cartesian and the joint side meet only in H2</string>
+   <int name="trainingPoints">20000</int>
+   <int name="trainingRounds">100</int>
+   <int64 name="recordingSeed">1</int64>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <bool name="runBaseline">true</bool>
+  </section>
+ </object>
+ <object type="FactorGraph" name="katana-20-states graph" id="1000499">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="X" id="1000500">
+   <section class="Node">
+    <point name="position" x="-300" y="-80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000492"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Y" id="1000501">
+   <section class="Node">
+    <point name="position" x="-300" y="80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000493"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Z" id="1000502">
+   <section class="Node">
+    <point name="position" x="-100" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000494"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A1" id="1000503">
+   <section class="Node">
+    <point name="position" x="300" y="-160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000495"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A2" id="1000504">
+   <section class="Node">
+    <point name="position" x="300" y="-60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000496"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A3" id="1000505">
+   <section class="Node">
+    <point name="position" x="300" y="60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000497"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A4" id="1000506">
+   <section class="Node">
+    <point name="position" x="300" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000498"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H1" id="1000507">
+   <section class="Node">
+    <point name="position" x="-150" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H2" id="1000508">
+   <section class="Node">
+    <point name="position" x="80" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">15</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F1" id="1000510">
+   <section class="Node">
+    <point name="position" x="-230" y="0"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000500"/>
+    <reference name="variable1" id="1000501"/>
+    <reference name="variable2" id="1000507"/>
+    <ints name="shape">20 20 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F2" id="1000512">
+   <section class="Node">
+    <point name="position" x="-40" y="60"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000507"/>
+    <reference name="variable1" id="1000503"/>
+    <reference name="variable2" id="1000508"/>
+    <ints name="shape">20 20 15</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F3" id="1000514">
+   <section class="Node">
+    <point name="position" x="200" y="-110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000508"/>
+    <reference name="variable1" id="1000502"/>
+    <reference name="variable2" id="1000504"/>
+    <ints name="shape">15 20 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F4" id="1000516">
+   <section class="Node">
+    <point name="position" x="200" y="110"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000508"/>
+    <reference name="variable1" id="1000505"/>
+    <reference name="variable2" id="1000506"/>
+    <ints name="shape">15 20 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="katana-20-states trainer" id="1000509">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000499"/>
+   <reference name="dataModel" id="1000469"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F1" id="1000511">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000510"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F2" id="1000513">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000512"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F3" id="1000515">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000514"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F4" id="1000517">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000516"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="KatanaController" name="katana-20-states controller" id="1000518">
+  <section class="KatanaController">
+   <reference name="graph" id="1000499"/>
+   <reference name="arm" id="1000469"/>
+   <int name="iterations">5</int>
+   <double name="assumedChangeDegrees">17</double>
+   <double name="angleDecay">1</double>
+  </section>
+ </object>
+ <object type="KatanaEvaluation" name="katana-20-states evaluation" id="1000519">
+  <section class="KatanaEvaluation">
+   <int name="targetCount">200</int>
+   <int64 name="targetSeed">1</int64>
+   <double name="moveSeconds">0.3</double>
+   <double name="secondsPerTarget">10</double>
+   <double name="toleranceMillimetres">5</double>
+   <double name="progressMillimetres">1</double>
+   <int name="patienceDecisions">5</int>
+  </section>
+ </object>
+ <object type="KatanaExperiment" name="katana-20-states" id="1000520">
+  <section class="KatanaExperiment">
+   <reference name="arm" id="1000469"/>
+   <reference name="graph" id="1000499"/>
+   <reference name="trainer" id="1000509"/>
+   <reference name="controller" id="1000518"/>
+   <reference name="evaluation" id="1000519"/>
+   <string name="description">H1 20, H2 15; 20 observed states</string>
+   <int name="trainingPoints">20000</int>
+   <int name="trainingRounds">100</int>
+   <int64 name="recordingSeed">1</int64>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <bool name="runBaseline">true</bool>
+  </section>
+ </object>
+ <gui/>
+</fgcontrol-setup>
