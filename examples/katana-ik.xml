@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000301" rootId="1000341" dataRevision="e222a55e-cd78-4237-a135-20e95da56246">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000301" rootId="1000341" dataRevision="754a03d9-058e-4faa-b4cd-16178d31e0aa">
  <object type="SimulatedKatana" name="arm" id="1000342">
   <section class="DataModel">
    <double name="stepSeconds">0.04</double>
@@ -349,7 +349,7 @@
    <reference name="evaluation" id="1000370"/>
    <string name="description">Fig. 3.20 / 3.22: X, Y, Z, A1-A4 at 10 states, H1 20, H2 15, 20,000 points of reaching movements</string>
    <int name="trainingPoints">20000</int>
-   <int name="trainingRounds">100</int>
+   <int name="trainingRounds">200</int>
    <int64 name="recordingSeed">1</int64>
    <bool name="skipTrainingIfTrained">true</bool>
    <bool name="runBaseline">true</bool>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000302" rootId="1000372" dataRevision="d39d8e19-0614-442d-a0c2-5ac2f2e70df1">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000302" rootId="1000372" dataRevision="a947f02e-821f-4012-93a2-ff1545457642">
  <object type="SimulatedKatana" name="arm" id="1000373">
   <section class="DataModel">
    <double name="stepSeconds">0.04</double>
@@ -349,7 +349,7 @@
    <reference name="evaluation" id="1000401"/>
    <string name="description">hidden sizes H1 5, H2 5; 10 observed states</string>
    <int name="trainingPoints">20000</int>
-   <int name="trainingRounds">100</int>
+   <int name="trainingRounds">200</int>
    <int64 name="recordingSeed">1</int64>
    <bool name="skipTrainingIfTrained">true</bool>
    <bool name="runBaseline">true</bool>
@@ -592,7 +592,7 @@
    <reference name="evaluation" id="1000423"/>
    <string name="description">hidden sizes H1 10, H2 10; 10 observed states</string>
    <int name="trainingPoints">20000</int>
-   <int name="trainingRounds">100</int>
+   <int name="trainingRounds">200</int>
    <int64 name="recordingSeed">1</int64>
    <bool name="skipTrainingIfTrained">true</bool>
    <bool name="runBaseline">true</bool>
@@ -835,7 +835,7 @@
    <reference name="evaluation" id="1000445"/>
    <string name="description">hidden sizes H1 20, H2 15; 10 observed states</string>
    <int name="trainingPoints">20000</int>
-   <int name="trainingRounds">100</int>
+   <int name="trainingRounds">200</int>
    <int64 name="recordingSeed">1</int64>
    <bool name="skipTrainingIfTrained">true</bool>
    <bool name="runBaseline">true</bool>
@@ -1078,7 +1078,7 @@
    <reference name="evaluation" id="1000467"/>
    <string name="description">hidden sizes H1 30, H2 30; 10 observed states</string>
    <int name="trainingPoints">20000</int>
-   <int name="trainingRounds">100</int>
+   <int name="trainingRounds">200</int>
    <int64 name="recordingSeed">1</int64>
    <bool name="skipTrainingIfTrained">true</bool>
    <bool name="runBaseline">true</bool>
@@ -1433,7 +1433,7 @@
    <reference name="evaluation" id="1000490"/>
    <string name="description">H1 20, H2 15; the Cartesian and the joint side meet only in H2</string>
    <int name="trainingPoints">20000</int>
-   <int name="trainingRounds">100</int>
+   <int name="trainingRounds">200</int>
    <int64 name="recordingSeed">1</int64>
    <bool name="skipTrainingIfTrained">true</bool>
    <bool name="runBaseline">true</bool>
@@ -1676,7 +1676,7 @@
    <reference name="evaluation" id="1000519"/>
    <string name="description">H1 20, H2 15; 20 observed states</string>
    <int name="trainingPoints">20000</int>
-   <int name="trainingRounds">100</int>
+   <int name="trainingRounds">200</int>
    <int64 name="recordingSeed">1</int64>
    <bool name="skipTrainingIfTrained">true</bool>
    <bool name="runBaseline">true</bool>
