@@ -30,7 +30,7 @@ protected:
     // The shipped example, shortened so that a run takes a second;
     // `edit` changes it further before it is saved.
     std::string setup(const std::function<void(FWRoot&)>& edit = {}) {
-        auto root = FWSetupFile::load(QStringLiteral(FGC_EXAMPLES "/katana-ik.xml"));
+        auto root = FWSetupFile::open(QStringLiteral(FGC_EXAMPLES "/katana-ik.xml")).root;
         auto* e = static_cast<KatanaExperiment*>(root->findByType(QStringLiteral("KatanaExperiment")).front());
         e->setTrainingPoints(1500);
         e->setTrainingRounds(4);
