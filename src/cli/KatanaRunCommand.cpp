@@ -29,7 +29,7 @@ QByteArray traceCsv(const KatanaEvaluation::Result& r) {
         for (const KatanaEvaluation::Sample& s : r.trials[k].trace)
             out += number(offset + s.seconds, 3) + ',' + QByteArray::number(static_cast<qulonglong>(k + 1)) + ',' +
                    number(s.distance, 2) + '\n';
-        offset += r.trials[k].seconds;
+        if (!r.trials[k].trace.empty()) offset += r.trials[k].trace.back().seconds;  // the whole interval
     }
     return out;
 }

@@ -47,3 +47,22 @@ if(TARGET fgcontrol-cli AND TARGET fgcontrol-pendulum-emulator)
   add_test(NAME example_pendulum-serial_loads
            COMMAND $<TARGET_FILE:fgcontrol-cli> info ${PROJECT_SOURCE_DIR}/examples/pendulum-serial.xml)
 endif()
+
+# The Katana experiment of §3.7 end to end (20,000 points, 200 EM rounds,
+# 200 targets for the controller and the KDL baseline: about a minute),
+# label "slow"; bounds in check_katana_experiment.py.
+if(TARGET fgcontrol-cli)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME experiment_katana-ik
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_katana_experiment.py
+                     $<TARGET_FILE:fgcontrol-cli> ${PROJECT_SOURCE_DIR}/examples/katana-ik.xml
+                     ${CMAKE_CURRENT_BINARY_DIR}/experiment-katana-ik)
+    set_tests_properties(experiment_katana-ik PROPERTIES LABELS slow TIMEOUT 900)
+  endif()
+  # In the default run: both Katana examples load (with their .data).
+  foreach(example katana-ik katana-sweep)
+    add_test(NAME example_${example}_loads
+             COMMAND $<TARGET_FILE:fgcontrol-cli> info ${PROJECT_SOURCE_DIR}/examples/${example}.xml)
+  endforeach()
+endif()

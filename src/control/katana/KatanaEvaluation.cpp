@@ -46,6 +46,7 @@ void KatanaEvaluation::serializeParameters(FWParameterSynchronizationInterface& 
     FWConnectorClass::serializeParameters(archive);
     if (archive.openSection(QStringLiteral("KatanaEvaluation")) == ARCHIVE_OK) {
         int targets = targetCount_, patience = patienceDecisions_;
+        bool fixed = fixedInterval_;
         qint64 seed = targetSeed_;
         double move = moveSeconds_, perTarget = secondsPerTarget_, tolerance = toleranceMillimetres_;
         double progress = progressMillimetres_;
@@ -56,6 +57,7 @@ void KatanaEvaluation::serializeParameters(FWParameterSynchronizationInterface& 
         archive.synchronize(QStringLiteral("toleranceMillimetres"), tolerance, FWParameterOptions::range(0, 1000));
         archive.synchronize(QStringLiteral("progressMillimetres"), progress, FWParameterOptions::range(0, 1000));
         archive.synchronize(QStringLiteral("patienceDecisions"), patience, FWParameterOptions::range(1, 1000));
+        archive.synchronize(QStringLiteral("fixedInterval"), fixed);
         archive.closeSection();
         if (archive.isLoading()) {
             setTargetCount(targets);
@@ -65,6 +67,7 @@ void KatanaEvaluation::serializeParameters(FWParameterSynchronizationInterface& 
             setToleranceMillimetres(tolerance);
             setProgressMillimetres(progress);
             setPatienceDecisions(patience);
+            setFixedInterval(fixed);
         }
     }
 }
@@ -94,6 +97,8 @@ void KatanaEvaluation::setPatienceDecisions(int decisions) {
     FWParameterCheck::inRange(*this, "patienceDecisions", "the patience", decisions, 1, 1000);
     FWParameterCheck::assign(*this, patienceDecisions_, decisions);
 }
+
+void KatanaEvaluation::setFixedInterval(bool on) { FWParameterCheck::assign(*this, fixedInterval_, on); }
 
 std::vector<katana::Point> KatanaEvaluation::targets(const KatanaBaseModel& arm) const {
     std::mt19937_64 random(static_cast<std::uint64_t>(targetSeed_));
@@ -147,6 +152,11 @@ KatanaEvaluation::Trial KatanaEvaluation::runTrial(KatanaBaseModel& arm, KatanaP
     trial.errorMillimetres = katana::distance(trial.finalTip, target);
     trial.seconds = arm.elapsedSeconds() - start;
     trial.stoppedEarly = !trial.reached && filterBlocking;
+    // Hold still for the rest of the interval (the trace goes on).
+    while (fixedInterval_ && arm.elapsedSeconds() - start + arm.stepSeconds() / 2 < secondsPerTarget_) {
+        stepChecked(arm, silentCalls, targetIndex);
+        trial.trace.push_back({arm.elapsedSeconds() - start, katana::distance(arm.tipPosition(), target)});
+    }
     return trial;
 }
 

@@ -23,7 +23,10 @@ class KatanaBaseModel;
 //    `patienceDecisions` decisions ("no progress"), or
 //  - `secondsPerTarget` (10 s, the interval of Fig. 3.22) have passed.
 // A trial is "stopped early" when it ended without reaching the target
-// while the collision filter was shortening the arm's moves.
+// while the collision filter was shortening the arm's moves. With
+// `fixedInterval` (the default) the arm then holds still until the
+// interval is over, so that every target gets `secondsPerTarget` and the
+// traces of two policies line up in time, as in Fig. 3.22.
 class KatanaEvaluation : public FWConnectorClass {
 public:
     struct Sample {
@@ -34,7 +37,7 @@ public:
         katana::JointAngles finalAngles{};
         katana::Point finalTip;
         double errorMillimetres = 0;
-        double seconds = 0;
+        double seconds = 0;  // until the trial ended (reached, no progress, time up)
         bool reached = false;
         bool stoppedEarly = false;
         int decisions = 0;
@@ -71,6 +74,8 @@ public:
     void setProgressMillimetres(double millimetres);
     int patienceDecisions() const { return patienceDecisions_; }  // [1, 1000]
     void setPatienceDecisions(int decisions);
+    bool fixedInterval() const { return fixedInterval_; }
+    void setFixedInterval(bool on);
     /// @}
 
     static constexpr int maximumTargetCount = 1000000;
@@ -100,4 +105,5 @@ private:
     double toleranceMillimetres_ = 5;
     double progressMillimetres_ = 1;
     int patienceDecisions_ = 5;
+    bool fixedInterval_ = true;
 };

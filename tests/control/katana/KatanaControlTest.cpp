@@ -82,7 +82,8 @@ TEST(KatanaEvaluation, TheBaselineReachesAndTheMetricsCountIt) {
             EXPECT_FALSE(t.stoppedEarly);
         }
         EXPECT_LE(t.seconds, evaluation.secondsPerTarget() + 0.5);
-        EXPECT_GE(t.trace.size(), 1u);
+        // Every trial's trace spans the whole interval (fixedInterval).
+        EXPECT_NEAR(t.trace.back().seconds, evaluation.secondsPerTarget(), arm.stepSeconds());
     }
     const QJsonObject m = KatanaEvaluation::metrics(r, arm);
     EXPECT_EQ(m.value("targets").toInt(), 10);
