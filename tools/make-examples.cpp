@@ -440,7 +440,7 @@ void katanaExperiments(const QString& dir) {
         addKatanaExperiment(root, *arm, {10, h1, h2, 11}, QStringLiteral("katana-h%1-%2").arg(h1).arg(h2),
                             QStringLiteral("hidden sizes H1 %1, H2 %2; 10 observed states").arg(h1).arg(h2));
     auto* fine = new SimulatedKatana(QStringLiteral("arm 20 states"), &root);
-    addKatanaExperiment(root, *arm, {10, 20, 15, 11, KatanaTopology::Separated}, QStringLiteral("katana-separated"),
+    addKatanaExperiment(root, *arm, {10, 20, 15, 11, QString::fromLatin1(separatedWiring)}, QStringLiteral("katana-separated"),
                         QStringLiteral("H1 20, H2 15; the Cartesian and the joint side meet only in H2"));
     addKatanaExperiment(root, *fine, {20, 20, 15, 11}, QStringLiteral("katana-20-states"),
                         QStringLiteral("H1 20, H2 15; 20 observed states"));

@@ -1,4 +1,5 @@
 // fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--decay D] [--iterations N] [--maximum]
+// fgc-katana-diagnose --wiring "X,Y,H1; ..." [--hidden H1 H2] [--rounds N] [--targets N]
 // Where the factor-graph controller's error comes from, on a trained
 // Katana setup (fgcontrol-cli run ... --save TRAINED.xml):
 //  - "at target": the arm already at a target pose; the tip error of the
@@ -10,15 +11,23 @@
 #include "control/katana/KatanaController.h"
 #include "control/katana/KatanaEvaluation.h"
 #include "control/katana/KatanaExperiment.h"
+#include "control/katana/KatanaGraphBuilder.h"
+#include "trainers/GraphTrainer.h"
 #include "datasources/DataVariable.h"
 #include "datasources/katana/KatanaBaseModel.h"
 #include "framework/FWError.h"
+#include "datasources/katana/SimulatedKatana.h"
+#include "framework/FWRoot.h"
 #include "framework/FWSetupFile.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
 
 #include <QCoreApplication>
 
 #include <algorithm>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -32,7 +41,8 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     QStringList args = app.arguments().mid(1);
-    QString experimentName;
+    QString experimentName, wiring;
+    int hidden1 = 20, hidden2 = 15, rounds = 200;
     int targets = 200, iterations = 0;
     double decay = 0;
     bool maximum = false;
@@ -43,14 +53,50 @@ int main(int argc, char** argv) {
         else if (args[i] == "--decay" && i + 1 < args.size()) decay = args[++i].toDouble();
         else if (args[i] == "--iterations" && i + 1 < args.size()) iterations = args[++i].toInt();
         else if (args[i] == "--maximum") maximum = true;
+        else if (args[i] == "--wiring" && i + 1 < args.size()) wiring = args[++i];
+        else if (args[i] == "--rounds" && i + 1 < args.size()) rounds = args[++i].toInt();
+        else if (args[i] == "--hidden" && i + 2 < args.size()) {
+            hidden1 = args[++i].toInt();
+            hidden2 = args[++i].toInt();
+        }
         else positional << args[i];
     }
-    if (positional.size() != 1 || targets < 1) {
-        std::cerr << "usage: fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N]\n";
+    if (positional.size() != (wiring.isEmpty() ? 1 : 0) || targets < 1) {
+        std::cerr << "usage: fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--decay D]\n"
+                     "                           [--iterations N] [--maximum]\n"
+                     "       fgc-katana-diagnose --wiring W [--hidden H1 H2] [--rounds N] [--targets N]\n";
         return 2;
     }
     try {
-        auto root = FWSetupFile::open(positional[0]).root;
+        std::unique_ptr<FWRoot> root;
+        if (wiring.isEmpty()) {
+            root = FWSetupFile::open(positional[0]).root;
+        } else {
+            root = std::make_unique<FWRoot>();
+            auto* arm = new SimulatedKatana(QStringLiteral("arm"), root.get());
+            const KatanaGraphParts parts = buildKatanaGraph(*root, *arm, {10, hidden1, hidden2, 11, wiring});
+            auto* c = new KatanaController(QStringLiteral("controller"), root.get());
+            c->setGraph(parts.graph);
+            c->setArm(arm);
+            auto* x = new KatanaExperiment(QStringLiteral("experiment"), root.get());
+            x->setArm(arm);
+            x->setGraph(parts.graph);
+            x->setTrainer(parts.trainer);
+            x->setController(c);
+            x->setEvaluation(new KatanaEvaluation(QStringLiteral("evaluation"), root.get()));
+            x->evaluation()->setTargetCount(targets);
+            x->setTrainingRounds(rounds);
+            x->setRunBaseline(false);
+            x->run();
+            const QJsonObject m = x->metrics();
+            std::cout << "wiring " << wiring.toStdString() << ", H1 " << hidden1 << ", H2 " << hidden2 << ", "
+                      << rounds << " rounds: log-likelihood "
+                      << m.value("log_likelihood_per_round").toArray().last().toDouble() << "; median error "
+                      << m.value("median_final_error_mm").toDouble() << " mm, mean "
+                      << m.value("mean_final_error_mm").toDouble() << " mm, within one bin "
+                      << m.value("fraction_within_one_bin").toDouble() << ", stopped early "
+                      << m.value("fraction_stopped_early").toDouble() << "\n";
+        }
         KatanaExperiment* e = nullptr;
         for (FWSerializable* o : root->findByType(QStringLiteral("KatanaExperiment")))
             if (experimentName.isEmpty() || o->name() == experimentName) e = static_cast<KatanaExperiment*>(o);

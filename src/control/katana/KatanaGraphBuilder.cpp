@@ -9,7 +9,51 @@
 #include "trainers/EMTrainer.h"
 #include "trainers/GraphTrainer.h"
 
+#include <QStringList>
+
+#include <algorithm>
 #include <map>
+#include <set>
+
+const char* const radialWiring = "X,Y,H1; H1,A1,H2; H2,Z,A2; H2,A3,A4";
+const char* const separatedWiring = "X,Y,H1; H1,Z,H2; H2,A1,A2; H2,A3,A4";
+
+namespace {
+// The factors' variable names; throws FWError naming the wiring's problem.
+std::vector<QStringList> parseWiring(const QString& wiring, const FWSerializable& where) {
+    const QStringList known = KatanaBaseModel::standardVariableNames() + QStringList{"H1", "H2"};
+    auto refuse = [&](const std::string& problem) {
+        throw FWError("the wiring '" + wiring.toStdString() + "' " + problem, where.errorLocation());
+    };
+    std::vector<QStringList> factors;
+    std::set<QString> used;
+    for (const QString& factorText : wiring.split(QLatin1Char(';'))) {
+        QStringList names;
+        for (const QString& name : factorText.split(QLatin1Char(','))) names << name.trimmed();
+        if (names.size() > 3) refuse("joins " + std::to_string(names.size()) + " variables in one factor (at most 3)");
+        for (const QString& name : names) {
+            if (!known.contains(name)) refuse("names '" + name.toStdString() + "', not one of X Y Z A1-A4 H1 H2");
+            if (names.count(name) > 1) refuse("repeats '" + name.toStdString() + "' in one factor");
+            used.insert(name);
+        }
+        factors.push_back(names);
+    }
+    for (const QString& name : KatanaBaseModel::standardVariableNames())
+        if (!used.count(name)) refuse("leaves '" + name.toStdString() + "' out");
+    // Connected: grow the set of variables reachable from the first factor.
+    std::set<QString> reached(factors.front().begin(), factors.front().end());
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (const QStringList& f : factors) {
+            const bool touches = std::any_of(f.begin(), f.end(), [&](const QString& n) { return reached.count(n); });
+            if (touches)
+                for (const QString& n : f) grew = reached.insert(n).second || grew;
+        }
+    }
+    if (reached.size() != used.size()) refuse("is not connected");
+    return factors;
+}
+}  // namespace
 
 KatanaGraphParts buildKatanaGraph(FWSerializable& parent, KatanaBaseModel& arm, const KatanaGraphShape& shape,
                                   const QString& prefix) {
@@ -18,6 +62,7 @@ KatanaGraphParts buildKatanaGraph(FWSerializable& parent, KatanaBaseModel& arm, 
                           std::to_string(shape.observedStates) + ", H1 " + std::to_string(shape.hidden1States) +
                           ", H2 " + std::to_string(shape.hidden2States) + ")",
                       parent.errorLocation());
+    const std::vector<QStringList> wiring = parseWiring(shape.wiring, parent);
     arm.createStandardVariables(shape.observedStates);
 
     auto* graph = new FactorGraph(prefix + QStringLiteral("graph"), &parent);
@@ -37,21 +82,24 @@ KatanaGraphParts buildKatanaGraph(FWSerializable& parent, KatanaBaseModel& arm, 
     }
     VariableNode* h1 = graph->addVariable(QStringLiteral("H1"), shape.hidden1States, QPointF(-150, 0));
     VariableNode* h2 = graph->addVariable(QStringLiteral("H2"), shape.hidden2States, QPointF(80, 0));
-    const bool radial = shape.topology == KatanaTopology::Radial;
-    const std::vector<std::pair<QString, std::vector<VariableNode*>>> factors = {
-        {QStringLiteral("F1"), {node["X"], node["Y"], h1}},
-        {QStringLiteral("F2"), {h1, radial ? node["A1"] : node["Z"], h2}},
-        {QStringLiteral("F3"), {h2, radial ? node["Z"] : node["A1"], node["A2"]}},
-        {QStringLiteral("F4"), {h2, node["A3"], node["A4"]}},
-    };
-    const std::vector<QPointF> factorAt = {{-230, 0}, {-40, 60}, {200, -110}, {200, 110}};
+    node[QStringLiteral("H1")] = h1;
+    node[QStringLiteral("H2")] = h2;
 
     auto* trainer = new GraphTrainer(prefix + QStringLiteral("trainer"), &parent);
     trainer->setGraph(graph);
     trainer->setDataModel(&arm);
     quint64 seed = shape.seed;
-    for (std::size_t k = 0; k < factors.size(); ++k) {
-        FactorNode* f = graph->addFactor(factors[k].first, factors[k].second, factorAt[k]);
+    for (std::size_t k = 0; k < wiring.size(); ++k) {
+        std::vector<VariableNode*> scope;
+        QPointF centre;
+        for (const QString& name : wiring[k]) {
+            scope.push_back(node.at(name));
+            centre += node.at(name)->position();
+        }
+        // Each factor between its variables, a little off their centre so
+        // that two factors on the same variables do not overlap.
+        centre /= static_cast<double>(scope.size());
+        FactorNode* f = graph->addFactor(QStringLiteral("F%1").arg(k + 1), scope, centre + QPointF(0, 12.0 * k));
         f->fillRandom(seed++);
         auto* em = new EMTrainer(QStringLiteral("EM ") + f->name(), trainer);
         em->setFactor(f);

@@ -10,6 +10,7 @@
 #include "datasources/DataVariable.h"
 #include "datasources/katana/SimulatedKatana.h"
 #include "factorgraph/FactorGraph.h"
+#include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
 #include "framework/FWRoot.h"
 #include "trainers/GraphTrainer.h"
@@ -167,6 +168,29 @@ TEST(KatanaController, BrokenLinksAndMismatchedVariablesAreNamed) {
         << far;
     const std::string low = messageOf([&] { controller->decide({300, 0, -190}, katana::homePose()); });
     EXPECT_NE(low.find("lies below the lowest height"), std::string::npos) << low;
+}
+
+TEST(KatanaGraphBuilder, BuildsAnyAdmissibleWiringAndRefusesTheOthers) {
+    FWRoot root;
+    auto* arm = new SimulatedKatana(QStringLiteral("arm"), &root);
+    KatanaGraphShape shape{10, 12, 8, 1, QString::fromLatin1(separatedWiring)};
+    const KatanaGraphParts parts = buildKatanaGraph(root, *arm, shape);
+    ASSERT_EQ(parts.graph->factors().size(), 4u);
+    EXPECT_EQ(parts.graph->variableByName(QStringLiteral("H1"))->states(), 12);
+    EXPECT_EQ(parts.graph->variableByName(QStringLiteral("Z"))->connectedFactors().front()->name(), "F2");
+    EXPECT_EQ(parts.trainer->trainers().size(), 4u);
+    const std::size_t children = root.children().size();
+    for (const auto& [wiring, problem] : std::vector<std::pair<const char*, const char*>>{
+             {"X,Y,Z,H1; H1,A1,A2,A3,A4", "joins 4 variables in one factor"},
+             {"X,Y,H1; H1,A1,H3; H2,Z,A2; H2,A3,A4", "names 'H3'"},
+             {"X,X,H1; H1,A1,H2; H2,Z,A2; H2,A3,A4", "repeats 'X'"},
+             {"X,Y,H1; H1,A1,H2; H2,Z,A2; H2,A3", "leaves 'A4' out"},
+             {"X,Y,H1; H1,A1,Z; H2,A2,A3; H2,A4", "is not connected"}}) {
+        shape.wiring = QString::fromLatin1(wiring);
+        const std::string m = messageOf([&] { buildKatanaGraph(root, *arm, shape); });
+        EXPECT_NE(m.find(problem), std::string::npos) << m;
+        EXPECT_EQ(root.children().size(), children) << wiring;  // nothing added
+    }
 }
 
 TEST(KatanaExperiment, RunsRecordsTrainsEvaluatesAndSavesItsParameters) {
