@@ -135,7 +135,7 @@ QMenu* ConfigurationScene::contextMenuFor(qint64 objectId, QWidget* parent) {
     if (!object) return nullptr;
     auto* menu = new QMenu(parent);
     QMenu* visualizers = menu->addMenu(tr("Create visualizer"));
-    for (const ViewRegistry::VisualizerKind& kind : ViewRegistry::instance().visualizersFor(object->getType())) {
+    for (const ViewRegistry::VisualizerKind& kind : ViewRegistry::instance().visualizersFor(object)) {
         const QString key = kind.kind;
         visualizers->addAction(kind.label, this,
                                [this, objectId, key] { context_->requestVisualizer(context_->findById(objectId), key); });

@@ -14,8 +14,8 @@ ViewRegistry& ViewRegistry::instance() {
 }
 
 bool ViewRegistry::registerVisualizer(const QString& type, const QString& kind, const QString& label,
-                                      VisualizerFactory f) {
-    visualizers_[type].push_back({kind, label, type, std::move(f)});
+                                      VisualizerFactory f, Suits suits) {
+    visualizers_[type].push_back({kind, label, type, std::move(f), std::move(suits)});
     return true;
 }
 
@@ -50,10 +50,18 @@ std::vector<ViewRegistry::VisualizerKind> ViewRegistry::visualizersFor(const QSt
     return found;
 }
 
+std::vector<ViewRegistry::VisualizerKind> ViewRegistry::visualizersFor(const FWSerializable* object) const {
+    std::vector<VisualizerKind> suiting;
+    if (!object) return suiting;
+    for (VisualizerKind& v : visualizersFor(object->getType()))
+        if (!v.suits || v.suits(object)) suiting.push_back(std::move(v));
+    return suiting;
+}
+
 BasicSerializableVisualizer* ViewRegistry::createVisualizer(FWSerializable* object, const QString& kind,
                                                             EditorContext* context, QWidget* parent) const {
     if (!object) return nullptr;
-    for (const VisualizerKind& v : visualizersFor(object->getType()))
+    for (const VisualizerKind& v : visualizersFor(object))
         if (kind.isEmpty() || v.kind == kind) {
             BasicSerializableVisualizer* visualizer = v.create(object, context, parent);
             if (visualizer) {

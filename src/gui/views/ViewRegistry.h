@@ -28,24 +28,32 @@ public:
     using ItemFactory = std::function<ConfigurationItem*(FWSerializable*, EditorContext*)>;
     // Adds the object's own entries to its right-click menu.
     using MenuExtension = std::function<void(FWSerializable*, EditorContext*, QMenu*)>;
+    // Whether a view suits one object of its type (a panel that needs a
+    // particular kind of content); an empty one suits every object.
+    using Suits = std::function<bool(const FWSerializable*)>;
 
     struct VisualizerKind {
         QString kind;   // stable key, saved in the layout
         QString label;  // for menus
         QString type;   // the model type it was registered for
         VisualizerFactory create;
+        Suits suits;    // empty: every object of the type
     };
 
     static ViewRegistry& instance();
 
-    bool registerVisualizer(const QString& type, const QString& kind, const QString& label, VisualizerFactory f);
+    bool registerVisualizer(const QString& type, const QString& kind, const QString& label, VisualizerFactory f,
+                            Suits suits = Suits());
     bool registerDialog(const QString& type, DialogFactory f);
     bool registerConfigurationItem(const QString& type, ItemFactory f);
     bool registerMenuExtension(const QString& type, MenuExtension f);
 
-    // Every visualizer that fits the object's type, most specific first.
+    // Every visualizer that fits the type, most specific first.
     std::vector<VisualizerKind> visualizersFor(const QString& type) const;
-    // The first (most specific) visualizer when kind is empty.
+    // Those of the object's type that suit this object (what menus offer).
+    std::vector<VisualizerKind> visualizersFor(const FWSerializable* object) const;
+    // The first (most specific) visualizer that suits the object when kind
+    // is empty.
     BasicSerializableVisualizer* createVisualizer(FWSerializable* object, const QString& kind, EditorContext* context,
                                                   QWidget* parent) const;
     SerializableDialog* createDialog(FWSerializable* object, EditorContext* context, QWidget* parent) const;
@@ -86,6 +94,15 @@ View* make(FWSerializable* object, EditorContext* context, QWidget* parent) {
     const bool FGC_VIEW_NAME(fgcVisualizer_, VisualizerClass) = ViewRegistry::instance().registerVisualizer(    \
         QStringLiteral(#ModelClass), QStringLiteral(kind), QStringLiteral(label),                              \
         &ViewRegistryDetail::make<VisualizerClass, ModelClass>);                                               \
+    }
+
+// Registers VisualizerClass as the `kind` visualizer of those ModelClass
+// objects for which `suits` (a bool(const FWSerializable*)) holds.
+#define REGISTER_VISUALIZER_IF(ModelClass, VisualizerClass, kind, label, suits)                               \
+    namespace {                                                                                                \
+    const bool FGC_VIEW_NAME(fgcVisualizer_, VisualizerClass) = ViewRegistry::instance().registerVisualizer(    \
+        QStringLiteral(#ModelClass), QStringLiteral(kind), QStringLiteral(label),                              \
+        &ViewRegistryDetail::make<VisualizerClass, ModelClass>, suits);                                        \
     }
 
 // Registers DialogClass as the dialog of ModelClass (double-click).
