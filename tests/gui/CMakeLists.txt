@@ -12,11 +12,12 @@ add_executable(test_gui
   HnnCanvasTest.cpp
   HnnViewsTest.cpp
   JobRunnerTest.cpp
+  KatanaViewsTest.cpp
   PropertiesTest.cpp
 )
 target_link_libraries(test_gui PRIVATE fgc_gui fgc_test_support Qt5::Test)
 target_include_directories(test_gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(suite canvas canvasregistry configuration coalescing factordialog files hnncanvas hnnviews jobs properties)
+foreach(suite canvas canvasregistry configuration coalescing factordialog files hnncanvas hnnviews jobs katana properties)
   add_test(NAME gui.${suite} COMMAND test_gui ${suite})
   set_tests_properties(gui.${suite} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FGC_EXAMPLES=${CMAKE_SOURCE_DIR}/examples"

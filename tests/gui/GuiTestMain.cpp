@@ -14,6 +14,7 @@ std::unique_ptr<QObject> makeFilesTest();
 std::unique_ptr<QObject> makeHnnCanvasTest();
 std::unique_ptr<QObject> makeHnnViewsTest();
 std::unique_ptr<QObject> makeJobRunnerTest();
+std::unique_ptr<QObject> makeKatanaViewsTest();
 std::unique_ptr<QObject> makePropertiesTest();
 
 // `test_gui SUITE [QTest options]` runs one suite; without a suite, all.
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
         {QStringLiteral("hnncanvas"), makeHnnCanvasTest},
         {QStringLiteral("hnnviews"), makeHnnViewsTest},
         {QStringLiteral("jobs"), makeJobRunnerTest},
+        {QStringLiteral("katana"), makeKatanaViewsTest},
         {QStringLiteral("properties"), makePropertiesTest}};
     QStringList args = QApplication::arguments();
     const QString chosen = args.size() > 1 && suites.count(args[1]) ? args.takeAt(1) : QString();
