@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
                                       QStringLiteral("Drop N message displays on the canvas before the screenshot."),
                                       QStringLiteral("N"), QStringLiteral("0"));
     const QCommandLineOption explore(QStringLiteral("explore"),
-                                     QStringLiteral("Let every pendulum explore (and record) N steps before the screenshot."),
+                                     QStringLiteral("Let every pendulum explore (and record) N steps, and every Katana arm record N "
+                                                    "points of reaching movements, before the screenshot."),
                                      QStringLiteral("N"), QStringLiteral("0"));
     const QCommandLineOption train(QStringLiteral("train"),
                                    QStringLiteral("Then train every GraphTrainer N rounds before the screenshot."),

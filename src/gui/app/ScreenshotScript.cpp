@@ -1,5 +1,6 @@
 #include "gui/app/ScreenshotScript.h"
 
+#include "datasources/katana/KatanaBaseModel.h"
 #include "datasources/pendulum/PendulumBaseModel.h"
 #include "factorgraph/FactorGraph.h"
 #include "framework/FWError.h"
@@ -74,6 +75,19 @@ int ScreenshotScript::run(MainWindow& window) const {
             std::vector<PendulumBaseModel*> pendulums;
             collect(context->root(), pendulums);
             for (PendulumBaseModel* p : pendulums) p->explore(explore);
+            // An arm records reaching movements; its variables then observe
+            // its last pose, so that graphs linked to them have evidence.
+            std::vector<KatanaBaseModel*> arms;
+            collect(context->root(), arms);
+            for (KatanaBaseModel* arm : arms) {
+                arm->recordReachingMovements(explore, 1);
+                const int last = arm->recordedSteps() - 1;
+                std::vector<double> pose;
+                for (int column = 0; column < arm->quantities().size(); ++column)
+                    pose.push_back(arm->recorded(last, column));
+                arm->setLiveValues(pose);
+                arm->contentsChanged();
+            }
         }
         if (train > 0) {
             std::vector<GraphTrainer*> trainers;

@@ -23,7 +23,8 @@ struct ScreenshotScript {
     QStringList visualize;     // object names to open visualizers for ("NAME:KIND" picks the kind)
     bool infer = false;
     int messageDisplays = 0;   // drop this many message displays
-    int explore = 0;           // every pendulum explores (and records) this many steps first
+    int explore = 0;           // every pendulum explores (and records) this many steps first, every
+                               // Katana arm records this many points of reaching movements (seed 1)
     int train = 0;             // then every GraphTrainer trains this many rounds
     bool noData = false;       // open the setup's XML alone (--no-data)
     bool runViews = false;     // let the open visualizers run what they run (--run) and wait

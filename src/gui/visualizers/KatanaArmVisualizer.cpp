@@ -38,7 +38,7 @@ double degrees(double radians) { return radians * 180.0 / pi; }
 
 // The part of KNI's frame each view shows (mm): the whole reach around the
 // base and the table below it.
-constexpr double sideLeft = -350, sideRight = 700, sideBottom = -260, sideTop = 700;
+constexpr double sideLeft = -700, sideRight = 700, sideBottom = -260, sideTop = 700;
 constexpr double topExtent = 700;
 constexpr double gridStep = 200;
 
@@ -288,9 +288,22 @@ KatanaArmVisualizer::KatanaArmVisualizer(KatanaBaseModel* arm, EditorContext* co
     progress_->setObjectName(QStringLiteral("katanaReachingProgress"));
     progress_->setRange(0, 1);
     progress_->setValue(0);
-    progress_->setFormat(tr("%v of %m points"));
+    progress_->setFormat(tr("no reaching movements recorded here yet"));
 
+    auto* legend = new QLabel(
+        tr("<span style='color:%1'>&#9644;</span> arm &nbsp; <span style='color:%2'>&#9679;</span> gripper centre "
+           "&nbsp; <span style='color:%3'>- - -</span> target pose &nbsp; <span style='color:%4'>&#8853;</span> "
+           "target point &nbsp; <span style='color:%5'>&#9644;</span> path of the last %6 steps &nbsp; "
+           "<span style='color:%7'>&#9632;</span> table (dashed: the filter's margin) &nbsp; "
+           "<span style='color:%8'>&#9632;</span> base column")
+            .arg(armColour.name(), QColor(0xf0, 0xa0, 0x20).name(), targetPoseColour.name(), targetPointColour.name(),
+                 trailColour.name())
+            .arg(trailLength)
+            .arg(tableColour.darker(120).name(), columnColour.darker(120).name()));
+    legend->setObjectName(QStringLiteral("katanaLegend"));
+    legend->setWordWrap(true);
     getLayout()->addWidget(drawing_, 1);
+    getLayout()->addWidget(legend);
     getLayout()->addWidget(values_);
     auto* joints = new QGridLayout;
     for (int j = 0; j < katana::jointCount; ++j) {
@@ -514,7 +527,8 @@ void KatanaArmVisualizer::refresh() {
                          .arg(tip.y, 0, 'f', 0)
                          .arg(tip.z, 0, 'f', 0)
                          .arg(a->isMoving() ? tr("moving") : tr("at rest")));
-    recordedCount_->setText(tr("%n point(s) recorded", nullptr, a->recordedSteps()));
+    const int recorded = a->recordedSteps();
+    recordedCount_->setText(recorded == 1 ? tr("1 point recorded") : tr("%1 points recorded").arg(recorded));
     {
         const QSignalBlocker block(recording_);
         recording_->setChecked(a->isRecording());
@@ -595,6 +609,7 @@ bool KatanaArmVisualizer::recordReachingMovements(int points, qint64 seed) {
     recordingRun_ = true;
     progress_->setRange(0, points);
     progress_->setValue(0);
+    progress_->setFormat(tr("%v of %m points"));
 
     JobRunner::Job job;
     job.title = tr("Recording reaching movements on '%1'").arg(a->name());

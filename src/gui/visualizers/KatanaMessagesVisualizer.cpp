@@ -215,9 +215,10 @@ void KatanaMessagesVisualizer::refresh() {
         row.observed = node->observed();
         row.input = node->evidence();
         row.output = outputOf(*graph, *node);
-        row.label = tr("%1 (node '%2', %n states%3)   input %4   output %5", nullptr, row.states)
-                        .arg(row.name, node->name(), row.observed ? QString() : tr(", not observed"),
-                             decoded(*d, row.input), decoded(*d, row.output));
+        row.label = tr("%1 (node '%2', %3 states%4)   input %5   output %6")
+                        .arg(row.name, node->name(), QString::number(row.states),
+                             row.observed ? QString() : tr(", not observed"), decoded(*d, row.input),
+                             decoded(*d, row.output));
         rows_.push_back(std::move(row));
     }
     if (rows_.empty())
@@ -225,8 +226,10 @@ void KatanaMessagesVisualizer::refresh() {
                             "KatanaBaseModel (X, Y, Z, A1–A4) to see their inputs and outputs here.")
                              .arg(graph->name()));
     else
-        notice_->setText(tr("'%1': %n variable(s) observing a Katana arm", nullptr, static_cast<int>(rows_.size()))
-                             .arg(graph->name()));
+        notice_->setText(rows_.size() == 1 ? tr("'%1': 1 variable observes a Katana arm").arg(graph->name())
+                                           : tr("'%1': %2 variables observe a Katana arm")
+                                                 .arg(graph->name())
+                                                 .arg(rows_.size()));
     bars_->updateGeometry();
     bars_->update();
 }
