@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <iterator>
 #include <random>
 
 REGISTER_VISUALIZER(KatanaBaseModel, KatanaArmVisualizer, "arm", "Katana arm (side and top view, jogging)")
@@ -40,7 +41,8 @@ double degrees(double radians) { return radians * 180.0 / pi; }
 // base and the table below it.
 constexpr double sideLeft = -700, sideRight = 700, sideBottom = -260, sideTop = 700;
 constexpr double topExtent = 700;
-constexpr double gridStep = 200;
+// Grid steps to choose from (mm): the finest whose numbers do not collide.
+constexpr double gridSteps[] = {100, 200, 250, 500};
 
 const QColor armColour(0x30, 0x50, 0x90);
 const QColor targetPoseColour(0x80, 0x80, 0x80);
@@ -96,7 +98,7 @@ struct KatanaArmVisualizer::Run {
 class KatanaArmVisualizer::Drawing : public QWidget {
 public:
     explicit Drawing(KatanaArmVisualizer* owner) : QWidget(owner), owner_(owner) {
-        setMinimumSize(460, 260);
+        setMinimumSize(300, 300);
         setObjectName(QStringLiteral("katanaDrawing"));
     }
 
@@ -125,8 +127,9 @@ protected:
 
         // Side view.
         const Projection s = sideProjection();
-        drawFrame(p, s, tr("Side (the arm's plane)"), tr("distance in the arm's plane (mm)"), tr("z (mm)"),
-                  sideLeft, sideRight, sideBottom, sideTop);
+        drawFrame(p, s, {tr("Side (the arm's plane)"), tr("Side")},
+                  {tr("distance in the arm's plane (mm)"), tr("distance (mm)"), tr("r (mm)")}, tr("z (mm)"), sideLeft,
+                  sideRight, sideBottom, sideTop);
         p.save();
         p.setClipRect(s.plot);
         p.setPen(Qt::NoPen);
@@ -146,7 +149,7 @@ protected:
 
         // Top view.
         const Projection t = topProjection();
-        drawFrame(p, t, tr("Top"), tr("x (mm)"), tr("y (mm)"), -topExtent, topExtent, -topExtent, topExtent);
+        drawFrame(p, t, {tr("Top")}, {tr("x (mm)")}, tr("y (mm)"), -topExtent, topExtent, -topExtent, topExtent);
         p.save();
         p.setClipRect(t.plot);
         p.setPen(QPen(targetPoseColour, 1, Qt::DashLine));
@@ -164,15 +167,37 @@ protected:
     }
 
 private:
-    // The left or right half, less the room for the axes' numbers and titles.
-    QRectF panelArea(int panel) const {
+    // The room around a plot for the axes' numbers and titles.
+    QMarginsF axisRoom() const {
         const QFontMetrics fm(font());
-        const double leftRoom = fm.horizontalAdvance(QStringLiteral("\u2212600")) + fm.height() + 12;
-        const double bottomRoom = 2 * fm.height() + 10;
-        const double topRoom = fm.height() + 8;
-        const double half = width() / 2.0;
-        const QRectF whole(panel * half, 0, half, height());
-        return whole.adjusted(leftRoom, topRoom, -10, -bottomRoom);
+        return QMarginsF(fm.horizontalAdvance(QStringLiteral("\u2212600")) + fm.height() + 14, fm.height() + 8, 10,
+                         2 * fm.height() + 14);
+    }
+
+    // Side by side when that gives the larger drawing, else one above the other.
+    bool stacked() const {
+        const QMarginsF m = axisRoom();
+        const double w = width() - 2 * (m.left() + m.right()), h = height() - m.top() - m.bottom();
+        const double wStacked = width() - m.left() - m.right(), hStacked = height() - 2 * (m.top() + m.bottom());
+        auto scaleOf = [](double pw, double ph) {
+            return std::min({pw / (sideRight - sideLeft), ph / (sideTop - sideBottom), pw / (2 * topExtent),
+                             ph / (2 * topExtent)});
+        };
+        return scaleOf(wStacked, hStacked / 2) > scaleOf(w / 2, h);
+    }
+
+    QRectF panelArea(int panel) const {
+        QRectF whole;
+        if (stacked()) {
+            // The side view is flatter: give it its share of the height.
+            const double sideShare = (sideTop - sideBottom) / (sideTop - sideBottom + 2 * topExtent);
+            const double split = height() * sideShare;
+            whole = panel == 0 ? QRectF(0, 0, width(), split) : QRectF(0, split, width(), height() - split);
+        } else {
+            const double half = width() / 2.0;
+            whole = QRectF(panel * half, 0, half, height());
+        }
+        return whole.marginsRemoved(axisRoom());
     }
 
     static QString millimetres(double v) {
@@ -180,24 +205,42 @@ private:
         return v < 0 ? QStringLiteral("\u2212%1").arg(-v, 0, 'f', 0) : QString::number(v, 'f', 0);
     }
 
-    void drawFrame(QPainter& p, const Projection& pr, const QString& title, const QString& acrossTitle,
+    // The finest grid step whose numbers keep apart at this scale.
+    double gridStepFor(const Projection& pr) const {
+        const QFontMetrics fm(font());
+        const double widest = fm.horizontalAdvance(QStringLiteral("\u2212600")) + 10;
+        for (double step : gridSteps)
+            if (step * pr.scale >= widest) return step;
+        return gridSteps[std::size(gridSteps) - 1];
+    }
+
+    // The first title that fits `room`, else the last one elided.
+    QString fitting(const QStringList& titles, double room) const {
+        const QFontMetrics fm(font());
+        for (const QString& t : titles)
+            if (fm.horizontalAdvance(t) <= room) return t;
+        return fm.elidedText(titles.back(), Qt::ElideRight, static_cast<int>(room));
+    }
+
+    void drawFrame(QPainter& p, const Projection& pr, const QStringList& titles, const QStringList& acrossTitles,
                    const QString& upTitle, double left, double right, double bottom, double top) const {
         const QFontMetrics fm(font());
+        const double step = gridStepFor(pr);
         p.setPen(QPen(QColor(0xe4, 0xe4, 0xe4), 1));
-        for (double v = std::ceil(left / gridStep) * gridStep; v <= right; v += gridStep)
+        for (double v = std::ceil(left / step) * step; v <= right; v += step)
             p.drawLine(pr.map(v, bottom), pr.map(v, top));
-        for (double v = std::ceil(bottom / gridStep) * gridStep; v <= top; v += gridStep)
+        for (double v = std::ceil(bottom / step) * step; v <= top; v += step)
             p.drawLine(pr.map(left, v), pr.map(right, v));
         p.setPen(QPen(palette().text().color(), 1));
         p.setBrush(Qt::NoBrush);
         p.drawRect(pr.plot);
-        for (double v = std::ceil(left / gridStep) * gridStep; v <= right; v += gridStep) {
+        for (double v = std::ceil(left / step) * step; v <= right; v += step) {
             const QPointF at = pr.map(v, bottom);
             p.drawLine(at, at + QPointF(0, 4));
-            const QString text = millimetres(v);
-            p.drawText(QRectF(at.x() - 40, at.y() + 5, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop, text);
+            p.drawText(QRectF(at.x() - 40, at.y() + 5, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
+                       millimetres(v));
         }
-        for (double v = std::ceil(bottom / gridStep) * gridStep; v <= top; v += gridStep) {
+        for (double v = std::ceil(bottom / step) * step; v <= top; v += step) {
             const QPointF at = pr.map(left, v);
             p.drawLine(at, at - QPointF(4, 0));
             const QString text = millimetres(v);
@@ -205,8 +248,8 @@ private:
             p.drawText(QRectF(at.x() - 7 - w, at.y() - fm.height() / 2.0, w, fm.height()),
                        Qt::AlignRight | Qt::AlignVCenter, text);
         }
-        p.drawText(QRectF(pr.plot.left(), pr.plot.bottom() + fm.height() + 6, pr.plot.width(), fm.height()),
-                   Qt::AlignHCenter | Qt::AlignTop, acrossTitle);
+        p.drawText(QRectF(pr.plot.left() - 20, pr.plot.bottom() + fm.height() + 6, pr.plot.width() + 40, fm.height()),
+                   Qt::AlignHCenter | Qt::AlignTop, fitting(acrossTitles, pr.plot.width() + 40));
         p.save();
         const double numbersWidth = fm.horizontalAdvance(QStringLiteral("\u2212600")) + 8;
         p.translate(pr.plot.left() - numbersWidth - fm.height() / 2.0 - 2, pr.plot.center().y());
@@ -217,6 +260,13 @@ private:
         QFont bold = font();
         bold.setBold(true);
         p.setFont(bold);
+        const QFontMetrics boldMetrics(bold);
+        QString title = titles.back();
+        for (const QString& t : titles)
+            if (boldMetrics.horizontalAdvance(t) <= pr.plot.width()) {
+                title = t;
+                break;
+            }
         p.drawText(QRectF(pr.plot.left(), pr.plot.top() - fm.height() - 4, pr.plot.width(), fm.height()),
                    Qt::AlignLeft | Qt::AlignBottom, title);
         p.setFont(font());
@@ -272,7 +322,6 @@ KatanaArmVisualizer::KatanaArmVisualizer(KatanaBaseModel* arm, EditorContext* co
       cancel_(new QPushButton(tr("Cancel"))), progress_(new QProgressBar), jobs_(new JobRunner(context, this)) {
     setContext(context);
     values_->setObjectName(QStringLiteral("katanaValues"));
-    values_->setWordWrap(true);
     status_->setObjectName(QStringLiteral("katanaStatus"));
     recordedCount_->setObjectName(QStringLiteral("katanaRecorded"));
     recording_->setObjectName(QStringLiteral("katanaRecording"));
@@ -288,20 +337,21 @@ KatanaArmVisualizer::KatanaArmVisualizer(KatanaBaseModel* arm, EditorContext* co
     progress_->setObjectName(QStringLiteral("katanaReachingProgress"));
     progress_->setRange(0, 1);
     progress_->setValue(0);
-    progress_->setFormat(tr("no reaching movements recorded here yet"));
+    progress_->setFormat(tr("idle"));
 
+    // Two fixed lines, not wrapped: a dock does not give a wrapped label
+    // the height it needs, and its lines would cover the drawing.
     auto* legend = new QLabel(
         tr("<span style='color:%1'>&#9644;</span> arm &nbsp; <span style='color:%2'>&#9679;</span> gripper centre "
            "&nbsp; <span style='color:%3'>- - -</span> target pose &nbsp; <span style='color:%4'>&#8853;</span> "
-           "target point &nbsp; <span style='color:%5'>&#9644;</span> path of the last %6 steps &nbsp; "
-           "<span style='color:%7'>&#9632;</span> table (dashed: the filter's margin) &nbsp; "
+           "target point<br><span style='color:%5'>&#9644;</span> path of the last %6 steps &nbsp; "
+           "<span style='color:%7'>&#9632;</span> table, dashed: the filter's margin &nbsp; "
            "<span style='color:%8'>&#9632;</span> base column")
             .arg(armColour.name(), QColor(0xf0, 0xa0, 0x20).name(), targetPoseColour.name(), targetPointColour.name(),
                  trailColour.name())
             .arg(trailLength)
             .arg(tableColour.darker(120).name(), columnColour.darker(120).name()));
     legend->setObjectName(QStringLiteral("katanaLegend"));
-    legend->setWordWrap(true);
     getLayout()->addWidget(drawing_, 1);
     getLayout()->addWidget(legend);
     getLayout()->addWidget(values_);
@@ -518,7 +568,7 @@ void KatanaArmVisualizer::refresh() {
     targetPoints_ = katana::armPoints(a->targetAngles());
     rememberTip(shownPoints_.tcp);
     const katana::Point& tip = shownPoints_.tcp;
-    values_->setText(tr("A1 %1°  A2 %2°  A3 %3°  A4 %4°   gripper centre x %5  y %6  z %7 mm   %8")
+    values_->setText(tr("A1 %1°  A2 %2°  A3 %3°  A4 %4°\ngripper centre x %5  y %6  z %7 mm, %8")
                          .arg(degrees(shownAngles_[0]), 0, 'f', 1)
                          .arg(degrees(shownAngles_[1]), 0, 'f', 1)
                          .arg(degrees(shownAngles_[2]), 0, 'f', 1)

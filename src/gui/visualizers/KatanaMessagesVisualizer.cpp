@@ -76,14 +76,24 @@ protected:
         p.setPen(palette().text().color());
         p.drawText(QRectF(inputColumn.left(), 2, chartWidth, fm.height()), Qt::AlignLeft,
                    tr("input (evidence)"));
+        const QFontMetrics boldMetrics(bold);
+        const QString outputTitle = boldMetrics.horizontalAdvance(tr("output (product of the factors' messages)")) <=
+                                            chartWidth
+                                        ? tr("output (product of the factors' messages)")
+                                        : tr("output (factors' messages)");
         p.drawText(QRectF(outputColumn.left(), 2, chartWidth, fm.height()), Qt::AlignLeft,
-                   tr("output (product of the factors' messages)"));
+                   boldMetrics.elidedText(outputTitle, Qt::ElideRight, static_cast<int>(chartWidth)));
         p.setFont(font());
         double y = headerHeight();
         for (const Row& row : owner_->rows_) {
             p.setPen(palette().text().color());
-            p.drawText(QRectF(gap, y, width() - 2 * gap, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
-                       fm.elidedText(row.label, Qt::ElideRight, width() - static_cast<int>(2 * gap)));
+            // The value under each chart; the name and state count lead.
+            const QString left = tr("%1, %2 states: %3").arg(row.name).arg(row.states).arg(row.inputValue);
+            const QString right = tr("%1: %2").arg(row.name, row.outputValue);
+            p.drawText(QRectF(inputColumn.left(), y, chartWidth, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
+                       fm.elidedText(left, Qt::ElideRight, static_cast<int>(chartWidth)));
+            p.drawText(QRectF(outputColumn.left(), y, chartWidth, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
+                       fm.elidedText(right, Qt::ElideRight, static_cast<int>(chartWidth)));
             const double barsTop = y + fm.height() + 3;
             const double barsHeight = rowHeight() - fm.height() - 12;
             drawBars(p, QRectF(inputColumn.left(), barsTop, chartWidth, barsHeight), row.input, row.states,
@@ -215,10 +225,11 @@ void KatanaMessagesVisualizer::refresh() {
         row.observed = node->observed();
         row.input = node->evidence();
         row.output = outputOf(*graph, *node);
+        row.inputValue = decoded(*d, row.input);
+        row.outputValue = decoded(*d, row.output);
         row.label = tr("%1 (node '%2', %3 states%4)   input %5   output %6")
                         .arg(row.name, node->name(), QString::number(row.states),
-                             row.observed ? QString() : tr(", not observed"), decoded(*d, row.input),
-                             decoded(*d, row.output));
+                             row.observed ? QString() : tr(", not observed"), row.inputValue, row.outputValue);
         rows_.push_back(std::move(row));
     }
     if (rows_.empty())

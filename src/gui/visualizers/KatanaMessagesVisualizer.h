@@ -34,7 +34,9 @@ class KatanaMessagesVisualizer : public BasicSerializableVisualizer {
 public:
     struct Row {
         QString name;        // the DataVariable's (X, …, A4)
-        QString label;       // as shown
+        QString label;       // the whole row's label
+        QString inputValue;  // decoded, with its unit ("—" without a message)
+        QString outputValue;
         qint64 nodeId = 0;
         int states = 0;
         bool observed = false;
