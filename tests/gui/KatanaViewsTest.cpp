@@ -198,6 +198,17 @@ void KatanaViewsTest::joggingWithRecordingOnGrowsTheTraceAndTheRecordingToggleIs
     a1->setValue(a1->value() + 100);
     QVERIFY(waitUntilAtRest(view));
     QCOMPARE(arm->recordedSteps(), kept);
+
+    // Switching Recording during a move does not end the move.
+    a1->setValue(a1->value() + 400);
+    QTest::qWait(80);
+    QVERIFY(arm->isMoving());
+    QTest::mouseClick(view->recordingButton(), Qt::LeftButton);
+    QVERIFY(arm->isRecording());
+    QVERIFY(arm->isMoving());
+    QVERIFY(waitUntilAtRest(view));
+    QVERIFY(std::abs(arm->jointAngles()[0] - a1->value() / (1800.0 / pi)) < 1e-3);
+    QVERIFY(arm->recordedSteps() > kept);
 }
 
 void KatanaViewsTest::aMoveIntoTheTableShowsTheFiltersReason() {

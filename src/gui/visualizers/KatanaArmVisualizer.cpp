@@ -538,6 +538,10 @@ void KatanaArmVisualizer::stopArm() {
 void KatanaArmVisualizer::setRecording(bool on) {
     KatanaBaseModel* a = arm();
     if (!a || a->isRecording() == on) return;
+    // A parameter edit reloads the arm's parameters, and a simulated arm's
+    // pose among them, which ends its move: the move is sent again after it.
+    const bool wasMoving = a->isMoving();
+    const katana::JointAngles target = a->targetAngles();
     if (context()) {
         // As an edit of the parameter in the properties window: undoable.
         if (!context()->push(new PropertyChangeCommand(context(), a->id(), QStringLiteral("KatanaBaseModel"),
@@ -546,6 +550,14 @@ void KatanaArmVisualizer::setRecording(bool on) {
     } else {
         a->setRecording(on);
         a->contentsChanged();
+    }
+    if (wasMoving && !a->isMoving()) {
+        try {
+            a->moveTo(target);
+        } catch (const FWError& e) {
+            showError(tr("Cannot move the arm: %1").arg(QString::fromStdString(e.what())));
+        }
+        if (a->isMoving() && !stepper_.isActive()) stepper_.start();
     }
     refresh();
 }
