@@ -5,6 +5,7 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
+#include "framework/FWError.h"
 #include "gui/app/EditorContext.h"
 #include "gui/jobs/InferenceResults.h"
 #include "gui/views/ViewRegistry.h"
@@ -138,6 +139,11 @@ KatanaMessagesVisualizer::KatanaMessagesVisualizer(FactorGraph* graph, QWidget* 
     notice_->setWordWrap(true);
     getLayout()->addWidget(notice_);
     getLayout()->addWidget(bars_, 1);
+    // A result the graph holds already is older than any the editor brings.
+    if (graph && graph->hasResult()) {
+        graphResultSeen_ = graph->lastResult().marginals;
+        editorResultIsNewer_ = false;
+    }
     watchArms();
     refresh();
 }
@@ -223,9 +229,15 @@ void KatanaMessagesVisualizer::refresh() {
         row.nodeId = node->id();
         row.states = node->states();
         row.observed = node->observed();
-        row.input = node->evidence();
+        QString problem;
+        try {
+            row.input = node->evidence();
+        } catch (const FWError& e) {
+            // A node resized away from its DataVariable: say so in the row.
+            problem = QString::fromStdString(e.what());
+        }
         row.output = outputOf(*graph, *node);
-        row.inputValue = decoded(*d, row.input);
+        row.inputValue = problem.isEmpty() ? decoded(*d, row.input) : tr("— (%1)").arg(problem);
         row.outputValue = decoded(*d, row.output);
         row.label = tr("%1 (node '%2', %3 states%4)   input %5   output %6")
                         .arg(row.name, node->name(), QString::number(row.states),
