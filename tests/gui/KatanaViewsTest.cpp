@@ -62,6 +62,13 @@ int darkPixels(QWidget* widget) {
     return dark;
 }
 
+// A simulated arm in the window's setup, its view open.
+KatanaArmVisualizer* openArm(MainWindow& window, SimulatedKatana*& arm) {
+    GuiTest::prepare(window);
+    arm = new SimulatedKatana(QStringLiteral("arm"), window.context()->root());
+    return openView<KatanaArmVisualizer>(window, arm, QStringLiteral("arm"));
+}
+
 double distance(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
 
 bool waitUntilAtRest(KatanaArmVisualizer* view) {
@@ -118,9 +125,8 @@ void KatanaViewsTest::viewsAreOfferedWhereTheyFit() {
 
 void KatanaViewsTest::armViewDrawsAndItsTipFollowsASlider() {
     MainWindow window;
-    GuiTest::prepare(window);
-    auto* arm = new SimulatedKatana(QStringLiteral("arm"), window.context()->root());
-    auto* view = openView<KatanaArmVisualizer>(window, arm, QStringLiteral("arm"));
+    SimulatedKatana* arm = nullptr;
+    KatanaArmVisualizer* view = openArm(window, arm);
     QVERIFY(view);
     QVERIFY2(darkPixels(view->drawing()) > 2000, "axes, table, column and links are drawn");
     const QPointF topBefore = view->tipMarkerInTopView();
@@ -160,11 +166,10 @@ void KatanaViewsTest::armViewDrawsAndItsTipFollowsASlider() {
 
 void KatanaViewsTest::joggingWithRecordingOnGrowsTheTraceAndTheRecordingToggleIsUndoable() {
     MainWindow window;
-    GuiTest::prepare(window);
-    EditorContext* context = window.context();
-    auto* arm = new SimulatedKatana(QStringLiteral("arm"), context->root());
-    auto* view = openView<KatanaArmVisualizer>(window, arm, QStringLiteral("arm"));
+    SimulatedKatana* arm = nullptr;
+    KatanaArmVisualizer* view = openArm(window, arm);
     QVERIFY(view);
+    EditorContext* context = window.context();
     const int commands = context->undoStack()->count();
     QVERIFY(!view->recordingButton()->isChecked());
     QTest::mouseClick(view->recordingButton(), Qt::LeftButton);
@@ -238,11 +243,10 @@ void KatanaViewsTest::aMoveIntoTheTableShowsTheFiltersReason() {
 
 void KatanaViewsTest::reachingMovementsRunAsAJobAndOneUndoStep() {
     MainWindow window;
-    GuiTest::prepare(window);
-    EditorContext* context = window.context();
-    auto* arm = new SimulatedKatana(QStringLiteral("arm"), context->root());
-    auto* view = openView<KatanaArmVisualizer>(window, arm, QStringLiteral("arm"));
+    SimulatedKatana* arm = nullptr;
+    KatanaArmVisualizer* view = openArm(window, arm);
     QVERIFY(view);
+    EditorContext* context = window.context();
     const int commands = context->undoStack()->count();
     QSignalSpy finished(view, &KatanaArmVisualizer::reachingMovementsFinished);
     QVERIFY(view->recordReachingMovements(1200, 5));

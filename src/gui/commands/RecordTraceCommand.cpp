@@ -4,6 +4,16 @@
 
 #include <algorithm>
 
+namespace {
+// Appends `rows` (one value per quantity each, row after row) to the trace.
+void appendRows(DataModel& model, const std::vector<double>& rows) {
+    const std::size_t columns = static_cast<std::size_t>(model.quantities().size());
+    for (std::size_t row = 0; columns > 0 && row + columns <= rows.size(); row += columns)
+        model.appendDataPoint(std::vector<double>(rows.begin() + static_cast<std::ptrdiff_t>(row),
+                                                  rows.begin() + static_cast<std::ptrdiff_t>(row + columns)));
+}
+}  // namespace
+
 RecordTraceCommand::RecordTraceCommand(EditorContext* context, const QString& text, qint64 modelId, int stepsBefore,
                                        std::vector<double> appended)
     : EditorCommand(context, text), modelId_(modelId), stepsBefore_(stepsBefore), appended_(std::move(appended)) {}
@@ -12,10 +22,7 @@ void RecordTraceCommand::redo() {
     if (applied_) return;
     DataModel* model = find<DataModel>(modelId_);
     checkNotBusy(model);
-    const std::size_t columns = static_cast<std::size_t>(model->quantities().size());
-    for (std::size_t row = 0; columns > 0 && row + columns <= appended_.size(); row += columns)
-        model->appendDataPoint(std::vector<double>(appended_.begin() + static_cast<std::ptrdiff_t>(row),
-                                                   appended_.begin() + static_cast<std::ptrdiff_t>(row + columns)));
+    appendRows(*model, appended_);
     model->contentsChanged();
     applied_ = true;
 }
@@ -28,9 +35,7 @@ void RecordTraceCommand::undo() {
     const std::size_t keep = std::min(model->trace().size(), static_cast<std::size_t>(stepsBefore_) * columns);
     const std::vector<double> kept(model->trace().begin(), model->trace().begin() + static_cast<std::ptrdiff_t>(keep));
     model->clearTrace();
-    for (std::size_t row = 0; columns > 0 && row + columns <= kept.size(); row += columns)
-        model->appendDataPoint(std::vector<double>(kept.begin() + static_cast<std::ptrdiff_t>(row),
-                                                   kept.begin() + static_cast<std::ptrdiff_t>(row + columns)));
+    appendRows(*model, kept);
     model->contentsChanged();
     applied_ = false;
 }
