@@ -16,10 +16,13 @@
 #include "gui/visualizers/KatanaArmVisualizer.h"
 #include "gui/visualizers/KatanaMessagesVisualizer.h"
 
+#include <QDialog>
 #include <QDockWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSlider>
+#include <QSpinBox>
+#include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -35,6 +38,7 @@ private slots:
     void joggingWithRecordingOnGrowsTheTraceAndTheRecordingToggleIsUndoable();
     void aMoveIntoTheTableShowsTheFiltersReason();
     void reachingMovementsRunAsAJobAndOneUndoStep();
+    void reachingMovementsFromTheButtonCanBeCancelledAndRepeatSeeds();
     void messagePanelShowsInputsAndOutputsOfTheSevenVariables();
     void messagePanelFollowsTheEditorsInference();
     void messagePanelOfAGraphWithoutAnArmSaysSo();
@@ -268,6 +272,52 @@ void KatanaViewsTest::reachingMovementsRunAsAJobAndOneUndoStep() {
     QCOMPARE(arm->recordedSteps(), 0);
     QVERIFY(context->redo());
     QVERIFY(arm->trace() == trace);
+}
+
+void KatanaViewsTest::reachingMovementsFromTheButtonCanBeCancelledAndRepeatSeeds() {
+    MainWindow window;
+    SimulatedKatana* arm = nullptr;
+    KatanaArmVisualizer* view = openArm(window, arm);
+    QVERIFY(view);
+    EditorContext* context = window.context();
+    const int commands = context->undoStack()->count();
+    // The button asks for points and seed; the dialog is answered as a user would.
+    QTimer::singleShot(0, [] {
+        auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+        QVERIFY(dialog);
+        const QList<QSpinBox*> boxes = dialog->findChildren<QSpinBox*>();
+        QCOMPARE(boxes.size(), 2);
+        boxes[0]->setValue(40000);
+        boxes[1]->setValue(9);
+        dialog->accept();
+    });
+    auto* start = view->findChild<QPushButton*>(QStringLiteral("katanaReaching"));
+    QVERIFY(start);
+    QTest::mouseClick(start, Qt::LeftButton);
+    QVERIFY(view->isRecordingReachingMovements());
+    auto* cancel = view->findChild<QPushButton*>(QStringLiteral("katanaCancelReaching"));
+    QVERIFY(cancel && cancel->isEnabled());
+    QTest::mouseClick(cancel, Qt::LeftButton);
+    QVERIFY(view->waitUntilIdle(60000));
+    // Cancel ends the run after its chunk; what was recorded stays, as one undo step.
+    const int kept = arm->recordedSteps();
+    QVERIFY2(kept > 0 && kept < 40000 && kept % KatanaArmVisualizer::chunkPoints == 0,
+             qPrintable(QString::number(kept)));
+    QCOMPARE(context->undoStack()->count(), commands + 1);
+
+    // Another arm at the same pose, the same points and seed: the same trace.
+    auto* twin = new SimulatedKatana(QStringLiteral("twin"), context->root());
+    auto* twinView = openView<KatanaArmVisualizer>(window, twin, QStringLiteral("arm"));
+    QVERIFY(twinView);
+    auto* third = new SimulatedKatana(QStringLiteral("third"), context->root());
+    auto* thirdView = openView<KatanaArmVisualizer>(window, third, QStringLiteral("arm"));
+    QVERIFY(thirdView);
+    QVERIFY(twinView->recordReachingMovements(700, 3));
+    QVERIFY(twinView->waitUntilIdle(60000));
+    QVERIFY(thirdView->recordReachingMovements(700, 3));
+    QVERIFY(thirdView->waitUntilIdle(60000));
+    QCOMPARE(twin->recordedSteps(), 700);
+    QVERIFY(twin->trace() == third->trace());
 }
 
 void KatanaViewsTest::messagePanelShowsInputsAndOutputsOfTheSevenVariables() {
