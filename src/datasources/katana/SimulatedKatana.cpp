@@ -31,7 +31,9 @@ void SimulatedKatana::serializeParameters(FWParameterSynchronizationInterface& a
         if (archive.isLoading()) {
             setSpeedFraction(fraction);
             setSimulateEncoderResolution(resolution);
-            setPose(pose);
+            // A parameter edit in the editor loads every value again: only
+            // a pose that really changed stops the arm and moves it there.
+            if (katana::largestChange(pose, true_) > 1e-12) setPose(pose);
         }
     }
 }

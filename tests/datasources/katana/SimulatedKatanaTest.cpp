@@ -3,6 +3,7 @@
 // generator, validation of recorded traces, saving and loading.
 #include "datasources/DataVariable.h"
 #include "datasources/katana/SimulatedKatana.h"
+#include "framework/FWParameterTree.h"
 #include "framework/FWRoot.h"
 
 #include "support/SetupTestSupport.h"
@@ -117,6 +118,21 @@ TEST(SimulatedKatana, StandardVariablesCoverTheWorkspaceAndTheJointRanges) {
     EXPECT_EQ(vars[6]->maximum(), katana::joints()[3].maximum);
     for (DataVariable* v : vars) EXPECT_EQ(v->states(), 10);
     EXPECT_NE(messageOf([&] { arm.createStandardVariables(1); }), "(no error)");
+}
+
+TEST(SimulatedKatana, AParameterEditDoesNotStopAMove) {
+    FWRoot root;
+    auto* arm = new SimulatedKatana(QStringLiteral("arm"), &root);
+    katana::JointAngles to = arm->jointAngles();
+    to[0] += 0.5;
+    arm->moveTo(to);
+    arm->step();
+    ASSERT_TRUE(arm->isMoving());
+    // What the properties window does: load one changed parameter.
+    FWTreeLoadingArchive edit(QStringLiteral("KatanaBaseModel"), QStringLiteral("recording"), true);
+    arm->serializeParameters(edit);
+    EXPECT_TRUE(arm->isRecording());
+    EXPECT_TRUE(arm->isMoving());
 }
 
 TEST(SimulatedKatana, SavesAndLoadsItsPoseParametersAndTrace) {
