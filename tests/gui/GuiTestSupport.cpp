@@ -5,6 +5,8 @@
 #include <QApplication>
 #include <QDir>
 #include <QMouseEvent>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QtTest>
 
 namespace GuiTest {
@@ -37,6 +39,22 @@ void prepare(MainWindow& window) {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QApplication::processEvents();
+}
+
+bool clickButton(QWidget* widget, const QString& objectName) {
+    auto* button = widget->findChild<QPushButton*>(objectName);
+    if (!button || !button->isEnabled()) {
+        qWarning("no enabled button '%s'", qPrintable(objectName));
+        return false;
+    }
+    QTest::mouseClick(button, Qt::LeftButton);
+    return true;
+}
+
+void typeInto(QSpinBox* box, int value) {
+    box->selectAll();
+    QTest::keyClicks(box, QString::number(value));
+    QTest::keyClick(box, Qt::Key_Enter);
 }
 
 }  // namespace GuiTest

@@ -1,10 +1,13 @@
 #pragma once
 
+#include "framework/FWSerializable.h"
+
 #include <QEvent>
 #include <QGraphicsView>
 #include <QString>
 
 class MainWindow;
+class QSpinBox;
 
 // Helpers shared by the GUI tests.
 namespace GuiTest {
@@ -21,5 +24,21 @@ void drag(QGraphicsView* view, Qt::MouseButton button, const QPointF& from, cons
 
 // A shown main window without message boxes, at the default size.
 void prepare(MainWindow& window);
+
+// The first object of type T in the tree under `object` (itself included).
+template <class T>
+T* findFirst(FWSerializable* object) {
+    if (!object) return nullptr;
+    if (auto* t = dynamic_cast<T*>(object)) return t;
+    for (FWSerializable* child : object->children())
+        if (T* found = findFirst<T>(child)) return found;
+    return nullptr;
+}
+
+// Clicks the enabled push button `objectName` inside `widget`; false (and
+// a test warning) when there is none or it is disabled.
+bool clickButton(QWidget* widget, const QString& objectName);
+// Types `value` into a spin box as a user does (select all, type, Enter).
+void typeInto(QSpinBox* box, int value);
 
 }  // namespace GuiTest

@@ -51,14 +51,8 @@ private slots:
 };
 
 namespace {
-template <class T>
-T* findFirst(FWSerializable* object) {
-    if (!object) return nullptr;
-    if (auto* t = dynamic_cast<T*>(object)) return t;
-    for (FWSerializable* child : object->children())
-        if (T* found = findFirst<T>(child)) return found;
-    return nullptr;
-}
+using GuiTest::findFirst;
+using GuiTest::typeInto;
 
 template <class View>
 View* openView(MainWindow& window, FWSerializable* object, const QString& kind) {
@@ -87,18 +81,7 @@ int darkPixels(QWidget* widget) {
     return dark;
 }
 
-void click(QWidget* widget, const QString& objectName) {
-    auto* button = widget->findChild<QPushButton*>(objectName);
-    QVERIFY2(button, qPrintable(objectName));
-    QVERIFY2(button->isEnabled(), qPrintable(objectName));
-    QTest::mouseClick(button, Qt::LeftButton);
-}
-
-void typeInto(QSpinBox* box, int value) {
-    box->selectAll();
-    QTest::keyClicks(box, QString::number(value));
-    QTest::keyClick(box, Qt::Key_Enter);
-}
+void click(QWidget* widget, const QString& objectName) { QVERIFY2(GuiTest::clickButton(widget, objectName), qPrintable(objectName)); }
 }  // namespace
 
 void HnnViewsTest::viewsAreRegisteredForTheirModels() {

@@ -13,7 +13,9 @@
 #include "gui/app/MainWindow.h"
 #include "gui/jobs/InferenceRunner.h"
 #include "gui/views/ViewRegistry.h"
+#include "control/katana/KatanaExperiment.h"
 #include "gui/visualizers/KatanaArmVisualizer.h"
+#include "gui/visualizers/KatanaExperimentVisualizer.h"
 #include "gui/visualizers/KatanaMessagesVisualizer.h"
 
 #include <QDialog>
@@ -42,6 +44,7 @@ private slots:
     void messagePanelShowsInputsAndOutputsOfTheSevenVariables();
     void messagePanelFollowsTheEditorsInference();
     void messagePanelOfAGraphWithoutAnArmSaysSo();
+    void experimentViewRunsAShortExperimentOnACopy();
 };
 
 namespace {
@@ -391,6 +394,37 @@ void KatanaViewsTest::messagePanelOfAGraphWithoutAnArmSaysSo() {
     KatanaMessagesVisualizer panel(graph, nullptr);
     QVERIFY(panel.rows().empty());
     QVERIFY2(panel.shownNotice().contains(QStringLiteral("observes no Katana arm")), qPrintable(panel.shownNotice()));
+}
+
+void KatanaViewsTest::experimentViewRunsAShortExperimentOnACopy() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("katana-ik.xml"))));
+    EditorContext* context = window.context();
+    auto* experiment = GuiTest::findFirst<KatanaExperiment>(context->root());
+    QVERIFY(experiment);
+    experiment->setTrainingPoints(1500);
+    experiment->setTrainingRounds(4);
+    auto* view = openView<KatanaExperimentVisualizer>(window, experiment, QStringLiteral("experiment"));
+    QVERIFY(view);
+    QCOMPARE(view->targetsBox()->value(), 20);  // min(200, 20)
+    GuiTest::typeInto(view->targetsBox(), 3);
+    QCOMPARE(view->targetsBox()->value(), 3);
+    const int commands = context->undoStack()->count();
+    QVERIFY(GuiTest::clickButton(view, QStringLiteral("runKatanaExperiment")));
+    QVERIFY(view->isRunning());
+    QVERIFY2(view->waitUntilIdle(120000), "the run ends");
+    QVERIFY2(view->lastError().isEmpty(), qPrintable(view->lastError()));
+    QCOMPARE(view->shownMetrics().value(QStringLiteral("targets")).toInt(), 3);
+    QCOMPARE(view->shownMetric(QStringLiteral("targets"), 1), QStringLiteral("3"));
+    QCOMPARE(view->shownMetric(QStringLiteral("targets"), 2), QStringLiteral("3"));
+    QVERIFY(!view->shownMetric(QStringLiteral("median_final_error_mm"), 2).isEmpty());
+    // Three 10-s intervals of 40-ms calls, each trial's first sample included.
+    QVERIFY2(view->tracePoints() >= 3 * 250, qPrintable(QString::number(view->tracePoints())));
+    // Nothing in the setup changed: the copy recorded and trained.
+    QCOMPARE(experiment->arm()->recordedSteps(), 0);
+    QVERIFY(experiment->metrics().isEmpty());
+    QCOMPARE(context->undoStack()->count(), commands);
 }
 
 std::unique_ptr<QObject> makeKatanaViewsTest() { return std::make_unique<KatanaViewsTest>(); }
