@@ -5,6 +5,7 @@ add_library(fgc_datasources SHARED
 )
 target_include_directories(fgc_datasources PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fgc_datasources PUBLIC fgc_factorgraph PRIVATE fgc_error)
+add_subdirectory(serial)
 add_subdirectory(pendulum)
 add_subdirectory(worlds)
 add_subdirectory(katana)

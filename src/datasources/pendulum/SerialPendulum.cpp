@@ -1,5 +1,6 @@
 #include "datasources/pendulum/SerialPendulum.h"
 
+#include "datasources/serial/SerialLine.h"
 #include "framework/FWError.h"
 #include "framework/FWParameterCheck.h"
 #include "framework/FWParameterSynchronizationInterface.h"
@@ -7,10 +8,7 @@
 
 #include <libserial/SerialPort.h>
 
-#include <fcntl.h>
 #include <poll.h>
-#include <sys/file.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -25,35 +23,6 @@ REGISTER_SERIALIZABLE(SerialPendulum, PendulumBaseModel)
 namespace {
 constexpr double maximumSpeedFilterSeconds = 10;
 constexpr int maximumStallTimeoutMilliseconds = 3600000;
-
-// The rates libserial supports that the protocol can use.
-const std::vector<std::pair<int, LibSerial::BaudRate>>& baudRates() {
-    using LibSerial::BaudRate;
-    static const std::vector<std::pair<int, BaudRate>> rates = {
-        {9600, BaudRate::BAUD_9600},       {19200, BaudRate::BAUD_19200},   {38400, BaudRate::BAUD_38400},
-        {57600, BaudRate::BAUD_57600},     {115200, BaudRate::BAUD_115200}, {230400, BaudRate::BAUD_230400},
-        {460800, BaudRate::BAUD_460800},   {500000, BaudRate::BAUD_500000}, {576000, BaudRate::BAUD_576000},
-        {921600, BaudRate::BAUD_921600},   {1000000, BaudRate::BAUD_1000000},
-    };
-    return rates;
-}
-
-std::string supportedBaudRates() {
-    std::string list;
-    for (const auto& rate : baudRates()) list += (list.empty() ? "" : ", ") + std::to_string(rate.first);
-    return list;
-}
-
-bool toLibSerialBaudRate(int baud, LibSerial::BaudRate& out) {
-    for (const auto& rate : baudRates())
-        if (rate.first == baud) {
-            out = rate.second;
-            return true;
-        }
-    return false;
-}
-
-bool contains(const std::string& text, const char* part) { return text.find(part) != std::string::npos; }
 
 // The signed difference b - a of two angles, in (-180, 180].
 double angleDifference(double a, double b) {
@@ -125,9 +94,8 @@ void SerialPendulum::setDevicePath(const QString& path) {
 }
 
 void SerialPendulum::setBaudRate(int baud) {
-    LibSerial::BaudRate rate{};
-    if (!toLibSerialBaudRate(baud, rate))
-        throw FWError("unsupported baud rate " + std::to_string(baud) + " (supported: " + supportedBaudRates() +
+    if (!SerialLine::isSupportedBaudRate(baud))
+        throw FWError("unsupported baud rate " + std::to_string(baud) + " (supported: " + SerialLine::supportedBaudRates() +
                           "; use 115200 or faster: the stream needs 70000 baud)",
                       errorLocation("baudRate"));
     if (baud == baudRate_) return;
@@ -173,7 +141,7 @@ void SerialPendulum::setStallTimeoutMilliseconds(int milliseconds) {
     contentsChanged();
 }
 
-std::string SerialPendulum::describe() const { return "serial device '" + devicePath_.toStdString() + "'"; }
+std::string SerialPendulum::describe() const { return SerialLine::describe(devicePath_.toStdString()); }
 
 bool SerialPendulum::isOpen() const { return port_ && port_->IsOpen(); }
 
@@ -181,67 +149,8 @@ void SerialPendulum::open() {
     if (isOpen()) throw FWError(describe() + " is already open", errorLocation("devicePath"));
     // The path is not empty, the calibration usable and the baud rate
     // supported: their setters see to that.
-    const std::string path = devicePath_.toStdString();
-    LibSerial::BaudRate rate{};
-    toLibSerialBaudRate(baudRate_, rate);
-
-    // Check the two common mistakes first: they deserve a precise message
-    // rather than libserial's generic "open failed".
-    struct stat info{};
-    if (::stat(path.c_str(), &info) != 0) {
-        const int error = errno;
-        if (error == ENOENT)
-            throw FWError(describe() + " does not exist (is the pendulum plugged in?)", errorLocation("devicePath"));
-        throw FWError("cannot access " + describe() + ": " + std::strerror(error), errorLocation("devicePath"));
-    }
-    if (::access(path.c_str(), R_OK | W_OK) != 0 && errno == EACCES)
-        throw FWError("permission denied for " + describe() +
-                          ": add your user to the group that owns it (often 'dialout') and log in again",
-                      errorLocation("devicePath"));
-
-    // port_ holds the port from the start: when Open() fails half way (a
-    // file that is no terminal fails TIOCEXCL after it was opened),
-    // releasePort() still closes it properly.
-    port_ = std::make_unique<LibSerial::SerialPort>();
-    try {
-        port_->Open(path);
-    } catch (const LibSerial::OpenFailed& e) {
-        releasePort();
-        const std::string why = e.what();
-        if (contains(why, "busy"))
-            throw FWError(describe() + " is busy: another program has it open", errorLocation("devicePath"));
-        if (contains(why, "ermission"))
-            throw FWError("permission denied for " + describe() + ": " + why, errorLocation("devicePath"));
-        throw FWError("cannot open " + describe() + ": " + why, errorLocation("devicePath"));
-    } catch (const std::exception& e) {
-        releasePort();
-        throw FWError(describe() + " is not a usable serial port: " + e.what(), errorLocation("devicePath"));
-    }
-    // TIOCEXCL (set by libserial) does not stop root or a program that
-    // opened the device earlier; an advisory lock catches every cooperating
-    // reader, including a second FGControl.
-    const int fd = port_->GetFileDescriptor();
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-        const int error = errno;
-        releasePort();
-        if (error == EWOULDBLOCK)
-            throw FWError(describe() + " is busy: another program has it open", errorLocation("devicePath"));
-        throw FWError("cannot lock " + describe() + ": " + std::strerror(error), errorLocation("devicePath"));
-    }
-    // Reads drain whatever has arrived and must never block the step clock.
-    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-    try {
-        port_->SetBaudRate(rate);
-        port_->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
-        port_->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
-        port_->SetParity(LibSerial::Parity::PARITY_NONE);
-        port_->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
-        // Bytes from before we listened are from an unknown time.
-        port_->FlushIOBuffers();
-    } catch (const std::exception& e) {
-        releasePort();
-        throw FWError(describe() + " is not a usable serial port: " + e.what(), errorLocation("devicePath"));
-    }
+    port_ = SerialLine::open(devicePath_.toStdString(), baudRate_, "is the pendulum plugged in?",
+                             errorLocation("devicePath"));
 
     decoder_.reset();
     angleDecoder_ = PotentiometerAngleDecoder(calibration_);
@@ -258,49 +167,7 @@ void SerialPendulum::open() {
     sendCommand();
 }
 
-void SerialPendulum::releasePort() {
-    if (!port_) return;
-    if (port_->IsOpen()) {
-        try {
-            port_->Close();
-        } catch (const std::exception&) {
-            // The device is gone: libserial's Close() fails restoring the old
-            // terminal settings (EIO) and keeps the descriptor, and
-            // SerialPort's destructor would try again and throw out of a
-            // destructor. Put a live terminal under the descriptor number so
-            // that the close goes through.
-            const int spareMaster = ::posix_openpt(O_RDWR | O_NOCTTY);
-            bool substituted = false;
-            if (spareMaster >= 0 && ::grantpt(spareMaster) == 0 && ::unlockpt(spareMaster) == 0) {
-                if (const char* spareName = ::ptsname(spareMaster)) {
-                    const int spare = ::open(spareName, O_RDWR | O_NOCTTY);
-                    if (spare >= 0) {
-                        substituted = ::dup2(spare, port_->GetFileDescriptor()) >= 0;
-                        ::close(spare);
-                    }
-                }
-            }
-            bool closed = false;
-            if (substituted) {
-                try {
-                    port_->Close();
-                    closed = true;
-                } catch (const std::exception&) {
-                    closed = false;
-                }
-            }
-            if (spareMaster >= 0) ::close(spareMaster);
-            if (!closed) {
-                // Last resort (no pseudo-terminal available): abandon the
-                // object rather than terminate the program.
-                ::close(port_->GetFileDescriptor());
-                (void)port_.release();
-                return;
-            }
-        }
-    }
-    port_.reset();
-}
+void SerialPendulum::releasePort() { SerialLine::release(port_); }
 
 void SerialPendulum::close() {
     if (port_) {
