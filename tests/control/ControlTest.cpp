@@ -16,7 +16,7 @@
 #include "framework/FWError.h"
 #include "framework/FWRoot.h"
 #include "framework/FWSetupFile.h"
-#include "support/PendulumEmulatorProcess.h"
+#include "support/EmulatorProcess.h"
 #include "support/ScriptedPendulum.h"
 #include "trainers/CountingTrainer.h"
 #include "trainers/GraphTrainer.h"
@@ -493,7 +493,7 @@ namespace {
 const std::string emulator = FGC_PENDULUM_EMULATOR;
 
 // A serial pendulum on the emulator, connected and streaming.
-bool connectToEmulator(SerialPendulum& serial, const PendulumEmulatorProcess& device) {
+bool connectToEmulator(SerialPendulum& serial, const EmulatorProcess& device) {
     if (device.device().empty()) return false;
     serial.setDevicePath(QString::fromStdString(device.device()));
     serial.open();
@@ -596,7 +596,7 @@ TEST(ControlParameters, ABadValueInASetupFileIsOneClearLine) {
 }
 
 TEST(SerialEvaluation, AStallMidEvaluationStopsItAndKeepsTheTrace) {
-    PendulumEmulatorProcess device(emulator, {});
+    EmulatorProcess device(emulator, {});
     SerialPendulum serial;
     serial.setStallTimeoutMilliseconds(100);
     ASSERT_TRUE(connectToEmulator(serial, device)) << serial.status().toStdString();
@@ -638,7 +638,7 @@ TEST(SerialEvaluation, AStallMidEvaluationStopsItAndKeepsTheTrace) {
 // the controller: the run stops with "disconnected", names the phase, sets
 // no metric and keeps the explored trace.
 TEST(SerialExperiment, TheDeviceVanishingMidEvaluationStopsTheRun) {
-    PendulumEmulatorProcess device(emulator, {});
+    EmulatorProcess device(emulator, {});
     ASSERT_FALSE(device.device().empty());
     FWRoot root;
     auto* serial = new SerialPendulum(QStringLiteral("serial"), &root);

@@ -7,7 +7,8 @@
 #include "datasources/pendulum/PotentiometerAngleDecoder.h"
 #include "datasources/pendulum/SerialPendulum.h"
 #include "emulator/PendulumEmulator.h"
-#include "support/PendulumEmulatorProcess.h"
+#include "support/EmulatorLine.h"
+#include "support/EmulatorProcess.h"
 
 #include <QFileInfo>
 #include <QTemporaryDir>
@@ -30,61 +31,10 @@ namespace {
 
 const std::string emulatorProgram = FGC_PENDULUM_EMULATOR;
 
-long nowMilliseconds() {
-    timespec t{};
-    ::clock_gettime(CLOCK_MONOTONIC, &t);
-    return static_cast<long>(t.tv_sec) * 1000L + t.tv_nsec / 1000000L;
-}
-
 double circularDistance(double a, double b) {
     const double d = std::fmod(std::abs(a - b), 360.0);
     return std::min(d, 360 - d);
 }
-
-// The emulator's slave side opened like a serial port (the emulator has
-// made the line raw already).
-class RawLine {
-public:
-    explicit RawLine(const std::string& device) : fd_(::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK)) {}
-    ~RawLine() {
-        if (fd_ >= 0) ::close(fd_);
-    }
-    RawLine(const RawLine&) = delete;
-    RawLine& operator=(const RawLine&) = delete;
-
-    bool isOpen() const { return fd_ >= 0; }
-    bool hungUp() const { return hungUp_; }
-
-    // Everything that arrives within `milliseconds` (less once the line
-    // hangs up).
-    std::vector<std::uint8_t> readFor(long milliseconds) {
-        std::vector<std::uint8_t> bytes;
-        const long deadline = nowMilliseconds() + milliseconds;
-        while (!hungUp_) {
-            const long left = deadline - nowMilliseconds();
-            if (left <= 0) break;
-            pollfd request{fd_, POLLIN, 0};
-            if (::poll(&request, 1, static_cast<int>(std::min(left, 50L))) < 0 && errno != EINTR) break;
-            std::uint8_t chunk[4096];
-            const ssize_t got = ::read(fd_, chunk, sizeof chunk);
-            if (got > 0)
-                bytes.insert(bytes.end(), chunk, chunk + got);
-            else if (got == 0 || (errno != EAGAIN && errno != EINTR))
-                hungUp_ = true;  // EIO: the master side is gone
-            else if (request.revents & POLLHUP)
-                hungUp_ = true;
-        }
-        return bytes;
-    }
-
-    bool write(const std::uint8_t* data, std::size_t size) {
-        return ::write(fd_, data, size) == static_cast<ssize_t>(size);
-    }
-
-private:
-    int fd_;
-    bool hungUp_ = false;
-};
 
 std::vector<PendulumProtocol::SensorReading> sensorFrames(const std::vector<std::uint8_t>& bytes) {
     PendulumFrameDecoder decoder(PendulumProtocol::FrameKind::Sensor);
@@ -159,7 +109,7 @@ TEST(PendulumEmulator, BadArgumentsAreRefusedWithTheReason) {
 }
 
 TEST(PendulumEmulator, SendsAFrameEveryMillisecondWithTheSimulatedAngle) {
-    PendulumEmulatorProcess emulator(emulatorProgram, {"--initial-angle", "0"});
+    EmulatorProcess emulator(emulatorProgram, {"--initial-angle", "0"});
     ASSERT_FALSE(emulator.device().empty()) << "the emulator printed no device path";
     RawLine line(emulator.device());
     ASSERT_TRUE(line.isOpen());
@@ -179,7 +129,7 @@ TEST(PendulumEmulator, SendsAFrameEveryMillisecondWithTheSimulatedAngle) {
 }
 
 TEST(PendulumEmulator, AppliesTheMotorCommandsItReceives) {
-    PendulumEmulatorProcess emulator(emulatorProgram, {});
+    EmulatorProcess emulator(emulatorProgram, {});
     ASSERT_FALSE(emulator.device().empty());
     RawLine line(emulator.device());
     ASSERT_TRUE(line.isOpen());
@@ -196,7 +146,7 @@ TEST(PendulumEmulator, AppliesTheMotorCommandsItReceives) {
 }
 
 TEST(PendulumEmulator, AGarbledLineCarriesBytesButNoFrame) {
-    PendulumEmulatorProcess emulator(emulatorProgram, {"--garbage-after-ms", "0", "--seed", "5"});
+    EmulatorProcess emulator(emulatorProgram, {"--garbage-after-ms", "0", "--seed", "5"});
     ASSERT_FALSE(emulator.device().empty());
     RawLine line(emulator.device());
     ASSERT_TRUE(line.isOpen());
@@ -207,7 +157,7 @@ TEST(PendulumEmulator, AGarbledLineCarriesBytesButNoFrame) {
 }
 
 TEST(PendulumEmulator, ExitAfterEndsTheDeviceByItself) {
-    PendulumEmulatorProcess emulator(emulatorProgram, {"--exit-after-ms", "300"});
+    EmulatorProcess emulator(emulatorProgram, {"--exit-after-ms", "300"});
     ASSERT_FALSE(emulator.device().empty());
     RawLine line(emulator.device());
     ASSERT_TRUE(line.isOpen());
@@ -221,7 +171,7 @@ TEST(PendulumEmulator, ExitAfterEndsTheDeviceByItself) {
 TEST(PendulumEmulator, EndsCleanlyOnSigtermAndRemovesItsLink) {
     QTemporaryDir dir;
     const QString link = dir.filePath("ttyPendulum");
-    PendulumEmulatorProcess emulator(emulatorProgram, {"--link", link.toStdString()});
+    EmulatorProcess emulator(emulatorProgram, {"--link", link.toStdString()});
     ASSERT_FALSE(emulator.device().empty());
     EXPECT_EQ(QFileInfo(link).symLinkTarget(), QString::fromStdString(emulator.device()));
     SerialPendulum pendulum;

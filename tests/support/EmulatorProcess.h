@@ -1,6 +1,7 @@
 #pragma once
 
-// fgcontrol-pendulum-emulator as a child process of a test, without Qt (the
+// A device emulator (fgcontrol-pendulum-emulator, fgcontrol-katana-emulator)
+// as a child process of a test, without Qt (the
 // control and CLI suites have no QCoreApplication): started with
 // posix_spawn, its first line on stdout is the device path; it gets SIGTERM
 // when the object goes (and SIGKILL if it does not end). A test can also
@@ -19,9 +20,9 @@
 
 extern char** environ;
 
-class PendulumEmulatorProcess {
+class EmulatorProcess {
 public:
-    PendulumEmulatorProcess(const std::string& program, const std::vector<std::string>& arguments) {
+    EmulatorProcess(const std::string& program, const std::vector<std::string>& arguments) {
         int out[2];
         if (::pipe(out) != 0) return;
         posix_spawn_file_actions_t actions;
@@ -55,7 +56,7 @@ public:
             line += c;
         }
     }
-    ~PendulumEmulatorProcess() {
+    ~EmulatorProcess() {
         if (pid_ > 0 && !ended_) {
             ::kill(pid_, SIGTERM);
             ::kill(pid_, SIGCONT);  // a frozen one must run to end
@@ -67,8 +68,8 @@ public:
         }
         if (stdout_ >= 0) ::close(stdout_);
     }
-    PendulumEmulatorProcess(const PendulumEmulatorProcess&) = delete;
-    PendulumEmulatorProcess& operator=(const PendulumEmulatorProcess&) = delete;
+    EmulatorProcess(const EmulatorProcess&) = delete;
+    EmulatorProcess& operator=(const EmulatorProcess&) = delete;
 
     // The slave side of its pseudo-terminal; empty when it did not start.
     const std::string& device() const { return device_; }
