@@ -20,8 +20,9 @@ namespace {
 
 using KatanaProtocol::Bytes;
 
-// Whether the `count`-th event (1-based) is one of every `every`th.
-bool isNth(long count, long every) { return every > 0 && count % every == 0; }
+// Whether the `count`-th counted reply (1-based; 0 = not counted) is one
+// of every `every`th.
+bool isNth(long count, long every) { return count > 0 && every > 0 && count % every == 0; }
 
 // The controller box: the simulated arm and the two motors it does not
 // simulate (their targets are only remembered and reported).
