@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -24,10 +25,7 @@ using KatanaProtocol::Bytes;
 using KatanaProtocol::ReplyStatus;
 
 bool parse(std::vector<std::string> words, KatanaEmulator::Options& options, std::string& message, bool& help) {
-    std::vector<char*> argv;
-    for (std::string& w : words) argv.push_back(w.data());
-    argv.push_back(nullptr);
-    return KatanaEmulator::parseArguments(static_cast<int>(words.size()), argv.data(), options, message, help);
+    return parseEmulatorArguments<KatanaEmulator>(std::move(words), options, message, help);
 }
 
 // One request and what comes back for it (up to the reply's size or 2 s).

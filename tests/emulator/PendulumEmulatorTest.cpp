@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -47,10 +48,7 @@ std::vector<PendulumProtocol::SensorReading> sensorFrames(const std::vector<std:
 
 // parseArguments over a command line given as words (the program first).
 bool parse(std::vector<std::string> words, PendulumEmulator::Options& options, std::string& message, bool& help) {
-    std::vector<char*> argv;
-    for (std::string& w : words) argv.push_back(w.data());
-    argv.push_back(nullptr);
-    return PendulumEmulator::parseArguments(static_cast<int>(words.size()), argv.data(), options, message, help);
+    return parseEmulatorArguments<PendulumEmulator>(std::move(words), options, message, help);
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }

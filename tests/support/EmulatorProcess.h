@@ -125,3 +125,14 @@ private:
     int status_ = -1;  // waitpid's status once it ended
     std::string device_;
 };
+
+// Emulator::parseArguments over a command line given as words (the program
+// first), as the tests of an emulator's options call it.
+template <class Emulator>
+bool parseEmulatorArguments(std::vector<std::string> words, typename Emulator::Options& options, std::string& message,
+                            bool& help) {
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    return Emulator::parseArguments(static_cast<int>(words.size()), argv.data(), options, message, help);
+}

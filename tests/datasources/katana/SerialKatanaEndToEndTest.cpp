@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,6 @@ std::vector<std::string> emulatorArguments(std::vector<std::string> faults = {})
 
 // --faults-from-request for faults from the step-th step on (1-based).
 std::string faultsFromStep(int step) { return std::to_string(countedConnectRequests + step); }
-
-bool contains(const QString& text, const std::string& part) { return text.contains(QString::fromStdString(part)); }
 
 void connect(SerialKatana& arm, const EmulatorProcess& emulator) {
     arm.setDevicePath(QString::fromStdString(emulator.device()));
@@ -157,15 +156,28 @@ TEST(SerialKatanaEndToEnd, AnOccasionalBadChecksumIsRetriedOnce) {
 }
 
 // From step `faultyStep` on every reply has the fault: the steps before are
-// recorded, the later ones observe nothing and say why; nothing throws.
-QString statusWithPersistentFault(const std::string& option, int faultyStep, int& recorded, bool& operational) {
-    EmulatorProcess emulator(emulatorProgram,
-                             emulatorArguments({option, "1", "--faults-from-request", faultsFromStep(faultyStep)}));
-    if (emulator.device().empty()) return QStringLiteral("(the emulator did not start)");
+// recorded, the later ones observe nothing and say why in one line naming
+// the device and the command; nothing throws, the trace stays.
+struct PersistentFault {
+    const char* option;  // the emulator's, given "1": every reply from then on
+    int faultyStep;
+    const char* status;  // what status() then says
+    bool retried;        // an error reply is not retried, the others are
+};
+
+void PrintTo(const PersistentFault& fault, std::ostream* out) { *out << fault.option; }
+
+class SerialKatanaPersistentFault : public ::testing::TestWithParam<PersistentFault> {};
+
+TEST_P(SerialKatanaPersistentFault, IsAClearStatusAndKeepsTheTrace) {
+    const PersistentFault& fault = GetParam();
+    EmulatorProcess emulator(emulatorProgram, emulatorArguments({fault.option, "1", "--faults-from-request",
+                                                                 faultsFromStep(fault.faultyStep)}));
+    ASSERT_FALSE(emulator.device().empty());
     SerialKatana arm;
     connect(arm, emulator);
     arm.setRecording(true);
-    for (int i = 1; i < faultyStep; ++i) {
+    for (int i = 1; i < fault.faultyStep; ++i) {
         arm.step();
         EXPECT_TRUE(arm.lastStepObserved()) << i << ": " << arm.status().toStdString();
     }
@@ -173,48 +185,29 @@ QString statusWithPersistentFault(const std::string& option, int faultyStep, int
         arm.step();
         EXPECT_FALSE(arm.lastStepObserved()) << arm.status().toStdString();
     }
-    recorded = arm.recordedSteps();
-    operational = arm.isOperational();
-    EXPECT_EQ(arm.status().count('\n'), 0);
-    EXPECT_TRUE(contains(arm.status(), emulator.device())) << arm.status().toStdString();
-    EXPECT_TRUE(contains(arm.status(), "N (read positions)")) << arm.status().toStdString();
-    return arm.status();
+    const std::string status = arm.status().toStdString();
+    EXPECT_NE(status.find(fault.status), std::string::npos) << status;
+    EXPECT_NE(status.find("N (read positions) to serial device '" + emulator.device() + "'"), std::string::npos)
+        << status;
+    EXPECT_EQ(status.find('\n'), std::string::npos) << status;
+    EXPECT_EQ(arm.recordedSteps(), fault.faultyStep - 1);
+    EXPECT_TRUE(arm.isOperational());
+    EXPECT_EQ(arm.retries(), fault.retried ? 3u : 0u);
 }
 
-TEST(SerialKatanaEndToEnd, PersistentBadChecksumsAreAClearStatus) {
-    int recorded = 0;
-    bool operational = false;
-    const QString status = statusWithPersistentFault("--bad-crc-every", 5, recorded, operational);
-    EXPECT_TRUE(status.contains("failed twice: a bad checksum")) << status.toStdString();
-    EXPECT_EQ(recorded, 4);
-    EXPECT_TRUE(operational);
-}
-
-TEST(SerialKatanaEndToEnd, ShortRepliesAreAClearStatus) {
-    int recorded = 0;
-    bool operational = false;
-    const QString status = statusWithPersistentFault("--short-reply-every", 3, recorded, operational);
-    EXPECT_TRUE(status.contains("a short reply (14 of 15 bytes within 100 ms)")) << status.toStdString();
-    EXPECT_EQ(recorded, 2);
-    EXPECT_TRUE(operational);
-}
-
-TEST(SerialKatanaEndToEnd, GarbageRepliesAreAClearStatus) {
-    int recorded = 0;
-    bool operational = false;
-    const QString status = statusWithPersistentFault("--garbage-every", 2, recorded, operational);
-    EXPECT_TRUE(status.contains("failed twice: garbage")) << status.toStdString();
-    EXPECT_EQ(recorded, 1);
-}
-
-TEST(SerialKatanaEndToEnd, ErrorRepliesAreNotRetried) {
-    int recorded = 0;
-    bool operational = false;
-    const QString status = statusWithPersistentFault("--error-every", 2, recorded, operational);
-    EXPECT_TRUE(status.contains("was refused: an error reply (code 0x02)")) << status.toStdString();
-    EXPECT_EQ(recorded, 1);
-    EXPECT_TRUE(operational);
-}
+INSTANTIATE_TEST_SUITE_P(
+    EveryKind, SerialKatanaPersistentFault,
+    ::testing::Values(PersistentFault{"--bad-crc-every", 5, "failed twice: a bad checksum", true},
+                      PersistentFault{"--short-reply-every", 3, "failed twice: a short reply (14 of 15 bytes within 100 ms)",
+                                      true},
+                      PersistentFault{"--garbage-every", 2, "failed twice: garbage (no reply starting with 'N')", true},
+                      PersistentFault{"--error-every", 2, "was refused: an error reply (code 0x02)", false}),
+    [](const ::testing::TestParamInfo<PersistentFault>& info) {
+        std::string name;
+        for (const char* c = info.param.option + 2; *c; ++c)
+            if (*c != '-') name += *c;
+        return name;
+    });
 
 // The device stops answering (frozen with SIGSTOP by the test, not by a
 // timer in the emulator: the test decides when) and later answers again.
