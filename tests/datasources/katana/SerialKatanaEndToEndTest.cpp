@@ -124,36 +124,32 @@ TEST(SerialKatanaEndToEnd, RecordsReachingMovementsOverTheLine) {
     arm.validateTrace();
 }
 
-TEST(SerialKatanaEndToEnd, OccasionalGarbageIsRetriedAway) {
-    EmulatorProcess emulator(emulatorProgram, emulatorArguments({"--garbage-every", "3", "--seed", "11"}));
+// Every second or third reply is broken (the connect's too): the retry
+// gets a good one, so every step observes and the arm reads right.
+class SerialKatanaOccasionalFault : public ::testing::TestWithParam<std::vector<std::string>> {};
+
+TEST_P(SerialKatanaOccasionalFault, IsRetriedAway) {
+    EmulatorProcess emulator(emulatorProgram, emulatorArguments(GetParam()));
     ASSERT_FALSE(emulator.device().empty());
     SerialKatana arm;
     connect(arm, emulator);
-    arm.setRecording(true);
-    for (int i = 0; i < 12; ++i) {
-        arm.step();
-        EXPECT_TRUE(arm.lastStepObserved()) << arm.status().toStdString();
-    }
-    EXPECT_EQ(arm.recordedSteps(), 12);
-    EXPECT_GT(arm.retries(), 0u);
-    EXPECT_GT(arm.bytesDiscarded(), 0u);
-    EXPECT_EQ(arm.recordedAngles(11), quantised(katana::homePose()));
-}
-
-TEST(SerialKatanaEndToEnd, AnOccasionalBadChecksumIsRetriedOnce) {
-    EmulatorProcess emulator(emulatorProgram, emulatorArguments({"--bad-crc-every", "2"}));
-    ASSERT_FALSE(emulator.device().empty());
-    SerialKatana arm;
-    connect(arm, emulator);  // every second reply is bad, the retry good
     arm.setRecording(true);
     for (int i = 0; i < 8; ++i) {
         arm.step();
         EXPECT_TRUE(arm.lastStepObserved()) << arm.status().toStdString();
     }
     EXPECT_EQ(arm.recordedSteps(), 8);
-    EXPECT_GE(arm.retries(), 4u);
     EXPECT_EQ(arm.status(), "ok");
+    // 13 counted requests (5 of the connect, 8 steps) meet at least 4 faults.
+    EXPECT_GE(arm.retries(), 4u);
+    EXPECT_GT(arm.bytesDiscarded(), 0u);
+    EXPECT_EQ(arm.recordedAngles(7), quantised(katana::homePose()));
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryKind, SerialKatanaOccasionalFault,
+                         ::testing::Values(std::vector<std::string>{"--garbage-every", "3", "--seed", "11"},
+                                           std::vector<std::string>{"--bad-crc-every", "2"},
+                                           std::vector<std::string>{"--short-reply-every", "3"}));
 
 // From step `faultyStep` on every reply has the fault: the steps before are
 // recorded, the later ones observe nothing and say why in one line naming
