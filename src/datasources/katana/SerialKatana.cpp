@@ -90,7 +90,8 @@ void SerialKatana::connectDevice() {
         const std::string why = status_.toStdString();
         SerialLine::release(port_);
         status_ = QStringLiteral("not connected");
-        throw FWError(what + " on " + describe() + ": " + why, errorLocation("devicePath"));
+        // `why` names the device and the request that failed.
+        throw FWError(what + ": " + why, errorLocation("devicePath"));
     };
     KatanaProtocol::Bytes payload;
     if (transact(KatanaProtocol::handshakeRequest(), KatanaWireAssumptions::handshakeCommand, payload) !=

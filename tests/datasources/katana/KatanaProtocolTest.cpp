@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <random>
 #include <string>
 
 namespace {
@@ -171,6 +172,25 @@ TEST(KatanaProtocol, CommandsAreNamedInMessages) {
     EXPECT_EQ(KatanaProtocol::commandName(0x7A), "0x7A");
     EXPECT_EQ(KatanaProtocol::replyPayloadSize('N'), 13u);
     EXPECT_EQ(KatanaProtocol::replyPayloadSize('C'), 3u);
+}
+
+TEST(KatanaProtocol, RandomBytesAreNeitherRepliesNorRequests) {
+    std::mt19937_64 random(3);
+    KatanaProtocol::RequestDecoder decoder;
+    int replies = 0, requests = 0;
+    for (int round = 0; round < 20000; ++round) {
+        Bytes bytes(1 + random() % 20);
+        for (std::uint8_t& b : bytes) b = static_cast<std::uint8_t>(random());
+        if (KatanaProtocol::checkReply('N', bytes).status == ReplyStatus::Complete) ++replies;
+        decoder.feed(bytes.data(), bytes.size());
+        KatanaProtocol::Request request;
+        while (decoder.next(request)) ++requests;
+    }
+    // A false reply needs the echo (1/256) and the CRC (1/65536): none in
+    // 20000 tries; a false request needs start, address and CRC.
+    EXPECT_EQ(replies, 0);
+    EXPECT_EQ(requests, 0);
+    EXPECT_GT(decoder.bytesDiscarded(), 100000u);
 }
 
 }  // namespace

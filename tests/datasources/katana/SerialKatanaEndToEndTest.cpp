@@ -7,7 +7,9 @@
 #include "datasources/katana/KatanaKinematics.h"
 #include "datasources/katana/SerialKatana.h"
 #include "framework/FWError.h"
+#include "framework/FWRoot.h"
 #include "support/EmulatorProcess.h"
+#include "support/SetupTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -310,8 +312,9 @@ TEST(SerialKatanaEndToEnd, AGarbledLineIsNoKatana) {
         FAIL() << "connected to a garbled line";
     } catch (const FWError& e) {
         const std::string m = e.what();
-        EXPECT_NE(m.find("no Katana answers on serial device '" + emulator.device() + "'"), std::string::npos) << m;
-        EXPECT_NE(m.find("B (version)"), std::string::npos) << m;
+        EXPECT_NE(m.find("no Katana answers: B (version) to serial device '" + emulator.device() + "' failed twice"),
+                  std::string::npos)
+            << m;
     }
     EXPECT_FALSE(arm.isOperational());
     EXPECT_EQ(arm.status(), "not connected");
@@ -363,6 +366,27 @@ TEST(SerialKatana, ParametersAreValidated) {
     EXPECT_EQ(arm.replyTimeoutMilliseconds(), 250);
     EXPECT_EQ(arm.devicePath(), "/dev/ttyUSB0");
     EXPECT_EQ(arm.getType(), "SerialKatana");
+}
+
+TEST(SerialKatanaEndToEnd, SavesItsParametersAndTraceAndLoadsUnconnected) {
+    EmulatorProcess emulator(emulatorProgram, emulatorArguments());
+    ASSERT_FALSE(emulator.device().empty());
+    FWRoot root;
+    auto* arm = new SerialKatana(QStringLiteral("arm"), &root);
+    connect(*arm, emulator);
+    arm->setReplyTimeoutMilliseconds(321);
+    arm->setRecording(true);
+    for (int i = 0; i < 3; ++i) arm->step();
+    ASSERT_EQ(arm->recordedSteps(), 3);
+    auto loaded = roundTrip(root);
+    auto* back = dynamic_cast<SerialKatana*>(loaded->findByName(QStringLiteral("arm")));
+    ASSERT_NE(back, nullptr);
+    EXPECT_EQ(back->devicePath(), QString::fromStdString(emulator.device()));
+    EXPECT_EQ(back->replyTimeoutMilliseconds(), 321);
+    EXPECT_EQ(back->trace(), arm->trace());
+    EXPECT_FALSE(back->isOperational());  // a loaded arm connects when asked
+    EXPECT_NE(messageOf([&] { back->setReplyTimeoutMilliseconds(0); }).find("replyTimeoutMilliseconds"),
+              std::string::npos);
 }
 
 }  // namespace
