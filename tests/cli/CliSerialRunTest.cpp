@@ -8,7 +8,7 @@
 #include "datasources/pendulum/SerialPendulum.h"
 #include "framework/FWRoot.h"
 #include "framework/FWSetupFile.h"
-#include "support/PendulumEmulatorProcess.h"
+#include "support/EmulatorProcess.h"
 
 #include <QTemporaryDir>
 
@@ -23,7 +23,7 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 TEST(CliRunSerial, AStallingDeviceGivesExit2OneLineAndTheSaveKeepsTheTrace) {
     // The device streams for 4 s, then stops sending (for longer than any
     // run here lasts).
-    PendulumEmulatorProcess device(FGC_PENDULUM_EMULATOR, {"--stall-after-ms", "4000", "--stall-ms", "3600000"});
+    EmulatorProcess device(FGC_PENDULUM_EMULATOR, {"--stall-after-ms", "4000", "--stall-ms", "3600000"});
     ASSERT_FALSE(device.device().empty()) << "the emulator printed no device path";
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
