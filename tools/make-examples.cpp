@@ -10,6 +10,7 @@
 #include "control/katana/KatanaExperiment.h"
 #include "control/katana/KatanaGraphBuilder.h"
 #include "datasources/DataVariable.h"
+#include "datasources/katana/SerialKatana.h"
 #include "datasources/katana/SimulatedKatana.h"
 #include "datasources/pendulum/SimulatedPendulum.h"
 #include "datasources/worlds/GraphWorld.h"
@@ -406,8 +407,8 @@ void hnnExperiments(const QString& dir) {
 
 // One arm experiment of §3.7 on `arm`: the graph of Fig. 3.20 with the
 // given sizes, its EM trainer, the controller, the 200-target evaluation.
-void addKatanaExperiment(FWRoot& root, SimulatedKatana& arm, const KatanaGraphShape& shape, const QString& name,
-                         const QString& description) {
+KatanaExperiment* addKatanaExperiment(FWRoot& root, KatanaBaseModel& arm, const KatanaGraphShape& shape,
+                                      const QString& name, const QString& description) {
     const QString prefix = name + QLatin1Char(' ');
     const KatanaGraphParts parts = buildKatanaGraph(root, arm, shape, prefix);
     auto* controller = new KatanaController(prefix + QStringLiteral("controller"), &root);
@@ -421,6 +422,7 @@ void addKatanaExperiment(FWRoot& root, SimulatedKatana& arm, const KatanaGraphSh
     e->setController(controller);
     e->setEvaluation(evaluation);
     e->setDescription(description);
+    return e;
 }
 
 void katanaExperiments(const QString& dir) {
@@ -445,6 +447,20 @@ void katanaExperiments(const QString& dir) {
     addKatanaExperiment(root, *fine, {20, 20, 15, 11}, QStringLiteral("katana-20-states"),
                         QStringLiteral("H1 20, H2 15; 20 observed states"));
     save(root, dir, QStringLiteral("katana-sweep"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000302"));
+
+    // The experiment over a serial line, short enough for real time: the
+    // arm is whatever answers on /tmp/fgc-katana (fgcontrol-katana-emulator
+    // --link /tmp/fgc-katana, or a link to the real arm's port).
+    FWRoot serialRoot;
+    auto* serial = new SerialKatana(QStringLiteral("arm"), &serialRoot);
+    serial->setDevicePath(QStringLiteral("/tmp/fgc-katana"));
+    KatanaExperiment* e = addKatanaExperiment(
+        serialRoot, *serial, {10, 20, 15, 11}, QStringLiteral("katana-serial"),
+        QStringLiteral("katana-ik over a serial line: 500 points of reaching movements, 40 EM rounds"));
+    e->setTrainingPoints(500);
+    e->setTrainingRounds(40);
+    e->evaluation()->setTargetCount(20);
+    save(serialRoot, dir, QStringLiteral("katana-serial"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000303"));
 }
 
 int main(int argc, char** argv) {

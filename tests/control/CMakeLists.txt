@@ -41,7 +41,7 @@ if(TARGET fgcontrol-cli AND TARGET fgcontrol-pendulum-emulator)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/RunSerialExample.sh
                    $<TARGET_FILE:fgcontrol-pendulum-emulator> $<TARGET_FILE:fgcontrol-cli>
                    ${PROJECT_SOURCE_DIR}/examples/pendulum-serial.xml
-                   ${CMAKE_CURRENT_BINARY_DIR}/experiment-serial)
+                   ${CMAKE_CURRENT_BINARY_DIR}/experiment-serial pendulum)
   set_tests_properties(experiment_pendulum-serial PROPERTIES LABELS slow TIMEOUT 300)
   # In the default run: the example at least loads (with its .data).
   add_test(NAME example_pendulum-serial_loads
@@ -61,8 +61,19 @@ if(TARGET fgcontrol-cli)
     set_tests_properties(experiment_katana-ik PROPERTIES LABELS slow TIMEOUT 900)
   endif()
   # In the default run: both Katana examples load (with their .data).
-  foreach(example katana-ik katana-sweep)
+  foreach(example katana-ik katana-sweep katana-serial)
     add_test(NAME example_${example}_loads
              COMMAND $<TARGET_FILE:fgcontrol-cli> info ${PROJECT_SOURCE_DIR}/examples/${example}.xml)
   endforeach()
+endif()
+
+# The arm over a serial line against the Katana emulator (real time: 500
+# recorded points and 2 x 2 targets of 10 s, about 2 minutes), label "slow".
+if(TARGET fgcontrol-cli AND TARGET fgcontrol-katana-emulator)
+  add_test(NAME experiment_katana-serial
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/RunSerialExample.sh
+                   $<TARGET_FILE:fgcontrol-katana-emulator> $<TARGET_FILE:fgcontrol-cli>
+                   ${PROJECT_SOURCE_DIR}/examples/katana-serial.xml
+                   ${CMAKE_CURRENT_BINARY_DIR}/experiment-katana-serial arm)
+  set_tests_properties(experiment_katana-serial PROPERTIES LABELS slow TIMEOUT 600)
 endif()
