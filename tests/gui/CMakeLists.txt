@@ -16,6 +16,9 @@ add_executable(test_gui
   PropertiesTest.cpp
 )
 target_link_libraries(test_gui PRIVATE fgc_gui fgc_test_support Qt5::Test)
+# The serial arm's view is tested against the Katana emulator.
+add_dependencies(test_gui fgcontrol-katana-emulator)
+target_compile_definitions(test_gui PRIVATE FGC_KATANA_EMULATOR="$<TARGET_FILE:fgcontrol-katana-emulator>")
 target_include_directories(test_gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 foreach(suite canvas canvasregistry configuration coalescing factordialog files hnncanvas hnnviews jobs katana properties)
   add_test(NAME gui.${suite} COMMAND test_gui ${suite})

@@ -4,7 +4,9 @@
 #include "GuiTestSupport.h"
 
 #include "datasources/DataVariable.h"
+#include "datasources/katana/SerialKatana.h"
 #include "datasources/katana/SimulatedKatana.h"
+#include "support/EmulatorProcess.h"
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
@@ -45,6 +47,7 @@ private slots:
     void messagePanelFollowsTheEditorsInference();
     void messagePanelOfAGraphWithoutAnArmSaysSo();
     void experimentViewRunsAShortExperimentOnACopy();
+    void aSerialArmConnectsJogsAndDisconnectsFromTheView();
 };
 
 namespace {
@@ -425,6 +428,34 @@ void KatanaViewsTest::experimentViewRunsAShortExperimentOnACopy() {
     QCOMPARE(experiment->arm()->recordedSteps(), 0);
     QVERIFY(experiment->metrics().isEmpty());
     QCOMPARE(context->undoStack()->count(), commands);
+}
+
+void KatanaViewsTest::aSerialArmConnectsJogsAndDisconnectsFromTheView() {
+    EmulatorProcess emulator(FGC_KATANA_EMULATOR, {"--reply-delay-ms", "5"});
+    QVERIFY2(!emulator.device().empty(), "the emulator prints its device");
+    MainWindow window;
+    GuiTest::prepare(window);
+    auto* arm = new SerialKatana(QStringLiteral("serial arm"), window.context()->root());
+    arm->setDevicePath(QString::fromStdString(emulator.device()));
+    auto* view = openView<KatanaArmVisualizer>(window, arm, QStringLiteral("arm"));
+    QVERIFY(view);
+    QVERIFY(!arm->isOperational());
+    QVERIFY(GuiTest::clickButton(view, QStringLiteral("katanaConnect")));
+    QVERIFY2(arm->isOperational(), qPrintable(arm->status()));
+    // The emulator's arm starts at the home pose.
+    QVERIFY(katana::largestChange(arm->jointAngles(), katana::homePose()) < 1e-3);
+
+    // A1 up by 10° with the keyboard, over the serial line.
+    QSlider* a1 = view->jointSlider(0);
+    QTest::keyClick(a1, Qt::Key_PageUp);
+    QVERIFY(waitUntilAtRest(view));
+    QVERIFY2(std::abs(arm->jointAngles()[0] - (katana::homePose()[0] + 10 * pi / 180)) <
+                 SerialKatana::arrivalToleranceRadians,
+             qPrintable(QString::number(arm->jointAngles()[0])));
+    QVERIFY2(view->lastError().isEmpty(), qPrintable(view->lastError()));
+
+    QVERIFY(GuiTest::clickButton(view, QStringLiteral("katanaConnect")));  // now Disconnect
+    QVERIFY(!arm->isOperational());
 }
 
 std::unique_ptr<QObject> makeKatanaViewsTest() { return std::make_unique<KatanaViewsTest>(); }
