@@ -177,6 +177,22 @@ LoadedSetup loadSetup(const RunRequest& r, std::ostream& notes) {
     return s;
 }
 
+// A run that failed (a dead device) keeps what it recorded: with --save the
+// setup is still written, and the one-line error says so. Always throws,
+// with the setup's file as the place.
+[[noreturn]] void rethrowKeepingRecordedData(const FWError& error, const RunRequest& r, FWRoot& root) {
+    FWError::Location where;
+    where.file = r.setup.toStdString();
+    if (r.saveAs.isEmpty()) throw error.within(where);
+    std::string saved = "; the setup with the data recorded so far is saved as " + r.saveAs.toStdString();
+    try {
+        FWSetupFile::save(root, r.saveAs, FWSetupFile::dataPathFor(r.saveAs));
+    } catch (const FWError& saving) {
+        saved = "; saving the setup failed too: " + std::string(saving.what());
+    }
+    throw FWError(error.problem() + saved, error.where()).within(where);
+}
+
 // Runs one pendulum experiment, writes its --series files and returns its report.
 QJsonObject runPendulum(PendulumExperiment& e, const RunRequest& r, FWRoot& root, std::ostream& err) {
     if (r.targets > 0 && e.evaluation()) e.evaluation()->setTargetCount(r.targets);
@@ -186,18 +202,7 @@ QJsonObject runPendulum(PendulumExperiment& e, const RunRequest& r, FWRoot& root
             if (!r.quiet) err << "   " << line.toStdString() << "\n";
         });
     } catch (const FWError& error) {
-        FWError::Location where;
-        where.file = r.setup.toStdString();
-        if (r.saveAs.isEmpty()) throw error.within(where);
-        // A failed run (a dead device) keeps what it recorded: --save
-        // still writes it, and the one-line error says so.
-        std::string saved = "; the setup with the data recorded so far is saved as " + r.saveAs.toStdString();
-        try {
-            FWSetupFile::save(root, r.saveAs, FWSetupFile::dataPathFor(r.saveAs));
-        } catch (const FWError& saving) {
-            saved = "; saving the setup failed too: " + std::string(saving.what());
-        }
-        throw FWError(error.problem() + saved, error.where()).within(where);
+        rethrowKeepingRecordedData(error, r, root);
     }
     if (!r.series.isEmpty()) {
         if (!QDir().mkpath(r.series)) throw FWError(r.series.toStdString() + ": cannot create the directory");
@@ -214,13 +219,11 @@ QJsonObject runPendulum(PendulumExperiment& e, const RunRequest& r, FWRoot& root
     return report;
 }
 
-QJsonObject runKatana(KatanaExperiment& e, const RunRequest& r, std::ostream& err) {
+QJsonObject runKatana(KatanaExperiment& e, const RunRequest& r, FWRoot& root, std::ostream& err) {
     try {
         return runKatanaExperiment(e, r.katana, err);
     } catch (const FWError& error) {
-        FWError::Location where;
-        where.file = r.setup.toStdString();
-        throw error.within(where);
+        rethrowKeepingRecordedData(error, r, root);
     }
 }
 
@@ -263,7 +266,7 @@ int runInOneProcess(const ParsedOptions& options, std::ostream& out, std::ostrea
     LoadedSetup s = loadSetup(r, err);
     QJsonArray reports;
     for (PendulumExperiment* e : s.pendulum) reports.append(runPendulum(*e, r, *s.root, err));
-    for (KatanaExperiment* e : s.katana) reports.append(runKatana(*e, r, err));
+    for (KatanaExperiment* e : s.katana) reports.append(runKatana(*e, r, *s.root, err));
     for (HnnExperiment* e : s.hnn) {
         if (!r.quiet) err << "== " << e->name().toStdString() << "\n";
         reports.append(runHnn(*e, r, r.hnn, err));
@@ -354,7 +357,7 @@ int runOnRanks(const QStringList& args, std::ostream& out, std::ostream& err, Mp
     // Rank 0 alone from here: a failure ends it with 2 (and so mpirun).
     QJsonArray reports;
     for (PendulumExperiment* e : s.pendulum) reports.append(runPendulum(*e, r, *s.root, err));
-    for (KatanaExperiment* e : s.katana) reports.append(runKatana(*e, r, err));
+    for (KatanaExperiment* e : s.katana) reports.append(runKatana(*e, r, *s.root, err));
     for (const QJsonValue& v : merged) {
         QJsonObject report = v.toObject();
         if (r.hnn.shards > 1) report[QStringLiteral("shard")] = QStringLiteral("%1/%2").arg(r.hnn.shard).arg(r.hnn.shards);

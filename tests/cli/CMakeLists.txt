@@ -13,9 +13,10 @@ target_link_libraries(test_cli PRIVATE fgc_cli fgc_io fgc_error fgc_test_support
 target_compile_definitions(test_cli PRIVATE FGC_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
   FGC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FGC_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
-  FGC_PENDULUM_EMULATOR="$<TARGET_FILE:fgcontrol-pendulum-emulator>")
+  FGC_PENDULUM_EMULATOR="$<TARGET_FILE:fgcontrol-pendulum-emulator>"
+  FGC_KATANA_EMULATOR="$<TARGET_FILE:fgcontrol-katana-emulator>")
 # `run` against a stalling device (CliSerialRunTest) starts the emulator.
-add_dependencies(test_cli fgcontrol-pendulum-emulator)
+add_dependencies(test_cli fgcontrol-pendulum-emulator fgcontrol-katana-emulator)
 # The whole suite takes a few seconds (the serial run about 5 s, a disk-full
 # run about 1 s); nothing needs the `slow` label.
 gtest_discover_tests(test_cli)
