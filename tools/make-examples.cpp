@@ -442,6 +442,10 @@ void katanaExperiments(const QString& dir) {
         addKatanaExperiment(root, *arm, {10, h1, h2, 11}, QStringLiteral("katana-h%1-%2").arg(h1).arg(h2),
                             QStringLiteral("hidden sizes H1 %1, H2 %2; 10 observed states").arg(h1).arg(h2));
     auto* fine = new SimulatedKatana(QStringLiteral("arm 20 states"), &root);
+    // Fig. 3.22's red line: H1 40, H2 30 (more parameters: 300 rounds).
+    addKatanaExperiment(root, *arm, {10, 40, 30, 11}, QStringLiteral("katana-h40-30"),
+                        QStringLiteral("hidden sizes H1 40, H2 30 (Fig. 3.22, red); 10 observed states, 300 rounds"))
+        ->setTrainingRounds(300);
     addKatanaExperiment(root, *arm, {10, 20, 15, 11, QString::fromLatin1(separatedWiring)}, QStringLiteral("katana-separated"),
                         QStringLiteral("H1 20, H2 15; the Cartesian and the joint side meet only in H2"));
     addKatanaExperiment(root, *fine, {20, 20, 15, 11}, QStringLiteral("katana-20-states"),
