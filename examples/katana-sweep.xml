@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000302" rootId="1000372" dataRevision="a947f02e-821f-4012-93a2-ff1545457642">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000302" rootId="1000372" dataRevision="aab7630b-cd8c-44ca-9cff-420c1a03760c">
  <object type="SimulatedKatana" name="arm" id="1000373">
   <section class="DataModel">
    <double name="stepSeconds">0.04</double>
@@ -217,7 +217,7 @@
   </object>
   <object type="FactorNode" name="F1" id="1000392">
    <section class="Node">
-    <point name="position" x="-230" y="0"/>
+    <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -230,7 +230,7 @@
   </object>
   <object type="FactorNode" name="F2" id="1000394">
    <section class="Node">
-    <point name="position" x="-40" y="60"/>
+    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -243,7 +243,7 @@
   </object>
   <object type="FactorNode" name="F3" id="1000396">
    <section class="Node">
-    <point name="position" x="200" y="-110"/>
+    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -256,7 +256,7 @@
   </object>
   <object type="FactorNode" name="F4" id="1000398">
    <section class="Node">
-    <point name="position" x="200" y="110"/>
+    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -338,6 +338,7 @@
    <double name="toleranceMillimetres">5</double>
    <double name="progressMillimetres">1</double>
    <int name="patienceDecisions">5</int>
+   <bool name="fixedInterval">true</bool>
   </section>
  </object>
  <object type="KatanaExperiment" name="katana-h5-5" id="1000402">
@@ -460,7 +461,7 @@
   </object>
   <object type="FactorNode" name="F1" id="1000414">
    <section class="Node">
-    <point name="position" x="-230" y="0"/>
+    <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -473,7 +474,7 @@
   </object>
   <object type="FactorNode" name="F2" id="1000416">
    <section class="Node">
-    <point name="position" x="-40" y="60"/>
+    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -486,7 +487,7 @@
   </object>
   <object type="FactorNode" name="F3" id="1000418">
    <section class="Node">
-    <point name="position" x="200" y="-110"/>
+    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -499,7 +500,7 @@
   </object>
   <object type="FactorNode" name="F4" id="1000420">
    <section class="Node">
-    <point name="position" x="200" y="110"/>
+    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -581,6 +582,7 @@
    <double name="toleranceMillimetres">5</double>
    <double name="progressMillimetres">1</double>
    <int name="patienceDecisions">5</int>
+   <bool name="fixedInterval">true</bool>
   </section>
  </object>
  <object type="KatanaExperiment" name="katana-h10-10" id="1000424">
@@ -703,7 +705,7 @@
   </object>
   <object type="FactorNode" name="F1" id="1000436">
    <section class="Node">
-    <point name="position" x="-230" y="0"/>
+    <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -716,7 +718,7 @@
   </object>
   <object type="FactorNode" name="F2" id="1000438">
    <section class="Node">
-    <point name="position" x="-40" y="60"/>
+    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -729,7 +731,7 @@
   </object>
   <object type="FactorNode" name="F3" id="1000440">
    <section class="Node">
-    <point name="position" x="200" y="-110"/>
+    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -742,7 +744,7 @@
   </object>
   <object type="FactorNode" name="F4" id="1000442">
    <section class="Node">
-    <point name="position" x="200" y="110"/>
+    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -824,6 +826,7 @@
    <double name="toleranceMillimetres">5</double>
    <double name="progressMillimetres">1</double>
    <int name="patienceDecisions">5</int>
+   <bool name="fixedInterval">true</bool>
   </section>
  </object>
  <object type="KatanaExperiment" name="katana-h20-15" id="1000446">
@@ -946,7 +949,7 @@
   </object>
   <object type="FactorNode" name="F1" id="1000458">
    <section class="Node">
-    <point name="position" x="-230" y="0"/>
+    <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -959,7 +962,7 @@
   </object>
   <object type="FactorNode" name="F2" id="1000460">
    <section class="Node">
-    <point name="position" x="-40" y="60"/>
+    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -972,7 +975,7 @@
   </object>
   <object type="FactorNode" name="F3" id="1000462">
    <section class="Node">
-    <point name="position" x="200" y="-110"/>
+    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -985,7 +988,7 @@
   </object>
   <object type="FactorNode" name="F4" id="1000464">
    <section class="Node">
-    <point name="position" x="200" y="110"/>
+    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -1067,6 +1070,7 @@
    <double name="toleranceMillimetres">5</double>
    <double name="progressMillimetres">1</double>
    <int name="patienceDecisions">5</int>
+   <bool name="fixedInterval">true</bool>
   </section>
  </object>
  <object type="KatanaExperiment" name="katana-h30-30" id="1000468">
@@ -1104,7 +1108,7 @@
    <double name="angle3">3.0578024999999998</double>
    <double name="angle4">3.063005</double>
   </section>
-  <object type="DataVariable" name="X" id="1000492">
+  <object type="DataVariable" name="X" id="1000514">
    <section class="DataVariable">
     <string name="quantity">x</string>
     <int name="timeShift">0</int>
@@ -1117,7 +1121,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Y" id="1000493">
+  <object type="DataVariable" name="Y" id="1000515">
    <section class="DataVariable">
     <string name="quantity">y</string>
     <int name="timeShift">0</int>
@@ -1130,7 +1134,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Z" id="1000494">
+  <object type="DataVariable" name="Z" id="1000516">
    <section class="DataVariable">
     <string name="quantity">z</string>
     <int name="timeShift">0</int>
@@ -1143,7 +1147,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A1" id="1000495">
+  <object type="DataVariable" name="A1" id="1000517">
    <section class="DataVariable">
     <string name="quantity">a1</string>
     <int name="timeShift">0</int>
@@ -1156,7 +1160,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A2" id="1000496">
+  <object type="DataVariable" name="A2" id="1000518">
    <section class="DataVariable">
     <string name="quantity">a2</string>
     <int name="timeShift">0</int>
@@ -1169,7 +1173,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A3" id="1000497">
+  <object type="DataVariable" name="A3" id="1000519">
    <section class="DataVariable">
     <string name="quantity">a3</string>
     <int name="timeShift">0</int>
@@ -1182,7 +1186,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A4" id="1000498">
+  <object type="DataVariable" name="A4" id="1000520">
    <section class="DataVariable">
     <string name="quantity">a4</string>
     <int name="timeShift">0</int>
@@ -1196,7 +1200,7 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="katana-separated graph" id="1000470">
+ <object type="FactorGraph" name="katana-h40-30 graph" id="1000470">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
@@ -1282,7 +1286,7 @@
     <point name="position" x="-150" y="0"/>
    </section>
    <section class="VariableNode">
-    <int name="states">20</int>
+    <int name="states">40</int>
     <bool name="observed">false</bool>
     <doubles name="evidence"/>
     <reference name="evidenceSource" id="0"/>
@@ -1293,7 +1297,7 @@
     <point name="position" x="80" y="0"/>
    </section>
    <section class="VariableNode">
-    <int name="states">15</int>
+    <int name="states">30</int>
     <bool name="observed">false</bool>
     <doubles name="evidence"/>
     <reference name="evidenceSource" id="0"/>
@@ -1301,58 +1305,58 @@
   </object>
   <object type="FactorNode" name="F1" id="1000481">
    <section class="Node">
-    <point name="position" x="-230" y="0"/>
+    <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
     <reference name="variable0" id="1000471"/>
     <reference name="variable1" id="1000472"/>
     <reference name="variable2" id="1000478"/>
-    <ints name="shape">10 10 20</ints>
+    <ints name="shape">10 10 40</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
   <object type="FactorNode" name="F2" id="1000483">
    <section class="Node">
-    <point name="position" x="-40" y="60"/>
+    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
     <reference name="variable0" id="1000478"/>
-    <reference name="variable1" id="1000473"/>
+    <reference name="variable1" id="1000474"/>
     <reference name="variable2" id="1000479"/>
-    <ints name="shape">20 10 15</ints>
+    <ints name="shape">40 10 30</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
   <object type="FactorNode" name="F3" id="1000485">
    <section class="Node">
-    <point name="position" x="200" y="-110"/>
+    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
     <reference name="variable0" id="1000479"/>
-    <reference name="variable1" id="1000474"/>
+    <reference name="variable1" id="1000473"/>
     <reference name="variable2" id="1000475"/>
-    <ints name="shape">15 10 10</ints>
+    <ints name="shape">30 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
   <object type="FactorNode" name="F4" id="1000487">
    <section class="Node">
-    <point name="position" x="200" y="110"/>
+    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
     <reference name="variable0" id="1000479"/>
     <reference name="variable1" id="1000476"/>
     <reference name="variable2" id="1000477"/>
-    <ints name="shape">15 10 10</ints>
+    <ints name="shape">30 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-separated trainer" id="1000480">
+ <object type="GraphTrainer" name="katana-h40-30 trainer" id="1000480">
   <section class="GraphTrainer">
    <reference name="graph" id="1000470"/>
    <reference name="dataModel" id="1000373"/>
@@ -1404,7 +1408,7 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-separated controller" id="1000489">
+ <object type="KatanaController" name="katana-h40-30 controller" id="1000489">
   <section class="KatanaController">
    <reference name="graph" id="1000470"/>
    <reference name="arm" id="1000373"/>
@@ -1413,7 +1417,7 @@
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-separated evaluation" id="1000490">
+ <object type="KatanaEvaluation" name="katana-h40-30 evaluation" id="1000490">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -1422,105 +1426,106 @@
    <double name="toleranceMillimetres">5</double>
    <double name="progressMillimetres">1</double>
    <int name="patienceDecisions">5</int>
+   <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-separated" id="1000491">
+ <object type="KatanaExperiment" name="katana-h40-30" id="1000491">
   <section class="KatanaExperiment">
    <reference name="arm" id="1000373"/>
    <reference name="graph" id="1000470"/>
    <reference name="trainer" id="1000480"/>
    <reference name="controller" id="1000489"/>
    <reference name="evaluation" id="1000490"/>
-   <string name="description">H1 20, H2 15; the Cartesian and the joint side meet only in H2</string>
+   <string name="description">hidden sizes H1 40, H2 30 (Fig. 3.22, red); 10 observed states, 300 rounds</string>
    <int name="trainingPoints">20000</int>
-   <int name="trainingRounds">200</int>
+   <int name="trainingRounds">300</int>
    <int64 name="recordingSeed">1</int64>
    <bool name="skipTrainingIfTrained">true</bool>
    <bool name="runBaseline">true</bool>
   </section>
  </object>
- <object type="FactorGraph" name="katana-20-states graph" id="1000499">
+ <object type="FactorGraph" name="katana-separated graph" id="1000492">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000500">
+  <object type="VariableNode" name="X" id="1000493">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
    <section class="VariableNode">
-    <int name="states">20</int>
+    <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000492"/>
+    <reference name="evidenceSource" id="1000374"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000501">
+  <object type="VariableNode" name="Y" id="1000494">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
    <section class="VariableNode">
-    <int name="states">20</int>
+    <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000493"/>
+    <reference name="evidenceSource" id="1000375"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000502">
+  <object type="VariableNode" name="Z" id="1000495">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
    <section class="VariableNode">
-    <int name="states">20</int>
+    <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000494"/>
+    <reference name="evidenceSource" id="1000376"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000503">
+  <object type="VariableNode" name="A1" id="1000496">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
    <section class="VariableNode">
-    <int name="states">20</int>
+    <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000495"/>
+    <reference name="evidenceSource" id="1000377"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000504">
+  <object type="VariableNode" name="A2" id="1000497">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
    <section class="VariableNode">
-    <int name="states">20</int>
+    <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000496"/>
+    <reference name="evidenceSource" id="1000378"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000505">
+  <object type="VariableNode" name="A3" id="1000498">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
    <section class="VariableNode">
-    <int name="states">20</int>
+    <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000497"/>
+    <reference name="evidenceSource" id="1000379"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000506">
+  <object type="VariableNode" name="A4" id="1000499">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
    <section class="VariableNode">
-    <int name="states">20</int>
+    <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000498"/>
+    <reference name="evidenceSource" id="1000380"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000507">
+  <object type="VariableNode" name="H1" id="1000500">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -1531,7 +1536,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000508">
+  <object type="VariableNode" name="H2" id="1000501">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -1542,63 +1547,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000510">
+  <object type="FactorNode" name="F1" id="1000503">
    <section class="Node">
-    <point name="position" x="-230" y="0"/>
+    <point name="position" x="-250" y="0"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000493"/>
+    <reference name="variable1" id="1000494"/>
+    <reference name="variable2" id="1000500"/>
+    <ints name="shape">10 10 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F2" id="1000505">
+   <section class="Node">
+    <point name="position" x="-56.666666666666664" y="65.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
     <reference name="variable0" id="1000500"/>
-    <reference name="variable1" id="1000501"/>
-    <reference name="variable2" id="1000507"/>
-    <ints name="shape">20 20 20</ints>
+    <reference name="variable1" id="1000495"/>
+    <reference name="variable2" id="1000501"/>
+    <ints name="shape">20 10 15</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000512">
+  <object type="FactorNode" name="F3" id="1000507">
    <section class="Node">
-    <point name="position" x="-40" y="60"/>
+    <point name="position" x="226.66666666666666" y="-49.33333333333333"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000507"/>
-    <reference name="variable1" id="1000503"/>
-    <reference name="variable2" id="1000508"/>
-    <ints name="shape">20 20 15</ints>
+    <reference name="variable0" id="1000501"/>
+    <reference name="variable1" id="1000496"/>
+    <reference name="variable2" id="1000497"/>
+    <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000514">
+  <object type="FactorNode" name="F4" id="1000509">
    <section class="Node">
-    <point name="position" x="200" y="-110"/>
+    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000508"/>
-    <reference name="variable1" id="1000502"/>
-    <reference name="variable2" id="1000504"/>
-    <ints name="shape">15 20 20</ints>
-    <bool name="cpd">false</bool>
-   </section>
-  </object>
-  <object type="FactorNode" name="F4" id="1000516">
-   <section class="Node">
-    <point name="position" x="200" y="110"/>
-   </section>
-   <section class="FactorNode">
-    <int name="connections">3</int>
-    <reference name="variable0" id="1000508"/>
-    <reference name="variable1" id="1000505"/>
-    <reference name="variable2" id="1000506"/>
-    <ints name="shape">15 20 20</ints>
+    <reference name="variable0" id="1000501"/>
+    <reference name="variable1" id="1000498"/>
+    <reference name="variable2" id="1000499"/>
+    <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-20-states trainer" id="1000509">
+ <object type="GraphTrainer" name="katana-separated trainer" id="1000502">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000499"/>
-   <reference name="dataModel" id="1000469"/>
+   <reference name="graph" id="1000492"/>
+   <reference name="dataModel" id="1000373"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -1606,9 +1611,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000511">
+  <object type="EMTrainer" name="EM F1" id="1000504">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000510"/>
+    <reference name="factor" id="1000503"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1616,9 +1621,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000513">
+  <object type="EMTrainer" name="EM F2" id="1000506">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000512"/>
+    <reference name="factor" id="1000505"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1626,9 +1631,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000515">
+  <object type="EMTrainer" name="EM F3" id="1000508">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000514"/>
+    <reference name="factor" id="1000507"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1636,9 +1641,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000517">
+  <object type="EMTrainer" name="EM F4" id="1000510">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000516"/>
+    <reference name="factor" id="1000509"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1647,16 +1652,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-20-states controller" id="1000518">
+ <object type="KatanaController" name="katana-separated controller" id="1000511">
   <section class="KatanaController">
-   <reference name="graph" id="1000499"/>
-   <reference name="arm" id="1000469"/>
+   <reference name="graph" id="1000492"/>
+   <reference name="arm" id="1000373"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-20-states evaluation" id="1000519">
+ <object type="KatanaEvaluation" name="katana-separated evaluation" id="1000512">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -1665,15 +1670,260 @@
    <double name="toleranceMillimetres">5</double>
    <double name="progressMillimetres">1</double>
    <int name="patienceDecisions">5</int>
+   <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-20-states" id="1000520">
+ <object type="KatanaExperiment" name="katana-separated" id="1000513">
+  <section class="KatanaExperiment">
+   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000492"/>
+   <reference name="trainer" id="1000502"/>
+   <reference name="controller" id="1000511"/>
+   <reference name="evaluation" id="1000512"/>
+   <string name="description">H1 20, H2 15; the Cartesian and the joint side meet only in H2</string>
+   <int name="trainingPoints">20000</int>
+   <int name="trainingRounds">200</int>
+   <int64 name="recordingSeed">1</int64>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <bool name="runBaseline">true</bool>
+  </section>
+ </object>
+ <object type="FactorGraph" name="katana-20-states graph" id="1000521">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="X" id="1000522">
+   <section class="Node">
+    <point name="position" x="-300" y="-80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000514"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Y" id="1000523">
+   <section class="Node">
+    <point name="position" x="-300" y="80"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000515"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="Z" id="1000524">
+   <section class="Node">
+    <point name="position" x="-100" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000516"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A1" id="1000525">
+   <section class="Node">
+    <point name="position" x="300" y="-160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000517"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A2" id="1000526">
+   <section class="Node">
+    <point name="position" x="300" y="-60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000518"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A3" id="1000527">
+   <section class="Node">
+    <point name="position" x="300" y="60"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000519"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A4" id="1000528">
+   <section class="Node">
+    <point name="position" x="300" y="160"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000520"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H1" id="1000529">
+   <section class="Node">
+    <point name="position" x="-150" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">20</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H2" id="1000530">
+   <section class="Node">
+    <point name="position" x="80" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">15</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F1" id="1000532">
+   <section class="Node">
+    <point name="position" x="-250" y="0"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000522"/>
+    <reference name="variable1" id="1000523"/>
+    <reference name="variable2" id="1000529"/>
+    <ints name="shape">20 20 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F2" id="1000534">
+   <section class="Node">
+    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000529"/>
+    <reference name="variable1" id="1000525"/>
+    <reference name="variable2" id="1000530"/>
+    <ints name="shape">20 20 15</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F3" id="1000536">
+   <section class="Node">
+    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000530"/>
+    <reference name="variable1" id="1000524"/>
+    <reference name="variable2" id="1000526"/>
+    <ints name="shape">15 20 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="F4" id="1000538">
+   <section class="Node">
+    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000530"/>
+    <reference name="variable1" id="1000527"/>
+    <reference name="variable2" id="1000528"/>
+    <ints name="shape">15 20 20</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="katana-20-states trainer" id="1000531">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000521"/>
+   <reference name="dataModel" id="1000469"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F1" id="1000533">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000532"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F2" id="1000535">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000534"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F3" id="1000537">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000536"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM F4" id="1000539">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000538"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="KatanaController" name="katana-20-states controller" id="1000540">
+  <section class="KatanaController">
+   <reference name="graph" id="1000521"/>
+   <reference name="arm" id="1000469"/>
+   <int name="iterations">5</int>
+   <double name="assumedChangeDegrees">17</double>
+   <double name="angleDecay">1</double>
+  </section>
+ </object>
+ <object type="KatanaEvaluation" name="katana-20-states evaluation" id="1000541">
+  <section class="KatanaEvaluation">
+   <int name="targetCount">200</int>
+   <int64 name="targetSeed">1</int64>
+   <double name="moveSeconds">0.3</double>
+   <double name="secondsPerTarget">10</double>
+   <double name="toleranceMillimetres">5</double>
+   <double name="progressMillimetres">1</double>
+   <int name="patienceDecisions">5</int>
+   <bool name="fixedInterval">true</bool>
+  </section>
+ </object>
+ <object type="KatanaExperiment" name="katana-20-states" id="1000542">
   <section class="KatanaExperiment">
    <reference name="arm" id="1000469"/>
-   <reference name="graph" id="1000499"/>
-   <reference name="trainer" id="1000509"/>
-   <reference name="controller" id="1000518"/>
-   <reference name="evaluation" id="1000519"/>
+   <reference name="graph" id="1000521"/>
+   <reference name="trainer" id="1000531"/>
+   <reference name="controller" id="1000540"/>
+   <reference name="evaluation" id="1000541"/>
    <string name="description">H1 20, H2 15; 20 observed states</string>
    <int name="trainingPoints">20000</int>
    <int name="trainingRounds">200</int>
