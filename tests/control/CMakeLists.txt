@@ -5,7 +5,8 @@ target_link_libraries(test_control PRIVATE fgc_control fgc_examplemodule fgc_err
 # The serial tests run the pendulum emulator from its build location.
 add_dependencies(test_control fgcontrol-pendulum-emulator)
 target_compile_definitions(test_control PRIVATE
-  FGC_PENDULUM_EMULATOR="$<TARGET_FILE:fgcontrol-pendulum-emulator>")
+  FGC_PENDULUM_EMULATOR="$<TARGET_FILE:fgcontrol-pendulum-emulator>"
+  FGC_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(test_control)
 
 # The experiments (a)-(e) end to end with the full 500 targets, each checked

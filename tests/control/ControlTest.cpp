@@ -665,3 +665,49 @@ TEST(SerialExperiment, TheDeviceVanishingMidEvaluationStopsTheRun) {
     EXPECT_GE(serial->recordedSteps(), 40 + serial->maxTimeShift());
     EXPECT_FALSE(serial->isOpen());
 }
+
+// Experiment (f) reported the same deviation, 14.19°, for the mapping-node
+// model on the normal and on the 4 g pendulum. Each of the example's
+// experiments must run its own model on its own pendulum: the shortened
+// example's two mapping experiments train different tables and evaluate on
+// different trajectories, so their commands and deviations differ.
+TEST(PendulumExperiment, TheTwoMappingExperimentsOfFRunTheirOwnModelsOnTheirOwnPendulums) {
+    const QString example = QStringLiteral(FGC_EXAMPLES "/pendulum-f.xml");
+    std::unique_ptr<FWRoot> root = FWSetupFile::load(example, FWSetupFile::dataPathFor(example));
+    auto* normal = dynamic_cast<PendulumExperiment*>(root->findByName(QStringLiteral("pendulum-f-mapping")));
+    auto* high = dynamic_cast<PendulumExperiment*>(root->findByName(QStringLiteral("pendulum-f-mapping-high-gravity")));
+    ASSERT_NE(normal, nullptr);
+    ASSERT_NE(high, nullptr);
+    for (PendulumExperiment* e : {normal, high}) {
+        e->setTrainingPoints(1500);
+        e->setTrainingRounds(10);
+        e->evaluation()->setTargetCount(6);
+        e->setPid(nullptr);
+    }
+    // Nothing is shared between the two.
+    EXPECT_NE(normal->pendulum(), high->pendulum());
+    EXPECT_NE(normal->graph(), high->graph());
+    EXPECT_NE(normal->controller(), high->controller());
+    EXPECT_EQ(normal->controller()->graph(), normal->graph());
+    EXPECT_EQ(high->controller()->graph(), high->graph());
+    EXPECT_EQ(normal->controller()->pendulum(), normal->pendulum());
+    EXPECT_EQ(high->controller()->pendulum(), high->pendulum());
+    auto* normalPendulum = dynamic_cast<SimulatedPendulum*>(normal->pendulum());
+    auto* highPendulum = dynamic_cast<SimulatedPendulum*>(high->pendulum());
+    ASSERT_TRUE(normalPendulum && highPendulum);
+    EXPECT_GT(highPendulum->gravity(), 3 * normalPendulum->gravity());
+
+    normal->run();
+    high->run();
+    std::vector<std::vector<double>> normalTables, highTables;
+    for (FactorNode* f : normal->graph()->factors()) normalTables.push_back(f->table());
+    for (FactorNode* f : high->graph()->factors()) highTables.push_back(f->table());
+    EXPECT_NE(normalTables, highTables);
+    const PendulumEvaluation::Result& a = normal->controllerResult();
+    const PendulumEvaluation::Result& b = high->controllerResult();
+    ASSERT_EQ(a.angles.size(), b.angles.size());  // the same protocol and targets ...
+    EXPECT_EQ(a.targets, b.targets);
+    EXPECT_NE(a.angles, b.angles);                // ... on two different pendulums
+    EXPECT_NE(a.commands, b.commands);
+    EXPECT_NE(a.averageDeviationDegrees, b.averageDeviationDegrees);
+}
