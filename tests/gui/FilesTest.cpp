@@ -34,6 +34,7 @@ private slots:
     void titleShowsNameAndModifiedMarker();
     void aMissingDataFileAsksAndOpensTheXmlAloneOnRequest();
     void saveAndExportsOnAFullDiskKeepThePreviousFiles();
+    void messageDisplaysStayWithTheirGraphAcrossSwitchesAndSaves();
 };
 
 namespace {
@@ -225,6 +226,50 @@ void FilesTest::saveAndExportsOnAFullDiskKeepThePreviousFiles() {
         QVERIFY2(QString::fromStdString(e.what()).contains(QStringLiteral("disk full")), e.what());
     }
     QVERIFY(!QFile::exists(disk.filePath(QStringLiteral("shot.png"))));
+}
+
+void FilesTest::messageDisplaysStayWithTheirGraphAcrossSwitchesAndSaves() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("two-graphs.xml"));
+    qint64 firstId = 0, secondId = 0, factorId = 0, variableId = 0;
+    {
+        MainWindow window;
+        GuiTest::prepare(window);
+        QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+        EditorContext* context = window.context();
+        FactorGraph* first = context->canvasGraph();
+        QVERIFY(first);
+        firstId = first->id();
+        auto* second = new FactorGraph(QStringLiteral("second"), context->root());
+        VariableNode* v = second->addVariable(QStringLiteral("v"), 2);
+        second->addFactor(QStringLiteral("f"), {v});
+        secondId = second->id();
+        FactorNode* f = first->factors().back();
+        factorId = f->id();
+        variableId = f->variables().front()->id();
+        QVERIFY(window.canvas()->addMessageDisplay(factorId, variableId, InferenceResults::Direction::FactorToVariable,
+                                                   QPointF(250, 150)));
+        // Another graph and back: the display is back where it was.
+        context->setCanvasGraph(second);
+        QCOMPARE(window.canvas()->messageDisplays().size(), 0);
+        context->setCanvasGraph(first);
+        QCOMPARE(window.canvas()->messageDisplays().size(), 1);
+        QCOMPARE(window.canvas()->messageDisplays().first()->factorId(), factorId);
+        QCOMPARE(window.canvas()->messageDisplays().first()->pos(), QPointF(250, 150));
+        // Saved while the other graph is shown, it is saved all the same.
+        context->setCanvasGraph(second);
+        QVERIFY(window.saveTo(file));
+    }
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY2(window.openFileAndWait(file), qPrintable(window.lastError()));
+    EditorContext* context = window.context();
+    QCOMPARE(context->canvasGraph()->id(), secondId);
+    QCOMPARE(window.canvas()->messageDisplays().size(), 0);
+    context->setCanvasGraph(dynamic_cast<FactorGraph*>(context->findById(firstId)));
+    QCOMPARE(window.canvas()->messageDisplays().size(), 1);
+    QCOMPARE(window.canvas()->messageDisplays().first()->variableId(), variableId);
+    QCOMPARE(window.canvas()->messageDisplays().first()->pos(), QPointF(250, 150));
 }
 
 std::unique_ptr<QObject> makeFilesTest() { return std::make_unique<FilesTest>(); }

@@ -45,12 +45,28 @@ FactorGraphScene::FactorGraphScene(EditorContext* context, QObject* parent)
     });
     connect(context_, &EditorContext::modelEdited, this, &FactorGraphScene::editFinished);
     connect(context_, &EditorContext::canvasGraphChanged, this, [this] {
+        // The displays belong to their graph: kept aside while another
+        // graph is shown, back when it returns.
+        if (shownGraph_) {
+            const QString shown = shownMessageDisplays();
+            if (shown.isEmpty()) hiddenMessageDisplays_.erase(shownGraph_->id());
+            else hiddenMessageDisplays_[shownGraph_->id()] = shown;
+        }
         for (MessageDisplayItem* m : messageDisplays()) delete m;
         sync();
+        if (shownGraph_) {
+            const auto kept = hiddenMessageDisplays_.find(shownGraph_->id());
+            if (kept != hiddenMessageDisplays_.end()) {
+                const QString layout = kept->second;
+                hiddenMessageDisplays_.erase(kept);
+                restoreShownMessageDisplays(layout);
+            }
+        }
     });
     connect(context_, &EditorContext::setupReplaced, this, [this] {
         coalescer_->unwatchAll();
         for (MessageDisplayItem* m : messageDisplays()) delete m;
+        hiddenMessageDisplays_.clear();
         sync();
     });
     connect(context_->results(), &InferenceResults::updated, this, [this] { refreshResults(); });
@@ -472,7 +488,7 @@ MessageDisplayItem* FactorGraphScene::addMessageDisplay(qint64 factorId, qint64 
     return display;
 }
 
-QString FactorGraphScene::messageDisplayLayout() const {
+QString FactorGraphScene::shownMessageDisplays() const {
     QStringList parts;
     for (MessageDisplayItem* m : messageDisplays())
         parts << QStringLiteral("%1,%2,%3,%4,%5")
@@ -484,7 +500,7 @@ QString FactorGraphScene::messageDisplayLayout() const {
     return parts.join(QLatin1Char(';'));
 }
 
-void FactorGraphScene::restoreMessageDisplays(const QString& layout) {
+void FactorGraphScene::restoreShownMessageDisplays(const QString& layout) {
     for (const QString& part : layout.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
         const QStringList f = part.split(QLatin1Char(','));
         if (f.size() != 5) continue;
@@ -492,6 +508,36 @@ void FactorGraphScene::restoreMessageDisplays(const QString& layout) {
                           f[2] == QLatin1String("v2f") ? Direction::VariableToFactor : Direction::FactorToVariable,
                           QPointF(f[3].toDouble(), f[4].toDouble()));
     }
+}
+
+QString FactorGraphScene::messageDisplayLayout() const {
+    QStringList parts;
+    const QString shown = shownMessageDisplays();
+    if (!shown.isEmpty()) parts << shown;
+    for (const auto& [graphId, layout] : hiddenMessageDisplays_)
+        for (const QString& part : layout.split(QLatin1Char(';'), Qt::SkipEmptyParts))
+            parts << QStringLiteral("%1,%2").arg(graphId).arg(part);
+    return parts.join(QLatin1Char(';'));
+}
+
+void FactorGraphScene::restoreMessageDisplays(const QString& layout) {
+    // Six fields: a display of the graph with that id (kept aside unless it
+    // is the one shown); five: of the shown graph (as older setups wrote).
+    std::map<qint64, QStringList> others;
+    QStringList shown;
+    for (const QString& part : layout.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
+        const QStringList f = part.split(QLatin1Char(','));
+        if (f.size() == 5) {
+            shown << part;
+        } else if (f.size() == 6) {
+            const qint64 graphId = f[0].toLongLong();
+            const QString display = QStringList(f.mid(1)).join(QLatin1Char(','));
+            if (shownGraph_ && graphId == shownGraph_->id()) shown << display;
+            else others[graphId] << display;
+        }
+    }
+    restoreShownMessageDisplays(shown.join(QLatin1Char(';')));
+    for (const auto& [graphId, displays] : others) hiddenMessageDisplays_[graphId] = displays.join(QLatin1Char(';'));
 }
 
 NodeItem* FactorGraphScene::nodeAt(const QPointF& scenePos) const {

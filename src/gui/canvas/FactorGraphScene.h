@@ -1,5 +1,7 @@
 #pragma once
 
+#include <map>
+
 #include "gui/app/ChangeCoalescer.h"
 #include "gui/jobs/InferenceResults.h"
 
@@ -75,7 +77,10 @@ public:
     QMenu* contextMenuAt(const QPointF& scenePos, QWidget* parent);
     /// @}
 
-    // Message displays as text for the setup's GUI layout, and back.
+    // Message displays as text for the setup's GUI layout, and back: those
+    // of the shown graph ("factor,variable,f2v|v2f,x,y", ';'-separated) and
+    // those of the graphs not shown now, kept while another graph is on the
+    // canvas (the same with the graph's id in front).
     QString messageDisplayLayout() const;
     void restoreMessageDisplays(const QString& layout);
 
@@ -128,7 +133,14 @@ private:
     // Per node id, the connections that touch it.
     QHash<qint64, QSet<ConnectionKey>> linksOf_;
     // The graph sync() last showed; deliveries about another one rescan.
+    // The shown graph's displays as text, and back.
+    QString shownMessageDisplays() const;
+    void restoreShownMessageDisplays(const QString& layout);
+
     FactorGraph* shownGraph_ = nullptr;
+    // The message displays of graphs not on the canvas, by graph id (the
+    // shown graph's layout, as messageDisplayLayout writes it).
+    std::map<qint64, QString> hiddenMessageDisplays_;
     int fullSyncs_ = 0;
     int itemsCreated_ = 0;
 
