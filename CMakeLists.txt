@@ -17,6 +17,7 @@ option(FGC_BUILD_GUI "Build the fgcontrol editor (needs QtWidgets, QtSvg)" ON)
 option(FGC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FGC_BUILD_BENCHMARKS "Build fgbench (Google Benchmark)" ON)
 option(FGC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(FGC_BUILD_PYTHON "Build the Python module fgcontrol (needs pybind11 and numpy)" ON)
 option(FGC_WERROR "Treat warnings as errors" OFF)
 
 find_program(CCACHE_PROGRAM ccache)

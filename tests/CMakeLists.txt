@@ -17,3 +17,7 @@ endforeach()
 if(FGC_BUILD_GUI)
   add_subdirectory(gui)
 endif()
+# The Python module's pytest suite, when the module is built.
+if(TARGET fgc_python)
+  add_subdirectory(python)
+endif()

@@ -1,0 +1,53 @@
+# fgcontrol, the Python module (pybind11 + numpy) over the headless layers.
+# Built when pybind11 and numpy are found for the interpreter below.
+
+# Debian's interpreter has python3-numpy; a python3 earlier on PATH (pyenv,
+# a virtualenv) often has not. -DPython3_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the fgcontrol module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND AND Python3_NumPy_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(NOT Python3_NumPy_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "pybind11 or numpy not found for ${Python3_EXECUTABLE}: the Python module fgcontrol is not built "
+                 "(scripts/setup-deps.sh installs pybind11-dev, python3-dev and python3-numpy)")
+  return()
+endif()
+message(STATUS "Python module fgcontrol: built for ${Python3_EXECUTABLE} (${Python3_VERSION}, numpy ${Python3_NumPy_VERSION})")
+
+# NO_EXTRAS: no link-time optimisation or stripping, so that ccache and
+# the release flags work as for every other target.
+pybind11_add_module(fgc_python MODULE NO_EXTRAS
+  Module.cpp
+  Handles.cpp
+  Conversions.cpp
+  SetupBindings.cpp
+  GraphBindings.cpp
+  TrainingBindings.cpp
+)
+set_target_properties(fgc_python PROPERTIES OUTPUT_NAME fgcontrol)
+# Every model library is linked (and kept by --no-as-needed, top level) so
+# that all classes register themselves when the module is imported, as in
+# fgcontrol-cli. fgc_serial, which the pendulum and arm libraries link
+# privately, is linked here too: after `cmake --install` only the module's
+# RPATH says where the project's libraries are. fgc_io: read_model and
+# write_model.
+target_link_libraries(fgc_python PRIVATE
+  fgc_framework fgc_factorgraph fgc_datasources fgc_serial fgc_pendulum fgc_worlds fgc_katana
+  fgc_trainers fgc_control fgc_examplemodule fgc_io fgc_error Qt5::Core)
+
+# `cmake --install`: the module where Debian's python3 looks
+# (PREFIX/lib/python3/dist-packages), and the project's shared libraries it
+# loads in PREFIX/lib, found through the module's RPATH.
+set(FGC_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where cmake --install puts the fgcontrol module, relative to the prefix")
+set(FGC_PYTHON_LIBRARY_DIR lib CACHE STRING
+    "Where cmake --install puts the shared libraries the fgcontrol module needs, relative to the prefix")
+file(RELATIVE_PATH fgc_python_to_libraries "/${FGC_PYTHON_INSTALL_DIR}" "/${FGC_PYTHON_LIBRARY_DIR}")
+set_target_properties(fgc_python PROPERTIES INSTALL_RPATH "$ORIGIN/${fgc_python_to_libraries}")
+install(TARGETS fgc_python LIBRARY DESTINATION ${FGC_PYTHON_INSTALL_DIR} COMPONENT python)
+install(TARGETS fgc_framework fgc_factorgraph fgc_datasources fgc_serial fgc_pendulum fgc_worlds fgc_katana
+                fgc_trainers fgc_control fgc_examplemodule
+        LIBRARY DESTINATION ${FGC_PYTHON_LIBRARY_DIR} COMPONENT python)
