@@ -86,29 +86,33 @@ std::string describe(const py::handle& value) { return str(qstr(py::repr(value))
 
 // The Python value as the QVariant the editor would pass for this
 // parameter; the range and the enum names are checked by the archive.
-QVariant variantFor(const Parameter& p, const py::handle& value, const FWErrorLocation& where) {
+QVariant variantFor(const Parameter& p, const py::handle& value, const FWSerializable& object) {
+    // Worded as the editor's refusals are ("parameter 'x': ..."), see setParameter.
+    auto refuse = [&](const std::string& problem) {
+        return FWError("parameter '" + str(p.item.name) + "': " + problem, object.errorLocation());
+    };
     const QString& t = p.item.typeName;
     const bool isBool = PyBool_Check(value.ptr());
     const bool isInt = !isBool && PyLong_Check(value.ptr());
     if (t == QLatin1String("bool")) {
-        if (!isBool) throw FWError("expected True or False, got " + describe(value), where);
+        if (!isBool) throw refuse("expected True or False, got " + describe(value));
         return QVariant(value.cast<bool>());
     }
     if (t == QLatin1String("int") || t == QLatin1String("int64")) {
-        if (!isInt) throw FWError("expected an integer, got " + describe(value), where);
+        if (!isInt) throw refuse("expected an integer, got " + describe(value));
         int overflow = 0;
         const long long v = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
         if (overflow || (t == QLatin1String("int") && (v < INT_MIN || v > INT_MAX)))
-            throw FWError("value " + describe(value) + " is too large for this parameter", where);
+            throw refuse("value " + describe(value) + " is too large for this parameter");
         return QVariant(static_cast<qlonglong>(v));
     }
     if (t == QLatin1String("double")) {
-        if (!isInt && !PyFloat_Check(value.ptr())) throw FWError("expected a number, got " + describe(value), where);
+        if (!isInt && !PyFloat_Check(value.ptr())) throw refuse("expected a number, got " + describe(value));
         return QVariant(value.cast<double>());
     }
     if (t == QLatin1String("enum") && isInt) return QVariant(value.cast<int>());
     if (!PyUnicode_Check(value.ptr()))
-        throw FWError("expected a string, got " + describe(value), where);
+        throw refuse("expected a string, got " + describe(value));
     return QVariant(qstr(value.cast<std::string>()));
 }
 
@@ -119,9 +123,12 @@ py::object getParameter(const ObjectHandle& self, const std::string& key) {
 void setParameter(const ObjectHandle& self, const std::string& key, const py::handle& value) {
     FWSerializable& object = self.object();
     const Parameter p = findParameter(object, key);
-    const QVariant v = variantFor(p, value, object.errorLocation(str(p.item.name)));
+    const QVariant v = variantFor(p, value, object);
     QString error;
-    if (!FWPropertiesModel::applyEdit(&object, p.section, p.item.name, v, &error)) throw FWError(str(error));
+    // The editor's message names the parameter; the object is added here
+    // because a script has no properties window showing which one it is.
+    if (!FWPropertiesModel::applyEdit(&object, p.section, p.item.name, v, &error))
+        throw FWError(str(error), object.errorLocation());
 }
 
 // name -> value; a name in more than one section appears as SECTION/NAME.
