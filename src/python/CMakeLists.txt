@@ -38,10 +38,11 @@ target_link_libraries(fgc_python PRIVATE
   fgc_framework fgc_factorgraph fgc_datasources fgc_serial fgc_pendulum fgc_worlds fgc_katana
   fgc_trainers fgc_control fgc_examplemodule fgc_io fgc_error Qt5::Core)
 
-# `cmake --install`: the module where Debian's python3 looks
-# (PREFIX/lib/python3/dist-packages), and the project's shared libraries it
-# loads in PREFIX/lib, found through the module's RPATH.
-set(FGC_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+# `cmake --install`: the module where Debian's python3 looks for both
+# /usr/local and /usr (PREFIX/lib/python3.X/dist-packages), and the
+# project's shared libraries it loads in PREFIX/lib, found through the
+# module's RPATH.
+set(FGC_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages CACHE STRING
     "Where cmake --install puts the fgcontrol module, relative to the prefix")
 set(FGC_PYTHON_LIBRARY_DIR lib CACHE STRING
     "Where cmake --install puts the shared libraries the fgcontrol module needs, relative to the prefix")

@@ -8,6 +8,7 @@ set(fgc_python_tests
   test_inference
   test_training
   test_docs
+  test_install
 )
 foreach(name ${fgc_python_tests})
   add_test(NAME python_${name}
@@ -16,5 +17,5 @@ foreach(name ${fgc_python_tests})
   set_tests_properties(python_${name} PROPERTIES
     LABELS python
     TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:fgc_python>;PYTHONDONTWRITEBYTECODE=1;FGC_CLI=$<TARGET_FILE:fgcontrol-cli>;FGC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:fgc_python>;PYTHONDONTWRITEBYTECODE=1;FGC_CLI=$<TARGET_FILE:fgcontrol-cli>;FGC_SOURCE_DIR=${PROJECT_SOURCE_DIR};FGC_BUILD_DIR=${PROJECT_BINARY_DIR};FGC_CMAKE=${CMAKE_COMMAND}")
 endforeach()
