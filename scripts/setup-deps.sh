@@ -13,6 +13,7 @@ packages=(
   openmpi-bin libopenmpi-dev
   liborocos-kdl-dev
   xvfb xauth python3
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()
