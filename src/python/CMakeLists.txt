@@ -1,6 +1,14 @@
 # fgcontrol, the Python module (pybind11 + numpy) over the headless layers.
 # Built when pybind11 and numpy are found for the interpreter below.
 
+# An uninstrumented python3 cannot load libraries built with
+# AddressSanitizer (the sanitizer and fuzzer builds): the module is left out
+# there, and tested in the optimised build.
+if(FGC_SANITIZE OR FGC_BUILD_FUZZERS)
+  message(STATUS "Python module fgcontrol: not built with the sanitizers (python3 itself is not instrumented)")
+  return()
+endif()
+
 # Debian's interpreter has python3-numpy; a python3 earlier on PATH (pyenv,
 # a virtualenv) often has not. -DPython3_EXECUTABLE=... chooses another.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -10,9 +18,20 @@ find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
 if(Python3_FOUND AND Python3_NumPy_FOUND)
   find_package(pybind11 2.6 CONFIG QUIET)
 endif()
-if(NOT Python3_NumPy_FOUND OR NOT pybind11_FOUND)
-  message(STATUS "pybind11 or numpy not found for ${Python3_EXECUTABLE}: the Python module fgcontrol is not built "
-                 "(scripts/setup-deps.sh installs pybind11-dev, python3-dev and python3-numpy)")
+set(fgc_python_missing "")
+if(NOT Python3_Interpreter_FOUND OR NOT Python3_Development.Module_FOUND)
+  list(APPEND fgc_python_missing "the Python headers (python3-dev)")
+endif()
+if(NOT Python3_NumPy_FOUND)
+  list(APPEND fgc_python_missing "numpy (python3-numpy)")
+endif()
+if(Python3_NumPy_FOUND AND NOT pybind11_FOUND)
+  list(APPEND fgc_python_missing "pybind11 (pybind11-dev)")
+endif()
+if(fgc_python_missing)
+  list(JOIN fgc_python_missing ", " fgc_python_missing)
+  message(STATUS "Python module fgcontrol: not built; missing for ${Python3_EXECUTABLE}: ${fgc_python_missing} "
+                 "(scripts/setup-deps.sh installs them for /usr/bin/python3)")
   return()
 endif()
 message(STATUS "Python module fgcontrol: built for ${Python3_EXECUTABLE} (${Python3_VERSION}, numpy ${Python3_NumPy_VERSION})")
