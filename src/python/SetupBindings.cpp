@@ -5,6 +5,7 @@
 #include "python/Conversions.h"
 #include "python/Handles.h"
 
+#include "framework/ExtendedConnectorClass.h"
 #include "framework/FWParameterTree.h"
 #include "framework/FWPropertiesModel.h"
 #include "framework/FWSerializableFactory.h"
@@ -73,8 +74,20 @@ Parameter findParameter(FWSerializable& object, const std::string& key) {
     return matches.front();
 }
 
-py::object valueOf(const FWParameterTreeItem& p) {
+// The declared link (ExtendedConnectorClass) a reference parameter is, or null.
+const ExtendedConnectorClass::ConnectedSerializable* linkNamed(FWSerializable& object, const QString& name) {
+    auto* owner = dynamic_cast<ExtendedConnectorClass*>(&object);
+    if (!owner) return nullptr;
+    for (const ExtendedConnectorClass::ConnectedSerializable& link : owner->connectedSerializables())
+        if (link.name == name) return &link;
+    return nullptr;
+}
+
+py::object valueOf(const SetupPtr& setup, FWSerializable& object, const FWParameterTreeItem& p) {
     const QString& t = p.typeName;
+    // A link is the linked object (None when unset).
+    if (t == QLatin1String("reference"))
+        if (const auto* link = linkNamed(object, p.name)) return wrap(setup, link->get());
     if (t == QLatin1String("bool")) return py::bool_(p.value.toBool());
     if (t == QLatin1String("int") || t == QLatin1String("int64")) return py::int_(p.value.toLongLong());
     if (t == QLatin1String("double")) return py::float_(p.value.toDouble());
@@ -117,12 +130,32 @@ QVariant variantFor(const Parameter& p, const py::handle& value, const FWSeriali
 }
 
 py::object getParameter(const ObjectHandle& self, const std::string& key) {
-    return valueOf(findParameter(self.object(), key).item);
+    FWSerializable& object = self.object();
+    return valueOf(self.setup(), object, findParameter(object, key).item);
+}
+
+// Links are set as the editor's link dialog sets them.
+void setLink(const ObjectHandle& self, FWSerializable& object, const Parameter& p, const py::handle& value) {
+    FWSerializable* target = nullptr;
+    if (!value.is_none()) {
+        if (!py::isinstance<ObjectHandle>(value))
+            throw FWError("parameter '" + str(p.item.name) + "': expected an object of this setup or None, got " +
+                              describe(value),
+                          object.errorLocation());
+        const auto& handle = value.cast<const ObjectHandle&>();
+        if (handle.setup() != self.setup())
+            throw FWError("parameter '" + str(p.item.name) + "': the object belongs to another setup",
+                          object.errorLocation());
+        target = &handle.object();
+    }
+    static_cast<ExtendedConnectorClass&>(object).setConnectedSerializable(p.item.name, target);
 }
 
 void setParameter(const ObjectHandle& self, const std::string& key, const py::handle& value) {
     FWSerializable& object = self.object();
     const Parameter p = findParameter(object, key);
+    if (p.item.typeName == QLatin1String("reference") && linkNamed(object, p.item.name))
+        return setLink(self, object, p, value);
     const QVariant v = variantFor(p, value, object);
     QString error;
     // The editor's message names the parameter; the object is added here
@@ -143,7 +176,7 @@ py::dict parameters(const ObjectHandle& self) {
     for (const FWParameterTreeItem& s : sections)
         for (const FWParameterTreeItem& p : s.children) {
             const QString key = uses[p.name] > 1 || p.name == QLatin1String("name") ? s.name + "/" + p.name : p.name;
-            dict[py::str(str(key))] = valueOf(p);
+            dict[py::str(str(key))] = valueOf(self.setup(), object, p);
         }
     return dict;
 }

@@ -58,7 +58,9 @@ def test_parameters_read_as_the_cli_prints_them():
         assert set(cli) <= set(ours), name
         for key, text in cli.items():
             value = ours[key]
-            if isinstance(value, bool):
+            if isinstance(value, fgcontrol.Object):  # a link: the CLI prints "NAME (ID)"
+                assert text == f"{value.name} ({value.id})", key
+            elif isinstance(value, bool):
                 assert text == ("true" if value else "false"), key
             elif isinstance(value, (int, float)):
                 assert float(text) == pytest.approx(value, rel=1e-12), key
@@ -140,3 +142,30 @@ def test_new_setup_add_and_remove(workdir):
     s.save("new.xml")
     _, out, _ = run_cli("info", "new.xml")
     assert "FactorGraph\tg\t" in out
+
+
+def test_links_are_objects():
+    s = fgcontrol.load(str(EXAMPLES / "pendulum-d.xml"))
+    trainer = s.find("trainer")
+    graph = s.find("graph")
+    assert trainer["graph"] == graph and trainer.graph == graph
+    assert trainer["dataModel"] == s.find("pendulum")
+    with pytest.raises(fgcontrol.Error, match="cannot link to a VariableNode, a FactorGraph is required"):
+        trainer["graph"] = graph.variable("A")
+    with pytest.raises(fgcontrol.Error, match="expected an object of this setup or None"):
+        trainer["graph"] = "graph"
+    with pytest.raises(fgcontrol.Error, match="belongs to another setup"):
+        trainer["graph"] = fgcontrol.load(str(EXAMPLES / "pendulum-d.xml")).find("graph")
+    assert trainer["graph"] == graph
+    trainer["graph"] = None
+    assert trainer.graph is None
+    with pytest.raises(fgcontrol.Error, match="GraphTrainer"):
+        trainer.train(rounds=1)
+    # A second trainer, linked from Python, trains the same graph.
+    other = s.add("GraphTrainer", "second trainer")
+    other["graph"] = graph
+    other["dataModel"] = s.find("pendulum")
+    counting = s.add("CountingTrainer", "counting 2", parent=other)
+    counting["factor"] = graph.factor("P(A,A+1,S,M)")
+    s.find("pendulum").explore(500)
+    assert len(other.train(rounds=1)) == 1 and other.steps_done == 1

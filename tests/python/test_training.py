@@ -152,3 +152,20 @@ def test_long_work_releases_the_gil_and_marks_the_setup_busy():
     assert refused is not None and "the setup is busy (training with 'trainer'" in str(refused)
     assert trainer.steps_done == 40
     assert pendulum.recorded_steps > 0  # usable again
+
+
+def test_different_setups_run_in_parallel(workdir):
+    smaller(*EXPERIMENTS["pendulum"])  # writes small.xml
+    alone = fgcontrol.load("small.xml").find("pendulum-d").run()
+    experiments = [fgcontrol.load("small.xml").find("pendulum-d") for _ in range(2)]
+    results = [None, None]
+
+    def run(i):
+        results[i] = experiments[i].run()
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert [without_timings(r) for r in results] == [without_timings(alone)] * 2
