@@ -260,7 +260,9 @@ void bindGraphs(py::module_& m) {
             "belief",
             [](const OutcomePtr& o, const py::handle& factor) {
                 const std::size_t a = indexByName(o->factorNames, factor, "factor", *o);
-                return Conversions::viewArray(o, o->result.factorBeliefs.at(a), o->factorDims.at(a));
+                if (a >= o->result.factorBeliefs.size())
+                    throw FWError("the method '" + o->settings + "' computes no factor beliefs");
+                return Conversions::viewArray(o, o->result.factorBeliefs[a], o->factorDims.at(a));
             },
             py::arg("factor"), "p(X_a) of a factor, one axis per connected variable")
         .def_property_readonly("has_messages", [](const InferenceOutcome& o) { return !o.edges.empty(); },

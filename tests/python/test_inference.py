@@ -43,7 +43,10 @@ def test_messages_where_the_method_keeps_them():
     assert r.variable_to_factor("rain", "P(rain|cloudy)").shape == (2,)
     with pytest.raises(fgcontrol.Error, match="is not connected to variable"):
         r.factor_to_variable("P(cloudy)", "rain")
+    with pytest.raises(fgcontrol.Error, match="computes no factor beliefs"):
+        g.infer("exact-map").belief("P(rain|cloudy)")
     exact = g.infer("exact")
+    np.testing.assert_allclose(exact.belief("P(rain|cloudy)").sum(axis=1), exact.marginal("rain"), atol=1e-12)
     assert not exact.has_messages
     with pytest.raises(fgcontrol.Error, match="keeps no messages"):
         exact.factor_to_variable("P(rain|cloudy)", "rain")
