@@ -78,16 +78,28 @@ def test_libdai_reference_marginals(reference):
         np.testing.assert_allclose(r.marginal(label), p, atol=1e-9)
 
 
-def test_uai_models_read():
-    uai = sorted((LIBDAI.parent / "uai").glob("*.uai"))
-    assert uai
-    for path in uai:
-        g = fgcontrol.read_model(str(path))
-        r = g.infer("exact")
-        cli = cli_infer(path, "--method", "exact")
-        assert r.log_z == pytest.approx(cli["logZ"], abs=1e-12)
-        for label, p in cli["marginals"].items():
-            np.testing.assert_allclose(r.marginal(label), p, atol=1e-12)
+UAI = sorted((LIBDAI.parent / "uai").glob("*.uai"))
+
+
+@pytest.mark.parametrize("model", UAI, ids=lambda p: p.stem)
+def test_uai_reference_marginals(model):
+    """The UAI 2014 instances with their evidence against the competition's
+    exact marginals (.MAR, 6 digits) and log10 Z (.PR, 3 decimals)."""
+    g = fgcontrol.read_model(str(model))
+    evid = [int(t) for t in pathlib.Path(f"{model}.evid").read_text().split()]
+    for variable, state in zip(evid[1::2], evid[2::2]):
+        g.variable(str(variable)).clamp(state)  # a .uai variable's label is its index
+    r = g.infer("exact")
+    tokens = pathlib.Path(f"{model}.MAR").read_text().split()
+    assert tokens[0] == "MAR"
+    position = 2
+    for index in range(int(tokens[1])):
+        states = int(tokens[position])
+        expected = [float(t) for t in tokens[position + 1:position + 1 + states]]
+        position += 1 + states
+        np.testing.assert_allclose(r.marginal(str(index)), expected, atol=1e-5)
+    log10_z = float(pathlib.Path(f"{model}.PR").read_text().split()[1])
+    assert r.log_z / np.log(10.0) == pytest.approx(log10_z, abs=1e-3)
 
 
 def test_errors_carry_the_cli_message(tmp_path):
