@@ -111,19 +111,26 @@ QVariant variantFor(const Parameter& p, const py::handle& value, const FWSeriali
         if (!isBool) throw refuse("expected True or False, got " + describe(value));
         return QVariant(value.cast<bool>());
     }
-    if (t == QLatin1String("int") || t == QLatin1String("int64")) {
-        if (!isInt) throw refuse("expected an integer, got " + describe(value));
+    // Integers beyond the parameter's C++ type are refused here, before Qt
+    // would silently truncate them.
+    auto integer = [&](bool wide) {
         int overflow = 0;
         const long long v = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
-        if (overflow || (t == QLatin1String("int") && (v < INT_MIN || v > INT_MAX)))
-            throw refuse("value " + describe(value) + " is too large for this parameter");
+        if (overflow || (!wide && (v < INT_MIN || v > INT_MAX)))
+            throw refuse("value " + describe(value) + " does not fit " + (wide ? "a 64-bit" : "a 32-bit") +
+                         " integer");
         return QVariant(static_cast<qlonglong>(v));
+    };
+    if (t == QLatin1String("int") || t == QLatin1String("int64")) {
+        if (!isInt) throw refuse("expected an integer, got " + describe(value));
+        return integer(t == QLatin1String("int64"));
     }
     if (t == QLatin1String("double")) {
         if (!isInt && !PyFloat_Check(value.ptr())) throw refuse("expected a number, got " + describe(value));
         return QVariant(value.cast<double>());
     }
-    if (t == QLatin1String("enum") && isInt) return QVariant(value.cast<int>());
+    // An enum by index: the archive takes an Int variant as one.
+    if (t == QLatin1String("enum") && isInt) return QVariant(integer(false).toInt());
     if (!PyUnicode_Check(value.ptr()))
         throw refuse("expected a string, got " + describe(value));
     return QVariant(qstr(value.cast<std::string>()));

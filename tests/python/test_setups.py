@@ -94,7 +94,8 @@ def test_bad_parameter_names_and_values_raise_one_line():
     with pytest.raises(fgcontrol.Error, match=r"no parameter 'round' \(it has: name, graph, dataModel"):
         trainer["round"]
     for value, problem in [(-3, "outside the allowed range"), ("many", "expected an integer"),
-                           (2.5, "expected an integer"), (True, "expected an integer")]:
+                           (2.5, "expected an integer"), (True, "expected an integer"),
+                           (2**40, "does not fit a 32-bit integer")]:
         with pytest.raises(fgcontrol.Error, match=problem) as raised:
             trainer["rounds"] = value
         message = str(raised.value)
@@ -103,6 +104,12 @@ def test_bad_parameter_names_and_values_raise_one_line():
     assert trainer["rounds"] == 10  # unchanged
     with pytest.raises(fgcontrol.Error, match="unknown value 'sometimes'; expected one of"):
         s.find("A")["encoding"] = "sometimes"
+    s.find("A")["encoding"] = "linear"
+    assert s.find("A")["encoding"] == "linear"
+    s.find("A")["encoding"] = 0  # by index, as the editor's combo box: the first value
+    assert s.find("A")["encoding"] == "singleState"
+    with pytest.raises(fgcontrol.Error, match="unknown value '3'; expected one of: singleState, populationCode, linear"):
+        s.find("A")["encoding"] = 3
     with pytest.raises(fgcontrol.Error, match="read-only"):
         trainer["stepsDone"] = 3
     with pytest.raises(fgcontrol.Error, match="expected True or False"):
