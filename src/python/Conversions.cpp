@@ -104,8 +104,9 @@ std::vector<double> valuesOfShape(const py::handle& object, const std::vector<in
     }
     if (!array) {
         PyErr_Clear();
-        throw FWError("expected an array of numbers, got a " + std::string(py::str(py::type::of(object).attr("__name__"))),
-                      where);
+        throw FWError(
+            "expected an array of numbers, got a " + std::string(py::str(py::type::of(object).attr("__name__"))),
+            where);
     }
     std::vector<int> given;
     for (py::ssize_t i = 0; i < array.ndim(); ++i) given.push_back(static_cast<int>(array.shape(i)));

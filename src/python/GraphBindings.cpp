@@ -229,23 +229,25 @@ void bindGraphs(py::module_& m) {
     py::class_<InferenceOutcome, std::shared_ptr<InferenceOutcome>>(
         m, "InferenceResult",
         "The result of one inference run; its arrays are read-only views that keep the result alive")
-        .def_property_readonly("log_z", [](const InferenceOutcome& o) { return o.result.logZ; },
-                               "log Z with the evidence (MAP methods: the log score of the decoded assignment)")
+        .def_property_readonly(
+            "log_z", [](const InferenceOutcome& o) { return o.result.logZ; },
+            "log Z with the evidence (MAP methods: the log score of the decoded assignment)")
         .def_property_readonly("converged", [](const InferenceOutcome& o) { return o.result.converged; })
         .def_property_readonly("iterations", [](const InferenceOutcome& o) { return o.result.iterations; })
         .def_property_readonly("exact", [](const InferenceOutcome& o) { return o.result.exact; })
         .def_property_readonly("max_diff", [](const InferenceOutcome& o) { return o.result.maxDiff; })
-        .def_property_readonly("settings", [](const InferenceOutcome& o) { return o.settings; },
-                               "The canonical settings it ran with")
-        .def_property_readonly("map",
-                               [](const InferenceOutcome& o) -> py::object {
-                                   if (o.result.map.empty()) return py::none();
-                                   py::dict d;
-                                   for (std::size_t v = 0; v < o.result.map.size(); ++v)
-                                       d[py::str(str(o.variableNames.at(v)))] = o.result.map[v];
-                                   return std::move(d);
-                               },
-                               "MAP methods: variable name -> state; None otherwise")
+        .def_property_readonly(
+            "settings", [](const InferenceOutcome& o) { return o.settings; }, "The canonical settings it ran with")
+        .def_property_readonly(
+            "map",
+            [](const InferenceOutcome& o) -> py::object {
+                if (o.result.map.empty()) return py::none();
+                py::dict d;
+                for (std::size_t v = 0; v < o.result.map.size(); ++v)
+                    d[py::str(str(o.variableNames.at(v)))] = o.result.map[v];
+                return std::move(d);
+            },
+            "MAP methods: variable name -> state; None otherwise")
         .def("marginal", &marginalOf, py::arg("variable"), "The (max-)marginal of a variable (name or Variable)")
         .def(
             "marginals",
@@ -265,8 +267,9 @@ void bindGraphs(py::module_& m) {
                 return Conversions::viewArray(o, o->result.factorBeliefs[a], o->factorDims.at(a));
             },
             py::arg("factor"), "p(X_a) of a factor, one axis per connected variable")
-        .def_property_readonly("has_messages", [](const InferenceOutcome& o) { return !o.edges.empty(); },
-                               "Whether the method keeps its final messages (BP, max-product BP)")
+        .def_property_readonly(
+            "has_messages", [](const InferenceOutcome& o) { return !o.edges.empty(); },
+            "Whether the method keeps its final messages (BP, max-product BP)")
         .def(
             "factor_to_variable",
             [](const OutcomePtr& o, const py::handle& f, const py::handle& v) {
@@ -333,8 +336,9 @@ void bindGraphs(py::module_& m) {
         .def_property(
             "observed", [](const VariableHandle& v) { return v.as<VariableNode>().observed(); },
             [](const VariableHandle& v, bool on) { v.as<VariableNode>().setObserved(on); })
-        .def("clamp", [](const VariableHandle& v, int state) { v.as<VariableNode>().clamp(state); }, py::arg("state"),
-             "Hard evidence: the variable is in STATE")
+        .def(
+            "clamp", [](const VariableHandle& v, int state) { v.as<VariableNode>().clamp(state); }, py::arg("state"),
+            "Hard evidence: the variable is in STATE")
         .def(
             "set_evidence",
             [](const VariableHandle& v, const py::object& likelihood) {
@@ -344,21 +348,21 @@ void bindGraphs(py::module_& m) {
             },
             py::arg("likelihood"), "Soft evidence: one likelihood per state")
         .def("clear_evidence", [](const VariableHandle& v) { v.as<VariableNode>().clearEvidence(); })
-        .def_property_readonly("evidence",
-                               [](const VariableHandle& v) -> py::object {
-                                   const std::vector<double> e = v.as<VariableNode>().evidence();
-                                   if (e.empty()) return py::none();
-                                   return Conversions::copyArray(e, {static_cast<int>(e.size())});
-                               },
-                               "The likelihood inference uses (a copy), or None")
+        .def_property_readonly(
+            "evidence",
+            [](const VariableHandle& v) -> py::object {
+                const std::vector<double> e = v.as<VariableNode>().evidence();
+                if (e.empty()) return py::none();
+                return Conversions::copyArray(e, {static_cast<int>(e.size())});
+            },
+            "The likelihood inference uses (a copy), or None")
         .def_property_readonly("clamped",
                                [](const VariableHandle& v) -> py::object {
                                    const int s = v.as<VariableNode>().clampedState();
                                    return s < 0 ? py::object(py::none()) : py::object(py::int_(s));
                                })
-        .def("factors", [](const VariableHandle& v) {
-            return listOf(v.setup(), v.as<VariableNode>().connectedFactors());
-        });
+        .def("factors",
+             [](const VariableHandle& v) { return listOf(v.setup(), v.as<VariableNode>().connectedFactors()); });
 
     py::class_<FactorHandle, ObjectHandle>(m, "Factor", "A factor node: a table with one axis per variable")
         .def("variables", [](const FactorHandle& f) { return listOf(f.setup(), f.as<FactorNode>().variables()); })
@@ -381,39 +385,43 @@ void bindGraphs(py::module_& m) {
             },
             "The table (a copy; t[i, j] is the entry for states i, j of the variables in order); assign an "
             "array of the same shape to change it")
-        .def("connect",
-             [](const FactorHandle& f, const py::object& variable, int position) {
-                 FactorNode& node = f.as<FactorNode>();
-                 FactorGraph* graph = node.graph();
-                 if (!graph) throw FWError("the factor is not in a graph", node.errorLocation());
-                 node.connect(&variableOf(*graph, variable), position);
-             },
-             py::arg("variable"), py::arg("position") = -1,
-             "Adds VARIABLE as a new axis (the table is copied along it)")
-        .def("disconnect",
-             [](const FactorHandle& f, const py::object& variable) {
-                 FactorNode& node = f.as<FactorNode>();
-                 FactorGraph* graph = node.graph();
-                 if (!graph) throw FWError("the factor is not in a graph", node.errorLocation());
-                 node.disconnect(&variableOf(*graph, variable));
-             },
-             py::arg("variable"), "Removes VARIABLE's axis, summing it out")
+        .def(
+            "connect",
+            [](const FactorHandle& f, const py::object& variable, int position) {
+                FactorNode& node = f.as<FactorNode>();
+                FactorGraph* graph = node.graph();
+                if (!graph) throw FWError("the factor is not in a graph", node.errorLocation());
+                node.connect(&variableOf(*graph, variable), position);
+            },
+            py::arg("variable"), py::arg("position") = -1, "Adds VARIABLE as a new axis (the table is copied along it)")
+        .def(
+            "disconnect",
+            [](const FactorHandle& f, const py::object& variable) {
+                FactorNode& node = f.as<FactorNode>();
+                FactorGraph* graph = node.graph();
+                if (!graph) throw FWError("the factor is not in a graph", node.errorLocation());
+                node.disconnect(&variableOf(*graph, variable));
+            },
+            py::arg("variable"), "Removes VARIABLE's axis, summing it out")
         .def_property(
             "cpd", [](const FactorHandle& f) { return f.as<FactorNode>().cpdMode(); },
             [](const FactorHandle& f, bool on) { f.as<FactorNode>().setCpdMode(on); })
         .def("normalize", [](const FactorHandle& f) { f.as<FactorNode>().normalize(); })
-        .def("normalize_along", [](const FactorHandle& f, int axis) {
-                 FactorNode& node = f.as<FactorNode>();
-                 if (axis < 0 || axis >= node.dimensionality())
-                     throw FWError("axis " + std::to_string(axis) + " is outside [0, " +
-                                       std::to_string(node.dimensionality()) + ")",
-                                   node.errorLocation());
-                 node.normalizeAlong(axis);
-             },
-             py::arg("axis"))
+        .def(
+            "normalize_along",
+            [](const FactorHandle& f, int axis) {
+                FactorNode& node = f.as<FactorNode>();
+                if (axis < 0 || axis >= node.dimensionality())
+                    throw FWError("axis " + std::to_string(axis) + " is outside [0, " +
+                                      std::to_string(node.dimensionality()) + ")",
+                                  node.errorLocation());
+                node.normalizeAlong(axis);
+            },
+            py::arg("axis"))
         .def("fill_uniform", [](const FactorHandle& f) { f.as<FactorNode>().fillUniform(); })
-        .def("fill_random", [](const FactorHandle& f, std::uint64_t seed) { f.as<FactorNode>().fillRandom(seed); },
-             py::arg("seed"));
+        .def(
+            "fill_random", [](const FactorHandle& f, std::uint64_t seed) { f.as<FactorNode>().fillRandom(seed); },
+            py::arg("seed"));
 
     m.def("read_model", &readModel, py::arg("path"),
           "Reads a .fg or .uai file into a new setup holding one FactorGraph named after the file, and returns it");

@@ -54,13 +54,27 @@ private:
 
 // One Python class per kind of object the module has methods for; each is
 // an ObjectHandle made by wrap() only for an object of that kind.
-class GraphHandle : public ObjectHandle { using ObjectHandle::ObjectHandle; };
-class VariableHandle : public ObjectHandle { using ObjectHandle::ObjectHandle; };
-class FactorHandle : public ObjectHandle { using ObjectHandle::ObjectHandle; };
-class TrainerHandle : public ObjectHandle { using ObjectHandle::ObjectHandle; };
-class DataModelHandle : public ObjectHandle { using ObjectHandle::ObjectHandle; };
-class PendulumHandle : public DataModelHandle { using DataModelHandle::DataModelHandle; };
-class ExperimentHandle : public ObjectHandle { using ObjectHandle::ObjectHandle; };
+class GraphHandle : public ObjectHandle {
+    using ObjectHandle::ObjectHandle;
+};
+class VariableHandle : public ObjectHandle {
+    using ObjectHandle::ObjectHandle;
+};
+class FactorHandle : public ObjectHandle {
+    using ObjectHandle::ObjectHandle;
+};
+class TrainerHandle : public ObjectHandle {
+    using ObjectHandle::ObjectHandle;
+};
+class DataModelHandle : public ObjectHandle {
+    using ObjectHandle::ObjectHandle;
+};
+class PendulumHandle : public DataModelHandle {
+    using DataModelHandle::DataModelHandle;
+};
+class ExperimentHandle : public ObjectHandle {
+    using ObjectHandle::ObjectHandle;
+};
 
 // The Python object for `object` (None for null), of the most specific
 // class above.

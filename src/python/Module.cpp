@@ -17,7 +17,8 @@ PYBIND11_MODULE(fgcontrol, m) {
         } catch (const FWError& e) {
             py::object instance = py::reinterpret_borrow<py::object>(error)(py::str(e.what()));
             instance.attr("problem") = py::str(FWError::oneLine(e.problem()));
-            instance.attr("file") = e.where().file.empty() ? py::object(py::none()) : py::object(py::str(e.where().file));
+            instance.attr("file") =
+                e.where().file.empty() ? py::object(py::none()) : py::object(py::str(e.where().file));
             instance.attr("line") = e.where().line < 0 ? py::object(py::none()) : py::object(py::int_(e.where().line));
             PyErr_SetObject(error.ptr(), instance.ptr());
         }

@@ -53,7 +53,8 @@ Parameter findParameter(FWSerializable& object, const std::string& key) {
     const int slash = k.indexOf(QLatin1Char('/'));
     const QString section = slash >= 0 ? k.left(slash) : QString();
     const QString name = slash >= 0 ? k.mid(slash + 1) : k;
-    if (name == QLatin1String("name") && (section.isEmpty() || section == QLatin1String(FWPropertiesModel::objectSection)))
+    if (name == QLatin1String("name") &&
+        (section.isEmpty() || section == QLatin1String(FWPropertiesModel::objectSection)))
         return nameParameter(object);
     std::vector<Parameter> matches;
     QStringList known;
@@ -117,8 +118,7 @@ QVariant variantFor(const Parameter& p, const py::handle& value, const FWSeriali
         int overflow = 0;
         const long long v = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
         if (overflow || (!wide && (v < INT_MIN || v > INT_MAX)))
-            throw refuse("value " + describe(value) + " does not fit " + (wide ? "a 64-bit" : "a 32-bit") +
-                         " integer");
+            throw refuse("value " + describe(value) + " does not fit " + (wide ? "a 64-bit" : "a 32-bit") + " integer");
         return QVariant(static_cast<qlonglong>(v));
     };
     if (t == QLatin1String("int") || t == QLatin1String("int64")) {
@@ -131,8 +131,7 @@ QVariant variantFor(const Parameter& p, const py::handle& value, const FWSeriali
     }
     // An enum by index: the archive takes an Int variant as one.
     if (t == QLatin1String("enum") && isInt) return QVariant(integer(false).toInt());
-    if (!PyUnicode_Check(value.ptr()))
-        throw refuse("expected a string, got " + describe(value));
+    if (!PyUnicode_Check(value.ptr())) throw refuse("expected a string, got " + describe(value));
     return QVariant(qstr(value.cast<std::string>()));
 }
 
@@ -233,9 +232,9 @@ SetupPtr loadSetup(const std::string& path, bool data) {
         opened = FWSetupFile::open(qstr(path), data ? FWSetupFile::DataUse::Required : FWSetupFile::DataUse::Ignore);
     }
     if (!opened.skippedBlocks.isEmpty()) {
-        const std::string note = str(opened.dataRead) + ": skipped " + std::to_string(opened.skippedBlocks.size()) +
-                                 " block(s) for objects the setup does not have: " +
-                                 str(opened.skippedBlocks.join(QStringLiteral(", ")));
+        const std::string note =
+            str(opened.dataRead) + ": skipped " + std::to_string(opened.skippedBlocks.size()) +
+            " block(s) for objects the setup does not have: " + str(opened.skippedBlocks.join(QStringLiteral(", ")));
         if (PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 1) < 0) throw py::error_already_set();
     }
     setup->root = std::move(opened.root);
@@ -295,7 +294,10 @@ void bindSetups(py::module_& m) {
              }),
              "A new, empty setup")
         .def_property_readonly(
-            "path", [](const SetupHandle& s) -> py::object { return s.path.isEmpty() ? py::object(py::none()) : py::object(py::str(str(s.path))); },
+            "path",
+            [](const SetupHandle& s) -> py::object {
+                return s.path.isEmpty() ? py::object(py::none()) : py::object(py::str(str(s.path)));
+            },
             "The .xml file last loaded or saved (None for a new setup)")
         .def_property_readonly(
             "root", [](const SetupPtr& s) { return wrap(s, &rootOf(*s)); }, "The root object (FWRoot)")
@@ -339,8 +341,7 @@ void bindSetups(py::module_& m) {
         .def_property_readonly("type", [](const ObjectHandle& o) { return str(o.object().getType()); })
         .def_property_readonly("id", [](const ObjectHandle& o) { return o.object().id(); })
         .def_property_readonly("setup", &ObjectHandle::setup)
-        .def_property_readonly("parent",
-                               [](const ObjectHandle& o) { return wrap(o.setup(), o.object().parent()); })
+        .def_property_readonly("parent", [](const ObjectHandle& o) { return wrap(o.setup(), o.object().parent()); })
         .def_property_readonly("children",
                                [](const ObjectHandle& o) {
                                    py::list list;
@@ -352,7 +353,8 @@ void bindSetups(py::module_& m) {
         .def("__setitem__", &setParameter, py::arg("parameter"), py::arg("value"))
         .def("parameters", &parameters, "Every parameter: name -> value (SECTION/NAME where a name repeats)")
         .def(
-            "find", [](const ObjectHandle& o, const std::string& name) { return findFirst(o.setup(), o.object(), name); },
+            "find",
+            [](const ObjectHandle& o, const std::string& name) { return findFirst(o.setup(), o.object(), name); },
             py::arg("name"), "The first object below this one named NAME, or None")
         .def(
             "find_all",

@@ -143,13 +143,14 @@ void bindTraining(py::module_& m) {
         .def("train", &train, py::arg("rounds") = py::none(),
              "Runs ROUNDS training rounds (default: the trainer's 'rounds'); one dict per round")
         .def("log_likelihood", &logLikelihood, "sum_i log p(Y^i) of the current parameters, without training")
-        .def_property_readonly("graph", [](const TrainerHandle& t) { return wrap(t.setup(), t.as<GraphTrainer>().graph()); })
+        .def_property_readonly("graph",
+                               [](const TrainerHandle& t) { return wrap(t.setup(), t.as<GraphTrainer>().graph()); })
         .def_property_readonly("data_model",
                                [](const TrainerHandle& t) { return wrap(t.setup(), t.as<GraphTrainer>().dataModel()); })
         .def_property_readonly("steps_done", [](const TrainerHandle& t) { return t.as<GraphTrainer>().stepsDone(); })
-        .def_property_readonly("history",
-                               [](const TrainerHandle& t) { return t.as<GraphTrainer>().logLikelihoodHistory(); },
-                               "The log-likelihood of every completed round, oldest first")
+        .def_property_readonly(
+            "history", [](const TrainerHandle& t) { return t.as<GraphTrainer>().logLikelihoodHistory(); },
+            "The log-likelihood of every completed round, oldest first")
         .def("clear_history", [](const TrainerHandle& t) { t.as<GraphTrainer>().clearHistory(); });
 
     py::class_<DataModelHandle, ObjectHandle>(m, "DataModel", "A source of data points (recorded trace, simulation)")
@@ -159,8 +160,10 @@ void bindTraining(py::module_& m) {
                                    for (const QString& s : d.as<DataModel>().quantities()) q.push_back(str(s));
                                    return q;
                                })
-        .def_property_readonly("recorded_steps", [](const DataModelHandle& d) { return d.as<DataModel>().recordedSteps(); })
-        .def_property_readonly("data_points", [](const DataModelHandle& d) { return d.as<DataModel>().dataPointCount(); })
+        .def_property_readonly("recorded_steps",
+                               [](const DataModelHandle& d) { return d.as<DataModel>().recordedSteps(); })
+        .def_property_readonly("data_points",
+                               [](const DataModelHandle& d) { return d.as<DataModel>().dataPointCount(); })
         .def("trace", &traceOf, "The recorded trace (a copy): one row per step, one column per quantity")
         .def("clear_trace", [](const DataModelHandle& d) { d.as<DataModel>().clearTrace(); });
 
@@ -177,10 +180,9 @@ void bindTraining(py::module_& m) {
             "The command applied from the next step on, in [-1, 1]")
         .def("step", &stepPendulum, py::arg("steps") = 1,
              "Advances STEPS data steps; returns the last observation {'angle', 'speed', 'motor'} (degrees, deg/s)")
-        .def_property_readonly("observation",
-                               [](const PendulumHandle& p) {
-                                   return observationDict(p.as<PendulumBaseModel>().currentObservation());
-                               })
+        .def_property_readonly(
+            "observation",
+            [](const PendulumHandle& p) { return observationDict(p.as<PendulumBaseModel>().currentObservation()); })
         .def_property(
             "recording", [](const PendulumHandle& p) { return p.as<PendulumBaseModel>().isRecording(); },
             [](const PendulumHandle& p, bool on) { p.as<PendulumBaseModel>().setRecording(on); },
