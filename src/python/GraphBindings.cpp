@@ -9,6 +9,7 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
+#include "factorgraph/engine/InferenceRegistry.h"
 #include "factorgraph/io/FgFormat.h"
 #include "factorgraph/io/UaiFormat.h"
 
@@ -423,6 +424,29 @@ void bindGraphs(py::module_& m) {
             "fill_random", [](const FactorHandle& f, std::uint64_t seed) { f.as<FactorNode>().fillRandom(seed); },
             py::arg("seed"));
 
+    m.def(
+        "inference_methods",
+        [] {
+            py::dict methods;
+            for (const InferenceRegistry::Method& method : InferenceRegistry::methods()) {
+                py::dict settings;
+                for (const InferenceRegistry::Setting& setting : method.settings) {
+                    py::dict d;
+                    d["default"] = setting.defaultValue;
+                    d["allowed"] = setting.allowed();
+                    d["summary"] = setting.summary;
+                    settings[py::str(setting.key)] = d;
+                }
+                py::dict d;
+                d["summary"] = method.summary;
+                d["settings"] = settings;
+                d["decodes_map"] = method.decodesMap;
+                methods[py::str(method.name)] = d;
+            }
+            return methods;
+        },
+        "Every inference method of the registry: name -> {'summary', 'settings': {key: {'default', 'allowed', "
+        "'summary'}}, 'decodes_map'}");
     m.def("read_model", &readModel, py::arg("path"),
           "Reads a .fg or .uai file into a new setup holding one FactorGraph named after the file, and returns it");
 }

@@ -8,8 +8,22 @@ import pytest
 import fgcontrol
 from conftest import EXAMPLES, LIBDAI, cli_infer, run_cli
 
-SETTINGS = ["bp", "bp[schedule=parallel]", "bp[schedule=residual,tol=1e-12]", "bp[loopy=1,damping=0.2]",
-            "maxprod", "exact", "exact-map", "exact[maxentries=1000]"]
+# Every registered method with its defaults, and some of their settings.
+SETTINGS = sorted(fgcontrol.inference_methods()) + [
+    "bp[schedule=parallel]", "bp[schedule=residual,tol=1e-12]", "bp[loopy=1,damping=0.2]", "bp[threads=2]",
+    "maxprod[schedule=residual]", "exact[maxentries=1000]"]
+
+
+def test_inference_methods_describe_the_registry():
+    methods = fgcontrol.inference_methods()
+    assert {"bp", "maxprod", "exact", "exact-map"} <= set(methods)
+    assert methods["exact-map"]["decodes_map"] and not methods["bp"]["decodes_map"]
+    bp = methods["bp"]["settings"]
+    assert list(bp) == ["schedule", "tol", "maxiter", "damping", "threads", "loopy"]
+    # The defaults are what a graph's canonical settings spell out.
+    g = fgcontrol.Setup().add("FactorGraph", "g")
+    g.inference = "bp"
+    assert g.inference == "bp[" + ",".join(f"{k}={v['default']}" for k, v in bp.items()) + "]"
 
 
 @pytest.mark.parametrize("settings", SETTINGS)
