@@ -40,6 +40,8 @@ def smaller(example, experiment_type, changes):
 EXPERIMENTS = {
     "pendulum": ("pendulum-d.xml", "PendulumExperiment",
                  {None: {"trainingPoints": 2000}, "evaluation": {"targetCount": 10}}),
+    "pendulum-em": ("pendulum-e.xml", "PendulumExperiment",
+                    {None: {"trainingPoints": 1000, "trainingRounds": 3}, "evaluation": {"targetCount": 10}}),
     "hnn": ("hnn-random.xml", "HnnExperiment",
             {None: {"worlds": 2, "trainingSteps": 2000, "evaluationInterval": 1000, "phaseTwoStart": 1000}}),
     "katana": ("katana-ik.xml", "KatanaExperiment",
@@ -169,3 +171,18 @@ def test_different_setups_run_in_parallel(workdir):
     for t in threads:
         t.join()
     assert [without_timings(r) for r in results] == [without_timings(alone)] * 2
+
+
+def test_em_training_does_not_lower_the_likelihood():
+    # pendulum-e: a hidden variable H between two factors, one EM trainer
+    # each; they take turns, and on this tree every M-step is exact.
+    s = fgcontrol.load(str(EXAMPLES / "pendulum-e.xml"))
+    s.find("pendulum").explore(1000)
+    trainer = s.find("trainer")
+    assert [t.type for t in trainer.children] == ["EMTrainer", "EMTrainer"]
+    rounds = trainer.train(rounds=4)
+    history = [r["log_likelihood"] for r in rounds] + [trainer.log_likelihood()]
+    assert all(r["exact"] for r in rounds)
+    for before, after in zip(history, history[1:]):
+        assert after >= before - 1e-9 * abs(before)
+    assert history[-1] > history[0]
