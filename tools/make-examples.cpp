@@ -12,6 +12,7 @@
 #include "datasources/DataVariable.h"
 #include "datasources/katana/SerialKatana.h"
 #include "datasources/katana/SimulatedKatana.h"
+#include "datasources/pendulum/EnergyCodingSimulatedPendulumModel.h"
 #include "datasources/pendulum/SimulatedPendulum.h"
 #include "datasources/worlds/GraphWorld.h"
 #include "datasources/worlds/MazeWorld.h"
@@ -134,9 +135,14 @@ struct PendulumSetup {
     bool populationCodes = false;
     bool cpd = false;
     bool mappingNodes = false;
+    // The hidden variables the mapping nodes map A / A+1, S and M to.
+    int mappedAngleStates = 12, mappedSpeedStates = 6, mappedMotorStates = 7;
     bool futureSpeed = false;
     double defaultCommand = 0;
     double gravity = 9.81;
+    // The dissertation's own simulator (Fig. 2.4) with its defaults instead
+    // of the rigid blade below.
+    bool energyCoding = false;
     // Population-code decays (§3.2.7), per state width, chosen by a sweep
     // (docs/results-pendulum.md): the current angle sharp (it is measured
     // precisely), the target broader (reach), the speed in between.
@@ -166,11 +172,18 @@ constexpr double highGravity = 4.0 * 9.81;
 // the PID baseline, the evaluation protocol and the experiment tying them
 // together. Everything below `parent` is named with `prefix`.
 void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& prefix) {
-    auto* pendulum = new SimulatedPendulum(prefix + QStringLiteral("pendulum"), &root);
-    pendulum->setGravity(c.gravity);
-    pendulum->setMotorTorque(exampleMotorTorque);
-    pendulum->setViscousFriction(exampleViscousFriction);
-    pendulum->setMaximumSpeed(exampleMaximumSpeed);
+    PendulumBaseModel* pendulum = nullptr;
+    if (c.energyCoding) {
+        // Fig. 2.4's parameters as they are; S covers the speed boundary.
+        pendulum = new EnergyCodingSimulatedPendulumModel(prefix + QStringLiteral("pendulum"), &root);
+    } else {
+        auto* rigid = new SimulatedPendulum(prefix + QStringLiteral("pendulum"), &root);
+        rigid->setGravity(c.gravity);
+        rigid->setMotorTorque(exampleMotorTorque);
+        rigid->setViscousFriction(exampleViscousFriction);
+        rigid->setMaximumSpeed(exampleMaximumSpeed);
+        pendulum = rigid;
+    }
     pendulum->setExplorationSeed(7);
     std::vector<DataVariable*> dv = pendulum->createStandardVariables(c.angleStates, c.speedStates, c.motorStates);
     DataVariable* A = dv[0];
@@ -240,10 +253,10 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
                 trained.push_back(r);
                 return to;
             };
-            a = mapped(nA, 12, QPointF(-100, 20), true);
-            a1 = mapped(nA1, 12, QPointF(-100, 180), true);
-            s = mapped(nS, 6, QPointF(100, 20), false);
-            m = mapped(nM, 7, QPointF(100, 180), false);
+            a = mapped(nA, c.mappedAngleStates, QPointF(-100, 20), true);
+            a1 = mapped(nA1, c.mappedAngleStates, QPointF(-100, 180), true);
+            s = mapped(nS, c.mappedSpeedStates, QPointF(100, 20), false);
+            m = mapped(nM, c.mappedMotorStates, QPointF(100, 180), false);
         }
         // Eq. 3.6: P(A, A+1, S, M) = 1/Z sum_h F(A, A+1, h) G(h, S, M).
         trained.push_back(g->addFactor(QStringLiteral("F(A,A+1,H)"), {a, a1, h}, QPointF(-60, 100)));
@@ -279,7 +292,12 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
     if (c.cpd) e->setCpdOutputVariable(QStringLiteral("M"));
 }
 
-void pendulumExperiments(const QString& dir) {
+// The setups of experiments (a)-(g), as the dissertation describes them.
+struct PendulumSetups {
+    PendulumSetup a, b, c, d, e, f, g;
+};
+
+PendulumSetups standardPendulumSetups() {
     PendulumSetup a;
     a.name = QStringLiteral("pendulum-a");
     a.type = QStringLiteral("single-factor");
@@ -325,6 +343,11 @@ void pendulumExperiments(const QString& dir) {
     g.futureSpeed = true;
     g.populationCodes = true;
     g.cpd = true;
+    return {a, b, c, d, e, f, g};
+}
+
+void pendulumExperiments(const QString& dir) {
+    const auto [a, b, c, d, e, f, g] = standardPendulumSetups();
     std::uint64_t uid = 10;
     for (const PendulumSetup& s : {a, b, c, d, e, g}) {
         FWRoot root;
@@ -345,6 +368,19 @@ void pendulumExperiments(const QString& dir) {
     addPendulumExperiment(root, eHigh, QStringLiteral("hidden high gravity "));
     addPendulumExperiment(root, fHigh, QStringLiteral("mapping high gravity "));
     save(root, dir, QStringLiteral("pendulum-f"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000099"));
+}
+
+// (a)-(e) once more, on the dissertation's own simulator (Fig. 2.4) with its
+// defaults (generated last, so the other examples keep their object ids).
+void energyCodingPendulumExperiments(const QString& dir) {
+    const PendulumSetups standard = standardPendulumSetups();
+    FWRoot root;
+    for (PendulumSetup s : {standard.a, standard.b, standard.c, standard.d, standard.e}) {
+        s.name = QStringLiteral("energy-coding-") + s.name.mid(QStringLiteral("pendulum-").size());
+        s.energyCoding = true;
+        addPendulumExperiment(root, s, s.name + QLatin1Char(' '));
+    }
+    save(root, dir, QStringLiteral("pendulum-energy-coding"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000098"));
 }
 }  // namespace
 
@@ -481,6 +517,7 @@ int main(int argc, char** argv) {
         pendulumExperiments(dir);
         hnnExperiments(dir);
         katanaExperiments(dir);
+        energyCodingPendulumExperiments(dir);
     } catch (const FWError& e) {
         std::cerr << "fgc-make-examples: " << e.what() << "\n";
         return 2;

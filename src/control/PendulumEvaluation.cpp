@@ -2,7 +2,6 @@
 
 #include "control/PendulumController.h"
 #include "datasources/pendulum/PendulumDeviceWatch.h"
-#include "datasources/pendulum/SimulatedPendulum.h"
 #include "framework/FWError.h"
 #include "framework/FWParameterCheck.h"
 #include "framework/FWParameterSynchronizationInterface.h"
@@ -88,10 +87,7 @@ PendulumEvaluation::Result PendulumEvaluation::run(PendulumBaseModel& pendulum, 
     timer.start();
     // A simulated pendulum starts hanging still with the motor off, whatever
     // ran before (exploration, another controller): every run is the same.
-    if (auto* sim = dynamic_cast<SimulatedPendulum*>(&pendulum)) {
-        sim->setMotorCommand(0);
-        sim->setState(0, 0);
-    }
+    pendulum.restartAtRest();
     // Recording is paused, and resumed however the run ends.
     struct RecordingPause {
         PendulumBaseModel& pendulum;

@@ -71,6 +71,10 @@ public:
     virtual bool needsConnection() const { return false; }
     virtual void connectDevice() {}
     virtual void disconnectDevice() {}
+    // A simulation restarts hanging still with the motor off and returns
+    // true (every evaluation starts so, whatever ran before); a real
+    // pendulum cannot and returns false.
+    virtual bool restartAtRest() { return false; }
     /// @}
 
     /// @name Recording

@@ -244,6 +244,12 @@ void SimulatedPendulum::setState(double angleDegreesValue, double speedDegreesPe
     observe();
 }
 
+bool SimulatedPendulum::restartAtRest() {
+    setMotorCommand(0);
+    setState(0, 0);
+    return true;
+}
+
 double SimulatedPendulum::mechanicalEnergy() const {
     const double omega = omega_ / degreesPerRadian;
     return 0.5 * inertia_ * omega * omega + gravityTorque() * (1 - std::cos(theta_ / degreesPerRadian));

@@ -6,8 +6,9 @@
 #include <random>
 #include <utility>
 
-// The simulated pendulum, the dissertation's EnergyCodingSimulatedPendulumModel
-// (Fig. 2.4), as a rigid blade on a motor shaft (docs/models.md):
+// The simulated pendulum as a rigid blade on a motor shaft (docs/models.md;
+// the dissertation's own simulator, with its parameters, is
+// EnergyCodingSimulatedPendulumModel):
 //
 //   I θ'' = τ_max u − m g l sin θ − b θ' − c tanh(θ' / ε)
 //   τ_m u' = M_applied − u
@@ -100,6 +101,7 @@ public:
     void step() override;
     // The last observation, with the current motor command.
     Observation currentObservation() const override;
+    bool restartAtRest() override;
     /// @}
 
     /// @name The true state (not what an observer sees)

@@ -2,6 +2,7 @@ add_executable(test_pendulum
   TestMain.cpp
   PendulumProtocolTest.cpp
   SimulatedPendulumTest.cpp
+  EnergyCodingSimulatedPendulumTest.cpp
   SerialPendulumEndToEndTest.cpp
   DeadDeviceTest.cpp
   PendulumRoundTripTest.cpp
