@@ -3,11 +3,14 @@
 add_library(fgc_cli STATIC
   CliMain.cpp
   CliOptions.cpp
+  CliProgress.cpp
   SetupCommands.cpp
   ModelCommands.cpp
   RunCommand.cpp
   HnnRunCommand.cpp
   KatanaRunCommand.cpp
+  TrainingCommands.cpp
+  TraceCommands.cpp
   MpiWorld.cpp
 )
 target_include_directories(fgc_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -5,6 +5,8 @@
 #include <QStringList>
 
 #include <iosfwd>
+#include <string>
+#include <vector>
 
 // The subcommands of fgcontrol-cli. Each gets its own arguments (without the
 // program and subcommand names), writes results to `out` and diagnostics to
@@ -15,6 +17,9 @@ class MpiWorld;
 
 constexpr int exitOk = 0;
 constexpr int exitBadInput = 2;
+// train and explore stopped by Ctrl-C (SIGINT): what was done is kept (and
+// saved with --save). 128 + SIGINT, as a shell reports a process it interrupted.
+constexpr int exitInterrupted = 130;
 
 int listTypes(const QStringList& args, std::ostream& out, std::ostream& err);
 int info(const QStringList& args, std::ostream& out, std::ostream& err);
@@ -26,11 +31,22 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
 // process, or the ranks of mpirun).
 int runExperimentsAmong(const QStringList& args, std::ostream& out, std::ostream& err, MpiWorld& world);
 int mergeResults(const QStringList& args, std::ostream& out, std::ostream& err);
+int train(const QStringList& args, std::ostream& out, std::ostream& err);
+int explore(const QStringList& args, std::ostream& out, std::ostream& err);
+int importCsv(const QStringList& args, std::ostream& out, std::ostream& err);
+int exportCsv(const QStringList& args, std::ostream& out, std::ostream& err);
 
 // Opens a setup for a command (FWSetupFile::open; --no-data: the XML
 // alone, an empty dataPath: the one beside the XML) and notes on `err` any
 // .data blocks that matched no object.
 FWSetupFile::OpenedSetup openSetup(const QString& xml, bool noData, const QString& dataPath, std::ostream& err);
+
+// The one object of `candidates` (the setup's objects of some kind,
+// described by `kind`: "GraphTrainer") named `name`, or, when `name` is
+// empty, the only one. Throws FWError naming `setup`: none there, none of
+// that name, or several (listing their names, to choose with `option`).
+FWSerializable* chooseObject(const std::vector<FWSerializable*>& candidates, const std::string& kind,
+                             const QString& name, const char* option, const QString& setup);
 
 // Dispatches argv-style arguments ("fgcontrol-cli", "info", ...).
 int run(const QStringList& arguments, std::ostream& out, std::ostream& err);

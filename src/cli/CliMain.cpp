@@ -21,8 +21,18 @@ const char usage[] =
     "                                    (fgcontrol-cli infer --help lists the options)\n"
     "  run SETUP.xml [--results OUT.json] train and evaluate the setup's experiments (run --help)\n"
     "  merge OUT.json SHARD.json...      put together the results of `run --shard I/N` runs\n"
+    "  train SETUP.xml [--rounds N] [--trainer NAME] [--save OUT.xml]\n"
+    "                                    train a GraphTrainer of the setup (train --help)\n"
+    "  explore SETUP.xml --points N [--model NAME] [--save OUT.xml]\n"
+    "                                    record N data points of a pendulum or Katana arm (explore --help)\n"
+    "  import-csv SETUP.xml [--model NAME] TRACE.csv [--clamp] [--save OUT.xml]\n"
+    "                                    replace a data model's trace by a CSV file (import-csv --help)\n"
+    "  export-csv SETUP.xml [--model NAME] OUT.csv\n"
+    "                                    a data model's trace as CSV (export-csv --help)\n"
     "Commands that read a setup need its .data when the XML names one; --no-data\n"
-    "reads the XML alone. Exit status: 0 success, 2 bad input, usage or I/O error.\n";
+    "reads the XML alone. train, explore and import-csv write nothing without --save.\n"
+    "Exit status: 0 success, 2 bad input, usage or I/O error, 130 train or explore\n"
+    "stopped by Ctrl-C (what was done is kept, and saved with --save).\n";
 }
 
 int run(const QStringList& arguments, std::ostream& out, std::ostream& err) {
@@ -38,7 +48,9 @@ int run(const QStringList& arguments, std::ostream& out, std::ostream& err) {
         {QStringLiteral("list-types"), listTypes}, {QStringLiteral("info"), info},
         {QStringLiteral("resave"), resave},        {QStringLiteral("convert"), convert},
         {QStringLiteral("infer"), infer},          {QStringLiteral("run"), runExperiments},
-        {QStringLiteral("merge"), mergeResults},
+        {QStringLiteral("merge"), mergeResults},  {QStringLiteral("train"), train},
+        {QStringLiteral("explore"), explore},      {QStringLiteral("import-csv"), importCsv},
+        {QStringLiteral("export-csv"), exportCsv},
     };
     auto it = commands.find(arguments[1]);
     if (it == commands.end()) {

@@ -46,6 +46,24 @@ FWSetupFile::OpenedSetup openSetup(const QString& xml, bool noData, const QStrin
     return opened;
 }
 
+FWSerializable* chooseObject(const std::vector<FWSerializable*>& candidates, const std::string& kind,
+                             const QString& name, const char* option, const QString& setup) {
+    std::vector<FWSerializable*> named;
+    std::string names;
+    for (FWSerializable* c : candidates) {
+        names += (names.empty() ? "'" : ", '") + s(c->name()) + "'";
+        if (name.isEmpty() || c->name() == name) named.push_back(c);
+    }
+    if (candidates.empty()) throw FWError(s(setup) + ": the setup holds no " + kind);
+    if (named.empty()) throw FWError(s(setup) + ": no " + kind + " named '" + s(name) + "' (the setup has: " + names + ")");
+    if (named.size() > 1) {
+        if (!name.isEmpty()) throw FWError(s(setup) + ": more than one " + kind + " is named '" + s(name) + "'");
+        throw FWError(s(setup) + ": the setup holds " + std::to_string(named.size()) + " " + kind + "s (" + names +
+                      "); choose one with " + option + " NAME");
+    }
+    return named.front();
+}
+
 int listTypes(const QStringList& args, std::ostream& out, std::ostream& err) {
     const ParsedOptions options = parseOptions(QStringLiteral("list-types"), args, {});
     if (options.helpRequested()) {
