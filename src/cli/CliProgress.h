@@ -47,7 +47,7 @@ private:
     std::string what_;
     int total_;
     bool terminal_;
-    int lastTenth_ = -1;
+    int lastTenth_ = 0;
     bool drawn_ = false;
 };
 

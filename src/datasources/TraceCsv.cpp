@@ -6,6 +6,7 @@
 #include "storage/AtomicFile.h"
 
 #include <QFile>
+#include <QRegularExpression>
 
 #include <algorithm>
 #include <cmath>
@@ -170,8 +171,11 @@ Imported parse(const QByteArray& text, const std::string& fileName, const DataMo
             double x = f.text.toDouble(&ok);
             if (f.text.isEmpty()) refuse(fileName, lineNumber, f.column, "empty field (column '" + columnName + "')");
             if (!ok || !std::isfinite(x)) {
+                // NaN, infinity and numbers too large for a double.
+                static const QRegularExpression decimal(QStringLiteral("^[+-]?(\\d+\\.?\\d*|\\.\\d+)([eE][+-]?\\d+)?$"));
                 const QByteArray lower = f.text.toLower();
-                const bool special = lower.contains("nan") || lower.contains("inf");
+                const bool special = lower.contains("nan") || lower.contains("inf") ||
+                                     decimal.match(QString::fromLatin1(f.text)).hasMatch();
                 refuse(fileName, lineNumber, f.column,
                        "'" + f.text.toStdString() + "' is not " + (special || ok ? "a finite number" : "a number") +
                            " (column '" + columnName + "')");

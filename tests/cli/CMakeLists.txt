@@ -7,6 +7,8 @@ add_executable(test_cli
   KatanaCliTest.cpp
   LibdaiRegressionTest.cpp
   ReliabilityTest.cpp
+  TrainExploreCliTest.cpp
+  TraceCsvCliTest.cpp
 )
 # The tests read and write .fg / .uai themselves (fgc_io).
 target_link_libraries(test_cli PRIVATE fgc_cli fgc_io fgc_error fgc_test_support Qt5::Core GTest::gtest_main)

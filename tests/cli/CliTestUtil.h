@@ -4,6 +4,9 @@
 // what `infer` prints and what the libDAI reference TSVs hold.
 #include "cli/CliCommands.h"
 
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QString>
 #include <QStringList>
 
@@ -192,6 +195,17 @@ inline std::string dataWithoutSaveRevision(std::string data) {
 inline void writeAll(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     out << text;
+}
+
+// The shipped example NAME.xml and its .data copied into `dir` (tests never
+// write into examples/); returns the copy's XML path.
+inline std::string copyExample(const QString& dir, const std::string& name) {
+    for (const char* suffix : {".xml", ".data"}) {
+        const QString from = QStringLiteral(FGC_EXAMPLES "/") + q(name) + QLatin1String(suffix);
+        const QString to = QDir(dir).filePath(q(name) + QLatin1String(suffix));
+        if (QFileInfo::exists(from) && !QFile::copy(from, to)) return std::string();
+    }
+    return QDir(dir).filePath(q(name) + QStringLiteral(".xml")).toStdString();
 }
 
 }  // namespace CliTest

@@ -1,3 +1,3 @@
-add_executable(test_datasources DataVariableTest.cpp)
+add_executable(test_datasources DataVariableTest.cpp TraceCsvTest.cpp)
 target_link_libraries(test_datasources PRIVATE fgc_datasources fgc_error GTest::gtest_main)
 gtest_discover_tests(test_datasources)
