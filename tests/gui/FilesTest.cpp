@@ -1,6 +1,8 @@
 // Save, reopen and compare; the layout comes back; a load error keeps the setup.
 #include "GuiTestSupport.h"
 
+#include "datasources/DataModel.h"
+#include "datasources/TraceCsv.h"
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
@@ -14,6 +16,8 @@
 #include "support/SmallTmpfs.h"
 
 #include <QFile>
+#include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -35,6 +39,7 @@ private slots:
     void aMissingDataFileAsksAndOpensTheXmlAloneOnRequest();
     void saveAndExportsOnAFullDiskKeepThePreviousFiles();
     void messageDisplaysStayWithTheirGraphAcrossSwitchesAndSaves();
+    void tracesAreImportedAndExportedThroughTheFileMenu();
 };
 
 namespace {
@@ -270,6 +275,77 @@ void FilesTest::messageDisplaysStayWithTheirGraphAcrossSwitchesAndSaves() {
     QCOMPARE(window.canvas()->messageDisplays().size(), 1);
     QCOMPARE(window.canvas()->messageDisplays().first()->variableId(), variableId);
     QCOMPARE(window.canvas()->messageDisplays().first()->pos(), QPointF(250, 150));
+}
+
+void FilesTest::tracesAreImportedAndExportedThroughTheFileMenu() {
+    QTemporaryDir dir;
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-d.xml"))));
+    EditorContext* context = window.context();
+    auto* model = GuiTest::findFirst<DataModel>(context->root());
+    QVERIFY(model);
+    QCOMPARE(model->recordedSteps(), 0);
+    context->select(model);
+    auto* importAction = window.findChild<QAction*>(QStringLiteral("importTraceCsv"));
+    auto* exportAction = window.findChild<QAction*>(QStringLiteral("exportTraceCsv"));
+    QVERIFY(importAction && exportAction);
+    QMenu* fileMenu = window.menuBar()->actions().front()->menu();
+    QVERIFY(fileMenu && fileMenu->actions().contains(importAction) && fileMenu->actions().contains(exportAction));
+    MainWindow::TraceFileChoice choice;
+    bool askedAboutTheModel = true;
+    window.setTraceFileChooser([&](bool, const DataModel& asked) {
+        askedAboutTheModel = askedAboutTheModel && &asked == model;
+        return choice;
+    });
+    auto write = [&](const QString& name, const QByteArray& text) {
+        QFile f(dir.filePath(name));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        QCOMPARE(f.write(text), qint64(text.size()));
+    };
+
+    // A good file: one undo step, the setup is modified.
+    write(QStringLiteral("good.csv"), "angle,speed,motor\n10,20,0.5\n30,-40,-1\n");
+    choice.path = dir.filePath(QStringLiteral("good.csv"));
+    QVERIFY(context->undoStack()->isClean());
+    importAction->trigger();
+    QCOMPARE(model->trace(), (std::vector<double>{10, 20, 0.5, 30, -40, -1}));
+    QVERIFY(!context->undoStack()->isClean());
+    QVERIFY(window.isWindowModified());
+    QCOMPARE(context->undoStack()->count(), 1);
+    context->undo();
+    QCOMPARE(model->recordedSteps(), 0);
+    context->redo();
+    QCOMPARE(model->trace(), (std::vector<double>{10, 20, 0.5, 30, -40, -1}));
+
+    // A bad file: the one-line message in the error dialog, nothing changes.
+    write(QStringLiteral("bad.csv"), "angle,speed,motor\n10,20,0.5\n10,abc,0\n");
+    choice.path = dir.filePath(QStringLiteral("bad.csv"));
+    importAction->trigger();
+    QCOMPARE(window.lastError(), choice.path + QStringLiteral(":3:4: 'abc' is not a number (column 'speed')"));
+    QCOMPARE(model->trace(), (std::vector<double>{10, 20, 0.5, 30, -40, -1}));
+    QCOMPARE(context->undoStack()->count(), 1);
+
+    // Out of range (S covers +-350 deg/s): refused, or clamped when the box is ticked.
+    write(QStringLiteral("fast.csv"), "angle,speed,motor\n10,500,0.5\n");
+    choice.path = dir.filePath(QStringLiteral("fast.csv"));
+    importAction->trigger();
+    QVERIFY2(window.lastError().contains(QStringLiteral("fast.csv:2:4: speed = 500 lies outside the range [-350, 350]")),
+             qPrintable(window.lastError()));
+    QCOMPARE(model->recordedSteps(), 2);
+    choice.clamp = true;
+    importAction->trigger();
+    QCOMPARE(model->trace(), (std::vector<double>{10, 350, 0.5}));
+    QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("clamped 1 value(s)")),
+             qPrintable(window.statusBar()->currentMessage()));
+    QCOMPARE(context->undoStack()->count(), 2);
+
+    // Export writes what the model holds, in the shared format.
+    choice.path = dir.filePath(QStringLiteral("out.csv"));
+    exportAction->trigger();
+    QCOMPARE(readFile(choice.path), TraceCsv::format(*model));
+    QCOMPARE(readFile(choice.path), QByteArray("angle,speed,motor\n10,350,0.5\n"));
+    QVERIFY(askedAboutTheModel);
 }
 
 std::unique_ptr<QObject> makeFilesTest() { return std::make_unique<FilesTest>(); }

@@ -1,5 +1,8 @@
 #include "gui/app/MainWindow.h"
 
+#include "datasources/DataModel.h"
+#include "datasources/DataVariable.h"
+#include "datasources/TraceCsv.h"
 #include "factorgraph/FactorGraph.h"
 #include "framework/FWError.h"
 #include "framework/FWSetupFile.h"
@@ -10,7 +13,9 @@
 #include "gui/jobs/InferenceResults.h"
 #include "gui/jobs/InferenceRunner.h"
 #include "gui/properties/PropertiesWindow.h"
+#include "gui/commands/ImportTraceCommand.h"
 #include "gui/dialogs/SerializableDialog.h"
+#include "gui/dialogs/TraceImportDialog.h"
 #include "gui/views/ViewRegistry.h"
 #include "gui/app/ZoomableView.h"
 #include "gui/canvas/CanvasRegistry.h"
@@ -168,6 +173,13 @@ void MainWindow::createActions() {
     saveAction->setShortcut(QKeySequence::Save);
     QAction* saveAsAction = file->addAction(icon("save-as"), tr("Save &as..."), this, &MainWindow::saveAs);
     saveAsAction->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QAction* importTrace = file->addAction(tr("&Import trace (CSV)..."), this, &MainWindow::askAndImportTrace);
+    importTrace->setObjectName(QStringLiteral("importTraceCsv"));
+    importTrace->setToolTip(tr("Replace the selected data model's recorded trace by a CSV file's"));
+    QAction* exportTrace = file->addAction(tr("&Export trace (CSV)..."), this, &MainWindow::askAndExportTrace);
+    exportTrace->setObjectName(QStringLiteral("exportTraceCsv"));
+    exportTrace->setToolTip(tr("Write the selected data model's recorded trace as a CSV file"));
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
     tools->addAction(newAction);
@@ -535,6 +547,98 @@ void MainWindow::saveAs() {
     if (path.isEmpty()) return;
     if (!path.endsWith(QLatin1String(".xml"), Qt::CaseInsensitive)) path += QLatin1String(".xml");
     saveTo(path);
+}
+
+DataModel* MainWindow::traceModel() const {
+    FWSerializable* selected = context_->selected();
+    if (auto* model = dynamic_cast<DataModel*>(selected)) return model;
+    if (auto* variable = dynamic_cast<DataVariable*>(selected))
+        if (variable->model()) return variable->model();
+    const std::vector<FWSerializable*> models = context_->root()->findByType(QStringLiteral("DataModel"));
+    return models.size() == 1 ? static_cast<DataModel*>(models.front()) : nullptr;
+}
+
+MainWindow::TraceFileChoice MainWindow::askForTraceFile(bool importing, const DataModel& model) {
+    if (traceFileChooser_) return traceFileChooser_(importing, model);
+    const QString directory = QFileInfo(path_).path();
+    TraceFileChoice choice;
+    if (importing) {
+        TraceImportDialog dialog(model.name(), directory, this);
+        if (dialog.exec() == QDialog::Accepted) {
+            choice.path = dialog.path();
+            choice.clamp = dialog.clamp();
+        }
+        return choice;
+    }
+    choice.path = QFileDialog::getSaveFileName(this, tr("Export the trace of '%1'").arg(model.name()), directory,
+                                               tr("CSV files (*.csv)"));
+    if (!choice.path.isEmpty() && QFileInfo(choice.path).suffix().isEmpty()) choice.path += QLatin1String(".csv");
+    return choice;
+}
+
+void MainWindow::askAndImportTrace() {
+    const DataModel* model = traceModel();
+    if (!model) {
+        showError(tr("Cannot import a trace"), tr("Select the data model to import into first"));
+        return;
+    }
+    const TraceFileChoice choice = askForTraceFile(true, *model);
+    if (!choice.path.isEmpty()) importTrace(choice.path, choice.clamp);
+}
+
+void MainWindow::askAndExportTrace() {
+    const DataModel* model = traceModel();
+    if (!model) {
+        showError(tr("Cannot export a trace"), tr("Select the data model whose trace to export first"));
+        return;
+    }
+    const TraceFileChoice choice = askForTraceFile(false, *model);
+    if (!choice.path.isEmpty()) exportTrace(choice.path);
+}
+
+bool MainWindow::importTrace(const QString& csvPath, bool clamp) {
+    DataModel* model = traceModel();
+    const QString title = tr("Cannot import the trace");
+    if (!model) {
+        showError(title, tr("Select the data model to import into first"));
+        return false;
+    }
+    TraceCsv::Imported imported;
+    try {
+        imported = TraceCsv::read(csvPath, *model, clamp);
+    } catch (const FWError& e) {
+        showError(title, QString::fromStdString(e.what()));
+        return false;
+    }
+    const int steps = imported.trace.steps();
+    auto* command = new ImportTraceCommand(context_, tr("import trace into '%1'").arg(model->name()), model->id(),
+                                           TraceCsv::current(*model), std::move(imported.trace));
+    if (!context_->push(command)) {
+        showError(title, context_->lastRefusal());
+        return false;
+    }
+    QString done = tr("Imported %1 steps from %2 into '%3'").arg(steps).arg(csvPath, model->name());
+    if (imported.clamped > 0)
+        done += tr("; warning: %1").arg(QString::fromStdString(imported.clampWarning()));
+    setStatus(done);
+    return true;
+}
+
+bool MainWindow::exportTrace(const QString& csvPath) {
+    const DataModel* model = traceModel();
+    const QString title = tr("Cannot export the trace");
+    if (!model) {
+        showError(title, tr("Select the data model whose trace to export first"));
+        return false;
+    }
+    try {
+        TraceCsv::write(*model, csvPath);
+    } catch (const FWError& e) {
+        showError(title, QString::fromStdString(e.what()));
+        return false;
+    }
+    setStatus(tr("Wrote %1 steps of '%2' to %3").arg(model->recordedSteps()).arg(model->name(), csvPath));
+    return true;
 }
 
 QList<BasicSerializableVisualizer*> MainWindow::visualizers() const {

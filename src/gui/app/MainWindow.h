@@ -6,9 +6,11 @@
 
 #include "framework/FWSetupFile.h"
 
+#include <functional>
 #include <memory>
 
 class BasicSerializableVisualizer;
+class DataModel;
 class ConfigurationScene;
 class EditorContext;
 class FactorGraphScene;
@@ -66,6 +68,25 @@ public:
     bool saveTo(const QString& xmlPath);
     /// @}
 
+    /// @name Traces as CSV (File menu; docs/file-formats.md, "Trace CSV")
+    /// @{
+    // The data model the trace actions work on: the selected one (or the
+    // model of a selected data variable), else the setup's only one.
+    DataModel* traceModel() const;
+    // Replaces the trace of traceModel() by the CSV file's, as one undo step;
+    // a refused file changes nothing (the error dialog; lastError()).
+    bool importTrace(const QString& csvPath, bool clamp);
+    bool exportTrace(const QString& csvPath);
+    // What the File menu's trace actions ask: the file (empty: cancelled)
+    // and, for an import, whether to clamp. Tests replace the dialogs.
+    struct TraceFileChoice {
+        QString path;
+        bool clamp = false;
+    };
+    using TraceFileChooser = std::function<TraceFileChoice(bool importing, const DataModel& model)>;
+    void setTraceFileChooser(TraceFileChooser chooser) { traceFileChooser_ = std::move(chooser); }
+    /// @}
+
     /// @name Views
     /// @{
     QDockWidget* openVisualizer(FWSerializable* object, const QString& kind = QString());
@@ -103,6 +124,9 @@ private:
                            int skippedBlocks);
     void askToOpenWithoutData(const QString& path, const QString& message);
     void setJobRunning(bool running, const QString& what);
+    void askAndImportTrace();
+    void askAndExportTrace();
+    TraceFileChoice askForTraceFile(bool importing, const DataModel& model);
 
     EditorContext* context_;
     InferenceRunner* runner_;
@@ -135,6 +159,8 @@ private:
     QFutureWatcher<LoadOutcome> loader_;
     QString loadingPath_;
     bool loadCancelled_ = false;
+
+    TraceFileChooser traceFileChooser_;
 
     QString path_;
     bool interactive_ = true;
