@@ -16,9 +16,12 @@ target_compile_definitions(test_cli PRIVATE FGC_TEST_DATA="${CMAKE_SOURCE_DIR}/t
   FGC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FGC_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
   FGC_PENDULUM_EMULATOR="$<TARGET_FILE:fgcontrol-pendulum-emulator>"
-  FGC_KATANA_EMULATOR="$<TARGET_FILE:fgcontrol-katana-emulator>")
+  FGC_KATANA_EMULATOR="$<TARGET_FILE:fgcontrol-katana-emulator>"
+  FGC_CLI="$<TARGET_FILE:fgcontrol-cli>")
 # `run` against a stalling device (CliSerialRunTest) starts the emulator.
 add_dependencies(test_cli fgcontrol-pendulum-emulator fgcontrol-katana-emulator)
+# Ctrl-C is also sent to a real fgcontrol-cli process (TrainExploreCliTest).
+add_dependencies(test_cli fgcontrol-cli)
 # The whole suite takes a few seconds (the serial run about 5 s, a disk-full
 # run about 1 s); nothing needs the `slow` label.
 gtest_discover_tests(test_cli)

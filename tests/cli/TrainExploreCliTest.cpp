@@ -12,11 +12,14 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QProcess>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
 #include <csignal>
+
+#include <signal.h>
 
 using namespace CliTest;
 
@@ -227,6 +230,33 @@ TEST_F(TrainExploreCli, CtrlCWithoutSaveWritesNothing) {
     EXPECT_NE(r.err.find("interrupted after 40 of 400 points; nothing was written (no --save)"), std::string::npos)
         << r.err;
     EXPECT_EQ(QDir(dir_.path()).entryList(QDir::Files), before);
+}
+
+TEST_F(TrainExploreCli, SigintToTheProgramStopsItAndKeepsWhatWasRecorded) {
+    const std::string setup = example("katana-ik");
+    const int points = 2000000;  // seconds of work, in batches of 20000
+    QProcess cli;
+    cli.start(QStringLiteral(FGC_CLI), {q("explore"), q(setup), q("--points"), QString::number(points), q("--save"),
+                                        q(path("part.xml"))});
+    ASSERT_TRUE(cli.waitForStarted());
+    // The first line comes once Ctrl-C is taken over.
+    QByteArray err;
+    while (!err.contains("point(s)\n") && cli.state() == QProcess::Running) {
+        cli.waitForReadyRead(1000);
+        err += cli.readAllStandardError();
+    }
+    ASSERT_EQ(::kill(static_cast<pid_t>(cli.processId()), SIGINT), 0);
+    ASSERT_TRUE(cli.waitForFinished(60000));
+    err += cli.readAllStandardError();
+    EXPECT_EQ(cli.exitStatus(), QProcess::NormalExit) << err.toStdString();
+    EXPECT_EQ(cli.exitCode(), Cli::exitInterrupted) << err.toStdString();
+    const int recorded = std::atoi(field(cli.readAllStandardOutput().toStdString(), "points").c_str());
+    EXPECT_GT(recorded, 0);
+    EXPECT_LT(recorded, points);
+    EXPECT_EQ(recorded % 20000, 0);  // whole batches
+    EXPECT_TRUE(err.contains("interrupted after " + QByteArray::number(recorded) + " of 2000000 points; the setup"))
+        << err.toStdString();
+    EXPECT_EQ(modelOf(*open(path("part.xml")), "KatanaBaseModel")->recordedSteps(), recorded);
 }
 
 }  // namespace
