@@ -61,11 +61,13 @@ int importCsv(const QStringList& args, std::ostream& out, std::ostream& err) {
     }
     const QString setup = options.positional()[0], csv = options.positional()[1];
     const QString saveAs = options.value(QStringLiteral("--save"));
-    if (options.has(QStringLiteral("--save")) && saveAs.isEmpty()) throwBadValue(QStringLiteral("--save"), "", "a file name");
+    if (options.has(QStringLiteral("--save")) && saveAs.isEmpty())
+        throwBadValue(QStringLiteral("--save"), "", "a file name");
     std::unique_ptr<FWRoot> root = openSetup(setup, options.has(QStringLiteral("--no-data")), QString(), err).root;
     DataModel* model = chooseModel(*root, options, setup);
     const TraceCsv::Imported imported = TraceCsv::read(csv, *model, options.has(QStringLiteral("--clamp")));
-    if (imported.clamped > 0) err << "fgcontrol-cli import-csv: warning: " << s(csv) << ": " << imported.clampWarning() << "\n";
+    if (imported.clamped > 0)
+        err << "fgcontrol-cli import-csv: warning: " << s(csv) << ": " << imported.clampWarning() << "\n";
     TraceCsv::install(*model, imported.trace);
     std::string wrote;
     if (!saveAs.isEmpty()) {
@@ -81,9 +83,9 @@ int importCsv(const QStringList& args, std::ostream& out, std::ostream& err) {
 }
 
 int exportCsv(const QStringList& args, std::ostream& out, std::ostream& err) {
-    const ParsedOptions options = parseOptions(QStringLiteral("export-csv"), args,
-                                               {{QStringLiteral("--model"), OptionSpec::Kind::Value},
-                                                {QStringLiteral("--no-data"), OptionSpec::Kind::Flag}});
+    const ParsedOptions options = parseOptions(
+        QStringLiteral("export-csv"), args,
+        {{QStringLiteral("--model"), OptionSpec::Kind::Value}, {QStringLiteral("--no-data"), OptionSpec::Kind::Flag}});
     if (options.helpRequested()) {
         out << exportUsage;
         return exitOk;

@@ -52,7 +52,7 @@ std::string s(const QString& q) { return q.toStdString(); }
 
 std::string number(double v) { return QByteArray::number(v, 'g', 10).toStdString(); }
 
-QString requiredFileValue(const ParsedOptions& options, const char* name) {
+QString fileOption(const ParsedOptions& options, const char* name) {
     if (options.has(QLatin1String(name)) && options.value(QLatin1String(name)).isEmpty())
         throwBadValue(QLatin1String(name), "", "a file name");
     return options.value(QLatin1String(name));
@@ -101,18 +101,19 @@ int train(const QStringList& args, std::ostream& out, std::ostream& err) {
         return exitBadInput;
     }
     const QString setup = options.positional().front();
-    const QString saveAs = requiredFileValue(options, "--save");
+    const QString saveAs = fileOption(options, "--save");
     int rounds = -1;
     if (options.has(QStringLiteral("--rounds")))
-        rounds = static_cast<int>(parseIntegerValue(QStringLiteral("--rounds"), options.text(QStringLiteral("--rounds")),
-                                                    1, std::numeric_limits<int>::max(), "a positive integer"));
+        rounds =
+            static_cast<int>(parseIntegerValue(QStringLiteral("--rounds"), options.text(QStringLiteral("--rounds")), 1,
+                                               std::numeric_limits<int>::max(), "a positive integer"));
     if (options.has(QStringLiteral("--trainer")) && options.value(QStringLiteral("--trainer")).isEmpty())
         throwBadValue(QStringLiteral("--trainer"), "", "a GraphTrainer name");
 
     std::unique_ptr<FWRoot> root = openSetup(setup, options.has(QStringLiteral("--no-data")), QString(), err).root;
-    auto* trainer = static_cast<GraphTrainer*>(chooseObject(root->findByType(QStringLiteral("GraphTrainer")),
-                                                            "GraphTrainer", options.value(QStringLiteral("--trainer")),
-                                                            "--trainer", setup));
+    auto* trainer =
+        static_cast<GraphTrainer*>(chooseObject(root->findByType(QStringLiteral("GraphTrainer")), "GraphTrainer",
+                                                options.value(QStringLiteral("--trainer")), "--trainer", setup));
     if (rounds < 0) rounds = std::max(1, trainer->rounds());
 
     std::vector<GraphTrainer::RoundReport> reports;
@@ -163,9 +164,10 @@ int explore(const QStringList& args, std::ostream& out, std::ostream& err) {
         return exitBadInput;
     }
     const QString setup = options.positional().front();
-    const QString saveAs = requiredFileValue(options, "--save");
-    const int points = static_cast<int>(parseIntegerValue(QStringLiteral("--points"), options.text(QStringLiteral("--points")),
-                                                          1, std::numeric_limits<int>::max(), "a positive integer"));
+    const QString saveAs = fileOption(options, "--save");
+    const int points =
+        static_cast<int>(parseIntegerValue(QStringLiteral("--points"), options.text(QStringLiteral("--points")), 1,
+                                           std::numeric_limits<int>::max(), "a positive integer"));
     long long seed = 1;
     if (options.has(QStringLiteral("--seed")))
         seed = parseIntegerValue(QStringLiteral("--seed"), options.text(QStringLiteral("--seed")), 0,
@@ -178,14 +180,14 @@ int explore(const QStringList& args, std::ostream& out, std::ostream& err) {
     for (FWSerializable* o : root->findByType(QStringLiteral("DataModel")))
         if (dynamic_cast<PendulumBaseModel*>(o) || dynamic_cast<KatanaBaseModel*>(o)) explorable.push_back(o);
     const QString wanted = options.value(QStringLiteral("--model"));
-    if (!wanted.isEmpty() && std::none_of(explorable.begin(), explorable.end(),
-                                          [&](FWSerializable* o) { return o->name() == wanted; }))
+    if (!wanted.isEmpty() &&
+        std::none_of(explorable.begin(), explorable.end(), [&](FWSerializable* o) { return o->name() == wanted; }))
         for (FWSerializable* o : root->findByType(QStringLiteral("DataModel")))
             if (o->name() == wanted)
                 throw FWError(s(setup) + ": data model '" + s(wanted) + "' is a " + s(o->getType()) +
                               ", which cannot explore (a pendulum or a Katana arm can)");
-    FWSerializable* chosen = chooseObject(explorable, "explorable data source (a pendulum or a Katana arm)", wanted,
-                                          "--model", setup);
+    FWSerializable* chosen =
+        chooseObject(explorable, "explorable data source (a pendulum or a Katana arm)", wanted, "--model", setup);
     auto* pendulum = dynamic_cast<PendulumBaseModel*>(chosen);
     auto* arm = dynamic_cast<KatanaBaseModel*>(chosen);
     auto* model = static_cast<DataModel*>(chosen);
@@ -213,8 +215,8 @@ int explore(const QStringList& args, std::ostream& out, std::ostream& err) {
                                      : arm->recordReachingMovements(now, static_cast<qint64>(seeds() >> 1));
             if (got < now)
                 throw FWError("exploration stopped after " + std::to_string(done + got) + " of " +
-                                  std::to_string(points) + " points: " +
-                                  s(pendulum ? pendulum->status() : arm->status()),
+                                  std::to_string(points) +
+                                  " points: " + s(pendulum ? pendulum->status() : arm->status()),
                               model->errorLocation());
             done += got;
             progress.update(done);

@@ -67,8 +67,8 @@ struct Bounds {
 
 std::string Imported::clampWarning() const {
     if (clamped == 0) return std::string();
-    return "clamped " + std::to_string(clamped) + " value(s) into their variables' ranges (the first: " +
-           firstClamped + ")";
+    return "clamped " + std::to_string(clamped) + " value(s) into their variables' ranges (the first: " + firstClamped +
+           ")";
 }
 
 Trace current(const DataModel& model) {
@@ -106,8 +106,8 @@ Imported parse(const QByteArray& text, const std::string& fileName, const DataMo
     if (!lines.isEmpty() && lines.front().startsWith("\xEF\xBB\xBF")) lines.front().remove(0, 3);
     const QStringList modelNames = model.quantities();
     if (lines.isEmpty() || lines.front().trimmed().isEmpty())
-        refuse(fileName, 1, -1, "no header line (expected the quantities of '" + s(model.name()) + "': " +
-                                    s(quoted(modelNames)) + ")");
+        refuse(fileName, 1, -1,
+               "no header line (expected the quantities of '" + s(model.name()) + "': " + s(quoted(modelNames)) + ")");
 
     // The header: which column of the file holds which quantity.
     const std::vector<Field> header = splitFields(lines.front());
@@ -118,8 +118,8 @@ Imported parse(const QByteArray& text, const std::string& fileName, const DataMo
         if (names.contains(name)) refuse(fileName, 1, f.column, "column '" + s(name) + "' appears twice");
         if (!recorded && !modelNames.contains(name))
             refuse(fileName, 1, f.column,
-                   "unknown column '" + s(name) + "' (the model '" + s(model.name()) + "' has: " +
-                       s(quoted(modelNames)) + ")");
+                   "unknown column '" + s(name) + "' (the model '" + s(model.name()) +
+                       "' has: " + s(quoted(modelNames)) + ")");
         names << name;
     }
     Imported imported;
@@ -158,8 +158,8 @@ Imported parse(const QByteArray& text, const std::string& fileName, const DataMo
         const long lineNumber = i + 1;
         const std::vector<Field> fields = splitFields(lines[i]);
         if (fields.size() != header.size()) {
-            const long column = fields.size() > header.size() ? fields[header.size()].column
-                                                              : static_cast<long>(lines[i].size()) + 1;
+            const long column =
+                fields.size() > header.size() ? fields[header.size()].column : static_cast<long>(lines[i].size()) + 1;
             refuse(fileName, lineNumber, column,
                    std::to_string(fields.size()) + " field(s), expected " + std::to_string(header.size()) +
                        " (one per column of the header)");
@@ -167,12 +167,13 @@ Imported parse(const QByteArray& text, const std::string& fileName, const DataMo
         for (std::size_t c = 0; c < fields.size(); ++c) {
             const Field& f = fields[c];
             const std::string columnName = s(names[static_cast<int>(c)]);
-            bool ok = false;
-            double x = f.text.toDouble(&ok);
             if (f.text.isEmpty()) refuse(fileName, lineNumber, f.column, "empty field (column '" + columnName + "')");
+            bool ok = false;
+            double x = f.text.toDouble(&ok);  // the C locale, whatever the user's
             if (!ok || !std::isfinite(x)) {
                 // NaN, infinity and numbers too large for a double.
-                static const QRegularExpression decimal(QStringLiteral("^[+-]?(\\d+\\.?\\d*|\\.\\d+)([eE][+-]?\\d+)?$"));
+                static const QRegularExpression decimal(
+                    QStringLiteral("^[+-]?(\\d+\\.?\\d*|\\.\\d+)([eE][+-]?\\d+)?$"));
                 const QByteArray lower = f.text.toLower();
                 const bool special = lower.contains("nan") || lower.contains("inf") ||
                                      decimal.match(QString::fromLatin1(f.text)).hasMatch();

@@ -66,8 +66,8 @@ TEST_F(TraceCsvCli, ABadFileIsRefusedWithOneLineAndNothingIsWritten) {
     writeAll(path("bad.csv"), "angle,speed,motor\n10,20,0.5\n10,fast,0.5\n");
     const CliResult r = cli({q("import-csv"), q(setup), q(path("bad.csv")), q("--save"), q(path("out.xml"))});
     EXPECT_EQ(r.rc, 2);
-    EXPECT_EQ(r.err, "fgcontrol-cli import-csv: " + path("bad.csv") +
-                         ":3:4: 'fast' is not a number (column 'speed')\n");
+    EXPECT_EQ(r.err,
+              "fgcontrol-cli import-csv: " + path("bad.csv") + ":3:4: 'fast' is not a number (column 'speed')\n");
     EXPECT_TRUE(r.out.empty());
     EXPECT_FALSE(QFileInfo::exists(q(path("out.xml"))));
     EXPECT_FALSE(QFileInfo::exists(q(path("out.data"))));

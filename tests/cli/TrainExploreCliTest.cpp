@@ -55,7 +55,8 @@ protected:
     // An explored copy of an example, saved as NAME-explored.xml.
     std::string explored(const std::string& name, int points) {
         const std::string out = path(name + "-explored.xml");
-        const CliResult r = cli({q("explore"), q(example(name)), q("--points"), QString::number(points), q("--save"), q(out)});
+        const CliResult r =
+            cli({q("explore"), q(example(name)), q("--points"), QString::number(points), q("--save"), q(out)});
         EXPECT_EQ(r.rc, 0) << r.err;
         return out;
     }
@@ -70,7 +71,8 @@ TEST_F(TrainExploreCli, ExploreAppendsThePointsAndSaveKeepsThem) {
     EXPECT_EQ(field(r.out, "recorded_steps"), "300");
     EXPECT_EQ(modelOf(*open(path("out.xml")), "PendulumBaseModel")->recordedSteps(), 300);
     // A second run adds to the trace it finds.
-    const CliResult again = cli({q("explore"), q(path("out.xml")), q("--points"), q("50"), q("--save"), q(path("more.xml"))});
+    const CliResult again =
+        cli({q("explore"), q(path("out.xml")), q("--points"), q("50"), q("--save"), q(path("more.xml"))});
     ASSERT_EQ(again.rc, 0) << again.err;
     EXPECT_EQ(modelOf(*open(path("more.xml")), "PendulumBaseModel")->recordedSteps(), 350);
     // The input was not touched.
@@ -98,7 +100,8 @@ TEST_F(TrainExploreCli, KatanaArmRecordsReachingMovements) {
     ASSERT_EQ(same.rc, 0) << same.err;
     ASSERT_EQ(other.rc, 0) << other.err;
     EXPECT_EQ(modelOf(*open(path("same.xml")), "KatanaBaseModel")->trace(), modelOf(*root, "KatanaBaseModel")->trace());
-    EXPECT_NE(modelOf(*open(path("other.xml")), "KatanaBaseModel")->trace(), modelOf(*root, "KatanaBaseModel")->trace());
+    EXPECT_NE(modelOf(*open(path("other.xml")), "KatanaBaseModel")->trace(),
+              modelOf(*root, "KatanaBaseModel")->trace());
 }
 
 TEST_F(TrainExploreCli, TrainSavesTheTrainedTables) {
@@ -114,7 +117,8 @@ TEST_F(TrainExploreCli, TrainSavesTheTrainedTables) {
     GraphTrainer* trained = trainerOf(*after);
     EXPECT_EQ(trained->stepsDone(), 2);
     ASSERT_EQ(trained->logLikelihoodHistory().size(), 2u);
-    EXPECT_DOUBLE_EQ(trained->logLikelihoodHistory().back(), std::strtod(field(r.out, "log_likelihood").c_str(), nullptr));
+    EXPECT_DOUBLE_EQ(trained->logLikelihoodHistory().back(),
+                     std::strtod(field(r.out, "log_likelihood").c_str(), nullptr));
     const auto* untrainedFactor = static_cast<FactorNode*>(before->findByType(QStringLiteral("FactorNode")).front());
     const auto* trainedFactor = static_cast<FactorNode*>(after->findByType(QStringLiteral("FactorNode")).front());
     EXPECT_NE(untrainedFactor->table(), trainedFactor->table());
@@ -127,7 +131,8 @@ TEST_F(TrainExploreCli, TrainSavesTheTrainedTables) {
 TEST_F(TrainExploreCli, TrainsTheOtherShippedTrainers) {
     for (const char* name : {"pendulum-e", "katana-ik"}) {
         const std::string data = explored(name, 300);
-        const CliResult r = cli({q("train"), q(data), q("--rounds"), q("2"), q("--save"), q(path(std::string(name) + "-t.xml"))});
+        const CliResult r =
+            cli({q("train"), q(data), q("--rounds"), q("2"), q("--save"), q(path(std::string(name) + "-t.xml"))});
         ASSERT_EQ(r.rc, 0) << name << ": " << r.err;
         EXPECT_EQ(trainerOf(*open(path(std::string(name) + "-t.xml")))->stepsDone(), 2) << name;
     }
@@ -198,9 +203,10 @@ TEST_F(TrainExploreCli, CtrlCDuringTrainingSavesTheRoundsDone) {
     const CliResult r = cli({q("train"), q(data), q("--rounds"), q("10"), q("--save"), q(path("stopped.xml"))});
     EXPECT_EQ(r.rc, Cli::exitInterrupted) << r.err;
     EXPECT_EQ(field(r.out, "rounds"), "3");
-    EXPECT_NE(r.err.find("fgcontrol-cli train: interrupted after 3 of 10 rounds; the setup with those rounds is saved as " +
-                         path("stopped.xml")),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("fgcontrol-cli train: interrupted after 3 of 10 rounds; the setup with those rounds is saved as " +
+                   path("stopped.xml")),
+        std::string::npos)
         << r.err;
     auto saved = open(path("stopped.xml"));
     EXPECT_EQ(trainerOf(*saved)->stepsDone(), 3);
@@ -236,8 +242,8 @@ TEST_F(TrainExploreCli, SigintToTheProgramStopsItAndKeepsWhatWasRecorded) {
     const std::string setup = example("katana-ik");
     const int points = 2000000;  // seconds of work, in batches of 20000
     QProcess cli;
-    cli.start(QStringLiteral(FGC_CLI), {q("explore"), q(setup), q("--points"), QString::number(points), q("--save"),
-                                        q(path("part.xml"))});
+    cli.start(QStringLiteral(FGC_CLI),
+              {q("explore"), q(setup), q("--points"), QString::number(points), q("--save"), q(path("part.xml"))});
     ASSERT_TRUE(cli.waitForStarted());
     // The first line comes once Ctrl-C is taken over.
     QByteArray err;

@@ -61,10 +61,12 @@ TEST(TraceCsv, EveryBadFileNamesTheLineAndColumn) {
     EXPECT_EQ(refusal(header + "inf,2,0\n", f.model), "t.csv:2:1: 'inf' is not a finite number (column 'angle')");
     EXPECT_EQ(refusal(header + "1,-1e999,0\n", f.model), "t.csv:2:3: '-1e999' is not a finite number (column 'speed')");
     EXPECT_EQ(refusal(header + "1,,0\n", f.model), "t.csv:2:3: empty field (column 'speed')");
-    EXPECT_EQ(refusal(header + "1,2,0\n1,2,1.5\n", f.model),
-              "t.csv:3:5: motor = 1.5 lies outside the range [-1, 1] of data variable 'M' (clamping was not asked for)");
+    EXPECT_EQ(
+        refusal(header + "1,2,0\n1,2,1.5\n", f.model),
+        "t.csv:3:5: motor = 1.5 lies outside the range [-1, 1] of data variable 'M' (clamping was not asked for)");
     // A RecordedDataModel takes the header's names, but its variables' quantities must be there.
-    EXPECT_EQ(refusal("angle,motor\n", f.model), "t.csv:1: no column 'speed', which data variable 'S' of 'pendulum' observes");
+    EXPECT_EQ(refusal("angle,motor\n", f.model),
+              "t.csv:1: no column 'speed', which data variable 'S' of 'pendulum' observes");
 }
 
 TEST(TraceCsv, ARefusedImportLeavesTheModelAsItWas) {

@@ -9,7 +9,9 @@
 #include <QPushButton>
 
 TraceImportDialog::TraceImportDialog(const QString& modelName, const QString& startDirectory, QWidget* parent)
-    : QDialog(parent), path_(new QLineEdit), clamp_(new QCheckBox(tr("Clamp values outside a variable's range to its edge"))) {
+    : QDialog(parent),
+      path_(new QLineEdit),
+      clamp_(new QCheckBox(tr("Clamp values outside a variable's range to its edge"))) {
     setWindowTitle(tr("Import a trace into '%1'").arg(modelName));
     auto* form = new QFormLayout(this);
     auto* row = new QHBoxLayout;
