@@ -183,6 +183,21 @@ TEST_F(TrainExploreCli, SetupWithoutTrainerOrExplorableSourceIsRefused) {
     EXPECT_NE(r.err.find("needs --points N"), std::string::npos) << r.err;
 }
 
+TEST_F(TrainExploreCli, UsageNamesTheNewCommands) {
+    const CliResult top = cli({q("--help")});
+    ASSERT_EQ(top.rc, 0);
+    for (const char* line : {"  train SETUP.xml [--rounds N] [--trainer NAME] [--save OUT.xml]\n",
+                             "  explore SETUP.xml --points N [--model NAME] [--save OUT.xml]\n",
+                             "  import-csv SETUP.xml [--model NAME] TRACE.csv [--clamp] [--save OUT.xml]\n",
+                             "  export-csv SETUP.xml [--model NAME] OUT.csv\n", "130 train or explore\n"})
+        EXPECT_NE(top.out.find(line), std::string::npos) << line;
+    for (const char* command : {"train", "explore", "import-csv", "export-csv"}) {
+        const CliResult r = cli({q(command), q("--help")});
+        EXPECT_EQ(r.rc, 0) << command;
+        EXPECT_EQ(r.out.rfind(std::string("usage: fgcontrol-cli ") + command + " SETUP.xml", 0), 0u) << r.out;
+    }
+}
+
 TEST_F(TrainExploreCli, ProgressLinesComeAtEveryTenth) {
     const std::string data = explored("pendulum-d", 100);
     const CliResult r = cli({q("train"), q(data), q("--rounds"), q("20")});
