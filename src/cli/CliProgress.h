@@ -10,8 +10,9 @@
 namespace Cli {
 
 // While one exists, SIGINT does not end the process but sets stopRequested(),
-// which the command checks between rounds or batches of points; the previous
-// handler comes back when it goes. Only one at a time.
+// which the command watches (GraphTrainer's cancel flag, the check between
+// batches of points); the previous handler comes back when it goes. Only
+// one at a time.
 class InterruptScope {
 public:
     InterruptScope();
@@ -29,6 +30,9 @@ class ProgressReport {
 public:
     // `terminal`: whether `err` is a terminal (see isTerminal).
     ProgressReport(std::ostream& err, std::string what, int total, bool terminal);
+    ~ProgressReport() { finish(); }  // an error line after the bar starts on a line of its own
+    ProgressReport(const ProgressReport&) = delete;
+    ProgressReport& operator=(const ProgressReport&) = delete;
     // `done` units of total; `detail` is appended ("log-likelihood -12.5").
     void update(int done, const std::string& detail = std::string());
     // Ends the bar's line on a terminal.

@@ -32,8 +32,9 @@ const char trainUsage[] =
     "  its update, as the trainer's history holds it) and the trainer's rounds done in total.\n"
     "  --save OUT.xml  write the trained setup as OUT.xml and OUT.data; without it nothing is\n"
     "                  written (a trial run)\n"
-    "  Progress goes to stderr. Ctrl-C stops at the end of the current round's data points (that\n"
-    "  round is dropped, the rounds before it are kept and saved with --save); exit status 130.\n";
+    "  Progress goes to stderr. Ctrl-C stops within a few data points: the round in progress is\n"
+    "  dropped (nothing of it is applied), the rounds before it are kept and saved with --save;\n"
+    "  exit status 130.\n";
 
 const char exploreUsage[] =
     "usage: fgcontrol-cli explore SETUP.xml --points N [--model NAME] [--seed S] [--save OUT.xml]\n"
