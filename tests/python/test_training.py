@@ -186,3 +186,23 @@ def test_em_training_does_not_lower_the_likelihood():
     for before, after in zip(history, history[1:]):
         assert after >= before - 1e-9 * abs(before)
     assert history[-1] > history[0]
+
+
+def test_training_and_exploring_match_the_cli(workdir):
+    # Exploring: the same trace as `fgcontrol-cli explore`.
+    s = fgcontrol.load(str(EXAMPLES / "pendulum-e.xml"))
+    pendulum = s.find("pendulum")
+    assert pendulum.explore(1000) == 1000
+    run_cli("explore", EXAMPLES / "pendulum-e.xml", "--points", 1000, "--save", "cli-explored.xml")
+    np.testing.assert_array_equal(pendulum.trace(), fgcontrol.load("cli-explored.xml").find("pendulum").trace())
+    # Training: the same rounds, likelihoods and tables as `fgcontrol-cli train`.
+    s.save("explored.xml")
+    _, out, _ = run_cli("train", "explored.xml", "--rounds", 3, "--save", "cli-trained.xml")
+    trainer = s.find("trainer")
+    rounds = trainer.train(rounds=3)
+    printed = dict(line.split("\t") for line in out.splitlines() if "\t" in line)
+    assert float(printed["log_likelihood"]) == pytest.approx(rounds[-1]["log_likelihood"], rel=1e-15)
+    theirs = fgcontrol.load("cli-trained.xml")
+    assert theirs.find("trainer").history == trainer.history
+    for factor in ["F(A,A+1,H)", "G(H,S,M)"]:
+        np.testing.assert_array_equal(theirs.find(factor).table, s.find(factor).table)
