@@ -711,3 +711,38 @@ TEST(PendulumExperiment, TheTwoMappingExperimentsOfFRunTheirOwnModelsOnTheirOwnP
     EXPECT_NE(a.commands, b.commands);
     EXPECT_NE(a.averageDeviationDegrees, b.averageDeviationDegrees);
 }
+
+// An evaluation must not depend on what ran before it on the same objects:
+// the same trained model, evaluated right after training, evaluated again,
+// and evaluated on a freshly loaded copy, takes the same decisions to the
+// last bit. (The simulated pendulum's clock once carried over from the
+// exploration and the previous evaluation, and the sub-step rounding it
+// brought was enough to change decisions: (f)'s figures then depended on
+// the order the experiments ran in.)
+TEST(PendulumExperiment, AnEvaluationRunsTheSameWhateverRanBeforeIt) {
+    const QString example = QStringLiteral(FGC_EXAMPLES "/pendulum-e.xml");
+    std::unique_ptr<FWRoot> root = FWSetupFile::load(example, FWSetupFile::dataPathFor(example));
+    auto* e = dynamic_cast<PendulumExperiment*>(root->findByName(QStringLiteral("pendulum-e")));
+    ASSERT_NE(e, nullptr);
+    e->setTrainingPoints(3000);
+    e->setTrainingRounds(6);
+    e->evaluation()->setTargetCount(12);
+    e->run();  // explores, trains, evaluates the controller and the PID
+    const PendulumEvaluation::Result first = e->controllerResult();
+    e->run();  // the model is trained: evaluates again, after the PID's run
+    const PendulumEvaluation::Result second = e->controllerResult();
+
+    std::unique_ptr<FWRoot> copy = FWSetupFile::fromXml(FWSetupFile::toXml(*root), "copy.xml");
+    FWSetupFile::dataFromBytes(*copy, FWSetupFile::toData(*root), "copy.data");
+    auto* reloaded = dynamic_cast<PendulumExperiment*>(copy->findByName(QStringLiteral("pendulum-e")));
+    ASSERT_NE(reloaded, nullptr);
+    reloaded->run();
+    const PendulumEvaluation::Result third = reloaded->controllerResult();
+
+    ASSERT_FALSE(first.angles.empty());
+    EXPECT_EQ(first.angles, second.angles);
+    EXPECT_EQ(first.commands, second.commands);
+    EXPECT_EQ(first.angles, third.angles);
+    EXPECT_EQ(first.commands, third.commands);
+    EXPECT_EQ(first.averageDeviationDegrees, third.averageDeviationDegrees);
+}

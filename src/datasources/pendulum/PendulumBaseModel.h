@@ -71,8 +71,9 @@ public:
     virtual bool needsConnection() const { return false; }
     virtual void connectDevice() {}
     virtual void disconnectDevice() {}
-    // A simulation restarts hanging still with the motor off and returns
-    // true (every evaluation starts so, whatever ran before); a real
+    // A simulation restarts hanging still with the motor off, its clock
+    // and noise sequences from the start, and returns true: every
+    // evaluation starts so, and runs the same whatever ran before. A real
     // pendulum cannot and returns false.
     virtual bool restartAtRest() { return false; }
     /// @}

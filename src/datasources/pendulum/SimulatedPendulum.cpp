@@ -245,6 +245,12 @@ void SimulatedPendulum::setState(double angleDegreesValue, double speedDegreesPe
 }
 
 bool SimulatedPendulum::restartAtRest() {
+    // The clock restarts too: the sub-step lengths are computed from it, and
+    // at a clock of hours their rounding differs from a fresh start's, which
+    // is enough for a run to take other decisions than the same run on a
+    // freshly loaded setup. So are the latency and jitter sequences.
+    clock_ = 0;
+    noiseRandom_.seed(static_cast<std::mt19937_64::result_type>(noiseSeed_));
     setMotorCommand(0);
     setState(0, 0);
     return true;
