@@ -10,6 +10,7 @@
 #include "control/hnn/HnnExperiment.h"
 #include "control/katana/KatanaExperiment.h"
 #include "datasources/DataModel.h"
+#include "datasources/TraceCsv.h"
 #include "factorgraph/FactorGraph.h"
 #include "datasources/pendulum/PendulumBaseModel.h"
 #include "trainers/GraphTrainer.h"
@@ -96,6 +97,19 @@ py::array_t<double> traceOf(const DataModelHandle& self) {
     return array;
 }
 
+// Replaces the trace by a CSV file's (TraceCsv: all or nothing); the
+// number of values clamped into their variables' ranges, with a Python
+// warning saying where when there were any.
+int importCsv(const DataModelHandle& self, const std::string& path, bool clamp) {
+    DataModel& model = self.as<DataModel>();
+    const QString file = QString::fromStdString(path);
+    const TraceCsv::Imported imported = TraceCsv::read(file, model, clamp);
+    TraceCsv::install(model, imported.trace);
+    if (imported.clamped > 0)
+        py::module_::import("warnings").attr("warn")(path + ": " + imported.clampWarning());
+    return imported.clamped;
+}
+
 // The experiment's kind decides how it runs; HNN experiments take the
 // worlds and threads of HnnExperiment::RunOptions.
 py::dict runExperiment(const ExperimentHandle& self, int firstWorlds, int threads) {
@@ -165,7 +179,16 @@ void bindTraining(py::module_& m) {
         .def_property_readonly("data_points",
                                [](const DataModelHandle& d) { return d.as<DataModel>().dataPointCount(); })
         .def("trace", &traceOf, "The recorded trace (a copy): one row per step, one column per quantity")
-        .def("clear_trace", [](const DataModelHandle& d) { d.as<DataModel>().clearTrace(); });
+        .def("clear_trace", [](const DataModelHandle& d) { d.as<DataModel>().clearTrace(); })
+        .def("import_csv", &importCsv, py::arg("path"), py::arg("clamp") = false,
+             "Replaces the trace by a trace CSV file (docs/file-formats.md); refused whole, with the file, line and "
+             "column, unless every value fits (clamp=True moves out-of-range values into range and warns)")
+        .def(
+            "export_csv",
+            [](const DataModelHandle& d, const std::string& path) {
+                TraceCsv::write(d.as<DataModel>(), QString::fromStdString(path));
+            },
+            py::arg("path"), "Writes the trace as a trace CSV file (atomically)");
 
     py::class_<PendulumHandle, DataModelHandle>(m, "Pendulum", "A pendulum (simulated or serial) as a data model")
         .def_property(

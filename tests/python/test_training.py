@@ -206,3 +206,39 @@ def test_training_and_exploring_match_the_cli(workdir):
     assert theirs.find("trainer").history == trainer.history
     for factor in ["F(A,A+1,H)", "G(H,S,M)"]:
         np.testing.assert_array_equal(theirs.find(factor).table, s.find(factor).table)
+
+
+def test_trace_csv_round_trip_and_the_cli_read_the_same_file(workdir):
+    s = fgcontrol.load(str(EXAMPLES / "katana-ik.xml"))
+    arm = s.find("arm")
+    run_cli("explore", EXAMPLES / "katana-ik.xml", "--points", 300, "--save", "explored.xml")
+    explored = fgcontrol.load("explored.xml").find("arm")
+    explored.export_csv("arm.csv")
+    # The CLI's export of the same setup is the same file.
+    run_cli("export-csv", "explored.xml", "--model", "arm", "cli.csv")
+    assert (workdir / "arm.csv").read_bytes() == (workdir / "cli.csv").read_bytes()
+    assert arm.import_csv("arm.csv") == 0
+    np.testing.assert_array_equal(arm.trace(), explored.trace())
+
+
+def test_bad_trace_csv_is_refused_whole_with_the_place(workdir):
+    run_cli("explore", EXAMPLES / "katana-ik.xml", "--points", 10, "--save", "explored.xml")
+    run_cli("export-csv", "explored.xml", "--model", "arm", "good.csv")
+    header, first, second = (workdir / "good.csv").read_text().splitlines()[:3]
+    s = fgcontrol.load(str(EXAMPLES / "katana-ik.xml"))
+    arm = s.find("arm")
+    before = arm.trace()
+    # A non-number in line 3, column 1: nothing is taken.
+    (workdir / "bad.csv").write_text(f"{header}\n{first}\nx{second[second.index(','):]}\n")
+    with pytest.raises(fgcontrol.Error) as error:
+        arm.import_csv("bad.csv")
+    assert str(error.value).startswith("bad.csv:3:1: ")
+    np.testing.assert_array_equal(arm.trace(), before)
+    # Out of a variable's range: refused, or clamped with a warning on request.
+    (workdir / "far.csv").write_text(f"{header}\n{first}\n1e6{second[second.index(','):]}\n")
+    with pytest.raises(fgcontrol.Error) as error:
+        arm.import_csv("far.csv")
+    assert str(error.value).startswith("far.csv:3:1: ")
+    with pytest.warns(UserWarning, match="clamped"):
+        assert arm.import_csv("far.csv", clamp=True) == 1
+    assert arm.recorded_steps == 2
