@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000098" rootId="1000574" dataRevision="24f8c474-bc21-4014-a2f9-dfb358f52bcd">
- <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-a pendulum" id="1000575">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000098" rootId="1000614" dataRevision="20f8cfd6-8658-477b-870b-43c5a2310ee9">
+ <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-a pendulum" id="1000615">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
    <int name="recordedSteps">0</int>
@@ -32,7 +32,7 @@
    <double name="speed">0</double>
    <double name="motorCommand">0</double>
   </section>
-  <object type="DataVariable" name="A" id="1000576">
+  <object type="DataVariable" name="A" id="1000616">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">0</int>
@@ -45,7 +45,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="S" id="1000577">
+  <object type="DataVariable" name="S" id="1000617">
    <section class="DataVariable">
     <string name="quantity">speed</string>
     <int name="timeShift">0</int>
@@ -58,7 +58,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="M" id="1000578">
+  <object type="DataVariable" name="M" id="1000618">
    <section class="DataVariable">
     <string name="quantity">motor</string>
     <int name="timeShift">0</int>
@@ -71,7 +71,7 @@
     <enum name="decoder">circularMean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A+1" id="1000579">
+  <object type="DataVariable" name="A+1" id="1000619">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">4</int>
@@ -85,11 +85,11 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="energy-coding-a graph" id="1000580">
+ <object type="FactorGraph" name="energy-coding-a graph" id="1000620">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="A" id="1000581">
+  <object type="VariableNode" name="A" id="1000621">
    <section class="Node">
     <point name="position" x="-200" y="0"/>
    </section>
@@ -97,10 +97,10 @@
     <int name="states">12</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000576"/>
+    <reference name="evidenceSource" id="1000616"/>
    </section>
   </object>
-  <object type="VariableNode" name="A+1" id="1000582">
+  <object type="VariableNode" name="A+1" id="1000622">
    <section class="Node">
     <point name="position" x="-200" y="200"/>
    </section>
@@ -108,10 +108,10 @@
     <int name="states">12</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000579"/>
+    <reference name="evidenceSource" id="1000619"/>
    </section>
   </object>
-  <object type="VariableNode" name="S" id="1000583">
+  <object type="VariableNode" name="S" id="1000623">
    <section class="Node">
     <point name="position" x="200" y="0"/>
    </section>
@@ -119,10 +119,10 @@
     <int name="states">9</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000577"/>
+    <reference name="evidenceSource" id="1000617"/>
    </section>
   </object>
-  <object type="VariableNode" name="M" id="1000584">
+  <object type="VariableNode" name="M" id="1000624">
    <section class="Node">
     <point name="position" x="200" y="200"/>
    </section>
@@ -130,28 +130,28 @@
     <int name="states">13</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000578"/>
+    <reference name="evidenceSource" id="1000618"/>
    </section>
   </object>
-  <object type="FactorNode" name="P(A,A+1,S,M)" id="1000586">
+  <object type="FactorNode" name="P(A,A+1,S,M)" id="1000626">
    <section class="Node">
     <point name="position" x="0" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">4</int>
-    <reference name="variable0" id="1000581"/>
-    <reference name="variable1" id="1000582"/>
-    <reference name="variable2" id="1000583"/>
-    <reference name="variable3" id="1000584"/>
+    <reference name="variable0" id="1000621"/>
+    <reference name="variable1" id="1000622"/>
+    <reference name="variable2" id="1000623"/>
+    <reference name="variable3" id="1000624"/>
     <ints name="shape">12 12 9 13</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="energy-coding-a trainer" id="1000585">
+ <object type="GraphTrainer" name="energy-coding-a trainer" id="1000625">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000580"/>
-   <reference name="dataModel" id="1000575"/>
+   <reference name="graph" id="1000620"/>
+   <reference name="dataModel" id="1000615"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -159,9 +159,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="CountingTrainer" name="counting" id="1000587">
+  <object type="CountingTrainer" name="counting" id="1000627">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000586"/>
+    <reference name="factor" id="1000626"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -170,10 +170,10 @@
    </section>
   </object>
  </object>
- <object type="PendulumController" name="energy-coding-a controller" id="1000588">
+ <object type="PendulumController" name="energy-coding-a controller" id="1000628">
   <section class="PendulumController">
-   <reference name="graph" id="1000580"/>
-   <reference name="pendulum" id="1000575"/>
+   <reference name="graph" id="1000620"/>
+   <reference name="pendulum" id="1000615"/>
    <string name="angleVariable">A</string>
    <string name="speedVariable">S</string>
    <string name="motorVariable">M</string>
@@ -186,7 +186,7 @@
    <double name="minimumEvidenceProbability">0</double>
   </section>
  </object>
- <object type="PidController" name="energy-coding-a PID" id="1000589">
+ <object type="PidController" name="energy-coding-a PID" id="1000629">
   <section class="PidController">
    <double name="proportionalGain">0.02</double>
    <double name="integralGain">0.01</double>
@@ -194,7 +194,7 @@
    <double name="stepSeconds">0.05</double>
   </section>
  </object>
- <object type="PendulumEvaluation" name="energy-coding-a evaluation" id="1000590">
+ <object type="PendulumEvaluation" name="energy-coding-a evaluation" id="1000630">
   <section class="PendulumEvaluation">
    <int name="targetCount">500</int>
    <double name="intervalSeconds">2.5</double>
@@ -202,14 +202,14 @@
    <int64 name="targetSeed">2012</int64>
   </section>
  </object>
- <object type="PendulumExperiment" name="energy-coding-a" id="1000591">
+ <object type="PendulumExperiment" name="energy-coding-a" id="1000631">
   <section class="PendulumExperiment">
-   <reference name="pendulum" id="1000575"/>
-   <reference name="graph" id="1000580"/>
-   <reference name="trainer" id="1000585"/>
-   <reference name="controller" id="1000588"/>
-   <reference name="pid" id="1000589"/>
-   <reference name="evaluation" id="1000590"/>
+   <reference name="pendulum" id="1000615"/>
+   <reference name="graph" id="1000620"/>
+   <reference name="trainer" id="1000625"/>
+   <reference name="controller" id="1000628"/>
+   <reference name="pid" id="1000629"/>
+   <reference name="evaluation" id="1000630"/>
    <string name="experimentType">single-factor</string>
    <string name="description">Fig. 3.2: one factor P(A,A+1,S,M), single-state inputs, default command 0</string>
    <int name="trainingPoints">10000</int>
@@ -218,7 +218,7 @@
    <string name="cpdOutputVariable"></string>
   </section>
  </object>
- <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-b pendulum" id="1000592">
+ <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-b pendulum" id="1000632">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
    <int name="recordedSteps">0</int>
@@ -250,7 +250,7 @@
    <double name="speed">0</double>
    <double name="motorCommand">0</double>
   </section>
-  <object type="DataVariable" name="A" id="1000593">
+  <object type="DataVariable" name="A" id="1000633">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">0</int>
@@ -263,7 +263,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="S" id="1000594">
+  <object type="DataVariable" name="S" id="1000634">
    <section class="DataVariable">
     <string name="quantity">speed</string>
     <int name="timeShift">0</int>
@@ -276,7 +276,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="M" id="1000595">
+  <object type="DataVariable" name="M" id="1000635">
    <section class="DataVariable">
     <string name="quantity">motor</string>
     <int name="timeShift">0</int>
@@ -289,7 +289,7 @@
     <enum name="decoder">circularMean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A+1" id="1000596">
+  <object type="DataVariable" name="A+1" id="1000636">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">4</int>
@@ -303,11 +303,11 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="energy-coding-b graph" id="1000597">
+ <object type="FactorGraph" name="energy-coding-b graph" id="1000637">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="A" id="1000598">
+  <object type="VariableNode" name="A" id="1000638">
    <section class="Node">
     <point name="position" x="-200" y="0"/>
    </section>
@@ -315,10 +315,10 @@
     <int name="states">12</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000593"/>
+    <reference name="evidenceSource" id="1000633"/>
    </section>
   </object>
-  <object type="VariableNode" name="A+1" id="1000599">
+  <object type="VariableNode" name="A+1" id="1000639">
    <section class="Node">
     <point name="position" x="-200" y="200"/>
    </section>
@@ -326,10 +326,10 @@
     <int name="states">12</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000596"/>
+    <reference name="evidenceSource" id="1000636"/>
    </section>
   </object>
-  <object type="VariableNode" name="S" id="1000600">
+  <object type="VariableNode" name="S" id="1000640">
    <section class="Node">
     <point name="position" x="200" y="0"/>
    </section>
@@ -337,10 +337,10 @@
     <int name="states">9</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000594"/>
+    <reference name="evidenceSource" id="1000634"/>
    </section>
   </object>
-  <object type="VariableNode" name="M" id="1000601">
+  <object type="VariableNode" name="M" id="1000641">
    <section class="Node">
     <point name="position" x="200" y="200"/>
    </section>
@@ -348,28 +348,28 @@
     <int name="states">13</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000595"/>
+    <reference name="evidenceSource" id="1000635"/>
    </section>
   </object>
-  <object type="FactorNode" name="P(A,A+1,S,M)" id="1000603">
+  <object type="FactorNode" name="P(A,A+1,S,M)" id="1000643">
    <section class="Node">
     <point name="position" x="0" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">4</int>
-    <reference name="variable0" id="1000598"/>
-    <reference name="variable1" id="1000599"/>
-    <reference name="variable2" id="1000600"/>
-    <reference name="variable3" id="1000601"/>
+    <reference name="variable0" id="1000638"/>
+    <reference name="variable1" id="1000639"/>
+    <reference name="variable2" id="1000640"/>
+    <reference name="variable3" id="1000641"/>
     <ints name="shape">12 12 9 13</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="energy-coding-b trainer" id="1000602">
+ <object type="GraphTrainer" name="energy-coding-b trainer" id="1000642">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000597"/>
-   <reference name="dataModel" id="1000592"/>
+   <reference name="graph" id="1000637"/>
+   <reference name="dataModel" id="1000632"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -377,9 +377,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="CountingTrainer" name="counting" id="1000604">
+  <object type="CountingTrainer" name="counting" id="1000644">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000603"/>
+    <reference name="factor" id="1000643"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -388,10 +388,10 @@
    </section>
   </object>
  </object>
- <object type="PendulumController" name="energy-coding-b controller" id="1000605">
+ <object type="PendulumController" name="energy-coding-b controller" id="1000645">
   <section class="PendulumController">
-   <reference name="graph" id="1000597"/>
-   <reference name="pendulum" id="1000592"/>
+   <reference name="graph" id="1000637"/>
+   <reference name="pendulum" id="1000632"/>
    <string name="angleVariable">A</string>
    <string name="speedVariable">S</string>
    <string name="motorVariable">M</string>
@@ -404,7 +404,7 @@
    <double name="minimumEvidenceProbability">0</double>
   </section>
  </object>
- <object type="PidController" name="energy-coding-b PID" id="1000606">
+ <object type="PidController" name="energy-coding-b PID" id="1000646">
   <section class="PidController">
    <double name="proportionalGain">0.02</double>
    <double name="integralGain">0.01</double>
@@ -412,7 +412,7 @@
    <double name="stepSeconds">0.05</double>
   </section>
  </object>
- <object type="PendulumEvaluation" name="energy-coding-b evaluation" id="1000607">
+ <object type="PendulumEvaluation" name="energy-coding-b evaluation" id="1000647">
   <section class="PendulumEvaluation">
    <int name="targetCount">500</int>
    <double name="intervalSeconds">2.5</double>
@@ -420,14 +420,14 @@
    <int64 name="targetSeed">2012</int64>
   </section>
  </object>
- <object type="PendulumExperiment" name="energy-coding-b" id="1000608">
+ <object type="PendulumExperiment" name="energy-coding-b" id="1000648">
   <section class="PendulumExperiment">
-   <reference name="pendulum" id="1000592"/>
-   <reference name="graph" id="1000597"/>
-   <reference name="trainer" id="1000602"/>
-   <reference name="controller" id="1000605"/>
-   <reference name="pid" id="1000606"/>
-   <reference name="evaluation" id="1000607"/>
+   <reference name="pendulum" id="1000632"/>
+   <reference name="graph" id="1000637"/>
+   <reference name="trainer" id="1000642"/>
+   <reference name="controller" id="1000645"/>
+   <reference name="pid" id="1000646"/>
+   <reference name="evaluation" id="1000647"/>
    <string name="experimentType">single-factor</string>
    <string name="description">as (a), with the highest torque as the default command</string>
    <int name="trainingPoints">10000</int>
@@ -436,7 +436,7 @@
    <string name="cpdOutputVariable"></string>
   </section>
  </object>
- <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-c pendulum" id="1000609">
+ <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-c pendulum" id="1000649">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
    <int name="recordedSteps">0</int>
@@ -468,7 +468,7 @@
    <double name="speed">0</double>
    <double name="motorCommand">0</double>
   </section>
-  <object type="DataVariable" name="A" id="1000610">
+  <object type="DataVariable" name="A" id="1000650">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">0</int>
@@ -481,7 +481,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="S" id="1000611">
+  <object type="DataVariable" name="S" id="1000651">
    <section class="DataVariable">
     <string name="quantity">speed</string>
     <int name="timeShift">0</int>
@@ -494,7 +494,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="M" id="1000612">
+  <object type="DataVariable" name="M" id="1000652">
    <section class="DataVariable">
     <string name="quantity">motor</string>
     <int name="timeShift">0</int>
@@ -507,7 +507,7 @@
     <enum name="decoder">circularMean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A+1" id="1000613">
+  <object type="DataVariable" name="A+1" id="1000653">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">4</int>
@@ -521,11 +521,11 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="energy-coding-c graph" id="1000614">
+ <object type="FactorGraph" name="energy-coding-c graph" id="1000654">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="A" id="1000615">
+  <object type="VariableNode" name="A" id="1000655">
    <section class="Node">
     <point name="position" x="-200" y="0"/>
    </section>
@@ -533,10 +533,10 @@
     <int name="states">12</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000610"/>
+    <reference name="evidenceSource" id="1000650"/>
    </section>
   </object>
-  <object type="VariableNode" name="A+1" id="1000616">
+  <object type="VariableNode" name="A+1" id="1000656">
    <section class="Node">
     <point name="position" x="-200" y="200"/>
    </section>
@@ -544,10 +544,10 @@
     <int name="states">12</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000613"/>
+    <reference name="evidenceSource" id="1000653"/>
    </section>
   </object>
-  <object type="VariableNode" name="S" id="1000617">
+  <object type="VariableNode" name="S" id="1000657">
    <section class="Node">
     <point name="position" x="200" y="0"/>
    </section>
@@ -555,10 +555,10 @@
     <int name="states">9</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000611"/>
+    <reference name="evidenceSource" id="1000651"/>
    </section>
   </object>
-  <object type="VariableNode" name="M" id="1000618">
+  <object type="VariableNode" name="M" id="1000658">
    <section class="Node">
     <point name="position" x="200" y="200"/>
    </section>
@@ -566,28 +566,28 @@
     <int name="states">13</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000612"/>
+    <reference name="evidenceSource" id="1000652"/>
    </section>
   </object>
-  <object type="FactorNode" name="P(A,A+1,S,M)" id="1000620">
+  <object type="FactorNode" name="P(A,A+1,S,M)" id="1000660">
    <section class="Node">
     <point name="position" x="0" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">4</int>
-    <reference name="variable0" id="1000615"/>
-    <reference name="variable1" id="1000616"/>
-    <reference name="variable2" id="1000617"/>
-    <reference name="variable3" id="1000618"/>
+    <reference name="variable0" id="1000655"/>
+    <reference name="variable1" id="1000656"/>
+    <reference name="variable2" id="1000657"/>
+    <reference name="variable3" id="1000658"/>
     <ints name="shape">12 12 9 13</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="energy-coding-c trainer" id="1000619">
+ <object type="GraphTrainer" name="energy-coding-c trainer" id="1000659">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000614"/>
-   <reference name="dataModel" id="1000609"/>
+   <reference name="graph" id="1000654"/>
+   <reference name="dataModel" id="1000649"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -595,9 +595,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="CountingTrainer" name="counting" id="1000621">
+  <object type="CountingTrainer" name="counting" id="1000661">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000620"/>
+    <reference name="factor" id="1000660"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -606,10 +606,10 @@
    </section>
   </object>
  </object>
- <object type="PendulumController" name="energy-coding-c controller" id="1000622">
+ <object type="PendulumController" name="energy-coding-c controller" id="1000662">
   <section class="PendulumController">
-   <reference name="graph" id="1000614"/>
-   <reference name="pendulum" id="1000609"/>
+   <reference name="graph" id="1000654"/>
+   <reference name="pendulum" id="1000649"/>
    <string name="angleVariable">A</string>
    <string name="speedVariable">S</string>
    <string name="motorVariable">M</string>
@@ -622,7 +622,7 @@
    <double name="minimumEvidenceProbability">0</double>
   </section>
  </object>
- <object type="PidController" name="energy-coding-c PID" id="1000623">
+ <object type="PidController" name="energy-coding-c PID" id="1000663">
   <section class="PidController">
    <double name="proportionalGain">0.02</double>
    <double name="integralGain">0.01</double>
@@ -630,7 +630,7 @@
    <double name="stepSeconds">0.05</double>
   </section>
  </object>
- <object type="PendulumEvaluation" name="energy-coding-c evaluation" id="1000624">
+ <object type="PendulumEvaluation" name="energy-coding-c evaluation" id="1000664">
   <section class="PendulumEvaluation">
    <int name="targetCount">500</int>
    <double name="intervalSeconds">2.5</double>
@@ -638,14 +638,14 @@
    <int64 name="targetSeed">2012</int64>
   </section>
  </object>
- <object type="PendulumExperiment" name="energy-coding-c" id="1000625">
+ <object type="PendulumExperiment" name="energy-coding-c" id="1000665">
   <section class="PendulumExperiment">
-   <reference name="pendulum" id="1000609"/>
-   <reference name="graph" id="1000614"/>
-   <reference name="trainer" id="1000619"/>
-   <reference name="controller" id="1000622"/>
-   <reference name="pid" id="1000623"/>
-   <reference name="evaluation" id="1000624"/>
+   <reference name="pendulum" id="1000649"/>
+   <reference name="graph" id="1000654"/>
+   <reference name="trainer" id="1000659"/>
+   <reference name="controller" id="1000662"/>
+   <reference name="pid" id="1000663"/>
+   <reference name="evaluation" id="1000664"/>
    <string name="experimentType">single-factor-population-code</string>
    <string name="description">as (a), exponential population codes as inputs (§3.2.7)</string>
    <int name="trainingPoints">10000</int>
@@ -654,7 +654,7 @@
    <string name="cpdOutputVariable"></string>
   </section>
  </object>
- <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-d pendulum" id="1000626">
+ <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-d pendulum" id="1000666">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
    <int name="recordedSteps">0</int>
@@ -686,7 +686,7 @@
    <double name="speed">0</double>
    <double name="motorCommand">0</double>
   </section>
-  <object type="DataVariable" name="A" id="1000627">
+  <object type="DataVariable" name="A" id="1000667">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">0</int>
@@ -699,7 +699,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="S" id="1000628">
+  <object type="DataVariable" name="S" id="1000668">
    <section class="DataVariable">
     <string name="quantity">speed</string>
     <int name="timeShift">0</int>
@@ -712,7 +712,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="M" id="1000629">
+  <object type="DataVariable" name="M" id="1000669">
    <section class="DataVariable">
     <string name="quantity">motor</string>
     <int name="timeShift">0</int>
@@ -725,7 +725,7 @@
     <enum name="decoder">circularMean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A+1" id="1000630">
+  <object type="DataVariable" name="A+1" id="1000670">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">4</int>
@@ -739,11 +739,11 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="energy-coding-d graph" id="1000631">
+ <object type="FactorGraph" name="energy-coding-d graph" id="1000671">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="A" id="1000632">
+  <object type="VariableNode" name="A" id="1000672">
    <section class="Node">
     <point name="position" x="-200" y="0"/>
    </section>
@@ -751,10 +751,10 @@
     <int name="states">12</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000627"/>
+    <reference name="evidenceSource" id="1000667"/>
    </section>
   </object>
-  <object type="VariableNode" name="A+1" id="1000633">
+  <object type="VariableNode" name="A+1" id="1000673">
    <section class="Node">
     <point name="position" x="-200" y="200"/>
    </section>
@@ -762,10 +762,10 @@
     <int name="states">12</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000630"/>
+    <reference name="evidenceSource" id="1000670"/>
    </section>
   </object>
-  <object type="VariableNode" name="S" id="1000634">
+  <object type="VariableNode" name="S" id="1000674">
    <section class="Node">
     <point name="position" x="200" y="0"/>
    </section>
@@ -773,10 +773,10 @@
     <int name="states">9</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000628"/>
+    <reference name="evidenceSource" id="1000668"/>
    </section>
   </object>
-  <object type="VariableNode" name="M" id="1000635">
+  <object type="VariableNode" name="M" id="1000675">
    <section class="Node">
     <point name="position" x="200" y="200"/>
    </section>
@@ -784,28 +784,28 @@
     <int name="states">13</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000629"/>
+    <reference name="evidenceSource" id="1000669"/>
    </section>
   </object>
-  <object type="FactorNode" name="P(A,A+1,S,M)" id="1000637">
+  <object type="FactorNode" name="P(A,A+1,S,M)" id="1000677">
    <section class="Node">
     <point name="position" x="0" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">4</int>
-    <reference name="variable0" id="1000632"/>
-    <reference name="variable1" id="1000633"/>
-    <reference name="variable2" id="1000634"/>
-    <reference name="variable3" id="1000635"/>
+    <reference name="variable0" id="1000672"/>
+    <reference name="variable1" id="1000673"/>
+    <reference name="variable2" id="1000674"/>
+    <reference name="variable3" id="1000675"/>
     <ints name="shape">12 12 9 13</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="energy-coding-d trainer" id="1000636">
+ <object type="GraphTrainer" name="energy-coding-d trainer" id="1000676">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000631"/>
-   <reference name="dataModel" id="1000626"/>
+   <reference name="graph" id="1000671"/>
+   <reference name="dataModel" id="1000666"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -813,9 +813,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="CountingTrainer" name="counting" id="1000638">
+  <object type="CountingTrainer" name="counting" id="1000678">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000637"/>
+    <reference name="factor" id="1000677"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -824,10 +824,10 @@
    </section>
   </object>
  </object>
- <object type="PendulumController" name="energy-coding-d controller" id="1000639">
+ <object type="PendulumController" name="energy-coding-d controller" id="1000679">
   <section class="PendulumController">
-   <reference name="graph" id="1000631"/>
-   <reference name="pendulum" id="1000626"/>
+   <reference name="graph" id="1000671"/>
+   <reference name="pendulum" id="1000666"/>
    <string name="angleVariable">A</string>
    <string name="speedVariable">S</string>
    <string name="motorVariable">M</string>
@@ -840,7 +840,7 @@
    <double name="minimumEvidenceProbability">0</double>
   </section>
  </object>
- <object type="PidController" name="energy-coding-d PID" id="1000640">
+ <object type="PidController" name="energy-coding-d PID" id="1000680">
   <section class="PidController">
    <double name="proportionalGain">0.02</double>
    <double name="integralGain">0.01</double>
@@ -848,7 +848,7 @@
    <double name="stepSeconds">0.05</double>
   </section>
  </object>
- <object type="PendulumEvaluation" name="energy-coding-d evaluation" id="1000641">
+ <object type="PendulumEvaluation" name="energy-coding-d evaluation" id="1000681">
   <section class="PendulumEvaluation">
    <int name="targetCount">500</int>
    <double name="intervalSeconds">2.5</double>
@@ -856,14 +856,14 @@
    <int64 name="targetSeed">2012</int64>
   </section>
  </object>
- <object type="PendulumExperiment" name="energy-coding-d" id="1000642">
+ <object type="PendulumExperiment" name="energy-coding-d" id="1000682">
   <section class="PendulumExperiment">
-   <reference name="pendulum" id="1000626"/>
-   <reference name="graph" id="1000631"/>
-   <reference name="trainer" id="1000636"/>
-   <reference name="controller" id="1000639"/>
-   <reference name="pid" id="1000640"/>
-   <reference name="evaluation" id="1000641"/>
+   <reference name="pendulum" id="1000666"/>
+   <reference name="graph" id="1000671"/>
+   <reference name="trainer" id="1000676"/>
+   <reference name="controller" id="1000679"/>
+   <reference name="pid" id="1000680"/>
+   <reference name="evaluation" id="1000681"/>
    <string name="experimentType">single-factor-population-code-cpd</string>
    <string name="description">as (c), the factor normalised in output direction (CPD, Fig. 3.5)</string>
    <int name="trainingPoints">10000</int>
@@ -872,7 +872,7 @@
    <string name="cpdOutputVariable">M</string>
   </section>
  </object>
- <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-e pendulum" id="1000643">
+ <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-e pendulum" id="1000683">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
    <int name="recordedSteps">0</int>
@@ -904,7 +904,7 @@
    <double name="speed">0</double>
    <double name="motorCommand">0</double>
   </section>
-  <object type="DataVariable" name="A" id="1000644">
+  <object type="DataVariable" name="A" id="1000684">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">0</int>
@@ -917,7 +917,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="S" id="1000645">
+  <object type="DataVariable" name="S" id="1000685">
    <section class="DataVariable">
     <string name="quantity">speed</string>
     <int name="timeShift">0</int>
@@ -930,7 +930,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="M" id="1000646">
+  <object type="DataVariable" name="M" id="1000686">
    <section class="DataVariable">
     <string name="quantity">motor</string>
     <int name="timeShift">0</int>
@@ -943,7 +943,7 @@
     <enum name="decoder">circularMean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A+1" id="1000647">
+  <object type="DataVariable" name="A+1" id="1000687">
    <section class="DataVariable">
     <string name="quantity">angle</string>
     <int name="timeShift">4</int>
@@ -957,11 +957,11 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="energy-coding-e graph" id="1000648">
+ <object type="FactorGraph" name="energy-coding-e graph" id="1000688">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="A" id="1000649">
+  <object type="VariableNode" name="A" id="1000689">
    <section class="Node">
     <point name="position" x="-200" y="0"/>
    </section>
@@ -969,10 +969,10 @@
     <int name="states">36</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000644"/>
+    <reference name="evidenceSource" id="1000684"/>
    </section>
   </object>
-  <object type="VariableNode" name="A+1" id="1000650">
+  <object type="VariableNode" name="A+1" id="1000690">
    <section class="Node">
     <point name="position" x="-200" y="200"/>
    </section>
@@ -980,10 +980,10 @@
     <int name="states">36</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000647"/>
+    <reference name="evidenceSource" id="1000687"/>
    </section>
   </object>
-  <object type="VariableNode" name="S" id="1000651">
+  <object type="VariableNode" name="S" id="1000691">
    <section class="Node">
     <point name="position" x="200" y="0"/>
    </section>
@@ -991,10 +991,10 @@
     <int name="states">11</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000645"/>
+    <reference name="evidenceSource" id="1000685"/>
    </section>
   </object>
-  <object type="VariableNode" name="M" id="1000652">
+  <object type="VariableNode" name="M" id="1000692">
    <section class="Node">
     <point name="position" x="200" y="200"/>
    </section>
@@ -1002,10 +1002,10 @@
     <int name="states">21</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000646"/>
+    <reference name="evidenceSource" id="1000686"/>
    </section>
   </object>
-  <object type="VariableNode" name="H" id="1000654">
+  <object type="VariableNode" name="H" id="1000694">
    <section class="Node">
     <point name="position" x="0" y="100"/>
    </section>
@@ -1016,37 +1016,37 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F(A,A+1,H)" id="1000655">
+  <object type="FactorNode" name="F(A,A+1,H)" id="1000695">
    <section class="Node">
     <point name="position" x="-60" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000649"/>
-    <reference name="variable1" id="1000650"/>
-    <reference name="variable2" id="1000654"/>
+    <reference name="variable0" id="1000689"/>
+    <reference name="variable1" id="1000690"/>
+    <reference name="variable2" id="1000694"/>
     <ints name="shape">36 36 11</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="G(H,S,M)" id="1000656">
+  <object type="FactorNode" name="G(H,S,M)" id="1000696">
    <section class="Node">
     <point name="position" x="60" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000654"/>
-    <reference name="variable1" id="1000651"/>
-    <reference name="variable2" id="1000652"/>
+    <reference name="variable0" id="1000694"/>
+    <reference name="variable1" id="1000691"/>
+    <reference name="variable2" id="1000692"/>
     <ints name="shape">11 11 21</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="energy-coding-e trainer" id="1000653">
+ <object type="GraphTrainer" name="energy-coding-e trainer" id="1000693">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000648"/>
-   <reference name="dataModel" id="1000643"/>
+   <reference name="graph" id="1000688"/>
+   <reference name="dataModel" id="1000683"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -1054,9 +1054,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F(A,A+1,H)" id="1000657">
+  <object type="EMTrainer" name="EM F(A,A+1,H)" id="1000697">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000655"/>
+    <reference name="factor" id="1000695"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1064,9 +1064,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM G(H,S,M)" id="1000658">
+  <object type="EMTrainer" name="EM G(H,S,M)" id="1000698">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000656"/>
+    <reference name="factor" id="1000696"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1075,10 +1075,10 @@
    </section>
   </object>
  </object>
- <object type="PendulumController" name="energy-coding-e controller" id="1000659">
+ <object type="PendulumController" name="energy-coding-e controller" id="1000699">
   <section class="PendulumController">
-   <reference name="graph" id="1000648"/>
-   <reference name="pendulum" id="1000643"/>
+   <reference name="graph" id="1000688"/>
+   <reference name="pendulum" id="1000683"/>
    <string name="angleVariable">A</string>
    <string name="speedVariable">S</string>
    <string name="motorVariable">M</string>
@@ -1091,7 +1091,7 @@
    <double name="minimumEvidenceProbability">1e-06</double>
   </section>
  </object>
- <object type="PidController" name="energy-coding-e PID" id="1000660">
+ <object type="PidController" name="energy-coding-e PID" id="1000700">
   <section class="PidController">
    <double name="proportionalGain">0.02</double>
    <double name="integralGain">0.01</double>
@@ -1099,7 +1099,7 @@
    <double name="stepSeconds">0.05</double>
   </section>
  </object>
- <object type="PendulumEvaluation" name="energy-coding-e evaluation" id="1000661">
+ <object type="PendulumEvaluation" name="energy-coding-e evaluation" id="1000701">
   <section class="PendulumEvaluation">
    <int name="targetCount">500</int>
    <double name="intervalSeconds">2.5</double>
@@ -1107,14 +1107,14 @@
    <int64 name="targetSeed">2012</int64>
   </section>
  </object>
- <object type="PendulumExperiment" name="energy-coding-e" id="1000662">
+ <object type="PendulumExperiment" name="energy-coding-e" id="1000702">
   <section class="PendulumExperiment">
-   <reference name="pendulum" id="1000643"/>
-   <reference name="graph" id="1000648"/>
-   <reference name="trainer" id="1000653"/>
-   <reference name="controller" id="1000659"/>
-   <reference name="pid" id="1000660"/>
-   <reference name="evaluation" id="1000661"/>
+   <reference name="pendulum" id="1000683"/>
+   <reference name="graph" id="1000688"/>
+   <reference name="trainer" id="1000693"/>
+   <reference name="controller" id="1000699"/>
+   <reference name="pid" id="1000700"/>
+   <reference name="evaluation" id="1000701"/>
    <string name="experimentType">hidden-variable-em</string>
    <string name="description">Fig. 3.9: F(A,A+1,H) G(H,S,M), A,A+1: 36, M: 21, S: 11, H: 11 states, EM</string>
    <int name="trainingPoints">10000</int>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000099" rootId="1000188" dataRevision="c42bf598-67b3-4365-aa57-acef8118a6b2">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000099" rootId="1000188" dataRevision="142e3e70-66f9-4413-9a6b-4f92174d5878">
  <object type="SimulatedPendulum" name="hidden pendulum" id="1000189">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -1290,6 +1290,522 @@
    <reference name="evaluation" id="1000291"/>
    <string name="experimentType">mapping-nodes-em</string>
    <string name="description">Fig. 3.15: (e) with mapping nodes R_x to coarser hidden variables</string>
+   <int name="trainingPoints">10000</int>
+   <int name="trainingRounds">300</int>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <string name="cpdOutputVariable"></string>
+  </section>
+ </object>
+ <object type="SimulatedPendulum" name="coarse pendulum" id="1000293">
+  <section class="DataModel">
+   <double name="stepSeconds">0.05</double>
+   <int name="recordedSteps">0</int>
+  </section>
+  <section class="PendulumBaseModel">
+   <double name="futureShiftSeconds">0.2</double>
+   <double name="maximumSpeed">350</double>
+   <bool name="recording">false</bool>
+   <int name="recordedTimesteps">0</int>
+   <int name="timeStepsUsedForTraining">0</int>
+   <double name="explorationChangeProbability">0.1</double>
+   <int64 name="explorationSeed">7</int64>
+   <int name="explorationAngleBins">12</int>
+   <int name="explorationSpeedBins">9</int>
+   <int name="explorationMotorBins">13</int>
+  </section>
+  <section class="SimulatedPendulum">
+   <double name="gravity">9.81</double>
+   <double name="bladeMass">0.1</double>
+   <double name="centreOfMassDistance">0.1</double>
+   <double name="inertia">0.003</double>
+   <double name="motorTorque">0.6</double>
+   <double name="motorTimeConstant">0.01</double>
+   <double name="viscousFriction">0.1</double>
+   <double name="coulombFriction">0.003</double>
+   <int name="updatesPerStep">50</int>
+   <bool name="simulateLatency">false</bool>
+   <double name="latencyMinimumSeconds">0.02</double>
+   <double name="latencyMaximumSeconds">0.08</double>
+   <bool name="simulateReadoutJitter">false</bool>
+   <double name="readoutJitterSeconds">0.005</double>
+   <bool name="simulateAngleResolution">false</bool>
+   <double name="angleResolutionDegrees">0.07</double>
+   <int64 name="noiseSeed">1</int64>
+   <double name="angle">0</double>
+   <double name="speed">0</double>
+   <double name="motorCommand">0</double>
+  </section>
+  <object type="DataVariable" name="A" id="1000294">
+   <section class="DataVariable">
+    <string name="quantity">angle</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">0</double>
+    <double name="maximum">360</double>
+    <int name="states">12</int>
+    <bool name="circular">true</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="S" id="1000295">
+   <section class="DataVariable">
+    <string name="quantity">speed</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-350</double>
+    <double name="maximum">350</double>
+    <int name="states">6</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="M" id="1000296">
+   <section class="DataVariable">
+    <string name="quantity">motor</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-1.1666666666666667</double>
+    <double name="maximum">1.1666666666666667</double>
+    <int name="states">7</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">circularMean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A+1" id="1000297">
+   <section class="DataVariable">
+    <string name="quantity">angle</string>
+    <int name="timeShift">4</int>
+    <double name="minimum">0</double>
+    <double name="maximum">360</double>
+    <int name="states">12</int>
+    <bool name="circular">true</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+ </object>
+ <object type="FactorGraph" name="coarse graph" id="1000298">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="A" id="1000299">
+   <section class="Node">
+    <point name="position" x="-200" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">12</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000294"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A+1" id="1000300">
+   <section class="Node">
+    <point name="position" x="-200" y="200"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">12</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000297"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="S" id="1000301">
+   <section class="Node">
+    <point name="position" x="200" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">6</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000295"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="M" id="1000302">
+   <section class="Node">
+    <point name="position" x="200" y="200"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">7</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000296"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H" id="1000304">
+   <section class="Node">
+    <point name="position" x="0" y="100"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">11</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F(A,A+1,H)" id="1000305">
+   <section class="Node">
+    <point name="position" x="-60" y="100"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000299"/>
+    <reference name="variable1" id="1000300"/>
+    <reference name="variable2" id="1000304"/>
+    <ints name="shape">12 12 11</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="G(H,S,M)" id="1000306">
+   <section class="Node">
+    <point name="position" x="60" y="100"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000304"/>
+    <reference name="variable1" id="1000301"/>
+    <reference name="variable2" id="1000302"/>
+    <ints name="shape">11 6 7</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="coarse trainer" id="1000303">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000298"/>
+   <reference name="dataModel" id="1000293"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F(A,A+1,H)" id="1000307">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000305"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM G(H,S,M)" id="1000308">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000306"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="PendulumController" name="coarse controller" id="1000309">
+  <section class="PendulumController">
+   <reference name="graph" id="1000298"/>
+   <reference name="pendulum" id="1000293"/>
+   <string name="angleVariable">A</string>
+   <string name="speedVariable">S</string>
+   <string name="motorVariable">M</string>
+   <string name="futureAngleVariable">A+1</string>
+   <string name="futureSpeedVariable"></string>
+   <double name="targetSpeed">0</double>
+   <double name="defaultMotorCommand">1</double>
+   <bool name="defaultTowardsTarget">true</bool>
+   <double name="flatTolerance">1e-09</double>
+   <double name="minimumEvidenceProbability">1e-06</double>
+  </section>
+ </object>
+ <object type="PidController" name="coarse PID" id="1000310">
+  <section class="PidController">
+   <double name="proportionalGain">0.02</double>
+   <double name="integralGain">0.01</double>
+   <double name="derivativeGain">0.002</double>
+   <double name="stepSeconds">0.05</double>
+  </section>
+ </object>
+ <object type="PendulumEvaluation" name="coarse evaluation" id="1000311">
+  <section class="PendulumEvaluation">
+   <int name="targetCount">500</int>
+   <double name="intervalSeconds">2.5</double>
+   <double name="finalWindowSeconds">1</double>
+   <int64 name="targetSeed">2012</int64>
+  </section>
+ </object>
+ <object type="PendulumExperiment" name="pendulum-f-coarse" id="1000312">
+  <section class="PendulumExperiment">
+   <reference name="pendulum" id="1000293"/>
+   <reference name="graph" id="1000298"/>
+   <reference name="trainer" id="1000303"/>
+   <reference name="controller" id="1000309"/>
+   <reference name="pid" id="1000310"/>
+   <reference name="evaluation" id="1000311"/>
+   <string name="experimentType">hidden-variable-em</string>
+   <string name="description">(e) with the mapping model's hidden resolutions as observed ones: A, A+1: 12, S: 6, M: 7, H: 11 states</string>
+   <int name="trainingPoints">10000</int>
+   <int name="trainingRounds">300</int>
+   <bool name="skipTrainingIfTrained">true</bool>
+   <string name="cpdOutputVariable"></string>
+  </section>
+ </object>
+ <object type="SimulatedPendulum" name="coarse high gravity pendulum" id="1000313">
+  <section class="DataModel">
+   <double name="stepSeconds">0.05</double>
+   <int name="recordedSteps">0</int>
+  </section>
+  <section class="PendulumBaseModel">
+   <double name="futureShiftSeconds">0.2</double>
+   <double name="maximumSpeed">350</double>
+   <bool name="recording">false</bool>
+   <int name="recordedTimesteps">0</int>
+   <int name="timeStepsUsedForTraining">0</int>
+   <double name="explorationChangeProbability">0.1</double>
+   <int64 name="explorationSeed">7</int64>
+   <int name="explorationAngleBins">12</int>
+   <int name="explorationSpeedBins">9</int>
+   <int name="explorationMotorBins">13</int>
+  </section>
+  <section class="SimulatedPendulum">
+   <double name="gravity">39.24</double>
+   <double name="bladeMass">0.1</double>
+   <double name="centreOfMassDistance">0.1</double>
+   <double name="inertia">0.003</double>
+   <double name="motorTorque">0.6</double>
+   <double name="motorTimeConstant">0.01</double>
+   <double name="viscousFriction">0.1</double>
+   <double name="coulombFriction">0.003</double>
+   <int name="updatesPerStep">50</int>
+   <bool name="simulateLatency">false</bool>
+   <double name="latencyMinimumSeconds">0.02</double>
+   <double name="latencyMaximumSeconds">0.08</double>
+   <bool name="simulateReadoutJitter">false</bool>
+   <double name="readoutJitterSeconds">0.005</double>
+   <bool name="simulateAngleResolution">false</bool>
+   <double name="angleResolutionDegrees">0.07</double>
+   <int64 name="noiseSeed">1</int64>
+   <double name="angle">0</double>
+   <double name="speed">0</double>
+   <double name="motorCommand">0</double>
+  </section>
+  <object type="DataVariable" name="A" id="1000314">
+   <section class="DataVariable">
+    <string name="quantity">angle</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">0</double>
+    <double name="maximum">360</double>
+    <int name="states">12</int>
+    <bool name="circular">true</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="S" id="1000315">
+   <section class="DataVariable">
+    <string name="quantity">speed</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-350</double>
+    <double name="maximum">350</double>
+    <int name="states">6</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="M" id="1000316">
+   <section class="DataVariable">
+    <string name="quantity">motor</string>
+    <int name="timeShift">0</int>
+    <double name="minimum">-1.1666666666666667</double>
+    <double name="maximum">1.1666666666666667</double>
+    <int name="states">7</int>
+    <bool name="circular">false</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">circularMean</enum>
+   </section>
+  </object>
+  <object type="DataVariable" name="A+1" id="1000317">
+   <section class="DataVariable">
+    <string name="quantity">angle</string>
+    <int name="timeShift">4</int>
+    <double name="minimum">0</double>
+    <double name="maximum">360</double>
+    <int name="states">12</int>
+    <bool name="circular">true</bool>
+    <enum name="encoding">singleState</enum>
+    <double name="decay">1</double>
+    <enum name="decoder">mean</enum>
+   </section>
+  </object>
+ </object>
+ <object type="FactorGraph" name="coarse high gravity graph" id="1000318">
+  <section class="FactorGraph">
+   <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
+  </section>
+  <object type="VariableNode" name="A" id="1000319">
+   <section class="Node">
+    <point name="position" x="-200" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">12</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000314"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="A+1" id="1000320">
+   <section class="Node">
+    <point name="position" x="-200" y="200"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">12</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000317"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="S" id="1000321">
+   <section class="Node">
+    <point name="position" x="200" y="0"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">6</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000315"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="M" id="1000322">
+   <section class="Node">
+    <point name="position" x="200" y="200"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">7</int>
+    <bool name="observed">true</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="1000316"/>
+   </section>
+  </object>
+  <object type="VariableNode" name="H" id="1000324">
+   <section class="Node">
+    <point name="position" x="0" y="100"/>
+   </section>
+   <section class="VariableNode">
+    <int name="states">11</int>
+    <bool name="observed">false</bool>
+    <doubles name="evidence"/>
+    <reference name="evidenceSource" id="0"/>
+   </section>
+  </object>
+  <object type="FactorNode" name="F(A,A+1,H)" id="1000325">
+   <section class="Node">
+    <point name="position" x="-60" y="100"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000319"/>
+    <reference name="variable1" id="1000320"/>
+    <reference name="variable2" id="1000324"/>
+    <ints name="shape">12 12 11</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+  <object type="FactorNode" name="G(H,S,M)" id="1000326">
+   <section class="Node">
+    <point name="position" x="60" y="100"/>
+   </section>
+   <section class="FactorNode">
+    <int name="connections">3</int>
+    <reference name="variable0" id="1000324"/>
+    <reference name="variable1" id="1000321"/>
+    <reference name="variable2" id="1000322"/>
+    <ints name="shape">11 6 7</ints>
+    <bool name="cpd">false</bool>
+   </section>
+  </object>
+ </object>
+ <object type="GraphTrainer" name="coarse high gravity trainer" id="1000323">
+  <section class="GraphTrainer">
+   <reference name="graph" id="1000318"/>
+   <reference name="dataModel" id="1000313"/>
+   <int name="firstDataPoint">-1</int>
+   <int name="lastDataPoint">-1</int>
+   <int name="rounds">10</int>
+   <int name="stepsDone">0</int>
+   <int name="nextBatchTrainer">0</int>
+   <doubles name="logLikelihoodHistory"/>
+  </section>
+  <object type="EMTrainer" name="EM F(A,A+1,H)" id="1000327">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000325"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+  <object type="EMTrainer" name="EM G(H,S,M)" id="1000328">
+   <section class="AbstractTrainer">
+    <reference name="factor" id="1000326"/>
+    <bool name="enabled">true</bool>
+    <int name="updates">0</int>
+   </section>
+   <section class="EMTrainer">
+    <double name="minimumEntry">1e-09</double>
+   </section>
+  </object>
+ </object>
+ <object type="PendulumController" name="coarse high gravity controller" id="1000329">
+  <section class="PendulumController">
+   <reference name="graph" id="1000318"/>
+   <reference name="pendulum" id="1000313"/>
+   <string name="angleVariable">A</string>
+   <string name="speedVariable">S</string>
+   <string name="motorVariable">M</string>
+   <string name="futureAngleVariable">A+1</string>
+   <string name="futureSpeedVariable"></string>
+   <double name="targetSpeed">0</double>
+   <double name="defaultMotorCommand">1</double>
+   <bool name="defaultTowardsTarget">true</bool>
+   <double name="flatTolerance">1e-09</double>
+   <double name="minimumEvidenceProbability">1e-06</double>
+  </section>
+ </object>
+ <object type="PidController" name="coarse high gravity PID" id="1000330">
+  <section class="PidController">
+   <double name="proportionalGain">0.02</double>
+   <double name="integralGain">0.01</double>
+   <double name="derivativeGain">0.002</double>
+   <double name="stepSeconds">0.05</double>
+  </section>
+ </object>
+ <object type="PendulumEvaluation" name="coarse high gravity evaluation" id="1000331">
+  <section class="PendulumEvaluation">
+   <int name="targetCount">500</int>
+   <double name="intervalSeconds">2.5</double>
+   <double name="finalWindowSeconds">1</double>
+   <int64 name="targetSeed">2012</int64>
+  </section>
+ </object>
+ <object type="PendulumExperiment" name="pendulum-f-coarse-high-gravity" id="1000332">
+  <section class="PendulumExperiment">
+   <reference name="pendulum" id="1000313"/>
+   <reference name="graph" id="1000318"/>
+   <reference name="trainer" id="1000323"/>
+   <reference name="controller" id="1000329"/>
+   <reference name="pid" id="1000330"/>
+   <reference name="evaluation" id="1000331"/>
+   <string name="experimentType">hidden-variable-em</string>
+   <string name="description">(e) with the mapping model's hidden resolutions as observed ones: A, A+1: 12, S: 6, M: 7, H: 11 states</string>
    <int name="trainingPoints">10000</int>
    <int name="trainingRounds">300</int>
    <bool name="skipTrainingIfTrained">true</bool>

@@ -354,19 +354,34 @@ void pendulumExperiments(const QString& dir) {
         addPendulumExperiment(root, s, QString());
         save(root, dir, s.name, QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-0000000000%1").arg(uid++));
     }
-    // (f): mapping nodes against (e), on the normal and a high-gravity pendulum.
+    // (f): mapping nodes against (e), on the normal and a high-gravity
+    // pendulum; and against (e) at the mapping's coarse resolution (observed
+    // variables of 12/12/6/7 states, what the mapping reduces to), the model
+    // that cannot adapt its resolution to where the data are.
     FWRoot root;
     PendulumSetup eNormal = e, fNormal = f, eHigh = e, fHigh = f;
     eNormal.name = QStringLiteral("pendulum-f-hidden");
     eHigh.name = QStringLiteral("pendulum-f-hidden-high-gravity");
     fHigh.name = QStringLiteral("pendulum-f-mapping-high-gravity");
     eHigh.gravity = fHigh.gravity = highGravity;
+    PendulumSetup coarseNormal = e;
+    coarseNormal.name = QStringLiteral("pendulum-f-coarse");
+    coarseNormal.description = QStringLiteral("(e) with the mapping model's hidden resolutions as observed ones: "
+                                              "A, A+1: 12, S: 6, M: 7, H: 11 states");
+    coarseNormal.angleStates = f.mappedAngleStates;
+    coarseNormal.speedStates = f.mappedSpeedStates;
+    coarseNormal.motorStates = f.mappedMotorStates;
+    PendulumSetup coarseHigh = coarseNormal;
+    coarseHigh.name = QStringLiteral("pendulum-f-coarse-high-gravity");
+    coarseHigh.gravity = highGravity;
     // Figs. 3.16 / 3.18 follow the log-likelihood until both models level off.
-    for (PendulumSetup* s : {&eNormal, &fNormal, &eHigh, &fHigh}) s->rounds = 300;
+    for (PendulumSetup* s : {&eNormal, &fNormal, &eHigh, &fHigh, &coarseNormal, &coarseHigh}) s->rounds = 300;
     addPendulumExperiment(root, eNormal, QStringLiteral("hidden "));
     addPendulumExperiment(root, fNormal, QStringLiteral("mapping "));
     addPendulumExperiment(root, eHigh, QStringLiteral("hidden high gravity "));
     addPendulumExperiment(root, fHigh, QStringLiteral("mapping high gravity "));
+    addPendulumExperiment(root, coarseNormal, QStringLiteral("coarse "));
+    addPendulumExperiment(root, coarseHigh, QStringLiteral("coarse high gravity "));
     save(root, dir, QStringLiteral("pendulum-f"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000099"));
 }
 

@@ -15,6 +15,8 @@
 #include <QElapsedTimer>
 #include <QJsonArray>
 
+#include <cmath>
+
 REGISTER_SERIALIZABLE(PendulumExperiment, ExtendedConnectorClass)
 
 PendulumExperiment::PendulumExperiment(const QString& name, FWSerializable* parent)
@@ -224,6 +226,14 @@ void PendulumExperiment::run(const Log& log, const std::atomic<bool>* cancel) {
     if (!logLikelihoods.isEmpty() && trainingSeconds > 0)
         metrics_[QStringLiteral("seconds_per_round")] = trainingSeconds / logLikelihoods.size();
     metrics_[QStringLiteral("log_likelihood_per_round")] = logLikelihoods;
+    // Σ ln(bin width) over the observed variables the data fill: a model's
+    // log-likelihood per point minus this is a log density, which compares
+    // models that discretise the same quantities differently.
+    double logBinWidths = 0;
+    for (VariableNode* v : graph_->variables())
+        if (auto* source = dynamic_cast<DataVariable*>(v->evidenceSourceObject()); source && v->observed())
+            logBinWidths += std::log(source->width());
+    metrics_[QStringLiteral("log_bin_width_sum")] = logBinWidths;
     metrics_[QStringLiteral("default_command_fraction")] =
         controllerResult_.deviations.empty()
             ? 0.0

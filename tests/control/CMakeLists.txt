@@ -35,6 +35,25 @@ if(TARGET fgcontrol-cli)
   endforeach()
 endif()
 
+# (f) and (g) end to end, checked against what §3.6.2 and §3.2.5 state
+# (tests/control/check_pendulum_experiment.py), label "slow": (f) trains four
+# models for 300 EM rounds (about 10 minutes), (g) takes seconds.
+if(TARGET fgcontrol-cli)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    foreach(x f g)
+      add_test(NAME experiment_pendulum-${x}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_pendulum_experiment.py ${x}
+                       $<TARGET_FILE:fgcontrol-cli> ${PROJECT_SOURCE_DIR}/examples/pendulum-${x}.xml
+                       ${CMAKE_CURRENT_BINARY_DIR}/experiment-${x})
+      set_tests_properties(experiment_pendulum-${x} PROPERTIES LABELS slow TIMEOUT 1800)
+    endforeach()
+  endif()
+  # In the default run: the setup of (a)-(e) on Fig. 2.4's simulator loads.
+  add_test(NAME example_pendulum-energy-coding_loads
+           COMMAND $<TARGET_FILE:fgcontrol-cli> info ${PROJECT_SOURCE_DIR}/examples/pendulum-energy-coding.xml)
+endif()
+
 # The serial example end to end against the pendulum emulator on a
 # pseudo-terminal (real time: about 70 s), label "slow" as above.
 if(TARGET fgcontrol-cli AND TARGET fgcontrol-pendulum-emulator)
