@@ -143,7 +143,7 @@ TEST_F(TrainExploreCli, SeveralTrainersOrModelsNeedAName) {
     CliResult r = cli({q("train"), q(f), q("--rounds"), q("1")});
     EXPECT_EQ(r.rc, 2);
     ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
-    EXPECT_NE(r.err.find("pendulum-f.xml: the setup holds 4 GraphTrainers ("), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("pendulum-f.xml: the setup holds 6 GraphTrainers ("), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("choose one with --trainer NAME"), std::string::npos) << r.err;
     r = cli({q("explore"), q(f), q("--points"), q("5")});
     EXPECT_EQ(r.rc, 2);

@@ -4,7 +4,7 @@ its example setup and checks the results against what the dissertation
 states (§3.6.2, Figs. 3.16 and 3.18 for (f); §3.2.5 for (g)), not against
 our own earlier runs.
 
-(f), four models trained with EM on their own 10^4 explored points:
+(f), six models trained with EM on their own 10^4 explored points:
  - every model's log-likelihood never decreases from round to round
    (Fig. 3.16: "monotonously increases"; EM guarantees it up to rounding);
  - the models with mapping nodes converge more slowly: after 10 rounds they
