@@ -58,8 +58,27 @@ else()
   message(STATUS "MPI not found: fgcontrol-cli runs in one process (--shard I/N and merge still work)")
 endif()
 
+# Plugins (docs/architecture.md, "Plugins"): the build tree's programs load
+# build/plugins; installed ones <libdir>/fgcontrol/plugins, found from their
+# own folder. FWPluginHost.cpp gets both.
+include(GNUInstallDirs)
+set(FGC_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins")
+set(FGC_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/fgcontrol/plugins")
+file(RELATIVE_PATH FGC_PLUGIN_DIR_FROM_BINDIR "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
+     "${CMAKE_INSTALL_PREFIX}/${FGC_PLUGIN_INSTALL_DIR}")
+set(FGCONTROL_FRAMEWORK_VERSION "${PROJECT_VERSION}")
+include(cmake/FGControlPlugin.cmake)
+# The in-tree plugins: built into the build tree's plugin folder and
+# installed by cmake/FGControlInstall.cmake.
+function(fgc_put_in_plugin_folder target)
+  set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${FGC_BUILD_PLUGIN_DIR}")
+  set_property(GLOBAL APPEND PROPERTY FGC_TREE_PLUGINS ${target})
+endfunction()
+
 add_subdirectory(src)
 add_subdirectory(tools)
+# Install rules, the CMake package and the Debian package.
+include(cmake/FGControlInstall.cmake)
 
 if(FGC_BUILD_TESTS)
   enable_testing()

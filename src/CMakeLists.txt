@@ -7,7 +7,7 @@
 # layers (storage, the engine, io) throw it too. Every target that includes
 # framework/FWError.h links fgc_error.
 add_library(fgc_error INTERFACE)
-target_include_directories(fgc_error INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(fgc_error INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 
 add_subdirectory(storage)
 add_subdirectory(framework)

@@ -15,7 +15,7 @@ add_library(fgc_cli STATIC
 )
 target_include_directories(fgc_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # convert / infer read and write .fg and .uai (fgc_io).
-target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_examplemodule fgc_control PRIVATE fgc_error fgc_io fgc_storage)
+target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_control PRIVATE fgc_error fgc_io fgc_storage)
 # With MPI, `run` under mpirun shares the worlds among the ranks; every MPI
 # call is in MpiWorld.cpp.
 if(MPI_FOUND)

@@ -22,6 +22,8 @@ constexpr int exitBadInput = 2;
 constexpr int exitInterrupted = 130;
 
 int listTypes(const QStringList& args, std::ostream& out, std::ostream& err);
+// The plugins loaded at start-up (main.cpp) and those refused, from where.
+int plugins(const QStringList& args, std::ostream& out, std::ostream& err);
 int info(const QStringList& args, std::ostream& out, std::ostream& err);
 int resave(const QStringList& args, std::ostream& out, std::ostream& err);
 int convert(const QStringList& args, std::ostream& out, std::ostream& err);

@@ -1,10 +1,12 @@
-// list-types, info and resave: the commands that work on setups as a whole.
+// list-types, plugins, info and resave: what the program knows, and the
+// commands that work on setups as a whole.
 #include "cli/CliCommands.h"
 
 #include "cli/CliOptions.h"
 
 #include "framework/FWError.h"
 #include "framework/FWParameterTree.h"
+#include "framework/FWPluginHost.h"
 #include "framework/FWSerializableFactory.h"
 #include "framework/FWSetupFile.h"
 
@@ -78,6 +80,29 @@ int listTypes(const QStringList& args, std::ostream& out, std::ostream& err) {
     for (const QString& type : factory.allTypes())
         out << s(type) << "\t" << s(factory.parentOf(type)) << "\t"
             << (factory.isAbstract(type) ? "abstract" : "instantiable") << "\n";
+    return exitOk;
+}
+
+int plugins(const QStringList& args, std::ostream& out, std::ostream& err) {
+    const char usage[] =
+        "usage: fgcontrol-cli plugins\n"
+        "  one line per plugin file (and per missing FGC_PLUGIN_PATH folder), tab-separated:\n"
+        "  STATUS NAME FILE DETAIL; STATUS is loaded (DETAIL: the classes it registered,\n"
+        "  comma-separated, or -), refused or skipped (DETAIL: why), or missing (a folder);\n"
+        "  NAME is - when the file has no plugin metadata\n"
+        "  searched: the folders of FGC_PLUGIN_PATH (colon-separated), then the default folder\n";
+    const ParsedOptions options = parseOptions(QStringLiteral("plugins"), args, {});
+    if (options.helpRequested()) {
+        out << usage;
+        return exitOk;
+    }
+    if (!options.positional().isEmpty()) {
+        err << "fgcontrol-cli plugins: takes no arguments\n";
+        return exitBadInput;
+    }
+    for (const FWPluginHost::Record& r : FWPluginHost::instance().records())
+        out << s(r.status) << "\t" << s(r.name) << "\t" << s(r.file) << "\t"
+            << (r.detail.isEmpty() ? std::string("-") : s(r.detail)) << "\n";
     return exitOk;
 }
 

@@ -1,5 +1,6 @@
 #include "cli/CliCommands.h"
 #include "cli/MpiWorld.h"
+#include "framework/FWPluginHost.h"
 
 #include <QCoreApplication>
 
@@ -11,6 +12,9 @@ int main(int argc, char** argv) {
     Cli::MpiSession mpi(argc, argv);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("fgcontrol-cli"));
+    // The plugins' classes are known to every command; `plugins` lists them.
+    for (const QString& refusal : FWPluginHost::instance().loadAll(QStringLiteral("cli")))
+        std::cerr << "fgcontrol-cli: " << refusal.toStdString() << "\n";
     const int status = Cli::run(QCoreApplication::arguments(), std::cout, std::cerr);
     // Everything is out before MPI_Finalize lets mpirun end the job.
     std::cout.flush();

@@ -22,7 +22,7 @@ add_library(fgc_control SHARED
   katana/KatanaGraphBuilder.cpp
   katana/KdlBaseline.cpp
 )
-target_include_directories(fgc_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_control PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 # fgc_worlds: the navigation worlds of Chapter 4, linked here so that the
 # front ends (which link fgc_control) register them. Eigen: eq. 4.15's solves.
 target_link_libraries(fgc_control PUBLIC fgc_trainers fgc_pendulum fgc_worlds fgc_katana PRIVATE fgc_error Eigen3::Eigen PkgConfig::OROCOS_KDL)

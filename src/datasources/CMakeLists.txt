@@ -4,7 +4,7 @@ add_library(fgc_datasources SHARED
   DataVariable.cpp
   TraceCsv.cpp
 )
-target_include_directories(fgc_datasources PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_datasources PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(fgc_datasources PUBLIC fgc_factorgraph PRIVATE fgc_error fgc_storage)
 add_subdirectory(serial)
 add_subdirectory(pendulum)

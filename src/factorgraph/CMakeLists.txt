@@ -13,7 +13,7 @@ add_library(fgc_factorgraph SHARED
   hnn/HnnNetwork.cpp
   hnn/HnnNodes.cpp
 )
-target_include_directories(fgc_factorgraph PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_factorgraph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 # The file formats (fgc_io) are not used here: whoever reads or writes
 # .fg / .uai links fgc_io itself (the CLI, its tests, the fuzzers, fgbench).
 target_link_libraries(fgc_factorgraph PUBLIC fgc_framework fgc_engine fgc_error)

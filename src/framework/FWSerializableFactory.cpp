@@ -8,13 +8,38 @@ FWSerializableFactory& FWSerializableFactory::instance() {
 }
 
 bool FWSerializableFactory::registerClass(const QString& type, const QString& parentType, Creator creator) {
-    classes_[type] = Entry{parentType, std::move(creator)};
+    add(type, Entry{parentType, std::move(creator)});
     return true;
 }
 
 bool FWSerializableFactory::registerAbstractClass(const QString& type, const QString& parentType) {
-    classes_[type] = Entry{parentType, Creator()};
+    add(type, Entry{parentType, Creator()});
     return true;
+}
+
+void FWSerializableFactory::add(const QString& type, Entry entry) {
+    if (before_) {
+        if (before_->count(type) || type == QLatin1String("FWSerializable")) conflicts_ << type;
+        if (!added_.contains(type)) added_ << type;
+    }
+    classes_[type] = std::move(entry);
+}
+
+void FWSerializableFactory::beginTransaction() {
+    before_ = classes_;
+    conflicts_.clear();
+    added_.clear();
+}
+
+void FWSerializableFactory::commitTransaction() {
+    before_.reset();
+    conflicts_.clear();
+    added_.clear();
+}
+
+void FWSerializableFactory::rollbackTransaction() {
+    if (before_) classes_ = std::move(*before_);
+    commitTransaction();
 }
 
 bool FWSerializableFactory::isKnown(const QString& type) const {

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 
 class FWSerializable;
 
@@ -36,12 +37,29 @@ public:
     // nullptr for unknown or abstract types.
     FWSerializable* create(const QString& type, const QString& name = QString(), FWSerializable* parent = nullptr) const;
 
+    // A plugin's registrations form one transaction (FWPluginHost): from
+    // begin on, a class name that was registered before begin is recorded
+    // as a conflict; rollback restores the classes as they were at begin, so
+    // that a refused plugin leaves nothing behind. Without an open
+    // transaction a registration simply replaces (the built-in libraries).
+    void beginTransaction();
+    bool inTransaction() const { return before_.has_value(); }
+    QStringList transactionConflicts() const { return conflicts_; }
+    QStringList transactionTypes() const { return added_; }  // in registration order
+    void commitTransaction();
+    void rollbackTransaction();
+
 private:
     struct Entry {
         QString parent;
         Creator creator;  // empty = abstract
     };
+    void add(const QString& type, Entry entry);
+
     std::map<QString, Entry> classes_;
+    std::optional<std::map<QString, Entry>> before_;  // the classes at beginTransaction
+    QStringList conflicts_;
+    QStringList added_;
 };
 
 #define FW_REGISTRATION_NAME2(a, b) a##b

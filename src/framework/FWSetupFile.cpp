@@ -5,6 +5,7 @@
 #include "framework/FWError.h"
 #include "framework/FWIdIndex.h"
 #include "framework/FWMemoryLimits.h"
+#include "framework/FWPluginHost.h"
 #include "framework/FWQDomLoadingArchive.h"
 #include "framework/FWQDomSavingArchive.h"
 #include "framework/FWSerializableFactory.h"
@@ -110,7 +111,16 @@ struct XmlLoader {
         const QString type = e.attribute(QStringLiteral("type"));
         if (type.isEmpty()) fail(e, "<object> has no 'type' attribute");
         FWSerializableFactory& factory = FWSerializableFactory::instance();
-        if (!factory.isKnown(type)) fail(e, "unknown type '" + str(type) + "' (see fgcontrol-cli list-types)");
+        if (!factory.isKnown(type)) {
+            // A plugin that declares the class but was refused or skipped
+            // is named, so that the user knows what to fix.
+            const QString provider = FWPluginHost::instance().unloadedProviderOf(type);
+            if (!provider.isEmpty())
+                fail(e, "unknown type '" + str(type) + "': class " + str(type) + " is provided by plugin '" +
+                            str(provider) + "', which is not loaded (see fgcontrol-cli plugins)");
+            fail(e, "unknown type '" + str(type) + "': no loaded module provides class " + str(type) +
+                        " (see fgcontrol-cli list-types and plugins)");
+        }
         if (factory.isAbstract(type)) fail(e, "type '" + str(type) + "' is abstract and cannot be created");
         if (!e.hasAttribute(QStringLiteral("id"))) fail(e, "<object> of type " + str(type) + " has no 'id' attribute");
         bool ok = false;

@@ -21,9 +21,9 @@ file(GLOB FGC_GUI_SOURCES CONFIGURE_DEPENDS
 )
 
 add_library(fgc_gui SHARED ${FGC_GUI_SOURCES} ${CMAKE_SOURCE_DIR}/resources/fgcontrol.qrc)
-target_include_directories(fgc_gui PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_gui PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(fgc_gui
-  PUBLIC fgc_framework fgc_factorgraph fgc_examplemodule Qt5::Widgets Qt5::Svg Qt5::Charts Qt5::Concurrent
+  PUBLIC fgc_framework fgc_factorgraph Qt5::Widgets Qt5::Svg Qt5::Charts Qt5::Concurrent
   PRIVATE PkgConfig::MUPARSER fgc_error fgc_storage)
 # Learning and pendulum views: trainers, pendulum models, controllers.
 target_link_libraries(fgc_gui PUBLIC fgc_control)

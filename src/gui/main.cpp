@@ -1,14 +1,19 @@
+#include "gui/app/EditorPlugins.h"
 #include "gui/app/MainWindow.h"
 #include "gui/app/ScreenshotScript.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 
+#include <iostream>
+
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("FGControl"));
     QApplication::setApplicationName(QStringLiteral("fgcontrol"));
     QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+    // Before any window: the palette and the menus list what plugins add.
+    for (const QString& refusal : loadEditorPlugins()) std::cerr << "fgcontrol: " << refusal.toStdString() << "\n";
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("FGControl: edit, run and watch factor graphs."));

@@ -11,7 +11,7 @@ add_library(fgc_trainers SHARED
   hnn/HnnLearningRules.cpp
   hnn/HnnTrainer.cpp
 )
-target_include_directories(fgc_trainers PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_trainers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 # GraphTrainer.h includes FWError.h.
 target_link_libraries(fgc_trainers PUBLIC fgc_datasources fgc_worlds fgc_error)
 target_compile_options(fgc_trainers PRIVATE -fopenmp-simd)

@@ -15,7 +15,7 @@ add_executable(test_gui
   KatanaViewsTest.cpp
   PropertiesTest.cpp
 )
-target_link_libraries(test_gui PRIVATE fgc_gui fgc_test_support Qt5::Test)
+target_link_libraries(test_gui PRIVATE fgc_gui fgc_examplemodule_views fgc_test_support Qt5::Test)
 # The serial arm's view is tested against the Katana emulator.
 add_dependencies(test_gui fgcontrol-katana-emulator)
 target_compile_definitions(test_gui PRIVATE FGC_KATANA_EMULATOR="$<TARGET_FILE:fgcontrol-katana-emulator>")

@@ -3,6 +3,8 @@
 #include "GuiTestSupport.h"
 
 #include "examplemodule/Foo.h"
+#include "examplemodule/views/FooDialog.h"
+#include "examplemodule/views/FooVisualizer.h"
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
@@ -13,8 +15,6 @@
 #include "gui/app/MainWindow.h"
 #include "gui/properties/PropertiesWindow.h"
 #include "gui/views/ViewRegistry.h"
-#include "gui/dialogs/FooDialog.h"
-#include "gui/visualizers/FooVisualizer.h"
 #include "framework/FWPropertiesModel.h"
 
 #include <QComboBox>

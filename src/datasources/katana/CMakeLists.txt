@@ -11,5 +11,5 @@ add_library(fgc_katana SHARED
   SerialKatana.cpp
   SimulatedKatana.cpp
 )
-target_include_directories(fgc_katana PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_katana PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(fgc_katana PUBLIC fgc_datasources PRIVATE fgc_serial fgc_error PkgConfig::LIBSERIAL)

@@ -14,5 +14,5 @@ add_library(fgc_pendulum SHARED
   SimulatedPendulum.cpp
   EnergyCodingSimulatedPendulumModel.cpp
 )
-target_include_directories(fgc_pendulum PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_pendulum PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(fgc_pendulum PUBLIC fgc_datasources PRIVATE fgc_serial fgc_error PkgConfig::LIBSERIAL)

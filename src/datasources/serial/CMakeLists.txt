@@ -4,5 +4,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBSERIAL REQUIRED IMPORTED_TARGET libserial)
 
 add_library(fgc_serial SHARED SerialLine.cpp)
-target_include_directories(fgc_serial PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_serial PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(fgc_serial PUBLIC fgc_error PRIVATE PkgConfig::LIBSERIAL)

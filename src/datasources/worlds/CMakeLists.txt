@@ -8,5 +8,5 @@ add_library(fgc_worlds SHARED
   NavigationWorld.cpp
   WorldGenerators.cpp
 )
-target_include_directories(fgc_worlds PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_worlds PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(fgc_worlds PUBLIC fgc_datasources PRIVATE fgc_error)

@@ -22,7 +22,7 @@ add_library(fgc_engine STATIC
   TableOps.cpp
   ThreadPool.cpp
 )
-target_include_directories(fgc_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fgc_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 # The kernels are plain loops: no source includes Eigen, so nothing links it.
 # FWError is thrown from the sources only; no engine header includes it.
 target_link_libraries(fgc_engine PUBLIC Threads::Threads PRIVATE fgc_error)

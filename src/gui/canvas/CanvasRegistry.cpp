@@ -16,22 +16,39 @@ CanvasRegistry& CanvasRegistry::instance() {
 }
 
 bool CanvasRegistry::registerItem(const QString& type, ItemFactory factory) {
-    items_[type] = std::move(factory);
+    if (before_ && before_->items.count(type)) conflicts_ << QStringLiteral("canvas item of %1").arg(type);
+    registered_.items[type] = std::move(factory);
     return true;
 }
 
 bool CanvasRegistry::registerPaletteEntry(PaletteEntry entry) {
     const QString type = entry.type;
-    palette_[type] = std::move(entry);
+    if (before_ && before_->palette.count(type)) conflicts_ << QStringLiteral("palette entry of %1").arg(type);
+    registered_.palette[type] = std::move(entry);
     return true;
+}
+
+void CanvasRegistry::beginTransaction() {
+    before_ = registered_;
+    conflicts_.clear();
+}
+
+void CanvasRegistry::commitTransaction() {
+    before_.reset();
+    conflicts_.clear();
+}
+
+void CanvasRegistry::rollbackTransaction() {
+    if (before_) registered_ = std::move(*before_);
+    commitTransaction();
 }
 
 NodeItem* CanvasRegistry::createItem(const QString& type, qint64 nodeId) const {
     QStringList chain = FWSerializableFactory::instance().hierarchyOf(type);
     if (chain.isEmpty()) chain << type;
     for (auto t = chain.crbegin(); t != chain.crend(); ++t) {
-        auto it = items_.find(*t);
-        if (it != items_.end())
+        auto it = registered_.items.find(*t);
+        if (it != registered_.items.end())
             if (NodeItem* item = it->second(nodeId)) return item;
     }
     return new NodeItem(nodeId);
@@ -40,8 +57,8 @@ NodeItem* CanvasRegistry::createItem(const QString& type, qint64 nodeId) const {
 std::vector<CanvasRegistry::PaletteEntry> CanvasRegistry::palette() const {
     std::vector<PaletteEntry> entries;
     for (const QString& type : FWSerializableFactory::instance().subclassesOf(QStringLiteral("Node"), true)) {
-        auto it = palette_.find(type);
-        if (it != palette_.end()) entries.push_back(it->second);
+        auto it = registered_.palette.find(type);
+        if (it != registered_.palette.end()) entries.push_back(it->second);
     }
     std::stable_sort(entries.begin(), entries.end(), [](const PaletteEntry& a, const PaletteEntry& b) {
         return a.order != b.order ? a.order < b.order : a.label < b.label;
@@ -52,11 +69,11 @@ std::vector<CanvasRegistry::PaletteEntry> CanvasRegistry::palette() const {
 const CanvasRegistry::PaletteEntry* CanvasRegistry::paletteEntryFor(const QString& type) const {
     const QStringList chain = FWSerializableFactory::instance().hierarchyOf(type);
     for (auto t = chain.crbegin(); t != chain.crend(); ++t) {
-        auto it = palette_.find(*t);
-        if (it != palette_.end()) return &it->second;
+        auto it = registered_.palette.find(*t);
+        if (it != registered_.palette.end()) return &it->second;
     }
-    auto it = palette_.find(type);
-    return it != palette_.end() ? &it->second : nullptr;
+    auto it = registered_.palette.find(type);
+    return it != registered_.palette.end() ? &it->second : nullptr;
 }
 
 QIcon CanvasRegistry::iconFor(const PaletteEntry& entry) const {

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <vector>
 
 class EditorContext;
@@ -66,9 +67,22 @@ public:
     // drawn small. Needs a running QGuiApplication.
     QIcon iconFor(const PaletteEntry& entry) const;
 
+    // A plugin's canvas items and palette entries are one transaction (see
+    // ViewRegistry): a type that had an item or entry at begin is a
+    // conflict; rollback restores the state at begin.
+    void beginTransaction();
+    QStringList transactionConflicts() const { return conflicts_; }
+    void commitTransaction();
+    void rollbackTransaction();
+
 private:
-    std::map<QString, ItemFactory> items_;
-    std::map<QString, PaletteEntry> palette_;
+    struct Registrations {
+        std::map<QString, ItemFactory> items;
+        std::map<QString, PaletteEntry> palette;
+    };
+    Registrations registered_;
+    std::optional<Registrations> before_;
+    QStringList conflicts_;
 };
 
 #define FGC_CANVAS_NAME2(a, b) a##b

@@ -13,25 +13,54 @@ ViewRegistry& ViewRegistry::instance() {
     return registry;
 }
 
+template <class Map>
+void ViewRegistry::noteConflict(const Map Views::*map, const QString& type, const QString& what) {
+    if (before_ && ((*before_).*map).count(type)) conflicts_ << QStringLiteral("%1 of %2").arg(what, type);
+}
+
 bool ViewRegistry::registerVisualizer(const QString& type, const QString& kind, const QString& label,
                                       VisualizerFactory f, Suits suits) {
-    visualizers_[type].push_back({kind, label, type, std::move(f), std::move(suits)});
+    if (before_) {
+        auto old = before_->visualizers.find(type);
+        if (old != before_->visualizers.end())
+            for (const VisualizerKind& v : old->second)
+                if (v.kind == kind) conflicts_ << QStringLiteral("visualizer '%1' of %2").arg(kind, type);
+    }
+    views_.visualizers[type].push_back({kind, label, type, std::move(f), std::move(suits)});
     return true;
 }
 
 bool ViewRegistry::registerDialog(const QString& type, DialogFactory f) {
-    dialogs_[type] = std::move(f);
+    noteConflict(&Views::dialogs, type, QStringLiteral("dialog"));
+    views_.dialogs[type] = std::move(f);
     return true;
 }
 
 bool ViewRegistry::registerConfigurationItem(const QString& type, ItemFactory f) {
-    items_[type] = std::move(f);
+    noteConflict(&Views::items, type, QStringLiteral("configuration item"));
+    views_.items[type] = std::move(f);
     return true;
 }
 
 bool ViewRegistry::registerMenuExtension(const QString& type, MenuExtension f) {
-    menus_[type] = std::move(f);
+    noteConflict(&Views::menus, type, QStringLiteral("menu extension"));
+    views_.menus[type] = std::move(f);
     return true;
+}
+
+void ViewRegistry::beginTransaction() {
+    before_ = views_;
+    conflicts_.clear();
+}
+
+void ViewRegistry::commitTransaction() {
+    before_.reset();
+    conflicts_.clear();
+}
+
+void ViewRegistry::rollbackTransaction() {
+    if (before_) views_ = std::move(*before_);
+    commitTransaction();
 }
 
 QStringList ViewRegistry::lineage(const QString& type) {
@@ -44,8 +73,8 @@ QStringList ViewRegistry::lineage(const QString& type) {
 std::vector<ViewRegistry::VisualizerKind> ViewRegistry::visualizersFor(const QString& type) const {
     std::vector<VisualizerKind> found;
     for (const QString& t : lineage(type)) {
-        auto it = visualizers_.find(t);
-        if (it != visualizers_.end()) found.insert(found.end(), it->second.begin(), it->second.end());
+        auto it = views_.visualizers.find(t);
+        if (it != views_.visualizers.end()) found.insert(found.end(), it->second.begin(), it->second.end());
     }
     return found;
 }
@@ -77,8 +106,8 @@ SerializableDialog* ViewRegistry::createDialog(FWSerializable* object, EditorCon
                                                QWidget* parent) const {
     if (!object) return nullptr;
     for (const QString& t : lineage(object->getType())) {
-        auto it = dialogs_.find(t);
-        if (it == dialogs_.end()) continue;
+        auto it = views_.dialogs.find(t);
+        if (it == views_.dialogs.end()) continue;
         SerializableDialog* dialog = it->second(object, context, parent);
         // Views written like Listing 2.4 take no context: give it here, so
         // that their edits become undo commands.
@@ -90,8 +119,8 @@ SerializableDialog* ViewRegistry::createDialog(FWSerializable* object, EditorCon
 
 ConfigurationItem* ViewRegistry::createConfigurationItem(FWSerializable* object, EditorContext* context) const {
     for (const QString& t : lineage(object->getType())) {
-        auto it = items_.find(t);
-        if (it != items_.end()) return it->second(object, context);
+        auto it = views_.items.find(t);
+        if (it != views_.items.end()) return it->second(object, context);
     }
     return new ConfigurationItem(object, context);
 }
@@ -99,7 +128,7 @@ ConfigurationItem* ViewRegistry::createConfigurationItem(FWSerializable* object,
 void ViewRegistry::extendMenu(FWSerializable* object, EditorContext* context, QMenu* menu) const {
     // Every class of the hierarchy may add entries, the most specific first.
     for (const QString& t : lineage(object->getType())) {
-        auto it = menus_.find(t);
-        if (it != menus_.end()) it->second(object, context, menu);
+        auto it = views_.menus.find(t);
+        if (it != views_.menus.end()) it->second(object, context, menu);
     }
 }

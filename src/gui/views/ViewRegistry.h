@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -60,14 +61,31 @@ public:
     ConfigurationItem* createConfigurationItem(FWSerializable* object, EditorContext* context) const;
     void extendMenu(FWSerializable* object, EditorContext* context, QMenu* menu) const;
 
+    // A plugin's views are one transaction, like its classes in
+    // FWSerializableFactory: a view registered for a type (visualizers: type
+    // and kind) that had one at begin is a conflict, and rollback restores
+    // the registry as it was at begin.
+    void beginTransaction();
+    QStringList transactionConflicts() const { return conflicts_; }
+    void commitTransaction();
+    void rollbackTransaction();
+
 private:
     // Most specific first: [type, parent, ..., FWSerializable].
     static QStringList lineage(const QString& type);
 
-    std::map<QString, std::vector<VisualizerKind>> visualizers_;
-    std::map<QString, DialogFactory> dialogs_;
-    std::map<QString, ItemFactory> items_;
-    std::map<QString, MenuExtension> menus_;
+    struct Views {
+        std::map<QString, std::vector<VisualizerKind>> visualizers;
+        std::map<QString, DialogFactory> dialogs;
+        std::map<QString, ItemFactory> items;
+        std::map<QString, MenuExtension> menus;
+    };
+    template <class Map>
+    void noteConflict(const Map Views::*map, const QString& type, const QString& what);
+
+    Views views_;
+    std::optional<Views> before_;
+    QStringList conflicts_;
 };
 
 namespace ViewRegistryDetail {

@@ -1,4 +1,4 @@
-#include "gui/dialogs/FooDialog.h"
+#include "examplemodule/views/FooDialog.h"
 
 #include "examplemodule/Foo.h"
 #include "gui/views/ViewRegistry.h"

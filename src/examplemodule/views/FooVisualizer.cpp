@@ -1,4 +1,4 @@
-#include "gui/visualizers/FooVisualizer.h"
+#include "examplemodule/views/FooVisualizer.h"
 
 #include "examplemodule/Foo.h"
 #include "gui/views/ViewRegistry.h"

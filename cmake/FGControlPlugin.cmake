@@ -1,0 +1,44 @@
+# fgcontrol_add_plugin(TARGET NAME name SOURCES src... [CLASSES cls...] [HOST any|editor])
+#
+# Builds an FGControl module plugin: a MODULE library NAME.so holding the
+# sources, one of which declares the plugin class with
+#   Q_PLUGIN_METADATA(IID FWModulePlugin_iid FILE "NAME.json")
+# The function writes NAME.json (name, the framework version it is built
+# against, the host and the classes it provides) where moc finds it, and
+# links FGControl::framework. Link what else the plugin uses (e.g.
+# FGControl::factorgraph, FGControl::datasources, FGControl::gui) with
+# target_link_libraries. Used in the FGControl tree and, through
+# find_package(FGControl), by out-of-tree modules (docs/extending.md).
+function(fgcontrol_add_plugin target)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "NAME;HOST" "SOURCES;CLASSES")
+  if(NOT ARG_NAME)
+    message(FATAL_ERROR "fgcontrol_add_plugin(${target}): NAME is required")
+  endif()
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "fgcontrol_add_plugin(${target}): SOURCES is required")
+  endif()
+  if(NOT ARG_HOST)
+    set(ARG_HOST any)
+  endif()
+  if(NOT ARG_HOST STREQUAL "any" AND NOT ARG_HOST STREQUAL "editor")
+    message(FATAL_ERROR "fgcontrol_add_plugin(${target}): HOST is 'any' or 'editor', not '${ARG_HOST}'")
+  endif()
+  set(classes "")
+  foreach(class IN LISTS ARG_CLASSES)
+    if(classes)
+      string(APPEND classes ", ")
+    endif()
+    string(APPEND classes "\"${class}\"")
+  endforeach()
+  set(metadata_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}_metadata")
+  file(WRITE "${metadata_dir}/${ARG_NAME}.json.in"
+    "{\n  \"name\": \"${ARG_NAME}\",\n  \"framework\": \"${FGCONTROL_FRAMEWORK_VERSION}\",\n"
+    "  \"host\": \"${ARG_HOST}\",\n  \"classes\": [${classes}]\n}\n")
+  # Rewritten only when it changes, so that moc does not rerun every configure.
+  configure_file("${metadata_dir}/${ARG_NAME}.json.in" "${metadata_dir}/${ARG_NAME}.json" COPYONLY)
+
+  add_library(${target} MODULE ${ARG_SOURCES})
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME "${ARG_NAME}" AUTOMOC ON)
+  target_include_directories(${target} PRIVATE "${metadata_dir}")
+  target_link_libraries(${target} PRIVATE FGControl::framework Qt5::Core)
+endfunction()
