@@ -11,7 +11,8 @@ foreach(dir
     datasources datasources/pendulum datasources/worlds datasources/katana
     trainers control control/hnn control/katana
     emulator
-    cli)
+    cli
+    plugins)
   add_subdirectory(${dir})
 endforeach()
 if(FGC_BUILD_GUI)

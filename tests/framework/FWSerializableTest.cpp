@@ -158,3 +158,28 @@ TEST(ExtendedConnectorClass, RefusesTargetOfWrongClass) {
 }
 
 }  // namespace
+
+// A plugin's registrations (FWPluginHost): kept together or dropped together.
+TEST(FWSerializableFactory, ATransactionRollsBackEveryRegistrationAndReportsNamesRegisteredTwice) {
+    auto& f = FWSerializableFactory::instance();
+    const QStringList before = f.allTypes();
+    const auto makeCircle = [](const QString& name, FWSerializable* parent) -> FWSerializable* {
+        return new TestCircle(name, parent);
+    };
+    f.beginTransaction();
+    f.registerClass(QStringLiteral("TransactionNewType"), QStringLiteral("FWSerializable"), makeCircle);
+    f.registerClass(QStringLiteral("TestSquare"), QStringLiteral("FWSerializable"), makeCircle);
+    EXPECT_EQ(f.transactionConflicts(), QStringList({QStringLiteral("TestSquare")}));
+    EXPECT_EQ(f.transactionTypes(), QStringList({QStringLiteral("TransactionNewType"), QStringLiteral("TestSquare")}));
+    f.rollbackTransaction();
+    EXPECT_EQ(f.allTypes(), before);
+    EXPECT_EQ(f.parentOf(QStringLiteral("TestSquare")), QStringLiteral("TestShape"));
+    EXPECT_FALSE(f.inTransaction());
+
+    f.beginTransaction();
+    f.registerClass(QStringLiteral("TransactionKeptType"), QStringLiteral("FWSerializable"), makeCircle);
+    EXPECT_TRUE(f.transactionConflicts().isEmpty());
+    f.commitTransaction();
+    EXPECT_TRUE(f.isKnown(QStringLiteral("TransactionKeptType")));
+    EXPECT_TRUE(f.transactionTypes().isEmpty());
+}

@@ -87,7 +87,37 @@ private slots:
     void paletteIsBuiltFromRegisteredNodeTypes();
     void aTestNodeTypeIsAddedThroughItsPaletteModeAndUndone();
     void aNewFactorIsConnectedToTheSelectedVariablesInOneUndoStep();
+    void aRefusedPluginsViewsAreRolledBack();
 };
+
+// What FWPluginHost does with a plugin's views: registrations over existing
+// ones are conflicts, and a rollback leaves the registries as they were.
+void CanvasRegistryTest::aRefusedPluginsViewsAreRolledBack() {
+    ViewRegistry& views = ViewRegistry::instance();
+    CanvasRegistry& canvas = CanvasRegistry::instance();
+    const QString beacon = QStringLiteral("TestBeaconNode");
+    const std::size_t paletteBefore = canvas.palette().size();
+    TestBeaconNode node;
+
+    views.beginTransaction();
+    canvas.beginTransaction();
+    views.registerDialog(beacon, [](FWSerializable*, EditorContext*, QWidget*) -> SerializableDialog* { return nullptr; });
+    views.registerDialog(QStringLiteral("TransactionOnlyType"),
+                         [](FWSerializable*, EditorContext*, QWidget*) -> SerializableDialog* { return nullptr; });
+    canvas.registerItem(beacon, [](qint64) -> NodeItem* { return nullptr; });
+    QCOMPARE(views.transactionConflicts(), QStringList({QStringLiteral("dialog of TestBeaconNode")}));
+    QCOMPARE(canvas.transactionConflicts(), QStringList({QStringLiteral("canvas item of TestBeaconNode")}));
+    views.rollbackTransaction();
+    canvas.rollbackTransaction();
+
+    // The test's own dialog and item are back, the plugin's are gone.
+    std::unique_ptr<SerializableDialog> dialog(views.createDialog(&node, nullptr, nullptr));
+    QVERIFY(dynamic_cast<TestBeaconDialog*>(dialog.get()));
+    std::unique_ptr<NodeItem> item(canvas.createItem(beacon, 1));
+    QVERIFY(dynamic_cast<TestBeaconItem*>(item.get()));
+    QCOMPARE(canvas.palette().size(), paletteBefore);
+    QVERIFY(views.transactionConflicts().isEmpty());
+}
 
 void CanvasRegistryTest::paletteIsBuiltFromRegisteredNodeTypes() {
     QStringList types;

@@ -1,0 +1,69 @@
+# fgcontrol-cli with FGC_PLUGIN_PATH=FOLDER: each broken plugin is refused
+# with its reason (on `plugins` and on stderr, naming the file), nothing of
+# a refused plugin is registered, and the good plugins load.
+#   cmake -DCLI=... -DFOLDER=... -DBUILD_PLUGINS=... -DSETUPS=... -DVERSION=... -P CheckPluginRefusals.cmake
+function(run_cli out err status)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env FGC_PLUGIN_PATH=${FOLDER} ${CLI} ${ARGN}
+                  OUTPUT_VARIABLE o ERROR_VARIABLE e RESULT_VARIABLE r)
+  set(${out} "${o}" PARENT_SCOPE)
+  set(${err} "${e}" PARENT_SCOPE)
+  set(${status} "${r}" PARENT_SCOPE)
+endfunction()
+function(expect text what)
+  string(FIND "${text}" "${what}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "expected\n  ${what}\nin\n${text}")
+  endif()
+endfunction()
+function(expect_not text what)
+  string(FIND "${text}" "${what}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "did not expect\n  ${what}\nin\n${text}")
+  endif()
+endfunction()
+
+run_cli(out err status plugins)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "plugins exited with ${status}: ${err}")
+endif()
+expect("${out}" "refused\t-\t${FOLDER}/notaplugin.so\tnot a plugin (no Qt plugin metadata)\n")
+expect("${out}" "refused\t-\t${FOLDER}/randomlib.so\tnot a plugin (no Qt plugin metadata)\n")
+expect("${out}" "refused\twrongversion\t${FOLDER}/wrongversion.so\tbuilt for FGControl framework '0.0.1', this is ${VERSION}\n")
+expect("${out}" "refused\tthrowing\t${FOLDER}/throwing.so\tthrew while registering: its calibration table is missing\n")
+expect("${out}" "refused\tduplicate\t${FOLDER}/duplicate.so\tregisters names that exist already: FactorGraph\n")
+expect("${out}" "loaded\tgoodplugin\t${FOLDER}/goodplugin.so\tGoodPluginThing\n")
+expect("${out}" "loaded\texamplemodule\t${BUILD_PLUGINS}/examplemodule.so\tFoo\n")
+# Every refusal is also reported when the program starts, naming the file.
+foreach(file notaplugin randomlib wrongversion throwing duplicate)
+  expect("${err}" "fgcontrol-cli: plugin ${FOLDER}/${file}.so refused: ")
+endforeach()
+expect_not("${err}" "goodplugin.so")
+
+run_cli(types err status list-types)
+expect("${types}" "GoodPluginThing\tFWSerializable\tinstantiable\n")
+expect("${types}" "Foo\tExtendedConnectorClass\tinstantiable\n")
+# The framework's FactorGraph, not the duplicate's (which named FWSerializable as parent).
+expect("${types}" "FactorGraph\tFWConnectorClass\tinstantiable\n")
+# Nothing of a refused plugin half-registers.
+foreach(class WrongVersionThing ThrowingThing HalfRegisteredThing)
+  expect_not("${types}" "${class}\t")
+endforeach()
+
+run_cli(out err status info ${SETUPS}/uses-good.xml --no-data)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "info on a setup of the good plugin failed: ${err}")
+endif()
+expect("${out}" "GoodPluginThing\tthing\t1000001\n")
+
+# A setup needing a class of a plugin that was refused names both.
+run_cli(out err status info ${SETUPS}/needs-wrongversion.xml --no-data)
+if(NOT status EQUAL 2)
+  message(FATAL_ERROR "info on a setup needing a refused plugin's class exited with ${status}")
+endif()
+expect("${err}" "needs-wrongversion.xml:3:")
+expect("${err}" "class WrongVersionThing is provided by plugin 'wrongversion', which is not loaded")
+run_cli(out err status info ${SETUPS}/needs-unknown.xml --no-data)
+if(NOT status EQUAL 2)
+  message(FATAL_ERROR "info on a setup needing an unknown class exited with ${status}")
+endif()
+expect("${err}" "no loaded module provides class NoModuleHasThis")
