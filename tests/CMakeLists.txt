@@ -12,7 +12,8 @@ foreach(dir
     trainers control control/hnn control/katana
     emulator
     cli
-    plugins)
+    plugins
+    install)
   add_subdirectory(${dir})
 endforeach()
 if(FGC_BUILD_GUI)
