@@ -13,6 +13,7 @@ packages=(
   openmpi-bin libopenmpi-dev
   liborocos-kdl-dev
   xvfb xauth python3
+  dpkg-dev
 )
 
 missing=()
