@@ -26,9 +26,19 @@ list(APPEND test_plugins fgc_test_randomlib)
 # A text file that only has the name of a plugin.
 file(WRITE ${FGC_TEST_PLUGIN_DIR}/notaplugin.so "This is a text file, not a shared library.\n")
 
+# The editor refuses a plugin of views that registers a view twice.
+set(editor "")
+if(FGC_BUILD_GUI)
+  fgcontrol_add_plugin(fgc_test_plugin_duplicateviews NAME duplicateviews HOST editor SOURCES DuplicateViewsPlugin.cpp)
+  target_link_libraries(fgc_test_plugin_duplicateviews PRIVATE fgc_gui)
+  set_target_properties(fgc_test_plugin_duplicateviews PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FGC_TEST_PLUGIN_DIR})
+  list(APPEND test_plugins fgc_test_plugin_duplicateviews)
+  set(editor -DEDITOR=$<TARGET_FILE:fgcontrol> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/editor)
+endif()
+
 add_custom_target(fgc_test_plugins ALL DEPENDS ${test_plugins})
 add_test(NAME plugins.refusals
-  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:fgcontrol-cli> -DFOLDER=${FGC_TEST_PLUGIN_DIR}
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:fgcontrol-cli> ${editor} -DFOLDER=${FGC_TEST_PLUGIN_DIR}
           -DBUILD_PLUGINS=${FGC_BUILD_PLUGIN_DIR} -DSETUPS=${CMAKE_CURRENT_SOURCE_DIR}
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPluginRefusals.cmake)
-set_tests_properties(plugins.refusals PROPERTIES LABELS plugins TIMEOUT 60)
+set_tests_properties(plugins.refusals PROPERTIES LABELS plugins TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

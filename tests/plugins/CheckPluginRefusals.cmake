@@ -1,7 +1,9 @@
 # fgcontrol-cli with FGC_PLUGIN_PATH=FOLDER: each broken plugin is refused
 # with its reason (on `plugins` and on stderr, naming the file), nothing of
 # a refused plugin is registered, and the good plugins load.
-#   cmake -DCLI=... -DFOLDER=... -DBUILD_PLUGINS=... -DSETUPS=... -DVERSION=... -P CheckPluginRefusals.cmake
+# With -DEDITOR, the editor likewise, and it refuses a plugin of views
+# that registers a view twice (which the CLI skips).
+#   cmake -DCLI=... [-DEDITOR=... -DWORK=...] -DFOLDER=... -DBUILD_PLUGINS=... -DSETUPS=... -DVERSION=... -P CheckPluginRefusals.cmake
 function(run_cli out err status)
   execute_process(COMMAND ${CMAKE_COMMAND} -E env FGC_PLUGIN_PATH=${FOLDER} ${CLI} ${ARGN}
                   OUTPUT_VARIABLE o ERROR_VARIABLE e RESULT_VARIABLE r)
@@ -67,3 +69,22 @@ if(NOT status EQUAL 2)
   message(FATAL_ERROR "info on a setup needing an unknown class exited with ${status}")
 endif()
 expect("${err}" "no loaded module provides class NoModuleHasThis")
+
+if(EDITOR)
+  run_cli(out err status plugins)
+  expect("${out}" "skipped\tduplicateviews\t${FOLDER}/duplicateviews.so\tviews for the editor\n")
+  # The editor opens a setup of the good plugin; it reports every refusal,
+  # the views plugin's among them.
+  file(REMOVE_RECURSE ${WORK})
+  file(MAKE_DIRECTORY ${WORK})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env FGC_PLUGIN_PATH=${FOLDER} ${EDITOR}
+                          --screenshot ${WORK}/shot.png --no-data ${SETUPS}/uses-good.xml
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE status)
+  if(NOT status EQUAL 0 OR NOT EXISTS ${WORK}/shot.png)
+    message(FATAL_ERROR "the editor did not open a setup of the good plugin (status ${status}):\n${err}")
+  endif()
+  expect("${err}" "fgcontrol: plugin ${FOLDER}/duplicateviews.so refused: registers names that exist already: dialog of FactorGraph\n")
+  foreach(file notaplugin randomlib wrongversion throwing duplicate)
+    expect("${err}" "fgcontrol: plugin ${FOLDER}/${file}.so refused: ")
+  endforeach()
+endif()
