@@ -14,6 +14,7 @@ packages=(
   liborocos-kdl-dev
   xvfb xauth python3
   pybind11-dev python3-dev python3-numpy python3-pytest
+  dpkg-dev
 )
 
 missing=()

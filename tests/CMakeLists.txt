@@ -11,7 +11,9 @@ foreach(dir
     datasources datasources/pendulum datasources/worlds datasources/katana
     trainers control control/hnn control/katana
     emulator
-    cli)
+    cli
+    plugins
+    install)
   add_subdirectory(${dir})
 endforeach()
 if(FGC_BUILD_GUI)
