@@ -35,13 +35,14 @@ namespace {
 const char convertUsage[] =
     "usage: fgcontrol-cli convert IN OUT [--graph NAME]\n"
     "  IN:  MODEL.fg, MODEL.uai or SETUP.xml (with SETUP.data if it exists)\n"
-    "  OUT: MODEL.fg, or SETUP.xml (writes SETUP.xml and SETUP.data holding one\n"
-    "       FactorGraph named after IN's base name); writing .uai is not supported\n"
+    "  OUT: MODEL.fg, MODEL.uai (MARKOV), or SETUP.xml (writes SETUP.xml and\n"
+    "       SETUP.data holding one FactorGraph named after IN's base name)\n"
     "  --graph NAME   the FactorGraph of a setup IN (default: the only one)\n"
     "  --no-data      read a setup IN without its .data file\n"
     "Labels and tables are kept exactly (a setup's variable names are the labels).\n"
     "A .fg cannot hold variables that no factor uses, CPD flags, or labels that\n"
-    "are not distinct non-negative integers (then variables are numbered by index).\n";
+    "are not distinct non-negative integers (then variables are numbered by index).\n"
+    "A .uai stores no labels at all: variable i of the model is UAI variable i.\n";
 
 const char inferUsage[] =
     "usage: fgcontrol-cli infer MODEL [options]\n"
@@ -194,11 +195,21 @@ int convert(const QStringList& args, std::ostream& out, std::ostream& err) {
     if (options.has(QStringLiteral("--graph")) && graphName.isEmpty())
         throwBadValue(QStringLiteral("--graph"), "", "a FactorGraph name");
     const Format outFormat = formatOf(outPath, "output");
-    if (outFormat == Format::Uai) throw FWError(s(outPath) + ": writing .uai is not supported");
     formatOf(in, "input");
     const LoadedModel loaded = loadModel(in, graphName, options.has(QStringLiteral("--no-data")), err);
     std::string report;
-    if (outFormat == Format::Fg) {
+    if (outFormat == Format::Uai) {
+        writeUaiFile(s(outPath), loaded.model);
+        report = "wrote " + s(outPath) + "\n";
+        bool labelsAreIndices = true, cpd = false;
+        for (std::size_t i = 0; i < loaded.model.variables.size(); ++i)
+            labelsAreIndices = labelsAreIndices && loaded.model.variables[i].label == std::to_string(i);
+        for (const DiscreteFactor& f : loaded.model.factors) cpd = cpd || f.cpd;
+        if (!labelsAreIndices)
+            err << "convert: note: .uai stores no labels; " << s(outPath)
+                << " numbers the variables 0, 1, ... in the model's order\n";
+        if (cpd) err << "convert: note: the factors' CPD flags are not stored in " << s(outPath) << "\n";
+    } else if (outFormat == Format::Fg) {
         std::vector<bool> used(loaded.model.variables.size(), false);
         bool cpd = false;
         for (const DiscreteFactor& f : loaded.model.factors) {

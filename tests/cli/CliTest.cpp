@@ -3,6 +3,7 @@
 #include "CliTestUtil.h"
 
 #include "factorgraph/FactorGraph.h"
+#include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
 #include "factorgraph/engine/ExactInference.h"
 #include "factorgraph/io/FgFormat.h"
@@ -159,19 +160,65 @@ TEST_F(CliTempDir, ConvertUaiToFgAndSetup) {
     EXPECT_EQ(a, cli({"infer", q(xml)}).out);
 }
 
+// .fg -> .uai -> .fg: the same variables (state counts) and factors (scopes
+// and every table entry, to the last bit). Labels survive only where they
+// are 0..n-1 (a .uai has indices only); hoi4.fg's are not, and convert says so.
+TEST_F(CliTempDir, ConvertFgToUaiAndBackKeepsTheFactors) {
+    for (const char* name : {"alarm.fg", "testfast.fg", "hoi4.fg", "zeroes1.fg"}) {
+        SCOPED_TRACE(name);
+        const std::string uai = path("m.uai"), back = path("back.fg");
+        CliResult r = cli({"convert", q(libdai(name)), q(uai)});
+        ASSERT_EQ(r.rc, 0) << r.err;
+        EXPECT_EQ(r.out, "wrote " + uai + "\n");
+        const bool labelsAreIndices = std::string(name) != "hoi4.fg";
+        EXPECT_EQ(r.err.find("stores no labels") == std::string::npos, labelsAreIndices) << r.err;
+        ASSERT_EQ(cli({"convert", q(uai), q(back)}).rc, 0);
+        const DiscreteModel original = readFgFile(libdai(name));
+        const DiscreteModel viaUai = readUaiFile(uai);
+        const DiscreteModel again = readFgFile(back);
+        for (const DiscreteModel* m : {&viaUai, &again}) {
+            ASSERT_EQ(m->variables.size(), original.variables.size());
+            for (std::size_t v = 0; v < original.variables.size(); ++v)
+                EXPECT_EQ(m->variables[v].states, original.variables[v].states) << "variable " << v;
+            ASSERT_EQ(m->factors.size(), original.factors.size());
+            for (std::size_t f = 0; f < original.factors.size(); ++f) {
+                EXPECT_EQ(m->factors[f].variables, original.factors[f].variables) << "factor " << f;
+                ASSERT_EQ(m->factors[f].table.size(), original.factors[f].table.size()) << "factor " << f;
+                for (std::size_t e = 0; e < original.factors[f].table.size(); ++e)
+                    EXPECT_EQ(m->factors[f].table[e], original.factors[f].table[e]) << "factor " << f << " entry " << e;
+            }
+        }
+        std::string difference;
+        if (labelsAreIndices) {
+            EXPECT_TRUE(sameModel(original, again, &difference)) << difference;
+        }
+    }
+}
+
+// A setup whose variables have names: the .uai numbers them, and says so.
+TEST_F(CliTempDir, ConvertSetupToUaiNotesTheLostLabels) {
+    FWRoot root;
+    auto* graph = new FactorGraph(QStringLiteral("named"), &root);
+    VariableNode* a = graph->addVariable(QStringLiteral("angle"), 3);
+    VariableNode* b = graph->addVariable(QStringLiteral("speed"), 2);
+    graph->addFactor(QStringLiteral("f"), {a, b})->setTable({1, 2, 3, 4, 5, 6});
+    const std::string xml = path("named.xml"), uai = path("named.uai");
+    FWSetupFile::save(root, q(xml), FWSetupFile::dataPathFor(q(xml)));
+    const CliResult r = cli({"convert", q(xml), q(uai)});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_NE(r.err.find("convert: note: .uai stores no labels"), std::string::npos) << r.err;
+    const DiscreteModel m = readUaiFile(uai);
+    ASSERT_EQ(m.variables.size(), 2u);
+    EXPECT_EQ(m.variables[0].states, 3);
+    EXPECT_EQ(m.variables[1].states, 2);
+    ASSERT_EQ(m.factors.size(), 1u);
+    EXPECT_EQ(m.factors[0].variables, (std::vector<int>{0, 1}));
+    EXPECT_EQ(m.factors[0].table, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+}
+
 TEST_F(CliTempDir, ConvertRefusals) {
     const std::string xml = path("m.xml");
     ASSERT_EQ(cli({"convert", q(libdai("testfast.fg")), q(xml)}).rc, 0);
-    for (const QStringList& args : std::vector<QStringList>{
-             {"convert", q(libdai("testfast.fg")), q(path("out.uai"))},
-             {"convert", q(xml), q(path("out.UAI"))},
-         }) {
-        const CliResult r = cli(args);
-        EXPECT_EQ(r.rc, 2);
-        EXPECT_TRUE(r.out.empty());
-        EXPECT_NE(r.err.find("writing .uai is not supported"), std::string::npos) << r.err;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    }
     struct Case {
         QStringList args;
         std::string message;
@@ -185,6 +232,7 @@ TEST_F(CliTempDir, ConvertRefusals) {
         {{"convert", q(libdai("testfast.fg"))}, "needs IN and OUT"},
         {{"convert", q(libdai("testfast.fg")), q(path("a.fg")), q(path("b.fg"))}, "too many arguments"},
         {{"convert", "--frob", q(libdai("testfast.fg")), q(path("a.fg"))}, "unknown option '--frob'"},
+        {{"convert", q(libdai("testfast.fg")), q(path("no-such-dir/out.uai"))}, "no-such-dir/out.uai"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.args.join(' ').toStdString());

@@ -5,10 +5,12 @@
 #include <fstream>
 #include <new>
 #include <ostream>
+#include <sstream>
 #include <unordered_map>
 #include <vector>
 
 #include "factorgraph/io/TextScanner.h"
+#include "storage/AtomicFile.h"
 
 using fgio_detail::describe;
 using fgio_detail::Expect;
@@ -264,6 +266,18 @@ void writeUai(std::ostream& out, const DiscreteModel& model) {
     }
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     if (!out) throw FWError("writing the .uai file failed");
+}
+
+void writeUaiFile(const std::string& path, const DiscreteModel& model) {
+    std::ostringstream text;
+    try {
+        writeUai(text, model);
+    } catch (const FWError& e) {
+        FWError::Location where;
+        where.file = path;
+        throw e.within(where);
+    }
+    writeFileAtomically(path, text.str());
 }
 
 StateEvidence readUaiEvid(std::istream& in, const std::string& fileName) {

@@ -24,6 +24,9 @@ DiscreteModel readUaiFile(const std::string& path, const ReadLimits& limits = {}
 // are not stored: variable i of the model is UAI variable i. The model is
 // validated first; throws FWError if the stream fails.
 void writeUai(std::ostream& out, const DiscreteModel& model);
+// The same into a file, written aside and renamed over `path` (AtomicFile);
+// errors name the file.
+void writeUaiFile(const std::string& path, const DiscreteModel& model);
 
 // Observed states: UAI variable number -> state.
 using StateEvidence = std::map<int, int>;
