@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   g++ make cmake ccache pkg-config
   qtbase5-dev libqt5svg5-dev libqt5charts5-dev libeigen3-dev
-  libserial-dev libmuparser-dev zlib1g-dev
+  libserial-dev libmuparser-dev zlib1g-dev libgraphviz-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev

@@ -2,6 +2,8 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Svg Charts Concurrent)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+# Auto layout of the canvas (canvas/GraphLayout, the only user).
+pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
 
 set(CMAKE_AUTORCC ON)
 
@@ -24,7 +26,7 @@ add_library(fgc_gui SHARED ${FGC_GUI_SOURCES} ${CMAKE_SOURCE_DIR}/resources/fgco
 target_include_directories(fgc_gui PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fgc_gui
   PUBLIC fgc_framework fgc_factorgraph fgc_examplemodule Qt5::Widgets Qt5::Svg Qt5::Charts Qt5::Concurrent
-  PRIVATE PkgConfig::MUPARSER fgc_error fgc_storage)
+  PRIVATE PkgConfig::MUPARSER PkgConfig::GRAPHVIZ fgc_error fgc_io fgc_storage)
 # Learning and pendulum views: trainers, pendulum models, controllers.
 target_link_libraries(fgc_gui PUBLIC fgc_control)
 

@@ -3,7 +3,9 @@
 add_executable(test_gui
   GuiTestMain.cpp
   GuiTestSupport.cpp
+  AutoLayoutTest.cpp
   CanvasTest.cpp
+  CanvasExportTest.cpp
   CanvasRegistryTest.cpp
   ConfigurationTest.cpp
   CoalescingTest.cpp
@@ -13,14 +15,18 @@ add_executable(test_gui
   HnnViewsTest.cpp
   JobRunnerTest.cpp
   KatanaViewsTest.cpp
+  ModelFilesTest.cpp
   PropertiesTest.cpp
 )
-target_link_libraries(test_gui PRIVATE fgc_gui fgc_test_support Qt5::Test)
+# ModelFilesTest reads what the editor exports (fgc_io) and imports tests/data.
+target_link_libraries(test_gui PRIVATE fgc_gui fgc_io fgc_test_support Qt5::Test)
+target_compile_definitions(test_gui PRIVATE FGC_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
 # The serial arm's view is tested against the Katana emulator.
 add_dependencies(test_gui fgcontrol-katana-emulator)
 target_compile_definitions(test_gui PRIVATE FGC_KATANA_EMULATOR="$<TARGET_FILE:fgcontrol-katana-emulator>")
 target_include_directories(test_gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(suite canvas canvasregistry configuration coalescing factordialog files hnncanvas hnnviews jobs katana properties)
+foreach(suite autolayout canvas canvasexport canvasregistry configuration coalescing factordialog files hnncanvas hnnviews jobs
+              katana modelfiles properties)
   add_test(NAME gui.${suite} COMMAND test_gui ${suite})
   set_tests_properties(gui.${suite} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FGC_EXAMPLES=${CMAKE_SOURCE_DIR}/examples"

@@ -5,7 +5,9 @@
 #include <map>
 #include <memory>
 
+std::unique_ptr<QObject> makeAutoLayoutTest();
 std::unique_ptr<QObject> makeCanvasTest();
+std::unique_ptr<QObject> makeCanvasExportTest();
 std::unique_ptr<QObject> makeCanvasRegistryTest();
 std::unique_ptr<QObject> makeConfigurationTest();
 std::unique_ptr<QObject> makeCoalescingTest();
@@ -15,6 +17,7 @@ std::unique_ptr<QObject> makeHnnCanvasTest();
 std::unique_ptr<QObject> makeHnnViewsTest();
 std::unique_ptr<QObject> makeJobRunnerTest();
 std::unique_ptr<QObject> makeKatanaViewsTest();
+std::unique_ptr<QObject> makeModelFilesTest();
 std::unique_ptr<QObject> makePropertiesTest();
 
 // `test_gui SUITE [QTest options]` runs one suite; without a suite, all.
@@ -22,7 +25,9 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("FGControlTests"));
     const std::map<QString, std::function<std::unique_ptr<QObject>()>> suites = {
+        {QStringLiteral("autolayout"), makeAutoLayoutTest},
         {QStringLiteral("canvas"), makeCanvasTest},
+        {QStringLiteral("canvasexport"), makeCanvasExportTest},
         {QStringLiteral("canvasregistry"), makeCanvasRegistryTest},
         {QStringLiteral("configuration"), makeConfigurationTest},
         {QStringLiteral("coalescing"), makeCoalescingTest},
@@ -32,6 +37,7 @@ int main(int argc, char** argv) {
         {QStringLiteral("hnnviews"), makeHnnViewsTest},
         {QStringLiteral("jobs"), makeJobRunnerTest},
         {QStringLiteral("katana"), makeKatanaViewsTest},
+        {QStringLiteral("modelfiles"), makeModelFilesTest},
         {QStringLiteral("properties"), makePropertiesTest}};
     QStringList args = QApplication::arguments();
     const QString chosen = args.size() > 1 && suites.count(args[1]) ? args.takeAt(1) : QString();

@@ -10,9 +10,12 @@
 #include "gui/configuration/ConfigurationScene.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/ImageFiles.h"
+#include "gui/app/ModelFiles.h"
 #include "gui/jobs/InferenceResults.h"
 #include "gui/jobs/InferenceRunner.h"
 #include "gui/properties/PropertiesWindow.h"
+#include "gui/commands/AutoLayoutCommand.h"
+#include "gui/commands/ImportModelCommand.h"
 #include "gui/commands/ImportTraceCommand.h"
 #include "gui/dialogs/SerializableDialog.h"
 #include "gui/dialogs/TraceImportDialog.h"
@@ -20,6 +23,8 @@
 #include "gui/app/ZoomableView.h"
 #include "gui/canvas/CanvasRegistry.h"
 #include "gui/canvas/FactorGraphScene.h"
+#include "gui/canvas/GraphLayout.h"
+#include "factorgraph/Node.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -28,9 +33,11 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -39,6 +46,7 @@
 #include <QUndoStack>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <functional>
 
 namespace {
@@ -181,6 +189,16 @@ void MainWindow::createActions() {
     exportTrace->setObjectName(QStringLiteral("exportTraceCsv"));
     exportTrace->setToolTip(tr("Write the selected data model's recorded trace as a CSV file"));
     file->addSeparator();
+    QAction* importModel = file->addAction(tr("Import &model (.fg, .uai)..."), this, &MainWindow::askAndImportModel);
+    importModel->setObjectName(QStringLiteral("importModel"));
+    importModel->setToolTip(tr("Add a factor graph read from a libDAI .fg or UAI .uai file to the setup"));
+    QAction* exportModel = file->addAction(tr("Export m&odel (.fg, .uai)..."), this, &MainWindow::askAndExportModel);
+    exportModel->setObjectName(QStringLiteral("exportModel"));
+    exportModel->setToolTip(tr("Write the factor graph on the canvas as a libDAI .fg or UAI .uai file"));
+    QAction* exportCanvas = file->addAction(tr("Export &canvas (SVG, PNG, PDF)..."), this, &MainWindow::askAndExportCanvas);
+    exportCanvas->setObjectName(QStringLiteral("exportCanvas"));
+    exportCanvas->setToolTip(tr("Save what the canvas shows, or the whole graph, as an image"));
+    file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
     tools->addAction(newAction);
     tools->addAction(openAction);
@@ -215,6 +233,11 @@ void MainWindow::createActions() {
     deleteAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     canvasView_->addAction(deleteAction);
     configurationView_->addAction(deleteAction);
+    edit->addSeparator();
+    QAction* layoutAction = edit->addAction(tr("Auto &layout"), this, [this] { autoLayout(); });
+    layoutAction->setObjectName(QStringLiteral("autoLayout"));
+    layoutAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    layoutAction->setToolTip(tr("Place every node of the graph with Graphviz (dot for trees, neato or sfdp otherwise)"));
 
     QMenu* view = menuBar()->addMenu(tr("&Canvas"));
     modes_ = new QActionGroup(this);
@@ -363,7 +386,8 @@ void MainWindow::newSetup() {
 void MainWindow::open() {
     if (!maybeSave()) return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open setup or data"), QFileInfo(path_).path(),
-                                                      tr("Setups and data (*.xml *.data);;Setups (*.xml);;Data (*.data)"));
+                                                      tr("Setups, data and models (*.xml *.data *.fg *.uai);;Setups (*.xml);;"
+                                                         "Data (*.data);;Models (*.fg *.uai)"));
     if (!path.isEmpty()) openFile(path);
 }
 
@@ -386,6 +410,10 @@ void MainWindow::askToOpenWithoutData(const QString& path, const QString& messag
 }
 
 void MainWindow::openFile(const QString& path, FWSetupFile::DataUse use) {
+    if (ModelFiles::isModelFile(path)) {
+        openModel(path);
+        return;
+    }
     if (path.endsWith(QLatin1String(".data"), Qt::CaseInsensitive)) {
         // Non-structural data into the current setup (§2.3.1): all or nothing.
         if (context_->canvasGraph() && context_->refuseIfBusy(context_->canvasGraph(), tr("load data"))) {
@@ -639,6 +667,197 @@ bool MainWindow::exportTrace(const QString& csvPath) {
     }
     setStatus(tr("Wrote %1 steps of '%2' to %3").arg(model->recordedSteps()).arg(model->name(), csvPath));
     return true;
+}
+
+void MainWindow::openModel(const QString& path) {
+    // Small enough to read on the GUI thread: the readers refuse tables
+    // beyond FWMemoryLimits, and laying out needs the canvas items anyway.
+    auto root = std::make_unique<FWRoot>();
+    QString layoutNote;
+    try {
+        ModelFiles::buildLaidOut(ModelFiles::read(path), path, root.get(), &layoutNote);
+    } catch (const FWError& e) {
+        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), QString::fromStdString(e.what()));
+        emit openFinished(false);
+        return;
+    }
+    for (const QPointer<QDockWidget>& d : visualizerDocks_) delete d.data();
+    visualizerDocks_.clear();
+    for (const QPointer<QDockWidget>& d : childInspectors_) delete d.data();
+    childInspectors_.clear();
+    // Not a setup: Save asks where to write the new setup's .xml.
+    path_.clear();
+    context_->replaceRoot(std::move(root));
+    context_->undoStack()->setClean();
+    growCanvasToFitGraph();
+    canvasView_->zoomToFit();
+    updateTitle();
+    setStatus(tr("Opened the model %1 (%2); Save writes it as a setup").arg(path, layoutNote));
+    emit openFinished(true);
+}
+
+bool MainWindow::importModel(const QString& path) {
+    const QString title = tr("Cannot import %1").arg(QFileInfo(path).fileName());
+    FWRoot aside;
+    FactorGraph* graph = nullptr;
+    QString layoutNote;
+    try {
+        graph = ModelFiles::buildLaidOut(ModelFiles::read(path), path, &aside, &layoutNote);
+    } catch (const FWError& e) {
+        showError(title, QString::fromStdString(e.what()));
+        return false;
+    }
+    const int variables = static_cast<int>(graph->variables().size());
+    const int factors = static_cast<int>(graph->factors().size());
+    if (!context_->push(new ImportModelCommand(context_, graph, QFileInfo(path).fileName()))) {
+        showError(title, context_->lastRefusal());
+        return false;
+    }
+    growCanvasToFitGraph();
+    canvasView_->zoomToFit();
+    setStatus(tr("Imported %1: %2 variables, %3 factors, %4").arg(path).arg(variables).arg(factors).arg(layoutNote));
+    return true;
+}
+
+bool MainWindow::exportModel(const QString& path) {
+    const QString title = tr("Cannot export the model");
+    FactorGraph* graph = context_->canvasGraph();
+    if (!graph) {
+        showError(title, tr("There is no factor graph on the canvas"));
+        return false;
+    }
+    try {
+        ModelFiles::write(graph->toDiscreteModel(), path);
+    } catch (const FWError& e) {
+        showError(title, QString::fromStdString(e.what()));
+        return false;
+    }
+    setStatus(tr("Wrote '%1' to %2").arg(graph->name(), path));
+    return true;
+}
+
+void MainWindow::askAndImportModel() {
+    QString path;
+    if (modelFileChooser_)
+        path = modelFileChooser_(true);
+    else
+        path = QFileDialog::getOpenFileName(this, tr("Import a factor graph"), QFileInfo(path_).path(),
+                                            tr("Models (*.fg *.uai);;libDAI (*.fg);;UAI (*.uai)"));
+    if (!path.isEmpty()) importModel(path);
+}
+
+void MainWindow::askAndExportModel() {
+    if (!context_->canvasGraph()) {
+        showError(tr("Cannot export the model"), tr("There is no factor graph on the canvas"));
+        return;
+    }
+    QString path;
+    if (modelFileChooser_) {
+        path = modelFileChooser_(false);
+    } else {
+        QString filter;
+        path = QFileDialog::getSaveFileName(this, tr("Export '%1'").arg(context_->canvasGraph()->name()),
+                                            QFileInfo(path_).path(), tr("libDAI (*.fg);;UAI (*.uai)"), &filter);
+        if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty())
+            path += filter.contains(QLatin1String("uai")) ? QLatin1String(".uai") : QLatin1String(".fg");
+    }
+    if (!path.isEmpty()) exportModel(path);
+}
+
+bool MainWindow::autoLayout() {
+    const QString title = tr("Cannot lay out the graph");
+    FactorGraph* graph = context_->canvasGraph();
+    if (!graph) {
+        showError(title, tr("There is no factor graph on the canvas"));
+        return false;
+    }
+    if (context_->refuseIfBusy(graph, tr("lay out the graph"))) {
+        lastError_ = context_->lastRefusal();
+        return false;
+    }
+    GraphLayout::Engine engine = GraphLayout::Engine::Dot;
+    std::map<qint64, QPointF> positions;
+    try {
+        positions = GraphLayout::layOut(*graph, &engine);
+    } catch (const FWError& e) {
+        showError(title, QString::fromStdString(e.what()));
+        return false;
+    }
+    std::map<qint64, MoveNodesCommand::Move> moves;
+    for (const auto& [id, to] : positions)
+        if (auto* node = dynamic_cast<Node*>(context_->findById(id))) moves[id] = {node->position(), to};
+    if (moves.empty()) {
+        setStatus(tr("The graph has no nodes to lay out"));
+        return true;
+    }
+    const int count = static_cast<int>(moves.size());
+    if (!context_->push(new AutoLayoutCommand(context_, std::move(moves), GraphLayout::engineName(engine)))) {
+        showError(title, context_->lastRefusal());
+        return false;
+    }
+    growCanvasToFitGraph();
+    canvasView_->zoomToFit();
+    setStatus(tr("Laid out %1 nodes with %2").arg(count).arg(GraphLayout::engineName(engine)));
+    return true;
+}
+
+void MainWindow::growCanvasToFitGraph() {
+    canvas_->sync();
+    const QRectF needed = canvas_->itemsBoundingRect().adjusted(-400, -400, 400, 400);
+    if (!canvas_->sceneRect().contains(needed)) canvas_->setSceneRect(canvas_->sceneRect() | needed);
+}
+
+bool MainWindow::exportCanvas(const QString& path, CanvasExtent extent) {
+    const QString title = tr("Cannot export the canvas");
+    QRectF source;
+    QSize size;
+    if (extent == CanvasExtent::Screen) {
+        const QRect visible = canvasView_->viewport()->rect();
+        source = canvasView_->mapToScene(visible).boundingRect();
+        size = visible.size();
+    } else {
+        source = canvas_->itemsBoundingRect().adjusted(-20, -20, 20, 20);
+        // At the view's zoom, so that the export looks as the canvas does;
+        // at most maxSide pixels on the longer side.
+        constexpr double maxSide = 10000;
+        const double scale = std::min(canvasView_->zoom(), maxSide / std::max(source.width(), source.height()));
+        size = (source.size() * scale).toSize().expandedTo(QSize(1, 1));
+    }
+    const QString name = context_->canvasGraph() ? context_->canvasGraph()->name() : tr("canvas");
+    try {
+        ImageFiles::saveDrawing(size, name,
+                                [&](QPainter& painter) {
+                                    canvas_->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), source,
+                                                    Qt::KeepAspectRatio);
+                                },
+                                path);
+    } catch (const FWError& e) {
+        showError(title, QString::fromStdString(e.what()));
+        return false;
+    }
+    setStatus(tr("Exported the canvas (%1 x %2) to %3").arg(size.width()).arg(size.height()).arg(path));
+    return true;
+}
+
+void MainWindow::askAndExportCanvas() {
+    CanvasExportChoice choice;
+    if (canvasExportChooser_) {
+        choice = canvasExportChooser_();
+    } else {
+        const QStringList extents = {tr("The whole graph"), tr("What is on screen")};
+        bool ok = false;
+        const QString which = QInputDialog::getItem(this, tr("Export canvas"), tr("Export:"), extents, 0, false, &ok);
+        if (!ok) return;
+        choice.extent = which == extents[1] ? CanvasExtent::Screen : CanvasExtent::WholeGraph;
+        QString filter;
+        choice.path = QFileDialog::getSaveFileName(this, tr("Export canvas"), QFileInfo(path_).path(),
+                                                   ImageFiles::drawingFilter(), &filter);
+        if (!choice.path.isEmpty() && QFileInfo(choice.path).suffix().isEmpty())
+            choice.path += filter.contains(QLatin1String("png"))   ? QLatin1String(".png")
+                           : filter.contains(QLatin1String("pdf")) ? QLatin1String(".pdf")
+                                                                   : QLatin1String(".svg");
+    }
+    if (!choice.path.isEmpty()) exportCanvas(choice.path, choice.extent);
 }
 
 QList<BasicSerializableVisualizer*> MainWindow::visualizers() const {

@@ -87,6 +87,41 @@ public:
     void setTraceFileChooser(TraceFileChooser chooser) { traceFileChooser_ = std::move(chooser); }
     /// @}
 
+    /// @name Factor-graph models as .fg / .uai (docs/file-formats.md, "Interchange formats")
+    /// @{
+    // File -> Import model: the file's factor graph added to the setup as a
+    // new FactorGraph (named after the file), laid out and shown on the
+    // canvas, as one undo step. A bad file changes nothing and shows the
+    // reader's message (file and line). (Opening a .fg or .uai instead
+    // starts a new setup holding it; see openFile.)
+    bool importModel(const QString& path);
+    // File -> Export model: the canvas graph as .fg or .uai (by the suffix),
+    // written atomically.
+    bool exportModel(const QString& path);
+    // What the model actions ask: the file (empty: cancelled). Tests replace it.
+    using ModelFileChooser = std::function<QString(bool importing)>;
+    void setModelFileChooser(ModelFileChooser chooser) { modelFileChooser_ = std::move(chooser); }
+    /// @}
+
+    /// @name Canvas
+    /// @{
+    // Edit -> Auto layout: every node of the canvas graph placed by
+    // GraphLayout, as one undo step. False (with the reason in lastError())
+    // when there is no graph or Graphviz failed.
+    bool autoLayout();
+    // File -> Export canvas: what is on screen (the visible part at the
+    // view's size) or the whole graph (every item, at the view's zoom), as
+    // SVG, PNG or PDF by the suffix; written atomically.
+    enum class CanvasExtent { Screen, WholeGraph };
+    bool exportCanvas(const QString& path, CanvasExtent extent);
+    struct CanvasExportChoice {
+        QString path;  // empty: cancelled
+        CanvasExtent extent = CanvasExtent::WholeGraph;
+    };
+    using CanvasExportChooser = std::function<CanvasExportChoice()>;
+    void setCanvasExportChooser(CanvasExportChooser chooser) { canvasExportChooser_ = std::move(chooser); }
+    /// @}
+
     /// @name Views
     /// @{
     QDockWidget* openVisualizer(FWSerializable* object, const QString& kind = QString());
@@ -127,6 +162,12 @@ private:
     void askAndImportTrace();
     void askAndExportTrace();
     TraceFileChoice askForTraceFile(bool importing, const DataModel& model);
+    void openModel(const QString& path);
+    void askAndImportModel();
+    void askAndExportModel();
+    void askAndExportCanvas();
+    // Lets the canvas scroll over every node after a layout moved them.
+    void growCanvasToFitGraph();
 
     EditorContext* context_;
     InferenceRunner* runner_;
@@ -161,6 +202,8 @@ private:
     bool loadCancelled_ = false;
 
     TraceFileChooser traceFileChooser_;
+    ModelFileChooser modelFileChooser_;
+    CanvasExportChooser canvasExportChooser_;
 
     QString path_;
     bool interactive_ = true;

@@ -7,10 +7,13 @@
 
 #include <QContextMenuEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPainter>
 #include <QVBoxLayout>
+
+#include <memory>
 
 BasicSerializableVisualizer::BasicSerializableVisualizer(FWSerializable* serializable, QWidget* parentWidget)
     : QWidget(parentWidget), serializable_(serializable), layout_(new QVBoxLayout(this)),
@@ -36,19 +39,53 @@ void BasicSerializableVisualizer::serializableDestroyed(FWSerializable* serializ
     emit connectedSerializableDestroyed();
 }
 
+namespace {
+BasicSerializableVisualizer::ExportFileChooser& exportFileChooser() {
+    static BasicSerializableVisualizer::ExportFileChooser chooser;
+    return chooser;
+}
+}  // namespace
+
+void BasicSerializableVisualizer::setExportFileChooser(ExportFileChooser chooser) {
+    exportFileChooser() = std::move(chooser);
+}
+
 void BasicSerializableVisualizer::exportSvg(const QString& path) {
     ImageFiles::saveSvg(*this, serializable_ ? serializable_->name() : QString(), path);
 }
 
-void BasicSerializableVisualizer::contextMenuEvent(QContextMenuEvent* event) {
-    QMenu menu(this);
-    QAction* exportAction = menu.addAction(tr("Export as SVG..."));
-    if (menu.exec(event->globalPos()) != exportAction) return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export figure"), QString(), tr("SVG files (*.svg)"));
+void BasicSerializableVisualizer::exportPng(const QString& path) { ImageFiles::saveWidgetPng(*this, path); }
+
+QMenu* BasicSerializableVisualizer::createContextMenu() {
+    auto* menu = new QMenu(this);
+    QAction* svg = menu->addAction(tr("Export as SVG..."), this, [this] { askAndExport(QStringLiteral("svg")); });
+    svg->setObjectName(QStringLiteral("exportSvg"));
+    QAction* png = menu->addAction(tr("Export as PNG..."), this, [this] { askAndExport(QStringLiteral("png")); });
+    png->setObjectName(QStringLiteral("exportPng"));
+    return menu;
+}
+
+void BasicSerializableVisualizer::askAndExport(const QString& format) {
+    QString path;
+    if (exportFileChooser()) {
+        path = exportFileChooser()(format);
+    } else {
+        const QString filter = format == QLatin1String("png") ? tr("PNG images (*.png)") : tr("SVG files (*.svg)");
+        path = QFileDialog::getSaveFileName(this, tr("Export figure"), QString(), filter);
+        if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + format;
+    }
     if (path.isEmpty()) return;
     try {
-        exportSvg(path);
+        if (format == QLatin1String("png"))
+            exportPng(path);
+        else
+            exportSvg(path);
     } catch (const FWError& e) {
         QMessageBox::critical(this, tr("Cannot export"), QString::fromStdString(e.what()));
     }
+}
+
+void BasicSerializableVisualizer::contextMenuEvent(QContextMenuEvent* event) {
+    std::unique_ptr<QMenu> menu(createContextMenu());
+    menu->exec(event->globalPos());
 }

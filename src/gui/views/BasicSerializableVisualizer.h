@@ -4,16 +4,19 @@
 
 #include <QWidget>
 
+#include <functional>
+
 class ChangeCoalescer;
 class EditorContext;
 class FWSerializable;
+class QMenu;
 class QVBoxLayout;
 
 // The base of every visualizer (Listing 2.3): a widget that watches one
 // object. Subclasses reimplement serializableChanged() as in the listing;
 // it is called through a ChangeCoalescer, so at most about 30 times a
 // second however often the object changes. Right-click exports the view as
-// an SVG figure (QSvgGenerator).
+// an SVG figure (QSvgGenerator) or a PNG image.
 class BasicSerializableVisualizer : public QWidget, public FWSerializableObserver {
     Q_OBJECT
 public:
@@ -43,8 +46,17 @@ public:
         return false;
     }
 
-    // Throws FWError naming the file (ImageFiles::saveSvg).
+    // Throw FWError naming the file (ImageFiles).
     void exportSvg(const QString& path);
+    void exportPng(const QString& path);
+    // The right-click menu: "Export as SVG..." and "Export as PNG..."
+    // (object names exportSvg, exportPng), each asking for the file through
+    // the export file chooser. The caller owns the menu.
+    QMenu* createContextMenu();
+    // Asks where to export ("svg" or "png"); empty: cancelled. The default
+    // is a file dialog; tests replace it. Shared by every visualizer.
+    using ExportFileChooser = std::function<QString(const QString& format)>;
+    static void setExportFileChooser(ExportFileChooser chooser);
 
     void serializableChanged(FWSerializable* serializable) override { (void)serializable; }
     void serializableDestroyed(FWSerializable* serializable) override;
@@ -57,6 +69,8 @@ protected:
     void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
+    void askAndExport(const QString& format);
+
     FWSerializable* serializable_;
     EditorContext* context_ = nullptr;
     QVBoxLayout* layout_;
