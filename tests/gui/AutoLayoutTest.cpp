@@ -23,11 +23,6 @@
 #include <map>
 #include <unistd.h>
 
-namespace GuiTest {
-// Pairs of nodes of the canvas graph whose items' scene rectangles meet.
-QStringList overlappingNodes(MainWindow& window);
-}  // namespace GuiTest
-
 class AutoLayoutTest : public QObject {
     Q_OBJECT
 private slots:
@@ -62,20 +57,6 @@ GraphLayout::Input chain(int nodes) {
     return input;
 }
 }  // namespace
-
-namespace GuiTest {
-QStringList overlappingNodes(MainWindow& window) {
-    QStringList overlaps;
-    std::vector<NodeItem*> items;
-    for (FWSerializable* child : window.context()->canvasGraph()->children())
-        if (NodeItem* item = window.canvas()->itemFor(child->id())) items.push_back(item);
-    for (std::size_t i = 0; i < items.size(); ++i)
-        for (std::size_t j = i + 1; j < items.size(); ++j)
-            if (items[i]->sceneBoundingRect().intersects(items[j]->sceneBoundingRect()))
-                overlaps << items[i]->name() + QStringLiteral("/") + items[j]->name();
-    return overlaps;
-}
-}  // namespace GuiTest
 
 void AutoLayoutTest::layingOutTheGridIsOneUndoStepWithoutOverlaps() {
     MainWindow window;

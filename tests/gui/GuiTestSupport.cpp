@@ -1,6 +1,10 @@
 #include "GuiTestSupport.h"
 
+#include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
+#include "gui/canvas/FactorGraphScene.h"
+#include "gui/canvas/NodeItem.h"
+#include "factorgraph/FactorGraph.h"
 
 #include <QApplication>
 #include <QDir>
@@ -39,6 +43,18 @@ void prepare(MainWindow& window) {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QApplication::processEvents();
+}
+
+QStringList overlappingNodes(MainWindow& window) {
+    QStringList overlaps;
+    std::vector<NodeItem*> items;
+    for (FWSerializable* child : window.context()->canvasGraph()->children())
+        if (NodeItem* item = window.canvas()->itemFor(child->id())) items.push_back(item);
+    for (std::size_t i = 0; i < items.size(); ++i)
+        for (std::size_t j = i + 1; j < items.size(); ++j)
+            if (items[i]->sceneBoundingRect().intersects(items[j]->sceneBoundingRect()))
+                overlaps << items[i]->name() + QStringLiteral("/") + items[j]->name();
+    return overlaps;
 }
 
 bool clickButton(QWidget* widget, const QString& objectName) {

@@ -5,6 +5,7 @@
 #include <QEvent>
 #include <QGraphicsView>
 #include <QString>
+#include <QStringList>
 
 class MainWindow;
 class QSpinBox;
@@ -34,6 +35,10 @@ T* findFirst(FWSerializable* object) {
         if (T* found = findFirst<T>(child)) return found;
     return nullptr;
 }
+
+// The pairs of nodes of the canvas graph whose items' scene rectangles
+// meet, as "a/b" (empty: no two nodes overlap).
+QStringList overlappingNodes(MainWindow& window);
 
 // Clicks the enabled push button `objectName` inside `widget`; false (and
 // a test warning) when there is none or it is disabled.

@@ -19,10 +19,6 @@
 #include <QUndoStack>
 #include <QtTest>
 
-namespace GuiTest {
-QStringList overlappingNodes(MainWindow& window);
-}  // namespace GuiTest
-
 class ModelFilesTest : public QObject {
     Q_OBJECT
 private slots:

@@ -817,10 +817,11 @@ bool MainWindow::exportCanvas(const QString& path, CanvasExtent extent) {
         size = visible.size();
     } else {
         source = canvas_->itemsBoundingRect().adjusted(-20, -20, 20, 20);
-        // At the view's zoom, so that the export looks as the canvas does;
-        // at most maxSide pixels on the longer side.
+        // At the view's zoom (at least 100 %), so that the export looks as
+        // the canvas does; at most maxSide pixels on the longer side.
         constexpr double maxSide = 10000;
-        const double scale = std::min(canvasView_->zoom(), maxSide / std::max(source.width(), source.height()));
+        const double scale =
+            std::min(std::max(canvasView_->zoom(), 1.0), maxSide / std::max(source.width(), source.height()));
         size = (source.size() * scale).toSize().expandedTo(QSize(1, 1));
     }
     const QString name = context_->canvasGraph() ? context_->canvasGraph()->name() : tr("canvas");

@@ -110,7 +110,8 @@ public:
     // when there is no graph or Graphviz failed.
     bool autoLayout();
     // File -> Export canvas: what is on screen (the visible part at the
-    // view's size) or the whole graph (every item, at the view's zoom), as
+    // view's size) or the whole graph (every item, at the view's zoom but
+    // at least 100 %, at most 10000 pixels on the longer side), as
     // SVG, PNG or PDF by the suffix; written atomically.
     enum class CanvasExtent { Screen, WholeGraph };
     bool exportCanvas(const QString& path, CanvasExtent extent);
