@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
                                        QStringLiteral("Open a visualizer for the object with this name (repeatable; NAME:KIND picks the kind)."),
                                        QStringLiteral("NAME"));
     const QCommandLineOption infer(QStringLiteral("infer"), QStringLiteral("Run inference before the screenshot."));
+    const QCommandLineOption autoLayout(QStringLiteral("auto-layout"),
+                                        QStringLiteral("Lay the canvas graph out (Edit > Auto layout) before the screenshot."));
     const QCommandLineOption messages(QStringLiteral("messages"),
                                       QStringLiteral("Drop N message displays on the canvas before the screenshot."),
                                       QStringLiteral("N"), QStringLiteral("0"));
@@ -44,7 +46,7 @@ int main(int argc, char** argv) {
                                                      "experiments) and wait for the end before the screenshot."));
     const QCommandLineOption noData(QStringLiteral("no-data"),
                                     QStringLiteral("Open the setup's XML alone, without its .data file."));
-    parser.addOptions({screenshot, size, part, select, visualize, infer, messages, explore, train, runViews, noData});
+    parser.addOptions({screenshot, size, part, select, visualize, infer, autoLayout, messages, explore, train, runViews, noData});
     parser.process(app);
 
     MainWindow window;
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
         script.select = parser.value(select);
         script.visualize = parser.values(visualize);
         script.infer = parser.isSet(infer);
+        script.autoLayout = parser.isSet(autoLayout);
         script.messageDisplays = parser.value(messages).toInt();
         script.explore = parser.value(explore).toInt();
         script.train = parser.value(train).toInt();

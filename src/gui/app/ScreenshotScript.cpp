@@ -117,6 +117,10 @@ int ScreenshotScript::run(MainWindow& window) const {
         clock.start();
         while (clock.elapsed() < 4 * ChangeCoalescer::intervalMs) QApplication::processEvents(QEventLoop::AllEvents, 10);
     }
+    if (autoLayout && !window.autoLayout()) {
+        err << "fgcontrol: " << window.lastError() << "\n";
+        return 1;
+    }
     if (infer) {
         window.runInference();
         window.inference()->waitForFinished();

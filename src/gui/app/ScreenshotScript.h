@@ -8,7 +8,7 @@ class MainWindow;
 
 // What `fgcontrol --screenshot` does: open a setup, prepare the window the
 // way the options say (select an object, run inference, drop message
-// displays, open visualizers), render one part of the editor to a PNG.
+// displays, open visualizers, lay the canvas out), render one part of the editor to a PNG.
 // Runs under QT_QPA_PLATFORM=offscreen; the user guide's figures are made
 // with it.
 struct ScreenshotScript {
@@ -22,6 +22,7 @@ struct ScreenshotScript {
     QString select;            // object name to select (properties follow)
     QStringList visualize;     // object names to open visualizers for ("NAME:KIND" picks the kind)
     bool infer = false;
+    bool autoLayout = false;   // Edit -> Auto layout on the canvas graph first (--auto-layout)
     int messageDisplays = 0;   // drop this many message displays
     int explore = 0;           // every pendulum explores (and records) this many steps first, every
                                // Katana arm records this many points of reaching movements (seed 1)
