@@ -20,7 +20,8 @@ class FactorGraph;
 // cycle (grids, loopy models) by `neato` (stress majorisation), or by `sfdp`
 // once it has more than sfdpAbove nodes, where neato becomes slow. Both get
 // Graphviz's overlap removal, and every node is a fixed box of its canvas
-// size plus a margin, so no two nodes overlap afterwards.
+// size plus a margin, so no two nodes overlap afterwards. GUI thread only
+// (Graphviz's message hook is process-wide, and measuring needs the items).
 class GraphLayout {
 public:
     enum class Engine { Dot, Neato, Sfdp };
