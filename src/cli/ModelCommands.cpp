@@ -17,6 +17,8 @@
 #include <QFileInfo>
 
 #include <cerrno>
+#include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +71,10 @@ const char inferUsage[] =
     "                              entries (default: half the machine's memory in doubles)\n"
     "  --graph NAME                the FactorGraph of a setup (default: the only one)\n"
     "  --no-data                   a setup's XML alone, without its .data file\n"
+    "  --timing                    also print on stderr the seconds each phase took, one\n"
+    "                              line each: time<TAB>read<TAB>S (the model and its\n"
+    "                              evidence), time<TAB>compile<TAB>S (the flat form and\n"
+    "                              the algorithm), time<TAB>run<TAB>S (the inference)\n"
     "Evidence: a setup's VariableNode evidence is used; --evid and then --evidence\n"
     "replace it variable by variable.\n"
     "Output (tab-separated, numbers with 17 significant digits):\n"
@@ -166,6 +172,28 @@ std::string number(double v) {
     return buf;
 }
 
+// --timing: wall seconds since the previous lap (steady clock: never negative).
+class PhaseClock {
+public:
+    double lap() {
+        const auto now = std::chrono::steady_clock::now();
+        const double elapsed = std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+        return elapsed;
+    }
+
+private:
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// Seconds with microsecond resolution, '.' as the decimal point whatever
+// the locale (to_chars ignores it).
+std::string seconds(double value) {
+    char buf[32];
+    const auto result = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, 6);
+    return std::string(buf, result.ptr);
+}
+
 // Evidence `over` replaces `base` for every variable `over` observes.
 void overlay(Evidence& base, const Evidence& over, std::size_t n) {
     base.resize(n);
@@ -242,6 +270,7 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
          {QStringLiteral("--max-entries"), OptionSpec::Kind::Value},
          {QStringLiteral("--loopy"), OptionSpec::Kind::Flag},
          {QStringLiteral("--no-data"), OptionSpec::Kind::Flag},
+         {QStringLiteral("--timing"), OptionSpec::Kind::Flag},
          {QStringLiteral("--graph"), OptionSpec::Kind::Value}});
     if (o.helpRequested()) {
         out << inferUsage;
@@ -300,6 +329,7 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
     if (o.has(QStringLiteral("--graph")) && graphName.isEmpty())
         throwBadValue(QStringLiteral("--graph"), "", "a FactorGraph name");
 
+    PhaseClock clock;
     LoadedModel loaded = loadModel(model, graphName, o.has(QStringLiteral("--no-data")), err);
     // From here on every error is about this model: name its file.
     try {
@@ -311,9 +341,13 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
         bool anyEvidence = false;
         for (const auto& e : evidence) anyEvidence = anyEvidence || !e.empty();
         if (!anyEvidence) evidence.clear();
+        const double readSeconds = clock.lap();
 
         const CompiledGraph graph(m);
-        InferenceResult result = InferenceRegistry::create(settings, graph)->run(evidence);
+        const std::unique_ptr<InferenceAlgorithm> algorithm = InferenceRegistry::create(settings, graph);
+        const double compileSeconds = clock.lap();
+        InferenceResult result = algorithm->run(evidence);
+        const double runSeconds = clock.lap();
         const std::vector<std::vector<double>>& marginals = result.marginals;
         const std::vector<int>& map = result.map;
         const double logZ = result.logZ;
@@ -340,6 +374,9 @@ int infer(const QStringList& args, std::ostream& out, std::ostream& err) {
         text += std::string("converged\t") + (result.converged ? "yes" : "no") + "\t" +
                 std::to_string(result.iterations) + "\n";
         out << text;
+        if (o.has(QStringLiteral("--timing")))
+            err << "time\tread\t" << seconds(readSeconds) << "\ntime\tcompile\t" << seconds(compileSeconds)
+                << "\ntime\trun\t" << seconds(runSeconds) << '\n';
         return exitOk;
     } catch (const FWError& e) {
         FWError::Location where;

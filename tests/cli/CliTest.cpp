@@ -280,6 +280,46 @@ TEST(CliInfer, OutputLayoutIsExact) {
     EXPECT_NE(help.out.find("log score"), std::string::npos);
 }
 
+TEST(CliInfer, TimingGoesToStderrAndLeavesStdoutAlone) {
+    // Every method, with evidence: stdout is the same byte for byte, and
+    // stderr holds exactly the three phase lines with non-negative seconds.
+    const std::string uai = dataDir() + "/uai/Promedus_24.uai";
+    for (const char* method : {"bp", "maxprod", "exact", "exact-map"}) {
+        SCOPED_TRACE(method);
+        const QStringList args{"infer", q(uai), "--evid", q(uai + ".evid"), "--method", method};
+        const CliResult plain = cli(args);
+        const CliResult timed = cli(args + QStringList{"--timing"});
+        ASSERT_EQ(plain.rc, 0) << plain.err;
+        ASSERT_EQ(timed.rc, 0) << timed.err;
+        EXPECT_TRUE(plain.err.empty()) << plain.err;
+        EXPECT_EQ(timed.out, plain.out);
+        const std::vector<std::string> l = lines(timed.err);
+        ASSERT_EQ(l.size(), 3u) << timed.err;
+        const char* phases[] = {"read", "compile", "run"};
+        for (std::size_t i = 0; i < 3; ++i) {
+            std::smatch m;
+            ASSERT_TRUE(std::regex_match(l[i], m, std::regex(std::string("time\t") + phases[i] + "\t([0-9]+\\.[0-9]+)")))
+                << l[i];
+            char* end = nullptr;
+            const double seconds = std::strtod(m[1].str().c_str(), &end);
+            EXPECT_EQ(*end, '\0') << l[i];
+            EXPECT_GE(seconds, 0.0) << l[i];
+            EXPECT_TRUE(std::isfinite(seconds)) << l[i];
+        }
+    }
+    // A failing run prints its one error line and no timing.
+    QTemporaryDir dir;
+    const std::string bad = dir.filePath("bad.fg").toStdString();
+    writeAll(bad, "1\n\n2\n0 1\n2 2\n");
+    const CliResult failed = cli({"infer", q(bad), "--timing"});
+    EXPECT_EQ(failed.rc, 2);
+    EXPECT_TRUE(failed.out.empty());
+    EXPECT_EQ(std::count(failed.err.begin(), failed.err.end(), '\n'), 1) << failed.err;
+    EXPECT_EQ(failed.err.find("time\t"), std::string::npos) << failed.err;
+    const CliResult help = cli({"infer", "--help"});
+    EXPECT_NE(help.out.find("--timing"), std::string::npos);
+}
+
 TEST(CliInfer, UaiVariablesInIndexOrderAndEvidFile) {
     const std::string uai = dataDir() + "/uai/Promedus_24.uai";
     CliResult r = cli({"infer", q(uai), "--evid", q(uai + ".evid")});
