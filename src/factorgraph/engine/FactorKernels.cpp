@@ -108,7 +108,7 @@ inline void outerProduct(const double* __restrict prev, std::size_t prevSize, co
 }
 
 template <class Op>
-void messages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
+void denseMessages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
               double* scratch, int onlyAxis) {
     if (degree <= 0) return;
     if (degree == 1) {
@@ -157,6 +157,123 @@ void messages(const double* table, const int* dims, int degree, const double* co
         cur = next;
     }
     // Axis 0: P_0 is the message itself (it was written to out[0] at k == 1).
+}
+
+
+// Where an incoming message is zero outside [lo, hi) — above all a clamped
+// variable's one-hot message — the table entries outside that slice are
+// multiplied by zero in every outgoing message except the one to that
+// variable itself. Such messages are computed from the slice alone.
+struct Support {
+    int lo[kMaxDegree];
+    int hi[kMaxDegree];
+};
+
+// The smallest [lo, hi) per axis outside which in[k] is zero; false when no
+// message has a zero at either end (nothing to gain) or one is all zero
+// (the dense kernel then gives the zero messages that BP refuses).
+bool findSupport(const int* dims, int degree, const double* const* in, Support& support) {
+    bool narrowed = false;
+    for (int k = 0; k < degree; ++k) {
+        const double* m = in[k];
+        int lo = 0, hi = dims[k];
+        while (lo < hi && m[lo] == 0.0) ++lo;
+        if (lo == hi) return false;
+        while (m[hi - 1] == 0.0) --hi;
+        support.lo[k] = lo;
+        support.hi[k] = hi;
+        narrowed = narrowed || hi - lo < dims[k];
+    }
+    return narrowed;
+}
+
+// out[x] (+)= t[x * stride] * w for every state x of the output axis;
+// unit stride (the first axis) vectorises.
+inline void accumulateRow(SumOp, const double* __restrict t, std::size_t stride, double w, double* __restrict out,
+                          int n) {
+    if (stride == 1) {
+#pragma omp simd
+        for (int x = 0; x < n; ++x) out[x] += t[x] * w;
+    } else {
+        for (int x = 0; x < n; ++x) out[x] += t[static_cast<std::size_t>(x) * stride] * w;
+    }
+}
+inline void accumulateRow(MaxOp, const double* __restrict t, std::size_t stride, double w, double* __restrict out,
+                          int n) {
+    if (stride == 1) {
+#pragma omp simd
+        for (int x = 0; x < n; ++x) out[x] = std::max(out[x], t[x] * w);
+    } else {
+        for (int x = 0; x < n; ++x) out[x] = std::max(out[x], t[static_cast<std::size_t>(x) * stride] * w);
+    }
+}
+
+// out_k(x) = sum (or max) over the supports of the other axes of
+// table[..., x, ...] * prod_{j != k} in_j(x_j): one walk over the other
+// axes' box (first axis fastest), each of its cells feeding all states x.
+template <class Op>
+void messageFromSlice(const double* table, const int* dims, const std::size_t* stride, int degree,
+                      const double* const* in, const Support& support, int k, double* out) {
+    const int ck = dims[k];
+    const std::size_t sk = stride[k];
+    std::fill(out, out + ck, 0.0);
+    int at[kMaxDegree];
+    std::size_t offset = 0;
+    for (int j = 0; j < degree; ++j) {
+        at[j] = j == k ? 0 : support.lo[j];
+        offset += static_cast<std::size_t>(at[j]) * stride[j];
+    }
+    for (;;) {
+        double w = 1.0;
+        for (int j = 0; j < degree; ++j)
+            if (j != k) w *= in[j][at[j]];
+        accumulateRow(Op{}, table + offset, sk, w, out, ck);
+        // Next cell of the box: carry through the axes other than k.
+        int j = 0;
+        for (; j < degree; ++j) {
+            if (j == k) continue;
+            if (++at[j] < support.hi[j]) {
+                offset += stride[j];
+                break;
+            }
+            offset -= static_cast<std::size_t>(at[j] - 1 - support.lo[j]) * stride[j];
+            at[j] = support.lo[j];
+        }
+        if (j == degree) return;
+    }
+}
+
+// The messages from the slices, or false (nothing written) when the slices
+// are not much smaller than the table: the walk is strided and scalar, the
+// dense kernel unit-stride and vectorised.
+template <class Op>
+bool slicedMessages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
+                    int onlyAxis) {
+    if (degree < 2) return false;
+    Support support;
+    if (!findSupport(dims, degree, in, support)) return false;
+    std::size_t stride[kMaxDegree + 1];
+    stride[0] = 1;
+    for (int k = 0; k < degree; ++k) stride[k + 1] = stride[k] * static_cast<std::size_t>(dims[k]);
+    std::size_t work = 0;
+    for (int k = 0; k < degree; ++k) {
+        if (onlyAxis >= 0 && onlyAxis != k) continue;
+        std::size_t cells = static_cast<std::size_t>(dims[k]);
+        for (int j = 0; j < degree; ++j)
+            if (j != k) cells *= static_cast<std::size_t>(support.hi[j] - support.lo[j]);
+        work += cells;
+    }
+    if (4 * work > stride[degree]) return false;
+    for (int k = 0; k < degree; ++k)
+        if (onlyAxis < 0 || onlyAxis == k) messageFromSlice<Op>(table, dims, stride, degree, in, support, k, out[k]);
+    return true;
+}
+
+template <class Op>
+void messages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
+              double* scratch, int onlyAxis) {
+    if (!slicedMessages<Op>(table, dims, degree, in, out, onlyAxis))
+        denseMessages<Op>(table, dims, degree, in, out, scratch, onlyAxis);
 }
 
 }  // namespace

@@ -73,6 +73,65 @@ INSTANTIATE_TEST_SUITE_P(Shapes, KernelShapes,
                                            std::vector<int>{2, 3, 2, 3}, std::vector<int>{3, 2, 4, 1, 2},
                                            std::vector<int>{7, 5, 3}, std::vector<int>{33, 17}));
 
+// Clamped variables send one-hot messages and evidence with zeros narrows
+// others: the kernels then work on the slices those messages leave non-zero.
+// Every outgoing message (also the one to a clamped variable, which needs
+// all its states) must still be eq. A.8 over the whole table.
+void checkNarrowedMessages(const std::vector<int>& dims, const std::vector<std::pair<int, int>>& supports, bool max,
+                           int onlyAxis) {
+    std::mt19937 rng(7 + static_cast<unsigned>(dims.size()));
+    std::size_t n = 1;
+    for (int d : dims) n *= static_cast<std::size_t>(d);
+    const std::vector<double> t = testmodels::randomTable(rng, n, 0.2);
+    std::vector<std::vector<double>> in, out;
+    std::vector<const double*> inp;
+    std::vector<double*> outp;
+    for (std::size_t a = 0; a < dims.size(); ++a) {
+        in.push_back(testmodels::randomTable(rng, static_cast<std::size_t>(dims[a])));
+        const auto [lo, hi] = supports[a];
+        for (int x = 0; x < dims[a]; ++x)
+            if (x < lo || x >= hi) in[a][static_cast<std::size_t>(x)] = 0.0;
+        out.emplace_back(static_cast<std::size_t>(dims[a]), -7.0);
+    }
+    for (std::size_t a = 0; a < dims.size(); ++a) {
+        inp.push_back(in[a].data());
+        outp.push_back(out[a].data());
+    }
+    const int d = static_cast<int>(dims.size());
+    std::vector<double> scratch(FactorKernels::scratchSize(dims.data(), d) + 1);
+    if (max)
+        FactorKernels::maxProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis);
+    else
+        FactorKernels::sumProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis);
+    for (int a = 0; a < d; ++a) {
+        const std::vector<double>& got = out[static_cast<std::size_t>(a)];
+        if (onlyAxis >= 0 && a != onlyAxis) {
+            EXPECT_TRUE(std::all_of(got.begin(), got.end(), [](double x) { return x == -7.0; })) << "axis " << a;
+            continue;
+        }
+        const std::vector<double> ref = bruteForce(t, dims, in, a, max);
+        for (std::size_t x = 0; x < ref.size(); ++x)
+            EXPECT_NEAR(got[x], ref[x], 1e-13 * std::max(1.0, ref[x])) << "axis " << a << " state " << x;
+    }
+}
+
+TEST(FactorKernels, OneHotAndNarrowedMessagesGiveEquationA8OnEveryAxis) {
+    // Model (e)'s shapes: F(A, A+1, H) with A, A+1 clamped, G(H, S, M) with S, M clamped.
+    for (bool max : {false, true}) {
+        SCOPED_TRACE(max ? "max-product" : "sum-product");
+        for (int only : {-1, 0, 1, 2}) {
+            checkNarrowedMessages({36, 36, 11}, {{5, 6}, {35, 36}, {0, 11}}, max, only);
+            checkNarrowedMessages({11, 11, 21}, {{0, 11}, {0, 1}, {13, 14}}, max, only);
+            // A clamped fastest axis and a band of three states on the slowest.
+            checkNarrowedMessages({12, 7, 30}, {{4, 5}, {0, 7}, {10, 13}}, max, only);
+        }
+        // Degree 4 with two wide axes between narrowed ones, and degree 2.
+        checkNarrowedMessages({9, 8, 7, 10}, {{2, 3}, {0, 8}, {0, 7}, {9, 10}}, max, -1);
+        checkNarrowedMessages({40, 50}, {{17, 18}, {0, 50}}, max, -1);
+        checkNarrowedMessages({40, 50}, {{17, 18}, {3, 4}}, max, 1);
+    }
+}
+
 TEST(FactorKernels, FactorProductIsTableTimesOuterProductOfMessages) {
     const std::vector<int> dims{3, 2, 4};
     std::mt19937 rng(3);
