@@ -45,6 +45,23 @@ endif()
 # is referenced: their classes register themselves at load time.
 add_link_options(-Wl,--no-as-needed)
 
+# Start-up of fgcontrol-cli is mostly the dynamic loader's work (docs/performance.md):
+# optimised hash tables (-O1, GNU hash), relative relocations packed
+# (DT_RELR, where binutils and glibc know it), and in our shared libraries
+# calls to their own functions bound at link time instead of looked up by
+# name at load (-Bsymbolic-functions; data and vtables still interpose).
+if(NOT FGC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_link_options(-Wl,-O1 -Wl,--hash-style=gnu)
+  include(CheckLinkerFlag OPTIONAL RESULT_VARIABLE FGC_HAVE_CHECK_LINKER_FLAG)
+  if(FGC_HAVE_CHECK_LINKER_FLAG)
+    check_linker_flag(CXX "-Wl,-z,pack-relative-relocs" FGC_LINKER_PACKS_RELOCS)
+    if(FGC_LINKER_PACKS_RELOCS)
+      add_link_options(-Wl,-z,pack-relative-relocs)
+    endif()
+  endif()
+  string(APPEND CMAKE_SHARED_LINKER_FLAGS " -Wl,-Bsymbolic-functions")
+endif()
+
 set(CMAKE_AUTOMOC ON)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Xml Concurrent Test)
 find_package(ZLIB REQUIRED)
