@@ -48,8 +48,9 @@ add_link_options(-Wl,--no-as-needed)
 # Start-up of fgcontrol-cli is mostly the dynamic loader's work (docs/performance.md):
 # optimised hash tables (-O1, GNU hash), relative relocations packed
 # (DT_RELR, where binutils and glibc know it), and in our shared libraries
-# calls to their own functions bound at link time instead of looked up by
-# name at load (-Bsymbolic-functions; data and vtables still interpose).
+# and modules calls to their own functions bound at link time instead of
+# looked up by name at load (-Bsymbolic-functions; data and vtables still
+# interpose).
 if(NOT FGC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_link_options(-Wl,-O1 -Wl,--hash-style=gnu)
   include(CheckLinkerFlag OPTIONAL RESULT_VARIABLE FGC_HAVE_CHECK_LINKER_FLAG)
@@ -60,12 +61,21 @@ if(NOT FGC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     endif()
   endif()
   string(APPEND CMAKE_SHARED_LINKER_FLAGS " -Wl,-Bsymbolic-functions")
+  string(APPEND CMAKE_MODULE_LINKER_FLAGS " -Wl,-Bsymbolic-functions")
 endif()
 
 set(CMAKE_AUTOMOC ON)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Xml Concurrent Test)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+if(NOT FGC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # Executables name the C and C++ runtimes and QtCore first: the loader
+  # searches the objects in that order for every symbol, and most symbols
+  # any library needs are theirs (none of ours replaces one of theirs).
+  get_target_property(FGC_QT_CORE_FILE Qt5::Core LOCATION)
+  string(APPEND CMAKE_EXE_LINKER_FLAGS
+         " -Wl,--push-state,--no-as-needed -l:libc.so.6 -l:libm.so.6 -lstdc++ ${FGC_QT_CORE_FILE} -Wl,--pop-state")
+endif()
 # Optional: `mpirun -np N fgcontrol-cli run ...` spreads the HNN worlds over
 # the ranks (src/cli/MpiWorld.cpp). Only MPI's C API is used.
 set(MPI_CXX_SKIP_MPICXX ON)

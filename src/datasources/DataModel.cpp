@@ -123,13 +123,18 @@ void DataModel::selectDataPoint(int index) {
         throw FWError("data point " + std::to_string(index) + " is outside [0, " + std::to_string(dataPointCount()) +
                           ")",
                       errorLocation("trace"));
+    // The quantities once per call, not twice per variable: training selects
+    // every data point of the trace in every round.
+    const QStringList names = quantities();
+    const std::size_t columns = std::max<std::size_t>(1, static_cast<std::size_t>(names.size()));
     for (DataVariable* v : variables()) {
-        const int column = columnOf(v->quantity());
+        const int column = names.indexOf(v->quantity());
         if (column < 0) {
             v->clearValue();
             continue;
         }
-        v->setValue(recorded(index + v->timeShift(), column));
+        const std::size_t step = static_cast<std::size_t>(index + v->timeShift());
+        v->setValue(trace_[step * columns + static_cast<std::size_t>(column)]);
     }
 }
 
