@@ -348,8 +348,9 @@ TEST(CliInfer, TimingGoesToStderrAndLeavesStdoutAlone) {
             std::smatch m;
             ASSERT_TRUE(std::regex_match(l[i], m, std::regex(std::string("time\t") + phases[i] + "\t([0-9]+\\.[0-9]+)")))
                 << l[i];
+            const std::string number = m[1].str();  // strtod's end points into it
             char* end = nullptr;
-            const double seconds = std::strtod(m[1].str().c_str(), &end);
+            const double seconds = std::strtod(number.c_str(), &end);
             EXPECT_EQ(*end, '\0') << l[i];
             EXPECT_GE(seconds, 0.0) << l[i];
             EXPECT_TRUE(std::isfinite(seconds)) << l[i];
