@@ -9,10 +9,14 @@ include(CMakePackageConfigHelpers)
 # because the shared ones use them.
 set(FGC_EXPORTED_LIBRARIES
   fgc_error:error fgc_storage:storage fgc_engine:engine fgc_framework:framework fgc_factorgraph:factorgraph
-  fgc_datasources:datasources fgc_worlds:worlds fgc_serial:serial fgc_pendulum:pendulum fgc_katana:katana
-  fgc_trainers:trainers fgc_control:control fgc_examplemodule:examplemodule)
+  fgc_datasources:datasources fgc_serial:serial fgc_trainers:trainers fgc_control:control
+  fgc_pendulum:pendulum fgc_pendulum_control:pendulum_control
+  fgc_katana:katana fgc_katana_control:katana_control
+  fgc_worlds:worlds fgc_hnn_nodes:hnn_nodes fgc_hnn_trainers:hnn_trainers fgc_hnn_control:hnn_control
+  fgc_examplemodule:examplemodule)
 if(FGC_BUILD_GUI)
-  list(APPEND FGC_EXPORTED_LIBRARIES fgc_gui:gui fgc_examplemodule_views:examplemodule_views)
+  list(APPEND FGC_EXPORTED_LIBRARIES fgc_gui:gui fgc_examplemodule_views:examplemodule_views
+       fgc_pendulum_views:pendulum_views fgc_katana_views:katana_views fgc_hnn_views:hnn_views)
 endif()
 
 set(FGC_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/fgcontrol")

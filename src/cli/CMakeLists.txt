@@ -7,15 +7,17 @@ add_library(fgc_cli STATIC
   SetupCommands.cpp
   ModelCommands.cpp
   RunCommand.cpp
-  HnnRunCommand.cpp
-  KatanaRunCommand.cpp
+  MergeCommand.cpp
   TrainingCommands.cpp
   TraceCommands.cpp
   MpiWorld.cpp
 )
 target_include_directories(fgc_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # convert / infer read and write .fg and .uai (fgc_io).
-target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_control PRIVATE fgc_error fgc_io fgc_storage)
+# The modules (pendulum, HNN, Katana) are not linked: their plugins bring
+# their classes and experiment runners. fgc_trainers: `train` on any setup;
+# fgc_datasources: `explore`, `import-csv`, `export-csv`.
+target_link_libraries(fgc_cli PUBLIC fgc_factorgraph fgc_trainers fgc_control PRIVATE fgc_error fgc_io fgc_storage)
 # With MPI, `run` under mpirun shares the worlds among the ranks; every MPI
 # call is in MpiWorld.cpp.
 if(MPI_FOUND)

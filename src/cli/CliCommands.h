@@ -11,6 +11,9 @@
 // The subcommands of fgcontrol-cli. Each gets its own arguments (without the
 // program and subcommand names), writes results to `out` and diagnostics to
 // `err`, and returns the exit code: 0 success, 2 bad input or usage.
+class ExperimentRunner;
+class QJsonObject;
+
 namespace Cli {
 
 class MpiWorld;
@@ -49,6 +52,10 @@ FWSetupFile::OpenedSetup openSetup(const QString& xml, bool noData, const QStrin
 // that name, or several (listing their names, to choose with `option`).
 FWSerializable* chooseObject(const std::vector<FWSerializable*>& candidates, const std::string& kind,
                              const QString& name, const char* option, const QString& setup);
+
+// The line `run` and `merge` print per experiment report:
+// NAME<TAB>METRIC<TAB>VALUE, with the runner's summary metric.
+std::string summaryLine(const QJsonObject& report, const ExperimentRunner& runner);
 
 // Dispatches argv-style arguments ("fgcontrol-cli", "info", ...).
 int run(const QStringList& arguments, std::ostream& out, std::ostream& err);

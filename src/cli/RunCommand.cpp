@@ -2,19 +2,12 @@
 #include "cli/CliCommands.h"
 
 #include "cli/CliOptions.h"
-#include "cli/HnnRunCommand.h"
-#include "cli/KatanaRunCommand.h"
 #include "cli/MpiWorld.h"
 
-#include "control/PendulumExperiment.h"
-#include "control/hnn/HnnExperiment.h"
-#include "control/katana/KatanaExperiment.h"
+#include "control/ExperimentRunner.h"
 #include "framework/FWError.h"
 #include "framework/FWSetupFile.h"
-#include "storage/AtomicFile.h"
 
-#include <QDir>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -66,34 +59,14 @@ const char runUsage[] =
     "  the machine's cores shared among its ranks); each rank writes the --export-policy files of\n"
     "  its own worlds into DIR on its machine.\n";
 
-void writeText(const QString& path, const QByteArray& text) {
-    writeFileAtomically(path.toStdString(), std::string_view(text.constData(), static_cast<std::size_t>(text.size())));
-}
-
-QByteArray seriesCsv(const PendulumExperiment& e) {
-    const PendulumEvaluation::Result& c = e.controllerResult();
-    const PendulumEvaluation::Result& p = e.pidResult();
-    const bool pid = p.seconds.size() == c.seconds.size();
-    QByteArray out = "seconds,target_deg,angle_deg,deviation_deg,command";
-    out += pid ? ",pid_angle_deg,pid_deviation_deg,pid_command\n" : "\n";
-    for (std::size_t i = 0; i < c.seconds.size(); ++i) {
-        out += QByteArray::number(c.seconds[i], 'f', 3) + ',' + QByteArray::number(c.targets[i], 'f', 3) + ',' +
-               QByteArray::number(c.angles[i], 'f', 3) + ',' + QByteArray::number(c.deviations[i], 'f', 3) + ',' +
-               QByteArray::number(c.commands[i], 'f', 4);
-        if (pid)
-            out += ',' + QByteArray::number(p.angles[i], 'f', 3) + ',' + QByteArray::number(p.deviations[i], 'f', 3) +
-                   ',' + QByteArray::number(p.commands[i], 'f', 4);
-        out += '\n';
-    }
-    return out;
-}
-
-QByteArray fieldCsv(PendulumExperiment& e) {
-    QByteArray out = "angle_deg,target_deg,command,default\n";
-    for (const PendulumExperiment::FieldSample& f : e.vectorField(24))
-        out += QByteArray::number(f.angleDegrees, 'f', 3) + ',' + QByteArray::number(f.targetDegrees, 'f', 3) + ',' +
-               QByteArray::number(f.command, 'f', 4) + ',' + (f.isDefault ? "1" : "0") + '\n';
-    return out;
+// "I/N" with 0 <= I < N; throws the CLI's bad-value error otherwise.
+void parseShard(const QString& text, int& shard, int& shards) {
+    const QStringList parts = text.split(QLatin1Char('/'));
+    if (parts.size() != 2) throwBadValue(QStringLiteral("--shard"), text.toStdString(), "I/N with 0 <= I < N");
+    shards = static_cast<int>(parseIntegerValue(QStringLiteral("--shard"), parts[1].toStdString(), 1,
+                                                maximumExperimentShards, "I/N with 0 <= I < N"));
+    shard = static_cast<int>(parseIntegerValue(QStringLiteral("--shard"), parts[0].toStdString(), 0, shards - 1,
+                                               "I/N with 0 <= I < N"));
 }
 
 const std::vector<OptionSpec> runOptions = {{QStringLiteral("--results"), OptionSpec::Kind::Value},
@@ -113,9 +86,8 @@ const std::vector<OptionSpec> runOptions = {{QStringLiteral("--results"), Option
 struct RunRequest {
     QString setup, results, only, saveAs, series;
     int targets = -1;
-    bool quiet = false, noData = false, threadsGiven = false;
-    HnnRunOptions hnn;
-    KatanaRunOptions katana;
+    bool noData = false, threadsGiven = false;
+    ExperimentRunOptions run;
 };
 
 RunRequest parseRequest(const ParsedOptions& options) {
@@ -133,47 +105,54 @@ RunRequest parseRequest(const ParsedOptions& options) {
     if (options.has(QStringLiteral("--targets")))
         r.targets = static_cast<int>(parseIntegerValue(QStringLiteral("--targets"), options.text(QStringLiteral("--targets")),
                                                        1, std::numeric_limits<int>::max(), "a positive integer"));
-    r.quiet = options.has(QStringLiteral("--quiet"));
     r.noData = options.has(QStringLiteral("--no-data"));
-    r.hnn.quiet = r.quiet;
-    r.hnn.exportPolicy = options.value(QStringLiteral("--export-policy"));
-    r.katana.exportTrials = options.value(QStringLiteral("--export-trials"));
-    r.katana.series = r.series;
-    r.katana.targets = r.targets;
-    r.katana.quiet = r.quiet;
+    r.run.quiet = options.has(QStringLiteral("--quiet"));
+    r.run.targets = r.targets;
+    r.run.series = r.series;
+    r.run.exportPolicy = options.value(QStringLiteral("--export-policy"));
+    r.run.exportTrials = options.value(QStringLiteral("--export-trials"));
     if (options.has(QStringLiteral("--worlds")))
-        r.hnn.worlds = static_cast<int>(parseIntegerValue(QStringLiteral("--worlds"), options.text(QStringLiteral("--worlds")),
-                                                          1, HnnExperiment::maximumWorlds, "a positive integer"));
+        r.run.worlds = static_cast<int>(parseIntegerValue(QStringLiteral("--worlds"), options.text(QStringLiteral("--worlds")),
+                                                          1, maximumExperimentShards, "a positive integer"));
     r.threadsGiven = options.has(QStringLiteral("--threads"));
     if (r.threadsGiven)
-        r.hnn.threads = static_cast<int>(parseIntegerValue(QStringLiteral("--threads"),
+        r.run.threads = static_cast<int>(parseIntegerValue(QStringLiteral("--threads"),
                                                            options.text(QStringLiteral("--threads")), 1, 1024,
                                                            "a number of threads in [1, 1024]"));
-    if (options.has(QStringLiteral("--shard"))) parseShard(options.value(QStringLiteral("--shard")), r.hnn.shard, r.hnn.shards);
+    if (options.has(QStringLiteral("--shard")))
+        parseShard(options.value(QStringLiteral("--shard")), r.run.shard, r.run.shards);
     return r;
 }
 
-// The setup and the experiments to run in it.
+// One experiment of the setup and how to run it.
+struct Experiment {
+    FWSerializable* object;
+    const ExperimentRunner* runner;
+};
+
+// The setup and the experiments to run in it: those run whole first, then
+// those run in shards, each group in the setup's order.
 struct LoadedSetup {
     std::unique_ptr<FWRoot> root;
-    std::vector<PendulumExperiment*> pendulum;
-    std::vector<HnnExperiment*> hnn;
-    std::vector<KatanaExperiment*> katana;
+    std::vector<Experiment> whole, sharded;
 };
 
 LoadedSetup loadSetup(const RunRequest& r, std::ostream& notes) {
     LoadedSetup s;
     s.root = openSetup(r.setup, r.noData, QString(), notes).root;
-    for (FWSerializable* o : s.root->findByType(QStringLiteral("PendulumExperiment")))
-        if (r.only.isEmpty() || o->name() == r.only) s.pendulum.push_back(static_cast<PendulumExperiment*>(o));
-    for (FWSerializable* o : s.root->findByType(QStringLiteral("HnnExperiment")))
-        if (r.only.isEmpty() || o->name() == r.only) s.hnn.push_back(static_cast<HnnExperiment*>(o));
-    for (FWSerializable* o : s.root->findByType(QStringLiteral("KatanaExperiment")))
-        if (r.only.isEmpty() || o->name() == r.only) s.katana.push_back(static_cast<KatanaExperiment*>(o));
-    if (s.pendulum.empty() && s.hnn.empty() && s.katana.empty())
-        throw FWError(r.setup.toStdString() +
-                      (r.only.isEmpty() ? ": the setup holds no PendulumExperiment, HnnExperiment or KatanaExperiment"
-                                        : ": no experiment named '" + r.only.toStdString() + "'"));
+    QStringList known;
+    for (const ExperimentRunner* runner : ExperimentRunners::instance().all()) {
+        known << runner->experimentClass();
+        for (FWSerializable* o : s.root->findByType(runner->experimentClass()))
+            if (r.only.isEmpty() || o->name() == r.only)
+                (runner->runsInShards() ? s.sharded : s.whole).push_back({o, runner});
+    }
+    if (s.whole.empty() && s.sharded.empty()) {
+        if (!r.only.isEmpty()) throw FWError(r.setup.toStdString() + ": no experiment named '" + r.only.toStdString() + "'");
+        throw FWError(r.setup.toStdString() + ": the setup holds no " +
+                      (known.isEmpty() ? std::string("experiment (no loaded module provides one; see fgcontrol-cli plugins)")
+                                       : known.join(QStringLiteral(", ")).toStdString()));
+    }
     return s;
 }
 
@@ -193,84 +172,43 @@ LoadedSetup loadSetup(const RunRequest& r, std::ostream& notes) {
     throw FWError(error.problem() + saved, error.where()).within(where);
 }
 
-// Runs one pendulum experiment, writes its --series files and returns its report.
-QJsonObject runPendulum(PendulumExperiment& e, const RunRequest& r, FWRoot& root, std::ostream& err) {
-    if (r.targets > 0 && e.evaluation()) e.evaluation()->setTargetCount(r.targets);
-    if (!r.quiet) err << "== " << e.name().toStdString() << "\n";
+QJsonObject runOne(const Experiment& e, const RunRequest& r, const ExperimentRunOptions& options, FWRoot& root,
+                   std::ostream& err) {
+    if (!options.quiet && options.logPrefix.isEmpty()) err << "== " << e.object->name().toStdString() << "\n";
     try {
-        e.run([&](const QString& line) {
-            if (!r.quiet) err << "   " << line.toStdString() << "\n";
-        });
+        return e.runner->run(*e.object, options, err);
     } catch (const FWError& error) {
-        rethrowKeepingRecordedData(error, r, root);
-    }
-    if (!r.series.isEmpty()) {
-        if (!QDir().mkpath(r.series)) throw FWError(r.series.toStdString() + ": cannot create the directory");
-        const QDir dir(r.series);
-        QString base = e.name();
-        base.replace(QLatin1Char(' '), QLatin1Char('_'));
-        writeText(dir.filePath(base + QStringLiteral("-series.csv")), seriesCsv(e));
-        writeText(dir.filePath(base + QStringLiteral("-field.csv")), fieldCsv(e));
-    }
-    QJsonObject report;
-    report[QStringLiteral("name")] = e.name();
-    report[QStringLiteral("type")] = e.experimentType();
-    report[QStringLiteral("metrics")] = e.metrics();
-    return report;
-}
-
-QJsonObject runKatana(KatanaExperiment& e, const RunRequest& r, FWRoot& root, std::ostream& err) {
-    try {
-        return runKatanaExperiment(e, r.katana, err);
-    } catch (const FWError& error) {
-        rethrowKeepingRecordedData(error, r, root);
-    }
-}
-
-QJsonObject runHnn(HnnExperiment& e, const RunRequest& r, const HnnRunOptions& hnn, std::ostream& err) {
-    try {
-        return runHnnExperiment(e, hnn, err);
-    } catch (const FWError& error) {
+        if (e.runner->recordsData()) rethrowKeepingRecordedData(error, r, root);
         FWError::Location where;
         where.file = r.setup.toStdString();
         throw error.within(where);
     }
 }
 
-// The summary line of an experiment's report: NAME<TAB>METRIC<TAB>VALUE.
-std::string summaryLine(const QJsonObject& report) {
-    const bool hnn = report.contains(QStringLiteral("worlds"));
-    const bool katana = report.value(QStringLiteral("type")).toString() == QLatin1String("katana");
-    const char* metric = hnn ? "final_penalty" : katana ? "median_final_error_mm" : "average_angle_deviation_deg";
-    std::ostringstream line;
-    line << report.value(QStringLiteral("name")).toString().toStdString() << "\t" << metric << "\t"
-         << report.value(QStringLiteral("metrics")).toObject().value(QLatin1String(metric)).toDouble() << "\n";
-    return line.str();
-}
+// A report and the runner that made it (for its summary line).
+using Reports = std::vector<std::pair<QJsonObject, const ExperimentRunner*>>;
 
 // Writes --results and --save, then prints the summary: a failed write
 // leaves nothing on stdout that looks like a result.
-int finish(const RunRequest& r, FWRoot& root, const QJsonArray& reports, std::ostream& out) {
+int finish(const RunRequest& r, FWRoot& root, const Reports& reports, std::ostream& out) {
     if (!r.results.isEmpty()) {
+        QJsonArray list;
+        for (const auto& [report, runner] : reports) list.append(report);
         QJsonObject top;
-        top[QStringLiteral("experiments")] = reports;
-        writeText(r.results, QJsonDocument(top).toJson(QJsonDocument::Indented));
+        top[QStringLiteral("experiments")] = list;
+        writeRunFile(r.results, QJsonDocument(top).toJson(QJsonDocument::Indented));
     }
     if (!r.saveAs.isEmpty()) FWSetupFile::save(root, r.saveAs, FWSetupFile::dataPathFor(r.saveAs));
-    for (const QJsonValue& report : reports) out << summaryLine(report.toObject());
+    for (const auto& [report, runner] : reports) out << summaryLine(report, *runner);
     return exitOk;
 }
 
 int runInOneProcess(const ParsedOptions& options, std::ostream& out, std::ostream& err) {
     const RunRequest r = parseRequest(options);
     LoadedSetup s = loadSetup(r, err);
-    QJsonArray reports;
-    for (PendulumExperiment* e : s.pendulum) reports.append(runPendulum(*e, r, *s.root, err));
-    for (KatanaExperiment* e : s.katana) reports.append(runKatana(*e, r, *s.root, err));
-    for (HnnExperiment* e : s.hnn) {
-        if (!r.quiet) err << "== " << e->name().toStdString() << "\n";
-        reports.append(runHnn(*e, r, r.hnn, err));
-    }
+    Reports reports;
+    for (const Experiment& e : s.whole) reports.emplace_back(runOne(e, r, r.run, *s.root, err), e.runner);
+    for (const Experiment& e : s.sharded) reports.emplace_back(runOne(e, r, r.run, *s.root, err), e.runner);
     return finish(r, *s.root, reports, out);
 }
 
@@ -300,23 +238,23 @@ int runOnRanks(const QStringList& args, std::ostream& out, std::ostream& err, Mp
             return exitOk;
         }
         r = parseRequest(options);
-        HnnRunOptions hnn = r.hnn;
-        const long long shards = static_cast<long long>(r.hnn.shards) * size;
-        if (shards > HnnExperiment::maximumWorlds)
-            throw FWError("--shard " + std::to_string(r.hnn.shard) + "/" + std::to_string(r.hnn.shards) + " on " +
-                          std::to_string(size) + " ranks makes more than " +
-                          std::to_string(HnnExperiment::maximumWorlds) + " shards");
-        hnn.shard = r.hnn.shard + r.hnn.shards * rank;
-        hnn.shards = static_cast<int>(shards);
+        ExperimentRunOptions shard = r.run;
+        const long long shards = static_cast<long long>(r.run.shards) * size;
+        if (shards > maximumExperimentShards)
+            throw FWError("--shard " + std::to_string(r.run.shard) + "/" + std::to_string(r.run.shards) + " on " +
+                          std::to_string(size) + " ranks makes more than " + std::to_string(maximumExperimentShards) +
+                          " shards");
+        shard.shard = r.run.shard + r.run.shards * rank;
+        shard.shards = static_cast<int>(shards);
         // The ranks on one machine share its cores.
         if (!r.threadsGiven)
-            hnn.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, world.localSize()));
-        hnn.logPrefix = QStringLiteral("rank %1: ").arg(rank);
+            shard.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, world.localSize()));
+        shard.logPrefix = QStringLiteral("rank %1: ").arg(rank);
         s = loadSetup(r, rank == 0 ? err : nowhere);
         QJsonArray reports;
-        for (HnnExperiment* e : s.hnn) {
-            if (!r.quiet && rank == 0) err << "== " << e->name().toStdString() << " (" << size << " ranks)\n";
-            reports.append(runHnn(*e, r, hnn, err));
+        for (const Experiment& e : s.sharded) {
+            if (!r.run.quiet && rank == 0) err << "== " << e.object->name().toStdString() << " (" << size << " ranks)\n";
+            reports.append(runOne(e, r, shard, *s.root, err));
         }
         part[QStringLiteral("experiments")] = reports;
     } catch (const std::exception& e) {
@@ -330,7 +268,7 @@ int runOnRanks(const QStringList& args, std::ostream& out, std::ostream& err, Mp
         world.gatherAtRoot(QJsonDocument(part).toJson(QJsonDocument::Compact).toStdString());
 
     std::string failure;
-    QJsonArray merged;
+    Reports merged;
     if (rank == 0) {
         std::vector<std::pair<QString, QJsonArray>> named;
         for (int i = 0; i < size && failure.empty(); ++i) {
@@ -344,7 +282,9 @@ int runOnRanks(const QStringList& args, std::ostream& out, std::ostream& err, Mp
         }
         if (failure.empty()) {
             try {
-                merged = mergeHnnReports(named);
+                for (const ExperimentRunner* runner : ExperimentRunners::instance().all())
+                    if (runner->runsInShards())
+                        for (const QJsonValue& report : runner->merge(named)) merged.emplace_back(report.toObject(), runner);
             } catch (const std::exception& e) {
                 failure = oneLineError(e);
             }
@@ -355,18 +295,24 @@ int runOnRanks(const QStringList& args, std::ostream& out, std::ostream& err, Mp
     if (rank != 0 || status != exitOk) return status;
 
     // Rank 0 alone from here: a failure ends it with 2 (and so mpirun).
-    QJsonArray reports;
-    for (PendulumExperiment* e : s.pendulum) reports.append(runPendulum(*e, r, *s.root, err));
-    for (KatanaExperiment* e : s.katana) reports.append(runKatana(*e, r, *s.root, err));
-    for (const QJsonValue& v : merged) {
-        QJsonObject report = v.toObject();
-        if (r.hnn.shards > 1) report[QStringLiteral("shard")] = QStringLiteral("%1/%2").arg(r.hnn.shard).arg(r.hnn.shards);
-        reports.append(report);
+    Reports reports;
+    for (const Experiment& e : s.whole) reports.emplace_back(runOne(e, r, r.run, *s.root, err), e.runner);
+    for (auto& [report, runner] : merged) {
+        if (r.run.shards > 1) report[QStringLiteral("shard")] = QStringLiteral("%1/%2").arg(r.run.shard).arg(r.run.shards);
+        reports.emplace_back(report, runner);
     }
     return finish(r, *s.root, reports, out);
 }
 
 }  // namespace
+
+std::string summaryLine(const QJsonObject& report, const ExperimentRunner& runner) {
+    const QString metric = runner.summaryMetric();
+    std::ostringstream line;
+    line << report.value(QStringLiteral("name")).toString().toStdString() << "\t" << metric.toStdString() << "\t"
+         << report.value(QStringLiteral("metrics")).toObject().value(metric).toDouble() << "\n";
+    return line.str();
+}
 
 int runExperimentsAmong(const QStringList& args, std::ostream& out, std::ostream& err, MpiWorld& world) {
     if (world.size() > 1) return runOnRanks(args, out, err, world);

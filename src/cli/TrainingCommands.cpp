@@ -5,8 +5,8 @@
 #include "cli/CliOptions.h"
 #include "cli/CliProgress.h"
 
-#include "datasources/katana/KatanaBaseModel.h"
-#include "datasources/pendulum/PendulumBaseModel.h"
+#include "datasources/DataModel.h"
+#include "datasources/ExplorableSource.h"
 #include "framework/FWError.h"
 #include "framework/FWRoot.h"
 #include "framework/FWSetupFile.h"
@@ -179,7 +179,7 @@ int explore(const QStringList& args, std::ostream& out, std::ostream& err) {
     std::unique_ptr<FWRoot> root = openSetup(setup, options.has(QStringLiteral("--no-data")), QString(), err).root;
     std::vector<FWSerializable*> explorable;
     for (FWSerializable* o : root->findByType(QStringLiteral("DataModel")))
-        if (dynamic_cast<PendulumBaseModel*>(o) || dynamic_cast<KatanaBaseModel*>(o)) explorable.push_back(o);
+        if (dynamic_cast<ExplorableSource*>(o)) explorable.push_back(o);
     const QString wanted = options.value(QStringLiteral("--model"));
     if (!wanted.isEmpty() &&
         std::none_of(explorable.begin(), explorable.end(), [&](FWSerializable* o) { return o->name() == wanted; }))
@@ -189,35 +189,30 @@ int explore(const QStringList& args, std::ostream& out, std::ostream& err) {
                               ", which cannot explore (a pendulum or a Katana arm can)");
     FWSerializable* chosen =
         chooseObject(explorable, "explorable data source (a pendulum or a Katana arm)", wanted, "--model", setup);
-    auto* pendulum = dynamic_cast<PendulumBaseModel*>(chosen);
-    auto* arm = dynamic_cast<KatanaBaseModel*>(chosen);
+    auto* source = dynamic_cast<ExplorableSource*>(chosen);
     auto* model = static_cast<DataModel*>(chosen);
-    if (pendulum && options.has(QStringLiteral("--seed")))
-        throw FWError(s(setup) + ": --seed is for a Katana arm; pendulum '" + s(pendulum->name()) +
+    if (!source->explorationUsesSeed() && options.has(QStringLiteral("--seed")))
+        throw FWError(s(setup) + ": --seed is for a Katana arm; " + s(model->getType()) + " '" + s(model->name()) +
                       "' explores with its explorationSeed parameter");
 
     const int stepsBefore = model->recordedSteps();
     bool interrupted = false;
     try {
-        if (pendulum && pendulum->needsConnection() && !pendulum->isOperational()) pendulum->connectDevice();
-        if (arm && arm->needsConnection() && !arm->isOperational()) arm->connectDevice();
+        source->prepareExploration();
         InterruptScope interrupt;
         ProgressReport progress(err, "points", points, ProgressReport::isTerminal(err));
-        err << (pendulum ? "exploring '" : "recording reaching movements on '") << s(model->name()) << "': " << points
-            << " point(s)\n";
-        // Batches: Ctrl-C is looked at between them. Each batch of an arm
-        // has its own seed, drawn from --seed.
+        err << s(source->explorationVerb()) << " '" << s(model->name()) << "': " << points << " point(s)\n";
+        // Batches: Ctrl-C is looked at between them. Each batch has its own
+        // seed, drawn from --seed (for the sources that use one).
         const int batch = std::max(1, (points + 99) / 100);
         std::mt19937_64 seeds(static_cast<std::uint64_t>(seed));
         int done = 0;
         while (done < points && !InterruptScope::stopRequested()) {
             const int now = std::min(batch, points - done);
-            const int got = pendulum ? pendulum->explore(now)
-                                     : arm->recordReachingMovements(now, static_cast<qint64>(seeds() >> 1));
+            const int got = source->explorePoints(now, static_cast<qint64>(seeds() >> 1));
             if (got < now)
                 throw FWError("exploration stopped after " + std::to_string(done + got) + " of " +
-                                  std::to_string(points) +
-                                  " points: " + s(pendulum ? pendulum->status() : arm->status()),
+                                  std::to_string(points) + " points: " + s(source->explorationStatus()),
                               model->errorLocation());
             done += got;
             progress.update(done);

@@ -1,5 +1,6 @@
 #include "cli/CliCommands.h"
 #include "cli/MpiWorld.h"
+#include "control/ExperimentRunner.h"
 #include "framework/FWPluginHost.h"
 
 #include <QCoreApplication>
@@ -12,7 +13,9 @@ int main(int argc, char** argv) {
     Cli::MpiSession mpi(argc, argv);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("fgcontrol-cli"));
-    // The plugins' classes are known to every command; `plugins` lists them.
+    // The plugins' classes (and their experiments' runners) are known to
+    // every command; `plugins` lists them.
+    FWPluginHost::instance().addRegistry(ExperimentRunners::pluginRegistry());
     for (const QString& refusal : FWPluginHost::instance().loadAll(QStringLiteral("cli")))
         std::cerr << "fgcontrol-cli: " << refusal.toStdString() << "\n";
     const int status = Cli::run(QCoreApplication::arguments(), std::cout, std::cerr);

@@ -7,18 +7,25 @@ add_library(fgc_factorgraph SHARED
   FactorNode.cpp
   Node.cpp
   VariableNode.cpp
+)
+target_include_directories(fgc_factorgraph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+# The file formats (fgc_io) are not used here: whoever reads or writes
+# .fg / .uai links fgc_io itself (the CLI, its tests, the fuzzers, fgbench).
+target_link_libraries(fgc_factorgraph PUBLIC fgc_framework fgc_engine fgc_error)
+
+# The HNN module's node types (§4.4) and their builder: a library of their
+# own, loaded with the module's plugin.
+add_library(fgc_hnn_nodes SHARED
   hnn/HnnGraphBinding.cpp
   hnn/HnnGraphBuilder.cpp
   hnn/HnnMessageRules.cpp
   hnn/HnnNetwork.cpp
   hnn/HnnNodes.cpp
 )
-target_include_directories(fgc_factorgraph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
-# The file formats (fgc_io) are not used here: whoever reads or writes
-# .fg / .uai links fgc_io itself (the CLI, its tests, the fuzzers, fgbench).
-target_link_libraries(fgc_factorgraph PUBLIC fgc_framework fgc_engine fgc_error)
+target_include_directories(fgc_hnn_nodes PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+target_link_libraries(fgc_hnn_nodes PUBLIC fgc_factorgraph PRIVATE fgc_error)
 # The HNN's message kernels use '#pragma omp simd' as the engine's do.
-target_compile_options(fgc_factorgraph PRIVATE -fopenmp-simd)
+target_compile_options(fgc_hnn_nodes PRIVATE -fopenmp-simd)
 # The HNN's dense contractions are matrix-vector products (Eigen's kernels).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_link_libraries(fgc_factorgraph PRIVATE Eigen3::Eigen)
+target_link_libraries(fgc_hnn_nodes PRIVATE Eigen3::Eigen)

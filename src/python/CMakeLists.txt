@@ -48,14 +48,14 @@ pybind11_add_module(fgc_python MODULE NO_EXTRAS
 )
 set_target_properties(fgc_python PROPERTIES OUTPUT_NAME fgcontrol)
 # Every model library is linked (and kept by --no-as-needed, top level) so
-# that all classes register themselves when the module is imported, as in
-# fgcontrol-cli. fgc_serial, which the pendulum and arm libraries link
+# that all classes register themselves when the module is imported, as
+# fgcontrol-cli's plugins register them. fgc_serial, which the pendulum and arm libraries link
 # privately, is linked here too: after `cmake --install` only the module's
 # RPATH says where the project's libraries are. fgc_io: read_model and
 # write_model.
 target_link_libraries(fgc_python PRIVATE
-  fgc_framework fgc_factorgraph fgc_datasources fgc_serial fgc_pendulum fgc_worlds fgc_katana
-  fgc_trainers fgc_control fgc_examplemodule fgc_io fgc_error Qt5::Core)
+  fgc_framework fgc_factorgraph fgc_datasources fgc_serial fgc_trainers fgc_builtin_modules
+  fgc_examplemodule fgc_io fgc_error Qt5::Core)
 
 # `cmake --install`: the module where Debian's python3 looks for both
 # /usr/local and /usr (PREFIX/lib/python3.X/dist-packages), and the
@@ -68,6 +68,7 @@ set(FGC_PYTHON_LIBRARY_DIR lib CACHE STRING
 file(RELATIVE_PATH fgc_python_to_libraries "/${FGC_PYTHON_INSTALL_DIR}" "/${FGC_PYTHON_LIBRARY_DIR}")
 set_target_properties(fgc_python PROPERTIES INSTALL_RPATH "$ORIGIN/${fgc_python_to_libraries}")
 install(TARGETS fgc_python LIBRARY DESTINATION ${FGC_PYTHON_INSTALL_DIR} COMPONENT python)
-install(TARGETS fgc_framework fgc_factorgraph fgc_datasources fgc_serial fgc_pendulum fgc_worlds fgc_katana
-                fgc_trainers fgc_control fgc_examplemodule
+install(TARGETS fgc_framework fgc_factorgraph fgc_datasources fgc_serial fgc_trainers fgc_control
+                fgc_pendulum fgc_pendulum_control fgc_katana fgc_katana_control
+                fgc_worlds fgc_hnn_nodes fgc_hnn_trainers fgc_hnn_control fgc_examplemodule
         LIBRARY DESTINATION ${FGC_PYTHON_LIBRARY_DIR} COMPONENT python)

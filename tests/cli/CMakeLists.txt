@@ -11,7 +11,7 @@ add_executable(test_cli
   TraceCsvCliTest.cpp
 )
 # The tests read and write .fg / .uai themselves (fgc_io).
-target_link_libraries(test_cli PRIVATE fgc_cli fgc_examplemodule fgc_io fgc_error fgc_test_support Qt5::Core GTest::gtest_main)
+target_link_libraries(test_cli PRIVATE fgc_cli fgc_builtin_modules fgc_examplemodule fgc_io fgc_error fgc_test_support Qt5::Core GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE FGC_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
   FGC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FGC_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"

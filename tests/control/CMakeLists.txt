@@ -1,7 +1,7 @@
 add_executable(test_control ControlTest.cpp ControlLoopTest.cpp EveryTypeRoundTripTest.cpp)
 # control is the top headless layer: with the example module, every model
 # library (and so every registered class) is linked here.
-target_link_libraries(test_control PRIVATE fgc_control fgc_examplemodule fgc_error fgc_test_support GTest::gtest_main)
+target_link_libraries(test_control PRIVATE fgc_builtin_modules fgc_examplemodule fgc_error fgc_test_support GTest::gtest_main)
 # The serial tests run the pendulum emulator from its build location.
 add_dependencies(test_control fgcontrol-pendulum-emulator)
 target_compile_definitions(test_control PRIVATE

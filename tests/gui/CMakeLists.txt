@@ -19,7 +19,7 @@ add_executable(test_gui
   PropertiesTest.cpp
 )
 # ModelFilesTest reads what the editor exports (fgc_io) and imports tests/data.
-target_link_libraries(test_gui PRIVATE fgc_gui fgc_examplemodule_views fgc_io fgc_test_support Qt5::Test)
+target_link_libraries(test_gui PRIVATE fgc_gui fgc_builtin_module_views fgc_examplemodule_views fgc_io fgc_test_support Qt5::Test)
 target_compile_definitions(test_gui PRIVATE FGC_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
 # The serial arm's view is tested against the Katana emulator.
 add_dependencies(test_gui fgcontrol-katana-emulator)
@@ -35,7 +35,7 @@ endforeach()
 
 # Learning and pendulum views: their own executable.
 add_executable(test_gui_learning LearningViewsTest.cpp GuiTestSupport.cpp)
-target_link_libraries(test_gui_learning PRIVATE fgc_gui fgc_error Qt5::Test)
+target_link_libraries(test_gui_learning PRIVATE fgc_gui fgc_builtin_module_views fgc_error Qt5::Test)
 target_include_directories(test_gui_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME gui.learning COMMAND test_gui_learning)
 set_tests_properties(gui.learning PROPERTIES

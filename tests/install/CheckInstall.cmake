@@ -38,6 +38,12 @@ run(plugins ${cli} plugins)
 expect("${plugins}" "loaded\texamplemodule\t${prefix}/${PLUGIN_DIR}/examplemodule.so\tFoo\n")
 run(info ${cli} info ${EXAMPLES}/default.xml)
 expect("${info}" "Foo\tfoo\t1000010\n")
+# The built-in modules come from the installed plugin folder too.
+foreach(module pendulum katana hnn)
+  expect("${plugins}" "loaded\t${module}\t${prefix}/${PLUGIN_DIR}/${module}.so\t")
+endforeach()
+run(info ${cli} info ${EXAMPLES}/pendulum-a.xml --no-data)
+expect("${info}" "SimulatedPendulum\tpendulum\t")
 
 # The out-of-tree module, against the installed tree only.
 set(example_build ${WORK}/plugin-example)

@@ -42,3 +42,11 @@ add_test(NAME plugins.refusals
           -DBUILD_PLUGINS=${FGC_BUILD_PLUGIN_DIR} -DSETUPS=${CMAKE_CURRENT_SOURCE_DIR}
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPluginRefusals.cmake)
 set_tests_properties(plugins.refusals PROPERTIES LABELS plugins TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# Outside the build tree, one folder per build tree.
+string(MD5 fgc_build_tree_hash "${CMAKE_BINARY_DIR}")
+add_test(NAME plugins.builtin_modules
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:fgcontrol-cli> -DBUILD_PLUGINS=${FGC_BUILD_PLUGIN_DIR}
+          -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples -DWORK=/tmp/fgc-builtin-modules-${fgc_build_tree_hash}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBuiltinModules.cmake)
+set_tests_properties(plugins.builtin_modules PROPERTIES LABELS plugins TIMEOUT 300)

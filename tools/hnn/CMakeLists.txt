@@ -1,2 +1,2 @@
 add_executable(fgc-hnn-diagnose hnn-diagnose.cpp)
-target_link_libraries(fgc-hnn-diagnose PRIVATE fgc_control)
+target_link_libraries(fgc-hnn-diagnose PRIVATE fgc_builtin_modules)

@@ -183,6 +183,22 @@ katana::JointAngles KatanaBaseModel::randomSafePose(std::mt19937_64& random) con
     }
 }
 
+void KatanaBaseModel::prepareExploration() {
+    if (needsConnection() && !isOperational()) connectDevice();
+}
+
+int KatanaBaseModel::explorePoints(int points, qint64 seed) {
+    const int recorded = recordReachingMovements(points, seed);
+    if (recordedSteps() > 0) {
+        const int last = recordedSteps() - 1;
+        std::vector<double> pose;
+        for (int column = 0; column < quantities().size(); ++column) pose.push_back(this->recorded(last, column));
+        setLiveValues(pose);
+        contentsChanged();
+    }
+    return recorded;
+}
+
 int KatanaBaseModel::recordReachingMovements(int points, qint64 seed) {
     if (points < 0) throw FWError("the number of points must not be negative", errorLocation());
     if (!isOperational())

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "datasources/DataModel.h"
+#include "datasources/ExplorableSource.h"
 #include "datasources/katana/KatanaKinematics.h"
 
 #include <QString>
@@ -22,7 +23,7 @@
 // straight path would bring the arm into the table, into its base or into
 // itself is shortened to its safe part and the arm stops there —
 // lastMoveStopped() says so. Subclasses only carry out what moveTo allows.
-class KatanaBaseModel : public DataModel {
+class KatanaBaseModel : public DataModel, public ExplorableSource {
 public:
     enum Column {
         A1Column = 0, A2Column, A3Column, A4Column, XColumn, YColumn, ZColumn,
@@ -109,6 +110,14 @@ public:
     // data. Returns the number recorded. A dead device throws FWError naming
     // the step; the points recorded until then are kept.
     int recordReachingMovements(int points, qint64 seed);
+    // ExplorableSource: reaching movements; afterwards the variables observe
+    // the arm's last recorded pose (where it now is), so that graphs linked
+    // to them have evidence.
+    QString explorationVerb() const override { return QStringLiteral("recording reaching movements on"); }
+    bool explorationUsesSeed() const override { return true; }
+    void prepareExploration() override;
+    int explorePoints(int points, qint64 seed) override;
+    QString explorationStatus() const override { return status(); }
     // A uniformly drawn collision-free configuration (rejection sampling;
     // uniform doubles from the engine's raw bits, so the same seed gives the
     // same poses with every standard library).

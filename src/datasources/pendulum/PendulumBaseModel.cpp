@@ -227,6 +227,10 @@ int PendulumBaseModel::explorationVisits(double angleDegrees, double speedDegree
     return visits_[histogramIndex(angleDegrees, speedDegreesPerSecond, motorBin)];
 }
 
+void PendulumBaseModel::prepareExploration() {
+    if (needsConnection() && !isOperational()) connectDevice();
+}
+
 int PendulumBaseModel::explore(int steps) {
     const std::size_t histogramSize = static_cast<std::size_t>(explorationAngleBins_) *
                                       static_cast<std::size_t>(explorationSpeedBins_) *

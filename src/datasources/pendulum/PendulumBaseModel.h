@@ -1,6 +1,7 @@
 #pragma once
 
 #include "datasources/DataModel.h"
+#include "datasources/ExplorableSource.h"
 
 #include <QString>
 #include <QStringList>
@@ -28,7 +29,7 @@
 // [-1, 1], drawn with probability proportional to 1 / (1 + n), where n
 // counts how often that command was applied in the current (angle bin,
 // speed bin) so far; less explored torques in similar states are preferred.
-class PendulumBaseModel : public DataModel {
+class PendulumBaseModel : public DataModel, public ExplorableSource {
 public:
     struct Observation {
         double angleDegrees = 0;
@@ -142,6 +143,12 @@ public:
     // throws FWError naming the step and the device's status; the points
     // recorded until then are kept.
     int explore(int steps);
+    // ExplorableSource: explore(points); the seed is explorationSeed().
+    QString explorationVerb() const override { return QStringLiteral("exploring"); }
+    bool explorationUsesSeed() const override { return false; }
+    void prepareExploration() override;
+    int explorePoints(int points, qint64) override { return explore(points); }
+    QString explorationStatus() const override { return status(); }
     // Forgets the visit histogram and restarts the random sequence.
     void resetExploration();
     // How often motor bin `motorBin` was applied in the state bin of

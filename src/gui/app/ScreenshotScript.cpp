@@ -1,7 +1,6 @@
 #include "gui/app/ScreenshotScript.h"
 
-#include "datasources/katana/KatanaBaseModel.h"
-#include "datasources/pendulum/PendulumBaseModel.h"
+#include "datasources/ExplorableSource.h"
 #include "factorgraph/FactorGraph.h"
 #include "framework/FWError.h"
 #include "factorgraph/FactorNode.h"
@@ -72,22 +71,11 @@ int ScreenshotScript::run(MainWindow& window) const {
     if (selected) context->select(selected);
     try {
         if (explore > 0) {
-            std::vector<PendulumBaseModel*> pendulums;
-            collect(context->root(), pendulums);
-            for (PendulumBaseModel* p : pendulums) p->explore(explore);
-            // An arm records reaching movements; its variables then observe
-            // its last pose, so that graphs linked to them have evidence.
-            std::vector<KatanaBaseModel*> arms;
-            collect(context->root(), arms);
-            for (KatanaBaseModel* arm : arms) {
-                arm->recordReachingMovements(explore, 1);
-                const int last = arm->recordedSteps() - 1;
-                std::vector<double> pose;
-                for (int column = 0; column < arm->quantities().size(); ++column)
-                    pose.push_back(arm->recorded(last, column));
-                arm->setLiveValues(pose);
-                arm->contentsChanged();
-            }
+            // Every source that records its own data: a pendulum explores,
+            // an arm makes reaching movements (seed 1).
+            std::vector<ExplorableSource*> sources;
+            collect(context->root(), sources);
+            for (ExplorableSource* source : sources) source->explorePoints(explore, 1);
         }
         if (train > 0) {
             std::vector<GraphTrainer*> trainers;

@@ -1,5 +1,5 @@
 add_executable(test_factorgraph_hnn
   HnnGraphTest.cpp
 )
-target_link_libraries(test_factorgraph_hnn PRIVATE fgc_factorgraph fgc_error fgc_test_support GTest::gtest_main)
+target_link_libraries(test_factorgraph_hnn PRIVATE fgc_hnn_nodes fgc_error fgc_test_support GTest::gtest_main)
 gtest_discover_tests(test_factorgraph_hnn)

@@ -1,0 +1,73 @@
+# The built-in modules reach the programs only as plugins: fgcontrol-cli
+# loads pendulum, katana and hnn from its plugin folder (and skips their
+# views); a copy of the program that finds no plugin folder knows none of
+# their classes and refuses their setups naming the class; given the folder
+# through FGC_PLUGIN_PATH, the same copy runs them, experiments included.
+#   cmake -DCLI=... -DBUILD_PLUGINS=... -DEXAMPLES=... -DWORK=... -P CheckBuiltinModules.cmake
+# WORK must be outside the build tree (a program inside it uses the build
+# tree's plugin folder).
+function(run out err status)
+  execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE o ERROR_VARIABLE e RESULT_VARIABLE r)
+  set(${out} "${o}" PARENT_SCOPE)
+  set(${err} "${e}" PARENT_SCOPE)
+  set(${status} "${r}" PARENT_SCOPE)
+endfunction()
+function(expect text what)
+  string(FIND "${text}" "${what}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "expected\n  ${what}\nin\n${text}")
+  endif()
+endfunction()
+function(expect_status status wanted err)
+  if(NOT status EQUAL wanted)
+    message(FATAL_ERROR "exited with ${status}, expected ${wanted}: ${err}")
+  endif()
+endfunction()
+
+run(out err status ${CLI} plugins)
+expect_status("${status}" 0 "${err}")
+expect("${out}" "loaded\tpendulum\t${BUILD_PLUGINS}/pendulum.so\t")
+expect("${out}" "loaded\tkatana\t${BUILD_PLUGINS}/katana.so\t")
+expect("${out}" "loaded\thnn\t${BUILD_PLUGINS}/hnn.so\t")
+foreach(views pendulum-views katana-views hnn-views)
+  expect("${out}" "skipped\t${views}\t${BUILD_PLUGINS}/${views}.so\tviews for the editor\n")
+endforeach()
+
+# A copy outside the build tree has no default plugin folder.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+file(COPY ${CLI} DESTINATION ${WORK})
+get_filename_component(name ${CLI} NAME)
+set(COPY ${WORK}/${name})
+set(ALONE ${CMAKE_COMMAND} -E env --unset=FGC_PLUGIN_PATH ${COPY})
+set(WITH_PLUGINS ${CMAKE_COMMAND} -E env FGC_PLUGIN_PATH=${BUILD_PLUGINS} ${COPY})
+
+run(out err status ${ALONE} list-types)
+expect_status("${status}" 0 "${err}")
+foreach(class SimulatedPendulum PendulumExperiment SimulatedKatana KatanaExperiment MazeWorld HnnExperiment)
+  string(FIND "${out}" "${class}\t" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "${class} is known to a program without plugins:\n${out}")
+  endif()
+endforeach()
+foreach(setup pendulum-a:SimulatedPendulum katana-ik:SimulatedKatana hnn-maze:MazeWorld)
+  string(REPLACE ":" ";" setup "${setup}")
+  list(GET setup 0 file)
+  list(GET setup 1 class)
+  run(out err status ${ALONE} info ${EXAMPLES}/${file}.xml --no-data)
+  expect_status("${status}" 2 "${err}")
+  expect("${err}" "no loaded module provides class ${class}")
+endforeach()
+
+# With the plugins: the same copy explores and runs.
+run(out err status ${WITH_PLUGINS} list-types)
+expect("${out}" "PendulumExperiment\t")
+expect("${out}" "HnnExperiment\t")
+expect("${out}" "KatanaExperiment\t")
+run(out err status ${WITH_PLUGINS} explore ${EXAMPLES}/pendulum-a.xml --no-data --points 40 --save ${WORK}/explored.xml)
+expect_status("${status}" 0 "${err}")
+expect("${out}" "points\t40\n")
+run(out err status ${WITH_PLUGINS} run ${EXAMPLES}/hnn-maze.xml --worlds 1 --quiet --results ${WORK}/hnn.json)
+expect_status("${status}" 0 "${err}")
+expect("${out}" "\tfinal_penalty\t")
+file(REMOVE_RECURSE ${WORK})
