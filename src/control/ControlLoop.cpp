@@ -4,7 +4,9 @@
 #include "datasources/pendulum/PendulumBaseModel.h"
 #include "framework/FWError.h"
 
-ControlLoop::ControlLoop(PendulumPolicy& policy, PendulumBaseModel& pendulum) : policy_(policy), pendulum_(pendulum) {}
+ControlLoop::ControlLoop(PendulumPolicy& policy, PendulumBaseModel& pendulum) : policy_(&policy), pendulum_(pendulum) {}
+
+ControlLoop::ControlLoop(PendulumBaseModel& pendulum) : policy_(nullptr), pendulum_(pendulum) {}
 
 ControlLoop::~ControlLoop() { stop(); }
 
@@ -32,9 +34,11 @@ void ControlLoop::stop() {
 void ControlLoop::run(std::chrono::microseconds period) {
     using Clock = std::chrono::steady_clock;
     Clock::time_point due = Clock::now();
-    while (!stopRequested_.load()) {
+    long long done = 0;
+    while (!stopRequested_.load() && (stepLimit_ <= 0 || done < stepLimit_)) {
         try {
             step();
+            ++done;
         } catch (const std::exception& e) {  // FWError included
             const std::lock_guard<std::mutex> lock(stateMutex_);
             state_.error = e.what();
@@ -44,6 +48,10 @@ void ControlLoop::run(std::chrono::microseconds period) {
         }
         // The loop's own clock: one step per period. A step that overran
         // (a slow inference) is not made up for by a burst of steps.
+        if (period.count() <= 0) {
+            std::this_thread::yield();  // unpaced: let the GUI thread take the model lock
+            continue;
+        }
         due += period;
         const Clock::time_point now = Clock::now();
         if (due < now) due = now;
@@ -62,9 +70,14 @@ void ControlLoop::step() {
     {
         const std::lock_guard<std::mutex> model(FWModelLock::mutex());
         const FWDeferredChanges::Scope defer(changes_);
-        command = policy_.chooseCommand(pendulum_.currentObservation(), target_.load());
-        pendulum_.setMotorCommand(command);
-        pendulum_.step();
+        if (policy_) {
+            command = policy_->chooseCommand(pendulum_.currentObservation(), target_.load());
+            pendulum_.setMotorCommand(command);
+            pendulum_.step();
+        } else {
+            pendulum_.explore(1);
+            command = pendulum_.motorCommand();
+        }
         pendulum_.contentsChanged();  // its recording grew: views follow (deferred to the GUI thread)
         after = pendulum_.currentObservation();
     }

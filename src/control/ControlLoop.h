@@ -35,14 +35,25 @@ public:
     };
 
     ControlLoop(PendulumPolicy& policy, PendulumBaseModel& pendulum);
+    // The exploration of §3.2.2 instead of a policy: every step records one
+    // data point with the pendulum's exploration function
+    // (PendulumBaseModel::explore), whatever its recording switch says.
+    explicit ControlLoop(PendulumBaseModel& pendulum);
     ~ControlLoop();  // stops and joins
     ControlLoop(const ControlLoop&) = delete;
     ControlLoop& operator=(const ControlLoop&) = delete;
 
+    bool isExploring() const { return policy_ == nullptr; }
+    // The loop ends by itself after this many steps (0, the default: runs
+    // until stopped). Set before start().
+    void setStepLimit(long long steps) { stepLimit_ = steps; }
+    long long stepLimit() const { return stepLimit_; }
+
     void setTargetDegrees(double degrees) { target_.store(degrees); }
     double targetDegrees() const { return target_.load(); }
 
-    // Starts the thread; one step per `period` (the pendulum's data step).
+    // Starts the thread; one step per `period` (the pendulum's data step;
+    // zero: as fast as the steps go, for a simulation).
     void start(std::chrono::microseconds period);
     // Asks the thread to stop after its step and joins it.
     void stop();
@@ -64,11 +75,12 @@ private:
     void run(std::chrono::microseconds period);
     void step();  // under FWModelLock, deferring notifications
 
-    PendulumPolicy& policy_;
+    PendulumPolicy* policy_;  // null: exploring
     PendulumBaseModel& pendulum_;
     std::atomic<double> target_{180.0};
     std::atomic<bool> stopRequested_{false};
     std::atomic<bool> running_{false};
+    long long stepLimit_ = 0;
     std::thread thread_;
     FWDeferredChanges changes_;
     mutable std::mutex stateMutex_;

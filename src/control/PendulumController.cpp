@@ -180,6 +180,11 @@ double PendulumController::logZUnclamped() {
     return *logZUnclamped_;
 }
 
+void PendulumController::clearObservedValues() {
+    for (const QString* name : {&angleVariable_, &speedVariable_, &futureAngleVariable_, &futureSpeedVariable_})
+        if (DataVariable* v = name->isEmpty() ? nullptr : dataVariable(*name)) v->clearValue();
+}
+
 double PendulumController::chooseCommand(const PendulumBaseModel::Observation& observation, double targetDegrees) {
     DataVariable* a = dataVariable(angleVariable_);
     DataVariable* s = dataVariable(speedVariable_);

@@ -80,6 +80,9 @@ public:
     void validate() const;
 
     double chooseCommand(const PendulumBaseModel::Observation& observation, double targetDegrees) override;
+    // Clears the values chooseCommand set (A, S, A+1 and S+1 become free),
+    // so that the graph shows no stale evidence after a run.
+    void clearObservedValues();
 
     // P(M | observation, target) after the last chooseCommand (empty if flat / unsupported).
     const std::vector<double>& lastMotorDistribution() const { return lastDistribution_; }

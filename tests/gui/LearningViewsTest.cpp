@@ -14,6 +14,7 @@
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
 #include "framework/FWError.h"
+#include "framework/FWRoot.h"
 #include "gui/app/ChangeCoalescer.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
@@ -77,6 +78,7 @@ private slots:
     void trainerDockStopCancels();
     void trainerDockShowsAnErrorAndKeepsTheWindow();
     void experimentRunsOnAWorkerAndShowsItsMetrics();
+    void pendulumWorkflowExploreTrainControlEvaluate();
 };
 
 void LearningViewsTest::pendulumViewIsRegisteredForBothPendulums() {
@@ -430,6 +432,102 @@ void LearningViewsTest::experimentRunsOnAWorkerAndShowsItsMetrics() {
     // 3 targets of 2.5 s at 50 ms a step.
     QVERIFY2(view->deviationPoints() >= 3 * 50 - 3, qPrintable(QString::number(view->deviationPoints())));
     QCOMPARE(experiment->pendulum()->recordedSteps(), 0);  // the setup itself is unchanged
+}
+
+// The dissertation's loop from the shipped example, through the widgets a
+// user clicks: Explore (progress, one undo step) -> Train (the trainer
+// dock) -> Run controller (the button becomes Stop; the controller's
+// evidence is cleared afterwards) -> Evaluate (the experiment view, its
+// target count set there); Recording is a toggle.
+void LearningViewsTest::pendulumWorkflowExploreTrainControlEvaluate() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    FWRoot* root = window.context()->root();
+    auto* pendulum = findNamed<SimulatedPendulum>(root, QStringLiteral("pendulum"));
+    auto* trainer = findNamed<GraphTrainer>(root, QStringLiteral("trainer"));
+    auto* experiment = findNamed<PendulumExperiment>(root, QStringLiteral("pendulum-a"));
+    QVERIFY(pendulum && trainer && experiment && experiment->evaluation());
+    QUndoStack* stack = window.context()->undoStack();
+
+    // Explore.
+    QVERIFY(window.openVisualizer(pendulum, QStringLiteral("pendulum")));
+    PendulumVisualizer* view = nullptr;
+    for (BasicSerializableVisualizer* v : window.visualizers())
+        if (auto* p = dynamic_cast<PendulumVisualizer*>(v)) view = p;
+    QVERIFY(view);
+    auto* points = view->findChild<QSpinBox*>(QStringLiteral("explorePoints"));
+    auto* explore = view->findChild<QPushButton*>(QStringLiteral("explorePendulum"));
+    QVERIFY(points && explore);
+    const int before = pendulum->recordedSteps();
+    points->setValue(1500);
+    QTest::mouseClick(explore, Qt::LeftButton);
+    QVERIFY(view->isExploring() || pendulum->recordedSteps() == before + 1500);
+    QVERIFY(window.context()->isBusy(pendulum) || !view->isExploring());
+    QTRY_VERIFY_WITH_TIMEOUT(!view->isExploring() && explore->text() == QStringLiteral("Explore"), 60000);
+    QCOMPARE(pendulum->recordedSteps(), before + 1500);
+    QVERIFY(!window.context()->isBusy(pendulum));
+    QCOMPARE(stack->undoText(), QStringLiteral("Explore 1500 points on 'pendulum'"));
+    stack->undo();
+    QCOMPARE(pendulum->recordedSteps(), before);
+    stack->redo();
+    QCOMPARE(pendulum->recordedSteps(), before + 1500);
+
+    // Train.
+    QVERIFY(window.openVisualizer(trainer, QStringLiteral("trainer")));
+    GraphTrainerVisualizer* dock = nullptr;
+    for (BasicSerializableVisualizer* v : window.visualizers())
+        if (auto* d = dynamic_cast<GraphTrainerVisualizer*>(v)) dock = d;
+    QVERIFY(dock);
+    dock->stepsBox()->setValue(2);
+    QVERIFY(GuiTest::clickButton(dock, QStringLiteral("trainSteps")));
+    QVERIFY(dock->waitUntilIdle(60000));
+    QVERIFY2(dock->lastError().isEmpty(), qPrintable(dock->lastError()));
+    QCOMPARE(trainer->stepsDone(), 2);
+
+    // Run controller, then stop it.
+    auto* run = view->findChild<QPushButton*>(QStringLiteral("runController"));
+    QVERIFY(run);
+    QTest::mouseClick(run, Qt::LeftButton);
+    QVERIFY2(view->isControllerRunning(), qPrintable(view->lastError()));
+    QCOMPARE(run->text(), QStringLiteral("Stop controller"));
+    QTRY_VERIFY_WITH_TIMEOUT(view->loopSteps() >= 5, 20000);
+    QTest::mouseClick(run, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!view->isControllerRunning() && run->text() == QStringLiteral("Run controller"), 20000);
+    PendulumController* controller = view->findController();
+    QVERIFY(controller);
+    for (const QString& name : {controller->angleVariable(), controller->speedVariable(),
+                                controller->futureAngleVariable()}) {
+        auto* variable = findNamed<DataVariable>(root, name);
+        QVERIFY2(variable && !variable->hasValue(), qPrintable(name));
+    }
+
+    // Recording is a toggle, undoable.
+    auto* recording = view->findChild<QPushButton*>(QStringLiteral("pendulumRecording"));
+    QVERIFY(recording);
+    const bool wasRecording = pendulum->isRecording();
+    QTest::mouseClick(recording, Qt::LeftButton);
+    QCOMPARE(pendulum->isRecording(), !wasRecording);
+    stack->undo();
+    QCOMPARE(pendulum->isRecording(), wasRecording);
+    QTRY_COMPARE(recording->isChecked(), wasRecording);  // the view follows the undo
+
+    // Evaluate, with the number of targets set in the experiment view.
+    experiment->setTrainingPoints(300);
+    auto evaluate = createView<ExperimentVisualizer>(experiment, QString(), window.context());
+    QVERIFY(evaluate);
+    auto* targets = evaluate->findChild<QSpinBox*>(QStringLiteral("experimentTargets"));
+    QVERIFY(targets);
+    QCOMPARE(targets->value(), experiment->evaluation()->targetCount());
+    targets->setValue(2);
+    QCOMPARE(experiment->evaluation()->targetCount(), 2);
+    QCOMPARE(stack->undoText().isEmpty(), false);
+    QSignalSpy finished(evaluate.get(), &ExperimentVisualizer::experimentFinished);
+    QVERIFY(GuiTest::clickButton(evaluate.get(), QStringLiteral("runExperiment")));
+    QVERIFY(evaluate->waitUntilIdle(120000));
+    QCOMPARE(finished.count(), 1);
+    QVERIFY2(finished.front().at(0).toBool(), qPrintable(evaluate->lastError()));
+    QVERIFY(evaluate->shownMetrics().contains(QStringLiteral("average_angle_deviation_deg")));
 }
 
 // Under ASan/LSan: Qt 5.15's offscreen platform plugin never frees the

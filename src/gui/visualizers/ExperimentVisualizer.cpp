@@ -5,6 +5,7 @@
 #include "framework/FWRoot.h"
 #include "framework/FWSetupFile.h"
 #include "gui/app/EditorContext.h"
+#include "gui/commands/PropertyChangeCommand.h"
 #include "gui/views/ViewRegistry.h"
 
 #include <QCoreApplication>
@@ -16,6 +17,7 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QtCharts/QChart>
@@ -39,12 +41,17 @@ REGISTER_VISUALIZER(PendulumExperiment, ExperimentVisualizer, "experiment", "Exp
 
 ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidget* parentWidget)
     : BasicSerializableVisualizer(experiment, parentWidget), run_(new QPushButton(tr("Run experiment"))),
-      cancel_(new QPushButton(tr("Cancel"))), progress_(new QProgressBar), metricsTable_(new QTableWidget(0, 2)),
+      cancel_(new QPushButton(tr("Cancel"))), targets_(new QSpinBox), progress_(new QProgressBar), metricsTable_(new QTableWidget(0, 2)),
       log_(new QPlainTextEdit), errorLabel_(new ErrorLine), chart_(new QChart), controllerSeries_(new QLineSeries),
       pidSeries_(new QLineSeries), time_(new QValueAxis), deviation_(new QValueAxis) {
     run_->setObjectName(QStringLiteral("runExperiment"));
     cancel_->setObjectName(QStringLiteral("cancelExperiment"));
     cancel_->setEnabled(false);
+    targets_->setObjectName(QStringLiteral("experimentTargets"));
+    targets_->setRange(1, PendulumEvaluation::maximumTargetCount);
+    targets_->setSuffix(tr(" targets"));
+    targets_->setToolTip(tr("How many target angles the evaluation runs (section 3.2.8; the dissertation's: 500)"));
+    targets_->setKeyboardTracking(false);  // one edit per value, not per digit
     progress_->setRange(0, 1);
     progress_->setValue(0);
     metricsTable_->setHorizontalHeaderLabels({tr("metric"), tr("value")});
@@ -80,6 +87,7 @@ ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidg
     auto* row = new QHBoxLayout;
     row->addWidget(run_);
     row->addWidget(cancel_);
+    row->addWidget(targets_);
     row->addWidget(progress_, 1);
     getLayout()->addLayout(row);
     getLayout()->addWidget(errorLabel_);
@@ -89,10 +97,40 @@ ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidg
 
     connect(run_, &QPushButton::clicked, this, [this] { start(); });
     connect(cancel_, &QPushButton::clicked, this, &ExperimentVisualizer::cancel);
+    connect(targets_, QOverload<int>::of(&QSpinBox::valueChanged), this, &ExperimentVisualizer::setTargetCount);
+    showTargetCount();
     if (experiment) {
         metrics_ = experiment->metrics();
         showResults();
     }
+}
+
+void ExperimentVisualizer::serializableChanged(FWSerializable* serializable) {
+    BasicSerializableVisualizer::serializableChanged(serializable);
+    showTargetCount();
+}
+
+void ExperimentVisualizer::showTargetCount() {
+    auto* experiment = dynamic_cast<PendulumExperiment*>(getConnectedSerializable());
+    PendulumEvaluation* evaluation = experiment ? experiment->evaluation() : nullptr;
+    targets_->setEnabled(evaluation != nullptr && !running_);
+    if (!evaluation) return;
+    const QSignalBlocker block(targets_);
+    targets_->setValue(evaluation->targetCount());
+}
+
+void ExperimentVisualizer::setTargetCount(int targets) {
+    auto* experiment = dynamic_cast<PendulumExperiment*>(getConnectedSerializable());
+    PendulumEvaluation* evaluation = experiment ? experiment->evaluation() : nullptr;
+    if (!evaluation || evaluation->targetCount() == targets) return;
+    if (context()) {
+        if (!context()->push(new PropertyChangeCommand(context(), evaluation->id(), QStringLiteral("PendulumEvaluation"),
+                                                       QStringLiteral("targetCount"), targets)))
+            showError(tr("Cannot change the number of targets: %1").arg(context()->lastRefusal()));
+    } else {
+        evaluation->setTargetCount(targets);
+    }
+    showTargetCount();
 }
 
 ExperimentVisualizer::~ExperimentVisualizer() {
@@ -121,6 +159,7 @@ bool ExperimentVisualizer::start() {
     showError(QString());
     log_->clear();
     running_ = true;
+    showTargetCount();
     run_->setEnabled(false);
     cancel_->setEnabled(true);
     progress_->setRange(0, 0);
@@ -165,8 +204,14 @@ void ExperimentVisualizer::appendLog(const QString& line) { log_->appendPlainTex
 
 void ExperimentVisualizer::ended(bool ok, const QString& message) {
     running_ = false;
+    showTargetCount();
     run_->setEnabled(true);
     cancel_->setEnabled(false);
+    targets_->setObjectName(QStringLiteral("experimentTargets"));
+    targets_->setRange(1, PendulumEvaluation::maximumTargetCount);
+    targets_->setSuffix(tr(" targets"));
+    targets_->setToolTip(tr("How many target angles the evaluation runs (section 3.2.8; the dissertation's: 500)"));
+    targets_->setKeyboardTracking(false);  // one edit per value, not per digit
     progress_->setRange(0, 1);
     if (!ok) {
         progress_->setValue(0);

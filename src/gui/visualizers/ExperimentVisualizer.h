@@ -17,6 +17,7 @@ class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
+class QSpinBox;
 class QTableWidget;
 
 namespace QtCharts {
@@ -43,6 +44,7 @@ public:
     void cancel();
     bool isRunning() const { return running_; }
     bool waitUntilIdle(int timeoutMs = 120000);
+    void serializableChanged(FWSerializable* serializable) override;
 
     const QJsonObject& shownMetrics() const { return metrics_; }
     int deviationPoints() const;
@@ -58,8 +60,14 @@ private:
     void showResults();
     void showError(const QString& message);
 
+    // The evaluation's number of targets, edited here as in the properties
+    // window (undoable).
+    void setTargetCount(int targets);
+    void showTargetCount();
+
     QPushButton* run_;
     QPushButton* cancel_;
+    QSpinBox* targets_;
     QProgressBar* progress_;
     QTableWidget* metricsTable_;
     QPlainTextEdit* log_;

@@ -10,6 +10,8 @@
 #include "factorgraph/FactorGraph.h"
 #include "framework/FWError.h"
 #include "gui/app/EditorContext.h"
+#include "gui/commands/PropertyChangeCommand.h"
+#include "gui/commands/RecordTraceCommand.h"
 #include "gui/views/ViewRegistry.h"
 
 #include <QHBoxLayout>
@@ -17,8 +19,10 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSlider>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -135,7 +139,9 @@ private:
 PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* parentWidget)
     : BasicSerializableVisualizer(pendulum, parentWidget), drawing_(new Drawing(this)), values_(new QLabel),
       status_(new QLabel), errorLabel_(new ErrorLine(QStringLiteral("pendulumError"))), targetSlider_(new QSlider(Qt::Horizontal)),
-      run_(new QPushButton(tr("Run controller"))), connect_(new QPushButton(tr("Connect"))) {
+      run_(new QPushButton(tr("Run controller"))), connect_(new QPushButton(tr("Connect"))),
+      explore_(new QPushButton(tr("Explore"))), explorePoints_(new QSpinBox), exploreProgress_(new QProgressBar),
+      recording_(new QPushButton(tr("Recording"))) {
     values_->setObjectName(QStringLiteral("pendulumValues"));
     status_->setObjectName(QStringLiteral("pendulumStatus"));
     targetSlider_->setRange(0, 359);
@@ -147,6 +153,21 @@ PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* par
     connect_->setToolTip(tr("Open or close the pendulum's device (experiments and the controller also connect "
                             "on demand)"));
     connect_->setVisible(pendulum && pendulum->needsConnection());
+    explore_->setCheckable(true);
+    explore_->setObjectName(QStringLiteral("explorePendulum"));
+    explore_->setToolTip(tr("Record data points with the exploration function (section 3.2.2): random motor "
+                            "commands, biased towards those least tried in each state"));
+    explorePoints_->setObjectName(QStringLiteral("explorePoints"));
+    explorePoints_->setRange(1, 10000000);
+    explorePoints_->setValue(10000);
+    explorePoints_->setSuffix(tr(" points"));
+    explorePoints_->setToolTip(tr("How many data points Explore records"));
+    exploreProgress_->setObjectName(QStringLiteral("exploreProgress"));
+    exploreProgress_->setVisible(false);
+    recording_->setCheckable(true);
+    recording_->setObjectName(QStringLiteral("pendulumRecording"));
+    recording_->setToolTip(tr("Append a data point to the trace every step the controller runs (the pendulum's "
+                              "'recording' parameter)"));
 
     getLayout()->addWidget(drawing_, 1);
     getLayout()->addWidget(values_);
@@ -156,6 +177,13 @@ PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* par
     row->addWidget(run_);
     row->addWidget(connect_);
     getLayout()->addLayout(row);
+    auto* exploreRow = new QHBoxLayout;
+    exploreRow->addWidget(explore_);
+    exploreRow->addWidget(explorePoints_);
+    exploreRow->addWidget(exploreProgress_, 1);
+    exploreRow->addStretch();
+    exploreRow->addWidget(recording_);
+    getLayout()->addLayout(exploreRow);
     getLayout()->addWidget(status_);
     getLayout()->addWidget(errorLabel_);
 
@@ -165,6 +193,10 @@ PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* par
     connect(run_, &QPushButton::toggled, this, [this](bool on) {
         if (on != isControllerRunning()) setControllerRunning(on);
     });
+    connect(explore_, &QPushButton::toggled, this, [this](bool on) {
+        if (on != isExploring()) setExploring(on);
+    });
+    connect(recording_, &QPushButton::toggled, this, [this](bool on) { setRecording(on); });
     connect(connect_, &QPushButton::clicked, this, [this] {
         auto* p = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
         if (p) setDeviceConnected(!p->isOperational());
@@ -180,7 +212,20 @@ PendulumVisualizer::~PendulumVisualizer() {
     releaseBusy();
 }
 
-bool PendulumVisualizer::isControllerRunning() const { return loop_ && loop_->isRunning(); }
+bool PendulumVisualizer::isControllerRunning() const { return loop_ && loop_->isRunning() && !loop_->isExploring(); }
+
+bool PendulumVisualizer::isExploring() const { return loop_ && loop_->isRunning() && loop_->isExploring(); }
+
+void PendulumVisualizer::markBusy(const std::vector<FWSerializable*>& used) {
+    if (!context()) return;
+    // What another job has marked already is left to that job to free.
+    for (FWSerializable* object : used) {
+        if (object && !context()->isBusy(object)) {
+            context()->setBusy(object->id(), true);
+            busyIds_.push_back(object->id());
+        }
+    }
+}
 
 long long PendulumVisualizer::loopSteps() const { return loop_ ? loop_->state().steps : 0; }
 
@@ -207,6 +252,7 @@ void PendulumVisualizer::showLoop() {
     }
     angle_ = wrap360(state.angleDegrees);
     motor_ = state.motorCommand;
+    if (loop_->isExploring()) exploreProgress_->setValue(static_cast<int>(state.steps));
     values_->setText(tr("angle %1°   speed %2°/s   motor %3   target %4°   loop %5 steps")
                          .arg(angle_, 0, 'f', 1)
                          .arg(state.speedDegreesPerSecond, 0, 'f', 1)
@@ -218,13 +264,106 @@ void PendulumVisualizer::showLoop() {
 
 void PendulumVisualizer::finishLoop() {
     display_.stop();
+    // Once per loop: an ended loop is finished again when the next starts.
+    const bool first = loop_ && !loopFinished_;
+    loopFinished_ = true;
+    const bool explored = first && loop_->isExploring();
     if (loop_) {
         loop_->stop();  // joins a thread that has ended or ends after its step
         for (FWSerializable* changed : loop_->changes().take()) changed->contentsChanged();
     }
     releaseBusy();
-    const QSignalBlocker block(run_);
+    if (explored) {
+        pushExploration();
+    } else if (auto* controller = dynamic_cast<PendulumController*>(
+                   first && context() && controllerId_ ? context()->findById(controllerId_) : nullptr)) {
+        controller->clearObservedValues();  // no stale evidence on the graph
+    }
+    exploreProgress_->setVisible(false);
+    explorePoints_->setEnabled(true);
+    const QSignalBlocker blockRun(run_);
     run_->setChecked(false);
+    run_->setText(tr("Run controller"));
+    const QSignalBlocker blockExplore(explore_);
+    explore_->setChecked(false);
+    explore_->setText(tr("Explore"));
+    refresh();
+}
+
+void PendulumVisualizer::pushExploration() {
+    auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
+    if (!pendulum || pendulum->recordedSteps() <= stepsBeforeExploring_) return;
+    const int columns = static_cast<int>(pendulum->quantities().size());
+    const std::vector<double>& trace = pendulum->trace();
+    std::vector<double> appended(trace.begin() + static_cast<std::ptrdiff_t>(stepsBeforeExploring_) * columns,
+                                 trace.end());
+    const int points = pendulum->recordedSteps() - stepsBeforeExploring_;
+    const QString text = tr("Explore %1 points on '%2'").arg(points).arg(pendulum->name());
+    if (context()) {
+        context()->push(new RecordTraceCommand(context(), text, pendulum->id(), stepsBeforeExploring_,
+                                               std::move(appended)));
+        context()->showStatus(tr("Explored %1 points on '%2'").arg(points).arg(pendulum->name()));
+    }
+}
+
+bool PendulumVisualizer::setExploring(bool on, int points) {
+    const QSignalBlocker block(explore_);
+    if (!on) {
+        if (isExploring()) {
+            loop_->requestStop();  // the display tick finishes it
+            status_->setText(tr("stopping the exploration…"));
+        }
+        explore_->setChecked(isExploring());
+        return true;
+    }
+    auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
+    if (isExploring()) return true;
+    if (!pendulum || isControllerRunning() || (context() && context()->isBusy(pendulum))) {
+        showError(tr("Cannot explore while '%1' is in use (stop the controller or the job using it first)")
+                      .arg(pendulum ? pendulum->name() : QString()));
+        explore_->setChecked(false);
+        return false;
+    }
+    if (!setDeviceConnected(true)) {
+        explore_->setChecked(false);
+        return false;
+    }
+    if (loop_) finishLoop();  // the last loop, ended: freed before the next
+    showError(QString());
+    const int count = points > 0 ? points : explorePoints_->value();
+    stepsBeforeExploring_ = pendulum->recordedSteps();
+    markBusy({pendulum});
+    loop_ = std::make_unique<ControlLoop>(*pendulum);
+    loopFinished_ = false;
+    loop_->setStepLimit(count);
+    // A device runs at its data step; a simulation as fast as it goes.
+    const auto period = pendulum->needsConnection()
+                            ? std::chrono::microseconds(std::llround(pendulum->stepSeconds() * 1e6))
+                            : std::chrono::microseconds(0);
+    loop_->start(period);
+    exploreProgress_->setRange(0, count);
+    exploreProgress_->setValue(0);
+    exploreProgress_->setVisible(true);
+    explorePoints_->setEnabled(false);
+    explore_->setChecked(true);
+    explore_->setText(tr("Stop exploring"));
+    display_.start();
+    refresh();
+    return true;
+}
+
+void PendulumVisualizer::setRecording(bool on) {
+    auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
+    if (!pendulum || pendulum->isRecording() == on) return;
+    if (context()) {
+        // As an edit of the parameter in the properties window: undoable.
+        if (!context()->push(new PropertyChangeCommand(context(), pendulum->id(), QStringLiteral("PendulumBaseModel"),
+                                                       QStringLiteral("recording"), on)))
+            showError(tr("Cannot switch recording: %1").arg(context()->lastRefusal()));
+    } else {
+        pendulum->setRecording(on);
+        pendulum->contentsChanged();
+    }
     refresh();
 }
 
@@ -244,7 +383,7 @@ void PendulumVisualizer::setTargetDegrees(double degrees) {
 void PendulumVisualizer::refresh() {
     auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
     if (!pendulum) return;
-    if (isControllerRunning()) return;  // the loop owns the pendulum: showLoop displays it
+    if (isControllerRunning() || isExploring()) return;  // the loop owns the pendulum: showLoop displays it
     if (auto* sim = dynamic_cast<SimulatedPendulum*>(pendulum)) {
         angle_ = sim->angleDegrees();
         motor_ = sim->appliedMotorCommand();
@@ -261,6 +400,10 @@ void PendulumVisualizer::refresh() {
                          .arg(target_, 0, 'f', 0)
                          .arg(pendulum->recordedSteps()));
     connect_->setText(pendulum->isOperational() ? tr("Disconnect") : tr("Connect"));
+    {
+        const QSignalBlocker block(recording_);
+        recording_->setChecked(pendulum->isRecording());
+    }
     status_->setText(tr("%1 '%2': %3%4")
                          .arg(pendulum->getType(), pendulum->name(), pendulum->status(),
                               isControllerRunning() ? tr(" — controller running") : QString()));
@@ -302,6 +445,11 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
         return true;
     }
     if (isControllerRunning()) return true;
+    if (isExploring()) {
+        showError(tr("Stop exploring before running the controller"));
+        run_->setChecked(false);
+        return false;
+    }
     PendulumController* controller = findController();
     if (!controller) {
         showError(tr("No PendulumController in this setup drives '%1'; add one and link it to this pendulum")
@@ -320,25 +468,20 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
         run_->setChecked(false);
         return false;
     }
+    if (loop_) finishLoop();  // the last loop, ended: freed before the next
     showError(QString());
     controller->resetPolicy();
     // The loop thread owns the pendulum, the controller and its graph while
-    // it runs: no edits of them meanwhile. (What another job has marked
-    // already is left to that job to free.)
+    // it runs: no edits of them meanwhile.
     auto* pendulum = dynamic_cast<PendulumBaseModel*>(getConnectedSerializable());
-    if (context()) {
-        for (FWSerializable* used : {static_cast<FWSerializable*>(pendulum), static_cast<FWSerializable*>(controller),
-                                     static_cast<FWSerializable*>(controller->graph())}) {
-            if (used && !context()->isBusy(used)) {
-                context()->setBusy(used->id(), true);
-                busyIds_.push_back(used->id());
-            }
-        }
-    }
+    markBusy({pendulum, controller, controller->graph()});
+    controllerId_ = controller->id();
     loop_ = std::make_unique<ControlLoop>(*controller, *pendulum);
+    loopFinished_ = false;
     loop_->setTargetDegrees(target_);
     loop_->start(std::chrono::microseconds(std::llround(pendulum->stepSeconds() * 1e6)));
     run_->setChecked(true);
+    run_->setText(tr("Stop controller"));
     display_.start();
     refresh();
     return true;

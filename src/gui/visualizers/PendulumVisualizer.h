@@ -12,8 +12,10 @@ class ControlLoop;
 class PendulumBaseModel;
 class PendulumController;
 class QLabel;
+class QProgressBar;
 class QPushButton;
 class QSlider;
+class QSpinBox;
 
 // What a pendulum shows (§3.2.1, Fig. 2.4): the blade at its current
 // angle, the target angle (dashed), the motor command as an arrow along the
@@ -24,6 +26,13 @@ class QSlider;
 // A pendulum on a device (the serial one) also gets Connect / Disconnect;
 // "Run controller" connects it on demand.
 //
+// The dissertation's loop (§2.3, §3.2) from here: "Explore" records N data
+// points with the exploration function of §3.2.2 (or until "Stop
+// exploring"), live, with a progress bar, as one undoable step; then the
+// trainer dock trains, "Run controller" controls, and the experiment view
+// evaluates. "Recording" is the pendulum's recording switch (whether a
+// controlled run appends to the trace), as an undoable edit.
+//
 // "Run controller" starts a ControlLoop (src/control) on its own thread:
 // every data step the PendulumController of this pendulum chooses a command
 // for the current observation and the target the user sets with the slider
@@ -32,7 +41,11 @@ class QSlider;
 // the loop's state and passes the loop's deferred change notifications on
 // to the other views, never waiting for a step. Meanwhile the pendulum, the
 // controller and its graph are busy. An FWError stops the loop and is shown
-// here and in the status bar; the recorded trace stays as it is.
+// here and in the status bar; the recorded trace stays as it is. While it
+// runs the button reads "Stop controller"; afterwards the values the
+// controller set on the graph's variables are cleared. Exploration runs on
+// the same kind of loop (paced by the data step on a device, as fast as it
+// goes in a simulation).
 class PendulumVisualizer : public BasicSerializableVisualizer {
     Q_OBJECT
 public:
@@ -53,6 +66,12 @@ public:
     QString lastError() const { return errorLabel_->message(); }
 
     bool isControllerRunning() const;
+    bool isExploring() const;
+    // Starts exploring `points` data points (-1: the number in the spin box)
+    // or stops; false (with an error shown) when it cannot start.
+    bool setExploring(bool on, int points = -1);
+    // The recording switch, as an undoable edit.
+    void setRecording(bool on);
     // Starts or stops the closed loop; false (with an error shown) when the
     // setup has no PendulumController for this pendulum. Stopping returns at
     // once: the loop ends after its step (isControllerRunning() turns false
@@ -80,6 +99,10 @@ private:
     // and frees what it used.
     void finishLoop();
     void releaseBusy();
+    // Marks the objects the loop uses busy.
+    void markBusy(const std::vector<FWSerializable*>& used);
+    // After an exploration: its points as one undo step.
+    void pushExploration();
 
     Drawing* drawing_;
     QLabel* values_;
@@ -88,6 +111,13 @@ private:
     QSlider* targetSlider_;
     QPushButton* run_;
     QPushButton* connect_;  // only for pendulums on a device
+    QPushButton* explore_;
+    QSpinBox* explorePoints_;
+    QProgressBar* exploreProgress_;
+    QPushButton* recording_;
+    int stepsBeforeExploring_ = 0;
+    bool loopFinished_ = true;
+    qint64 controllerId_ = 0;  // the controller of the running (or last) loop
     QTimer display_;
     std::unique_ptr<ControlLoop> loop_;
     std::vector<qint64> busyIds_;  // marked by this view for the loop
