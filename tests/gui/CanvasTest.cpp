@@ -20,6 +20,7 @@
 #include <QElapsedTimer>
 #include <QMenu>
 #include <QSignalSpy>
+#include <QScrollBar>
 #include <QWheelEvent>
 #include <QUndoStack>
 #include <QtTest>
@@ -37,7 +38,8 @@ private slots:
     void structuralEditsAreRefusedWhileInferenceRuns();
     void inferenceRunsOnAWorkerAndCancelDiscardsTheResult();
     void longInferenceShowsProgressAndCancelStopsIt();
-    void wheelZoomsAndRubberBandSelectsSeveralToMoveTogether();
+    void ctrlWheelZoomsAndRubberBandSelectsSeveralToMoveTogether();
+    void anOpenedSetupShowsItsWholeGraphAndEveryObject();
 };
 
 namespace {
@@ -290,7 +292,19 @@ void CanvasTest::longInferenceShowsProgressAndCancelStopsIt() {
     QVERIFY(!window.context()->isBusy(g));
 }
 
-void CanvasTest::wheelZoomsAndRubberBandSelectsSeveralToMoveTogether() {
+void CanvasTest::anOpenedSetupShowsItsWholeGraphAndEveryObject() {
+    for (const QString& example : {QStringLiteral("pendulum-f.xml"), QStringLiteral("hnn-maze.xml"),
+                                   QStringLiteral("katana-ik.xml"), QStringLiteral("default.xml")}) {
+        MainWindow window;
+        GuiTest::prepare(window);
+        QVERIFY(window.openFileAndWait(GuiTest::example(example), FWSetupFile::DataUse::Ignore));
+        QApplication::processEvents();
+        QVERIFY2(window.canvasView()->showsAllItems(), qPrintable(example));
+        QVERIFY2(window.configurationView()->showsAllItems(), qPrintable(example));
+    }
+}
+
+void CanvasTest::ctrlWheelZoomsAndRubberBandSelectsSeveralToMoveTogether() {
     MainWindow window;
     GuiTest::prepare(window);
     FactorGraph* g = graphOf(window);
@@ -302,8 +316,15 @@ void CanvasTest::wheelZoomsAndRubberBandSelectsSeveralToMoveTogether() {
     view->centerOn(75, 0);
     const double zoom = view->zoom();
     const QPointF centre = view->viewport()->rect().center();
-    QWheelEvent wheel(centre, view->viewport()->mapToGlobal(centre.toPoint()), QPoint(), QPoint(0, 120), Qt::NoButton,
+    // The plain wheel scrolls (the zoom stays), Ctrl+wheel zooms.
+    const int scrolled = view->verticalScrollBar()->value();
+    QWheelEvent plain(centre, view->viewport()->mapToGlobal(centre.toPoint()), QPoint(), QPoint(0, -120), Qt::NoButton,
                       Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view->viewport(), &plain);
+    QCOMPARE(view->zoom(), zoom);
+    if (view->verticalScrollBar()->maximum() > scrolled) QVERIFY(view->verticalScrollBar()->value() > scrolled);
+    QWheelEvent wheel(centre, view->viewport()->mapToGlobal(centre.toPoint()), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::ControlModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(view->viewport(), &wheel);
     QVERIFY(view->zoom() > zoom);
     view->centerOn(75, 0);

@@ -537,12 +537,18 @@ void MainWindow::restoreLayout() {
         restoreState(QByteArray::fromBase64(layout.value(QLatin1String(layoutState)).toLatin1()));
     configuration_->restorePositions(layout.value(QLatin1String(layoutConfiguration)));
     canvas_->restoreMessageDisplays(layout.value(QLatin1String(layoutMessages)));
+    // Every top-level object and the whole graph in view: the saved zoom
+    // where it shows everything, else fitted.
     configurationView_->centerOn(configuration_->itemsBoundingRect().center());
+    configurationView_->fitUnlessAllShown();
     const double zoom = layout.value(QLatin1String(layoutZoom)).toDouble();
-    if (zoom > 0)
+    if (zoom > 0) {
         canvasView_->zoomBy(zoom / canvasView_->zoom());
-    else
+        canvasView_->centerOn(canvas_->itemsBoundingRect().center());
+        canvasView_->fitUnlessAllShown();
+    } else {
         canvasView_->zoomToFit();
+    }
 }
 
 bool MainWindow::saveTo(const QString& xmlPath) {

@@ -42,6 +42,7 @@ public:
     EditorContext* context() const { return context_; }
     FactorGraphScene* canvas() const { return canvas_; }
     ZoomableView* canvasView() const { return canvasView_; }
+    ZoomableView* configurationView() const { return configurationView_; }
     // The canvas mode actions (Canvas menu, toolbar): select, one per palette
     // entry (data: the node type), connect.
     QList<QAction*> canvasModeActions() const;

@@ -30,7 +30,23 @@ void ZoomableView::zoomToFit() {
     }
 }
 
+bool ZoomableView::showsAllItems() const {
+    const QRectF bounds = scene()->itemsBoundingRect();
+    if (bounds.isEmpty()) return true;
+    const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
+    return visible.contains(bounds);
+}
+
+void ZoomableView::fitUnlessAllShown() {
+    if (!showsAllItems()) zoomToFit();
+}
+
 void ZoomableView::wheelEvent(QWheelEvent* event) {
+    // As in most editors: the wheel scrolls, Ctrl+wheel zooms.
+    if (!(event->modifiers() & Qt::ControlModifier)) {
+        QGraphicsView::wheelEvent(event);
+        return;
+    }
     const double steps = event->angleDelta().y() / 120.0;
     if (steps != 0) zoomBy(std::pow(1.15, steps));
     event->accept();

@@ -2,8 +2,9 @@
 
 #include <QGraphicsView>
 
-// A QGraphicsView with the editor's navigation: mouse-wheel zoom around the
-// cursor, panning with the middle button, zoom in/out/fit. Used for the
+// A QGraphicsView with the editor's navigation: the wheel scrolls,
+// Ctrl+wheel zooms around the cursor, the middle button pans, zoom
+// in/out/fit. Used for the
 // factor-graph canvas and the configuration window alike.
 class ZoomableView : public QGraphicsView {
     Q_OBJECT
@@ -12,6 +13,10 @@ public:
 
     void zoomBy(double factor);
     void zoomToFit();
+    // Whether every item is inside the viewport at the current zoom.
+    bool showsAllItems() const;
+    // zoomToFit when some item is outside the viewport.
+    void fitUnlessAllShown();
     double zoom() const { return transform().m11(); }
 
 protected:
