@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000204" rootId="1000302" dataRevision="642d00b0-182f-4336-bdb1-6b01d1fd3102">
- <object type="MazeWorld" name="maze" id="1000303">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000204" rootId="1000342" dataRevision="dad89bb5-3e9c-44ef-a0ef-f1117f5e9e42">
+ <object type="MazeWorld" name="maze" id="1000343">
   <section class="NavigationWorld">
    <double name="trainingNoise">0</double>
    <double name="evaluationNoise">0</double>
@@ -28,11 +28,11 @@
 </string>
   </section>
  </object>
- <object type="FactorGraph" name="hnn" id="1000304">
+ <object type="FactorGraph" name="hnn" id="1000344">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-12,maxiter=200,damping=0,threads=1,loopy=1]</string>
   </section>
-  <object type="HnnPositionNode" name="position" id="1000305">
+  <object type="HnnPositionNode" name="position" id="1000345">
    <section class="Node">
     <point name="position" x="0" y="300"/>
    </section>
@@ -46,7 +46,7 @@
     <int name="level">-1</int>
    </section>
   </object>
-  <object type="HnnDestinationNode" name="destination" id="1000306">
+  <object type="HnnDestinationNode" name="destination" id="1000346">
    <section class="Node">
     <point name="position" x="680" y="300"/>
    </section>
@@ -60,7 +60,7 @@
     <int name="level">-1</int>
    </section>
   </object>
-  <object type="HnnActionNode" name="A" id="1000307">
+  <object type="HnnActionNode" name="A" id="1000347">
    <section class="Node">
     <point name="position" x="170" y="300"/>
    </section>
@@ -71,7 +71,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="HnnPositionNode" name="P(0)" id="1000308">
+  <object type="HnnPositionNode" name="P(0)" id="1000348">
    <section class="Node">
     <point name="position" x="0" y="0"/>
    </section>
@@ -85,7 +85,7 @@
     <int name="level">0</int>
    </section>
   </object>
-  <object type="HnnDestinationNode" name="D(0)" id="1000309">
+  <object type="HnnDestinationNode" name="D(0)" id="1000349">
    <section class="Node">
     <point name="position" x="680" y="-0"/>
    </section>
@@ -99,7 +99,7 @@
     <int name="level">0</int>
    </section>
   </object>
-  <object type="HnnSubgoalNode" name="S(0)" id="1000310">
+  <object type="HnnSubgoalNode" name="S(0)" id="1000350">
    <section class="Node">
     <point name="position" x="340" y="-0"/>
    </section>
@@ -113,7 +113,7 @@
     <int name="level">0</int>
    </section>
   </object>
-  <object type="HnnInstructionNode" name="g(0)" id="1000311">
+  <object type="HnnInstructionNode" name="g(0)" id="1000351">
    <section class="Node">
     <point name="position" x="340" y="-150"/>
    </section>
@@ -127,7 +127,7 @@
     <int name="level">0</int>
    </section>
   </object>
-  <object type="HnnPositionNode" name="P(1)" id="1000312">
+  <object type="HnnPositionNode" name="P(1)" id="1000352">
    <section class="Node">
     <point name="position" x="0" y="-300"/>
    </section>
@@ -141,7 +141,7 @@
     <int name="level">1</int>
    </section>
   </object>
-  <object type="HnnDestinationNode" name="D(1)" id="1000313">
+  <object type="HnnDestinationNode" name="D(1)" id="1000353">
    <section class="Node">
     <point name="position" x="680" y="-300"/>
    </section>
@@ -155,7 +155,7 @@
     <int name="level">1</int>
    </section>
   </object>
-  <object type="HnnSubgoalNode" name="S(1)" id="1000314">
+  <object type="HnnSubgoalNode" name="S(1)" id="1000354">
    <section class="Node">
     <point name="position" x="340" y="-300"/>
    </section>
@@ -169,7 +169,7 @@
     <int name="level">1</int>
    </section>
   </object>
-  <object type="HnnInstructionNode" name="g(1)" id="1000315">
+  <object type="HnnInstructionNode" name="g(1)" id="1000355">
    <section class="Node">
     <point name="position" x="340" y="-450"/>
    </section>
@@ -183,7 +183,7 @@
     <int name="level">1</int>
    </section>
   </object>
-  <object type="HnnPositionNode" name="P(2)" id="1000316">
+  <object type="HnnPositionNode" name="P(2)" id="1000356">
    <section class="Node">
     <point name="position" x="0" y="-600"/>
    </section>
@@ -197,7 +197,7 @@
     <int name="level">2</int>
    </section>
   </object>
-  <object type="HnnDestinationNode" name="D(2)" id="1000317">
+  <object type="HnnDestinationNode" name="D(2)" id="1000357">
    <section class="Node">
     <point name="position" x="680" y="-600"/>
    </section>
@@ -211,7 +211,7 @@
     <int name="level">2</int>
    </section>
   </object>
-  <object type="HnnSubgoalNode" name="S(2)" id="1000318">
+  <object type="HnnSubgoalNode" name="S(2)" id="1000358">
    <section class="Node">
     <point name="position" x="340" y="-600"/>
    </section>
@@ -225,14 +225,14 @@
     <int name="level">2</int>
    </section>
   </object>
-  <object type="HnnPositionMapNode" name="V(-1)" id="1000319">
+  <object type="HnnPositionMapNode" name="V(-1)" id="1000359">
    <section class="Node">
     <point name="position" x="0" y="150"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
-    <reference name="variable0" id="1000308"/>
-    <reference name="variable1" id="1000305"/>
+    <reference name="variable0" id="1000348"/>
+    <reference name="variable1" id="1000345"/>
     <ints name="shape">36 36</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -240,14 +240,14 @@
     <int name="level">-1</int>
    </section>
   </object>
-  <object type="HnnDestinationMapNode" name="W(-1)" id="1000320">
+  <object type="HnnDestinationMapNode" name="W(-1)" id="1000360">
    <section class="Node">
     <point name="position" x="680" y="150"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
-    <reference name="variable0" id="1000309"/>
-    <reference name="variable1" id="1000306"/>
+    <reference name="variable0" id="1000349"/>
+    <reference name="variable1" id="1000346"/>
     <ints name="shape">36 36</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -255,14 +255,14 @@
     <int name="level">-1</int>
    </section>
   </object>
-  <object type="HnnPositionMapNode" name="V(0)" id="1000321">
+  <object type="HnnPositionMapNode" name="V(0)" id="1000361">
    <section class="Node">
     <point name="position" x="0" y="-150"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
-    <reference name="variable0" id="1000312"/>
-    <reference name="variable1" id="1000308"/>
+    <reference name="variable0" id="1000352"/>
+    <reference name="variable1" id="1000348"/>
     <ints name="shape">18 36</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -270,14 +270,14 @@
     <int name="level">0</int>
    </section>
   </object>
-  <object type="HnnDestinationMapNode" name="W(0)" id="1000322">
+  <object type="HnnDestinationMapNode" name="W(0)" id="1000362">
    <section class="Node">
     <point name="position" x="680" y="-150"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
-    <reference name="variable0" id="1000313"/>
-    <reference name="variable1" id="1000309"/>
+    <reference name="variable0" id="1000353"/>
+    <reference name="variable1" id="1000349"/>
     <ints name="shape">18 36</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -285,14 +285,14 @@
     <int name="level">0</int>
    </section>
   </object>
-  <object type="HnnPositionMapNode" name="V(1)" id="1000323">
+  <object type="HnnPositionMapNode" name="V(1)" id="1000363">
    <section class="Node">
     <point name="position" x="0" y="-450"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
-    <reference name="variable0" id="1000316"/>
-    <reference name="variable1" id="1000312"/>
+    <reference name="variable0" id="1000356"/>
+    <reference name="variable1" id="1000352"/>
     <ints name="shape">6 18</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -300,14 +300,14 @@
     <int name="level">1</int>
    </section>
   </object>
-  <object type="HnnDestinationMapNode" name="W(1)" id="1000324">
+  <object type="HnnDestinationMapNode" name="W(1)" id="1000364">
    <section class="Node">
     <point name="position" x="680" y="-450"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
-    <reference name="variable0" id="1000317"/>
-    <reference name="variable1" id="1000313"/>
+    <reference name="variable0" id="1000357"/>
+    <reference name="variable1" id="1000353"/>
     <ints name="shape">6 18</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -315,14 +315,14 @@
     <int name="level">1</int>
    </section>
   </object>
-  <object type="HnnSumNode" name="+(2)" id="1000325">
+  <object type="HnnSumNode" name="+(2)" id="1000365">
    <section class="Node">
     <point name="position" x="510" y="-600"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
-    <reference name="variable0" id="1000318"/>
-    <reference name="variable1" id="1000317"/>
+    <reference name="variable0" id="1000358"/>
+    <reference name="variable1" id="1000357"/>
     <ints name="shape">6 6</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -333,15 +333,15 @@
     <double name="destinationWeight">0.9</double>
    </section>
   </object>
-  <object type="HnnInstructorNode" name="F(1)" id="1000326">
+  <object type="HnnInstructorNode" name="F(1)" id="1000366">
    <section class="Node">
     <point name="position" x="170" y="-450"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000315"/>
-    <reference name="variable1" id="1000312"/>
-    <reference name="variable2" id="1000318"/>
+    <reference name="variable0" id="1000355"/>
+    <reference name="variable1" id="1000352"/>
+    <reference name="variable2" id="1000358"/>
     <ints name="shape">18 18 6</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -349,15 +349,15 @@
     <int name="level">1</int>
    </section>
   </object>
-  <object type="HnnSumNode" name="+(1)" id="1000327">
+  <object type="HnnSumNode" name="+(1)" id="1000367">
    <section class="Node">
     <point name="position" x="510" y="-300"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000314"/>
-    <reference name="variable1" id="1000313"/>
-    <reference name="variable2" id="1000315"/>
+    <reference name="variable0" id="1000354"/>
+    <reference name="variable1" id="1000353"/>
+    <reference name="variable2" id="1000355"/>
     <ints name="shape">18 18 18</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -368,15 +368,15 @@
     <double name="destinationWeight">0.9</double>
    </section>
   </object>
-  <object type="HnnInstructorNode" name="F(0)" id="1000328">
+  <object type="HnnInstructorNode" name="F(0)" id="1000368">
    <section class="Node">
     <point name="position" x="170" y="-150"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000311"/>
-    <reference name="variable1" id="1000308"/>
-    <reference name="variable2" id="1000314"/>
+    <reference name="variable0" id="1000351"/>
+    <reference name="variable1" id="1000348"/>
+    <reference name="variable2" id="1000354"/>
     <ints name="shape">36 36 18</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -384,15 +384,15 @@
     <int name="level">0</int>
    </section>
   </object>
-  <object type="HnnSumNode" name="+(0)" id="1000329">
+  <object type="HnnSumNode" name="+(0)" id="1000369">
    <section class="Node">
     <point name="position" x="510" y="-0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000310"/>
-    <reference name="variable1" id="1000309"/>
-    <reference name="variable2" id="1000311"/>
+    <reference name="variable0" id="1000350"/>
+    <reference name="variable1" id="1000349"/>
+    <reference name="variable2" id="1000351"/>
     <ints name="shape">36 36 36</ints>
     <bool name="cpd">false</bool>
    </section>
@@ -403,24 +403,24 @@
     <double name="destinationWeight">0.9</double>
    </section>
   </object>
-  <object type="HnnActionInstructorNode" name="G" id="1000330">
+  <object type="HnnActionInstructorNode" name="G" id="1000370">
    <section class="Node">
     <point name="position" x="170" y="150"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000307"/>
-    <reference name="variable1" id="1000308"/>
-    <reference name="variable2" id="1000310"/>
+    <reference name="variable0" id="1000347"/>
+    <reference name="variable1" id="1000348"/>
+    <reference name="variable2" id="1000350"/>
     <ints name="shape">4 36 36</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="HnnTrainer" name="hnn trainer" id="1000331">
+ <object type="HnnTrainer" name="hnn trainer" id="1000371">
   <section class="HnnTrainer">
-   <reference name="graph" id="1000304"/>
-   <reference name="world" id="1000303"/>
+   <reference name="graph" id="1000344"/>
+   <reference name="world" id="1000343"/>
    <int64 name="trainingSteps">70000</int64>
    <int64 name="evaluationInterval">2000</int64>
    <int64 name="phaseTwoStart">35000</int64>
@@ -429,9 +429,9 @@
    <int64 name="seed">1</int64>
    <int64 name="stepsTrained">0</int64>
   </section>
-  <object type="HnnMapTrainer" name="train V(-1)" id="1000332">
+  <object type="HnnMapTrainer" name="train V(-1)" id="1000372">
    <section class="HnnNodeTrainer">
-    <reference name="node" id="1000319"/>
+    <reference name="node" id="1000359"/>
     <bool name="enabled">true</bool>
    </section>
    <section class="HnnMapTrainer">
@@ -442,9 +442,9 @@
     <double name="incrementPhaseTwo">0.0002</double>
    </section>
   </object>
-  <object type="HnnMapTrainer" name="train W(-1)" id="1000333">
+  <object type="HnnMapTrainer" name="train W(-1)" id="1000373">
    <section class="HnnNodeTrainer">
-    <reference name="node" id="1000320"/>
+    <reference name="node" id="1000360"/>
     <bool name="enabled">true</bool>
    </section>
    <section class="HnnMapTrainer">
@@ -455,9 +455,9 @@
     <double name="incrementPhaseTwo">0.0002</double>
    </section>
   </object>
-  <object type="HnnMapTrainer" name="train V(0)" id="1000334">
+  <object type="HnnMapTrainer" name="train V(0)" id="1000374">
    <section class="HnnNodeTrainer">
-    <reference name="node" id="1000321"/>
+    <reference name="node" id="1000361"/>
     <bool name="enabled">true</bool>
    </section>
    <section class="HnnMapTrainer">
@@ -468,9 +468,9 @@
     <double name="incrementPhaseTwo">0.0001</double>
    </section>
   </object>
-  <object type="HnnMapTrainer" name="train W(0)" id="1000335">
+  <object type="HnnMapTrainer" name="train W(0)" id="1000375">
    <section class="HnnNodeTrainer">
-    <reference name="node" id="1000322"/>
+    <reference name="node" id="1000362"/>
     <bool name="enabled">true</bool>
    </section>
    <section class="HnnMapTrainer">
@@ -481,9 +481,9 @@
     <double name="incrementPhaseTwo">0.0001</double>
    </section>
   </object>
-  <object type="HnnMapTrainer" name="train V(1)" id="1000336">
+  <object type="HnnMapTrainer" name="train V(1)" id="1000376">
    <section class="HnnNodeTrainer">
-    <reference name="node" id="1000323"/>
+    <reference name="node" id="1000363"/>
     <bool name="enabled">true</bool>
    </section>
    <section class="HnnMapTrainer">
@@ -494,9 +494,9 @@
     <double name="incrementPhaseTwo">0.0001</double>
    </section>
   </object>
-  <object type="HnnMapTrainer" name="train W(1)" id="1000337">
+  <object type="HnnMapTrainer" name="train W(1)" id="1000377">
    <section class="HnnNodeTrainer">
-    <reference name="node" id="1000324"/>
+    <reference name="node" id="1000364"/>
     <bool name="enabled">true</bool>
    </section>
    <section class="HnnMapTrainer">
@@ -507,27 +507,27 @@
     <double name="incrementPhaseTwo">0.0001</double>
    </section>
   </object>
-  <object type="HnnInstructorTrainer" name="train F(0)" id="1000338">
+  <object type="HnnInstructorTrainer" name="train F(0)" id="1000378">
    <section class="HnnNodeTrainer">
-    <reference name="node" id="1000328"/>
+    <reference name="node" id="1000368"/>
     <bool name="enabled">true</bool>
    </section>
    <section class="HnnInstructorTrainer">
     <double name="rate">0.00015</double>
    </section>
   </object>
-  <object type="HnnInstructorTrainer" name="train F(1)" id="1000339">
+  <object type="HnnInstructorTrainer" name="train F(1)" id="1000379">
    <section class="HnnNodeTrainer">
-    <reference name="node" id="1000326"/>
+    <reference name="node" id="1000366"/>
     <bool name="enabled">true</bool>
    </section>
    <section class="HnnInstructorTrainer">
     <double name="rate">0.003</double>
    </section>
   </object>
-  <object type="HnnInstructorTrainer" name="train G" id="1000340">
+  <object type="HnnInstructorTrainer" name="train G" id="1000380">
    <section class="HnnNodeTrainer">
-    <reference name="node" id="1000330"/>
+    <reference name="node" id="1000370"/>
     <bool name="enabled">true</bool>
    </section>
    <section class="HnnInstructorTrainer">

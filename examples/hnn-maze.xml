@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000203" rootId="1000299" dataRevision="00144bb5-adee-45ce-b7b0-044aa33687e8">
- <object type="MazeWorld" name="maze" id="1000300">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000203" rootId="1000339" dataRevision="d4d54143-4cb6-4d7e-a91c-39da440ed7b7">
+ <object type="MazeWorld" name="maze" id="1000340">
   <section class="NavigationWorld">
    <double name="trainingNoise">0</double>
    <double name="evaluationNoise">0</double>
@@ -32,9 +32,9 @@
 </string>
   </section>
  </object>
- <object type="HnnExperiment" name="hnn-maze" id="1000301">
+ <object type="HnnExperiment" name="hnn-maze" id="1000341">
   <section class="HnnExperiment">
-   <reference name="world" id="1000300"/>
+   <reference name="world" id="1000340"/>
    <string name="experimentType">hnn-maze</string>
    <string name="description">Figs. 4.5/4.6: one 8 x 8 maze with loops, an HNN with 64, 32 and 12 states per level (12 soft regions at level 2, as in Fig. 4.6)</string>
    <int name="worlds">1</int>

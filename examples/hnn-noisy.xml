@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000202" rootId="1000296" dataRevision="817f859d-df7c-4ca2-912b-bd30e51b85d2">
- <object type="GraphWorld" name="world" id="1000297">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000202" rootId="1000336" dataRevision="a0e255ac-710f-4aea-b5e1-6eb8ffb7c2de">
+ <object type="GraphWorld" name="world" id="1000337">
   <section class="NavigationWorld">
    <double name="trainingNoise">0.2</double>
    <double name="evaluationNoise">0</double>
@@ -15,9 +15,9 @@
    <int64 name="seed">1</int64>
   </section>
  </object>
- <object type="HnnExperiment" name="hnn-noisy" id="1000298">
+ <object type="HnnExperiment" name="hnn-noisy" id="1000338">
   <section class="HnnExperiment">
-   <reference name="world" id="1000297"/>
+   <reference name="world" id="1000337"/>
    <string name="experimentType">hnn-noisy</string>
    <string name="description">Fig. 4.9: as hnn-random, but while exploring and training the executed action is a random one with probability 0.2; the evaluation uses the known outcomes</string>
    <int name="worlds">1000</int>

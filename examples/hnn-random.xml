@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000201" rootId="1000293" dataRevision="2e471970-c94d-4799-b4a5-9dcc2439ecbc">
- <object type="GraphWorld" name="world" id="1000294">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000201" rootId="1000333" dataRevision="ba49a727-a859-4693-be16-d98af78432f1">
+ <object type="GraphWorld" name="world" id="1000334">
   <section class="NavigationWorld">
    <double name="trainingNoise">0</double>
    <double name="evaluationNoise">0</double>
@@ -15,9 +15,9 @@
    <int64 name="seed">1</int64>
   </section>
  </object>
- <object type="HnnExperiment" name="hnn-random" id="1000295">
+ <object type="HnnExperiment" name="hnn-random" id="1000335">
   <section class="HnnExperiment">
-   <reference name="world" id="1000294"/>
+   <reference name="world" id="1000334"/>
    <string name="experimentType">hnn-random</string>
    <string name="description">Fig. 4.8: 1000 random undirected graphs (36 positions, degree 4, 40 % self-edges, diameter 16), an HNN with 36, 18 and 6 states per level trained for 70,000 steps each</string>
    <int name="worlds">1000</int>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000301" rootId="1000341" dataRevision="754a03d9-058e-4faa-b4cd-16178d31e0aa">
- <object type="SimulatedKatana" name="arm" id="1000342">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000301" rootId="1000381" dataRevision="3280054f-2888-4b79-8f10-2111e8f072d7">
+ <object type="SimulatedKatana" name="arm" id="1000382">
   <section class="DataModel">
    <double name="stepSeconds">0.04</double>
    <int name="recordedSteps">0</int>
@@ -20,7 +20,7 @@
    <double name="angle3">3.0578024999999998</double>
    <double name="angle4">3.063005</double>
   </section>
-  <object type="DataVariable" name="X" id="1000343">
+  <object type="DataVariable" name="X" id="1000383">
    <section class="DataVariable">
     <string name="quantity">x</string>
     <int name="timeShift">0</int>
@@ -33,7 +33,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Y" id="1000344">
+  <object type="DataVariable" name="Y" id="1000384">
    <section class="DataVariable">
     <string name="quantity">y</string>
     <int name="timeShift">0</int>
@@ -46,7 +46,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Z" id="1000345">
+  <object type="DataVariable" name="Z" id="1000385">
    <section class="DataVariable">
     <string name="quantity">z</string>
     <int name="timeShift">0</int>
@@ -59,7 +59,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A1" id="1000346">
+  <object type="DataVariable" name="A1" id="1000386">
    <section class="DataVariable">
     <string name="quantity">a1</string>
     <int name="timeShift">0</int>
@@ -72,7 +72,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A2" id="1000347">
+  <object type="DataVariable" name="A2" id="1000387">
    <section class="DataVariable">
     <string name="quantity">a2</string>
     <int name="timeShift">0</int>
@@ -85,7 +85,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A3" id="1000348">
+  <object type="DataVariable" name="A3" id="1000388">
    <section class="DataVariable">
     <string name="quantity">a3</string>
     <int name="timeShift">0</int>
@@ -98,7 +98,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A4" id="1000349">
+  <object type="DataVariable" name="A4" id="1000389">
    <section class="DataVariable">
     <string name="quantity">a4</string>
     <int name="timeShift">0</int>
@@ -112,11 +112,11 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="katana-ik graph" id="1000350">
+ <object type="FactorGraph" name="katana-ik graph" id="1000390">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000351">
+  <object type="VariableNode" name="X" id="1000391">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -124,10 +124,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000343"/>
+    <reference name="evidenceSource" id="1000383"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000352">
+  <object type="VariableNode" name="Y" id="1000392">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -135,10 +135,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000344"/>
+    <reference name="evidenceSource" id="1000384"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000353">
+  <object type="VariableNode" name="Z" id="1000393">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -146,10 +146,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000345"/>
+    <reference name="evidenceSource" id="1000385"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000354">
+  <object type="VariableNode" name="A1" id="1000394">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -157,10 +157,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000346"/>
+    <reference name="evidenceSource" id="1000386"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000355">
+  <object type="VariableNode" name="A2" id="1000395">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -168,10 +168,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000347"/>
+    <reference name="evidenceSource" id="1000387"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000356">
+  <object type="VariableNode" name="A3" id="1000396">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -179,10 +179,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000348"/>
+    <reference name="evidenceSource" id="1000388"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000357">
+  <object type="VariableNode" name="A4" id="1000397">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -190,10 +190,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000349"/>
+    <reference name="evidenceSource" id="1000389"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000358">
+  <object type="VariableNode" name="H1" id="1000398">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -204,7 +204,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000359">
+  <object type="VariableNode" name="H2" id="1000399">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -215,63 +215,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000361">
+  <object type="FactorNode" name="F1" id="1000401">
    <section class="Node">
-    <point name="position" x="-230" y="0"/>
+    <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000351"/>
-    <reference name="variable1" id="1000352"/>
-    <reference name="variable2" id="1000358"/>
+    <reference name="variable0" id="1000391"/>
+    <reference name="variable1" id="1000392"/>
+    <reference name="variable2" id="1000398"/>
     <ints name="shape">10 10 20</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000363">
+  <object type="FactorNode" name="F2" id="1000403">
    <section class="Node">
-    <point name="position" x="-40" y="60"/>
+    <point name="position" x="76.66666666666667" y="66.66666666666666"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000358"/>
-    <reference name="variable1" id="1000354"/>
-    <reference name="variable2" id="1000359"/>
+    <reference name="variable0" id="1000398"/>
+    <reference name="variable1" id="1000394"/>
+    <reference name="variable2" id="1000399"/>
     <ints name="shape">20 10 15</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000365">
+  <object type="FactorNode" name="F3" id="1000405">
    <section class="Node">
-    <point name="position" x="200" y="-110"/>
+    <point name="position" x="93.33333333333333" y="153.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000359"/>
-    <reference name="variable1" id="1000353"/>
-    <reference name="variable2" id="1000355"/>
+    <reference name="variable0" id="1000399"/>
+    <reference name="variable1" id="1000393"/>
+    <reference name="variable2" id="1000395"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000367">
+  <object type="FactorNode" name="F4" id="1000407">
    <section class="Node">
-    <point name="position" x="200" y="110"/>
+    <point name="position" x="226.66666666666666" y="223.33333333333331"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000359"/>
-    <reference name="variable1" id="1000356"/>
-    <reference name="variable2" id="1000357"/>
+    <reference name="variable0" id="1000399"/>
+    <reference name="variable1" id="1000396"/>
+    <reference name="variable2" id="1000397"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-ik trainer" id="1000360">
+ <object type="GraphTrainer" name="katana-ik trainer" id="1000400">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000350"/>
-   <reference name="dataModel" id="1000342"/>
+   <reference name="graph" id="1000390"/>
+   <reference name="dataModel" id="1000382"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -279,9 +279,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000362">
+  <object type="EMTrainer" name="EM F1" id="1000402">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000361"/>
+    <reference name="factor" id="1000401"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -289,9 +289,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000364">
+  <object type="EMTrainer" name="EM F2" id="1000404">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000363"/>
+    <reference name="factor" id="1000403"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -299,9 +299,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000366">
+  <object type="EMTrainer" name="EM F3" id="1000406">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000365"/>
+    <reference name="factor" id="1000405"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -309,9 +309,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000368">
+  <object type="EMTrainer" name="EM F4" id="1000408">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000367"/>
+    <reference name="factor" id="1000407"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -320,16 +320,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-ik controller" id="1000369">
+ <object type="KatanaController" name="katana-ik controller" id="1000409">
   <section class="KatanaController">
-   <reference name="graph" id="1000350"/>
-   <reference name="arm" id="1000342"/>
+   <reference name="graph" id="1000390"/>
+   <reference name="arm" id="1000382"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-ik evaluation" id="1000370">
+ <object type="KatanaEvaluation" name="katana-ik evaluation" id="1000410">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -338,15 +338,16 @@
    <double name="toleranceMillimetres">5</double>
    <double name="progressMillimetres">1</double>
    <int name="patienceDecisions">5</int>
+   <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-ik" id="1000371">
+ <object type="KatanaExperiment" name="katana-ik" id="1000411">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000342"/>
-   <reference name="graph" id="1000350"/>
-   <reference name="trainer" id="1000360"/>
-   <reference name="controller" id="1000369"/>
-   <reference name="evaluation" id="1000370"/>
+   <reference name="arm" id="1000382"/>
+   <reference name="graph" id="1000390"/>
+   <reference name="trainer" id="1000400"/>
+   <reference name="controller" id="1000409"/>
+   <reference name="evaluation" id="1000410"/>
    <string name="description">Fig. 3.20 / 3.22: X, Y, Z, A1-A4 at 10 states, H1 20, H2 15, 20,000 points of reaching movements</string>
    <int name="trainingPoints">20000</int>
    <int name="trainingRounds">200</int>

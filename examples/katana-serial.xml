@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000303" rootId="1000521" dataRevision="fa8f3723-4c52-489a-9fc5-506fa4a5b233">
- <object type="SerialKatana" name="arm" id="1000522">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000303" rootId="1000583" dataRevision="6f91739a-fe62-4e7c-84f6-2c602c0784b1">
+ <object type="SerialKatana" name="arm" id="1000584">
   <section class="DataModel">
    <double name="stepSeconds">0.04</double>
    <int name="recordedSteps">0</int>
@@ -16,7 +16,7 @@
    <string name="devicePath">/tmp/fgc-katana</string>
    <int name="replyTimeoutMilliseconds">200</int>
   </section>
-  <object type="DataVariable" name="X" id="1000523">
+  <object type="DataVariable" name="X" id="1000585">
    <section class="DataVariable">
     <string name="quantity">x</string>
     <int name="timeShift">0</int>
@@ -29,7 +29,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Y" id="1000524">
+  <object type="DataVariable" name="Y" id="1000586">
    <section class="DataVariable">
     <string name="quantity">y</string>
     <int name="timeShift">0</int>
@@ -42,7 +42,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Z" id="1000525">
+  <object type="DataVariable" name="Z" id="1000587">
    <section class="DataVariable">
     <string name="quantity">z</string>
     <int name="timeShift">0</int>
@@ -55,7 +55,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A1" id="1000526">
+  <object type="DataVariable" name="A1" id="1000588">
    <section class="DataVariable">
     <string name="quantity">a1</string>
     <int name="timeShift">0</int>
@@ -68,7 +68,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A2" id="1000527">
+  <object type="DataVariable" name="A2" id="1000589">
    <section class="DataVariable">
     <string name="quantity">a2</string>
     <int name="timeShift">0</int>
@@ -81,7 +81,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A3" id="1000528">
+  <object type="DataVariable" name="A3" id="1000590">
    <section class="DataVariable">
     <string name="quantity">a3</string>
     <int name="timeShift">0</int>
@@ -94,7 +94,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A4" id="1000529">
+  <object type="DataVariable" name="A4" id="1000591">
    <section class="DataVariable">
     <string name="quantity">a4</string>
     <int name="timeShift">0</int>
@@ -108,11 +108,11 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="katana-serial graph" id="1000530">
+ <object type="FactorGraph" name="katana-serial graph" id="1000592">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000531">
+  <object type="VariableNode" name="X" id="1000593">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -120,10 +120,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000523"/>
+    <reference name="evidenceSource" id="1000585"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000532">
+  <object type="VariableNode" name="Y" id="1000594">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -131,10 +131,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000524"/>
+    <reference name="evidenceSource" id="1000586"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000533">
+  <object type="VariableNode" name="Z" id="1000595">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -142,10 +142,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000525"/>
+    <reference name="evidenceSource" id="1000587"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000534">
+  <object type="VariableNode" name="A1" id="1000596">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -153,10 +153,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000526"/>
+    <reference name="evidenceSource" id="1000588"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000535">
+  <object type="VariableNode" name="A2" id="1000597">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -164,10 +164,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000527"/>
+    <reference name="evidenceSource" id="1000589"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000536">
+  <object type="VariableNode" name="A3" id="1000598">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -175,10 +175,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000528"/>
+    <reference name="evidenceSource" id="1000590"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000537">
+  <object type="VariableNode" name="A4" id="1000599">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -186,10 +186,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000529"/>
+    <reference name="evidenceSource" id="1000591"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000538">
+  <object type="VariableNode" name="H1" id="1000600">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -200,7 +200,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000539">
+  <object type="VariableNode" name="H2" id="1000601">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -211,63 +211,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000541">
+  <object type="FactorNode" name="F1" id="1000603">
    <section class="Node">
     <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000531"/>
-    <reference name="variable1" id="1000532"/>
-    <reference name="variable2" id="1000538"/>
+    <reference name="variable0" id="1000593"/>
+    <reference name="variable1" id="1000594"/>
+    <reference name="variable2" id="1000600"/>
     <ints name="shape">10 10 20</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000543">
+  <object type="FactorNode" name="F2" id="1000605">
    <section class="Node">
-    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
+    <point name="position" x="76.66666666666667" y="66.66666666666666"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000538"/>
-    <reference name="variable1" id="1000534"/>
-    <reference name="variable2" id="1000539"/>
+    <reference name="variable0" id="1000600"/>
+    <reference name="variable1" id="1000596"/>
+    <reference name="variable2" id="1000601"/>
     <ints name="shape">20 10 15</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000545">
+  <object type="FactorNode" name="F3" id="1000607">
    <section class="Node">
-    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
+    <point name="position" x="93.33333333333333" y="153.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000539"/>
-    <reference name="variable1" id="1000533"/>
-    <reference name="variable2" id="1000535"/>
+    <reference name="variable0" id="1000601"/>
+    <reference name="variable1" id="1000595"/>
+    <reference name="variable2" id="1000597"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000547">
+  <object type="FactorNode" name="F4" id="1000609">
    <section class="Node">
-    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
+    <point name="position" x="226.66666666666666" y="223.33333333333331"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000539"/>
-    <reference name="variable1" id="1000536"/>
-    <reference name="variable2" id="1000537"/>
+    <reference name="variable0" id="1000601"/>
+    <reference name="variable1" id="1000598"/>
+    <reference name="variable2" id="1000599"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-serial trainer" id="1000540">
+ <object type="GraphTrainer" name="katana-serial trainer" id="1000602">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000530"/>
-   <reference name="dataModel" id="1000522"/>
+   <reference name="graph" id="1000592"/>
+   <reference name="dataModel" id="1000584"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -275,9 +275,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000542">
+  <object type="EMTrainer" name="EM F1" id="1000604">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000541"/>
+    <reference name="factor" id="1000603"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -285,9 +285,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000544">
+  <object type="EMTrainer" name="EM F2" id="1000606">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000543"/>
+    <reference name="factor" id="1000605"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -295,9 +295,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000546">
+  <object type="EMTrainer" name="EM F3" id="1000608">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000545"/>
+    <reference name="factor" id="1000607"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -305,9 +305,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000548">
+  <object type="EMTrainer" name="EM F4" id="1000610">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000547"/>
+    <reference name="factor" id="1000609"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -316,16 +316,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-serial controller" id="1000549">
+ <object type="KatanaController" name="katana-serial controller" id="1000611">
   <section class="KatanaController">
-   <reference name="graph" id="1000530"/>
-   <reference name="arm" id="1000522"/>
+   <reference name="graph" id="1000592"/>
+   <reference name="arm" id="1000584"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-serial evaluation" id="1000550">
+ <object type="KatanaEvaluation" name="katana-serial evaluation" id="1000612">
   <section class="KatanaEvaluation">
    <int name="targetCount">20</int>
    <int64 name="targetSeed">1</int64>
@@ -337,13 +337,13 @@
    <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-serial" id="1000551">
+ <object type="KatanaExperiment" name="katana-serial" id="1000613">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000522"/>
-   <reference name="graph" id="1000530"/>
-   <reference name="trainer" id="1000540"/>
-   <reference name="controller" id="1000549"/>
-   <reference name="evaluation" id="1000550"/>
+   <reference name="arm" id="1000584"/>
+   <reference name="graph" id="1000592"/>
+   <reference name="trainer" id="1000602"/>
+   <reference name="controller" id="1000611"/>
+   <reference name="evaluation" id="1000612"/>
    <string name="description">katana-ik over a serial line: 500 points of reaching movements, 40 EM rounds</string>
    <int name="trainingPoints">500</int>
    <int name="trainingRounds">40</int>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000302" rootId="1000372" dataRevision="aab7630b-cd8c-44ca-9cff-420c1a03760c">
- <object type="SimulatedKatana" name="arm" id="1000373">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000302" rootId="1000412" dataRevision="d38495c3-18f4-4c0d-b631-ea94d7a328da">
+ <object type="SimulatedKatana" name="arm" id="1000413">
   <section class="DataModel">
    <double name="stepSeconds">0.04</double>
    <int name="recordedSteps">0</int>
@@ -20,7 +20,7 @@
    <double name="angle3">3.0578024999999998</double>
    <double name="angle4">3.063005</double>
   </section>
-  <object type="DataVariable" name="X" id="1000374">
+  <object type="DataVariable" name="X" id="1000414">
    <section class="DataVariable">
     <string name="quantity">x</string>
     <int name="timeShift">0</int>
@@ -33,7 +33,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Y" id="1000375">
+  <object type="DataVariable" name="Y" id="1000415">
    <section class="DataVariable">
     <string name="quantity">y</string>
     <int name="timeShift">0</int>
@@ -46,7 +46,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Z" id="1000376">
+  <object type="DataVariable" name="Z" id="1000416">
    <section class="DataVariable">
     <string name="quantity">z</string>
     <int name="timeShift">0</int>
@@ -59,7 +59,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A1" id="1000377">
+  <object type="DataVariable" name="A1" id="1000417">
    <section class="DataVariable">
     <string name="quantity">a1</string>
     <int name="timeShift">0</int>
@@ -72,7 +72,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A2" id="1000378">
+  <object type="DataVariable" name="A2" id="1000418">
    <section class="DataVariable">
     <string name="quantity">a2</string>
     <int name="timeShift">0</int>
@@ -85,7 +85,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A3" id="1000379">
+  <object type="DataVariable" name="A3" id="1000419">
    <section class="DataVariable">
     <string name="quantity">a3</string>
     <int name="timeShift">0</int>
@@ -98,7 +98,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A4" id="1000380">
+  <object type="DataVariable" name="A4" id="1000420">
    <section class="DataVariable">
     <string name="quantity">a4</string>
     <int name="timeShift">0</int>
@@ -112,11 +112,11 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="katana-h5-5 graph" id="1000381">
+ <object type="FactorGraph" name="katana-h5-5 graph" id="1000421">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000382">
+  <object type="VariableNode" name="X" id="1000422">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -124,10 +124,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000374"/>
+    <reference name="evidenceSource" id="1000414"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000383">
+  <object type="VariableNode" name="Y" id="1000423">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -135,10 +135,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000375"/>
+    <reference name="evidenceSource" id="1000415"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000384">
+  <object type="VariableNode" name="Z" id="1000424">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -146,10 +146,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000376"/>
+    <reference name="evidenceSource" id="1000416"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000385">
+  <object type="VariableNode" name="A1" id="1000425">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -157,10 +157,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000377"/>
+    <reference name="evidenceSource" id="1000417"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000386">
+  <object type="VariableNode" name="A2" id="1000426">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -168,10 +168,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000378"/>
+    <reference name="evidenceSource" id="1000418"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000387">
+  <object type="VariableNode" name="A3" id="1000427">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -179,10 +179,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000379"/>
+    <reference name="evidenceSource" id="1000419"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000388">
+  <object type="VariableNode" name="A4" id="1000428">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -190,10 +190,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000380"/>
+    <reference name="evidenceSource" id="1000420"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000389">
+  <object type="VariableNode" name="H1" id="1000429">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -204,7 +204,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000390">
+  <object type="VariableNode" name="H2" id="1000430">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -215,63 +215,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000392">
+  <object type="FactorNode" name="F1" id="1000432">
    <section class="Node">
     <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000382"/>
-    <reference name="variable1" id="1000383"/>
-    <reference name="variable2" id="1000389"/>
+    <reference name="variable0" id="1000422"/>
+    <reference name="variable1" id="1000423"/>
+    <reference name="variable2" id="1000429"/>
     <ints name="shape">10 10 5</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000394">
+  <object type="FactorNode" name="F2" id="1000434">
    <section class="Node">
-    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
+    <point name="position" x="76.66666666666667" y="66.66666666666666"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000389"/>
-    <reference name="variable1" id="1000385"/>
-    <reference name="variable2" id="1000390"/>
+    <reference name="variable0" id="1000429"/>
+    <reference name="variable1" id="1000425"/>
+    <reference name="variable2" id="1000430"/>
     <ints name="shape">5 10 5</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000396">
+  <object type="FactorNode" name="F3" id="1000436">
    <section class="Node">
-    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
+    <point name="position" x="93.33333333333333" y="153.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000390"/>
-    <reference name="variable1" id="1000384"/>
-    <reference name="variable2" id="1000386"/>
+    <reference name="variable0" id="1000430"/>
+    <reference name="variable1" id="1000424"/>
+    <reference name="variable2" id="1000426"/>
     <ints name="shape">5 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000398">
+  <object type="FactorNode" name="F4" id="1000438">
    <section class="Node">
-    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
+    <point name="position" x="226.66666666666666" y="223.33333333333331"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000390"/>
-    <reference name="variable1" id="1000387"/>
-    <reference name="variable2" id="1000388"/>
+    <reference name="variable0" id="1000430"/>
+    <reference name="variable1" id="1000427"/>
+    <reference name="variable2" id="1000428"/>
     <ints name="shape">5 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-h5-5 trainer" id="1000391">
+ <object type="GraphTrainer" name="katana-h5-5 trainer" id="1000431">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000381"/>
-   <reference name="dataModel" id="1000373"/>
+   <reference name="graph" id="1000421"/>
+   <reference name="dataModel" id="1000413"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -279,9 +279,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000393">
+  <object type="EMTrainer" name="EM F1" id="1000433">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000392"/>
+    <reference name="factor" id="1000432"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -289,9 +289,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000395">
+  <object type="EMTrainer" name="EM F2" id="1000435">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000394"/>
+    <reference name="factor" id="1000434"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -299,9 +299,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000397">
+  <object type="EMTrainer" name="EM F3" id="1000437">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000396"/>
+    <reference name="factor" id="1000436"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -309,9 +309,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000399">
+  <object type="EMTrainer" name="EM F4" id="1000439">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000398"/>
+    <reference name="factor" id="1000438"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -320,16 +320,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-h5-5 controller" id="1000400">
+ <object type="KatanaController" name="katana-h5-5 controller" id="1000440">
   <section class="KatanaController">
-   <reference name="graph" id="1000381"/>
-   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000421"/>
+   <reference name="arm" id="1000413"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-h5-5 evaluation" id="1000401">
+ <object type="KatanaEvaluation" name="katana-h5-5 evaluation" id="1000441">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -341,13 +341,13 @@
    <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-h5-5" id="1000402">
+ <object type="KatanaExperiment" name="katana-h5-5" id="1000442">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000373"/>
-   <reference name="graph" id="1000381"/>
-   <reference name="trainer" id="1000391"/>
-   <reference name="controller" id="1000400"/>
-   <reference name="evaluation" id="1000401"/>
+   <reference name="arm" id="1000413"/>
+   <reference name="graph" id="1000421"/>
+   <reference name="trainer" id="1000431"/>
+   <reference name="controller" id="1000440"/>
+   <reference name="evaluation" id="1000441"/>
    <string name="description">hidden sizes H1 5, H2 5; 10 observed states</string>
    <int name="trainingPoints">20000</int>
    <int name="trainingRounds">200</int>
@@ -356,11 +356,11 @@
    <bool name="runBaseline">true</bool>
   </section>
  </object>
- <object type="FactorGraph" name="katana-h10-10 graph" id="1000403">
+ <object type="FactorGraph" name="katana-h10-10 graph" id="1000443">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000404">
+  <object type="VariableNode" name="X" id="1000444">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -368,10 +368,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000374"/>
+    <reference name="evidenceSource" id="1000414"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000405">
+  <object type="VariableNode" name="Y" id="1000445">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -379,10 +379,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000375"/>
+    <reference name="evidenceSource" id="1000415"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000406">
+  <object type="VariableNode" name="Z" id="1000446">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -390,10 +390,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000376"/>
+    <reference name="evidenceSource" id="1000416"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000407">
+  <object type="VariableNode" name="A1" id="1000447">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -401,10 +401,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000377"/>
+    <reference name="evidenceSource" id="1000417"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000408">
+  <object type="VariableNode" name="A2" id="1000448">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -412,10 +412,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000378"/>
+    <reference name="evidenceSource" id="1000418"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000409">
+  <object type="VariableNode" name="A3" id="1000449">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -423,10 +423,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000379"/>
+    <reference name="evidenceSource" id="1000419"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000410">
+  <object type="VariableNode" name="A4" id="1000450">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -434,10 +434,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000380"/>
+    <reference name="evidenceSource" id="1000420"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000411">
+  <object type="VariableNode" name="H1" id="1000451">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -448,7 +448,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000412">
+  <object type="VariableNode" name="H2" id="1000452">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -459,63 +459,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000414">
+  <object type="FactorNode" name="F1" id="1000454">
    <section class="Node">
     <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000404"/>
-    <reference name="variable1" id="1000405"/>
-    <reference name="variable2" id="1000411"/>
+    <reference name="variable0" id="1000444"/>
+    <reference name="variable1" id="1000445"/>
+    <reference name="variable2" id="1000451"/>
     <ints name="shape">10 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000416">
+  <object type="FactorNode" name="F2" id="1000456">
    <section class="Node">
-    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
+    <point name="position" x="76.66666666666667" y="66.66666666666666"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000411"/>
-    <reference name="variable1" id="1000407"/>
-    <reference name="variable2" id="1000412"/>
+    <reference name="variable0" id="1000451"/>
+    <reference name="variable1" id="1000447"/>
+    <reference name="variable2" id="1000452"/>
     <ints name="shape">10 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000418">
+  <object type="FactorNode" name="F3" id="1000458">
    <section class="Node">
-    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
+    <point name="position" x="93.33333333333333" y="153.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000412"/>
-    <reference name="variable1" id="1000406"/>
-    <reference name="variable2" id="1000408"/>
+    <reference name="variable0" id="1000452"/>
+    <reference name="variable1" id="1000446"/>
+    <reference name="variable2" id="1000448"/>
     <ints name="shape">10 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000420">
+  <object type="FactorNode" name="F4" id="1000460">
    <section class="Node">
-    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
+    <point name="position" x="226.66666666666666" y="223.33333333333331"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000412"/>
-    <reference name="variable1" id="1000409"/>
-    <reference name="variable2" id="1000410"/>
+    <reference name="variable0" id="1000452"/>
+    <reference name="variable1" id="1000449"/>
+    <reference name="variable2" id="1000450"/>
     <ints name="shape">10 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-h10-10 trainer" id="1000413">
+ <object type="GraphTrainer" name="katana-h10-10 trainer" id="1000453">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000403"/>
-   <reference name="dataModel" id="1000373"/>
+   <reference name="graph" id="1000443"/>
+   <reference name="dataModel" id="1000413"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -523,9 +523,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000415">
+  <object type="EMTrainer" name="EM F1" id="1000455">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000414"/>
+    <reference name="factor" id="1000454"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -533,9 +533,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000417">
+  <object type="EMTrainer" name="EM F2" id="1000457">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000416"/>
+    <reference name="factor" id="1000456"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -543,9 +543,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000419">
+  <object type="EMTrainer" name="EM F3" id="1000459">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000418"/>
+    <reference name="factor" id="1000458"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -553,9 +553,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000421">
+  <object type="EMTrainer" name="EM F4" id="1000461">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000420"/>
+    <reference name="factor" id="1000460"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -564,16 +564,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-h10-10 controller" id="1000422">
+ <object type="KatanaController" name="katana-h10-10 controller" id="1000462">
   <section class="KatanaController">
-   <reference name="graph" id="1000403"/>
-   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000443"/>
+   <reference name="arm" id="1000413"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-h10-10 evaluation" id="1000423">
+ <object type="KatanaEvaluation" name="katana-h10-10 evaluation" id="1000463">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -585,13 +585,13 @@
    <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-h10-10" id="1000424">
+ <object type="KatanaExperiment" name="katana-h10-10" id="1000464">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000373"/>
-   <reference name="graph" id="1000403"/>
-   <reference name="trainer" id="1000413"/>
-   <reference name="controller" id="1000422"/>
-   <reference name="evaluation" id="1000423"/>
+   <reference name="arm" id="1000413"/>
+   <reference name="graph" id="1000443"/>
+   <reference name="trainer" id="1000453"/>
+   <reference name="controller" id="1000462"/>
+   <reference name="evaluation" id="1000463"/>
    <string name="description">hidden sizes H1 10, H2 10; 10 observed states</string>
    <int name="trainingPoints">20000</int>
    <int name="trainingRounds">200</int>
@@ -600,11 +600,11 @@
    <bool name="runBaseline">true</bool>
   </section>
  </object>
- <object type="FactorGraph" name="katana-h20-15 graph" id="1000425">
+ <object type="FactorGraph" name="katana-h20-15 graph" id="1000465">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000426">
+  <object type="VariableNode" name="X" id="1000466">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -612,10 +612,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000374"/>
+    <reference name="evidenceSource" id="1000414"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000427">
+  <object type="VariableNode" name="Y" id="1000467">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -623,10 +623,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000375"/>
+    <reference name="evidenceSource" id="1000415"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000428">
+  <object type="VariableNode" name="Z" id="1000468">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -634,10 +634,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000376"/>
+    <reference name="evidenceSource" id="1000416"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000429">
+  <object type="VariableNode" name="A1" id="1000469">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -645,10 +645,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000377"/>
+    <reference name="evidenceSource" id="1000417"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000430">
+  <object type="VariableNode" name="A2" id="1000470">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -656,10 +656,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000378"/>
+    <reference name="evidenceSource" id="1000418"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000431">
+  <object type="VariableNode" name="A3" id="1000471">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -667,10 +667,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000379"/>
+    <reference name="evidenceSource" id="1000419"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000432">
+  <object type="VariableNode" name="A4" id="1000472">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -678,10 +678,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000380"/>
+    <reference name="evidenceSource" id="1000420"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000433">
+  <object type="VariableNode" name="H1" id="1000473">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -692,7 +692,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000434">
+  <object type="VariableNode" name="H2" id="1000474">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -703,63 +703,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000436">
+  <object type="FactorNode" name="F1" id="1000476">
    <section class="Node">
     <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000426"/>
-    <reference name="variable1" id="1000427"/>
-    <reference name="variable2" id="1000433"/>
+    <reference name="variable0" id="1000466"/>
+    <reference name="variable1" id="1000467"/>
+    <reference name="variable2" id="1000473"/>
     <ints name="shape">10 10 20</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000438">
+  <object type="FactorNode" name="F2" id="1000478">
    <section class="Node">
-    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
+    <point name="position" x="76.66666666666667" y="66.66666666666666"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000433"/>
-    <reference name="variable1" id="1000429"/>
-    <reference name="variable2" id="1000434"/>
+    <reference name="variable0" id="1000473"/>
+    <reference name="variable1" id="1000469"/>
+    <reference name="variable2" id="1000474"/>
     <ints name="shape">20 10 15</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000440">
+  <object type="FactorNode" name="F3" id="1000480">
    <section class="Node">
-    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
+    <point name="position" x="93.33333333333333" y="153.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000434"/>
-    <reference name="variable1" id="1000428"/>
-    <reference name="variable2" id="1000430"/>
+    <reference name="variable0" id="1000474"/>
+    <reference name="variable1" id="1000468"/>
+    <reference name="variable2" id="1000470"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000442">
+  <object type="FactorNode" name="F4" id="1000482">
    <section class="Node">
-    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
+    <point name="position" x="226.66666666666666" y="223.33333333333331"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000434"/>
-    <reference name="variable1" id="1000431"/>
-    <reference name="variable2" id="1000432"/>
+    <reference name="variable0" id="1000474"/>
+    <reference name="variable1" id="1000471"/>
+    <reference name="variable2" id="1000472"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-h20-15 trainer" id="1000435">
+ <object type="GraphTrainer" name="katana-h20-15 trainer" id="1000475">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000425"/>
-   <reference name="dataModel" id="1000373"/>
+   <reference name="graph" id="1000465"/>
+   <reference name="dataModel" id="1000413"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -767,9 +767,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000437">
+  <object type="EMTrainer" name="EM F1" id="1000477">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000436"/>
+    <reference name="factor" id="1000476"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -777,9 +777,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000439">
+  <object type="EMTrainer" name="EM F2" id="1000479">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000438"/>
+    <reference name="factor" id="1000478"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -787,9 +787,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000441">
+  <object type="EMTrainer" name="EM F3" id="1000481">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000440"/>
+    <reference name="factor" id="1000480"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -797,9 +797,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000443">
+  <object type="EMTrainer" name="EM F4" id="1000483">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000442"/>
+    <reference name="factor" id="1000482"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -808,16 +808,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-h20-15 controller" id="1000444">
+ <object type="KatanaController" name="katana-h20-15 controller" id="1000484">
   <section class="KatanaController">
-   <reference name="graph" id="1000425"/>
-   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000465"/>
+   <reference name="arm" id="1000413"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-h20-15 evaluation" id="1000445">
+ <object type="KatanaEvaluation" name="katana-h20-15 evaluation" id="1000485">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -829,13 +829,13 @@
    <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-h20-15" id="1000446">
+ <object type="KatanaExperiment" name="katana-h20-15" id="1000486">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000373"/>
-   <reference name="graph" id="1000425"/>
-   <reference name="trainer" id="1000435"/>
-   <reference name="controller" id="1000444"/>
-   <reference name="evaluation" id="1000445"/>
+   <reference name="arm" id="1000413"/>
+   <reference name="graph" id="1000465"/>
+   <reference name="trainer" id="1000475"/>
+   <reference name="controller" id="1000484"/>
+   <reference name="evaluation" id="1000485"/>
    <string name="description">hidden sizes H1 20, H2 15; 10 observed states</string>
    <int name="trainingPoints">20000</int>
    <int name="trainingRounds">200</int>
@@ -844,11 +844,11 @@
    <bool name="runBaseline">true</bool>
   </section>
  </object>
- <object type="FactorGraph" name="katana-h30-30 graph" id="1000447">
+ <object type="FactorGraph" name="katana-h30-30 graph" id="1000487">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000448">
+  <object type="VariableNode" name="X" id="1000488">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -856,10 +856,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000374"/>
+    <reference name="evidenceSource" id="1000414"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000449">
+  <object type="VariableNode" name="Y" id="1000489">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -867,10 +867,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000375"/>
+    <reference name="evidenceSource" id="1000415"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000450">
+  <object type="VariableNode" name="Z" id="1000490">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -878,10 +878,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000376"/>
+    <reference name="evidenceSource" id="1000416"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000451">
+  <object type="VariableNode" name="A1" id="1000491">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -889,10 +889,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000377"/>
+    <reference name="evidenceSource" id="1000417"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000452">
+  <object type="VariableNode" name="A2" id="1000492">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -900,10 +900,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000378"/>
+    <reference name="evidenceSource" id="1000418"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000453">
+  <object type="VariableNode" name="A3" id="1000493">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -911,10 +911,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000379"/>
+    <reference name="evidenceSource" id="1000419"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000454">
+  <object type="VariableNode" name="A4" id="1000494">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -922,10 +922,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000380"/>
+    <reference name="evidenceSource" id="1000420"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000455">
+  <object type="VariableNode" name="H1" id="1000495">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -936,7 +936,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000456">
+  <object type="VariableNode" name="H2" id="1000496">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -947,63 +947,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000458">
+  <object type="FactorNode" name="F1" id="1000498">
    <section class="Node">
     <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000448"/>
-    <reference name="variable1" id="1000449"/>
-    <reference name="variable2" id="1000455"/>
+    <reference name="variable0" id="1000488"/>
+    <reference name="variable1" id="1000489"/>
+    <reference name="variable2" id="1000495"/>
     <ints name="shape">10 10 30</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000460">
+  <object type="FactorNode" name="F2" id="1000500">
    <section class="Node">
-    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
+    <point name="position" x="76.66666666666667" y="66.66666666666666"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000455"/>
-    <reference name="variable1" id="1000451"/>
-    <reference name="variable2" id="1000456"/>
+    <reference name="variable0" id="1000495"/>
+    <reference name="variable1" id="1000491"/>
+    <reference name="variable2" id="1000496"/>
     <ints name="shape">30 10 30</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000462">
+  <object type="FactorNode" name="F3" id="1000502">
    <section class="Node">
-    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
+    <point name="position" x="93.33333333333333" y="153.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000456"/>
-    <reference name="variable1" id="1000450"/>
-    <reference name="variable2" id="1000452"/>
+    <reference name="variable0" id="1000496"/>
+    <reference name="variable1" id="1000490"/>
+    <reference name="variable2" id="1000492"/>
     <ints name="shape">30 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000464">
+  <object type="FactorNode" name="F4" id="1000504">
    <section class="Node">
-    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
+    <point name="position" x="226.66666666666666" y="223.33333333333331"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000456"/>
-    <reference name="variable1" id="1000453"/>
-    <reference name="variable2" id="1000454"/>
+    <reference name="variable0" id="1000496"/>
+    <reference name="variable1" id="1000493"/>
+    <reference name="variable2" id="1000494"/>
     <ints name="shape">30 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-h30-30 trainer" id="1000457">
+ <object type="GraphTrainer" name="katana-h30-30 trainer" id="1000497">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000447"/>
-   <reference name="dataModel" id="1000373"/>
+   <reference name="graph" id="1000487"/>
+   <reference name="dataModel" id="1000413"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -1011,9 +1011,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000459">
+  <object type="EMTrainer" name="EM F1" id="1000499">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000458"/>
+    <reference name="factor" id="1000498"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1021,9 +1021,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000461">
+  <object type="EMTrainer" name="EM F2" id="1000501">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000460"/>
+    <reference name="factor" id="1000500"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1031,9 +1031,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000463">
+  <object type="EMTrainer" name="EM F3" id="1000503">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000462"/>
+    <reference name="factor" id="1000502"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1041,9 +1041,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000465">
+  <object type="EMTrainer" name="EM F4" id="1000505">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000464"/>
+    <reference name="factor" id="1000504"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1052,16 +1052,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-h30-30 controller" id="1000466">
+ <object type="KatanaController" name="katana-h30-30 controller" id="1000506">
   <section class="KatanaController">
-   <reference name="graph" id="1000447"/>
-   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000487"/>
+   <reference name="arm" id="1000413"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-h30-30 evaluation" id="1000467">
+ <object type="KatanaEvaluation" name="katana-h30-30 evaluation" id="1000507">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -1073,13 +1073,13 @@
    <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-h30-30" id="1000468">
+ <object type="KatanaExperiment" name="katana-h30-30" id="1000508">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000373"/>
-   <reference name="graph" id="1000447"/>
-   <reference name="trainer" id="1000457"/>
-   <reference name="controller" id="1000466"/>
-   <reference name="evaluation" id="1000467"/>
+   <reference name="arm" id="1000413"/>
+   <reference name="graph" id="1000487"/>
+   <reference name="trainer" id="1000497"/>
+   <reference name="controller" id="1000506"/>
+   <reference name="evaluation" id="1000507"/>
    <string name="description">hidden sizes H1 30, H2 30; 10 observed states</string>
    <int name="trainingPoints">20000</int>
    <int name="trainingRounds">200</int>
@@ -1088,7 +1088,7 @@
    <bool name="runBaseline">true</bool>
   </section>
  </object>
- <object type="SimulatedKatana" name="arm 20 states" id="1000469">
+ <object type="SimulatedKatana" name="arm 20 states" id="1000509">
   <section class="DataModel">
    <double name="stepSeconds">0.04</double>
    <int name="recordedSteps">0</int>
@@ -1108,7 +1108,7 @@
    <double name="angle3">3.0578024999999998</double>
    <double name="angle4">3.063005</double>
   </section>
-  <object type="DataVariable" name="X" id="1000514">
+  <object type="DataVariable" name="X" id="1000554">
    <section class="DataVariable">
     <string name="quantity">x</string>
     <int name="timeShift">0</int>
@@ -1121,7 +1121,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Y" id="1000515">
+  <object type="DataVariable" name="Y" id="1000555">
    <section class="DataVariable">
     <string name="quantity">y</string>
     <int name="timeShift">0</int>
@@ -1134,7 +1134,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Z" id="1000516">
+  <object type="DataVariable" name="Z" id="1000556">
    <section class="DataVariable">
     <string name="quantity">z</string>
     <int name="timeShift">0</int>
@@ -1147,7 +1147,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A1" id="1000517">
+  <object type="DataVariable" name="A1" id="1000557">
    <section class="DataVariable">
     <string name="quantity">a1</string>
     <int name="timeShift">0</int>
@@ -1160,7 +1160,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A2" id="1000518">
+  <object type="DataVariable" name="A2" id="1000558">
    <section class="DataVariable">
     <string name="quantity">a2</string>
     <int name="timeShift">0</int>
@@ -1173,7 +1173,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A3" id="1000519">
+  <object type="DataVariable" name="A3" id="1000559">
    <section class="DataVariable">
     <string name="quantity">a3</string>
     <int name="timeShift">0</int>
@@ -1186,7 +1186,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A4" id="1000520">
+  <object type="DataVariable" name="A4" id="1000560">
    <section class="DataVariable">
     <string name="quantity">a4</string>
     <int name="timeShift">0</int>
@@ -1200,11 +1200,11 @@
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="katana-h40-30 graph" id="1000470">
+ <object type="FactorGraph" name="katana-h40-30 graph" id="1000510">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000471">
+  <object type="VariableNode" name="X" id="1000511">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -1212,10 +1212,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000374"/>
+    <reference name="evidenceSource" id="1000414"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000472">
+  <object type="VariableNode" name="Y" id="1000512">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -1223,10 +1223,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000375"/>
+    <reference name="evidenceSource" id="1000415"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000473">
+  <object type="VariableNode" name="Z" id="1000513">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -1234,10 +1234,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000376"/>
+    <reference name="evidenceSource" id="1000416"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000474">
+  <object type="VariableNode" name="A1" id="1000514">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -1245,10 +1245,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000377"/>
+    <reference name="evidenceSource" id="1000417"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000475">
+  <object type="VariableNode" name="A2" id="1000515">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -1256,10 +1256,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000378"/>
+    <reference name="evidenceSource" id="1000418"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000476">
+  <object type="VariableNode" name="A3" id="1000516">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -1267,10 +1267,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000379"/>
+    <reference name="evidenceSource" id="1000419"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000477">
+  <object type="VariableNode" name="A4" id="1000517">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -1278,10 +1278,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000380"/>
+    <reference name="evidenceSource" id="1000420"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000478">
+  <object type="VariableNode" name="H1" id="1000518">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -1292,7 +1292,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000479">
+  <object type="VariableNode" name="H2" id="1000519">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -1303,63 +1303,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000481">
+  <object type="FactorNode" name="F1" id="1000521">
    <section class="Node">
     <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000471"/>
-    <reference name="variable1" id="1000472"/>
-    <reference name="variable2" id="1000478"/>
+    <reference name="variable0" id="1000511"/>
+    <reference name="variable1" id="1000512"/>
+    <reference name="variable2" id="1000518"/>
     <ints name="shape">10 10 40</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000483">
+  <object type="FactorNode" name="F2" id="1000523">
    <section class="Node">
-    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
+    <point name="position" x="76.66666666666667" y="66.66666666666666"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000478"/>
-    <reference name="variable1" id="1000474"/>
-    <reference name="variable2" id="1000479"/>
+    <reference name="variable0" id="1000518"/>
+    <reference name="variable1" id="1000514"/>
+    <reference name="variable2" id="1000519"/>
     <ints name="shape">40 10 30</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000485">
+  <object type="FactorNode" name="F3" id="1000525">
    <section class="Node">
-    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
+    <point name="position" x="93.33333333333333" y="153.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000479"/>
-    <reference name="variable1" id="1000473"/>
-    <reference name="variable2" id="1000475"/>
+    <reference name="variable0" id="1000519"/>
+    <reference name="variable1" id="1000513"/>
+    <reference name="variable2" id="1000515"/>
     <ints name="shape">30 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000487">
+  <object type="FactorNode" name="F4" id="1000527">
    <section class="Node">
-    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
+    <point name="position" x="226.66666666666666" y="223.33333333333331"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000479"/>
-    <reference name="variable1" id="1000476"/>
-    <reference name="variable2" id="1000477"/>
+    <reference name="variable0" id="1000519"/>
+    <reference name="variable1" id="1000516"/>
+    <reference name="variable2" id="1000517"/>
     <ints name="shape">30 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-h40-30 trainer" id="1000480">
+ <object type="GraphTrainer" name="katana-h40-30 trainer" id="1000520">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000470"/>
-   <reference name="dataModel" id="1000373"/>
+   <reference name="graph" id="1000510"/>
+   <reference name="dataModel" id="1000413"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -1367,9 +1367,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000482">
+  <object type="EMTrainer" name="EM F1" id="1000522">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000481"/>
+    <reference name="factor" id="1000521"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1377,9 +1377,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000484">
+  <object type="EMTrainer" name="EM F2" id="1000524">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000483"/>
+    <reference name="factor" id="1000523"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1387,9 +1387,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000486">
+  <object type="EMTrainer" name="EM F3" id="1000526">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000485"/>
+    <reference name="factor" id="1000525"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1397,9 +1397,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000488">
+  <object type="EMTrainer" name="EM F4" id="1000528">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000487"/>
+    <reference name="factor" id="1000527"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1408,16 +1408,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-h40-30 controller" id="1000489">
+ <object type="KatanaController" name="katana-h40-30 controller" id="1000529">
   <section class="KatanaController">
-   <reference name="graph" id="1000470"/>
-   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000510"/>
+   <reference name="arm" id="1000413"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-h40-30 evaluation" id="1000490">
+ <object type="KatanaEvaluation" name="katana-h40-30 evaluation" id="1000530">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -1429,13 +1429,13 @@
    <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-h40-30" id="1000491">
+ <object type="KatanaExperiment" name="katana-h40-30" id="1000531">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000373"/>
-   <reference name="graph" id="1000470"/>
-   <reference name="trainer" id="1000480"/>
-   <reference name="controller" id="1000489"/>
-   <reference name="evaluation" id="1000490"/>
+   <reference name="arm" id="1000413"/>
+   <reference name="graph" id="1000510"/>
+   <reference name="trainer" id="1000520"/>
+   <reference name="controller" id="1000529"/>
+   <reference name="evaluation" id="1000530"/>
    <string name="description">hidden sizes H1 40, H2 30 (Fig. 3.22, red); 10 observed states, 300 rounds</string>
    <int name="trainingPoints">20000</int>
    <int name="trainingRounds">300</int>
@@ -1444,11 +1444,11 @@
    <bool name="runBaseline">true</bool>
   </section>
  </object>
- <object type="FactorGraph" name="katana-separated graph" id="1000492">
+ <object type="FactorGraph" name="katana-separated graph" id="1000532">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000493">
+  <object type="VariableNode" name="X" id="1000533">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -1456,10 +1456,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000374"/>
+    <reference name="evidenceSource" id="1000414"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000494">
+  <object type="VariableNode" name="Y" id="1000534">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -1467,10 +1467,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000375"/>
+    <reference name="evidenceSource" id="1000415"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000495">
+  <object type="VariableNode" name="Z" id="1000535">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -1478,10 +1478,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000376"/>
+    <reference name="evidenceSource" id="1000416"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000496">
+  <object type="VariableNode" name="A1" id="1000536">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -1489,10 +1489,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000377"/>
+    <reference name="evidenceSource" id="1000417"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000497">
+  <object type="VariableNode" name="A2" id="1000537">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -1500,10 +1500,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000378"/>
+    <reference name="evidenceSource" id="1000418"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000498">
+  <object type="VariableNode" name="A3" id="1000538">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -1511,10 +1511,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000379"/>
+    <reference name="evidenceSource" id="1000419"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000499">
+  <object type="VariableNode" name="A4" id="1000539">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -1522,10 +1522,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000380"/>
+    <reference name="evidenceSource" id="1000420"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000500">
+  <object type="VariableNode" name="H1" id="1000540">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -1536,7 +1536,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000501">
+  <object type="VariableNode" name="H2" id="1000541">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -1547,63 +1547,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000503">
+  <object type="FactorNode" name="F1" id="1000543">
    <section class="Node">
     <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000493"/>
-    <reference name="variable1" id="1000494"/>
-    <reference name="variable2" id="1000500"/>
+    <reference name="variable0" id="1000533"/>
+    <reference name="variable1" id="1000534"/>
+    <reference name="variable2" id="1000540"/>
     <ints name="shape">10 10 20</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000505">
+  <object type="FactorNode" name="F2" id="1000545">
    <section class="Node">
-    <point name="position" x="-56.666666666666664" y="65.33333333333334"/>
+    <point name="position" x="-56.666666666666664" y="53.333333333333336"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000500"/>
-    <reference name="variable1" id="1000495"/>
-    <reference name="variable2" id="1000501"/>
+    <reference name="variable0" id="1000540"/>
+    <reference name="variable1" id="1000535"/>
+    <reference name="variable2" id="1000541"/>
     <ints name="shape">20 10 15</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000507">
+  <object type="FactorNode" name="F3" id="1000547">
    <section class="Node">
-    <point name="position" x="226.66666666666666" y="-49.33333333333333"/>
+    <point name="position" x="226.66666666666666" y="226.66666666666669"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000501"/>
-    <reference name="variable1" id="1000496"/>
-    <reference name="variable2" id="1000497"/>
+    <reference name="variable0" id="1000541"/>
+    <reference name="variable1" id="1000536"/>
+    <reference name="variable2" id="1000537"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000509">
+  <object type="FactorNode" name="F4" id="1000549">
    <section class="Node">
-    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
+    <point name="position" x="226.66666666666666" y="313.3333333333333"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000501"/>
-    <reference name="variable1" id="1000498"/>
-    <reference name="variable2" id="1000499"/>
+    <reference name="variable0" id="1000541"/>
+    <reference name="variable1" id="1000538"/>
+    <reference name="variable2" id="1000539"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-separated trainer" id="1000502">
+ <object type="GraphTrainer" name="katana-separated trainer" id="1000542">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000492"/>
-   <reference name="dataModel" id="1000373"/>
+   <reference name="graph" id="1000532"/>
+   <reference name="dataModel" id="1000413"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -1611,9 +1611,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000504">
+  <object type="EMTrainer" name="EM F1" id="1000544">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000503"/>
+    <reference name="factor" id="1000543"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1621,9 +1621,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000506">
+  <object type="EMTrainer" name="EM F2" id="1000546">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000505"/>
+    <reference name="factor" id="1000545"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1631,9 +1631,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000508">
+  <object type="EMTrainer" name="EM F3" id="1000548">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000507"/>
+    <reference name="factor" id="1000547"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1641,9 +1641,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000510">
+  <object type="EMTrainer" name="EM F4" id="1000550">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000509"/>
+    <reference name="factor" id="1000549"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1652,16 +1652,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-separated controller" id="1000511">
+ <object type="KatanaController" name="katana-separated controller" id="1000551">
   <section class="KatanaController">
-   <reference name="graph" id="1000492"/>
-   <reference name="arm" id="1000373"/>
+   <reference name="graph" id="1000532"/>
+   <reference name="arm" id="1000413"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-separated evaluation" id="1000512">
+ <object type="KatanaEvaluation" name="katana-separated evaluation" id="1000552">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -1673,13 +1673,13 @@
    <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-separated" id="1000513">
+ <object type="KatanaExperiment" name="katana-separated" id="1000553">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000373"/>
-   <reference name="graph" id="1000492"/>
-   <reference name="trainer" id="1000502"/>
-   <reference name="controller" id="1000511"/>
-   <reference name="evaluation" id="1000512"/>
+   <reference name="arm" id="1000413"/>
+   <reference name="graph" id="1000532"/>
+   <reference name="trainer" id="1000542"/>
+   <reference name="controller" id="1000551"/>
+   <reference name="evaluation" id="1000552"/>
    <string name="description">H1 20, H2 15; the Cartesian and the joint side meet only in H2</string>
    <int name="trainingPoints">20000</int>
    <int name="trainingRounds">200</int>
@@ -1688,11 +1688,11 @@
    <bool name="runBaseline">true</bool>
   </section>
  </object>
- <object type="FactorGraph" name="katana-20-states graph" id="1000521">
+ <object type="FactorGraph" name="katana-20-states graph" id="1000561">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000522">
+  <object type="VariableNode" name="X" id="1000562">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -1700,10 +1700,10 @@
     <int name="states">20</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000514"/>
+    <reference name="evidenceSource" id="1000554"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000523">
+  <object type="VariableNode" name="Y" id="1000563">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -1711,10 +1711,10 @@
     <int name="states">20</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000515"/>
+    <reference name="evidenceSource" id="1000555"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000524">
+  <object type="VariableNode" name="Z" id="1000564">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -1722,10 +1722,10 @@
     <int name="states">20</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000516"/>
+    <reference name="evidenceSource" id="1000556"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000525">
+  <object type="VariableNode" name="A1" id="1000565">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -1733,10 +1733,10 @@
     <int name="states">20</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000517"/>
+    <reference name="evidenceSource" id="1000557"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000526">
+  <object type="VariableNode" name="A2" id="1000566">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -1744,10 +1744,10 @@
     <int name="states">20</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000518"/>
+    <reference name="evidenceSource" id="1000558"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000527">
+  <object type="VariableNode" name="A3" id="1000567">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -1755,10 +1755,10 @@
     <int name="states">20</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000519"/>
+    <reference name="evidenceSource" id="1000559"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000528">
+  <object type="VariableNode" name="A4" id="1000568">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -1766,10 +1766,10 @@
     <int name="states">20</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000520"/>
+    <reference name="evidenceSource" id="1000560"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000529">
+  <object type="VariableNode" name="H1" id="1000569">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -1780,7 +1780,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000530">
+  <object type="VariableNode" name="H2" id="1000570">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -1791,63 +1791,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000532">
+  <object type="FactorNode" name="F1" id="1000572">
    <section class="Node">
     <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000522"/>
-    <reference name="variable1" id="1000523"/>
-    <reference name="variable2" id="1000529"/>
+    <reference name="variable0" id="1000562"/>
+    <reference name="variable1" id="1000563"/>
+    <reference name="variable2" id="1000569"/>
     <ints name="shape">20 20 20</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000534">
+  <object type="FactorNode" name="F2" id="1000574">
    <section class="Node">
-    <point name="position" x="76.66666666666667" y="-41.333333333333336"/>
+    <point name="position" x="76.66666666666667" y="66.66666666666666"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000529"/>
-    <reference name="variable1" id="1000525"/>
-    <reference name="variable2" id="1000530"/>
+    <reference name="variable0" id="1000569"/>
+    <reference name="variable1" id="1000565"/>
+    <reference name="variable2" id="1000570"/>
     <ints name="shape">20 20 15</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000536">
+  <object type="FactorNode" name="F3" id="1000576">
    <section class="Node">
-    <point name="position" x="93.33333333333333" y="57.333333333333336"/>
+    <point name="position" x="93.33333333333333" y="153.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000530"/>
-    <reference name="variable1" id="1000524"/>
-    <reference name="variable2" id="1000526"/>
+    <reference name="variable0" id="1000570"/>
+    <reference name="variable1" id="1000564"/>
+    <reference name="variable2" id="1000566"/>
     <ints name="shape">15 20 20</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000538">
+  <object type="FactorNode" name="F4" id="1000578">
    <section class="Node">
-    <point name="position" x="226.66666666666666" y="109.33333333333333"/>
+    <point name="position" x="226.66666666666666" y="223.33333333333331"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000530"/>
-    <reference name="variable1" id="1000527"/>
-    <reference name="variable2" id="1000528"/>
+    <reference name="variable0" id="1000570"/>
+    <reference name="variable1" id="1000567"/>
+    <reference name="variable2" id="1000568"/>
     <ints name="shape">15 20 20</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-20-states trainer" id="1000531">
+ <object type="GraphTrainer" name="katana-20-states trainer" id="1000571">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000521"/>
-   <reference name="dataModel" id="1000469"/>
+   <reference name="graph" id="1000561"/>
+   <reference name="dataModel" id="1000509"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -1855,9 +1855,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000533">
+  <object type="EMTrainer" name="EM F1" id="1000573">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000532"/>
+    <reference name="factor" id="1000572"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1865,9 +1865,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000535">
+  <object type="EMTrainer" name="EM F2" id="1000575">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000534"/>
+    <reference name="factor" id="1000574"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1875,9 +1875,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000537">
+  <object type="EMTrainer" name="EM F3" id="1000577">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000536"/>
+    <reference name="factor" id="1000576"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1885,9 +1885,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000539">
+  <object type="EMTrainer" name="EM F4" id="1000579">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000538"/>
+    <reference name="factor" id="1000578"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -1896,16 +1896,16 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-20-states controller" id="1000540">
+ <object type="KatanaController" name="katana-20-states controller" id="1000580">
   <section class="KatanaController">
-   <reference name="graph" id="1000521"/>
-   <reference name="arm" id="1000469"/>
+   <reference name="graph" id="1000561"/>
+   <reference name="arm" id="1000509"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
    <double name="angleDecay">1</double>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-20-states evaluation" id="1000541">
+ <object type="KatanaEvaluation" name="katana-20-states evaluation" id="1000581">
   <section class="KatanaEvaluation">
    <int name="targetCount">200</int>
    <int64 name="targetSeed">1</int64>
@@ -1917,13 +1917,13 @@
    <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-20-states" id="1000542">
+ <object type="KatanaExperiment" name="katana-20-states" id="1000582">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000469"/>
-   <reference name="graph" id="1000521"/>
-   <reference name="trainer" id="1000531"/>
-   <reference name="controller" id="1000540"/>
-   <reference name="evaluation" id="1000541"/>
+   <reference name="arm" id="1000509"/>
+   <reference name="graph" id="1000561"/>
+   <reference name="trainer" id="1000571"/>
+   <reference name="controller" id="1000580"/>
+   <reference name="evaluation" id="1000581"/>
    <string name="description">H1 20, H2 15; 20 observed states</string>
    <int name="trainingPoints">20000</int>
    <int name="trainingRounds">200</int>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075" dataRevision="5cb6ea2a-76b4-437a-98d0-ab81d221fe65">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000010" rootId="1000075" dataRevision="b37447c2-a4dc-432f-abf4-82be5e98a919">
  <object type="SimulatedPendulum" name="pendulum" id="1000076">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -98,7 +98,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000082">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -109,7 +109,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000083">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -120,7 +120,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000084">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">9</int>
@@ -131,7 +131,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000085">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">13</int>

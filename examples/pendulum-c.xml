@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000012" rootId="1000111" dataRevision="0436e611-a696-4cba-bb89-f9a59d213022">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000012" rootId="1000111" dataRevision="8ccf2426-78cb-4f9c-9900-576a1891bd85">
  <object type="SimulatedPendulum" name="pendulum" id="1000112">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -98,7 +98,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000118">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -109,7 +109,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000119">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -120,7 +120,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000120">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">9</int>
@@ -131,7 +131,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000121">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">13</int>

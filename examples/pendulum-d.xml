@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000013" rootId="1000129" dataRevision="658b9bd8-1cc3-47b1-8aac-ddf5b62fcd2e">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000013" rootId="1000129" dataRevision="87406933-4852-4a5e-8f72-f8374e5cee1c">
  <object type="SimulatedPendulum" name="pendulum" id="1000130">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -98,7 +98,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000136">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -109,7 +109,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000137">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -120,7 +120,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000138">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">9</int>
@@ -131,7 +131,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000139">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">13</int>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000014" rootId="1000147" dataRevision="44111fe8-e06d-4ab0-8d2c-f77507d894c9">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000014" rootId="1000147" dataRevision="d3669c11-c46a-4d1c-91c8-16decd2c6882">
  <object type="SimulatedPendulum" name="pendulum" id="1000148">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -98,7 +98,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000154">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -109,7 +109,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000155">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -120,7 +120,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000156">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">11</int>
@@ -131,7 +131,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000157">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">21</int>
@@ -153,7 +153,7 @@
   </object>
   <object type="FactorNode" name="F(A,A+1,H)" id="1000160">
    <section class="Node">
-    <point name="position" x="-60" y="100"/>
+    <point name="position" x="-120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -166,7 +166,7 @@
   </object>
   <object type="FactorNode" name="G(H,S,M)" id="1000161">
    <section class="Node">
-    <point name="position" x="60" y="100"/>
+    <point name="position" x="120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000098" rootId="1000614" dataRevision="20f8cfd6-8658-477b-870b-43c5a2310ee9">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000098" rootId="1000614" dataRevision="f6986c53-51c8-4d25-94a9-725c272b2572">
  <object type="EnergyCodingSimulatedPendulumModel" name="energy-coding-a pendulum" id="1000615">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -91,7 +91,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000621">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -102,7 +102,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000622">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -113,7 +113,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000623">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">9</int>
@@ -124,7 +124,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000624">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">13</int>
@@ -309,7 +309,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000638">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -320,7 +320,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000639">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -331,7 +331,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000640">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">9</int>
@@ -342,7 +342,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000641">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">13</int>
@@ -527,7 +527,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000655">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -538,7 +538,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000656">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -549,7 +549,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000657">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">9</int>
@@ -560,7 +560,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000658">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">13</int>
@@ -745,7 +745,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000672">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -756,7 +756,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000673">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -767,7 +767,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000674">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">9</int>
@@ -778,7 +778,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000675">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">13</int>
@@ -963,7 +963,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000689">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -974,7 +974,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000690">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -985,7 +985,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000691">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">11</int>
@@ -996,7 +996,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000692">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">21</int>
@@ -1018,7 +1018,7 @@
   </object>
   <object type="FactorNode" name="F(A,A+1,H)" id="1000695">
    <section class="Node">
-    <point name="position" x="-60" y="100"/>
+    <point name="position" x="-120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -1031,7 +1031,7 @@
   </object>
   <object type="FactorNode" name="G(H,S,M)" id="1000696">
    <section class="Node">
-    <point name="position" x="60" y="100"/>
+    <point name="position" x="120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>

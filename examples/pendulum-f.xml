@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000099" rootId="1000188" dataRevision="142e3e70-66f9-4413-9a6b-4f92174d5878">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000099" rootId="1000188" dataRevision="5cd6a089-7748-4d3f-a361-19fa725f1484">
  <object type="SimulatedPendulum" name="hidden pendulum" id="1000189">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -98,7 +98,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000195">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -109,7 +109,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000196">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -120,7 +120,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000197">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">11</int>
@@ -131,7 +131,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000198">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">21</int>
@@ -153,7 +153,7 @@
   </object>
   <object type="FactorNode" name="F(A,A+1,H)" id="1000201">
    <section class="Node">
-    <point name="position" x="-60" y="100"/>
+    <point name="position" x="-120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -166,7 +166,7 @@
   </object>
   <object type="FactorNode" name="G(H,S,M)" id="1000202">
    <section class="Node">
-    <point name="position" x="60" y="100"/>
+    <point name="position" x="120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -356,7 +356,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000215">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -367,7 +367,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000216">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -378,7 +378,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000217">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">11</int>
@@ -389,7 +389,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000218">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">21</int>
@@ -411,7 +411,7 @@
   </object>
   <object type="VariableNode" name="hA" id="1000221">
    <section class="Node">
-    <point name="position" x="-100" y="20"/>
+    <point name="position" x="-170" y="20"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -422,7 +422,7 @@
   </object>
   <object type="FactorNode" name="R_A" id="1000222">
    <section class="Node">
-    <point name="position" x="-150" y="10"/>
+    <point name="position" x="-235" y="-50"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
@@ -434,7 +434,7 @@
   </object>
   <object type="VariableNode" name="hA+1" id="1000223">
    <section class="Node">
-    <point name="position" x="-100" y="180"/>
+    <point name="position" x="-170" y="180"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -445,7 +445,7 @@
   </object>
   <object type="FactorNode" name="R_A+1" id="1000224">
    <section class="Node">
-    <point name="position" x="-150" y="190"/>
+    <point name="position" x="-235" y="250"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
@@ -457,7 +457,7 @@
   </object>
   <object type="VariableNode" name="hS" id="1000225">
    <section class="Node">
-    <point name="position" x="100" y="20"/>
+    <point name="position" x="170" y="20"/>
    </section>
    <section class="VariableNode">
     <int name="states">6</int>
@@ -468,7 +468,7 @@
   </object>
   <object type="FactorNode" name="R_S" id="1000226">
    <section class="Node">
-    <point name="position" x="150" y="10"/>
+    <point name="position" x="235" y="-50"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
@@ -480,7 +480,7 @@
   </object>
   <object type="VariableNode" name="hM" id="1000227">
    <section class="Node">
-    <point name="position" x="100" y="180"/>
+    <point name="position" x="170" y="180"/>
    </section>
    <section class="VariableNode">
     <int name="states">7</int>
@@ -491,7 +491,7 @@
   </object>
   <object type="FactorNode" name="R_M" id="1000228">
    <section class="Node">
-    <point name="position" x="150" y="190"/>
+    <point name="position" x="235" y="250"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
@@ -503,7 +503,7 @@
   </object>
   <object type="FactorNode" name="F(A,A+1,H)" id="1000229">
    <section class="Node">
-    <point name="position" x="-60" y="100"/>
+    <point name="position" x="-120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -516,7 +516,7 @@
   </object>
   <object type="FactorNode" name="G(H,S,M)" id="1000230">
    <section class="Node">
-    <point name="position" x="60" y="100"/>
+    <point name="position" x="120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -746,7 +746,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000247">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -757,7 +757,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000248">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -768,7 +768,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000249">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">11</int>
@@ -779,7 +779,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000250">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">21</int>
@@ -801,7 +801,7 @@
   </object>
   <object type="FactorNode" name="F(A,A+1,H)" id="1000253">
    <section class="Node">
-    <point name="position" x="-60" y="100"/>
+    <point name="position" x="-120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -814,7 +814,7 @@
   </object>
   <object type="FactorNode" name="G(H,S,M)" id="1000254">
    <section class="Node">
-    <point name="position" x="60" y="100"/>
+    <point name="position" x="120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -1004,7 +1004,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000267">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -1015,7 +1015,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000268">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">36</int>
@@ -1026,7 +1026,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000269">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">11</int>
@@ -1037,7 +1037,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000270">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">21</int>
@@ -1059,7 +1059,7 @@
   </object>
   <object type="VariableNode" name="hA" id="1000273">
    <section class="Node">
-    <point name="position" x="-100" y="20"/>
+    <point name="position" x="-170" y="20"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -1070,7 +1070,7 @@
   </object>
   <object type="FactorNode" name="R_A" id="1000274">
    <section class="Node">
-    <point name="position" x="-150" y="10"/>
+    <point name="position" x="-235" y="-50"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
@@ -1082,7 +1082,7 @@
   </object>
   <object type="VariableNode" name="hA+1" id="1000275">
    <section class="Node">
-    <point name="position" x="-100" y="180"/>
+    <point name="position" x="-170" y="180"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -1093,7 +1093,7 @@
   </object>
   <object type="FactorNode" name="R_A+1" id="1000276">
    <section class="Node">
-    <point name="position" x="-150" y="190"/>
+    <point name="position" x="-235" y="250"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
@@ -1105,7 +1105,7 @@
   </object>
   <object type="VariableNode" name="hS" id="1000277">
    <section class="Node">
-    <point name="position" x="100" y="20"/>
+    <point name="position" x="170" y="20"/>
    </section>
    <section class="VariableNode">
     <int name="states">6</int>
@@ -1116,7 +1116,7 @@
   </object>
   <object type="FactorNode" name="R_S" id="1000278">
    <section class="Node">
-    <point name="position" x="150" y="10"/>
+    <point name="position" x="235" y="-50"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
@@ -1128,7 +1128,7 @@
   </object>
   <object type="VariableNode" name="hM" id="1000279">
    <section class="Node">
-    <point name="position" x="100" y="180"/>
+    <point name="position" x="170" y="180"/>
    </section>
    <section class="VariableNode">
     <int name="states">7</int>
@@ -1139,7 +1139,7 @@
   </object>
   <object type="FactorNode" name="R_M" id="1000280">
    <section class="Node">
-    <point name="position" x="150" y="190"/>
+    <point name="position" x="235" y="250"/>
    </section>
    <section class="FactorNode">
     <int name="connections">2</int>
@@ -1151,7 +1151,7 @@
   </object>
   <object type="FactorNode" name="F(A,A+1,H)" id="1000281">
    <section class="Node">
-    <point name="position" x="-60" y="100"/>
+    <point name="position" x="-120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -1164,7 +1164,7 @@
   </object>
   <object type="FactorNode" name="G(H,S,M)" id="1000282">
    <section class="Node">
-    <point name="position" x="60" y="100"/>
+    <point name="position" x="120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -1394,7 +1394,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000299">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -1405,7 +1405,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000300">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -1416,7 +1416,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000301">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">6</int>
@@ -1427,7 +1427,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000302">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">7</int>
@@ -1449,7 +1449,7 @@
   </object>
   <object type="FactorNode" name="F(A,A+1,H)" id="1000305">
    <section class="Node">
-    <point name="position" x="-60" y="100"/>
+    <point name="position" x="-120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -1462,7 +1462,7 @@
   </object>
   <object type="FactorNode" name="G(H,S,M)" id="1000306">
    <section class="Node">
-    <point name="position" x="60" y="100"/>
+    <point name="position" x="120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -1652,7 +1652,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000319">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -1663,7 +1663,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000320">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -1674,7 +1674,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000321">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">6</int>
@@ -1685,7 +1685,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000322">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">7</int>
@@ -1707,7 +1707,7 @@
   </object>
   <object type="FactorNode" name="F(A,A+1,H)" id="1000325">
    <section class="Node">
-    <point name="position" x="-60" y="100"/>
+    <point name="position" x="-120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
@@ -1720,7 +1720,7 @@
   </object>
   <object type="FactorNode" name="G(H,S,M)" id="1000326">
    <section class="Node">
-    <point name="position" x="60" y="100"/>
+    <point name="position" x="120" y="100"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>

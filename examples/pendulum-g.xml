@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000015" rootId="1000168" dataRevision="7bb6ba8d-e3b7-41bc-b479-30bf1771c449">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000015" rootId="1000168" dataRevision="86d8052b-303c-437a-817e-1bf9b67b812e">
  <object type="SimulatedPendulum" name="pendulum" id="1000169">
   <section class="DataModel">
    <double name="stepSeconds">0.05</double>
@@ -111,7 +111,7 @@
   </section>
   <object type="VariableNode" name="A" id="1000176">
    <section class="Node">
-    <point name="position" x="-200" y="0"/>
+    <point name="position" x="-300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -122,7 +122,7 @@
   </object>
   <object type="VariableNode" name="A+1" id="1000177">
    <section class="Node">
-    <point name="position" x="-200" y="200"/>
+    <point name="position" x="-300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">12</int>
@@ -133,7 +133,7 @@
   </object>
   <object type="VariableNode" name="S" id="1000178">
    <section class="Node">
-    <point name="position" x="200" y="0"/>
+    <point name="position" x="300" y="0"/>
    </section>
    <section class="VariableNode">
     <int name="states">9</int>
@@ -144,7 +144,7 @@
   </object>
   <object type="VariableNode" name="M" id="1000179">
    <section class="Node">
-    <point name="position" x="200" y="200"/>
+    <point name="position" x="300" y="200"/>
    </section>
    <section class="VariableNode">
     <int name="states">13</int>

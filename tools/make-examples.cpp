@@ -211,10 +211,10 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
         node->setEvidenceSource(v);
         return node;
     };
-    VariableNode* nA = observed(A, QPointF(-200, 0));
-    VariableNode* nA1 = observed(A1, QPointF(-200, 200));
-    VariableNode* nS = observed(S, QPointF(200, 0));
-    VariableNode* nM = observed(M, QPointF(200, 200));
+    VariableNode* nA = observed(A, QPointF(-300, 0));
+    VariableNode* nA1 = observed(A1, QPointF(-300, 200));
+    VariableNode* nS = observed(S, QPointF(300, 0));
+    VariableNode* nM = observed(M, QPointF(300, 200));
     auto* trainer = new GraphTrainer(prefix + QStringLiteral("trainer"), &root);
     trainer->setGraph(g);
     trainer->setDataModel(pendulum);
@@ -236,7 +236,10 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
             // on what the coarse states mean.
             auto mapped = [&](VariableNode* from, int states, QPointF at, bool circular) {
                 VariableNode* to = g->addVariable(QStringLiteral("h") + from->name(), states, at);
-                FactorNode* r = g->addFactor(QStringLiteral("R_") + from->name(), {from, to}, (from->position() + at) / 2);
+                // R between the two, moved out of the row (above the upper row,
+                // below the lower) so that it overlaps neither.
+                const QPointF between = (from->position() + at) / 2 + QPointF(0, at.y() < 100 ? -60 : 60);
+                FactorNode* r = g->addFactor(QStringLiteral("R_") + from->name(), {from, to}, between);
                 const int fine = from->states();
                 std::vector<double> table(static_cast<std::size_t>(fine * states));
                 std::uint64_t noise = 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(trained.size() + 1);
@@ -253,14 +256,14 @@ void addPendulumExperiment(FWRoot& root, const PendulumSetup& c, const QString& 
                 trained.push_back(r);
                 return to;
             };
-            a = mapped(nA, c.mappedAngleStates, QPointF(-100, 20), true);
-            a1 = mapped(nA1, c.mappedAngleStates, QPointF(-100, 180), true);
-            s = mapped(nS, c.mappedSpeedStates, QPointF(100, 20), false);
-            m = mapped(nM, c.mappedMotorStates, QPointF(100, 180), false);
+            a = mapped(nA, c.mappedAngleStates, QPointF(-170, 20), true);
+            a1 = mapped(nA1, c.mappedAngleStates, QPointF(-170, 180), true);
+            s = mapped(nS, c.mappedSpeedStates, QPointF(170, 20), false);
+            m = mapped(nM, c.mappedMotorStates, QPointF(170, 180), false);
         }
         // Eq. 3.6: P(A, A+1, S, M) = 1/Z sum_h F(A, A+1, h) G(h, S, M).
-        trained.push_back(g->addFactor(QStringLiteral("F(A,A+1,H)"), {a, a1, h}, QPointF(-60, 100)));
-        trained.push_back(g->addFactor(QStringLiteral("G(H,S,M)"), {h, s, m}, QPointF(60, 100)));
+        trained.push_back(g->addFactor(QStringLiteral("F(A,A+1,H)"), {a, a1, h}, QPointF(-120, 100)));
+        trained.push_back(g->addFactor(QStringLiteral("G(H,S,M)"), {h, s, m}, QPointF(120, 100)));
         std::uint64_t seed = 11;
         for (FactorNode* f : trained) {
             // EM needs asymmetric starting points for the hidden states.

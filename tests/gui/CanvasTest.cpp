@@ -17,11 +17,14 @@
 #include "gui/commands/EvidenceCommand.h"
 #include "gui/commands/FactorContentsCommand.h"
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QMenu>
 #include <QSignalSpy>
 #include <QScrollBar>
 #include <QWheelEvent>
+
+#include <functional>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -40,6 +43,7 @@ private slots:
     void longInferenceShowsProgressAndCancelStopsIt();
     void ctrlWheelZoomsAndRubberBandSelectsSeveralToMoveTogether();
     void anOpenedSetupShowsItsWholeGraphAndEveryObject();
+    void noShippedExampleHasOverlappingNodes();
 };
 
 namespace {
@@ -302,6 +306,29 @@ void CanvasTest::anOpenedSetupShowsItsWholeGraphAndEveryObject() {
         QVERIFY2(window.canvasView()->showsAllItems(), qPrintable(example));
         QVERIFY2(window.configurationView()->showsAllItems(), qPrintable(example));
     }
+}
+
+void CanvasTest::noShippedExampleHasOverlappingNodes() {
+    QStringList found;
+    const QDir examples(GuiTest::example(QString()));
+    for (const QString& file : examples.entryList({QStringLiteral("*.xml")}, QDir::Files, QDir::Name)) {
+        MainWindow window;
+        GuiTest::prepare(window);
+        QVERIFY2(window.openFileAndWait(examples.filePath(file), FWSetupFile::DataUse::Ignore), qPrintable(file));
+        std::vector<FactorGraph*> graphs;
+        std::function<void(FWSerializable*)> collect = [&](FWSerializable* o) {
+            if (auto* g = dynamic_cast<FactorGraph*>(o)) graphs.push_back(g);
+            for (FWSerializable* child : o->children()) collect(child);
+        };
+        collect(window.context()->root());
+        for (FactorGraph* graph : graphs) {
+            window.context()->setCanvasGraph(graph);
+            window.canvas()->sync();
+            for (const QString& pair : GuiTest::overlappingNodes(window))
+                found << file + QStringLiteral(": ") + graph->name() + QStringLiteral(": ") + pair;
+        }
+    }
+    QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
 }
 
 void CanvasTest::ctrlWheelZoomsAndRubberBandSelectsSeveralToMoveTogether() {

@@ -12,6 +12,7 @@
 #include <QStringList>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -96,10 +97,22 @@ KatanaGraphParts buildKatanaGraph(FWSerializable& parent, KatanaBaseModel& arm, 
             scope.push_back(node.at(name));
             centre += node.at(name)->position();
         }
-        // Each factor between its variables, a little off their centre so
-        // that two factors on the same variables do not overlap.
+        // Each factor between its variables, moved down from their centre
+        // until it is clear of every node placed so far (a hidden variable
+        // often sits right at that centre).
         centre /= static_cast<double>(scope.size());
-        FactorNode* f = graph->addFactor(QStringLiteral("F%1").arg(k + 1), scope, centre + QPointF(0, 12.0 * k));
+        const auto near = [&](const Node* placed, const QPointF& p) {
+            return std::abs(placed->position().x() - p.x()) < 90 && std::abs(placed->position().y() - p.y()) < 60;
+        };
+        const auto crowded = [&](const QPointF& p) {
+            for (const VariableNode* v : graph->variables())
+                if (near(v, p)) return true;
+            for (const FactorNode* placed : graph->factors())
+                if (near(placed, p)) return true;
+            return false;
+        };
+        while (crowded(centre)) centre += QPointF(0, 30);
+        FactorNode* f = graph->addFactor(QStringLiteral("F%1").arg(k + 1), scope, centre);
         f->fillRandom(seed++);
         auto* em = new EMTrainer(QStringLiteral("EM ") + f->name(), trainer);
         em->setFactor(f);
