@@ -95,6 +95,8 @@ void FWSerializable::setId(qint64 id) {
     }
 }
 
+qint64 FWSerializable::allocateId() { return nextId().fetch_add(1); }
+
 void FWSerializable::reserveIdsUpTo(qint64 id) {
     qint64 current = nextId().load();
     while (current <= id && !nextId().compare_exchange_weak(current, id + 1)) {

@@ -108,6 +108,10 @@ public:
     // above every id loaded so far in this process.
     static constexpr qint64 firstId = 1000000;
     static void reserveIdsUpTo(qint64 id);
+    // An id never handed out before in this process: for an object built
+    // aside that is to join a tree which may already use its current id
+    // (pasted nodes).
+    static qint64 allocateId();
 
     // Whether `object` is a live FWSerializable (constructed and not yet
     // destroyed). References use it so that a link to a deleted object

@@ -14,10 +14,16 @@
 #include "gui/canvas/FactorGraphScene.h"
 #include "gui/canvas/MessageDisplayItem.h"
 #include "gui/canvas/NodeItem.h"
+#include "gui/commands/CreateObjectCommand.h"
 #include "gui/commands/EvidenceCommand.h"
 #include "gui/commands/FactorContentsCommand.h"
 
+#include <QAction>
+#include <QClipboard>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QMimeData>
+#include <QStatusBar>
 #include <QMenu>
 #include <QSignalSpy>
 #include <QScrollBar>
@@ -40,10 +46,31 @@ private slots:
     void longInferenceShowsProgressAndCancelStopsIt();
     void ctrlWheelZoomsAndRubberBandSelectsSeveralToMoveTogether();
     void anOpenedSetupShowsItsWholeGraphAndEveryObject();
+    void copyAndPasteWithinAGraphKeepsTablesAndInnerConnections();
+    void pasteIntoAnotherGraphAndIntoAnotherEditor();
+    void cutIsOneUndoStep();
+    void pasteRefusesGarbageWithOneLineAndChangesNothing();
 };
 
 namespace {
 FactorGraph* graphOf(MainWindow& w) { return w.context()->canvasGraph(); }
+
+QAction* editAction(MainWindow& w, const char* name) {
+    auto* action = w.findChild<QAction*>(QString::fromLatin1(name));
+    if (!action) qWarning("no action %s", name);
+    return action;
+}
+
+void selectOnCanvas(MainWindow& w, const std::vector<FWSerializable*>& nodes) {
+    w.canvas()->clearSelection();
+    for (FWSerializable* n : nodes) w.canvas()->itemFor(n->id())->setSelected(true);
+}
+
+FWSerializable* childNamed(FactorGraph* g, const QString& name) {
+    for (FWSerializable* c : g->children())
+        if (c->name() == name) return c;
+    return nullptr;
+}
 }  // namespace
 
 void CanvasTest::buildGraphWithTheMouseAndUndoEveryStep() {
@@ -339,6 +366,207 @@ void CanvasTest::ctrlWheelZoomsAndRubberBandSelectsSeveralToMoveTogether() {
     window.context()->undoStack()->undo();
     QCOMPARE(a->position(), QPointF(0, 0));
     QCOMPARE(b->position(), QPointF(150, 0));
+}
+
+void CanvasTest::copyAndPasteWithinAGraphKeepsTablesAndInnerConnections() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* a = g->addVariable(QStringLiteral("A"), 3, QPointF(-150, 0));
+    VariableNode* b = g->addVariable(QStringLiteral("B"), 2, QPointF(150, 0));
+    VariableNode* c = g->addVariable(QStringLiteral("C"), 2, QPointF(0, 150));
+    FactorNode* f = g->addFactor(QStringLiteral("f"), {a, b}, QPointF(0, 0));
+    FactorNode* h = g->addFactor(QStringLiteral("h"), {a, c}, QPointF(-100, 100));
+    f->fillRandom(3);
+    h->fillRandom(4);
+    window.canvas()->sync();
+    QAction* copy = editAction(window, "copyNodes");
+    QAction* paste = editAction(window, "pasteNodes");
+    QVERIFY(copy && paste);
+    QApplication::clipboard()->clear();
+    QVERIFY(!copy->isEnabled());  // nothing selected
+    QVERIFY(!paste->isEnabled());  // nothing to paste
+
+    // A, B, f and h, but not C: h keeps its axis A and sums C out.
+    selectOnCanvas(window, {a, b, f, h});
+    QVERIFY(copy->isEnabled());
+    window.canvasView()->setFocus();
+    QTest::keySequence(window.canvasView()->viewport(), QKeySequence::Copy);
+    const QMimeData* data = QApplication::clipboard()->mimeData();
+    QVERIFY(data->hasFormat(QStringLiteral("application/x-fgcontrol-nodes+xml")));
+    QVERIFY(data->text().contains(QStringLiteral("<fgcontrol-setup")));
+    QVERIFY(paste->isEnabled());
+    QCOMPARE(g->children().size(), std::size_t(5));  // copying changes nothing
+
+    QUndoStack* stack = window.context()->undoStack();
+    const int steps = stack->count();
+    QTest::keySequence(window.canvasView()->viewport(), QKeySequence::Paste);
+    QCOMPARE(stack->count(), steps + 1);
+    QCOMPARE(g->children().size(), std::size_t(9));
+    auto* a1 = dynamic_cast<VariableNode*>(childNamed(g, QStringLiteral("A1")));
+    auto* b1 = dynamic_cast<VariableNode*>(childNamed(g, QStringLiteral("B1")));
+    auto* f1 = dynamic_cast<FactorNode*>(childNamed(g, QStringLiteral("f1")));
+    auto* h1 = dynamic_cast<FactorNode*>(childNamed(g, QStringLiteral("h1")));
+    QVERIFY(a1 && b1 && f1 && h1);
+    QCOMPARE(a1->states(), 3);
+    QCOMPARE(f1->variables(), (std::vector<VariableNode*>{a1, b1}));
+    QCOMPARE(f1->table(), f->table());
+    QCOMPARE(h1->variables(), std::vector<VariableNode*>{a1});
+    for (int s = 0; s < 3; ++s) QCOMPARE(h1->table()[s], h->table()[s] + h->table()[s + 3]);
+    // The arrangement is kept, moved away from the originals; the pasted
+    // nodes are the selection now, with their connection items.
+    QCOMPARE(f1->position() - a1->position(), f->position() - a->position());
+    QVERIFY(a1->position() != a->position());
+    QCOMPARE(window.canvas()->selectedNodeIds(), (std::vector<qint64>{a1->id(), b1->id(), f1->id(), h1->id()}));
+    QVERIFY(window.canvas()->connectionItem(f1->id(), b1->id()));
+
+    // One step: undo removes all four, redo brings them back with their ids.
+    const qint64 f1Id = f1->id(), a1Id = a1->id();
+    window.context()->undo();
+    QCOMPARE(g->children().size(), std::size_t(5));
+    QVERIFY(!window.canvas()->itemFor(f1Id));
+    QCOMPARE(f->table().size(), std::size_t(6));
+    window.context()->redo();
+    auto* again = dynamic_cast<FactorNode*>(window.context()->findById(f1Id));
+    QVERIFY(again);
+    QCOMPARE(again->variables().front()->id(), a1Id);
+    QCOMPARE(again->table(), f->table());
+
+    // Pasting once more: fresh names and ids, and not on top of the first copy.
+    QVERIFY(window.pasteNodes());
+    QCOMPARE(g->children().size(), std::size_t(13));
+    QVERIFY(childNamed(g, QStringLiteral("A2")) && childNamed(g, QStringLiteral("f2")));
+    QVERIFY(dynamic_cast<Node*>(childNamed(g, QStringLiteral("A2")))->position() !=
+            dynamic_cast<Node*>(window.context()->findById(a1Id))->position());
+}
+
+void CanvasTest::pasteIntoAnotherGraphAndIntoAnotherEditor() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY2(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))), qPrintable(window.lastError()));
+    FactorGraph* g = graphOf(window);
+    VariableNode* linked = nullptr;
+    for (VariableNode* v : g->variables())
+        if (v->evidenceSourceObject() && !linked) linked = v;
+    QVERIFY(linked);
+    FactorNode* f = nullptr;
+    for (FactorNode* candidate : g->factors())
+        if (candidate->axisOf(linked) >= 0 && !f) f = candidate;
+    QVERIFY(f);
+    selectOnCanvas(window, {linked, f});
+    editAction(window, "copyNodes")->trigger();
+
+    // Another graph of the same setup: the link to the data variable stays.
+    QVERIFY(window.context()->push(new CreateObjectCommand(window.context(), window.context()->root()->id(),
+                                                           QStringLiteral("FactorGraph"), QStringLiteral("second"))));
+    auto* second = dynamic_cast<FactorGraph*>(window.context()->root()->findByName(QStringLiteral("second")));
+    QVERIFY(second);
+    window.context()->setCanvasGraph(second);
+    editAction(window, "pasteNodes")->trigger();
+    QCOMPARE(second->children().size(), std::size_t(2));
+    VariableNode* pastedVariable = second->variables().front();
+    QCOMPARE(pastedVariable->name(), linked->name());  // free in this graph: unchanged
+    QCOMPARE(pastedVariable->states(), linked->states());
+    QCOMPARE(pastedVariable->evidenceSourceObject(), linked->evidenceSourceObject());
+    FactorNode* pastedFactor = second->factors().front();
+    QCOMPARE(pastedFactor->dimensionality(), 1);
+    QCOMPARE(pastedFactor->variables().front(), pastedVariable);
+
+    // Another editor with another setup: the nodes come over, the link
+    // (meaningless there) does not.
+    MainWindow other;
+    GuiTest::prepare(other);
+    QAction* otherPaste = editAction(other, "pasteNodes");
+    QVERIFY(otherPaste->isEnabled());
+    otherPaste->trigger();
+    FactorGraph* target = graphOf(other);
+    QCOMPARE(target->children().size(), std::size_t(2));
+    QCOMPARE(target->variables().front()->states(), linked->states());
+    QVERIFY(!target->variables().front()->evidenceSourceObject());
+    QCOMPARE(target->factors().front()->table(), pastedFactor->table());
+    QCOMPARE(other.context()->undoStack()->count(), 1);
+}
+
+void CanvasTest::cutIsOneUndoStep() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* a = g->addVariable(QStringLiteral("A"), 3, QPointF(-150, 0));
+    VariableNode* b = g->addVariable(QStringLiteral("B"), 2, QPointF(150, 0));
+    FactorNode* f = g->addFactor(QStringLiteral("f"), {a, b}, QPointF(0, 0));
+    f->fillRandom(9);
+    const std::vector<double> before = f->table();
+    window.canvas()->sync();
+    const qint64 aId = a->id(), fId = f->id();
+    selectOnCanvas(window, {a, f});
+    window.canvasView()->setFocus();
+    QTest::keySequence(window.canvasView()->viewport(), QKeySequence::Cut);
+    QCOMPARE(g->children().size(), std::size_t(1));
+    QVERIFY(QApplication::clipboard()->mimeData()->hasFormat(QStringLiteral("application/x-fgcontrol-nodes+xml")));
+    QUndoStack* stack = window.context()->undoStack();
+    QCOMPARE(stack->count(), 1);
+    QCOMPARE(stack->undoText(), QStringLiteral("Cut 2 node(s)"));
+
+    window.context()->undo();
+    QCOMPARE(g->children().size(), std::size_t(3));
+    auto* restored = dynamic_cast<FactorNode*>(window.context()->findById(fId));
+    QVERIFY(restored);
+    QCOMPARE(restored->variables().front()->id(), aId);
+    QCOMPARE(restored->table(), before);
+
+    // What was cut pastes back as it was (A and f, connected; B stays out).
+    window.context()->redo();
+    editAction(window, "pasteNodes")->trigger();
+    QCOMPARE(g->children().size(), std::size_t(3));
+    auto* pasted = dynamic_cast<FactorNode*>(childNamed(g, QStringLiteral("f")));
+    QVERIFY(pasted);
+    QCOMPARE(pasted->dimensionality(), 1);
+    QCOMPARE(pasted->variables().front()->name(), QStringLiteral("A"));
+    for (int s = 0; s < 3; ++s) QCOMPARE(pasted->table()[s], before[s] + before[s + 3]);
+}
+
+void CanvasTest::pasteRefusesGarbageWithOneLineAndChangesNothing() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* a = g->addVariable(QStringLiteral("A"), 3, QPointF(0, 0));
+    FactorNode* f = g->addFactor(QStringLiteral("f"), {a}, QPointF(100, 0));
+    window.canvas()->sync();
+    selectOnCanvas(window, {a, f});
+    QVERIFY(window.copyNodes());
+    const QString good = QApplication::clipboard()->text();
+    QAction* paste = editAction(window, "pasteNodes");
+
+    QFile setupFile(GuiTest::example(QStringLiteral("default.xml")));
+    QVERIFY(setupFile.open(QIODevice::ReadOnly));
+    QString wrongShape = good;
+    wrongShape.replace(QStringLiteral("<ints name=\"shape\">3</ints>"), QStringLiteral("<ints name=\"shape\">4</ints>"));
+    QVERIFY(wrongShape != good);
+    const struct {
+        QString text;
+        QString expected;
+    } cases[] = {
+        {QStringLiteral("just some words"), QStringLiteral("holds no FGControl nodes (it holds text that is not XML)")},
+        {QStringLiteral("<html><body>hi</body></html>"), QStringLiteral("holds no FGControl nodes (it holds a <html> document)")},
+        {QString::fromUtf8(setupFile.readAll()), QStringLiteral("holds a setup, not copied nodes")},
+        {good.left(good.size() / 2), QStringLiteral("clipboard:")},
+        {wrongShape, QStringLiteral("shape")},
+    };
+    for (const auto& c : cases) {
+        QApplication::clipboard()->setText(c.text);
+        QVERIFY(paste->isEnabled());
+        paste->trigger();
+        QVERIFY2(window.lastError().startsWith(QStringLiteral("Cannot paste: ")), qPrintable(window.lastError()));
+        QVERIFY2(window.lastError().contains(c.expected), qPrintable(window.lastError()));
+        QVERIFY(!window.lastError().contains(QLatin1Char('\n')));
+        QCOMPARE(window.statusBar()->currentMessage(), window.lastError());
+        QCOMPARE(g->children().size(), std::size_t(2));
+        QCOMPARE(window.context()->undoStack()->count(), 0);
+    }
+    // The good fragment as plain text still pastes.
+    QApplication::clipboard()->setText(good);
+    paste->trigger();
+    QCOMPARE(g->children().size(), std::size_t(4));
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

@@ -15,6 +15,7 @@
 #include "gui/jobs/InferenceRunner.h"
 #include "gui/properties/PropertiesWindow.h"
 #include "gui/commands/AutoLayoutCommand.h"
+#include "gui/commands/DeleteNodesCommand.h"
 #include "gui/commands/ImportModelCommand.h"
 #include "gui/commands/ImportTraceCommand.h"
 #include "gui/dialogs/SerializableDialog.h"
@@ -24,11 +25,13 @@
 #include "gui/canvas/CanvasRegistry.h"
 #include "gui/canvas/FactorGraphScene.h"
 #include "gui/canvas/GraphLayout.h"
+#include "gui/canvas/NodeClipboard.h"
 #include "factorgraph/Node.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QClipboard>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -37,6 +40,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
@@ -233,6 +237,30 @@ void MainWindow::createActions() {
     deleteAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     canvasView_->addAction(deleteAction);
     configurationView_->addAction(deleteAction);
+    // Canvas nodes only, so the shortcuts act on the canvas and leave Ctrl+C
+    // in text fields of the docks alone.
+    cutAction_ = edit->addAction(tr("Cu&t nodes"), this, [this] { cutNodes(); });
+    cutAction_->setObjectName(QStringLiteral("cutNodes"));
+    cutAction_->setShortcut(QKeySequence::Cut);
+    copyAction_ = edit->addAction(tr("&Copy nodes"), this, [this] { copyNodes(); });
+    copyAction_->setObjectName(QStringLiteral("copyNodes"));
+    copyAction_->setShortcut(QKeySequence::Copy);
+    pasteAction_ = edit->addAction(tr("&Paste nodes"), this, [this] { pasteNodes(); });
+    pasteAction_->setObjectName(QStringLiteral("pasteNodes"));
+    pasteAction_->setShortcut(QKeySequence::Paste);
+    for (QAction* a : {cutAction_, copyAction_, pasteAction_}) {
+        a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+        canvasView_->addAction(a);
+    }
+    cutAction_->setToolTip(tr("Move the selected nodes to the clipboard, with their tables and connections"));
+    copyAction_->setToolTip(tr("Copy the selected nodes, with their tables and the connections among them"));
+    pasteAction_->setToolTip(tr("Add the nodes on the clipboard to the graph on the canvas"));
+    connect(canvas_, &QGraphicsScene::selectionChanged, this, &MainWindow::updateClipboardActions);
+    connect(context_, &EditorContext::canvasGraphChanged, this, &MainWindow::updateClipboardActions);
+    connect(context_, &EditorContext::setupReplaced, this, &MainWindow::updateClipboardActions);
+    connect(context_, &EditorContext::modelEdited, this, &MainWindow::updateClipboardActions);
+    connect(QApplication::clipboard(), &QClipboard::dataChanged, this, &MainWindow::updateClipboardActions);
+    updateClipboardActions();
     edit->addSeparator();
     QAction* layoutAction = edit->addAction(tr("Auto &layout"), this, [this] { autoLayout(); });
     layoutAction->setObjectName(QStringLiteral("autoLayout"));
@@ -306,6 +334,78 @@ void MainWindow::createActions() {
         if (context_->selected()) openVisualizer(context_->selected());
     });
     updateRecentMenu();
+}
+
+void MainWindow::updateClipboardActions() {
+    if (!copyAction_) return;
+    const bool nodesSelected = !canvas_->selectedNodeIds().empty();
+    copyAction_->setEnabled(nodesSelected);
+    cutAction_->setEnabled(nodesSelected);
+    // Text may be a fragment too (sent by mail, say); paste checks it.
+    const QMimeData* data = QApplication::clipboard()->mimeData();
+    pasteAction_->setEnabled(context_->canvasGraph() && data &&
+                             (data->hasFormat(NodeClipboard::mimeType()) || data->hasText()));
+}
+
+bool MainWindow::copyNodes() {
+    FactorGraph* graph = context_->canvasGraph();
+    const std::vector<qint64> ids = canvas_->selectedNodeIds();
+    if (!graph || ids.empty()) {
+        setStatus(tr("Select the nodes to copy on the canvas first"));
+        return false;
+    }
+    QByteArray fragment;
+    try {
+        fragment = NodeClipboard::write(*graph, ids);
+    } catch (const FWError& e) {
+        lastError_ = tr("Cannot copy: %1").arg(QString::fromStdString(e.what()));
+        setStatus(lastError_);
+        return false;
+    }
+    QApplication::clipboard()->setMimeData(NodeClipboard::mimeDataFor(fragment));
+    setStatus(tr("Copied %n node(s)", nullptr, static_cast<int>(ids.size())));
+    return true;
+}
+
+bool MainWindow::cutNodes() {
+    FactorGraph* graph = context_->canvasGraph();
+    const std::vector<qint64> ids = canvas_->selectedNodeIds();
+    if (!graph || ids.empty()) {
+        setStatus(tr("Select the nodes to cut on the canvas first"));
+        return false;
+    }
+    if (context_->refuseIfBusy(graph, tr("cut"))) {
+        lastError_ = context_->lastRefusal();
+        return false;
+    }
+    if (!copyNodes()) return false;
+    auto* command = new DeleteNodesCommand(context_, graph->id(), ids, {});
+    command->setText(tr("Cut %n node(s)", nullptr, static_cast<int>(ids.size())));
+    if (!context_->push(command)) {
+        lastError_ = context_->lastRefusal();
+        return false;
+    }
+    setStatus(tr("Cut %n node(s)", nullptr, static_cast<int>(ids.size())));
+    return true;
+}
+
+bool MainWindow::pasteNodes() {
+    const QByteArray fragment = NodeClipboard::fragmentOf(QApplication::clipboard()->mimeData());
+    std::vector<qint64> ids;
+    try {
+        const QPointF centre = canvasView_->mapToScene(canvasView_->viewport()->rect().center());
+        ids = canvas_->pasteFragment(fragment, centre);
+    } catch (const FWError& e) {
+        lastError_ = tr("Cannot paste: %1").arg(QString::fromStdString(e.what()));
+        setStatus(lastError_);
+        return false;
+    }
+    if (ids.empty()) {
+        lastError_ = context_->lastRefusal();
+        return false;
+    }
+    setStatus(tr("Pasted %n node(s)", nullptr, static_cast<int>(ids.size())));
+    return true;
 }
 
 void MainWindow::setStatus(const QString& message) { statusBar()->showMessage(message, 15000); }

@@ -124,6 +124,18 @@ public:
     void setCanvasExportChooser(CanvasExportChooser chooser) { canvasExportChooser_ = std::move(chooser); }
     /// @}
 
+    /// @name Clipboard (Edit -> Cut, Copy, Paste of canvas nodes)
+    /// @{
+    // Copy: the selected nodes as a fragment (NodeClipboard) on the
+    // clipboard. Cut: the same, then their deletion as one undo step.
+    // Paste: the clipboard's nodes into the canvas graph at the view's
+    // centre, one undo step; foreign or broken content is refused with one
+    // status line (lastError()) and changes nothing. False when nothing was done.
+    bool copyNodes();
+    bool cutNodes();
+    bool pasteNodes();
+    /// @}
+
     /// @name Views
     /// @{
     QDockWidget* openVisualizer(FWSerializable* object, const QString& kind = QString());
@@ -187,6 +199,10 @@ private:
     QActionGroup* modes_ = nullptr;
     QAction* undoAction_ = nullptr;
     QAction* redoAction_ = nullptr;
+    QAction* cutAction_ = nullptr;
+    QAction* copyAction_ = nullptr;
+    QAction* pasteAction_ = nullptr;
+    void updateClipboardActions();
     QLabel* jobLabel_;
     QString inferenceGraphName_;  // for the progress label
     QProgressBar* jobProgress_;

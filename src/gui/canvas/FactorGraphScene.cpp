@@ -11,6 +11,7 @@
 #include "gui/canvas/CanvasRegistry.h"
 #include "gui/canvas/ConnectionItem.h"
 #include "gui/canvas/MessageDisplayItem.h"
+#include "gui/canvas/NodeClipboard.h"
 #include "gui/canvas/NodeItem.h"
 #include "gui/commands/ConnectCommand.h"
 #include "gui/commands/CreateNodeCommand.h"
@@ -18,6 +19,7 @@
 #include "gui/commands/DisconnectCommand.h"
 #include "gui/commands/EvidenceCommand.h"
 #include "gui/commands/MoveNodesCommand.h"
+#include "gui/commands/PasteNodesCommand.h"
 
 #include <QGraphicsLineItem>
 #include <QGraphicsSceneMouseEvent>
@@ -393,15 +395,79 @@ bool FactorGraphScene::refuseIfBusy(const QString& what) {
     return g && context_->refuseIfBusy(g, what);
 }
 
-QString FactorGraphScene::uniqueName(const QString& stem) const {
-    FactorGraph* g = graph();
+QString FactorGraphScene::firstFreeName(const QString& stem, const QSet<QString>& taken) {
     for (int i = 1;; ++i) {
         const QString name = stem + QString::number(i);
-        bool taken = false;
-        if (g)
-            for (FWSerializable* c : g->children()) taken = taken || c->name() == name;
-        if (!taken) return name;
+        if (!taken.contains(name)) return name;
     }
+}
+
+QString FactorGraphScene::uniqueName(const QString& stem) const {
+    QSet<QString> taken;
+    if (FactorGraph* g = graph())
+        for (FWSerializable* c : g->children()) taken.insert(c->name());
+    return firstFreeName(stem, taken);
+}
+
+std::vector<qint64> FactorGraphScene::selectedNodeIds() const {
+    std::vector<qint64> ids;
+    FactorGraph* g = graph();
+    if (!g) return ids;
+    for (FWSerializable* child : g->children())
+        if (NodeItem* item = nodes_.value(child->id()); item && item->isSelected()) ids.push_back(child->id());
+    return ids;
+}
+
+std::vector<qint64> FactorGraphScene::pasteFragment(const QByteArray& bytes, const QPointF& centre) {
+    FactorGraph* g = graph();
+    if (!g) throw FWError("there is no factor graph on the canvas to paste into");
+    NodeClipboard::Fragment fragment = NodeClipboard::read(bytes);
+    if (refuseIfBusy(tr("paste"))) return {};
+
+    std::vector<Node*> pasted = fragment.graph->childrenOfType<Node>();
+    // Names: a taken one becomes the first free stem1, stem2, ... (trailing
+    // digits are the counter: a copy of x1 is x2 when that is free).
+    QSet<QString> taken;
+    for (FWSerializable* c : g->children()) taken.insert(c->name());
+    static const QRegularExpression counter(QStringLiteral("\\d+$"));
+    for (Node* node : pasted) {
+        if (taken.contains(node->name())) {
+            QString stem = node->name();
+            stem.remove(counter);
+            if (stem.isEmpty()) stem = QStringLiteral("n");
+            node->setName(firstFreeName(stem, taken));
+        }
+        taken.insert(node->name());
+    }
+    // Place: the arrangement's centre on `centre`, then a step down-right
+    // while a pasted node would land on a node already there (pasting twice
+    // at the same spot fans out instead of stacking).
+    QRectF box;
+    for (Node* node : pasted) box |= QRectF(node->position(), QSizeF(1, 1));
+    QPointF shift = centre - box.center();
+    auto landsOnAnother = [&] {
+        for (Node* node : pasted)
+            for (Node* other : g->childrenOfType<Node>())
+                if (QLineF(node->position() + shift, other->position()).length() < 12) return true;
+        return false;
+    };
+    for (int tries = 0; tries < 100 && landsOnAnother(); ++tries) shift += QPointF(40, 40);
+    for (Node* node : pasted) node->setPosition(node->position() + shift);
+
+    std::vector<SubtreeSnapshot> snapshots;
+    for (Node* node : pasted) snapshots.push_back(SubtreeSnapshot::capture(node));
+    std::vector<PasteNodesCommand::Link> links;
+    // Links to objects outside the nodes mean something only in the setup
+    // they were copied from.
+    if (context_->root() && fragment.setupUid == context_->root()->setupUid())
+        for (const NodeClipboard::Fragment::Link& l : fragment.outsideLinks) links.push_back({l.ownerId, l.name, l.targetId});
+    auto* command = new PasteNodesCommand(context_, g->id(), std::move(snapshots), std::move(links));
+    const std::vector<qint64> ids = command->nodeIds();
+    if (!context_->push(command)) return {};
+    clearSelection();
+    for (qint64 id : ids)
+        if (NodeItem* item = nodes_.value(id)) item->setSelected(true);
+    return ids;
 }
 
 qint64 FactorGraphScene::createNode(const QString& type, const QPointF& at, const QString& name) {

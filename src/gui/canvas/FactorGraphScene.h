@@ -72,6 +72,15 @@ public:
     bool connectNodes(qint64 a, qint64 b);
     // Deletes selected nodes, connections and message displays.
     void deleteSelection();
+    // The selected nodes, in the graph's order.
+    std::vector<qint64> selectedNodeIds() const;
+    // Edit -> Paste: the nodes of a clipboard fragment (NodeClipboard) added
+    // as one undo command, renamed where their names are taken, their
+    // arrangement centred on `centre` (moved on while that would put a node
+    // right on top of one already there), and selected. Returns their ids;
+    // empty when the edit was refused (busy graph, status message). Throws
+    // FWError, changing nothing, when the fragment is not one.
+    std::vector<qint64> pasteFragment(const QByteArray& fragment, const QPointF& centre);
     MessageDisplayItem* addMessageDisplay(qint64 factorId, qint64 variableId, Direction direction, const QPointF& at);
     // The right-click menu for what lies at scenePos (nullptr: none).
     QMenu* contextMenuAt(const QPointF& scenePos, QWidget* parent);
@@ -120,6 +129,8 @@ private:
     void fillVariableMenu(QMenu* menu, qint64 variableId);
     QString messageTitle(qint64 factorId, qint64 variableId, Direction direction) const;
     QString uniqueName(const QString& stem) const;
+    // stem1, stem2, ...: the first that is not in `taken`.
+    static QString firstFreeName(const QString& stem, const QSet<QString>& taken);
     bool refuseIfBusy(const QString& what);
 
     EditorContext* context_;

@@ -68,28 +68,54 @@ SubtreeSnapshot SubtreeSnapshot::capture(FWSerializable* object) {
     return snapshot;
 }
 
+void SubtreeSnapshot::loadData(FWSerializable* object) const {
+    object->forEachDescendant([this](FWSerializable* o) {
+        auto it = data_.find(o->id());
+        if (it == data_.end()) return;
+        FWBinaryLoadingArchive archive(it->second, snapshotName, 0, o->id(), o->getType());
+        o->serializeData(archive);
+    });
+}
+
+void SubtreeSnapshot::relinkIncoming(FWSerializable* root) const {
+    for (const IncomingLink& link : incoming_) {
+        auto* owner = dynamic_cast<ExtendedConnectorClass*>(root->findById(link.ownerId));
+        FWSerializable* target = root->findById(link.targetId);
+        if (owner && target) owner->setConnectedSerializable(link.linkName, target);
+    }
+}
+
 FWSerializable* SubtreeSnapshot::restore(FWSerializable* parent) const {
     const QDomElement top = document_.firstChildElement(QStringLiteral("object"));
     FWSerializable* object = createElement(top, parent);
     if (parent) parent->moveChild(object, indexInParent_);
     try {
         object->forEachDescendant([](FWSerializable* o) { o->establishConnections(); });
-        object->forEachDescendant([this](FWSerializable* o) {
-            auto it = data_.find(o->id());
-            if (it == data_.end()) return;
-            FWBinaryLoadingArchive archive(it->second, snapshotName, 0, o->id(), o->getType());
-            o->serializeData(archive);
-        });
+        loadData(object);
     } catch (...) {
         delete object;
         throw;
     }
-    FWSerializable* root = object->root();
-    for (const IncomingLink& link : incoming_) {
-        auto* owner = dynamic_cast<ExtendedConnectorClass*>(root->findById(link.ownerId));
-        FWSerializable* target = root->findById(link.targetId);
-        if (owner && target) owner->setConnectedSerializable(link.linkName, target);
-    }
+    relinkIncoming(object->root());
     object->forEachDescendant([](FWSerializable* o) { o->contentsChanged(); });
     return object;
+}
+
+std::vector<FWSerializable*> SubtreeSnapshot::restoreAppended(const std::vector<SubtreeSnapshot>& snapshots,
+                                                              FWSerializable* parent) {
+    std::vector<FWSerializable*> made;
+    try {
+        for (const SubtreeSnapshot& s : snapshots)
+            made.push_back(createElement(s.document_.firstChildElement(QStringLiteral("object")), parent));
+        for (FWSerializable* object : made)
+            object->forEachDescendant([](FWSerializable* o) { o->establishConnections(); });
+        for (std::size_t i = 0; i < made.size(); ++i) snapshots[i].loadData(made[i]);
+    } catch (...) {
+        // Latest first: nothing made here outlives what it points to.
+        for (auto it = made.rbegin(); it != made.rend(); ++it) delete *it;
+        throw;
+    }
+    for (const SubtreeSnapshot& s : snapshots) s.relinkIncoming(parent->root());
+    for (FWSerializable* object : made) object->forEachDescendant([](FWSerializable* o) { o->contentsChanged(); });
+    return made;
 }

@@ -33,6 +33,13 @@ public:
     // all, then put each back with FWSerializable::moveChild in increasing
     // indexInParent order.)
     FWSerializable* restore(FWSerializable* parent) const;
+    // Recreates several subtrees under `parent`, appended after its
+    // children in the given order, as one step: every object exists before
+    // any link is resolved, so the subtrees may refer to each other (pasted
+    // factors to pasted variables). All or nothing: throws FWError and
+    // leaves the parent as it was.
+    static std::vector<FWSerializable*> restoreAppended(const std::vector<SubtreeSnapshot>& snapshots,
+                                                        FWSerializable* parent);
 
 private:
     struct IncomingLink {
@@ -40,6 +47,9 @@ private:
         QString linkName;
         qint64 targetId;
     };
+
+    void loadData(FWSerializable* object) const;
+    void relinkIncoming(FWSerializable* root) const;
 
     QDomDocument document_;
     std::map<qint64, QByteArray> data_;  // serializeData payload by id
