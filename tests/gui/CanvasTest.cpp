@@ -15,11 +15,17 @@
 #include "gui/canvas/MessageDisplayItem.h"
 #include "gui/canvas/NodeItem.h"
 #include "gui/commands/CreateObjectCommand.h"
+#include "gui/dialogs/CreateTrainersDialog.h"
+#include "trainers/AbstractTrainer.h"
+#include "trainers/GraphTrainer.h"
 #include "gui/commands/EvidenceCommand.h"
 #include "gui/commands/FactorContentsCommand.h"
 
 #include <QAction>
 #include <QClipboard>
+#include <QComboBox>
+#include <QLineEdit>
+#include <QListWidget>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QMimeData>
@@ -50,6 +56,7 @@ private slots:
     void pasteIntoAnotherGraphAndIntoAnotherEditor();
     void cutIsOneUndoStep();
     void pasteRefusesGarbageWithOneLineAndChangesNothing();
+    void createTrainersForTheSelectedFactorsInOneStep();
 };
 
 namespace {
@@ -567,6 +574,88 @@ void CanvasTest::pasteRefusesGarbageWithOneLineAndChangesNothing() {
     QApplication::clipboard()->setText(good);
     paste->trigger();
     QCOMPARE(g->children().size(), std::size_t(4));
+}
+
+void CanvasTest::createTrainersForTheSelectedFactorsInOneStep() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* a = g->addVariable(QStringLiteral("A"), 2, QPointF(-150, 0));
+    VariableNode* b = g->addVariable(QStringLiteral("B"), 2, QPointF(150, 0));
+    VariableNode* c = g->addVariable(QStringLiteral("C"), 2, QPointF(0, 150));
+    FactorNode* f = g->addFactor(QStringLiteral("f"), {a, b}, QPointF(0, 0));
+    FactorNode* h = g->addFactor(QStringLiteral("h"), {a, c}, QPointF(-100, 100));
+    FactorNode* k = g->addFactor(QStringLiteral("k"), {b, c}, QPointF(100, 100));
+    window.canvas()->sync();
+    QAction* create = editAction(window, "createTrainers");
+    QVERIFY(create);
+    selectOnCanvas(window, {a});
+    QVERIFY(!create->isEnabled());  // no factor selected
+
+    // Edit menu, a variable and two factors selected: trainers for the factors.
+    selectOnCanvas(window, {a, f, k});
+    QVERIFY(create->isEnabled());
+    create->trigger();
+    auto* dialog = window.findChild<CreateTrainersDialog*>();
+    QVERIFY(dialog && dialog->isVisible());
+    QCOMPARE(dialog->findChild<QListWidget*>(QStringLiteral("factors"))->count(), 2);
+    auto* type = dialog->findChild<QComboBox*>(QStringLiteral("trainerType"));
+    QVERIFY(type->findText(QStringLiteral("EMTrainer")) >= 0 && type->findText(QStringLiteral("GradientAscentTrainer")) >= 0);
+    type->setCurrentIndex(type->findText(QStringLiteral("CountingTrainer")));
+    auto* graphTrainer = dialog->findChild<QComboBox*>(QStringLiteral("graphTrainer"));
+    QCOMPARE(graphTrainer->count(), 1);  // the setup has none yet: a new one
+    auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("graphTrainerName"));
+    name->clear();
+    QTest::keyClicks(name, QStringLiteral("learner"));
+    QVERIFY(GuiTest::clickButton(dialog, QStringLiteral("create")));
+
+    auto* learner = dynamic_cast<GraphTrainer*>(window.context()->root()->findByName(QStringLiteral("learner")));
+    QVERIFY(learner);
+    QCOMPARE(learner->graph(), g);
+    std::vector<AbstractTrainer*> trainers = learner->trainers();
+    QCOMPARE(trainers.size(), std::size_t(2));
+    QCOMPARE(trainers[0]->getType(), QStringLiteral("CountingTrainer"));
+    QCOMPARE(trainers[0]->factor(), f);
+    QCOMPARE(trainers[0]->name(), QStringLiteral("f trainer"));
+    QCOMPARE(trainers[1]->factor(), k);
+    QUndoStack* stack = window.context()->undoStack();
+    QCOMPARE(stack->count(), 1);
+    const qint64 learnerId = learner->id(), firstId = trainers[0]->id();
+    window.context()->undo();
+    QVERIFY(!window.context()->findById(learnerId));
+    window.context()->redo();
+    learner = dynamic_cast<GraphTrainer*>(window.context()->findById(learnerId));
+    QVERIFY(learner);
+    QCOMPARE(learner->trainers().front()->id(), firstId);
+    QCOMPARE(learner->trainers().front()->factor(), f);
+
+    // The canvas context menu on a selected factor: its selection (f, h)
+    // into the existing graph trainer, where f is trained already.
+    selectOnCanvas(window, {f, h});
+    std::unique_ptr<QMenu> menu(window.canvas()->contextMenuAt(h->position(), &window));
+    QAction* fromMenu = nullptr;
+    for (QAction* action : menu->actions())
+        if (action->objectName() == QStringLiteral("createTrainers")) fromMenu = action;
+    QVERIFY(fromMenu);
+    fromMenu->trigger();
+    dialog = nullptr;
+    for (auto* d : window.findChildren<CreateTrainersDialog*>())
+        if (d->isVisible()) dialog = d;
+    QVERIFY(dialog);
+    graphTrainer = dialog->findChild<QComboBox*>(QStringLiteral("graphTrainer"));
+    QCOMPARE(graphTrainer->count(), 2);
+    graphTrainer->setCurrentIndex(graphTrainer->findText(QStringLiteral("learner")));
+    QVERIFY(!dialog->findChild<QLineEdit*>(QStringLiteral("graphTrainerName"))->isEnabled());
+    QCOMPARE(dialog->findChild<QComboBox*>(QStringLiteral("trainerType"))->currentText(), QStringLiteral("EMTrainer"));
+    QVERIFY(GuiTest::clickButton(dialog, QStringLiteral("create")));
+    trainers = learner->trainers();
+    QCOMPARE(trainers.size(), std::size_t(3));
+    QCOMPARE(trainers[2]->factor(), h);
+    QCOMPARE(trainers[2]->getType(), QStringLiteral("EMTrainer"));
+    QVERIFY(window.statusBar()->currentMessage().contains(QStringLiteral("already trained there: f")));
+    QCOMPARE(stack->count(), 2);
+    window.context()->undo();
+    QCOMPARE(learner->trainers().size(), std::size_t(2));
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

@@ -15,9 +15,11 @@
 #include "gui/jobs/InferenceRunner.h"
 #include "gui/properties/PropertiesWindow.h"
 #include "gui/commands/AutoLayoutCommand.h"
+#include "gui/commands/CreateTrainersCommand.h"
 #include "gui/commands/DeleteNodesCommand.h"
 #include "gui/commands/ImportModelCommand.h"
 #include "gui/commands/ImportTraceCommand.h"
+#include "gui/dialogs/CreateTrainersDialog.h"
 #include "gui/dialogs/SerializableDialog.h"
 #include "gui/dialogs/TraceImportDialog.h"
 #include "gui/views/ViewRegistry.h"
@@ -26,7 +28,10 @@
 #include "gui/canvas/FactorGraphScene.h"
 #include "gui/canvas/GraphLayout.h"
 #include "gui/canvas/NodeClipboard.h"
+#include "factorgraph/FactorNode.h"
 #include "factorgraph/Node.h"
+#include "trainers/AbstractTrainer.h"
+#include "trainers/GraphTrainer.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -52,6 +57,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <set>
 
 namespace {
 const char layoutGeometry[] = "window/geometry";
@@ -255,6 +261,12 @@ void MainWindow::createActions() {
     cutAction_->setToolTip(tr("Move the selected nodes to the clipboard, with their tables and connections"));
     copyAction_->setToolTip(tr("Copy the selected nodes, with their tables and the connections among them"));
     pasteAction_->setToolTip(tr("Add the nodes on the clipboard to the graph on the canvas"));
+    edit->addSeparator();
+    createTrainersAction_ = edit->addAction(tr("Create &trainers for the selected factors..."), this,
+                                            [this] { askToCreateTrainers(canvas_->selectedFactorIds()); });
+    createTrainersAction_->setObjectName(QStringLiteral("createTrainers"));
+    createTrainersAction_->setToolTip(tr("One trainer (EM, counting, gradient ascent, ...) per selected factor, in one step"));
+    connect(canvas_, &FactorGraphScene::trainersRequested, this, &MainWindow::askToCreateTrainers);
     connect(canvas_, &QGraphicsScene::selectionChanged, this, &MainWindow::updateClipboardActions);
     connect(context_, &EditorContext::canvasGraphChanged, this, &MainWindow::updateClipboardActions);
     connect(context_, &EditorContext::setupReplaced, this, &MainWindow::updateClipboardActions);
@@ -340,6 +352,7 @@ void MainWindow::updateClipboardActions() {
     if (!copyAction_) return;
     const bool nodesSelected = !canvas_->selectedNodeIds().empty();
     copyAction_->setEnabled(nodesSelected);
+    createTrainersAction_->setEnabled(!canvas_->selectedFactorIds().empty());
     cutAction_->setEnabled(nodesSelected);
     // Text may be a fragment too (sent by mail, say); paste checks it.
     const QMimeData* data = QApplication::clipboard()->mimeData();
@@ -405,6 +418,75 @@ bool MainWindow::pasteNodes() {
         return false;
     }
     setStatus(tr("Pasted %n node(s)", nullptr, static_cast<int>(ids.size())));
+    return true;
+}
+
+void MainWindow::askToCreateTrainers(const std::vector<qint64>& factorIds) {
+    FactorGraph* graph = context_->canvasGraph();
+    if (!graph || factorIds.empty()) {
+        setStatus(tr("Select the factors to train on the canvas first"));
+        return;
+    }
+    auto* dialog = new CreateTrainersDialog(context_->root(), graph, factorIds, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowModality(Qt::WindowModal);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] {
+        createTrainers(dialog->factorIds(), dialog->trainerType(), dialog->graphTrainerId(),
+                       dialog->newGraphTrainerName());
+    });
+    dialog->open();
+}
+
+bool MainWindow::createTrainers(const std::vector<qint64>& factorIds, const QString& type, qint64 graphTrainerId,
+                                const QString& newGraphTrainerName) {
+    const QString title = tr("Cannot create trainers");
+    FactorGraph* graph = context_->canvasGraph();
+    if (!graph) {
+        showError(title, tr("There is no factor graph on the canvas"));
+        return false;
+    }
+    QSet<QString> taken;
+    std::set<qint64> trained;  // factors the graph trainer already trains
+    if (graphTrainerId) {
+        auto* graphTrainer = dynamic_cast<GraphTrainer*>(context_->findById(graphTrainerId));
+        if (!graphTrainer) {
+            showError(title, tr("The graph trainer no longer exists"));
+            return false;
+        }
+        for (FWSerializable* child : graphTrainer->children()) taken.insert(child->name());
+        for (AbstractTrainer* t : graphTrainer->trainers())
+            if (t->factor()) trained.insert(t->factor()->id());
+    }
+    std::vector<CreateTrainersCommand::Trainer> trainers;
+    QStringList skipped;
+    for (qint64 id : factorIds) {
+        auto* factor = dynamic_cast<FactorNode*>(context_->findById(id));
+        if (!factor || factor->graph() != graph) continue;
+        if (trained.count(id)) {
+            skipped << factor->name();
+            continue;
+        }
+        QString name = tr("%1 trainer").arg(factor->name());
+        for (int i = 2; taken.contains(name); ++i) name = tr("%1 trainer %2").arg(factor->name()).arg(i);
+        taken.insert(name);
+        trainers.push_back({id, name});
+    }
+    if (trainers.empty()) {
+        showError(title, skipped.isEmpty() ? tr("No factor of the canvas graph was chosen")
+                                           : tr("Every chosen factor already has a trainer there"));
+        return false;
+    }
+    const int count = static_cast<int>(trainers.size());
+    auto* command = new CreateTrainersCommand(context_, graph->id(), graphTrainerId, newGraphTrainerName, type,
+                                              std::move(trainers));
+    if (!context_->push(command)) {
+        showError(title, context_->lastRefusal());
+        return false;
+    }
+    const FWSerializable* graphTrainer = context_->findById(command->graphTrainerId());
+    QString done = tr("Created %n %1(s) under '%2'", nullptr, count).arg(type, graphTrainer ? graphTrainer->name() : QString());
+    if (!skipped.isEmpty()) done += tr("; already trained there: %1").arg(skipped.join(QStringLiteral(", ")));
+    setStatus(done);
     return true;
 }
 

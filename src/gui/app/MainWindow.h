@@ -136,6 +136,20 @@ public:
     bool pasteNodes();
     /// @}
 
+    /// @name Trainers (Fig. 2.5, left)
+    /// @{
+    // Opens the "Create trainers" dialog (window-modal, returns at once) for
+    // these factors of the canvas graph; its Create makes one trainer per
+    // factor as one undo step (createTrainers).
+    void askToCreateTrainers(const std::vector<qint64>& factorIds);
+    // One trainer of `type` per factor under the GraphTrainer (0: a new one
+    // named newGraphTrainerName), named "FACTOR trainer"; a factor that
+    // already has a trainer there is skipped. False: nothing was created
+    // (lastError() says why).
+    bool createTrainers(const std::vector<qint64>& factorIds, const QString& type, qint64 graphTrainerId,
+                        const QString& newGraphTrainerName);
+    /// @}
+
     /// @name Views
     /// @{
     QDockWidget* openVisualizer(FWSerializable* object, const QString& kind = QString());
@@ -202,6 +216,7 @@ private:
     QAction* cutAction_ = nullptr;
     QAction* copyAction_ = nullptr;
     QAction* pasteAction_ = nullptr;
+    QAction* createTrainersAction_ = nullptr;
     void updateClipboardActions();
     QLabel* jobLabel_;
     QString inferenceGraphName_;  // for the progress label

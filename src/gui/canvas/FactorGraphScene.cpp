@@ -418,6 +418,13 @@ std::vector<qint64> FactorGraphScene::selectedNodeIds() const {
     return ids;
 }
 
+std::vector<qint64> FactorGraphScene::selectedFactorIds() const {
+    std::vector<qint64> ids;
+    for (qint64 id : selectedNodeIds())
+        if (dynamic_cast<FactorNode*>(context_->findById(id))) ids.push_back(id);
+    return ids;
+}
+
 std::vector<qint64> FactorGraphScene::pasteFragment(const QByteArray& bytes, const QPointF& centre) {
     FactorGraph* g = graph();
     if (!g) throw FWError("there is no factor graph on the canvas to paste into");
@@ -757,6 +764,15 @@ QMenu* FactorGraphScene::contextMenuAt(const QPointF& scenePos, QWidget* parent)
         if (dynamic_cast<VariableNode*>(context_->findById(id))) {
             menu->addSeparator();
             fillVariableMenu(menu, id);
+        }
+        if (dynamic_cast<FactorNode*>(context_->findById(id))) {
+            // The selected factors when the clicked one is among them, else it alone.
+            std::vector<qint64> factors = selectedFactorIds();
+            if (!n->isSelected()) factors = {id};
+            menu->addSeparator();
+            QAction* train = menu->addAction(tr("Create trainers for %n factor(s)...", nullptr, static_cast<int>(factors.size())),
+                                             this, [this, factors] { emit trainersRequested(factors); });
+            train->setObjectName(QStringLiteral("createTrainers"));
         }
         menu->addSeparator();
         ViewRegistry::instance().extendMenu(context_->findById(id), context_, menu);

@@ -74,6 +74,8 @@ public:
     void deleteSelection();
     // The selected nodes, in the graph's order.
     std::vector<qint64> selectedNodeIds() const;
+    // The selected factor nodes, in the graph's order.
+    std::vector<qint64> selectedFactorIds() const;
     // Edit -> Paste: the nodes of a clipboard fragment (NodeClipboard) added
     // as one undo command, renamed where their names are taken, their
     // arrangement centred on `centre` (moved on while that would put a node
@@ -100,6 +102,9 @@ public:
 signals:
     // nodeType: the type added in Mode::AddNode, else empty.
     void modeChanged(Mode mode, const QString& nodeType);
+    // The context menu's "Create trainers..." on factors (the main window
+    // asks which trainers, CreateTrainersDialog).
+    void trainersRequested(const std::vector<qint64>& factorIds);
 
 protected:
     void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
