@@ -8,6 +8,8 @@
 #include "factorgraph/FactorGraph.h"
 #include "factorgraph/FactorNode.h"
 #include "factorgraph/VariableNode.h"
+#include "datasources/DataModel.h"
+#include "framework/FWSerializableFactory.h"
 #include "gui/configuration/ConfigurationItem.h"
 #include "gui/configuration/ConfigurationScene.h"
 #include "gui/configuration/CreateObjectDialog.h"
@@ -30,7 +32,7 @@
 class ConfigurationTest : public QObject {
     Q_OBJECT
 private slots:
-    void createDialogGroupsInstantiableClassesByBase();
+    void createDialogGroupsClassesByKindOfObject();
     void createSelectAndDeleteWithUndo();
     void deletingAGraphIsUndoneWithIdsDataAndLinks();
     void contextMenuOffersVisualizersAndChildren();
@@ -38,17 +40,82 @@ private slots:
     void deletingANodeInTheChildInspectorRestoresItsFactors();
 };
 
-void ConfigurationTest::createDialogGroupsInstantiableClassesByBase() {
+namespace {
+// Classes as a module plugin would add them: one derived from a class the
+// groups know, one from nothing they know.
+class TestPluginRecorder : public RecordedDataModel {
+public:
+    using RecordedDataModel::RecordedDataModel;
+    QString getType() const override { return QStringLiteral("TestPluginRecorder"); }
+};
+class TestPluginGadget : public FWConnectorClass {
+public:
+    using FWConnectorClass::FWConnectorClass;
+    QString getType() const override { return QStringLiteral("TestPluginGadget"); }
+};
+
+// Group title -> the classes listed under it, in the dialog's order.
+QList<QPair<QString, QStringList>> groupsOf(const CreateObjectDialog& dialog) {
+    QList<QPair<QString, QStringList>> groups;
+    QTreeWidget* list = dialog.classList();
+    for (int i = 0; i < list->topLevelItemCount(); ++i) {
+        QTreeWidgetItem* group = list->topLevelItem(i);
+        QStringList types;
+        for (int j = 0; j < group->childCount(); ++j) types << group->child(j)->text(0);
+        groups.append({group->text(0), types});
+    }
+    return groups;
+}
+
+QString groupHolding(const QList<QPair<QString, QStringList>>& groups, const QString& type) {
+    for (const auto& g : groups)
+        if (g.second.contains(type)) return g.first;
+    return QString();
+}
+}  // namespace
+REGISTER_SERIALIZABLE(TestPluginRecorder, RecordedDataModel)
+REGISTER_SERIALIZABLE(TestPluginGadget, FWConnectorClass)
+
+void ConfigurationTest::createDialogGroupsClassesByKindOfObject() {
     const QStringList types = CreateObjectDialog::offeredTypes({QStringLiteral("FWConnectorClass")}, {QStringLiteral("Node")});
     QVERIFY(types.contains(QStringLiteral("FactorGraph")));
     QVERIFY(types.contains(QStringLiteral("Foo")));
     QVERIFY(!types.contains(QStringLiteral("FactorNode")));
     QVERIFY(!types.contains(QStringLiteral("ExtendedConnectorClass")));  // abstract
     CreateObjectDialog dialog({QStringLiteral("FWConnectorClass")}, {QStringLiteral("Node")});
-    QVERIFY(dialog.classList()->topLevelItemCount() >= 2);  // groups: FWConnectorClass, ExtendedConnectorClass
+    const auto groups = groupsOf(dialog);
+    QStringList titles;
+    for (const auto& g : groups) titles << g.first;
+    // What the objects are, in a fixed order, never the framework's base classes.
+    QCOMPARE(titles, (QStringList{QStringLiteral("Factor graphs"), QStringLiteral("Data sources"), QStringLiteral("Worlds"),
+                                  QStringLiteral("Trainers"), QStringLiteral("Controllers"),
+                                  QStringLiteral("Experiments and evaluations"), QStringLiteral("Other")}));
+    QCOMPARE(groupHolding(groups, QStringLiteral("FactorGraph")), QStringLiteral("Factor graphs"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("SimulatedPendulum")), QStringLiteral("Data sources"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("DataVariable")), QStringLiteral("Data sources"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("MazeWorld")), QStringLiteral("Worlds"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("GraphTrainer")), QStringLiteral("Trainers"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("EMTrainer")), QStringLiteral("Trainers"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("HnnMapTrainer")), QStringLiteral("Trainers"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("PidController")), QStringLiteral("Controllers"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("KatanaController")), QStringLiteral("Controllers"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("PendulumExperiment")), QStringLiteral("Experiments and evaluations"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("KatanaEvaluation")), QStringLiteral("Experiments and evaluations"));
+    // A plugin's classes: under their base class's kind, else Other.
+    QCOMPARE(groupHolding(groups, QStringLiteral("TestPluginRecorder")), QStringLiteral("Data sources"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("TestPluginGadget")), QStringLiteral("Other"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("Foo")), QStringLiteral("Other"));
     QVERIFY(dialog.selectType(QStringLiteral("Foo")));
     QCOMPARE(dialog.chosenType(), QStringLiteral("Foo"));
     QCOMPARE(dialog.chosenName(), QStringLiteral("foo"));
+    QVERIFY(dialog.classList()->currentItem()->toolTip(0).contains(QStringLiteral("ExtendedConnectorClass")));
+
+    // Inside a graph: the node classes, variables and factors apart.
+    CreateObjectDialog nodesDialog({QStringLiteral("FactorNode"), QStringLiteral("VariableNode")}, {});
+    const auto nodeGroups = groupsOf(nodesDialog);
+    QCOMPARE(nodeGroups.size(), 2);
+    QCOMPARE(groupHolding(nodeGroups, QStringLiteral("HnnPositionNode")), QStringLiteral("Variable nodes"));
+    QCOMPARE(groupHolding(nodeGroups, QStringLiteral("HnnSumNode")), QStringLiteral("Factor nodes"));
     const QStringList nodes = CreateObjectDialog::offeredTypes({QStringLiteral("FactorNode"), QStringLiteral("VariableNode")}, {});
     QVERIFY(nodes.contains(QStringLiteral("FactorNode")) && nodes.contains(QStringLiteral("VariableNode")));
     QVERIFY(!nodes.contains(QStringLiteral("Foo")));

@@ -1,6 +1,7 @@
 #include "gui/configuration/CreateObjectDialog.h"
 
 #include "framework/FWSerializableFactory.h"
+#include "gui/configuration/ObjectGroups.h"
 
 #include <QDialogButtonBox>
 #include <QFormLayout>
@@ -10,13 +11,16 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <map>
+#include <utility>
+#include <vector>
 
 CreateObjectDialog::CreateObjectDialog(const QStringList& bases, const QStringList& excluded, QWidget* parent)
     : QDialog(parent), list_(new QTreeWidget(this)), name_(new QLineEdit(this)) {
     setWindowTitle(tr("Create object"));
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(new QLabel(tr("Class (grouped by base class):"), this));
+    layout->addWidget(new QLabel(tr("Class (grouped by kind of object):"), this));
     list_->setHeaderHidden(true);
     layout->addWidget(list_);
     auto* form = new QFormLayout;
@@ -27,20 +31,30 @@ CreateObjectDialog::CreateObjectDialog(const QStringList& bases, const QStringLi
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
 
+    // Grouped by what the objects are (ObjectGroups), groups in their
+    // fixed order; each class's tooltip shows its hierarchy.
     const FWSerializableFactory& factory = FWSerializableFactory::instance();
-    std::map<QString, QTreeWidgetItem*> groups;
+    const ObjectGroups& kinds = ObjectGroups::instance();
+    std::map<std::pair<int, QString>, QStringList> grouped;
     for (const QString& type : offeredTypes(bases, excluded)) {
-        const QString base = factory.parentOf(type);
-        QTreeWidgetItem*& group = groups[base];
-        if (!group) {
-            group = new QTreeWidgetItem(list_, {base});
-            group->setFlags(Qt::ItemIsEnabled);
-            QFont bold = group->font(0);
-            bold.setBold(true);
-            group->setFont(0, bold);
+        const QString group = kinds.groupOf(type);
+        grouped[{kinds.orderOf(group), group}] << type;
+    }
+    std::vector<QTreeWidgetItem*> groups;
+    for (const auto& [key, types] : grouped) {
+        auto* group = new QTreeWidgetItem(list_, {key.second});
+        group->setFlags(Qt::ItemIsEnabled);
+        QFont bold = group->font(0);
+        bold.setBold(true);
+        group->setFont(0, bold);
+        groups.push_back(group);
+        for (const QString& type : types) {
+            auto* item = new QTreeWidgetItem(group, {type});
+            item->setData(0, Qt::UserRole, type);
+            QStringList chain = factory.hierarchyOf(type);
+            std::reverse(chain.begin(), chain.end());
+            item->setToolTip(0, chain.join(QStringLiteral(" \u2192 ")));
         }
-        auto* item = new QTreeWidgetItem(group, {type});
-        item->setData(0, Qt::UserRole, type);
     }
     list_->expandAll();
     connect(list_, &QTreeWidget::currentItemChanged, this, [this] { suggestName(); });
@@ -48,9 +62,9 @@ CreateObjectDialog::CreateObjectDialog(const QStringList& bases, const QStringLi
         if (!item->data(0, Qt::UserRole).toString().isEmpty()) accept();
     });
     connect(name_, &QLineEdit::textEdited, this, [this] { nameEdited_ = true; });
-    for (auto& g : groups)
-        if (g.second->childCount() > 0) {
-            list_->setCurrentItem(g.second->child(0));
+    for (QTreeWidgetItem* g : groups)
+        if (g->childCount() > 0) {
+            list_->setCurrentItem(g->child(0));
             break;
         }
     resize(360, 420);

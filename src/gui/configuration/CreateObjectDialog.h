@@ -7,7 +7,8 @@ class QLineEdit;
 class QTreeWidget;
 
 // "Create object" (§2.3.1): the instantiable classes the factory knows that
-// derive from one of `bases`, grouped by their base class, and a name.
+// derive from one of `bases`, grouped by what the objects are
+// (ObjectGroups: factor graphs, data sources, trainers, ...), and a name.
 class CreateObjectDialog : public QDialog {
     Q_OBJECT
 public:
