@@ -13,6 +13,7 @@
 #include "gui/configuration/ConfigurationItem.h"
 #include "gui/configuration/ConfigurationScene.h"
 #include "gui/configuration/CreateObjectDialog.h"
+#include "gui/configuration/ObjectGroups.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
 #include "gui/properties/PropertiesWindow.h"
@@ -53,6 +54,12 @@ public:
     using FWConnectorClass::FWConnectorClass;
     QString getType() const override { return QStringLiteral("TestPluginGadget"); }
 };
+// And one whose editor plugin names a group for it.
+class TestPluginProbe : public FWConnectorClass {
+public:
+    using FWConnectorClass::FWConnectorClass;
+    QString getType() const override { return QStringLiteral("TestPluginProbe"); }
+};
 
 // Group title -> the classes listed under it, in the dialog's order.
 QList<QPair<QString, QStringList>> groupsOf(const CreateObjectDialog& dialog) {
@@ -75,6 +82,8 @@ QString groupHolding(const QList<QPair<QString, QStringList>>& groups, const QSt
 }  // namespace
 REGISTER_SERIALIZABLE(TestPluginRecorder, RecordedDataModel)
 REGISTER_SERIALIZABLE(TestPluginGadget, FWConnectorClass)
+REGISTER_SERIALIZABLE(TestPluginProbe, FWConnectorClass)
+REGISTER_OBJECT_GROUP(TestPluginProbe, QStringLiteral("Probes"), 55)
 
 void ConfigurationTest::createDialogGroupsClassesByKindOfObject() {
     const QStringList types = CreateObjectDialog::offeredTypes({QStringLiteral("FWConnectorClass")}, {QStringLiteral("Node")});
@@ -88,7 +97,7 @@ void ConfigurationTest::createDialogGroupsClassesByKindOfObject() {
     for (const auto& g : groups) titles << g.first;
     // What the objects are, in a fixed order, never the framework's base classes.
     QCOMPARE(titles, (QStringList{QStringLiteral("Factor graphs"), QStringLiteral("Data sources"), QStringLiteral("Worlds"),
-                                  QStringLiteral("Trainers"), QStringLiteral("Controllers"),
+                                  QStringLiteral("Trainers"), QStringLiteral("Controllers"), QStringLiteral("Probes"),
                                   QStringLiteral("Experiments and evaluations"), QStringLiteral("Other")}));
     QCOMPARE(groupHolding(groups, QStringLiteral("FactorGraph")), QStringLiteral("Factor graphs"));
     QCOMPARE(groupHolding(groups, QStringLiteral("SimulatedPendulum")), QStringLiteral("Data sources"));
@@ -104,6 +113,7 @@ void ConfigurationTest::createDialogGroupsClassesByKindOfObject() {
     // A plugin's classes: under their base class's kind, else Other.
     QCOMPARE(groupHolding(groups, QStringLiteral("TestPluginRecorder")), QStringLiteral("Data sources"));
     QCOMPARE(groupHolding(groups, QStringLiteral("TestPluginGadget")), QStringLiteral("Other"));
+    QCOMPARE(groupHolding(groups, QStringLiteral("TestPluginProbe")), QStringLiteral("Probes"));
     QCOMPARE(groupHolding(groups, QStringLiteral("Foo")), QStringLiteral("Other"));
     QVERIFY(dialog.selectType(QStringLiteral("Foo")));
     QCOMPARE(dialog.chosenType(), QStringLiteral("Foo"));
