@@ -14,7 +14,7 @@
 #include "gui/canvas/FactorGraphScene.h"
 #include "gui/canvas/MessageDisplayItem.h"
 #include "gui/canvas/NodeItem.h"
-#include "gui/commands/CreateObjectCommand.h"
+#include "gui/configuration/ConfigurationScene.h"
 #include "gui/dialogs/CreateTrainersDialog.h"
 #include "trainers/AbstractTrainer.h"
 #include "trainers/GraphTrainer.h"
@@ -464,11 +464,13 @@ void CanvasTest::pasteIntoAnotherGraphAndIntoAnotherEditor() {
     editAction(window, "copyNodes")->trigger();
 
     // Another graph of the same setup: the link to the data variable stays.
-    QVERIFY(window.context()->push(new CreateObjectCommand(window.context(), window.context()->root()->id(),
-                                                           QStringLiteral("FactorGraph"), QStringLiteral("second"))));
-    auto* second = dynamic_cast<FactorGraph*>(window.context()->root()->findByName(QStringLiteral("second")));
+    const qint64 secondId = window.configuration()->createObject(QStringLiteral("FactorGraph"), QStringLiteral("second"));
+    auto* second = dynamic_cast<FactorGraph*>(window.context()->findById(secondId));
     QVERIFY(second);
-    window.context()->setCanvasGraph(second);
+    std::unique_ptr<QMenu> menu(window.configuration()->contextMenuFor(secondId, &window));
+    for (QAction* action : menu->actions())
+        if (action->text() == QStringLiteral("Edit on the canvas")) action->trigger();
+    QCOMPARE(graphOf(window), second);
     editAction(window, "pasteNodes")->trigger();
     QCOMPARE(second->children().size(), std::size_t(2));
     VariableNode* pastedVariable = second->variables().front();
@@ -558,6 +560,8 @@ void CanvasTest::pasteRefusesGarbageWithOneLineAndChangesNothing() {
         {QString::fromUtf8(setupFile.readAll()), QStringLiteral("holds a setup, not copied nodes")},
         {good.left(good.size() / 2), QStringLiteral("clipboard:")},
         {wrongShape, QStringLiteral("shape")},
+        {QStringLiteral("<fgcontrol-setup formatVersion=\"1\">") + QStringLiteral("<a>").repeated(300),
+         QStringLiteral("nested deeper than")},
     };
     for (const auto& c : cases) {
         QApplication::clipboard()->setText(c.text);

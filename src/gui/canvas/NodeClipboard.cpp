@@ -11,6 +11,7 @@
 
 #include <QDomDocument>
 #include <QMimeData>
+#include <QXmlStreamReader>
 #include <QXmlStreamWriter>
 
 #include <algorithm>
@@ -163,21 +164,29 @@ QByteArray fragmentOf(const QMimeData* data) {
 }
 
 Fragment read(const QByteArray& bytes) {
-    // First: is it a fragment at all? Anything else gets one plain line.
-    const char notNodes[] = "the clipboard holds no FGControl nodes";
-    QDomDocument doc;
-    if (bytes.trimmed().isEmpty()) refuse(std::string(notNodes) + " (it is empty)");
-    if (!doc.setContent(bytes)) {
-        // Text that merely starts like XML is a damaged fragment; the loader says where.
-        if (!bytes.contains("<fgcontrol-setup")) refuse(std::string(notNodes) + " (it holds text that is not XML)");
-    } else {
-        const QDomElement top = doc.documentElement();
-        if (top.tagName() != QLatin1String("fgcontrol-setup"))
-            refuse(std::string(notNodes) + " (it holds a <" + str(top.tagName()) + "> document)");
-        const QDomElement marker = top.firstChildElement(QString::fromLatin1(clipboardTag));
-        if (marker.isNull() || marker.attribute(QStringLiteral("content")) != QLatin1String(nodesContent))
-            refuse(std::string(notNodes) + " (it holds a setup, not copied nodes)");
+    // First: is it a fragment at all? Anything else gets one plain line. A
+    // streaming look (no DOM yet: the loader checks the nesting depth first).
+    const std::string notNodes = "the clipboard holds no FGControl nodes";
+    if (bytes.trimmed().isEmpty()) refuse(notNodes + " (it is empty)");
+    QXmlStreamReader reader(bytes);
+    QString rootTag;
+    bool marked = false;
+    int depth = 0;
+    while (!reader.atEnd() && depth <= FWSetupFile::maxXmlDepth) {
+        const QXmlStreamReader::TokenType token = reader.readNext();
+        if (token == QXmlStreamReader::EndElement) --depth;
+        if (token != QXmlStreamReader::StartElement) continue;
+        ++depth;
+        if (depth == 1) rootTag = reader.name().toString();
+        if (depth == 2 && reader.name() == QLatin1String(clipboardTag) &&
+            reader.attributes().value(QStringLiteral("content")) == QLatin1String(nodesContent))
+            marked = true;
     }
+    if (rootTag.isEmpty()) refuse(notNodes + " (it holds text that is not XML)");
+    if (rootTag != QLatin1String("fgcontrol-setup")) refuse(notNodes + " (it holds a <" + str(rootTag) + "> document)");
+    // A damaged fragment goes on to the loader, which says where it breaks.
+    const bool damaged = reader.hasError() || depth > FWSetupFile::maxXmlDepth;
+    if (!damaged && !marked) refuse(notNodes + " (it holds a setup, not copied nodes)");
 
     Fragment fragment;
     fragment.root = FWSetupFile::fromXml(bytes, QString::fromLatin1(fragmentName));
@@ -189,6 +198,9 @@ Fragment read(const QByteArray& bytes) {
         if (!dynamic_cast<Node*>(child)) refuse("the copied graph holds a " + str(child->getType()) + ", not a node");
     if (fragment.graph->children().empty()) refuse("the copied graph holds no nodes");
 
+    // The loader has accepted the document (depth included): now a DOM is safe.
+    QDomDocument doc;
+    doc.setContent(bytes);
     const QDomElement marker = doc.documentElement().firstChildElement(QString::fromLatin1(clipboardTag));
     const QDomElement data = marker.firstChildElement(QStringLiteral("data"));
     if (data.isNull()) refuse("the copied nodes come without their <data>");
