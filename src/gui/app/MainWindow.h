@@ -124,6 +124,32 @@ public:
     void setCanvasExportChooser(CanvasExportChooser chooser) { canvasExportChooser_ = std::move(chooser); }
     /// @}
 
+    /// @name Clipboard (Edit -> Cut, Copy, Paste of canvas nodes)
+    /// @{
+    // Copy: the selected nodes as a fragment (NodeClipboard) on the
+    // clipboard. Cut: the same, then their deletion as one undo step.
+    // Paste: the clipboard's nodes into the canvas graph at the view's
+    // centre, one undo step; foreign or broken content is refused with one
+    // status line (lastError()) and changes nothing. False when nothing was done.
+    bool copyNodes();
+    bool cutNodes();
+    bool pasteNodes();
+    /// @}
+
+    /// @name Trainers (Fig. 2.5, left)
+    /// @{
+    // Opens the "Create trainers" dialog (window-modal, returns at once) for
+    // these factors of the canvas graph; its Create makes one trainer per
+    // factor as one undo step (createTrainers).
+    void askToCreateTrainers(const std::vector<qint64>& factorIds);
+    // One trainer of `type` per factor under the GraphTrainer (0: a new one
+    // named newGraphTrainerName), named "FACTOR trainer"; a factor that
+    // already has a trainer there is skipped. False: nothing was created
+    // (lastError() says why).
+    bool createTrainers(const std::vector<qint64>& factorIds, const QString& type, qint64 graphTrainerId,
+                        const QString& newGraphTrainerName);
+    /// @}
+
     /// @name Views
     /// @{
     QDockWidget* openVisualizer(FWSerializable* object, const QString& kind = QString());
@@ -187,6 +213,11 @@ private:
     QActionGroup* modes_ = nullptr;
     QAction* undoAction_ = nullptr;
     QAction* redoAction_ = nullptr;
+    QAction* cutAction_ = nullptr;
+    QAction* copyAction_ = nullptr;
+    QAction* pasteAction_ = nullptr;
+    QAction* createTrainersAction_ = nullptr;
+    void updateClipboardActions();
     QLabel* jobLabel_;
     QString inferenceGraphName_;  // for the progress label
     QProgressBar* jobProgress_;
