@@ -23,12 +23,14 @@
 #include "gui/visualizers/ExperimentVisualizer.h"
 #include "gui/visualizers/GraphTrainerVisualizer.h"
 #include "gui/visualizers/LogLikelihoodPlotVisualizer.h"
+#include "gui/visualizers/ObservedMessagesVisualizer.h"
 #include "gui/visualizers/PendulumVisualizer.h"
 #include "gui/visualizers/TracePlotVisualizer.h"
 #include "trainers/CountingTrainer.h"
 #include "trainers/GraphTrainer.h"
 
 #include <QApplication>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QUndoStack>
@@ -79,6 +81,7 @@ private slots:
     void trainerDockShowsAnErrorAndKeepsTheWindow();
     void experimentRunsOnAWorkerAndShowsItsMetrics();
     void pendulumWorkflowExploreTrainControlEvaluate();
+    void inputAndOutputPanelShowsTheChosenObservedVariables();
 };
 
 void LearningViewsTest::pendulumViewIsRegisteredForBothPendulums() {
@@ -528,6 +531,50 @@ void LearningViewsTest::pendulumWorkflowExploreTrainControlEvaluate() {
     QCOMPARE(finished.count(), 1);
     QVERIFY2(finished.front().at(0).toBool(), qPrintable(evaluate->lastError()));
     QVERIFY(evaluate->shownMetrics().contains(QStringLiteral("average_angle_deviation_deg")));
+}
+
+// Fig. 3.21's panel on any graph that observes data: one row per observed
+// variable the user keeps checked, input (evidence) and output (the
+// factors' messages) side by side, following the data live.
+void LearningViewsTest::inputAndOutputPanelShowsTheChosenObservedVariables() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    auto* pendulum = findNamed<SimulatedPendulum>(window.context()->root(), QStringLiteral("pendulum"));
+    auto* graph = findNamed<FactorGraph>(window.context()->root(), QStringLiteral("graph"));
+    QVERIFY(pendulum && graph);
+    QVERIFY(window.openVisualizer(graph, QStringLiteral("messages-io")));
+    ObservedMessagesVisualizer* panel = nullptr;
+    for (BasicSerializableVisualizer* v : window.visualizers())
+        if (auto* p = dynamic_cast<ObservedMessagesVisualizer*>(v)) panel = p;
+    QVERIFY(panel);
+    QStringList shown;
+    for (const auto& row : panel->rows()) shown << row.name;
+    QCOMPARE(shown, QStringList({QStringLiteral("A"), QStringLiteral("S"), QStringLiteral("M"), QStringLiteral("A+1")}));
+    for (const auto& row : panel->rows()) QVERIFY2(row.input.empty(), qPrintable(row.name));  // no evidence yet
+
+    // The user unchecks S: its row goes.
+    QListWidget* chooser = panel->chooser();
+    QCOMPARE(chooser->count(), 4);
+    QListWidgetItem* speed = chooser->findItems(QStringLiteral("S"), Qt::MatchExactly).value(0);
+    QVERIFY(speed);
+    chooser->setFocus();
+    chooser->setCurrentItem(speed);
+    QTest::keyClick(chooser, Qt::Key_Space);
+    QCOMPARE(speed->checkState(), Qt::Unchecked);
+    shown.clear();
+    for (const auto& row : panel->rows()) shown << row.name;
+    QCOMPARE(shown, QStringList({QStringLiteral("A"), QStringLiteral("M"), QStringLiteral("A+1")}));
+
+    // Evidence from the pendulum and an inference fill both charts.
+    pendulum->setState(90.0, 0.0);
+    pendulum->setLiveValues({90.0, 0.0, 0.0});
+    graph->runInference();
+    graph->contentsChanged();
+    pendulum->contentsChanged();
+    QTRY_VERIFY(!panel->rows().empty() && !panel->rows().front().input.empty());
+    QVERIFY(!panel->rows().front().output.empty());
+    QVERIFY2(panel->rows().front().inputValue != QStringLiteral("—"), qPrintable(panel->rows().front().inputValue));
 }
 
 // Under ASan/LSan: Qt 5.15's offscreen platform plugin never frees the
