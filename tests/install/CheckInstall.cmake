@@ -1,10 +1,5 @@
 # cmake -DBUILD=... -DWORK=... -DEXAMPLES=... -DPLUGIN_DIR=... [-DLAUNCHER=...] -DCXX=... -P CheckInstall.cmake
-function(expect text what)
-  string(FIND "${text}" "${what}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "expected\n  ${what}\nin\n${text}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../support/ScriptChecks.cmake)
 # Runs a command; fails the test with its output unless it exits 0.
 function(run out)
   execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE o ERROR_VARIABLE e RESULT_VARIABLE r)

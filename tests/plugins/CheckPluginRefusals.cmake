@@ -4,24 +4,12 @@
 # With -DEDITOR, the editor likewise, and it refuses a plugin of views
 # that registers a view twice (which the CLI skips).
 #   cmake -DCLI=... [-DEDITOR=... -DWORK=...] -DFOLDER=... -DBUILD_PLUGINS=... -DSETUPS=... -DVERSION=... -P CheckPluginRefusals.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/../support/ScriptChecks.cmake)
 function(run_cli out err status)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env FGC_PLUGIN_PATH=${FOLDER} ${CLI} ${ARGN}
-                  OUTPUT_VARIABLE o ERROR_VARIABLE e RESULT_VARIABLE r)
+  run_status(o e r ${CMAKE_COMMAND} -E env FGC_PLUGIN_PATH=${FOLDER} ${CLI} ${ARGN})
   set(${out} "${o}" PARENT_SCOPE)
   set(${err} "${e}" PARENT_SCOPE)
   set(${status} "${r}" PARENT_SCOPE)
-endfunction()
-function(expect text what)
-  string(FIND "${text}" "${what}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "expected\n  ${what}\nin\n${text}")
-  endif()
-endfunction()
-function(expect_not text what)
-  string(FIND "${text}" "${what}" at)
-  if(NOT at EQUAL -1)
-    message(FATAL_ERROR "did not expect\n  ${what}\nin\n${text}")
-  endif()
 endfunction()
 
 run_cli(out err status plugins)
