@@ -32,6 +32,9 @@
 #include <QMimeData>
 #include <QStatusBar>
 #include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTimer>
 #include <QSignalSpy>
 #include <QScrollBar>
 #include <QWheelEvent>
@@ -61,6 +64,7 @@ private slots:
     void cutIsOneUndoStep();
     void pasteRefusesGarbageWithOneLineAndChangesNothing();
     void createTrainersForTheSelectedFactorsInOneStep();
+    void messageDisplaysAreUndoableEditsThatStayWithTheirGraph();
 };
 
 namespace {
@@ -81,6 +85,25 @@ FWSerializable* childNamed(FactorGraph* g, const QString& name) {
     for (FWSerializable* c : g->children())
         if (c->name() == name) return c;
     return nullptr;
+}
+
+// The window's action whose text starts with `prefix` (menus: "&Undo", ...).
+QAction* actionStartingWith(MainWindow& w, const QString& prefix) {
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->text().startsWith(prefix)) return a;
+    return nullptr;
+}
+
+// "Edit on the canvas" from the graph's right-click menu in the configuration window.
+bool editOnTheCanvas(MainWindow& w, qint64 graphId) {
+    std::unique_ptr<QMenu> menu(w.configuration()->contextMenuFor(graphId, &w));
+    if (!menu) return false;
+    for (QAction* a : menu->actions())
+        if (a->text() == QStringLiteral("Edit on the canvas")) {
+            a->trigger();
+            return true;
+        }
+    return false;
 }
 }  // namespace
 
@@ -687,6 +710,88 @@ void CanvasTest::createTrainersForTheSelectedFactorsInOneStep() {
     QCOMPARE(stack->count(), 2);
     window.context()->undo();
     QCOMPARE(learner->trainers().size(), std::size_t(2));
+}
+
+void CanvasTest::messageDisplaysAreUndoableEditsThatStayWithTheirGraph() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY2(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))), qPrintable(window.lastError()));
+    EditorContext* context = window.context();
+    FactorGraph* first = graphOf(window);
+    auto* second = new FactorGraph(QStringLiteral("second"), context->root());
+    VariableNode* w = second->addVariable(QStringLiteral("w"), 2);
+    second->addFactor(QStringLiteral("g"), {w});
+    QVERIFY(!window.isWindowModified());
+    FactorNode* f = first->factors().back();
+    VariableNode* v = f->variables().front();
+    ConnectionItem* c = window.canvas()->connectionItem(f->id(), v->id());
+    QVERIFY(c);
+    const int before = window.canvas()->messageDisplays().size();
+
+    // Dropping a display is an edit: the window is modified, and undo and redo take it away and back.
+    const QPointF box = c->arrowBoxCenter(ConnectionItem::Direction::VariableToFactor);
+    const QPointF dropAt = box + QPointF(90, 70);
+    window.canvasView()->centerOn(box);
+    GuiTest::drag(window.canvasView(), Qt::RightButton, box, dropAt);
+    QCOMPARE(window.canvas()->messageDisplays().size(), before + 1);
+    QVERIFY(window.isWindowModified());
+    QAction* undo = actionStartingWith(window, QStringLiteral("&Undo"));
+    QAction* redo = actionStartingWith(window, QStringLiteral("&Redo"));
+    QVERIFY(undo && redo);
+    QCOMPARE(undo->text(), QStringLiteral("&Undo add message display"));
+    undo->trigger();
+    QCOMPARE(window.canvas()->messageDisplays().size(), before);
+    QVERIFY(!window.isWindowModified());
+    redo->trigger();
+    QCOMPARE(window.canvas()->messageDisplays().size(), before + 1);
+    QVERIFY(window.isWindowModified());
+    auto displayOfTheDrop = [&]() -> MessageDisplayItem* {
+        for (MessageDisplayItem* m : window.canvas()->messageDisplays())
+            if (m->factorId() == f->id() && m->direction() == ConnectionItem::Direction::VariableToFactor) return m;
+        return nullptr;
+    };
+    QVERIFY(displayOfTheDrop());
+    const QPointF placed = displayOfTheDrop()->pos();
+
+    // Another graph on the canvas and back: the display comes back where it was.
+    QVERIFY(editOnTheCanvas(window, second->id()));
+    QCOMPARE(graphOf(window), second);
+    QCOMPARE(window.canvas()->messageDisplays().size(), 0);
+    QVERIFY(editOnTheCanvas(window, first->id()));
+    QCOMPARE(window.canvas()->messageDisplays().size(), before + 1);
+    QVERIFY(displayOfTheDrop());
+    QCOMPARE(displayOfTheDrop()->pos(), placed);
+
+    // Removed with Delete: one more edit, undone while another graph is shown
+    // it comes back with its graph.
+    window.canvas()->clearSelection();
+    displayOfTheDrop()->setSelected(true);
+    window.canvasView()->setFocus();
+    QTest::keyClick(window.canvasView()->viewport(), Qt::Key_Delete);
+    QVERIFY(!displayOfTheDrop());
+    QCOMPARE(undo->text(), QStringLiteral("&Undo remove message display"));
+    QVERIFY(editOnTheCanvas(window, second->id()));
+    undo->trigger();
+    QCOMPARE(window.canvas()->messageDisplays().size(), 0);
+    QVERIFY(editOnTheCanvas(window, first->id()));
+    QVERIFY(displayOfTheDrop());
+    QCOMPARE(displayOfTheDrop()->pos(), placed);
+
+    // Quit asks to save; cancelling keeps the window open.
+    window.setInteractive(true);
+    bool asked = false;
+    QTimer::singleShot(0, [&asked] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        QVERIFY(box);
+        asked = true;
+        box->button(QMessageBox::Cancel)->click();
+    });
+    QAction* quit = actionStartingWith(window, QStringLiteral("&Quit"));
+    QVERIFY(quit);
+    quit->trigger();
+    window.setInteractive(false);
+    QVERIFY(asked);
+    QVERIFY(window.isVisible());
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

@@ -111,8 +111,9 @@ bool EditorContext::stepHistory(bool back) {
     if (index < 0 || index >= undoStack_->count()) return false;
     const QUndoCommand* command = undoStack_->command(index);
     const QString what = back ? QStringLiteral("undo") : QStringLiteral("redo");
-    if (!busy_.isEmpty()) {
-        const auto* editorCommand = dynamic_cast<const EditorCommand*>(command);
+    const auto* editorCommand = dynamic_cast<const EditorCommand*>(command);
+    const bool layoutOnly = editorCommand && !editorCommand->changesModel();
+    if (!busy_.isEmpty() && !layoutOnly) {
         const std::vector<qint64> ids = editorCommand ? editorCommand->objects() : std::vector<qint64>();
         QString user;
         for (qint64 id : ids)

@@ -18,6 +18,7 @@
 #include "gui/commands/DeleteNodesCommand.h"
 #include "gui/commands/DisconnectCommand.h"
 #include "gui/commands/EvidenceCommand.h"
+#include "gui/commands/MessageDisplayCommand.h"
 #include "gui/commands/MoveNodesCommand.h"
 #include "gui/commands/PasteNodesCommand.h"
 
@@ -50,18 +51,20 @@ FactorGraphScene::FactorGraphScene(EditorContext* context, QObject* parent)
         // The displays belong to their graph: kept aside while another
         // graph is shown, back when it returns.
         if (shownGraph_) {
-            const QString shown = shownMessageDisplays();
-            if (shown.isEmpty()) hiddenMessageDisplays_.erase(shownGraph_->id());
-            else hiddenMessageDisplays_[shownGraph_->id()] = shown;
+            std::vector<MessageDisplaySpec> shown;
+            for (MessageDisplayItem* m : messageDisplays()) shown.push_back(specOf(m));
+            if (shown.empty()) hiddenMessageDisplays_.erase(shownGraph_->id());
+            else hiddenMessageDisplays_[shownGraph_->id()] = std::move(shown);
         }
         for (MessageDisplayItem* m : messageDisplays()) delete m;
         sync();
         if (shownGraph_) {
             const auto kept = hiddenMessageDisplays_.find(shownGraph_->id());
             if (kept != hiddenMessageDisplays_.end()) {
-                const QString layout = kept->second;
+                const std::vector<MessageDisplaySpec> specs = std::move(kept->second);
                 hiddenMessageDisplays_.erase(kept);
-                restoreShownMessageDisplays(layout);
+                for (const MessageDisplaySpec& spec : specs)
+                    placeMessageDisplay(spec.factorId, spec.variableId, spec.direction, spec.position);
             }
         }
     });
@@ -522,24 +525,24 @@ void FactorGraphScene::deleteSelection() {
     if (!g) return;
     std::vector<qint64> nodeIds;
     std::vector<DeleteNodesCommand::Connection> connections;
-    const QList<QGraphicsItem*> chosen = selectedItems();
-    bool displaysRemoved = false;
-    for (QGraphicsItem* item : chosen) {
+    std::vector<MessageDisplaySpec> displays;
+    for (QGraphicsItem* item : selectedItems()) {
         if (auto* n = dynamic_cast<NodeItem*>(item)) nodeIds.push_back(n->nodeId());
         if (auto* c = dynamic_cast<ConnectionItem*>(item))
             connections.emplace_back(c->factorItem()->nodeId(), c->variableItem()->nodeId());
+        if (auto* m = dynamic_cast<MessageDisplayItem*>(item)) displays.push_back(specOf(m));
     }
-    for (QGraphicsItem* item : chosen)
-        if (auto* m = dynamic_cast<MessageDisplayItem*>(item)) {
-            delete m;
-            displaysRemoved = true;
-        }
-    if (nodeIds.empty() && connections.empty()) {
-        if (displaysRemoved) context_->showStatus(tr("Message display removed"));
-        return;
-    }
-    if (refuseIfBusy(tr("delete"))) return;
-    context_->push(new DeleteNodesCommand(context_, g->id(), std::move(nodeIds), std::move(connections)));
+    const bool structural = !nodeIds.empty() || !connections.empty();
+    if (structural && refuseIfBusy(tr("delete"))) return;
+    // Displays and nodes deleted together are one undo step.
+    QUndoStack* stack = context_->undoStack();
+    const bool together = structural && !displays.empty();
+    if (together) stack->beginMacro(tr("Delete"));
+    if (!displays.empty())
+        context_->push(new MessageDisplayCommand(context_, this, MessageDisplayCommand::Action::Remove, std::move(displays)));
+    if (structural)
+        context_->push(new DeleteNodesCommand(context_, g->id(), std::move(nodeIds), std::move(connections)));
+    if (together) stack->endMacro();
 }
 
 QString FactorGraphScene::messageTitle(qint64 factorId, qint64 variableId, Direction direction) const {
@@ -552,6 +555,21 @@ QString FactorGraphScene::messageTitle(qint64 factorId, qint64 variableId, Direc
 
 MessageDisplayItem* FactorGraphScene::addMessageDisplay(qint64 factorId, qint64 variableId, Direction direction,
                                                         const QPointF& at) {
+    FactorGraph* g = graph();
+    if (!g || !connections_.contains(qMakePair(factorId, variableId))) return nullptr;
+    MessageDisplaySpec spec;
+    spec.graphId = g->id();
+    spec.factorId = factorId;
+    spec.variableId = variableId;
+    spec.direction = direction;
+    spec.position = at;
+    auto* command = new MessageDisplayCommand(context_, this, MessageDisplayCommand::Action::Add, {spec});
+    if (!context_->push(command)) return nullptr;
+    return command->added();
+}
+
+MessageDisplayItem* FactorGraphScene::placeMessageDisplay(qint64 factorId, qint64 variableId, Direction direction,
+                                                          const QPointF& at) {
     if (!connections_.contains(qMakePair(factorId, variableId))) return nullptr;
     auto* display = new MessageDisplayItem(factorId, variableId, direction, messageTitle(factorId, variableId, direction));
     display->setPos(at);
@@ -561,56 +579,98 @@ MessageDisplayItem* FactorGraphScene::addMessageDisplay(qint64 factorId, qint64 
     return display;
 }
 
-QString FactorGraphScene::shownMessageDisplays() const {
-    QStringList parts;
-    for (MessageDisplayItem* m : messageDisplays())
-        parts << QStringLiteral("%1,%2,%3,%4,%5")
-                     .arg(m->factorId())
-                     .arg(m->variableId())
-                     .arg(m->direction() == Direction::FactorToVariable ? QStringLiteral("f2v") : QStringLiteral("v2f"))
-                     .arg(m->pos().x())
-                     .arg(m->pos().y());
-    return parts.join(QLatin1Char(';'));
+FactorGraphScene::MessageDisplaySpec FactorGraphScene::specOf(const MessageDisplayItem* display) const {
+    MessageDisplaySpec spec;
+    spec.graphId = shownGraph_ ? shownGraph_->id() : 0;
+    spec.factorId = display->factorId();
+    spec.variableId = display->variableId();
+    spec.direction = display->direction();
+    spec.position = display->pos();
+    return spec;
 }
 
-void FactorGraphScene::restoreShownMessageDisplays(const QString& layout) {
-    for (const QString& part : layout.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
-        const QStringList f = part.split(QLatin1Char(','));
-        if (f.size() != 5) continue;
-        addMessageDisplay(f[0].toLongLong(), f[1].toLongLong(),
-                          f[2] == QLatin1String("v2f") ? Direction::VariableToFactor : Direction::FactorToVariable,
-                          QPointF(f[3].toDouble(), f[4].toDouble()));
-    }
+namespace {
+bool sameMessage(const FactorGraphScene::MessageDisplaySpec& a, const FactorGraphScene::MessageDisplaySpec& b) {
+    return a.factorId == b.factorId && a.variableId == b.variableId && a.direction == b.direction;
 }
+}  // namespace
+
+MessageDisplayItem* FactorGraphScene::insertMessageDisplay(const MessageDisplaySpec& spec) {
+    if (shownGraph_ && spec.graphId == shownGraph_->id())
+        return placeMessageDisplay(spec.factorId, spec.variableId, spec.direction, spec.position);
+    if (FWSerializable* f = context_->findById(spec.factorId); f && f->parent() && f->parent()->id() == spec.graphId)
+        hiddenMessageDisplays_[spec.graphId].push_back(spec);
+    return nullptr;
+}
+
+bool FactorGraphScene::takeMessageDisplay(const MessageDisplaySpec& spec) {
+    // The display at the recorded position; else (the user moved it since)
+    // the newest display of the same message.
+    if (shownGraph_ && spec.graphId == shownGraph_->id()) {
+        MessageDisplayItem* match = nullptr;
+        for (MessageDisplayItem* m : messageDisplays()) {
+            const MessageDisplaySpec s = specOf(m);
+            if (!sameMessage(s, spec)) continue;
+            if (s.position == spec.position) {
+                match = m;
+                break;
+            }
+            if (!match) match = m;
+        }
+        delete match;
+        return match != nullptr;
+    }
+    const auto kept = hiddenMessageDisplays_.find(spec.graphId);
+    if (kept == hiddenMessageDisplays_.end()) return false;
+    std::vector<MessageDisplaySpec>& specs = kept->second;
+    int match = -1;
+    for (int i = 0; i < static_cast<int>(specs.size()); ++i) {
+        if (!sameMessage(specs[i], spec)) continue;
+        match = i;
+        if (specs[i].position == spec.position) break;
+    }
+    if (match < 0) return false;
+    specs.erase(specs.begin() + match);
+    if (specs.empty()) hiddenMessageDisplays_.erase(kept);
+    return true;
+}
+
+namespace {
+// One display in the setup's layout text: "factor,variable,f2v|v2f,x,y".
+QString displayText(const FactorGraphScene::MessageDisplaySpec& spec) {
+    return QStringLiteral("%1,%2,%3,%4,%5")
+        .arg(spec.factorId)
+        .arg(spec.variableId)
+        .arg(spec.direction == InferenceResults::Direction::FactorToVariable ? QStringLiteral("f2v") : QStringLiteral("v2f"))
+        .arg(spec.position.x())
+        .arg(spec.position.y());
+}
+}  // namespace
 
 QString FactorGraphScene::messageDisplayLayout() const {
     QStringList parts;
-    const QString shown = shownMessageDisplays();
-    if (!shown.isEmpty()) parts << shown;
-    for (const auto& [graphId, layout] : hiddenMessageDisplays_)
-        for (const QString& part : layout.split(QLatin1Char(';'), Qt::SkipEmptyParts))
-            parts << QStringLiteral("%1,%2").arg(graphId).arg(part);
+    for (MessageDisplayItem* m : messageDisplays()) parts << displayText(specOf(m));
+    for (const auto& [graphId, specs] : hiddenMessageDisplays_)
+        for (const MessageDisplaySpec& spec : specs) parts << QStringLiteral("%1,%2").arg(graphId).arg(displayText(spec));
     return parts.join(QLatin1Char(';'));
 }
 
 void FactorGraphScene::restoreMessageDisplays(const QString& layout) {
     // Six fields: a display of the graph with that id (kept aside unless it
     // is the one shown); five: of the shown graph (as older setups wrote).
-    std::map<qint64, QStringList> others;
-    QStringList shown;
+    const qint64 shownId = shownGraph_ ? shownGraph_->id() : 0;
     for (const QString& part : layout.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
-        const QStringList f = part.split(QLatin1Char(','));
-        if (f.size() == 5) {
-            shown << part;
-        } else if (f.size() == 6) {
-            const qint64 graphId = f[0].toLongLong();
-            const QString display = QStringList(f.mid(1)).join(QLatin1Char(','));
-            if (shownGraph_ && graphId == shownGraph_->id()) shown << display;
-            else others[graphId] << display;
-        }
+        QStringList f = part.split(QLatin1Char(','));
+        MessageDisplaySpec spec;
+        if (f.size() == 6) spec.graphId = f.takeFirst().toLongLong();
+        else if (f.size() == 5) spec.graphId = shownId;
+        else continue;
+        spec.factorId = f[0].toLongLong();
+        spec.variableId = f[1].toLongLong();
+        spec.direction = f[2] == QLatin1String("v2f") ? Direction::VariableToFactor : Direction::FactorToVariable;
+        spec.position = QPointF(f[3].toDouble(), f[4].toDouble());
+        insertMessageDisplay(spec);
     }
-    restoreShownMessageDisplays(shown.join(QLatin1Char(';')));
-    for (const auto& [graphId, displays] : others) hiddenMessageDisplays_[graphId] = displays.join(QLatin1Char(';'));
 }
 
 NodeItem* FactorGraphScene::nodeAt(const QPointF& scenePos) const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <vector>
 
 #include "gui/app/ChangeCoalescer.h"
 #include "gui/jobs/InferenceResults.h"
@@ -9,6 +10,7 @@
 #include <QHash>
 #include <QMap>
 #include <QPair>
+#include <QPointF>
 #include <QSet>
 
 class ConnectionItem;
@@ -63,6 +65,15 @@ public:
     ConnectionItem* connectionItem(qint64 factorId, qint64 variableId) const;
     QList<MessageDisplayItem*> messageDisplays() const;
 
+    // One message display: of which graph, which message, where.
+    struct MessageDisplaySpec {
+        qint64 graphId = 0;
+        qint64 factorId = 0;
+        qint64 variableId = 0;
+        Direction direction = Direction::FactorToVariable;
+        QPointF position;
+    };
+
     /// @name Operations behind the gestures (also used by tests and menus)
     /// @{
     // Any instantiable Node type, as one undo command; the type's palette
@@ -83,9 +94,21 @@ public:
     // empty when the edit was refused (busy graph, status message). Throws
     // FWError, changing nothing, when the fragment is not one.
     std::vector<qint64> pasteFragment(const QByteArray& fragment, const QPointF& centre);
+    // A display of a message of the shown graph, as one undo step (nullptr
+    // when there is no such connection).
     MessageDisplayItem* addMessageDisplay(qint64 factorId, qint64 variableId, Direction direction, const QPointF& at);
     // The right-click menu for what lies at scenePos (nullptr: none).
     QMenu* contextMenuAt(const QPointF& scenePos, QWidget* parent);
+    /// @}
+
+    /// @name For MessageDisplayCommand: a display in or out of its graph,
+    /// on the canvas when that graph is shown, else among those kept aside.
+    /// @{
+    MessageDisplayItem* insertMessageDisplay(const MessageDisplaySpec& spec);
+    // The display matching spec (the one at its position, else the last of
+    // that message); false when there is none.
+    bool takeMessageDisplay(const MessageDisplaySpec& spec);
+    MessageDisplaySpec specOf(const MessageDisplayItem* display) const;
     /// @}
 
     // Message displays as text for the setup's GUI layout, and back: those
@@ -148,15 +171,13 @@ private:
     QMap<ConnectionKey, ConnectionItem*> connections_;
     // Per node id, the connections that touch it.
     QHash<qint64, QSet<ConnectionKey>> linksOf_;
-    // The graph sync() last showed; deliveries about another one rescan.
-    // The shown graph's displays as text, and back.
-    QString shownMessageDisplays() const;
-    void restoreShownMessageDisplays(const QString& layout);
+    // A display item on the canvas, without an undo step.
+    MessageDisplayItem* placeMessageDisplay(qint64 factorId, qint64 variableId, Direction direction, const QPointF& at);
 
+    // The graph sync() last showed; deliveries about another one rescan.
     FactorGraph* shownGraph_ = nullptr;
-    // The message displays of graphs not on the canvas, by graph id (the
-    // shown graph's layout, as messageDisplayLayout writes it).
-    std::map<qint64, QString> hiddenMessageDisplays_;
+    // The message displays of graphs not on the canvas, by graph id.
+    std::map<qint64, std::vector<MessageDisplaySpec>> hiddenMessageDisplays_;
     int fullSyncs_ = 0;
     int itemsCreated_ = 0;
 

@@ -25,6 +25,9 @@ public:
     // True for a command pushed after its change was made (a finished
     // training run): pushing it changes nothing, so no job can be in its way.
     virtual bool appliedBeforePush() const { return false; }
+    // False for a command that changes only the editor's layout (a message
+    // display): no job can be in the way of it, its undo or its redo.
+    virtual bool changesModel() const { return true; }
 
 protected:
     EditorContext* context() const { return context_; }
