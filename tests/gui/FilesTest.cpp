@@ -15,7 +15,10 @@
 #include "gui/commands/FactorContentsCommand.h"
 #include "support/SmallTmpfs.h"
 
+#include <QApplication>
 #include <QFile>
+#include <QLineEdit>
+#include <QFileDialog>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -24,6 +27,7 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -40,6 +44,7 @@ private slots:
     void saveAndExportsOnAFullDiskKeepThePreviousFiles();
     void messageDisplaysStayWithTheirGraphAcrossSwitchesAndSaves();
     void tracesAreImportedAndExportedThroughTheFileMenu();
+    void openingADataFileFromTheFileMenuMarksTheSetupModified();
 };
 
 namespace {
@@ -54,6 +59,26 @@ QByteArray readFile(const QString& path) {
 // Every save draws a new revision; the rest of the XML is deterministic.
 QByteArray withoutRevision(QByteArray xml) {
     return QString::fromUtf8(xml).remove(QRegularExpression(QStringLiteral(" dataRevision=\"[^\"]*\""))).toUtf8();
+}
+// Answers the next file dialog with `path`: typed into its file name field, then Open.
+void answerFileDialogWith(const QString& path) {
+    auto* poll = new QTimer;
+    QObject::connect(poll, &QTimer::timeout, poll, [poll, path] {
+        auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+        if (!dialog) return;
+        poll->stop();
+        poll->deleteLater();
+        auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+        QVERIFY(name);
+        name->setText(path);
+        QTest::keyClick(name, Qt::Key_Return);
+    });
+    poll->start(20);
+}
+QAction* fileMenuAction(MainWindow& window, const QString& text) {
+    for (QAction* a : window.findChildren<QAction*>())
+        if (a->text() == text) return a;
+    return nullptr;
 }
 }  // namespace
 
@@ -346,6 +371,35 @@ void FilesTest::tracesAreImportedAndExportedThroughTheFileMenu() {
     QCOMPARE(readFile(choice.path), TraceCsv::format(*model));
     QCOMPARE(readFile(choice.path), QByteArray("angle,speed,motor\n10,350,0.5\n"));
     QVERIFY(askedAboutTheModel);
+}
+
+void FilesTest::openingADataFileFromTheFileMenuMarksTheSetupModified() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("setup.xml"));
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+    QVERIFY(window.saveTo(path));
+    QVERIFY(!window.isWindowModified());
+    QAction* open = fileMenuAction(window, QStringLiteral("&Open..."));
+    QVERIFY(open);
+    // A damaged .data file changes nothing, so the setup stays unmodified.
+    QFile damaged(dir.filePath(QStringLiteral("damaged.data")));
+    QVERIFY(damaged.open(QIODevice::WriteOnly));
+    damaged.write("not a data file");
+    damaged.close();
+    answerFileDialogWith(damaged.fileName());
+    open->trigger();
+    QVERIFY(!window.lastError().isEmpty());
+    QVERIFY(!window.isWindowModified());
+    // The setup's own .data read into it: no longer what the file holds as
+    // far as the editor can tell, so modified until saved.
+    answerFileDialogWith(FWSetupFile::dataPathFor(path));
+    open->trigger();
+    QVERIFY(window.statusBar()->currentMessage().startsWith(QStringLiteral("Loaded data from")));
+    QVERIFY(window.isWindowModified());
+    QVERIFY(window.saveTo(path));
+    QVERIFY(!window.isWindowModified());
 }
 
 std::unique_ptr<QObject> makeFilesTest() { return std::make_unique<FilesTest>(); }

@@ -607,8 +607,10 @@ void MainWindow::openFile(const QString& path, FWSetupFile::DataUse use) {
             FWSetupFile::loadData(*context_->root(), path, &skipped);
             context_->root()->forEachDescendant([](FWSerializable* o) { o->contentsChanged(); });
             // Data loaded from disk is not an undoable edit; the old undo
-            // steps would restore tables over it, so they go.
+            // steps would restore tables over it, so they go. The setup now
+            // differs from its file, though: it stays modified until saved.
             context_->undoStack()->clear();
+            context_->undoStack()->resetClean();
             context_->results()->clearAll();
             setStatus(skipped.isEmpty() ? tr("Loaded data from %1").arg(path)
                                         : tr("Loaded data from %1 (%2 blocks for unknown objects skipped)")
