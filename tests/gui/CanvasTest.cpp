@@ -31,6 +31,8 @@
 #include <QFile>
 #include <QMimeData>
 #include <QStatusBar>
+#include <QDialogButtonBox>
+#include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
@@ -65,6 +67,7 @@ private slots:
     void pasteRefusesGarbageWithOneLineAndChangesNothing();
     void createTrainersForTheSelectedFactorsInOneStep();
     void messageDisplaysAreUndoableEditsThatStayWithTheirGraph();
+    void softEvidenceDialogKeepsRefusedInputForCorrection();
 };
 
 namespace {
@@ -792,6 +795,51 @@ void CanvasTest::messageDisplaysAreUndoableEditsThatStayWithTheirGraph() {
     window.setInteractive(false);
     QVERIFY(asked);
     QVERIFY(window.isVisible());
+}
+
+void CanvasTest::softEvidenceDialogKeepsRefusedInputForCorrection() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* v = g->addVariable(QStringLiteral("x"), 2, QPointF(0, 0));
+    window.canvas()->sync();
+    std::unique_ptr<QMenu> menu(window.canvas()->contextMenuAt(QPointF(0, 0), &window));
+    QVERIFY(menu);
+    QAction* soft = nullptr;
+    for (QAction* a : menu->actions())
+        if (a->text() == QStringLiteral("Soft evidence...")) soft = a;
+    QVERIFY(soft);
+    // Typed as a user would: a bad entry, then the wrong count, then a good vector.
+    QStringList errorsSeen, textsKept;
+    bool closed = false;
+    QTimer::singleShot(0, [&] {
+        auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+        QVERIFY(dialog);
+        auto* values = dialog->findChild<QLineEdit*>(QStringLiteral("softEvidenceValues"));
+        auto* error = dialog->findChild<QLabel*>(QStringLiteral("softEvidenceError"));
+        auto* ok = dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+        QVERIFY(values && error && ok);
+        for (const QString& typed : {QStringLiteral("0.2 O.8"), QStringLiteral("0.2 0.8 0.1")}) {
+            values->clear();
+            QTest::keyClicks(values, typed);
+            QTest::mouseClick(ok, Qt::LeftButton);
+            QVERIFY(dialog->isVisible());
+            errorsSeen << (error->isVisible() ? error->text() : QString());
+            textsKept << values->text();
+        }
+        values->clear();
+        QTest::keyClicks(values, QStringLiteral("0.2 0.8"));
+        QTest::mouseClick(ok, Qt::LeftButton);
+        closed = !dialog->isVisible();
+    });
+    soft->trigger();
+    QVERIFY(closed);
+    QCOMPARE(textsKept, QStringList({QStringLiteral("0.2 O.8"), QStringLiteral("0.2 0.8 0.1")}));
+    QCOMPARE(errorsSeen.size(), 2);
+    QCOMPARE(errorsSeen[0], QStringLiteral("'O.8' is not a number"));
+    QVERIFY2(errorsSeen[1].contains(QStringLiteral("3 entries, but the variable has 2 states")), qPrintable(errorsSeen[1]));
+    QCOMPARE(v->localEvidence(), std::vector<double>({0.2, 0.8}));
+    QCOMPARE(window.context()->undoStack()->count(), 1);
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

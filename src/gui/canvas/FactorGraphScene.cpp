@@ -6,6 +6,7 @@
 #include "framework/FWSerializableFactory.h"
 #include "gui/app/ChangeCoalescer.h"
 #include "gui/configuration/CreateObjectDialog.h"
+#include "gui/dialogs/SoftEvidenceDialog.h"
 #include "gui/app/EditorContext.h"
 #include "gui/views/ViewRegistry.h"
 #include "gui/canvas/CanvasRegistry.h"
@@ -25,7 +26,6 @@
 #include <QGraphicsLineItem>
 #include <QGraphicsSceneMouseEvent>
 #include <QGraphicsView>
-#include <QInputDialog>
 #include <QKeyEvent>
 #include <QMenu>
 #include <QRegularExpression>
@@ -796,17 +796,9 @@ void FactorGraphScene::fillVariableMenu(QMenu* menu, qint64 variableId) {
                 context_->push(EvidenceCommand::clamp(context_, variableId, s, var->states()));
         });
     menu->addAction(tr("Soft evidence..."), this, [this, variableId] {
-        auto* var = dynamic_cast<VariableNode*>(context_->findById(variableId));
-        if (!var) return;
-        bool ok = false;
-        const QString text = QInputDialog::getText(views().isEmpty() ? nullptr : views().first(), tr("Soft evidence"),
-                                                   tr("One likelihood per state (%1 values):").arg(var->states()),
-                                                   QLineEdit::Normal, QString(), &ok);
-        if (!ok) return;
-        std::vector<double> e;
-        for (const QString& part : text.split(QRegularExpression(QStringLiteral("[\\s,;]+")), Qt::SkipEmptyParts))
-            e.push_back(part.toDouble());
-        if (!refuseIfBusy(tr("set evidence"))) context_->push(new EvidenceCommand(context_, variableId, e));
+        if (!dynamic_cast<VariableNode*>(context_->findById(variableId))) return;
+        SoftEvidenceDialog dialog(context_, variableId, views().isEmpty() ? nullptr : views().first());
+        dialog.exec();
     });
     QAction* clear = menu->addAction(tr("Clear evidence"), this, [this, variableId] {
         if (!refuseIfBusy(tr("clear evidence"))) context_->push(new EvidenceCommand(context_, variableId, {}));

@@ -5,13 +5,13 @@
 #include "gui/views/ViewRegistry.h"
 #include "gui/commands/EvidenceCommand.h"
 #include "gui/commands/ResizeVariableCommand.h"
+#include "gui/dialogs/SoftEvidenceDialog.h"
 
 #include <QBoxLayout>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QLineEdit>
-#include <QRegularExpression>
 #include <QSpinBox>
 
 REGISTER_DIALOG(VariableNode, VariableNodeDialog)
@@ -73,8 +73,13 @@ bool VariableNodeDialog::evaluateControls() {
         const int s = std::min(clampState_->value(), v->states() - 1);
         evidence[static_cast<std::size_t>(s)] = 1.0;
     } else if (evidenceKind_->currentIndex() == Soft) {
-        for (const QString& part : soft_->text().split(QRegularExpression(QStringLiteral("[\\s,;]+")), Qt::SkipEmptyParts))
-            evidence.push_back(part.toDouble());
+        QString problem;
+        const std::optional<std::vector<double>> values = SoftEvidenceDialog::parse(soft_->text(), &problem);
+        if (!values) {
+            reportProblem(problem);
+            return false;
+        }
+        evidence = *values;
         if (static_cast<int>(evidence.size()) != v->states()) {
             reportProblem(tr("The soft vector needs %1 values.").arg(v->states()));
             return false;
