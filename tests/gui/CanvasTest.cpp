@@ -34,6 +34,8 @@
 #include <QDialogButtonBox>
 #include <QLabel>
 #include <QMenu>
+#include <QRegularExpression>
+#include <QStatusBar>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTimer>
@@ -68,6 +70,8 @@ private slots:
     void createTrainersForTheSelectedFactorsInOneStep();
     void messageDisplaysAreUndoableEditsThatStayWithTheirGraph();
     void softEvidenceDialogKeepsRefusedInputForCorrection();
+    void inferenceStatusCountsPassesAndSweepsAsTheCliDoes();
+    void bpThatDoesNotConvergeSuggestsWhatToTry();
 };
 
 namespace {
@@ -840,6 +844,85 @@ void CanvasTest::softEvidenceDialogKeepsRefusedInputForCorrection() {
     QVERIFY2(errorsSeen[1].contains(QStringLiteral("3 entries, but the variable has 2 states")), qPrintable(errorsSeen[1]));
     QCOMPARE(v->localEvidence(), std::vector<double>({0.2, 0.8}));
     QCOMPARE(window.context()->undoStack()->count(), 1);
+}
+
+namespace {
+// Inference → Run inference, as a user starts it; the status line it leaves.
+QString runInferenceFromTheMenu(MainWindow& window) {
+    QAction* run = actionStartingWith(window, QStringLiteral("&Run inference"));
+    if (!run) return QStringLiteral("no Run inference action");
+    run->trigger();
+    window.inference()->waitForFinished();
+    QApplication::processEvents();
+    return window.statusBar()->currentMessage();
+}
+}  // namespace
+
+void CanvasTest::inferenceStatusCountsPassesAndSweepsAsTheCliDoes() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY2(window.openFileAndWait(GuiTest::example(QStringLiteral("grid-4x4.xml"))), qPrintable(window.lastError()));
+    FactorGraph* g = graphOf(window);
+    // fgcontrol-cli infer: exact methods report "converged yes 1", one pass.
+    g->setInference("exact");
+    QString status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("): exact, 1 pass, log Z = ")), qPrintable(status));
+    QVERIFY2(!status.contains(QStringLiteral("iteration")), qPrintable(status));
+    // Loopy BP counts sweeps.
+    g->setInference("bp[schedule=seq]");
+    status = runInferenceFromTheMenu(window);
+    QVERIFY2(QRegularExpression(QStringLiteral("\\): converged after \\d+ sweeps, log Z = ")).match(status).hasMatch(),
+             qPrintable(status));
+    // BP on a tree is one exact pass, as the CLI reports it.
+    window.newSetup();
+    FactorGraph* chain = graphOf(window);
+    VariableNode* a = chain->addVariable(QStringLiteral("a"), 2);
+    VariableNode* b = chain->addVariable(QStringLiteral("b"), 3);
+    chain->addFactor(QStringLiteral("f"), {a, b})->fillRandom(3);
+    chain->addFactor(QStringLiteral("g"), {b})->fillRandom(4);
+    chain->setInference("bp");
+    status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("): converged, 1 pass (exact on a forest), log Z = ")), qPrintable(status));
+}
+
+void CanvasTest::bpThatDoesNotConvergeSuggestsWhatToTry() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY2(window.openFileAndWait(GuiTest::example(QStringLiteral("grid-4x4.xml"))), qPrintable(window.lastError()));
+    FactorGraph* g = graphOf(window);
+    // One sweep is not enough on a loopy grid.
+    g->setInference("bp[maxiter=1]");
+    QString status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("not converged after 1 sweep (largest change ")), qPrintable(status));
+    QVERIFY2(status.contains(QStringLiteral("try damping (e.g. damping=0.5), another schedule (schedule=residual) or "
+                                            "exact inference, which is cheap here (its junction tree has ")),
+             qPrintable(status));
+    g->setInference("bp[maxiter=1,damping=0.2,schedule=residual]");
+    status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("try more damping (now 0.2, e.g. damping=0.5), another schedule (schedule=seq)")),
+             qPrintable(status));
+
+    // A 30 x 30 grid: loopy, and its junction tree is far from small, so
+    // exact inference is not suggested.
+    window.newSetup();
+    FactorGraph* big = graphOf(window);
+    constexpr int side = 30;
+    std::vector<VariableNode*> cells;
+    for (int i = 0; i < side * side; ++i)
+        cells.push_back(big->addVariable(QStringLiteral("x%1").arg(i), 2, QPointF(i % side * 60, i / side * 60)));
+    std::uint64_t seed = 1;
+    for (int r = 0; r < side; ++r)
+        for (int c = 0; c < side; ++c) {
+            VariableNode* here = cells[static_cast<std::size_t>(r * side + c)];
+            if (c + 1 < side) big->addFactor(QStringLiteral("h%1_%2").arg(r).arg(c), {here, cells[static_cast<std::size_t>(r * side + c + 1)]})->fillRandom(seed++);
+            if (r + 1 < side) big->addFactor(QStringLiteral("v%1_%2").arg(r).arg(c), {here, cells[static_cast<std::size_t>((r + 1) * side + c)]})->fillRandom(seed++);
+        }
+    big->setInference("bp[maxiter=1]");
+    status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("not converged after 1 sweep")), qPrintable(status));
+    QVERIFY2(status.contains(QStringLiteral("try damping (e.g. damping=0.5) or another schedule (schedule=residual)")),
+             qPrintable(status));
+    QVERIFY2(!status.contains(QStringLiteral("exact")), qPrintable(status));
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

@@ -21,9 +21,14 @@ public:
         std::map<std::pair<qint64, qint64>, std::vector<double>> factorToVariable;  // (factor, variable)
         std::map<std::pair<qint64, qint64>, std::vector<double>> variableToFactor;  // (factor, variable)
         bool converged = false;
+        bool exact = false;  // exact by construction: one pass (junction tree, BP on a forest)
         int iterations = 0;
+        double maxDiff = 0.0;  // the largest belief change of the last sweep
         double logZ = 0.0;
         QString method;
+        // After a run that did not converge: the junction tree's table
+        // entries when exact inference is cheap for this graph, else 0.
+        double exactTableEntries = 0.0;
     };
 
     explicit InferenceResults(QObject* parent = nullptr) : QObject(parent) {}

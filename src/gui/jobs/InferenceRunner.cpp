@@ -5,9 +5,13 @@
 #include "factorgraph/VariableNode.h"
 #include "factorgraph/engine/CompiledGraph.h"
 #include "factorgraph/engine/InferenceRegistry.h"
+#include "factorgraph/engine/JunctionTree.h"
 #include "framework/FWError.h"
 #include "gui/app/EditorContext.h"
 
+#include <QStringList>
+
+#include <algorithm>
 #include <memory>
 
 namespace {
@@ -20,6 +24,22 @@ struct InferenceJob {
     std::vector<qint64> variableIds;  // model variable index -> id
     std::vector<qint64> factorIds;    // model factor index -> id
 };
+
+// Exact inference counts as cheap up to this many junction-tree table
+// entries (80 MB of doubles, well under a second); the tree is only sized
+// for graphs of up to smallGraphVariables, so that sizing it stays quick.
+constexpr double smallExactEntries = 1e7;
+constexpr std::size_t smallGraphVariables = 2000;
+
+// The junction tree's table entries when exact inference is cheap, else 0.
+double smallJunctionTree(const DiscreteModel& model) {
+    if (model.variables.size() > smallGraphVariables) return 0;
+    try {
+        return JunctionTree(model, smallExactEntries).tableEntries();
+    } catch (const FWError&) {
+        return 0;
+    }
+}
 
 InferenceResults::GraphResult solve(const InferenceJob& job, const InferenceControl& control) {
     const CompiledGraph graph(job.model);
@@ -43,9 +63,55 @@ InferenceResults::GraphResult solve(const InferenceJob& job, const InferenceCont
         }
     }
     out.converged = result.converged;
+    out.exact = result.exact;
     out.iterations = result.iterations;
+    out.maxDiff = result.maxDiff;
     out.logZ = result.logZ;
+    if (!result.converged && !result.exact && !result.stopped) out.exactTableEntries = smallJunctionTree(job.model);
     return out;
+}
+
+QString sweeps(int n) { return n == 1 ? QStringLiteral("1 sweep") : QStringLiteral("%1 sweeps").arg(n); }
+
+// What to try after BP did not converge: more damping, another schedule,
+// and exact inference when its junction tree is small.
+QString suggestions(const InferenceSettings& settings, double exactTableEntries) {
+    QStringList tries;
+    double damping = 0;
+    if (const std::string* d = settings.find("damping")) InferenceSettings::parseNumber(*d, damping);
+    tries << (damping > 0 ? QStringLiteral("more damping (now %1, e.g. damping=%2)")
+                                .arg(damping)
+                                .arg(std::min(0.9, damping + 0.3))
+                          : QStringLiteral("damping (e.g. damping=0.5)"));
+    const std::string* schedule = settings.find("schedule");
+    const QString current = schedule ? QString::fromStdString(*schedule) : QStringLiteral("seq");
+    tries << QStringLiteral("another schedule (schedule=%1)")
+                 .arg(current == QLatin1String("residual") ? QStringLiteral("seq") : QStringLiteral("residual"));
+    if (exactTableEntries > 0)
+        tries << QStringLiteral("exact inference, which is cheap here (its junction tree has %1 table entries)")
+                     .arg(exactTableEntries, 0, 'f', 0);
+    const QString last = tries.takeLast();
+    return QStringLiteral("try %1 or %2").arg(tries.join(QStringLiteral(", ")), last);
+}
+
+// The status line of a finished run, in the words of fgcontrol-cli infer:
+// exact methods (and BP's pass over a forest) take one pass, BP sweeps.
+QString summaryOf(const QString& graphName, const InferenceSettings& settings, const InferenceResults::GraphResult& r) {
+    QString outcome;
+    if (r.exact)
+        outcome = settings.method() == "bp" || settings.method() == "maxprod"
+                      ? QStringLiteral("converged, 1 pass (exact on a forest)")
+                      : QStringLiteral("exact, 1 pass");
+    else if (r.converged)
+        outcome = QStringLiteral("converged after %1").arg(sweeps(r.iterations));
+    else
+        outcome = QStringLiteral("not converged after %1 (largest change %2); %3")
+                      .arg(sweeps(r.iterations))
+                      .arg(r.maxDiff, 0, 'g', 3)
+                      .arg(suggestions(settings, r.exactTableEntries));
+    return QStringLiteral("Inference on '%1' (%2): %3, log Z = %4")
+        .arg(graphName, r.method, outcome)
+        .arg(r.logZ, 0, 'g', 6);
 }
 }  // namespace
 
@@ -67,7 +133,8 @@ bool InferenceRunner::start(FactorGraph* graph) {
     try {
         job->model = graph->toDiscreteModel();
         job->evidence = graph->collectEvidence();
-        job->settings = graph->inference();
+        // Canonical (every key present), for the advice after a run.
+        job->settings = InferenceRegistry::canonical(graph->inference());
     } catch (const FWError& e) {
         emit finished(false, QString::fromStdString(e.what()));
         return false;
@@ -80,7 +147,7 @@ bool InferenceRunner::start(FactorGraph* graph) {
     spec.title = QStringLiteral("Inference on '%1'").arg(graphName_);
     spec.busy = {graphId};
     spec.cancel = JobRunner::Cancel::DropResult;
-    spec.step = [this, job, graphId](const std::atomic<bool>& cancel) -> JobRunner::Delivery {
+    spec.step = [this, job, graphId, settings = job->settings](const std::atomic<bool>& cancel) -> JobRunner::Delivery {
         InferenceControl control;
         control.stop = &cancel;
         control.onSweep = [this](int iterations, double maxDiff) {
@@ -88,14 +155,10 @@ bool InferenceRunner::start(FactorGraph* graph) {
             return true;
         };
         auto result = std::make_shared<InferenceResults::GraphResult>(solve(*job, control));
-        return [this, result, graphId] {
+        return [this, result, graphId, settings] {
             auto* g = dynamic_cast<FactorGraph*>(context_->findById(graphId));
             if (!g) throw FWError("the graph was deleted during inference");
-            summary_ = QStringLiteral("Inference on '%1' (%2): %3, %4 iterations, log Z = %5")
-                           .arg(g->name(), result->method,
-                                result->converged ? QStringLiteral("converged") : QStringLiteral("not converged"))
-                           .arg(result->iterations)
-                           .arg(result->logZ, 0, 'g', 6);
+            summary_ = summaryOf(g->name(), settings, *result);
             context_->results()->store(graphId, *result);
         };
     };
