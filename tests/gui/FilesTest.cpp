@@ -10,6 +10,7 @@
 #include "gui/views/BasicSerializableVisualizer.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
+#include "gui/app/ScreenshotScript.h"
 #include "gui/canvas/FactorGraphScene.h"
 #include "gui/canvas/MessageDisplayItem.h"
 #include "gui/commands/FactorContentsCommand.h"
@@ -17,6 +18,7 @@
 
 #include <QApplication>
 #include <QFile>
+#include <QFileInfo>
 #include <QLineEdit>
 #include <QFileDialog>
 #include <QMenu>
@@ -24,6 +26,8 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -45,6 +49,7 @@ private slots:
     void messageDisplaysStayWithTheirGraphAcrossSwitchesAndSaves();
     void tracesAreImportedAndExportedThroughTheFileMenu();
     void openingADataFileFromTheFileMenuMarksTheSetupModified();
+    void screenshotRunsLeaveTheRecentFilesAlone();
 };
 
 namespace {
@@ -400,6 +405,39 @@ void FilesTest::openingADataFileFromTheFileMenuMarksTheSetupModified() {
     QVERIFY(window.isWindowModified());
     QVERIFY(window.saveTo(path));
     QVERIFY(!window.isWindowModified());
+}
+
+void FilesTest::screenshotRunsLeaveTheRecentFilesAlone() {
+    // The user's settings in a temporary place for this test.
+    QTemporaryDir settingsDir, dir;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+    const QStringList earlier = {QStringLiteral("/somewhere/earlier.xml")};
+    QSettings().setValue(QStringLiteral("recentFiles"), earlier);
+    const QString setup = QFileInfo(GuiTest::example(QStringLiteral("default.xml"))).absoluteFilePath();
+    {
+        MainWindow window;
+        ScreenshotScript script;
+        script.output = dir.filePath(QStringLiteral("shot.png"));
+        script.setup = setup;
+        QCOMPARE(script.run(window), 0);
+        QVERIFY(QFile::exists(script.output));
+    }
+    QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList(), earlier);
+    {
+        // A user's window does remember what it opened, in File -> Open recent.
+        MainWindow window;
+        window.show();
+        QVERIFY(window.openFileAndWait(setup));
+        QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList(), QStringList({setup}) + earlier);
+        QMenu* recent = nullptr;
+        for (QMenu* m : window.findChildren<QMenu*>())
+            if (m->title() == QStringLiteral("Open &recent")) recent = m;
+        QVERIFY(recent);
+        QCOMPARE(recent->actions().size(), 2);
+        QCOMPARE(recent->actions().first()->text(), setup);
+    }
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                       QStandardPaths::writableLocation(QStandardPaths::GenericConfigLocation));
 }
 
 std::unique_ptr<QObject> makeFilesTest() { return std::make_unique<FilesTest>(); }

@@ -521,6 +521,8 @@ void MainWindow::updateRecentMenu() {
 }
 
 void MainWindow::addRecentFile(const QString& path) {
+    // The list is the user's: runs without one (--screenshot, tests) leave it alone.
+    if (!interactive_) return;
     QSettings settings;
     QStringList files = settings.value(QStringLiteral("recentFiles")).toStringList();
     const QString absolute = QFileInfo(path).absoluteFilePath();

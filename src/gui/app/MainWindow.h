@@ -52,7 +52,8 @@ public:
     QString currentPath() const { return path_; }
 
     // Tests and --screenshot run without message boxes: errors go to
-    // lastError() and the status bar instead.
+    // lastError() and the status bar instead; and the files they open or
+    // save do not enter the user's recent-files list.
     void setInteractive(bool interactive) { interactive_ = interactive; }
     QString lastError() const { return lastError_; }
 
