@@ -29,6 +29,8 @@
 #include "trainers/GraphTrainer.h"
 
 #include <QApplication>
+#include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QUndoStack>
@@ -76,6 +78,7 @@ private slots:
     void encodingViewNeverSeesAnEmptyRange();
     void trainerDockTrainsNRoundsOnAWorker();
     void trainerDockStopCancels();
+    void afterAStoppedContinuousRunTheProgressAgreesWithTheRounds();
     void trainerDockShowsAnErrorAndKeepsTheWindow();
     void experimentRunsOnAWorkerAndShowsItsMetrics();
     void pendulumWorkflowExploreTrainControlEvaluate();
@@ -379,6 +382,47 @@ void LearningViewsTest::trainerDockStopCancels() {
     QCOMPARE(dock->roundsThisRun(), 1);
     QCOMPARE(trainer->stepsDone(), stepsBefore + 1);
     QCOMPARE(int(trainer->logLikelihoodHistory().size()), stepsBefore + 1);
+}
+
+void LearningViewsTest::afterAStoppedContinuousRunTheProgressAgreesWithTheRounds() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    auto* pendulum = findNamed<SimulatedPendulum>(window.context()->root(), QStringLiteral("pendulum"));
+    auto* trainer = findNamed<GraphTrainer>(window.context()->root(), QStringLiteral("trainer"));
+    QVERIFY(pendulum && trainer);
+    pendulum->explore(300);
+    auto dock = createView<GraphTrainerVisualizer>(trainer, QStringLiteral("trainer"), window.context());
+    QVERIFY(dock);
+    dock->show();
+    auto* progress = dock->findChild<QProgressBar*>(QStringLiteral("trainingProgress"));
+    QVERIFY(progress);
+    auto shows = [&dock](const QString& text) {
+        for (QLabel* l : dock->findChildren<QLabel*>())
+            if (l->isVisible() && l->text() == text) return true;
+        return false;
+    };
+    // Two continuous runs, each stopped with the button: the bar counts the
+    // run's rounds (not a full 100 %), the message says the same and the
+    // trainer's total.
+    for (int run = 0; run < 2; ++run) {
+        QVERIFY(GuiTest::clickButton(dock.get(), QStringLiteral("startTraining")));
+        QTRY_VERIFY_WITH_TIMEOUT(dock->roundsThisRun() >= 2, 30000);
+        QVERIFY(GuiTest::clickButton(dock.get(), QStringLiteral("stopTraining")));
+        QVERIFY(dock->waitUntilIdle(30000));
+        const int rounds = dock->roundsThisRun();
+        QCOMPARE(progress->value(), rounds);
+        QCOMPARE(progress->text(), QStringLiteral("%1 rounds, stopped").arg(rounds));
+        QCOMPARE(int(trainer->logLikelihoodHistory().size()), trainer->stepsDone());
+        const QString message =
+            QStringLiteral("Training stopped after %1 rounds; %2 done in total").arg(rounds).arg(trainer->stepsDone());
+        QVERIFY2(shows(message), qPrintable(message));
+    }
+    // Train N counts towards its N.
+    dock->stepsBox()->setValue(2);
+    QVERIFY(GuiTest::clickButton(dock.get(), QStringLiteral("trainSteps")));
+    QVERIFY(dock->waitUntilIdle(30000));
+    QCOMPARE(progress->text(), QStringLiteral("2 of 2 rounds"));
 }
 
 void LearningViewsTest::trainerDockShowsAnErrorAndKeepsTheWindow() {

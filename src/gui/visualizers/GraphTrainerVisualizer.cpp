@@ -42,6 +42,7 @@ GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorCont
     steps_->setValue(trainer ? trainer->rounds() : 10);
     steps_->setPrefix(tr("N = "));
     steps_->setToolTip(tr("Rounds for Train N"));
+    progress_->setObjectName(QStringLiteral("trainingProgress"));
     progress_->setRange(0, 1);
     progress_->setValue(0);
     lastLL_->setObjectName(QStringLiteral("lastLogLikelihood"));
@@ -68,10 +69,11 @@ GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorCont
         if (!ok) {
             finish(false, tr("Training stopped after %1 rounds: %2").arg(roundsDone_).arg(message));
         } else if (stopRequested_ || roundStopped_) {
-            finish(true, tr("Training stopped after %1 rounds").arg(roundsDone_));
+            finish(true, tr("Training stopped after %1; %2").arg(roundsText(roundsDone_), totalText()));
         } else {
-            finish(true,
-                   tr("Trained %1 rounds; log-likelihood %2").arg(roundsDone_).arg(lastLogLikelihood_, 0, 'g', 8));
+            finish(true, tr("Trained %1; %2; log-likelihood %3")
+                             .arg(roundsText(roundsDone_), totalText())
+                             .arg(lastLogLikelihood_, 0, 'g', 8));
         }
     });
     if (trainer) {
@@ -87,6 +89,15 @@ GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorCont
 
 GraphTrainerVisualizer::~GraphTrainerVisualizer() {
     disconnect(jobs_, nullptr, this, nullptr);  // the runner's end must not reach a half-destroyed dock
+}
+
+QString GraphTrainerVisualizer::roundsText(int rounds) const {
+    return rounds == 1 ? tr("1 round") : tr("%1 rounds").arg(rounds);
+}
+
+QString GraphTrainerVisualizer::totalText() const {
+    const GraphTrainer* t = trainer();
+    return tr("%1 done in total").arg(t ? t->stepsDone() : 0);
 }
 
 GraphTrainer* GraphTrainerVisualizer::trainer() const {
@@ -130,6 +141,7 @@ bool GraphTrainerVisualizer::start(int rounds) {
     if (roundsAsked_ > 0) {
         progress_->setRange(0, roundsAsked_);
         progress_->setValue(0);
+        progress_->setFormat(tr("%v of %m rounds"));
     } else {
         progress_->setRange(0, 0);  // busy indicator
     }
@@ -204,8 +216,11 @@ void GraphTrainerVisualizer::finish(bool ok, const QString& message) {
         context()->push(new TrainingCommand(context(), tr("Train '%1' (%2 rounds)").arg(trainer()->name()).arg(roundsDone_),
                                             std::move(before_), TrainedState::of(trainer())));
     before_ = TrainedState();
+    // A continuous run has no goal to be a share of: the bar counts its
+    // rounds, as the message does, rather than showing a full 100 %.
     progress_->setRange(0, std::max(1, roundsAsked_ > 0 ? roundsAsked_ : roundsDone_));
     progress_->setValue(roundsDone_);
+    progress_->setFormat(roundsAsked_ > 0 ? tr("%v of %m rounds") : tr("%v rounds, stopped"));
     if (ok) {
         if (context()) context()->showStatus(message);
         state_->setText(message);
@@ -245,9 +260,8 @@ void GraphTrainerVisualizer::updateControls() {
                                                                  .arg(roundsDone_ + 1)
                                                                  .arg(roundsAsked_)
                                                                  .arg(t->stepsDone())
-                                                           : tr("training continuously: %1 rounds, %2 done in total")
-                                                                 .arg(roundsDone_)
-                                                                 .arg(t->stepsDone())));
+                                                           : tr("training continuously: %1, %2")
+                                                                 .arg(roundsText(roundsDone_), totalText())));
     else if (errorLabel_->message().isEmpty() && state_->text().isEmpty())
         state_->setText(tr("idle — %1 rounds done").arg(t->stepsDone()));
 }

@@ -64,6 +64,8 @@ private:
     void showError(const QString& message);
     void updateControls();
     GraphTrainer* trainer() const;
+    QString roundsText(int rounds) const;  // "1 round", "5 rounds"
+    QString totalText() const;             // the trainer's rounds over all runs
 
     QLabel* title_;
     QPushButton* startButton_;
