@@ -72,6 +72,7 @@ private slots:
     void softEvidenceDialogKeepsRefusedInputForCorrection();
     void inferenceStatusCountsPassesAndSweepsAsTheCliDoes();
     void bpThatDoesNotConvergeSuggestsWhatToTry();
+    void errorLinesNameObjectsByNameAndAddTheIdOnlyWhenNamesClash();
 };
 
 namespace {
@@ -923,6 +924,40 @@ void CanvasTest::bpThatDoesNotConvergeSuggestsWhatToTry() {
     QVERIFY2(status.contains(QStringLiteral("try damping (e.g. damping=0.5) or another schedule (schedule=residual)")),
              qPrintable(status));
     QVERIFY2(!status.contains(QStringLiteral("exact")), qPrintable(status));
+}
+
+void CanvasTest::errorLinesNameObjectsByNameAndAddTheIdOnlyWhenNamesClash() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* v = g->addVariable(QStringLiteral("x"), 2, QPointF(0, 0));
+    window.canvas()->sync();
+    // The soft-evidence dialog with one value too many: its error line.
+    auto refusalFor = [&window]() {
+        std::unique_ptr<QMenu> menu(window.canvas()->contextMenuAt(QPointF(0, 0), &window));
+        QString shown;
+        QAction* soft = nullptr;
+        for (QAction* a : menu->actions())
+            if (a->text() == QStringLiteral("Soft evidence...")) soft = a;
+        if (!soft) return QStringLiteral("no Soft evidence entry");
+        QTimer::singleShot(0, [&shown] {
+            auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            QTest::keyClicks(dialog->findChild<QLineEdit*>(QStringLiteral("softEvidenceValues")), QStringLiteral("1 2 3"));
+            QTest::mouseClick(dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok), Qt::LeftButton);
+            shown = dialog->findChild<QLabel*>(QStringLiteral("softEvidenceError"))->text();
+            dialog->reject();
+        });
+        soft->trigger();
+        return shown;
+    };
+    const QString problem = QStringLiteral("parameter 'evidence': evidence has 3 entries, but the variable has 2 states");
+    QCOMPARE(refusalFor(), QStringLiteral("'x', ") + problem);
+    // Another object called x elsewhere in the setup: now the id tells them apart.
+    auto* other = new FactorGraph(QStringLiteral("other"), window.context()->root());
+    other->addVariable(QStringLiteral("x"), 2);
+    QCOMPARE(refusalFor(), QStringLiteral("'x' (id %1), ").arg(v->id()) + problem);
+    QVERIFY(v->localEvidence().empty());
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

@@ -448,6 +448,9 @@ void LearningViewsTest::trainerDockShowsAnErrorAndKeepsTheWindow() {
     QVERIFY(!dock->trainSteps());
     QVERIFY(!dock->isRunning());
     QVERIFY2(!dock->lastError().isEmpty(), "the error is shown in the dock");
+    // Objects are named by name, not by id and class.
+    QCOMPARE(dock->lastError(),
+             QStringLiteral("Cannot train 't': trainer 'c': the graph has no observed variable; nothing to learn"));
     QVERIFY(status.count() >= 1);
     QVERIFY(status.back().at(0).toString().contains(dock->lastError()));
     QVERIFY(!context->isBusy(graph));

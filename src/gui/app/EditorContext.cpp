@@ -67,7 +67,7 @@ bool EditorContext::push(QUndoCommand* command) {
         return true;
     } catch (const FWError& e) {
         delete command;
-        lastRefusal_ = QString::fromStdString(e.what());
+        lastRefusal_ = errorText(e);
         emit statusMessage(lastRefusal_);
         emit modelEdited();
         return false;
@@ -132,11 +132,28 @@ bool EditorContext::stepHistory(bool back) {
         else
             undoStack_->redo();
     } catch (const FWError& e) {
-        emit statusMessage(QString::fromStdString(e.what()));
+        emit statusMessage(errorText(e));
         emit modelEdited();
         return false;
     }
     return true;
+}
+
+QString EditorContext::errorText(const FWError& error) const {
+    const FWError::Location& where = error.where();
+    FWSerializable* object = where.objectId >= 0 ? findById(where.objectId) : nullptr;
+    if (!object) return QString::fromStdString(error.what());
+    int sameName = 0;
+    root_->forEachDescendant([&](FWSerializable* o) { sameName += o->name() == object->name() ? 1 : 0; });
+    std::string who = "'" + object->name().toStdString() + "'";
+    if (sameName > 1 || object->name().isEmpty()) who += " (id " + std::to_string(where.objectId) + ")";
+    if (!where.parameter.empty()) who += ", parameter '" + where.parameter + "'";
+    // The file and position stay as they are; the object part is ours.
+    FWError::Location rest = where;
+    rest.objectId = -1;
+    rest.objectType.clear();
+    rest.parameter.clear();
+    return QString::fromStdString(FWError(who + ": " + error.problem(), rest).what());
 }
 
 FactorGraph* EditorContext::canvasGraph() const { return dynamic_cast<FactorGraph*>(findById(canvasGraphId_)); }

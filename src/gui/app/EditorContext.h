@@ -9,6 +9,7 @@
 #include <memory>
 
 class FactorGraph;
+class FWError;
 class InferenceResults;
 class QUndoCommand;
 class QUndoStack;
@@ -62,6 +63,10 @@ public:
     void setCanvasGraph(FactorGraph* graph);
 
     void showStatus(const QString& message) { emit statusMessage(message); }
+    // An error as the editor shows it: an object of this setup named by its
+    // name (with its id only when another object has the same name), not by
+    // id and class.
+    QString errorText(const FWError& error) const;
 
     /// @name Requests other parts of the window carry out
     /// @{

@@ -620,7 +620,8 @@ void MainWindow::openFile(const QString& path, FWSetupFile::DataUse use) {
                                               .arg(skipped.size()));
             emit openFinished(true);
         } catch (const FWError& e) {
-            showError(tr("Cannot load %1").arg(QFileInfo(path).fileName()), QString::fromStdString(e.what()));
+            // The objects named are those of the current setup.
+            showError(tr("Cannot load %1").arg(QFileInfo(path).fileName()), context_->errorText(e));
             emit openFinished(false);
         }
         return;
@@ -827,7 +828,7 @@ bool MainWindow::importTrace(const QString& csvPath, bool clamp) {
     try {
         imported = TraceCsv::read(csvPath, *model, clamp);
     } catch (const FWError& e) {
-        showError(title, QString::fromStdString(e.what()));
+        showError(title, context_->errorText(e));
         return false;
     }
     const int steps = imported.trace.steps();
@@ -854,7 +855,7 @@ bool MainWindow::exportTrace(const QString& csvPath) {
     try {
         TraceCsv::write(*model, csvPath);
     } catch (const FWError& e) {
-        showError(title, QString::fromStdString(e.what()));
+        showError(title, context_->errorText(e));
         return false;
     }
     setStatus(tr("Wrote %1 steps of '%2' to %3").arg(model->recordedSteps()).arg(model->name(), csvPath));

@@ -136,7 +136,7 @@ bool InferenceRunner::start(FactorGraph* graph) {
         // Canonical (every key present), for the advice after a run.
         job->settings = InferenceRegistry::canonical(graph->inference());
     } catch (const FWError& e) {
-        emit finished(false, QString::fromStdString(e.what()));
+        emit finished(false, context_->errorText(e));
         return false;
     }
     for (VariableNode* v : graph->variables()) job->variableIds.push_back(v->id());

@@ -81,6 +81,7 @@ void JobRunner::runStep() {
             outcome.delivery = step(*cancel);
         } catch (const FWError& e) {
             outcome.error = QString::fromStdString(e.what());
+            outcome.failure = std::make_shared<FWError>(e);
         } catch (const std::exception& e) {
             outcome.error = QString::fromLocal8Bit(e.what());
         }
@@ -133,13 +134,13 @@ void JobRunner::stepEnded() {
     const Outcome outcome = future.result();
     watcher_.setFuture(QFuture<Outcome>());  // delivered once, whoever asks
     if (!outcome.error.isEmpty()) {
-        end(false, outcome.error);
+        end(false, outcome.failure && context_ ? context_->errorText(*outcome.failure) : outcome.error);
         return;
     }
     try {
         if (outcome.delivery) outcome.delivery();
     } catch (const FWError& e) {
-        end(false, QString::fromStdString(e.what()));
+        end(false, context_ ? context_->errorText(e) : QString::fromStdString(e.what()));
         return;
     }
     if (!running_) return;  // the delivery ended the job

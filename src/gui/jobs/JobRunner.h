@@ -10,6 +10,7 @@
 #include <vector>
 
 class EditorContext;
+class FWError;
 class FWRoot;
 class FWSerializable;
 
@@ -88,6 +89,8 @@ private:
     struct Outcome {
         Delivery delivery;
         QString error;
+        // An FWError, worded on the GUI thread (EditorContext::errorText).
+        std::shared_ptr<FWError> failure;
     };
 
     EditorContext* context_;

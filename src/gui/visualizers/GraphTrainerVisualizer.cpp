@@ -127,7 +127,12 @@ bool GraphTrainerVisualizer::start(int rounds) {
         copyTrainer_ = copyTrainer;
         before_ = TrainedState::of(t);
     } catch (const FWError& e) {
-        showError(tr("Cannot train '%1': %2").arg(t->name(), QString::fromStdString(e.what())));
+        // The line names the trainer already; other objects by their names.
+        const bool aboutTrainer = e.where().objectId == t->id() && e.where().parameter.empty() && e.where().file.empty();
+        const QString why = aboutTrainer ? QString::fromStdString(e.problem())
+                            : context()  ? context()->errorText(e)
+                                         : QString::fromStdString(e.what());
+        showError(tr("Cannot train '%1': %2").arg(t->name(), why));
         emit trainingFinished(false, errorLabel_->message());
         return false;
     }
