@@ -31,7 +31,14 @@
 #include <QFile>
 #include <QMimeData>
 #include <QStatusBar>
+#include <QDialogButtonBox>
+#include <QLabel>
 #include <QMenu>
+#include <QRegularExpression>
+#include <QStatusBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTimer>
 #include <QSignalSpy>
 #include <QScrollBar>
 #include <QWheelEvent>
@@ -61,6 +68,11 @@ private slots:
     void cutIsOneUndoStep();
     void pasteRefusesGarbageWithOneLineAndChangesNothing();
     void createTrainersForTheSelectedFactorsInOneStep();
+    void messageDisplaysAreUndoableEditsThatStayWithTheirGraph();
+    void softEvidenceDialogKeepsRefusedInputForCorrection();
+    void inferenceStatusCountsPassesAndSweepsAsTheCliDoes();
+    void bpThatDoesNotConvergeSuggestsWhatToTry();
+    void errorLinesNameObjectsByNameAndAddTheIdOnlyWhenNamesClash();
 };
 
 namespace {
@@ -81,6 +93,25 @@ FWSerializable* childNamed(FactorGraph* g, const QString& name) {
     for (FWSerializable* c : g->children())
         if (c->name() == name) return c;
     return nullptr;
+}
+
+// The window's action whose text starts with `prefix` (menus: "&Undo", ...).
+QAction* actionStartingWith(MainWindow& w, const QString& prefix) {
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->text().startsWith(prefix)) return a;
+    return nullptr;
+}
+
+// "Edit on the canvas" from the graph's right-click menu in the configuration window.
+bool editOnTheCanvas(MainWindow& w, qint64 graphId) {
+    std::unique_ptr<QMenu> menu(w.configuration()->contextMenuFor(graphId, &w));
+    if (!menu) return false;
+    for (QAction* a : menu->actions())
+        if (a->text() == QStringLiteral("Edit on the canvas")) {
+            a->trigger();
+            return true;
+        }
+    return false;
 }
 }  // namespace
 
@@ -687,6 +718,246 @@ void CanvasTest::createTrainersForTheSelectedFactorsInOneStep() {
     QCOMPARE(stack->count(), 2);
     window.context()->undo();
     QCOMPARE(learner->trainers().size(), std::size_t(2));
+}
+
+void CanvasTest::messageDisplaysAreUndoableEditsThatStayWithTheirGraph() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY2(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))), qPrintable(window.lastError()));
+    EditorContext* context = window.context();
+    FactorGraph* first = graphOf(window);
+    auto* second = new FactorGraph(QStringLiteral("second"), context->root());
+    VariableNode* w = second->addVariable(QStringLiteral("w"), 2);
+    second->addFactor(QStringLiteral("g"), {w});
+    QVERIFY(!window.isWindowModified());
+    FactorNode* f = first->factors().back();
+    VariableNode* v = f->variables().front();
+    ConnectionItem* c = window.canvas()->connectionItem(f->id(), v->id());
+    QVERIFY(c);
+    const int before = window.canvas()->messageDisplays().size();
+
+    // Dropping a display is an edit: the window is modified, and undo and redo take it away and back.
+    const QPointF box = c->arrowBoxCenter(ConnectionItem::Direction::VariableToFactor);
+    const QPointF dropAt = box + QPointF(90, 70);
+    window.canvasView()->centerOn(box);
+    GuiTest::drag(window.canvasView(), Qt::RightButton, box, dropAt);
+    QCOMPARE(window.canvas()->messageDisplays().size(), before + 1);
+    QVERIFY(window.isWindowModified());
+    QAction* undo = actionStartingWith(window, QStringLiteral("&Undo"));
+    QAction* redo = actionStartingWith(window, QStringLiteral("&Redo"));
+    QVERIFY(undo && redo);
+    QCOMPARE(undo->text(), QStringLiteral("&Undo add message display"));
+    undo->trigger();
+    QCOMPARE(window.canvas()->messageDisplays().size(), before);
+    QVERIFY(!window.isWindowModified());
+    redo->trigger();
+    QCOMPARE(window.canvas()->messageDisplays().size(), before + 1);
+    QVERIFY(window.isWindowModified());
+    auto displayOfTheDrop = [&]() -> MessageDisplayItem* {
+        for (MessageDisplayItem* m : window.canvas()->messageDisplays())
+            if (m->factorId() == f->id() && m->direction() == ConnectionItem::Direction::VariableToFactor) return m;
+        return nullptr;
+    };
+    QVERIFY(displayOfTheDrop());
+    const QPointF placed = displayOfTheDrop()->pos();
+
+    // Another graph on the canvas and back: the display comes back where it was.
+    QVERIFY(editOnTheCanvas(window, second->id()));
+    QCOMPARE(graphOf(window), second);
+    QCOMPARE(window.canvas()->messageDisplays().size(), 0);
+    QVERIFY(editOnTheCanvas(window, first->id()));
+    QCOMPARE(window.canvas()->messageDisplays().size(), before + 1);
+    QVERIFY(displayOfTheDrop());
+    QCOMPARE(displayOfTheDrop()->pos(), placed);
+
+    // Removed with Delete: one more edit, undone while another graph is shown
+    // it comes back with its graph.
+    window.canvas()->clearSelection();
+    displayOfTheDrop()->setSelected(true);
+    window.canvasView()->setFocus();
+    QTest::keyClick(window.canvasView()->viewport(), Qt::Key_Delete);
+    QVERIFY(!displayOfTheDrop());
+    QCOMPARE(undo->text(), QStringLiteral("&Undo remove message display"));
+    QVERIFY(editOnTheCanvas(window, second->id()));
+    undo->trigger();
+    QCOMPARE(window.canvas()->messageDisplays().size(), 0);
+    QVERIFY(editOnTheCanvas(window, first->id()));
+    QVERIFY(displayOfTheDrop());
+    QCOMPARE(displayOfTheDrop()->pos(), placed);
+
+    // Quit asks to save; cancelling keeps the window open.
+    window.setInteractive(true);
+    bool asked = false;
+    QTimer::singleShot(0, [&asked] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        QVERIFY(box);
+        asked = true;
+        box->button(QMessageBox::Cancel)->click();
+    });
+    QAction* quit = actionStartingWith(window, QStringLiteral("&Quit"));
+    QVERIFY(quit);
+    quit->trigger();
+    window.setInteractive(false);
+    QVERIFY(asked);
+    QVERIFY(window.isVisible());
+}
+
+void CanvasTest::softEvidenceDialogKeepsRefusedInputForCorrection() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* v = g->addVariable(QStringLiteral("x"), 2, QPointF(0, 0));
+    window.canvas()->sync();
+    std::unique_ptr<QMenu> menu(window.canvas()->contextMenuAt(QPointF(0, 0), &window));
+    QVERIFY(menu);
+    QAction* soft = nullptr;
+    for (QAction* a : menu->actions())
+        if (a->text() == QStringLiteral("Soft evidence...")) soft = a;
+    QVERIFY(soft);
+    // Typed as a user would: a bad entry, then the wrong count, then a good vector.
+    QStringList errorsSeen, textsKept;
+    bool closed = false;
+    QTimer::singleShot(0, [&] {
+        auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+        QVERIFY(dialog);
+        auto* values = dialog->findChild<QLineEdit*>(QStringLiteral("softEvidenceValues"));
+        auto* error = dialog->findChild<QLabel*>(QStringLiteral("softEvidenceError"));
+        auto* ok = dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+        QVERIFY(values && error && ok);
+        for (const QString& typed : {QStringLiteral("0.2 O.8"), QStringLiteral("0.2 0.8 0.1")}) {
+            values->clear();
+            QTest::keyClicks(values, typed);
+            QTest::mouseClick(ok, Qt::LeftButton);
+            QVERIFY(dialog->isVisible());
+            errorsSeen << (error->isVisible() ? error->text() : QString());
+            textsKept << values->text();
+        }
+        values->clear();
+        QTest::keyClicks(values, QStringLiteral("0.2 0.8"));
+        QTest::mouseClick(ok, Qt::LeftButton);
+        closed = !dialog->isVisible();
+    });
+    soft->trigger();
+    QVERIFY(closed);
+    QCOMPARE(textsKept, QStringList({QStringLiteral("0.2 O.8"), QStringLiteral("0.2 0.8 0.1")}));
+    QCOMPARE(errorsSeen.size(), 2);
+    QCOMPARE(errorsSeen[0], QStringLiteral("'O.8' is not a number"));
+    QVERIFY2(errorsSeen[1].contains(QStringLiteral("3 entries, but the variable has 2 states")), qPrintable(errorsSeen[1]));
+    QCOMPARE(v->localEvidence(), std::vector<double>({0.2, 0.8}));
+    QCOMPARE(window.context()->undoStack()->count(), 1);
+}
+
+namespace {
+// Inference → Run inference, as a user starts it; the status line it leaves.
+QString runInferenceFromTheMenu(MainWindow& window) {
+    QAction* run = actionStartingWith(window, QStringLiteral("&Run inference"));
+    if (!run) return QStringLiteral("no Run inference action");
+    run->trigger();
+    window.inference()->waitForFinished();
+    QApplication::processEvents();
+    return window.statusBar()->currentMessage();
+}
+}  // namespace
+
+void CanvasTest::inferenceStatusCountsPassesAndSweepsAsTheCliDoes() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY2(window.openFileAndWait(GuiTest::example(QStringLiteral("grid-4x4.xml"))), qPrintable(window.lastError()));
+    FactorGraph* g = graphOf(window);
+    // fgcontrol-cli infer: exact methods report "converged yes 1", one pass.
+    g->setInference("exact");
+    QString status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("): exact, 1 pass, log Z = ")), qPrintable(status));
+    QVERIFY2(!status.contains(QStringLiteral("iteration")), qPrintable(status));
+    // Loopy BP counts sweeps.
+    g->setInference("bp[schedule=seq]");
+    status = runInferenceFromTheMenu(window);
+    QVERIFY2(QRegularExpression(QStringLiteral("\\): converged after \\d+ sweeps, log Z = ")).match(status).hasMatch(),
+             qPrintable(status));
+    // BP on a tree is one exact pass, as the CLI reports it.
+    window.newSetup();
+    FactorGraph* chain = graphOf(window);
+    VariableNode* a = chain->addVariable(QStringLiteral("a"), 2);
+    VariableNode* b = chain->addVariable(QStringLiteral("b"), 3);
+    chain->addFactor(QStringLiteral("f"), {a, b})->fillRandom(3);
+    chain->addFactor(QStringLiteral("g"), {b})->fillRandom(4);
+    chain->setInference("bp");
+    status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("): converged, 1 pass (exact on a forest), log Z = ")), qPrintable(status));
+}
+
+void CanvasTest::bpThatDoesNotConvergeSuggestsWhatToTry() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY2(window.openFileAndWait(GuiTest::example(QStringLiteral("grid-4x4.xml"))), qPrintable(window.lastError()));
+    FactorGraph* g = graphOf(window);
+    // One sweep is not enough on a loopy grid.
+    g->setInference("bp[maxiter=1]");
+    QString status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("not converged after 1 sweep (largest change ")), qPrintable(status));
+    QVERIFY2(status.contains(QStringLiteral("try damping (e.g. damping=0.5), another schedule (schedule=residual) or "
+                                            "exact inference, which is cheap here (its junction tree has ")),
+             qPrintable(status));
+    g->setInference("bp[maxiter=1,damping=0.2,schedule=residual]");
+    status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("try more damping (now 0.2, e.g. damping=0.5), another schedule (schedule=seq)")),
+             qPrintable(status));
+
+    // A 30 x 30 grid: loopy, and its junction tree is far from small, so
+    // exact inference is not suggested.
+    window.newSetup();
+    FactorGraph* big = graphOf(window);
+    constexpr int side = 30;
+    std::vector<VariableNode*> cells;
+    for (int i = 0; i < side * side; ++i)
+        cells.push_back(big->addVariable(QStringLiteral("x%1").arg(i), 2, QPointF(i % side * 60, i / side * 60)));
+    std::uint64_t seed = 1;
+    for (int r = 0; r < side; ++r)
+        for (int c = 0; c < side; ++c) {
+            VariableNode* here = cells[static_cast<std::size_t>(r * side + c)];
+            if (c + 1 < side) big->addFactor(QStringLiteral("h%1_%2").arg(r).arg(c), {here, cells[static_cast<std::size_t>(r * side + c + 1)]})->fillRandom(seed++);
+            if (r + 1 < side) big->addFactor(QStringLiteral("v%1_%2").arg(r).arg(c), {here, cells[static_cast<std::size_t>((r + 1) * side + c)]})->fillRandom(seed++);
+        }
+    big->setInference("bp[maxiter=1]");
+    status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("not converged after 1 sweep")), qPrintable(status));
+    QVERIFY2(status.contains(QStringLiteral("try damping (e.g. damping=0.5) or another schedule (schedule=residual)")),
+             qPrintable(status));
+    QVERIFY2(!status.contains(QStringLiteral("exact")), qPrintable(status));
+}
+
+void CanvasTest::errorLinesNameObjectsByNameAndAddTheIdOnlyWhenNamesClash() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* v = g->addVariable(QStringLiteral("x"), 2, QPointF(0, 0));
+    window.canvas()->sync();
+    // The soft-evidence dialog with one value too many: its error line.
+    auto refusalFor = [&window]() {
+        std::unique_ptr<QMenu> menu(window.canvas()->contextMenuAt(QPointF(0, 0), &window));
+        QString shown;
+        QAction* soft = nullptr;
+        for (QAction* a : menu->actions())
+            if (a->text() == QStringLiteral("Soft evidence...")) soft = a;
+        if (!soft) return QStringLiteral("no Soft evidence entry");
+        QTimer::singleShot(0, [&shown] {
+            auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            QTest::keyClicks(dialog->findChild<QLineEdit*>(QStringLiteral("softEvidenceValues")), QStringLiteral("1 2 3"));
+            QTest::mouseClick(dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok), Qt::LeftButton);
+            shown = dialog->findChild<QLabel*>(QStringLiteral("softEvidenceError"))->text();
+            dialog->reject();
+        });
+        soft->trigger();
+        return shown;
+    };
+    const QString problem = QStringLiteral("parameter 'evidence': evidence has 3 entries, but the variable has 2 states");
+    QCOMPARE(refusalFor(), QStringLiteral("'x', ") + problem);
+    // Another object called x elsewhere in the setup: now the id tells them apart.
+    auto* other = new FactorGraph(QStringLiteral("other"), window.context()->root());
+    other->addVariable(QStringLiteral("x"), 2);
+    QCOMPARE(refusalFor(), QStringLiteral("'x' (id %1), ").arg(v->id()) + problem);
+    QVERIFY(v->localEvidence().empty());
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

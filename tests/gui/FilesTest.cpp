@@ -10,20 +10,28 @@
 #include "gui/views/BasicSerializableVisualizer.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
+#include "gui/app/ScreenshotScript.h"
 #include "gui/canvas/FactorGraphScene.h"
 #include "gui/canvas/MessageDisplayItem.h"
 #include "gui/commands/FactorContentsCommand.h"
 #include "support/SmallTmpfs.h"
 
+#include <QApplication>
 #include <QFile>
+#include <QFileInfo>
+#include <QLineEdit>
+#include <QFileDialog>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -40,6 +48,8 @@ private slots:
     void saveAndExportsOnAFullDiskKeepThePreviousFiles();
     void messageDisplaysStayWithTheirGraphAcrossSwitchesAndSaves();
     void tracesAreImportedAndExportedThroughTheFileMenu();
+    void openingADataFileFromTheFileMenuMarksTheSetupModified();
+    void screenshotRunsLeaveTheRecentFilesAlone();
 };
 
 namespace {
@@ -54,6 +64,26 @@ QByteArray readFile(const QString& path) {
 // Every save draws a new revision; the rest of the XML is deterministic.
 QByteArray withoutRevision(QByteArray xml) {
     return QString::fromUtf8(xml).remove(QRegularExpression(QStringLiteral(" dataRevision=\"[^\"]*\""))).toUtf8();
+}
+// Answers the next file dialog with `path`: typed into its file name field, then Open.
+void answerFileDialogWith(const QString& path) {
+    auto* poll = new QTimer;
+    QObject::connect(poll, &QTimer::timeout, poll, [poll, path] {
+        auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+        if (!dialog) return;
+        poll->stop();
+        poll->deleteLater();
+        auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+        QVERIFY(name);
+        name->setText(path);
+        QTest::keyClick(name, Qt::Key_Return);
+    });
+    poll->start(20);
+}
+QAction* fileMenuAction(MainWindow& window, const QString& text) {
+    for (QAction* a : window.findChildren<QAction*>())
+        if (a->text() == text) return a;
+    return nullptr;
 }
 }  // namespace
 
@@ -346,6 +376,68 @@ void FilesTest::tracesAreImportedAndExportedThroughTheFileMenu() {
     QCOMPARE(readFile(choice.path), TraceCsv::format(*model));
     QCOMPARE(readFile(choice.path), QByteArray("angle,speed,motor\n10,350,0.5\n"));
     QVERIFY(askedAboutTheModel);
+}
+
+void FilesTest::openingADataFileFromTheFileMenuMarksTheSetupModified() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("setup.xml"));
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("default.xml"))));
+    QVERIFY(window.saveTo(path));
+    QVERIFY(!window.isWindowModified());
+    QAction* open = fileMenuAction(window, QStringLiteral("&Open..."));
+    QVERIFY(open);
+    // A damaged .data file changes nothing, so the setup stays unmodified.
+    QFile damaged(dir.filePath(QStringLiteral("damaged.data")));
+    QVERIFY(damaged.open(QIODevice::WriteOnly));
+    damaged.write("not a data file");
+    damaged.close();
+    answerFileDialogWith(damaged.fileName());
+    open->trigger();
+    QVERIFY(!window.lastError().isEmpty());
+    QVERIFY(!window.isWindowModified());
+    // The setup's own .data read into it: no longer what the file holds as
+    // far as the editor can tell, so modified until saved.
+    answerFileDialogWith(FWSetupFile::dataPathFor(path));
+    open->trigger();
+    QVERIFY(window.statusBar()->currentMessage().startsWith(QStringLiteral("Loaded data from")));
+    QVERIFY(window.isWindowModified());
+    QVERIFY(window.saveTo(path));
+    QVERIFY(!window.isWindowModified());
+}
+
+void FilesTest::screenshotRunsLeaveTheRecentFilesAlone() {
+    // The user's settings in a temporary place for this test.
+    QTemporaryDir settingsDir, dir;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+    const QStringList earlier = {QStringLiteral("/somewhere/earlier.xml")};
+    QSettings().setValue(QStringLiteral("recentFiles"), earlier);
+    const QString setup = QFileInfo(GuiTest::example(QStringLiteral("default.xml"))).absoluteFilePath();
+    {
+        MainWindow window;
+        ScreenshotScript script;
+        script.output = dir.filePath(QStringLiteral("shot.png"));
+        script.setup = setup;
+        QCOMPARE(script.run(window), 0);
+        QVERIFY(QFile::exists(script.output));
+    }
+    QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList(), earlier);
+    {
+        // A user's window does remember what it opened, in File -> Open recent.
+        MainWindow window;
+        window.show();
+        QVERIFY(window.openFileAndWait(setup));
+        QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList(), QStringList({setup}) + earlier);
+        QMenu* recent = nullptr;
+        for (QMenu* m : window.findChildren<QMenu*>())
+            if (m->title() == QStringLiteral("Open &recent")) recent = m;
+        QVERIFY(recent);
+        QCOMPARE(recent->actions().size(), 2);
+        QCOMPARE(recent->actions().first()->text(), setup);
+    }
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                       QStandardPaths::writableLocation(QStandardPaths::GenericConfigLocation));
 }
 
 std::unique_ptr<QObject> makeFilesTest() { return std::make_unique<FilesTest>(); }

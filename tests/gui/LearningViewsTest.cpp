@@ -30,7 +30,9 @@
 #include "trainers/GraphTrainer.h"
 
 #include <QApplication>
+#include <QLabel>
 #include <QListWidget>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QUndoStack>
@@ -78,6 +80,7 @@ private slots:
     void encodingViewNeverSeesAnEmptyRange();
     void trainerDockTrainsNRoundsOnAWorker();
     void trainerDockStopCancels();
+    void afterAStoppedContinuousRunTheProgressAgreesWithTheRounds();
     void trainerDockShowsAnErrorAndKeepsTheWindow();
     void experimentRunsOnAWorkerAndShowsItsMetrics();
     void pendulumWorkflowExploreTrainControlEvaluate();
@@ -384,6 +387,47 @@ void LearningViewsTest::trainerDockStopCancels() {
     QCOMPARE(int(trainer->logLikelihoodHistory().size()), stepsBefore + 1);
 }
 
+void LearningViewsTest::afterAStoppedContinuousRunTheProgressAgreesWithTheRounds() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    auto* pendulum = findNamed<SimulatedPendulum>(window.context()->root(), QStringLiteral("pendulum"));
+    auto* trainer = findNamed<GraphTrainer>(window.context()->root(), QStringLiteral("trainer"));
+    QVERIFY(pendulum && trainer);
+    pendulum->explore(300);
+    auto dock = createView<GraphTrainerVisualizer>(trainer, QStringLiteral("trainer"), window.context());
+    QVERIFY(dock);
+    dock->show();
+    auto* progress = dock->findChild<QProgressBar*>(QStringLiteral("trainingProgress"));
+    QVERIFY(progress);
+    auto shows = [&dock](const QString& text) {
+        for (QLabel* l : dock->findChildren<QLabel*>())
+            if (l->isVisible() && l->text() == text) return true;
+        return false;
+    };
+    // Two continuous runs, each stopped with the button: the bar counts the
+    // run's rounds (not a full 100 %), the message says the same and the
+    // trainer's total.
+    for (int run = 0; run < 2; ++run) {
+        QVERIFY(GuiTest::clickButton(dock.get(), QStringLiteral("startTraining")));
+        QTRY_VERIFY_WITH_TIMEOUT(dock->roundsThisRun() >= 2, 30000);
+        QVERIFY(GuiTest::clickButton(dock.get(), QStringLiteral("stopTraining")));
+        QVERIFY(dock->waitUntilIdle(30000));
+        const int rounds = dock->roundsThisRun();
+        QCOMPARE(progress->value(), rounds);
+        QCOMPARE(progress->text(), QStringLiteral("%1 rounds, stopped").arg(rounds));
+        QCOMPARE(int(trainer->logLikelihoodHistory().size()), trainer->stepsDone());
+        const QString message =
+            QStringLiteral("Training stopped after %1 rounds; %2 done in total").arg(rounds).arg(trainer->stepsDone());
+        QVERIFY2(shows(message), qPrintable(message));
+    }
+    // Train N counts towards its N.
+    dock->stepsBox()->setValue(2);
+    QVERIFY(GuiTest::clickButton(dock.get(), QStringLiteral("trainSteps")));
+    QVERIFY(dock->waitUntilIdle(30000));
+    QCOMPARE(progress->text(), QStringLiteral("2 of 2 rounds"));
+}
+
 void LearningViewsTest::trainerDockShowsAnErrorAndKeepsTheWindow() {
     MainWindow window;
     GuiTest::prepare(window);
@@ -407,6 +451,9 @@ void LearningViewsTest::trainerDockShowsAnErrorAndKeepsTheWindow() {
     QVERIFY(!dock->trainSteps());
     QVERIFY(!dock->isRunning());
     QVERIFY2(!dock->lastError().isEmpty(), "the error is shown in the dock");
+    // Objects are named by name, not by id and class.
+    QCOMPARE(dock->lastError(),
+             QStringLiteral("Cannot train 't': trainer 'c': the graph has no observed variable; nothing to learn"));
     QVERIFY(status.count() >= 1);
     QVERIFY(status.back().at(0).toString().contains(dock->lastError()));
     QVERIFY(!context->isBusy(graph));

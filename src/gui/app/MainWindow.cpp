@@ -521,6 +521,8 @@ void MainWindow::updateRecentMenu() {
 }
 
 void MainWindow::addRecentFile(const QString& path) {
+    // The list is the user's: runs without one (--screenshot, tests) leave it alone.
+    if (!interactive_) return;
     QSettings settings;
     QStringList files = settings.value(QStringLiteral("recentFiles")).toStringList();
     const QString absolute = QFileInfo(path).absoluteFilePath();
@@ -607,8 +609,10 @@ void MainWindow::openFile(const QString& path, FWSetupFile::DataUse use) {
             FWSetupFile::loadData(*context_->root(), path, &skipped);
             context_->root()->forEachDescendant([](FWSerializable* o) { o->contentsChanged(); });
             // Data loaded from disk is not an undoable edit; the old undo
-            // steps would restore tables over it, so they go.
+            // steps would restore tables over it, so they go. The setup now
+            // differs from its file, though: it stays modified until saved.
             context_->undoStack()->clear();
+            context_->undoStack()->resetClean();
             context_->results()->clearAll();
             setStatus(skipped.isEmpty() ? tr("Loaded data from %1").arg(path)
                                         : tr("Loaded data from %1 (%2 blocks for unknown objects skipped)")
@@ -616,7 +620,8 @@ void MainWindow::openFile(const QString& path, FWSetupFile::DataUse use) {
                                               .arg(skipped.size()));
             emit openFinished(true);
         } catch (const FWError& e) {
-            showError(tr("Cannot load %1").arg(QFileInfo(path).fileName()), QString::fromStdString(e.what()));
+            // The objects named are those of the current setup.
+            showError(tr("Cannot load %1").arg(QFileInfo(path).fileName()), context_->errorText(e));
             emit openFinished(false);
         }
         return;
@@ -823,7 +828,7 @@ bool MainWindow::importTrace(const QString& csvPath, bool clamp) {
     try {
         imported = TraceCsv::read(csvPath, *model, clamp);
     } catch (const FWError& e) {
-        showError(title, QString::fromStdString(e.what()));
+        showError(title, context_->errorText(e));
         return false;
     }
     const int steps = imported.trace.steps();
@@ -850,7 +855,7 @@ bool MainWindow::exportTrace(const QString& csvPath) {
     try {
         TraceCsv::write(*model, csvPath);
     } catch (const FWError& e) {
-        showError(title, QString::fromStdString(e.what()));
+        showError(title, context_->errorText(e));
         return false;
     }
     setStatus(tr("Wrote %1 steps of '%2' to %3").arg(model->recordedSteps()).arg(model->name(), csvPath));
