@@ -20,6 +20,7 @@
 #include "trainers/GraphTrainer.h"
 #include "gui/commands/EvidenceCommand.h"
 #include "gui/commands/FactorContentsCommand.h"
+#include "gui/views/ViewRegistry.h"
 
 #include <QDir>
 #include <QAction>
@@ -40,6 +41,7 @@
 #include <QPushButton>
 #include <QTimer>
 #include <QSignalSpy>
+#include <QScreen>
 #include <QScrollBar>
 #include <QWheelEvent>
 
@@ -63,6 +65,7 @@ private slots:
     void ctrlWheelZoomsAndRubberBandSelectsSeveralToMoveTogether();
     void anOpenedSetupShowsItsWholeGraphAndEveryObject();
     void noShippedExampleHasOverlappingNodes();
+    void openingManyViewsNeverMakesTheWindowTallerThanTheScreen();
     void copyAndPasteWithinAGraphKeepsTablesAndInnerConnections();
     void pasteIntoAnotherGraphAndIntoAnotherEditor();
     void cutIsOneUndoStep();
@@ -371,6 +374,26 @@ void CanvasTest::anOpenedSetupShowsItsWholeGraphAndEveryObject() {
         QVERIFY2(window.canvasView()->showsAllItems(), qPrintable(example));
         QVERIFY2(window.configurationView()->showsAllItems(), qPrintable(example));
     }
+}
+
+void CanvasTest::openingManyViewsNeverMakesTheWindowTallerThanTheScreen() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    const QRect screen = window.screen()->availableGeometry();
+    window.resize(std::min(MainWindow::defaultWidth, screen.width()), screen.height() - 40);
+    QApplication::processEvents();
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-f.xml")), FWSetupFile::DataUse::Ignore));
+    int opened = 0;
+    std::function<void(FWSerializable*)> openAll = [&](FWSerializable* o) {
+        if (!ViewRegistry::instance().visualizersFor(o).empty() && opened < 10 && window.openVisualizer(o)) ++opened;
+        for (FWSerializable* child : o->children()) openAll(child);
+    };
+    openAll(window.context()->root());
+    QVERIFY(opened >= 8);
+    QApplication::processEvents();
+    QVERIFY2(window.minimumSizeHint().height() <= screen.height(),
+             qPrintable(QStringLiteral("%1 > %2").arg(window.minimumSizeHint().height()).arg(screen.height())));
+    QVERIFY(window.height() <= screen.height());
 }
 
 void CanvasTest::noShippedExampleHasOverlappingNodes() {

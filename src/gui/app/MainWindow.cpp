@@ -50,6 +50,8 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QScreen>
+#include <QStyle>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
@@ -1075,9 +1077,42 @@ QDockWidget* MainWindow::openVisualizer(FWSerializable* object, const QString& k
     dock->setAttribute(Qt::WA_DeleteOnClose);
     dock->setWidget(visualizer);
     addDockWidget(Qt::RightDockWidgetArea, dock);
+    keepWithinScreen(dock);
     connect(visualizer, &BasicSerializableVisualizer::connectedSerializableDestroyed, dock, &QObject::deleteLater);
     visualizerDocks_ << dock;
     return dock;
+}
+
+void MainWindow::keepWithinScreen(QDockWidget* dock) {
+    // Docks stacked on the right share the window's height: one that would
+    // make the window taller than its screen (or than it is) goes into a
+    // tab with the last of them instead, and is shown. The window's own
+    // minimum is not up to date before the dock is shown, so the column is
+    // added up here: per group of tabbed docks, its tallest minimum.
+    const QScreen* screen = this->screen();
+    if (!screen || !centralWidget()) return;
+    const int chrome = frameGeometry().height() - geometry().height();
+    const int room = std::max(height(), screen->availableGeometry().height() - chrome);
+    const int column = centralWidget()->height() + (room - height());
+    std::vector<QDockWidget*> docks;
+    for (const QPointer<QDockWidget>& d : visualizerDocks_)
+        if (d && !d->isFloating() && dockWidgetArea(d) == Qt::RightDockWidgetArea) docks.push_back(d);
+    std::set<QDockWidget*> counted;
+    int needed = dock->minimumSizeHint().height();
+    for (QDockWidget* d : docks) {
+        if (counted.count(d)) continue;
+        int tallest = d->minimumSizeHint().height();
+        counted.insert(d);
+        for (QDockWidget* tab : tabifiedDockWidgets(d)) {
+            counted.insert(tab);
+            tallest = std::max(tallest, tab->minimumSizeHint().height());
+        }
+        needed += tallest + style()->pixelMetric(QStyle::PM_DockWidgetSeparatorExtent);
+    }
+    if (needed <= column || docks.empty()) return;
+    tabifyDockWidget(docks.back(), dock);
+    dock->show();
+    dock->raise();
 }
 
 void MainWindow::openDialog(FWSerializable* object) {

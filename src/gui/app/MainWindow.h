@@ -171,6 +171,9 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    // Tabs a new visualizer dock with the others when stacking it would make
+    // the window taller than its screen (or than it is).
+    void keepWithinScreen(QDockWidget* dock);
     void createActions();
     void createDocks();
     void updateTitle();
