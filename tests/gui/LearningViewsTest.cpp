@@ -30,6 +30,7 @@
 #include "trainers/GraphTrainer.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
@@ -85,6 +86,7 @@ private slots:
     void experimentRunsOnAWorkerAndShowsItsMetrics();
     void pendulumWorkflowExploreTrainControlEvaluate();
     void inputAndOutputPanelShowsTheChosenObservedVariables();
+    void aViewDockKeepsItsWidthWhenItsStatusTextGrows();
 };
 
 void LearningViewsTest::pendulumViewIsRegisteredForBothPendulums() {
@@ -578,6 +580,29 @@ void LearningViewsTest::pendulumWorkflowExploreTrainControlEvaluate() {
     QCOMPARE(finished.count(), 1);
     QVERIFY2(finished.front().at(0).toBool(), qPrintable(evaluate->lastError()));
     QVERIFY(evaluate->shownMetrics().contains(QStringLiteral("average_angle_deviation_deg")));
+}
+
+void LearningViewsTest::aViewDockKeepsItsWidthWhenItsStatusTextGrows() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml"))));
+    auto* pendulum = findNamed<SimulatedPendulum>(window.context()->root(), QStringLiteral("pendulum"));
+    QVERIFY(pendulum);
+    QDockWidget* dock = window.openVisualizer(pendulum, QStringLiteral("pendulum"));
+    QVERIFY(dock);
+    // A narrow dock, as a user may drag it.
+    window.resizeDocks({dock}, {260}, Qt::Horizontal);
+    QApplication::processEvents();
+    const int width = dock->width();
+    auto* view = dynamic_cast<PendulumVisualizer*>(dock->widget());
+    QVERIFY(view);
+    const QString before = view->shownText();
+    pendulum->explore(3000);  // "recorded 3000 steps", a longer line
+    pendulum->setState(123.4, -567.8);
+    pendulum->contentsChanged();
+    QTRY_VERIFY(view->shownText() != before);
+    QApplication::processEvents();
+    QCOMPARE(dock->width(), width);
 }
 
 // Fig. 3.21's panel on any graph that observes data: one row per observed

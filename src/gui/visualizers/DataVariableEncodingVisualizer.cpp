@@ -44,6 +44,8 @@ DataVariableEncodingVisualizer::DataVariableEncodingVisualizer(DataVariable* var
     : BasicSerializableVisualizer(variable, parentWidget), chart_(new QChart), series_(new QBarSeries),
       bars_(new QBarSet(tr("message"))), states_(new QBarCategoryAxis), weight_(new QValueAxis),
       slider_(new QSlider(Qt::Horizontal)), text_(new QLabel), errorLabel_(new QLabel) {
+    // Status lines wrap rather than widen the dock as their text changes.
+    text_->setWordWrap(true);
     bars_->setColor(QColor(0x30, 0x50, 0x90));
     series_->append(bars_);
     chart_->addSeries(series_);

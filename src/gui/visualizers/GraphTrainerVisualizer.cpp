@@ -32,6 +32,9 @@ GraphTrainerVisualizer::GraphTrainerVisualizer(GraphTrainer* trainer, EditorCont
       stopButton_(new QPushButton(tr("Stop"))), steps_(new QSpinBox), trainN_(new QPushButton(tr("Train N"))),
       progress_(new QProgressBar), lastLL_(new QLabel), state_(new QLabel), errorLabel_(new ErrorLine(QStringLiteral("trainingError"))),
       plot_(new LogLikelihoodPlotVisualizer(trainer, this)), jobs_(new JobRunner(context, this)) {
+    // Status lines wrap rather than widen the dock as their text changes.
+    lastLL_->setWordWrap(true);
+    state_->setWordWrap(true);
     setContext(context);
     startButton_->setObjectName(QStringLiteral("startTraining"));
     startButton_->setToolTip(tr("Train continuously until Stop"));

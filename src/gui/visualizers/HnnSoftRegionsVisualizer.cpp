@@ -76,6 +76,8 @@ HnnSoftRegionsVisualizer::HnnSoftRegionsVisualizer(HnnTrainer* trainer, EditorCo
                                                    QWidget* parentWidget)
     : BasicSerializableVisualizer(trainer, parentWidget), title_(new QLabel), level_(new QSpinBox),
       status_(new QLabel), panels_(new Panels(this)) {
+    // Status lines wrap rather than widen the dock as their text changes.
+    status_->setWordWrap(true);
     setContext(context);
     level_->setObjectName(QStringLiteral("regionLevel"));
     level_->setPrefix(tr("level "));

@@ -56,6 +56,9 @@ HnnTrainerVisualizer::HnnTrainerVisualizer(HnnTrainer* trainer, EditorContext* c
       stopButton_(new QPushButton(tr("Stop"))), steps_(new QSpinBox), progress_(new QProgressBar),
       meanPenalty_(new QLabel), state_(new QLabel), errorLabel_(new ErrorLine(QStringLiteral("hnnTrainingError"))),
       chart_(new HnnPenaltyChart(tr("Path penalty by goal distance"), this)), jobs_(new JobRunner(context, this)) {
+    // Status lines wrap rather than widen the dock as their text changes.
+    meanPenalty_->setWordWrap(true);
+    state_->setWordWrap(true);
     setContext(context);
     trainButton_->setObjectName(QStringLiteral("trainHnn"));
     trainButton_->setToolTip(tr("Train the HNN for N steps of exploration"));

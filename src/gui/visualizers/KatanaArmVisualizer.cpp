@@ -320,6 +320,10 @@ KatanaArmVisualizer::KatanaArmVisualizer(KatanaBaseModel* arm, EditorContext* co
       recording_(new QPushButton(tr("Recording"))), stop_(new QPushButton(tr("Stop"))),
       connect_(new QPushButton(tr("Connect"))), reaching_(new QPushButton(tr("Record reaching movements…"))),
       cancel_(new QPushButton(tr("Cancel"))), progress_(new QProgressBar), jobs_(new JobRunner(context, this)) {
+    // Status lines wrap rather than widen the dock as their text changes.
+    values_->setWordWrap(true);
+    status_->setWordWrap(true);
+    recordedCount_->setWordWrap(true);
     setContext(context);
     values_->setObjectName(QStringLiteral("katanaValues"));
     status_->setObjectName(QStringLiteral("katanaStatus"));

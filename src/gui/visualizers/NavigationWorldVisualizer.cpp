@@ -107,6 +107,8 @@ NavigationWorldVisualizer::NavigationWorldVisualizer(NavigationWorld* world, Edi
                                                      QWidget* parentWidget)
     : BasicSerializableVisualizer(world, parentWidget), title_(new QLabel), drawing_(new Drawing(this)),
       status_(new QLabel) {
+    // Status lines wrap rather than widen the dock as their text changes.
+    status_->setWordWrap(true);
     setContext(context);
     drawing_->setObjectName(QStringLiteral("worldDrawing"));
     status_->setObjectName(QStringLiteral("worldStatus"));

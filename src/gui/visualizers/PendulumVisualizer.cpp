@@ -142,6 +142,9 @@ PendulumVisualizer::PendulumVisualizer(PendulumBaseModel* pendulum, QWidget* par
       run_(new QPushButton(tr("Run controller"))), connect_(new QPushButton(tr("Connect"))),
       explore_(new QPushButton(tr("Explore"))), explorePoints_(new QSpinBox), exploreProgress_(new QProgressBar),
       recording_(new QPushButton(tr("Recording"))) {
+    // Status lines wrap rather than widen the dock as their text changes.
+values_->setWordWrap(true);
+status_->setWordWrap(true);
     values_->setObjectName(QStringLiteral("pendulumValues"));
     status_->setObjectName(QStringLiteral("pendulumStatus"));
     targetSlider_->setRange(0, 359);

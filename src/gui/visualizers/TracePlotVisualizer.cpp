@@ -24,6 +24,8 @@ REGISTER_VISUALIZER(DataModel, TracePlotVisualizer, "trace", "Trace plot")
 TracePlotVisualizer::TracePlotVisualizer(DataModel* model, QWidget* parentWidget)
     : BasicSerializableVisualizer(model, parentWidget), chart_(new QChart), steps_(new QValueAxis),
       values_(new QValueAxis), window_(new QSpinBox), scroll_(new QScrollBar(Qt::Horizontal)), info_(new QLabel) {
+    // Status lines wrap rather than widen the dock as their text changes.
+    info_->setWordWrap(true);
     chart_->addAxis(steps_, Qt::AlignBottom);
     chart_->addAxis(values_, Qt::AlignLeft);
     steps_->setTitleText(tr("time step"));
