@@ -7,6 +7,7 @@
 #include "datasources/DataVariable.h"
 #include "factorgraph/VariableNode.h"
 #include "framework/FWPropertiesModel.h"
+#include "framework/FWRoot.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
 #include "gui/properties/PropertiesWindow.h"
@@ -27,6 +28,7 @@ private slots:
     void editingStatesResizesAndUndoRestoresTablesExactly();
     void renameAndEnumEditsAreUndoable();
     void delegateOffersSpinAndComboEditors();
+    void parameterNamesAreShownInFull();
 };
 
 namespace {
@@ -40,6 +42,23 @@ QModelIndex find(FWPropertiesModel* model, const QString& section, const QString
     return QModelIndex();
 }
 }  // namespace
+
+void PropertiesTest::parameterNamesAreShownInFull() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    QVERIFY(window.openFileAndWait(GuiTest::example(QStringLiteral("pendulum-a.xml")), FWSetupFile::DataUse::Ignore));
+    FWSerializable* pendulum = window.context()->root()->findByName(QStringLiteral("pendulum"));
+    QVERIFY(pendulum);
+    window.context()->select(pendulum);
+    QTreeView* view = window.properties()->view();
+    FWPropertiesModel* model = window.properties()->model();
+    const QModelIndex name = find(model, QStringLiteral("PendulumBaseModel"), QStringLiteral("explorationChangeProbability"))
+                                 .siblingAtColumn(0);
+    QVERIFY(name.isValid());
+    const int needed = view->fontMetrics().horizontalAdvance(name.data().toString());
+    QVERIFY2(view->visualRect(name).width() >= needed,
+             qPrintable(QStringLiteral("%1 < %2").arg(view->visualRect(name).width()).arg(needed)));
+}
 
 void PropertiesTest::showsTheSelectionInBoldSections() {
     MainWindow window;

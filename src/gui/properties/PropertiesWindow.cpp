@@ -28,7 +28,7 @@ PropertiesWindow::PropertiesWindow(EditorContext* context, bool followsSelection
                                   const QVariant& value, QString* error) {
         return edit(object, section, parameter, value, error);
     });
-    connect(model_, &QAbstractItemModel::modelReset, view_, &QTreeView::expandAll);
+    connect(model_, &QAbstractItemModel::modelReset, this, &PropertiesWindow::showAll);
     if (followsSelection) {
         connect(context_, &EditorContext::selectionChanged, this, &PropertiesWindow::setSerializable);
         connect(context_, &EditorContext::setupReplaced, this, [this] { setSerializable(nullptr); });
@@ -37,7 +37,13 @@ PropertiesWindow::PropertiesWindow(EditorContext* context, bool followsSelection
 
 void PropertiesWindow::setSerializable(FWSerializable* object) {
     model_->setSerializable(object);
+    showAll();
+}
+
+void PropertiesWindow::showAll() {
     view_->expandAll();
+    // Every parameter's name in full (the user may still drag the column).
+    view_->resizeColumnToContents(0);
 }
 
 bool PropertiesWindow::edit(FWSerializable* object, const QString& section, const QString& parameter,

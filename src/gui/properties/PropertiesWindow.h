@@ -28,5 +28,8 @@ private:
 
     EditorContext* context_;
     FWPropertiesModel* model_;
+    // Expands every section and widens the name column to the longest name.
+    void showAll();
+
     QTreeView* view_;
 };

@@ -257,6 +257,7 @@ void ExperimentVisualizer::showResults() {
         metricsTable_->insertRow(row);
         metricsTable_->setItem(row, 0, new QTableWidgetItem(it.key()));
         metricsTable_->setItem(row, 1, new QTableWidgetItem(text));
+        metricsTable_->resizeColumnToContents(0);  // metric names in full
     }
 }
 
