@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000003" rootId="1000017" dataRevision="2759ca07-7023-470d-b994-b1df05fe6dc3">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000003" rootId="1000017" dataRevision="c222bbba-96f8-4ddd-ae49-922b3690f699">
  <object type="FactorGraph" name="grid 4x4" id="1000018">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
@@ -182,7 +182,7 @@
   </object>
   <object type="FactorNode" name="h00" id="1000035">
    <section class="Node">
-    <point name="position" x="50" y="-50"/>
+    <point name="position" x="90" y="-70"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -217,7 +217,7 @@
   </object>
   <object type="FactorNode" name="h01" id="1000038">
    <section class="Node">
-    <point name="position" x="250" y="-50"/>
+    <point name="position" x="290" y="-70"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -252,7 +252,7 @@
   </object>
   <object type="FactorNode" name="h02" id="1000041">
    <section class="Node">
-    <point name="position" x="450" y="-50"/>
+    <point name="position" x="490" y="-70"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -287,7 +287,7 @@
   </object>
   <object type="FactorNode" name="h03" id="1000044">
    <section class="Node">
-    <point name="position" x="650" y="-50"/>
+    <point name="position" x="690" y="-70"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -310,7 +310,7 @@
   </object>
   <object type="FactorNode" name="h10" id="1000046">
    <section class="Node">
-    <point name="position" x="50" y="150"/>
+    <point name="position" x="90" y="130"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -345,7 +345,7 @@
   </object>
   <object type="FactorNode" name="h11" id="1000049">
    <section class="Node">
-    <point name="position" x="250" y="150"/>
+    <point name="position" x="290" y="130"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -380,7 +380,7 @@
   </object>
   <object type="FactorNode" name="h12" id="1000052">
    <section class="Node">
-    <point name="position" x="450" y="150"/>
+    <point name="position" x="490" y="130"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -415,7 +415,7 @@
   </object>
   <object type="FactorNode" name="h13" id="1000055">
    <section class="Node">
-    <point name="position" x="650" y="150"/>
+    <point name="position" x="690" y="130"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -438,7 +438,7 @@
   </object>
   <object type="FactorNode" name="h20" id="1000057">
    <section class="Node">
-    <point name="position" x="50" y="350"/>
+    <point name="position" x="90" y="330"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -473,7 +473,7 @@
   </object>
   <object type="FactorNode" name="h21" id="1000060">
    <section class="Node">
-    <point name="position" x="250" y="350"/>
+    <point name="position" x="290" y="330"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -508,7 +508,7 @@
   </object>
   <object type="FactorNode" name="h22" id="1000063">
    <section class="Node">
-    <point name="position" x="450" y="350"/>
+    <point name="position" x="490" y="330"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -543,7 +543,7 @@
   </object>
   <object type="FactorNode" name="h23" id="1000066">
    <section class="Node">
-    <point name="position" x="650" y="350"/>
+    <point name="position" x="690" y="330"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -566,7 +566,7 @@
   </object>
   <object type="FactorNode" name="h30" id="1000068">
    <section class="Node">
-    <point name="position" x="50" y="550"/>
+    <point name="position" x="90" y="530"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -589,7 +589,7 @@
   </object>
   <object type="FactorNode" name="h31" id="1000070">
    <section class="Node">
-    <point name="position" x="250" y="550"/>
+    <point name="position" x="290" y="530"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -612,7 +612,7 @@
   </object>
   <object type="FactorNode" name="h32" id="1000072">
    <section class="Node">
-    <point name="position" x="450" y="550"/>
+    <point name="position" x="490" y="530"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>
@@ -635,7 +635,7 @@
   </object>
   <object type="FactorNode" name="h33" id="1000074">
    <section class="Node">
-    <point name="position" x="650" y="550"/>
+    <point name="position" x="690" y="530"/>
    </section>
    <section class="FactorNode">
     <int name="connections">1</int>

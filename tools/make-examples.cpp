@@ -110,7 +110,7 @@ void grid(const QString& dir) {
     for (int r = 0; r < n; ++r)
         for (int c = 0; c < n; ++c) {
             VariableNode* here = v[static_cast<std::size_t>(r * n + c)];
-            g->addFactor(QStringLiteral("h%1%2").arg(r).arg(c), {here}, here->position() + QPointF(50, -50))
+            g->addFactor(QStringLiteral("h%1%2").arg(r).arg(c), {here}, here->position() + QPointF(90, -70))
                 ->setTable({1.0 / field, field});
             if (c + 1 < n)
                 g->addFactor(QStringLiteral("J%1%2-right").arg(r).arg(c), {here, v[static_cast<std::size_t>(r * n + c + 1)]},

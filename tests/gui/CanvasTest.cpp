@@ -66,6 +66,7 @@ private slots:
     void anOpenedSetupShowsItsWholeGraphAndEveryObject();
     void noShippedExampleHasOverlappingNodes();
     void openingManyViewsNeverMakesTheWindowTallerThanTheScreen();
+    void beliefBarsNeverCoverAnArrowBox();
     void copyAndPasteWithinAGraphKeepsTablesAndInnerConnections();
     void pasteIntoAnotherGraphAndIntoAnotherEditor();
     void cutIsOneUndoStep();
@@ -394,6 +395,30 @@ void CanvasTest::openingManyViewsNeverMakesTheWindowTallerThanTheScreen() {
     QVERIFY2(window.minimumSizeHint().height() <= screen.height(),
              qPrintable(QStringLiteral("%1 > %2").arg(window.minimumSizeHint().height()).arg(screen.height())));
     QVERIFY(window.height() <= screen.height());
+}
+
+void CanvasTest::beliefBarsNeverCoverAnArrowBox() {
+    for (const QString& example : {QStringLiteral("default.xml"), QStringLiteral("grid-4x4.xml")}) {
+        MainWindow window;
+        GuiTest::prepare(window);
+        QVERIFY(window.openFileAndWait(GuiTest::example(example), FWSetupFile::DataUse::Ignore));
+        window.runInference();
+        window.inference()->waitForFinished();
+        QApplication::processEvents();
+        FactorGraph* graph = window.context()->canvasGraph();
+        QStringList covered;
+        for (FactorNode* f : graph->factors())
+            for (VariableNode* v : f->variables()) {
+                ConnectionItem* c = window.canvas()->connectionItem(f->id(), v->id());
+                QVERIFY(c);
+                for (auto d : {ConnectionItem::Direction::FactorToVariable, ConnectionItem::Direction::VariableToFactor})
+                    for (FWSerializable* node : graph->children())
+                        if (NodeItem* item = window.canvas()->itemFor(node->id());
+                            item && item->sceneBoundingRect().contains(c->arrowBoxCenter(d)))
+                            covered << f->name() + QStringLiteral("-") + v->name() + QStringLiteral(" under ") + item->name();
+            }
+        QVERIFY2(covered.isEmpty(), qPrintable(example + QStringLiteral(": ") + covered.join(QStringLiteral(", "))));
+    }
 }
 
 void CanvasTest::noShippedExampleHasOverlappingNodes() {

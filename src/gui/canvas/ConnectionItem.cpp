@@ -21,6 +21,21 @@ void ConnectionItem::adjust() {
     prepareGeometryChange();
     from_ = factor_->pos();
     to_ = variable_->pos();
+    // The part of the line between the two nodes' outlines (a variable's
+    // belief bars included), where the arrow boxes go so that no node
+    // covers them; the whole line when the nodes overlap.
+    const QRectF factorArea = factor_->sceneBoundingRect(), variableArea = variable_->sceneBoundingRect();
+    const QLineF line(from_, to_);
+    constexpr int samples = 64;
+    int first = -1, last = -1;
+    for (int i = 0; i <= samples; ++i) {
+        const QPointF p = line.pointAt(static_cast<double>(i) / samples);
+        if (factorArea.contains(p) || variableArea.contains(p)) continue;
+        if (first < 0) first = i;
+        last = i;
+    }
+    visibleFrom_ = first < 0 ? 0.0 : static_cast<double>(first) / samples;
+    visibleTo_ = first < 0 ? 1.0 : static_cast<double>(last) / samples;
     update();
 }
 
@@ -35,7 +50,12 @@ QLineF ConnectionItem::lineOf(Direction direction) const {
 
 QRectF ConnectionItem::boxOf(Direction direction) const {
     const QLineF line = lineOf(direction);
-    const QPointF c = line.pointAt(0.6);
+    // Each direction's box a little past the middle of the visible part in
+    // its direction of travel (0.6 and 0.4 of it, counted from the factor),
+    // so that the two stand apart. lineOf runs from the direction's source.
+    const double span = visibleTo_ - visibleFrom_;
+    const double fromFactor = visibleFrom_ + (direction == Direction::FactorToVariable ? 0.6 : 0.4) * span;
+    const QPointF c = line.pointAt(direction == Direction::FactorToVariable ? fromFactor : 1.0 - fromFactor);
     return QRectF(c.x() - boxSize / 2, c.y() - boxSize / 2, boxSize, boxSize);
 }
 

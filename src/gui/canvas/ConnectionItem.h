@@ -40,4 +40,6 @@ private:
     NodeItem* factor_;
     NodeItem* variable_;
     QPointF from_, to_;  // factor centre, variable centre
+    // The part of from_ -> to_ outside both nodes, as line parameters.
+    double visibleFrom_ = 0, visibleTo_ = 1;
 };

@@ -365,14 +365,17 @@ void FactorGraphScene::refreshResultsOf(NodeItem* item) {
     FactorGraph* g = graph();
     item->setBelief(showBeliefs_ && item->showsBelief() ? context_->results()->marginal(g ? g->id() : 0, item->nodeId())
                                                           : std::vector<double>());
+    adjustConnectionsOf(item->nodeId());  // belief bars change the node's outline
 }
 
 void FactorGraphScene::refreshResults() {
     FactorGraph* g = graph();
     const qint64 graphId = g ? g->id() : 0;
     InferenceResults* results = context_->results();
-    for (NodeItem* n : nodes_)
+    for (NodeItem* n : nodes_) {
         n->setBelief(showBeliefs_ && n->showsBelief() ? results->marginal(graphId, n->nodeId()) : std::vector<double>());
+        adjustConnectionsOf(n->nodeId());  // belief bars change the node's outline
+    }
     for (MessageDisplayItem* m : messageDisplays())
         m->setValues(results->message(graphId, m->factorId(), m->variableId(), m->direction()));
 }
