@@ -7,6 +7,8 @@
 #include "framework/FWParameterSynchronizationInterface.h"
 #include "framework/FWSerializableFactory.h"
 
+#include <QRegularExpression>
+
 #include <cmath>
 
 REGISTER_SERIALIZABLE(FactorGraph, FWConnectorClass)
@@ -221,11 +223,59 @@ const InferenceResult& FactorGraph::runInference() {
         control.factorBeliefs = true;
         result_ = algorithm_->run(evidence, control);
     } catch (const FWError& e) {
-        throw e.within(errorLocation());
+        throw inNodeTerms(e, modelNodes(), errorLocation());
     }
     hasResult_ = true;
     reportChange(FWChange::Kind::DataChanged);  // the results
     return result_;
+}
+
+FactorGraph::ModelNodes FactorGraph::modelNodes() const {
+    ModelNodes nodes;
+    auto describe = [](const Node* n) { return ModelNode{n->id(), n->getType().toStdString(), n->name()}; };
+    for (const FactorNode* f : factors()) nodes.factors.push_back(describe(f));
+    for (const VariableNode* v : variables()) nodes.variables.push_back(describe(v));
+    return nodes;
+}
+
+FWError FactorGraph::inNodeTerms(const FWError& engineError, const ModelNodes& nodes,
+                                 const FWErrorLocation& graphLocation) {
+    auto nodeAt = [&nodes](const QString& type, qint64 index) -> const ModelNode* {
+        const std::vector<ModelNode>* all = type == QLatin1String("factor")     ? &nodes.factors
+                                            : type == QLatin1String("variable") ? &nodes.variables
+                                                                                : nullptr;
+        if (!all || index < 0 || static_cast<std::size_t>(index) >= all->size()) return nullptr;
+        return &(*all)[static_cast<std::size_t>(index)];
+    };
+    const FWError::Location& where = engineError.where();
+    const ModelNode* located = nodeAt(QString::fromStdString(where.objectType), where.objectId);
+    QString problem = QString::fromStdString(engineError.problem());
+    if (located) {
+        // "factor 3: ..." / "variable 2 ('X') has ...": the location names the node.
+        static const QRegularExpression lead(QStringLiteral("^(factor|variable) \\d+( \\('[^']*'\\))?:? *"));
+        problem.remove(lead);
+    }
+    // Any other "factor 3" / "variable 2 ('X')" in the text: by name.
+    static const QRegularExpression element(QStringLiteral("\\b(factor|variable) (\\d+)( \\('[^']*'\\))?"));
+    QString named;
+    int from = 0;
+    for (auto it = element.globalMatch(problem); it.hasNext();) {
+        const QRegularExpressionMatch m = it.next();
+        const ModelNode* node = nodeAt(m.captured(1), m.captured(2).toLongLong());
+        named += problem.mid(from, m.capturedStart() - from);
+        named += node ? m.captured(1) + QStringLiteral(" '") + node->name + QLatin1Char('\'') : m.captured();
+        from = m.capturedEnd();
+    }
+    named += problem.mid(from);
+    FWError::Location at = graphLocation;
+    if (located) {
+        at.objectId = located->id;
+        at.objectType = located->type;
+        at.parameter.clear();
+    }
+    at.file = where.file;
+    at.line = where.line;
+    return FWError(named.toStdString(), at);
 }
 
 std::vector<double> FactorGraph::marginal(const VariableNode* v) const {

@@ -5,6 +5,7 @@
 #include "factorgraph/engine/InferenceAlgorithm.h"
 #include "factorgraph/engine/bp/BPOptions.h"
 #include "framework/FWConnectorClass.h"
+#include "framework/FWError.h"
 
 #include <QPointF>
 
@@ -65,6 +66,25 @@ public:
 
     // Runs the configured method with the current evidence, keeps the
     // result and the final messages, and notifies observers. Throws FWError.
+    // The nodes behind the engine's indices (the order of toDiscreteModel),
+    // taken with a model so that an error from a run on another thread can
+    // still name them.
+    struct ModelNode {
+        qint64 id = -1;
+        std::string type;
+        QString name;
+    };
+    struct ModelNodes {
+        std::vector<ModelNode> factors, variables;
+    };
+    ModelNodes modelNodes() const;
+    // The engine names a factor or variable by its index ("factor 3 ...",
+    // location type "factor"/"variable" with the index as id). This names
+    // the node instead and puts the error at it; anything else is placed at
+    // `graphLocation`.
+    static FWError inNodeTerms(const FWError& engineError, const ModelNodes& nodes,
+                               const FWErrorLocation& graphLocation);
+
     const InferenceResult& runInference();
     bool hasResult() const { return hasResult_; }
     const InferenceResult& lastResult() const { return result_; }

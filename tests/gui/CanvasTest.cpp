@@ -77,6 +77,7 @@ private slots:
     void inferenceStatusCountsPassesAndSweepsAsTheCliDoes();
     void bpThatDoesNotConvergeSuggestsWhatToTry();
     void errorLinesNameObjectsByNameAndAddTheIdOnlyWhenNamesClash();
+    void inferenceErrorsNameTheNodesNotTheEnginesIndices();
 };
 
 namespace {
@@ -1006,6 +1007,30 @@ void CanvasTest::errorLinesNameObjectsByNameAndAddTheIdOnlyWhenNamesClash() {
     other->addVariable(QStringLiteral("x"), 2);
     QCOMPARE(refusalFor(), QStringLiteral("'x' (id %1), ").arg(v->id()) + problem);
     QVERIFY(v->localEvidence().empty());
+}
+
+void CanvasTest::inferenceErrorsNameTheNodesNotTheEnginesIndices() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* a = g->addVariable(QStringLiteral("a"), 2, QPointF(0, 0));
+    VariableNode* b = g->addVariable(QStringLiteral("b"), 2, QPointF(120, 0));
+    g->addFactor(QStringLiteral("prior"), {a}, QPointF(0, 80))->setTable({1.0, 0.0});
+    FactorNode* wall = g->addFactor(QStringLiteral("wall"), {a, b}, QPointF(60, 80));
+    wall->setTable({0.0, 0.0, 0.0, 0.0});
+    g->setInference("bp[schedule=seq]");
+    // The engine reports "factor 1: the table is all zero".
+    QString status = runInferenceFromTheMenu(window);
+    QCOMPARE(status, QStringLiteral("'wall': the table is all zero"));
+
+    // Evidence the prior rules out: the engine's message names a factor and a
+    // variable by index; the editor says their names.
+    wall->setTable({1.0, 2.0, 3.0, 4.0});
+    a->clamp(1);
+    status = runInferenceFromTheMenu(window);
+    QVERIFY2(status.contains(QStringLiteral("evidence has probability zero")), qPrintable(status));
+    QVERIFY2(status.contains(QStringLiteral("'prior'")) || status.contains(QStringLiteral("'a'")), qPrintable(status));
+    QVERIFY2(!QRegularExpression(QStringLiteral("(factor|variable) \\d")).match(status).hasMatch(), qPrintable(status));
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

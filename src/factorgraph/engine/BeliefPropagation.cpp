@@ -1,5 +1,6 @@
 #include "factorgraph/engine/BeliefPropagation.h"
 
+#include "factorgraph/engine/DiscreteModel.h"
 #include "factorgraph/engine/bp/BPCore.h"
 #include "factorgraph/engine/bp/BetheFreeEnergy.h"
 #include "factorgraph/engine/bp/ForestPass.h"
@@ -46,7 +47,7 @@ InferenceResult BeliefPropagation::run(const Evidence& evidence) {
     core.setEvidence(evidence);
     for (int f = 0; f < graph_.factorCount(); ++f)
         if (graph_.degree(f) == 0 && !(graph_.table(f)[0] > 0.0))
-            throw FWError("factor " + std::to_string(f) + " is all zero");
+            throw FWError("factor " + std::to_string(f) + ": the table is all zero", modelFactorLocation(static_cast<std::size_t>(f)));
     graph_.refreshCpdCaches();
     const bool forestPass = graph_.isForest() && options_.exactOnTrees;
     core.prepare(forestPass ? 1 : schedule_->threads(options_), !forestPass && schedule_->needsParallelBuffers());

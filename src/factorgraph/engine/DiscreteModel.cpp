@@ -7,14 +7,21 @@
 
 namespace {
 
-FWError modelError(const std::string& type, std::size_t id, const std::string& problem) {
+FWErrorLocation elementLocation(const char* type, std::size_t index) {
     FWError::Location where;
     where.objectType = type;
-    where.objectId = static_cast<std::int64_t>(id);
-    return FWError(problem, where);
+    where.objectId = static_cast<std::int64_t>(index);
+    return where;
+}
+
+FWError modelError(const char* type, std::size_t index, const std::string& problem) {
+    return FWError(problem, elementLocation(type, index));
 }
 
 }  // namespace
+
+FWErrorLocation modelFactorLocation(std::size_t factor) { return elementLocation("factor", factor); }
+FWErrorLocation modelVariableLocation(std::size_t variable) { return elementLocation("variable", variable); }
 
 void DiscreteModel::validate() const {
     if (rules.size() > factors.size())

@@ -14,6 +14,13 @@
 // libDAI's .fg files:  index = s_0 + c_0 * (s_1 + c_1 * (s_2 + ...)).
 
 class FactorMessageRule;
+struct FWErrorLocation;
+
+// Where an engine error about one element of a model is: location type
+// "factor" or "variable" with the element's index as the id. A FactorGraph
+// turns it into the node's own location (FactorGraph::inGraphTerms).
+FWErrorLocation modelFactorLocation(std::size_t factor);
+FWErrorLocation modelVariableLocation(std::size_t variable);
 
 struct DiscreteVariable {
     std::string label;   // .fg label, UAI index, or the setup's variable name

@@ -40,12 +40,14 @@ void ExactInference::checkEvidence(const DiscreteModel& model, const Evidence& e
                       std::to_string(nv) + " variables");
     for (std::size_t v = 0; v < evidence.size(); ++v)
         if (!evidence[v].empty() && evidence[v].size() != us(model.variables[v].states))
-            throw FWError("evidence for variable " + std::to_string(v) + " has the wrong number of states");
+            throw FWError("evidence for variable " + std::to_string(v) + " has the wrong number of states",
+                          modelVariableLocation(v));
     for (std::size_t v = 0; v < evidence.size(); ++v)
         for (double x : evidence[v])
             if (!std::isfinite(x) || x < 0.0)
                 throw FWError("evidence for variable " + std::to_string(v) + " ('" + model.variables[v].label +
-                              "') has the entry " + std::to_string(x) + "; entries must be finite and >= 0");
+                              "') has the entry " + std::to_string(x) + "; entries must be finite and >= 0",
+                              modelVariableLocation(v));
 }
 
 double ExactInference::logScore(const DiscreteModel& model, const Evidence& evidence, const std::vector<int>& x) {

@@ -23,6 +23,8 @@ struct InferenceJob {
     InferenceSettings settings;
     std::vector<qint64> variableIds;  // model variable index -> id
     std::vector<qint64> factorIds;    // model factor index -> id
+    FactorGraph::ModelNodes nodes;    // for naming them in errors
+    FWErrorLocation graphLocation;
 };
 
 // Exact inference counts as cheap up to this many junction-tree table
@@ -135,6 +137,8 @@ bool InferenceRunner::start(FactorGraph* graph) {
         job->evidence = graph->collectEvidence();
         // Canonical (every key present), for the advice after a run.
         job->settings = InferenceRegistry::canonical(graph->inference());
+        job->nodes = graph->modelNodes();
+        job->graphLocation = graph->errorLocation();
     } catch (const FWError& e) {
         emit finished(false, context_->errorText(e));
         return false;
@@ -154,7 +158,12 @@ bool InferenceRunner::start(FactorGraph* graph) {
             jobs_.reportProgress(iterations, maxDiff);
             return true;
         };
-        auto result = std::make_shared<InferenceResults::GraphResult>(solve(*job, control));
+        std::shared_ptr<InferenceResults::GraphResult> result;
+        try {
+            result = std::make_shared<InferenceResults::GraphResult>(solve(*job, control));
+        } catch (const FWError& e) {
+            throw FactorGraph::inNodeTerms(e, job->nodes, job->graphLocation);
+        }
         return [this, result, graphId, settings] {
             auto* g = dynamic_cast<FactorGraph*>(context_->findById(graphId));
             if (!g) throw FWError("the graph was deleted during inference");

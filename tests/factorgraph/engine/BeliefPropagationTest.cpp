@@ -470,7 +470,7 @@ TEST(BeliefPropagation, ZeroProbabilityEvidenceAndAllZeroFactorsAreClearErrors) 
         BeliefPropagation(gz).run();
         FAIL() << "no error";
     } catch (const FWError& e) {
-        EXPECT_NE(std::string(e.what()).find("factor 2 is all zero"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("factor 2: the table is all zero"), std::string::npos) << e.what();
     }
     BPOptions loopy;
     loopy.exactOnTrees = false;
@@ -650,7 +650,7 @@ TEST(BeliefPropagation, SmallFactorPathsReportZeroEvidenceClearly) {
         BeliefPropagation(gz).run();
         FAIL() << "no error";
     } catch (const FWError& e) {
-        EXPECT_NE(std::string(e.what()).find("factor 4 is all zero"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("factor 4: the table is all zero"), std::string::npos) << e.what();
     }
 }
 

@@ -1,5 +1,6 @@
 #include "factorgraph/engine/bp/BPCore.h"
 
+#include "factorgraph/engine/DiscreteModel.h"
 #include "factorgraph/engine/FactorKernels.h"
 #include "factorgraph/engine/FactorMessageRule.h"
 #include "factorgraph/engine/ThreadPool.h"
@@ -181,7 +182,8 @@ void BPCore::zeroMessage(int f, int v) const {
     if (f >= 0) {
         const double* t = graph_.table(f);
         if (std::all_of(t, t + graph_.tableSize(f), [](double x) { return x == 0.0; }))
-            throw FWError("factor " + std::to_string(f) + " is all zero");
+            throw FWError("factor " + std::to_string(f) + ": the table is all zero",
+                          modelFactorLocation(static_cast<std::size_t>(f)));
         if (v >= 0)
             throw FWError("evidence has probability zero: the message from factor " + std::to_string(f) +
                           " to variable " + std::to_string(v) + " ('" + graph_.label(v) +
