@@ -78,6 +78,7 @@ private slots:
     void bpThatDoesNotConvergeSuggestsWhatToTry();
     void errorLinesNameObjectsByNameAndAddTheIdOnlyWhenNamesClash();
     void inferenceErrorsNameTheNodesNotTheEnginesIndices();
+    void aNewConnectionBendsAroundANodeInItsWay();
 };
 
 namespace {
@@ -1031,6 +1032,71 @@ void CanvasTest::inferenceErrorsNameTheNodesNotTheEnginesIndices() {
     QVERIFY2(status.contains(QStringLiteral("evidence has probability zero")), qPrintable(status));
     QVERIFY2(status.contains(QStringLiteral("'prior'")) || status.contains(QStringLiteral("'a'")), qPrintable(status));
     QVERIFY2(!QRegularExpression(QStringLiteral("(factor|variable) \\d")).match(status).hasMatch(), qPrintable(status));
+}
+
+namespace {
+// The nodes (other than its own two) that a connection's drawn lines cross.
+QStringList nodesCrossedBy(FactorGraphScene* scene, ConnectionItem* c) {
+    // A path's intersects() is about the area it encloses; the line itself
+    // is its thin stroke.
+    QPainterPathStroker line;
+    line.setWidth(1);
+    QStringList crossed;
+    for (QGraphicsItem* item : scene->items())
+        if (auto* node = dynamic_cast<NodeItem*>(item); node && node != c->factorItem() && node != c->variableItem())
+            for (auto d : {ConnectionItem::Direction::FactorToVariable, ConnectionItem::Direction::VariableToFactor})
+                if (line.createStroke(c->pathOf(d)).intersects(node->sceneBoundingRect())) crossed << node->name();
+    crossed.removeDuplicates();
+    return crossed;
+}
+}  // namespace
+
+void CanvasTest::aNewConnectionBendsAroundANodeInItsWay() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraphScene* scene = window.canvas();
+    ZoomableView* view = window.canvasView();
+    view->centerOn(0, 0);
+    // A factor, a variable to its right and, between them, another variable.
+    scene->setAddMode(QStringLiteral("FactorNode"));
+    GuiTest::click(view, QPointF(-160, 0));
+    scene->setAddMode(QStringLiteral("VariableNode"));
+    GuiTest::click(view, QPointF(0, 0));
+    GuiTest::click(view, QPointF(160, 0));
+    FactorGraph* g = graphOf(window);
+    QCOMPARE(int(g->variables().size()), 2);
+    FactorNode* f = g->factors()[0];
+    VariableNode* between = g->variables()[0];
+    VariableNode* far = g->variables()[1];
+    QCOMPARE(far->position(), QPointF(160, 0));
+
+    // Connect the factor to the far variable, past the one in the middle.
+    scene->setMode(FactorGraphScene::Mode::Connect);
+    GuiTest::drag(view, Qt::LeftButton, QPointF(-160, 0), QPointF(160, 0));
+    ConnectionItem* c = scene->connectionItem(f->id(), far->id());
+    QVERIFY(c);
+    QVERIFY(c->isBent());
+    QVERIFY2(nodesCrossedBy(scene, c).isEmpty(), qPrintable(nodesCrossedBy(scene, c).join(QStringLiteral(", "))));
+    // Its arrow boxes are still on it and clear of every node.
+    for (auto d : {ConnectionItem::Direction::FactorToVariable, ConnectionItem::Direction::VariableToFactor})
+        for (NodeItem* node : {scene->itemFor(f->id()), scene->itemFor(between->id()), scene->itemFor(far->id())})
+            QVERIFY(!node->sceneBoundingRect().contains(c->arrowBoxCenter(d)));
+
+    // Moving the middle variable out of the way straightens the connection;
+    // moving it back onto the line bends it again.
+    scene->setMode(FactorGraphScene::Mode::Select);
+    GuiTest::drag(view, Qt::LeftButton, QPointF(0, 0), QPointF(0, 200));
+    QCOMPARE(between->position(), QPointF(0, 200));
+    QVERIFY(!c->isBent());
+    GuiTest::drag(view, Qt::LeftButton, QPointF(0, 200), QPointF(0, 0));
+    QCOMPARE(between->position(), QPointF(0, 0));
+    QVERIFY(c->isBent());
+    QVERIFY2(nodesCrossedBy(scene, c).isEmpty(), qPrintable(nodesCrossedBy(scene, c).join(QStringLiteral(", "))));
+
+    // A connection whose straight line is free stays straight.
+    scene->setMode(FactorGraphScene::Mode::Connect);
+    GuiTest::drag(view, Qt::LeftButton, QPointF(-160, 0), QPointF(0, 0));
+    QVERIFY(!scene->connectionItem(f->id(), between->id())->isBent());
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

@@ -173,6 +173,7 @@ void FactorGraphScene::sync() {
         else
             m->setTitle(messageTitle(m->factorId(), m->variableId(), m->direction()));
     }
+    rerouteAreas_.clear();  // every connection was adjusted above
     syncing_ = false;
     refreshResults();
 }
@@ -293,6 +294,7 @@ void FactorGraphScene::apply(const ChangeCoalescer::Batch& batch) {
                 m->setTitle(messageTitle(m->factorId(), m->variableId(), m->direction()));
         }
     syncing_ = false;
+    rerouteNearMovedNodes();
     for (NodeItem* item : touched) refreshResultsOf(item);
 }
 
@@ -380,7 +382,24 @@ void FactorGraphScene::refreshResults() {
         m->setValues(results->message(graphId, m->factorId(), m->variableId(), m->direction()));
 }
 
-void FactorGraphScene::nodeItemMoved(NodeItem* item) { adjustConnectionsOf(item->nodeId()); }
+void FactorGraphScene::nodeItemAboutToMove(NodeItem* item) { rerouteAreas_.push_back(item->sceneBoundingRect()); }
+
+void FactorGraphScene::nodeItemMoved(NodeItem* item) {
+    adjustConnectionsOf(item->nodeId());
+    rerouteAreas_.push_back(item->sceneBoundingRect());
+    if (!syncing_) rerouteNearMovedNodes();
+}
+
+void FactorGraphScene::rerouteNearMovedNodes() {
+    // Connections whose area holds a moved node's old or new place: they may
+    // bend around it now, or straighten.
+    QSet<ConnectionItem*> near;
+    for (const QRectF& area : rerouteAreas_)
+        for (QGraphicsItem* item : items(area, Qt::IntersectsItemBoundingRect))
+            if (item->type() == ConnectionItem::Type) near.insert(static_cast<ConnectionItem*>(item));
+    rerouteAreas_.clear();
+    for (ConnectionItem* c : near) c->adjust();
+}
 
 void FactorGraphScene::commitMoves() {
     std::map<qint64, MoveNodesCommand::Move> moves;

@@ -119,6 +119,7 @@ public:
     void restoreMessageDisplays(const QString& layout);
 
     // Called by NodeItem.
+    void nodeItemAboutToMove(NodeItem* item);
     void nodeItemMoved(NodeItem* item);
     void commitMoves();
 
@@ -150,6 +151,7 @@ private:
     void addConnection(const ConnectionKey& key);
     void removeConnection(const ConnectionKey& key);
     void adjustConnectionsOf(qint64 nodeId);
+    void rerouteNearMovedNodes();
     void refreshResultsOf(NodeItem* item);
     NodeItem* nodeAt(const QPointF& scenePos) const;
     ConnectionItem* connectionAt(const QPointF& scenePos) const;
@@ -171,6 +173,8 @@ private:
     QMap<ConnectionKey, ConnectionItem*> connections_;
     // Per node id, the connections that touch it.
     QHash<qint64, QSet<ConnectionKey>> linksOf_;
+    // Where nodes were and are after moves not yet followed by a reroute.
+    std::vector<QRectF> rerouteAreas_;
     // A display item on the canvas, without an undo step.
     MessageDisplayItem* placeMessageDisplay(qint64 factorId, qint64 variableId, Direction direction, const QPointF& at);
 

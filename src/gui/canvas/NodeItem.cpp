@@ -123,6 +123,8 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
 }
 
 QVariant NodeItem::itemChange(GraphicsItemChange change, const QVariant& value) {
+    if (change == ItemPositionChange)
+        if (auto* s = dynamic_cast<FactorGraphScene*>(scene())) s->nodeItemAboutToMove(this);
     if (change == ItemPositionHasChanged)
         if (auto* s = dynamic_cast<FactorGraphScene*>(scene())) s->nodeItemMoved(this);
     return QGraphicsItem::itemChange(change, value);
