@@ -16,6 +16,7 @@
 #include "gui/app/ChangeCoalescer.h"
 #include "gui/app/EditorContext.h"
 #include "gui/app/MainWindow.h"
+#include "gui/views/ChartView.h"
 #include "gui/views/ViewRegistry.h"
 #include "gui/visualizers/HnnExperimentVisualizer.h"
 #include "gui/visualizers/HnnPenaltyChart.h"
@@ -25,6 +26,7 @@
 #include "trainers/hnn/HnnTrainer.h"
 
 #include <QDockWidget>
+#include <QGraphicsTextItem>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -48,6 +50,7 @@ private slots:
     void softRegionsShowOnePanelPerStateAndFollowTraining();
     void softRegionsOfAGraphWorldAreSmallGraphs();
     void experimentViewRunsTwoWorldsAndShowsItsMetrics();
+    void penaltyChartKeepsItsAxisTitlesWholeInASmallDock();
 };
 
 namespace {
@@ -399,6 +402,27 @@ void HnnViewsTest::experimentViewRunsTwoWorldsAndShowsItsMetrics() {
     // Nothing in the setup changed.
     QVERIFY(experiment->metrics().isEmpty());
     QCOMPARE(context->undoStack()->count(), commands);
+}
+
+void HnnViewsTest::penaltyChartKeepsItsAxisTitlesWholeInASmallDock() {
+    // The chart as small as its dock lets it be: seven legend entries take
+    // rows below the plot, which then is shorter than "path penalty".
+    HnnPenaltyChart chart(QStringLiteral("Path penalty by goal distance"));
+    chart.append(1000, {50, 40, 30, 20, 10, 5, 2});
+    chart.resize(chart.minimumSizeHint());
+    chart.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&chart));
+    QApplication::processEvents();
+    auto* view = dynamic_cast<ChartView*>(chart.findChild<QtCharts::QChartView*>());
+    QVERIFY(view);
+    QTRY_VERIFY(view->axisTitleShortfall().height <= 0 && view->axisTitleShortfall().width <= 0);
+    // What Qt Charts draws: no title or label cut short with an ellipsis.
+    QApplication::processEvents();
+    QStringList elided;
+    for (QGraphicsItem* item : view->scene()->items())
+        if (auto* text = dynamic_cast<QGraphicsTextItem*>(item); text && text->toPlainText().contains(QChar(0x2026)))
+            elided << text->toPlainText();
+    QVERIFY2(elided.isEmpty(), qPrintable(elided.join(QStringLiteral(" | "))));
 }
 
 std::unique_ptr<QObject> makeHnnViewsTest() { return std::make_unique<HnnViewsTest>(); }

@@ -3,6 +3,7 @@
 #include "datasources/DataVariable.h"
 #include "framework/FWError.h"
 #include "gui/views/ViewRegistry.h"
+#include "gui/views/ChartView.h"
 
 #include <QLabel>
 #include <QSlider>
@@ -57,9 +58,7 @@ DataVariableEncodingVisualizer::DataVariableEncodingVisualizer(DataVariable* var
     chart_->legend()->hide();
     chart_->setMargins(QMargins(2, 2, 2, 2));
     chart_->setAnimationOptions(QChart::NoAnimation);
-    view_ = new QChartView(chart_, this);
-    view_->setRenderHint(QPainter::Antialiasing);
-    view_->setMinimumSize(340, 200);
+    view_ = new ChartView(chart_, this, QSize(340, 200));
     slider_->setObjectName(QStringLiteral("encodingValue"));
     slider_->setRange(0, sliderSteps);
     text_->setObjectName(QStringLiteral("encodingText"));

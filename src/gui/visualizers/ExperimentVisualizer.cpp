@@ -7,6 +7,7 @@
 #include "gui/app/EditorContext.h"
 #include "gui/commands/PropertyChangeCommand.h"
 #include "gui/views/ViewRegistry.h"
+#include "gui/views/ChartView.h"
 
 #include <QCoreApplication>
 #include <QHBoxLayout>
@@ -80,9 +81,7 @@ ExperimentVisualizer::ExperimentVisualizer(PendulumExperiment* experiment, QWidg
     chart_->legend()->setAlignment(Qt::AlignBottom);
     chart_->setMargins(QMargins(2, 2, 2, 2));
     chart_->setAnimationOptions(QChart::NoAnimation);
-    view_ = new QChartView(chart_, this);
-    view_->setRenderHint(QPainter::Antialiasing);
-    view_->setMinimumSize(320, 200);
+    view_ = new ChartView(chart_, this, QSize(320, 200));
 
     auto* row = new QHBoxLayout;
     row->addWidget(run_);

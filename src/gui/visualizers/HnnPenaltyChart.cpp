@@ -1,4 +1,5 @@
 #include "gui/visualizers/HnnPenaltyChart.h"
+#include "gui/views/ChartView.h"
 
 #include "control/hnn/PathPenalty.h"
 
@@ -52,9 +53,7 @@ HnnPenaltyChart::HnnPenaltyChart(const QString& title, QWidget* parent)
     chart_->legend()->setFont(small);
     chart_->setMargins(QMargins(2, 2, 2, 2));
     chart_->setAnimationOptions(QChart::NoAnimation);
-    view_ = new QChartView(chart_, this);
-    view_->setRenderHint(QPainter::Antialiasing);
-    view_->setMinimumSize(320, 260);
+    view_ = new ChartView(chart_, this, QSize(320, 260));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(view_);

@@ -6,6 +6,7 @@
 #include "gui/app/EditorContext.h"
 #include "gui/jobs/JobRunner.h"
 #include "gui/views/ViewRegistry.h"
+#include "gui/views/ChartView.h"
 
 #include <QCoreApplication>
 #include <QHBoxLayout>
@@ -105,9 +106,7 @@ KatanaExperimentVisualizer::KatanaExperimentVisualizer(KatanaExperiment* experim
     chart_->legend()->setAlignment(Qt::AlignBottom);
     chart_->setMargins(QMargins(2, 2, 2, 2));
     chart_->setAnimationOptions(QChart::NoAnimation);
-    auto* view = new QChartView(chart_, this);
-    view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumSize(320, 220);
+    auto* view = new ChartView(chart_, this, QSize(320, 220));
 
     getLayout()->addWidget(title_);
     auto* row = new QHBoxLayout;

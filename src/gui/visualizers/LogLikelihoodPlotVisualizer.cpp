@@ -1,6 +1,7 @@
 #include "gui/visualizers/LogLikelihoodPlotVisualizer.h"
 
 #include "gui/views/ViewRegistry.h"
+#include "gui/views/ChartView.h"
 #include "trainers/GraphTrainer.h"
 
 #include <QVBoxLayout>
@@ -38,9 +39,7 @@ LogLikelihoodPlotVisualizer::LogLikelihoodPlotVisualizer(GraphTrainer* trainer, 
     chart_->legend()->hide();
     chart_->setMargins(QMargins(2, 2, 2, 2));
     chart_->setAnimationOptions(QChart::NoAnimation);
-    view_ = new QChartView(chart_, this);
-    view_->setRenderHint(QPainter::Antialiasing);
-    view_->setMinimumSize(260, 180);
+    view_ = new ChartView(chart_, this, QSize(260, 180));
     getLayout()->addWidget(view_);
     refresh();
 }

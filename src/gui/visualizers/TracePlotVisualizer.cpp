@@ -2,6 +2,7 @@
 
 #include "datasources/DataModel.h"
 #include "gui/views/ViewRegistry.h"
+#include "gui/views/ChartView.h"
 
 #include <QHBoxLayout>
 #include <QLabel>
@@ -33,9 +34,7 @@ TracePlotVisualizer::TracePlotVisualizer(DataModel* model, QWidget* parentWidget
     chart_->legend()->setAlignment(Qt::AlignBottom);
     chart_->setMargins(QMargins(2, 2, 2, 2));
     chart_->setAnimationOptions(QChart::NoAnimation);
-    view_ = new QChartView(chart_, this);
-    view_->setRenderHint(QPainter::Antialiasing);
-    view_->setMinimumSize(300, 180);
+    view_ = new ChartView(chart_, this, QSize(300, 180));
     window_->setObjectName(QStringLiteral("traceWindow"));
     window_->setRange(10, 1000000);
     window_->setValue(500);

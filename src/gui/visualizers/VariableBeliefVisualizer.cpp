@@ -5,6 +5,7 @@
 #include "gui/app/EditorContext.h"
 #include "gui/jobs/InferenceResults.h"
 #include "gui/views/ViewRegistry.h"
+#include "gui/views/ChartView.h"
 
 #include <QVBoxLayout>
 #include <QtCharts/QBarCategoryAxis>
@@ -37,9 +38,7 @@ VariableBeliefVisualizer::VariableBeliefVisualizer(VariableNode* variable, QWidg
     chart_->legend()->setAlignment(Qt::AlignBottom);
     chart_->setMargins(QMargins(2, 2, 2, 2));
     chart_->setAnimationOptions(QChart::NoAnimation);
-    view_ = new QChartView(chart_, this);
-    view_->setRenderHint(QPainter::Antialiasing);
-    view_->setMinimumSize(220, 160);
+    view_ = new ChartView(chart_, this, QSize(220, 160));
     getLayout()->addWidget(view_);
     if (variable && variable->graph()) watch(variable->graph());
     refresh();
