@@ -174,7 +174,9 @@ void LearningViewsTest::pendulumControllerMissingIsShown() {
     QCOMPARE(view->findController(), controller);
     QVERIFY(!view->setControllerRunning(true));
     QVERIFY(!view->isControllerRunning());
-    QVERIFY2(view->lastError().startsWith(QStringLiteral("Cannot run the controller")), qPrintable(view->lastError()));
+    QVERIFY2(view->lastError().startsWith(QStringLiteral("Cannot run the controller: 'ctl'")), qPrintable(view->lastError()));
+    // Named as the user named it, not by its id.
+    QVERIFY2(!view->lastError().contains(QStringLiteral("object ")), qPrintable(view->lastError()));
 
     // A serial pendulum gets the same view, with its connection status.
     auto* serial = new SerialPendulum(QStringLiteral("serial"), window.context()->root());
@@ -201,6 +203,7 @@ void LearningViewsTest::serialPendulumConnectsFromItsView() {
     QTest::mouseClick(button, Qt::LeftButton);
     QVERIFY2(view->lastError().startsWith(QStringLiteral("Cannot connect")), qPrintable(view->lastError()));
     QVERIFY2(view->lastError().contains(QStringLiteral("/nonexistent/ttyFGC")), qPrintable(view->lastError()));
+    QVERIFY2(!view->lastError().contains(QStringLiteral("object ")), qPrintable(view->lastError()));
     QVERIFY(!serial->isOpen());
     QCOMPARE(button->text(), QStringLiteral("Connect"));
 

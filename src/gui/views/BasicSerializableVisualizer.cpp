@@ -3,6 +3,7 @@
 #include "framework/FWError.h"
 #include "framework/FWSerializable.h"
 #include "gui/app/ChangeCoalescer.h"
+#include "gui/app/EditorContext.h"
 #include "gui/app/ImageFiles.h"
 
 #include <QContextMenuEvent>
@@ -83,6 +84,10 @@ void BasicSerializableVisualizer::askAndExport(const QString& format) {
     } catch (const FWError& e) {
         QMessageBox::critical(this, tr("Cannot export"), QString::fromStdString(e.what()));
     }
+}
+
+QString BasicSerializableVisualizer::errorText(const FWError& error) const {
+    return context_ ? context_->errorText(error) : QString::fromStdString(error.what());
 }
 
 void BasicSerializableVisualizer::contextMenuEvent(QContextMenuEvent* event) {

@@ -8,6 +8,7 @@
 
 class ChangeCoalescer;
 class EditorContext;
+class FWError;
 class FWSerializable;
 class QMenu;
 class QVBoxLayout;
@@ -28,6 +29,9 @@ public:
 
     EditorContext* context() const { return context_; }
     virtual void setContext(EditorContext* context) { context_ = context; }
+    // An error worded for the user: objects named by their names, as the
+    // editor's other messages do (EditorContext::errorText).
+    QString errorText(const FWError& error) const;
     // The registry key of this visualizer ("contents", "beliefs", ...).
     QString kind() const { return kind_; }
     void setKind(const QString& kind) { kind_ = kind; }

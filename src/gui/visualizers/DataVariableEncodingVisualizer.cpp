@@ -129,7 +129,7 @@ void DataVariableEncodingVisualizer::refresh() {
         decoded_ = v->decode(message_);
         error_.clear();
     } catch (const FWError& e) {
-        error_ = QString::fromStdString(e.what());
+        error_ = errorText(e);
     }
     errorLabel_->setText(error_);
     errorLabel_->setVisible(!error_.isEmpty());

@@ -147,7 +147,7 @@ bool ExperimentVisualizer::start() {
         experiment->validate();
         copy = JobRunner::copySetup(experiment, QStringLiteral("(experiment copy)"));
     } catch (const FWError& e) {
-        showError(tr("Cannot run '%1': %2").arg(experiment->name(), QString::fromStdString(e.what())));
+        showError(tr("Cannot run '%1': %2").arg(experiment->name(), errorText(e)));
         emit experimentFinished(false, errorLabel_->message());
         return false;
     }

@@ -134,7 +134,7 @@ bool GraphTrainerVisualizer::start(int rounds) {
         const bool aboutTrainer = e.where().objectId == t->id() && e.where().parameter.empty() && e.where().file.empty();
         const QString why = aboutTrainer ? QString::fromStdString(e.problem())
                             : context()  ? context()->errorText(e)
-                                         : QString::fromStdString(e.what());
+                                         : errorText(e);
         showError(tr("Cannot train '%1': %2").arg(t->name(), why));
         emit trainingFinished(false, errorLabel_->message());
         return false;

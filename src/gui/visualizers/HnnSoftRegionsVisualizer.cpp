@@ -194,6 +194,6 @@ void HnnSoftRegionsVisualizer::recompute() {
         panels_->update();
     } catch (const FWError& e) {
         activation_.clear();
-        fail(QString::fromStdString(e.what()));
+        fail(errorText(e));
     }
 }

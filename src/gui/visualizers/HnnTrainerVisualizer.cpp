@@ -149,7 +149,7 @@ bool HnnTrainerVisualizer::train(long steps) {
             throw FWError("the setup could not be copied for training");
         worker->setTrainingSteps(steps);  // the copy's, for this run
     } catch (const FWError& e) {
-        showError(tr("Cannot train '%1': %2").arg(t->name(), QString::fromStdString(e.what())));
+        showError(tr("Cannot train '%1': %2").arg(t->name(), errorText(e)));
         emit trainingFinished(false, errorLabel_->message());
         return false;
     }

@@ -415,7 +415,7 @@ KatanaArmVisualizer::KatanaArmVisualizer(KatanaBaseModel* arm, EditorContext* co
                 a->connectDevice();
             showError(QString());
         } catch (const FWError& e) {
-            showError(tr("Cannot connect: %1").arg(QString::fromStdString(e.what())));
+            showError(tr("Cannot connect: %1").arg(errorText(e)));
         }
         a->contentsChanged();
     });
@@ -492,7 +492,7 @@ bool KatanaArmVisualizer::jogTo(const katana::JointAngles& target) {
         if (a->needsConnection() && !a->isOperational()) a->connectDevice();
         whole = a->moveTo(target);
     } catch (const FWError& e) {
-        showError(tr("Cannot move the arm: %1").arg(QString::fromStdString(e.what())));
+        showError(tr("Cannot move the arm: %1").arg(errorText(e)));
         syncSliders();
         a->contentsChanged();
         return false;
@@ -519,7 +519,7 @@ void KatanaArmVisualizer::stepArm() {
         a->setLiveValues(observationOf(*a));
     } catch (const FWError& e) {
         stepper_.stop();
-        showError(tr("The arm stopped: %1").arg(QString::fromStdString(e.what())));
+        showError(tr("The arm stopped: %1").arg(errorText(e)));
     }
     rememberTip(a->tipPosition());
     if (!a->isMoving()) stepper_.stop();
@@ -533,7 +533,7 @@ void KatanaArmVisualizer::stopArm() {
     try {
         a->stop();
     } catch (const FWError& e) {
-        showError(tr("Cannot stop the arm: %1").arg(QString::fromStdString(e.what())));
+        showError(tr("Cannot stop the arm: %1").arg(errorText(e)));
     }
     syncSliders();
     a->contentsChanged();
@@ -559,7 +559,7 @@ void KatanaArmVisualizer::setRecording(bool on) {
         try {
             a->moveTo(target);
         } catch (const FWError& e) {
-            showError(tr("Cannot move the arm: %1").arg(QString::fromStdString(e.what())));
+            showError(tr("Cannot move the arm: %1").arg(errorText(e)));
         }
         if (a->isMoving() && !stepper_.isActive()) stepper_.start();
     }
@@ -661,7 +661,7 @@ bool KatanaArmVisualizer::recordReachingMovements(int points, qint64 seed) {
         run->worker = dynamic_cast<KatanaBaseModel*>(run->copy->findById(a->id()));
         if (!run->worker) throw FWError("the setup could not be copied for recording");
     } catch (const FWError& e) {
-        showError(tr("Cannot record reaching movements: %1").arg(QString::fromStdString(e.what())));
+        showError(tr("Cannot record reaching movements: %1").arg(errorText(e)));
         emit reachingMovementsFinished(false, errorLabel_->message());
         return false;
     }

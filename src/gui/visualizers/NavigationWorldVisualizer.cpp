@@ -191,7 +191,7 @@ bool NavigationWorldVisualizer::toggleWall(int position, int neighbour) {
     try {
         wasWall = maze->hasWallBetween(position, neighbour);
     } catch (const FWError& e) {
-        showStatus(firstLine(QString::fromStdString(e.what())), true);
+        showStatus(firstLine(errorText(e)), true);
         return false;
     }
     bool ok = false;
@@ -204,7 +204,7 @@ bool NavigationWorldVisualizer::toggleWall(int position, int neighbour) {
             maze->toggleWall(position, neighbour);
             ok = true;
         } catch (const FWError& e) {
-            refusal = QString::fromStdString(e.what());
+            refusal = errorText(e);
         }
     }
     if (!ok) {

@@ -287,7 +287,7 @@ void ObservedMessagesVisualizer::refresh() {
             row.input = node->evidence();
         } catch (const FWError& e) {
             // A node resized away from its DataVariable: say so in the row.
-            problem = QString::fromStdString(e.what());
+            problem = errorText(e);
         }
         row.output = outputOf(*graph, *node);
         row.inputValue = problem.isEmpty() ? decoded(*d, row.input) : tr("— (%1)").arg(problem);

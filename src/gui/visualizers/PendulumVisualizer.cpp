@@ -463,7 +463,7 @@ bool PendulumVisualizer::setControllerRunning(bool on) {
     try {
         controller->validate();
     } catch (const FWError& e) {
-        showError(tr("Cannot run the controller: %1").arg(QString::fromStdString(e.what())));
+        showError(tr("Cannot run the controller: %1").arg(errorText(e)));
         run_->setChecked(false);
         return false;
     }
@@ -500,7 +500,7 @@ bool PendulumVisualizer::setDeviceConnected(bool on) {
         else
             pendulum->disconnectDevice();
     } catch (const FWError& e) {
-        showError(tr("Cannot connect: %1").arg(QString::fromStdString(e.what())));
+        showError(tr("Cannot connect: %1").arg(errorText(e)));
         refresh();
         return false;
     }
@@ -524,7 +524,7 @@ void PendulumVisualizer::controlStep() {
         pendulum->step();
     } catch (const FWError& e) {
         setControllerRunning(false);
-        showError(tr("Controller stopped: %1").arg(QString::fromStdString(e.what())));
+        showError(tr("Controller stopped: %1").arg(errorText(e)));
     } catch (const std::exception& e) {
         setControllerRunning(false);
         showError(tr("Controller stopped: %1").arg(QString::fromLocal8Bit(e.what())));
