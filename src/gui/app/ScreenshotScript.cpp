@@ -130,6 +130,8 @@ int ScreenshotScript::run(MainWindow& window) const {
                 ++placed;
             }
     }
+    // Fit once the docks have taken their room from the canvas.
+    settle();
     window.canvasView()->zoomToFit();
     settle();
 
