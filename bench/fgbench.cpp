@@ -79,6 +79,41 @@ void factorMessages(benchmark::State& state, const std::vector<int>& dims, bool 
     state.counters["ns_per_em"] = seconds * 1e9 / (em * static_cast<double>(state.iterations()));
 }
 
+// ---- the machine's read bandwidth --------------------------------------------
+//
+// A streaming sum over a buffer far larger than the caches (1 GiB of doubles
+// by default): the limit for any kernel that must read every table entry
+// once. Sixteen independent partial sums keep the loop from waiting on the
+// latency of one addition chain, so it is limited by memory, not by the
+// adder, even with SSE2 code. Counter "GB_per_s" = bytes read / time.
+
+double streamingSum(const double* p, std::size_t n) {
+    constexpr std::size_t kLanes = 16;
+    double acc[kLanes] = {};
+    std::size_t i = 0;
+    for (; i + kLanes <= n; i += kLanes)
+        for (std::size_t j = 0; j < kLanes; ++j) acc[j] += p[i + j];  // lane j: no reassociation needed
+    double s = 0.0;
+    for (; i < n; ++i) s += p[i];
+    for (double a : acc) s += a;
+    return s;
+}
+
+void readBandwidth(benchmark::State& state, std::size_t bytes) {
+    const std::size_t n = bytes / sizeof(double);
+    std::vector<double> buffer(n, 1.0);  // written once: every page is mapped before timing
+    double seconds = 0.0;
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const double s = streamingSum(buffer.data(), n);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        benchmark::DoNotOptimize(s);
+    }
+    const double read = static_cast<double>(n * sizeof(double)) * static_cast<double>(state.iterations());
+    state.counters["GB_per_s"] = read / seconds * 1e-9;
+    state.counters["MiB"] = static_cast<double>(bytes) / (1 << 20);
+}
+
 // ---- thread pool: cost of one fork/join ---------------------------------------
 //
 // Each iteration is one ThreadPool::run whose jobs do `work` cheap steps per
@@ -187,8 +222,11 @@ double entryMessages(const CompiledGraph& g) {
 
 // smallPaths = false: every factor through the generic kernels (the engine
 // before the small-factor paths), for old/new comparisons in one run.
+// everySweep: libDAI's stopping rule (factor beliefs after every sweep), the
+// engine's default before it computed them once at the end.
 void wholeGraph(benchmark::State& state, const DiscreteModel& (*modelFn)(), const std::string& schedule, int threads,
-                bool exactOnTrees, int maxSweeps, bool smallPaths = true) {
+                bool exactOnTrees, int maxSweeps, bool smallPaths = true, bool maxProduct = false,
+                bool everySweep = false) {
     CompiledGraph g(modelFn());  // models are built on first use, not at start-up
     BPOptions o;
     o.schedule = schedule;
@@ -196,7 +234,9 @@ void wholeGraph(benchmark::State& state, const DiscreteModel& (*modelFn)(), cons
     o.exactOnTrees = exactOnTrees;
     o.tolerance = 0.0;  // run exactly `sweeps` sweeps
     o.maxIterations = maxSweeps;
-    o.returnFactorBeliefs = false;  // computed every sweep (stopping rule) but not copied out, as libDAI's run()
+    o.maxProduct = maxProduct;
+    o.factorBeliefsEverySweep = everySweep;
+    o.returnFactorBeliefs = false;  // computed but not copied out, as libDAI's run()
     BeliefPropagation bp(g, o);
     bp.setSmallFactorPaths(smallPaths);
     int done = 0;
@@ -242,6 +282,12 @@ const DiscreteModel& hidden() {
 }
 
 void registerAll() {
+    // 1 GiB: far beyond any cache (the memory limit); 32 MiB: about the
+    // size of the last-level cache a VM of this kind sees.
+    for (std::size_t mib : {1024u, 32u})
+        benchmark::RegisterBenchmark(("memory/read_bandwidth/" + std::to_string(mib) + "MiB").c_str(),
+                                     [mib](benchmark::State& s) { readBandwidth(s, mib << 20); })
+            ->Unit(benchmark::kMillisecond);
     for (int t : {1, 2})
         for (int work : {0, 10000})
             benchmark::RegisterBenchmark(("pool/run/t" + std::to_string(t) + "/work" + std::to_string(work)).c_str(),
@@ -287,10 +333,19 @@ void registerAll() {
         benchmark::RegisterBenchmark((std::string("graph/") + gr.name + "/exact_pass").c_str(),
                                      [m](benchmark::State& s) { wholeGraph(s, m, "seq", 1, true, 1); })
             ->Unit(benchmark::kMillisecond);
-        // ... and libDAI-style sequential sweeps, the like-for-like comparison.
-        benchmark::RegisterBenchmark((std::string("graph/") + gr.name + "/seq_sweeps").c_str(),
-                                     [m, sw](benchmark::State& s) { wholeGraph(s, m, "seq", 1, false, sw); })
-            ->Unit(benchmark::kMillisecond);
+        // ... and libDAI-style sequential sweeps, the like-for-like comparison;
+        // "_libdai_rule": with libDAI's stopping rule (factor beliefs every
+        // sweep), "max_": max-product.
+        for (bool mp : {false, true})
+            for (bool every : {false, true}) {
+                const std::string name = std::string("graph/") + gr.name + "/" + (mp ? "max_" : "") + "seq_sweeps" +
+                                         (every ? "_libdai_rule" : "");
+                benchmark::RegisterBenchmark(name.c_str(),
+                                             [m, sw, mp, every](benchmark::State& s) {
+                                                 wholeGraph(s, m, "seq", 1, false, sw, true, mp, every);
+                                             })
+                    ->Unit(benchmark::kMillisecond);
+            }
     }
 }
 
@@ -298,6 +353,7 @@ void registerAll() {
 
 int main(int argc, char** argv) {
     registerAll();
+    benchmark::AddCustomContext("kernel_isa", FactorKernels::isaName(FactorKernels::activeIsa()));
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();
