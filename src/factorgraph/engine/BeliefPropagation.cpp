@@ -42,13 +42,18 @@ MessageView BeliefPropagation::factorBelief(int f) const { return core_->factorB
 
 InferenceResult BeliefPropagation::run(const Evidence& evidence) {
     BPCore& core = *core_;
-    core.setOptions(options_);
+    const bool forestPass = graph_.isForest() && options_.exactOnTrees;
+    // The core computes factor beliefs in every beliefsAll() (every sweep of
+    // a schedule) only where that is asked for or costs one call anyway
+    // (the forest pass); otherwise once, after the last sweep.
+    BPOptions coreOptions = options_;
+    coreOptions.factorBeliefs = options_.factorBeliefs && (forestPass || options_.factorBeliefsEverySweep);
+    core.setOptions(coreOptions);
     core.setEvidence(evidence);
     for (int f = 0; f < graph_.factorCount(); ++f)
         if (graph_.degree(f) == 0 && !(graph_.table(f)[0] > 0.0))
             throw FWError("factor " + std::to_string(f) + " is all zero");
     graph_.refreshCpdCaches();
-    const bool forestPass = graph_.isForest() && options_.exactOnTrees;
     core.prepare(forestPass ? 1 : schedule_->threads(options_), !forestPass && schedule_->needsParallelBuffers());
     core.resetMessages();
     Result result;
@@ -60,6 +65,7 @@ InferenceResult BeliefPropagation::run(const Evidence& evidence) {
         result.maxDiff = 0.0;
     } else {
         schedule_->run(core, result);
+        if (options_.factorBeliefs && !coreOptions.factorBeliefs) core.factorBeliefsAll();
     }
     const int nv = graph_.variableCount();
     result.marginals.resize(static_cast<std::size_t>(nv));

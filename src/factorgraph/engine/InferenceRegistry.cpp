@@ -26,7 +26,7 @@ std::vector<std::vector<std::string>> scheduleChoices() {
 std::vector<Setting> bpSettings() {
     return {
         {"schedule", Kind::Choice, "seq", "the loopy update order", scheduleChoices(), 0, 0, false},
-        {"tol", Kind::Number, "1e-09", "stop when no belief changes by more than this (L-inf)", {}, 0,
+        {"tol", Kind::Number, "1e-09", "stop when no variable belief changes by more than this (L-inf)", {}, 0,
          std::numeric_limits<double>::infinity(), false},
         {"maxiter", Kind::Integer, "10000", "largest number of sweeps", {}, 1, 2147483647, false},
         {"damping", Kind::Number, "0", "new = (1 - damping) * computed + damping * old", {}, 0, 1, true},

@@ -173,6 +173,18 @@ TEST(BeliefPropagation, SequentialAndParallelSchedulesReachTheSameFixedPoint) {
     EXPECT_NEAR(a.logZ, b.logZ, 1e-9);
 }
 
+// The three ways to have factor beliefs: none; computed once after the last
+// sweep (the default); computed every sweep and part of the stopping rule
+// (libDAI's rule).
+enum { kNoFactorBeliefs, kFactorBeliefsAtEnd, kFactorBeliefsEverySweep };
+void setFactorBeliefs(BPOptions& o, int beliefs) {
+    o.factorBeliefs = beliefs != kNoFactorBeliefs;
+    o.factorBeliefsEverySweep = beliefs == kFactorBeliefsEverySweep;
+}
+std::string factorBeliefsName(int beliefs) {
+    return beliefs == kNoFactorBeliefs ? "" : beliefs == kFactorBeliefsAtEnd ? ", factor beliefs" : ", factor beliefs every sweep";
+}
+
 // Runs `g` with 1 thread and with `threads`, expecting every output to be
 // bit-identical: results, iteration counts, stopping state and the final
 // messages.
@@ -214,20 +226,66 @@ TEST(BeliefPropagation, ThreadsGiveBitIdenticalResultsInEveryConfiguration) {
         for (int threads : {2, 3})
             for (double damping : {0.0, 0.2})
                 for (bool maxProduct : {false, true})
-                    for (bool factorBeliefs : {true, false})
+                    for (int beliefs : {kNoFactorBeliefs, kFactorBeliefsAtEnd, kFactorBeliefsEverySweep})
                         for (int maxIterations : {1, 4, 200}) {  // stopped early; converged or not
                             BPOptions o;
                             o.schedule = kParallel;
                             o.damping = damping;
                             o.maxProduct = maxProduct;
-                            o.factorBeliefs = factorBeliefs;
+                            setFactorBeliefs(o, beliefs);
                             o.maxIterations = maxIterations;
                             expectSameWithThreads(g, o, threads,
                                                   name + " damping " + std::to_string(damping) +
-                                                      (maxProduct ? " max" : " sum") +
-                                                      (factorBeliefs ? " factor beliefs" : "") + " max-iter " +
-                                                      std::to_string(maxIterations));
+                                                      (maxProduct ? " max" : " sum") + factorBeliefsName(beliefs) +
+                                                      " max-iter " + std::to_string(maxIterations));
                         }
+    }
+}
+
+// Factor beliefs computed once after the last sweep are those computed
+// every sweep (the same code on the same final messages); only the stopping
+// rule differs: without the factor beliefs it tests the variable beliefs
+// alone, so a run's reported change is never larger and it never needs more
+// sweeps. Sum- and max-product, sequential and parallel, generic and small
+// factors.
+TEST(BeliefPropagation, FactorBeliefsAtTheEndEqualThoseComputedEverySweep) {
+    const std::vector<std::pair<std::string, DiscreteModel>> models = {
+        {"ternary grid", grid(6, 6, 3, 21)},
+        {"random loopy", testmodels::randomLoopy(23, 60, 45)},
+    };
+    for (const auto& [name, m] : models) {
+        CompiledGraph g(m);
+        for (Schedule schedule : {kSequential, kParallel})
+            for (bool maxProduct : {false, true}) {
+                SCOPED_TRACE(name + " " + schedule + (maxProduct ? " max" : " sum"));
+                BPOptions o;
+                o.schedule = schedule;
+                o.maxProduct = maxProduct;
+                o.tolerance = 0.0;  // exactly maxIterations sweeps in both modes
+                o.maxIterations = 6;
+                setFactorBeliefs(o, kFactorBeliefsAtEnd);
+                const InferenceResult atEnd = BeliefPropagation(g, o).run();
+                setFactorBeliefs(o, kFactorBeliefsEverySweep);
+                const InferenceResult everySweep = BeliefPropagation(g, o).run();
+                ASSERT_EQ(atEnd.iterations, 6);
+                ASSERT_EQ(everySweep.iterations, 6);
+                ASSERT_EQ(atEnd.factorBeliefs.size(), m.factors.size());
+                EXPECT_EQ(atEnd.factorBeliefs, everySweep.factorBeliefs);
+                EXPECT_EQ(atEnd.marginals, everySweep.marginals);
+                EXPECT_EQ(atEnd.logZ, everySweep.logZ);
+                EXPECT_LE(atEnd.maxDiff, everySweep.maxDiff);
+                // To convergence: the variable rule stops no later.
+                o.tolerance = 1e-9;
+                o.maxIterations = 1000;
+                setFactorBeliefs(o, kFactorBeliefsAtEnd);
+                const InferenceResult a = BeliefPropagation(g, o).run();
+                setFactorBeliefs(o, kFactorBeliefsEverySweep);
+                const InferenceResult b = BeliefPropagation(g, o).run();
+                ASSERT_TRUE(a.converged && b.converged);
+                EXPECT_LE(a.iterations, b.iterations);
+                expectNear(a.marginals, b.marginals, 1e-8);
+                expectNear(a.factorBeliefs, b.factorBeliefs, 1e-8);
+            }
     }
 }
 
@@ -236,14 +294,14 @@ TEST(BeliefPropagation, OnSweepReportsEverySweepAndStopsTheRunWhenAsked) {
     CompiledGraph g(m);
     for (Schedule schedule : {kSequential, kParallel})
         for (int threads : {1, 2})
-            for (bool factorBeliefs : {true, false}) {
+            for (int beliefs : {kNoFactorBeliefs, kFactorBeliefsAtEnd, kFactorBeliefsEverySweep}) {
                 if (schedule == kSequential && threads > 1) continue;
                 SCOPED_TRACE(std::string(schedule == kParallel ? "parallel" : "sequential") + ", " +
-                             std::to_string(threads) + " threads" + (factorBeliefs ? ", factor beliefs" : ""));
+                             std::to_string(threads) + " threads" + factorBeliefsName(beliefs));
                 BPOptions o;
                 o.schedule = schedule;
                 o.threads = threads;
-                o.factorBeliefs = factorBeliefs;
+                setFactorBeliefs(o, beliefs);
                 o.tolerance = 1e-12;
                 // Every sweep is reported, in order, with the run's changes.
                 std::vector<std::pair<int, double>> calls;
@@ -287,10 +345,10 @@ TEST(BeliefPropagation, ThreadsReportTheSameErrorAsOneThread) {
             ev[static_cast<std::size_t>(f.variables[0])] = {1.0, 0.0};
         }
     CompiledGraph g(m);
-    for (bool factorBeliefs : {true, false}) {
+    for (int beliefs : {kNoFactorBeliefs, kFactorBeliefsAtEnd, kFactorBeliefsEverySweep}) {
         BPOptions o;
         o.schedule = kParallel;
-        o.factorBeliefs = factorBeliefs;
+        setFactorBeliefs(o, beliefs);
         std::string expected;
         try {
             BeliefPropagation(g, o).run(ev);

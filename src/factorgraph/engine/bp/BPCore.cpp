@@ -308,28 +308,49 @@ double BPCore::updateFactorBelief(int f, Work& w) {
         b[0] = 1.0;
         return diff;
     }
+    double* nb = w.belief.data();
+    const double inv = unnormalisedFactorBelief(f, w, nb);
+    double diff = 0.0;
+#pragma omp simd reduction(max : diff)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = nb[i] * inv;
+        const double change = std::fabs(x - b[i]);
+        diff = diff < change ? change : diff;
+        b[i] = x;
+    }
+    return diff;
+}
+
+double BPCore::unnormalisedFactorBelief(int f, Work& w, double* dst) {
+    const int d = graph_.degree(f);
+    const std::size_t n = graph_.tableSize(f);
     const double* in[FactorKernels::kMaxDegree];
     for (int a = 0; a < d; ++a) in[a] = v2f_.data() + graph_.messageOffset(graph_.firstEdge(f) + a);
-    double* nb = w.belief.data();
-    FactorKernels::factorProduct(graph_.table(f), graph_.factorDims(f), d, in, nb, w.scratch.data());
+    FactorKernels::factorProduct(graph_.table(f), graph_.factorDims(f), d, in, dst, w.scratch.data());
     double s = 0.0;
-    for (std::size_t i = 0; i < n; ++i) s += nb[i];
+#pragma omp simd reduction(+ : s)
+    for (std::size_t i = 0; i < n; ++i) s += dst[i];
     if (!(s > 0.0)) {
         // A factor with its own rule may hold a table that is zero where its
         // rule sends uniform messages (FactorMessageRule.h): its belief is
         // then uniform instead of a refusal.
         if (!graph_.rule(f)) zeroMessage(f, -1);
-        std::fill(nb, nb + n, 1.0);
+        std::fill(dst, dst + n, 1.0);
         s = static_cast<double>(n);
     }
-    const double inv = 1.0 / s;
-    double diff = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double x = nb[i] * inv;
-        diff = std::max(diff, std::fabs(x - b[i]));
-        b[i] = x;
+    return 1.0 / s;
+}
+
+void BPCore::writeFactorBelief(int f, Work& w) {
+    double* b = factorBelief_.data() + graph_.tableOffset(f);
+    if (graph_.degree(f) == 0) {
+        b[0] = 1.0;
+        return;
     }
-    return diff;
+    const double inv = unnormalisedFactorBelief(f, w, b);
+    const std::size_t n = graph_.tableSize(f);
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i) b[i] *= inv;
 }
 
 void BPCore::updateVariableChunk(int t) {
@@ -363,6 +384,24 @@ double BPCore::beliefsAll() {
         if (options_.factorBeliefs) jobF(0);
     }
     return largestThreadDiff();
+}
+
+void BPCore::factorBeliefsAll() {
+    factorBelief_.resize(graph_.tables().size());
+    auto job = [this](int t) {
+        Work& w = *work_[us(t)];
+        for (int f = factorChunk_[us(t)]; f < factorChunk_[us(t) + 1]; ++f) {
+            // No change to compute: generic factors straight into the store.
+            if (!smallPaths_ || kind_[us(f)] == kGeneric)
+                writeFactorBelief(f, w);
+            else
+                updateFactorBeliefAny(f, w);
+        }
+    };
+    if (pool_)
+        pool_->run(job);
+    else
+        job(0);
 }
 
 void BPCore::sweepSequential() {

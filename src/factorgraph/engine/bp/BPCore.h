@@ -69,6 +69,10 @@ public:
     // from the current messages, threaded when there is a pool; also
     // recomputes every v2f message. Returns the largest belief change.
     double beliefsAll();
+    // Only the factor beliefs (threaded when there is a pool), whatever
+    // BPOptions::factorBeliefs says: the end of a run whose stopping rule
+    // did not need them every sweep.
+    void factorBeliefsAll();
     // One SEQFIX sweep: each factor in model order, its incoming messages
     // formed first, its outgoing messages applied at once.
     void sweepSequential();
@@ -117,6 +121,13 @@ private:
 
     double updateVariable(int v, Work& w);
     double updateFactorBelief(int f, Work& w);
+    // The belief of a generic factor before normalising, into dst (table
+    // size); returns 1 / its sum. Throws for an all-zero belief (except
+    // under a node type's own rule: then uniform).
+    double unnormalisedFactorBelief(int f, Work& w, double* dst);
+    // The normalised belief of factor f straight into the store (no change
+    // computed); the values are those of updateFactorBelief.
+    void writeFactorBelief(int f, Work& w);
     double updateVariableAny(int v, Work& w);
     // Small paths (BPSmallFactors.cpp); the bool ones return false when
     // they cannot be used for this factor or variable right now (then the

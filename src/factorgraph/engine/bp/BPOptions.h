@@ -13,12 +13,17 @@ struct BPOptions {
     // "residual" (residual BP: always the message that would change most).
     std::string schedule = "seq";
     double damping = 0.0;       // in [0, 1): new = (1 - damping) * computed + damping * old
-    double tolerance = 1e-9;    // stop when no belief changes by more than this (L-inf)
+    double tolerance = 1e-9;    // stop when no variable belief changes by more than this (L-inf)
     int maxIterations = 10000;  // sweeps
     int threads = 1;            // worker threads for the parallel schedule (results bit-identical)
     bool maxProduct = false;    // max-product instead of sum-product
     bool exactOnTrees = true;   // forests: one leaf->root->leaf pass, exact
-    bool factorBeliefs = true;  // compute factor beliefs and include them in the stopping rule (libDAI)
+    bool factorBeliefs = true;  // compute the factor beliefs (once, after the last sweep)
+    // libDAI's stopping rule: every factor belief after every sweep, and its
+    // change counted with the variable beliefs'. That is one more pass over
+    // every table per sweep, so by default only the variable beliefs decide
+    // (with factorBeliefs, the factor beliefs are computed once at the end).
+    bool factorBeliefsEverySweep = false;
     // Copy the factor beliefs into the result (else read them with
     // BeliefPropagation::factorBelief(f): no copy of a large graph's tables).
     bool returnFactorBeliefs = true;
