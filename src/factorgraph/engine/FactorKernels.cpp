@@ -1,7 +1,14 @@
 #include "factorgraph/engine/FactorKernels.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <cstring>
+
+// The dense walk is compiled once per instruction set (the entry points
+// near the end of this file, each with its own target attribute); its
+// helpers must be inlined into each of them to get that ISA's code.
+#define FGC_KERNEL_INLINE inline __attribute__((always_inline))
 
 namespace FactorKernels {
 namespace {
@@ -13,7 +20,7 @@ struct MaxOp {};
 // also reduce blk . w. The pragmas let the compiler reassociate the
 // reduction (deterministically for a given build), which is what makes
 // the dot product vectorise without -ffast-math.
-inline double blockSum(const double* __restrict blk, const double* __restrict w, double m,
+FGC_KERNEL_INLINE double blockSum(const double* __restrict blk, const double* __restrict w, double m,
                        double* __restrict p, std::size_t n, bool first, bool dot) {
     double acc = 0.0;
     if (dot) {
@@ -42,14 +49,19 @@ inline double blockSum(const double* __restrict blk, const double* __restrict w,
     return acc;
 }
 
-inline double blockDotSum(const double* __restrict blk, const double* __restrict w, std::size_t n) {
+FGC_KERNEL_INLINE double blockDotSum(const double* __restrict blk, const double* __restrict w, std::size_t n) {
     double acc = 0.0;
 #pragma omp simd reduction(+ : acc)
     for (std::size_t i = 0; i < n; ++i) acc += blk[i] * w[i];
     return acc;
 }
 
-inline double blockMax(const double* __restrict blk, const double* __restrict w, double m,
+// std::max by value: std::max returns a reference, which for `p[i] =
+// std::max(p[i], x)` is a load from one of two addresses, and GCC then
+// leaves the loop scalar. Same value as std::max (b if a < b, else a).
+FGC_KERNEL_INLINE double larger(double a, double b) { return a < b ? b : a; }
+
+FGC_KERNEL_INLINE double blockMax(const double* __restrict blk, const double* __restrict w, double m,
                        double* __restrict p, std::size_t n, bool first, bool dot) {
     double acc = 0.0;
     if (dot) {
@@ -57,15 +69,15 @@ inline double blockMax(const double* __restrict blk, const double* __restrict w,
 #pragma omp simd reduction(max : acc)
             for (std::size_t i = 0; i < n; ++i) {
                 const double t = blk[i];
-                acc = std::max(acc, t * w[i]);
+                acc = larger(acc, t * w[i]);
                 p[i] = m * t;
             }
         } else {
 #pragma omp simd reduction(max : acc)
             for (std::size_t i = 0; i < n; ++i) {
                 const double t = blk[i];
-                acc = std::max(acc, t * w[i]);
-                p[i] = std::max(p[i], m * t);
+                acc = larger(acc, t * w[i]);
+                p[i] = larger(p[i], m * t);
             }
         }
     } else if (first) {
@@ -73,31 +85,31 @@ inline double blockMax(const double* __restrict blk, const double* __restrict w,
         for (std::size_t i = 0; i < n; ++i) p[i] = m * blk[i];
     } else {
 #pragma omp simd
-        for (std::size_t i = 0; i < n; ++i) p[i] = std::max(p[i], m * blk[i]);
+        for (std::size_t i = 0; i < n; ++i) p[i] = larger(p[i], m * blk[i]);
     }
     return acc;
 }
 
-inline double blockDotMax(const double* __restrict blk, const double* __restrict w, std::size_t n) {
+FGC_KERNEL_INLINE double blockDotMax(const double* __restrict blk, const double* __restrict w, std::size_t n) {
     double acc = 0.0;
 #pragma omp simd reduction(max : acc)
-    for (std::size_t i = 0; i < n; ++i) acc = std::max(acc, blk[i] * w[i]);
+    for (std::size_t i = 0; i < n; ++i) acc = larger(acc, blk[i] * w[i]);
     return acc;
 }
 
-inline double block(SumOp, const double* blk, const double* w, double m, double* p, std::size_t n, bool first,
+FGC_KERNEL_INLINE double block(SumOp, const double* blk, const double* w, double m, double* p, std::size_t n, bool first,
                     bool dot) {
     return blockSum(blk, w, m, p, n, first, dot);
 }
-inline double block(MaxOp, const double* blk, const double* w, double m, double* p, std::size_t n, bool first,
+FGC_KERNEL_INLINE double block(MaxOp, const double* blk, const double* w, double m, double* p, std::size_t n, bool first,
                     bool dot) {
     return blockMax(blk, w, m, p, n, first, dot);
 }
-inline double blockDot(SumOp, const double* blk, const double* w, std::size_t n) { return blockDotSum(blk, w, n); }
-inline double blockDot(MaxOp, const double* blk, const double* w, std::size_t n) { return blockDotMax(blk, w, n); }
+FGC_KERNEL_INLINE double blockDot(SumOp, const double* blk, const double* w, std::size_t n) { return blockDotSum(blk, w, n); }
+FGC_KERNEL_INLINE double blockDot(MaxOp, const double* blk, const double* w, std::size_t n) { return blockDotMax(blk, w, n); }
 
 // W_k = W_{k-1} (x) m_{k-1}: row x of W_k is W_{k-1} scaled by m_{k-1}(x).
-inline void outerProduct(const double* __restrict prev, std::size_t prevSize, const double* __restrict m, int mSize,
+FGC_KERNEL_INLINE void outerProduct(const double* __restrict prev, std::size_t prevSize, const double* __restrict m, int mSize,
                          double* __restrict dst) {
     for (int x = 0; x < mSize; ++x) {
         const double mx = m[x];
@@ -108,7 +120,7 @@ inline void outerProduct(const double* __restrict prev, std::size_t prevSize, co
 }
 
 template <class Op>
-void denseMessages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
+FGC_KERNEL_INLINE void denseMessages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
               double* scratch, int onlyAxis) {
     if (degree <= 0) return;
     if (degree == 1) {
@@ -202,9 +214,9 @@ inline void accumulateRow(MaxOp, const double* __restrict t, std::size_t stride,
                           int n) {
     if (stride == 1) {
 #pragma omp simd
-        for (int x = 0; x < n; ++x) out[x] = std::max(out[x], t[x] * w);
+        for (int x = 0; x < n; ++x) out[x] = larger(out[x], t[x] * w);
     } else {
-        for (int x = 0; x < n; ++x) out[x] = std::max(out[x], t[static_cast<std::size_t>(x) * stride] * w);
+        for (int x = 0; x < n; ++x) out[x] = larger(out[x], t[static_cast<std::size_t>(x) * stride] * w);
     }
 }
 
@@ -269,14 +281,105 @@ bool slicedMessages(const double* table, const int* dims, int degree, const doub
     return true;
 }
 
+// The dense walk per instruction set. Only where the CPU has the ISA are
+// the wide ones called (selectedIsa); the portable one is the build's
+// baseline (SSE2 on x86-64) and gives what every build gave before.
+using DenseFn = void (*)(const double*, const int*, int, const double* const*, double* const*, double*, int);
+
+#define FGC_DENSE_ENTRY(NAME, ATTR, OP)                                                                    \
+    ATTR void NAME(const double* table, const int* dims, int degree, const double* const* in,              \
+                   double* const* out, double* scratch, int onlyAxis) {                                    \
+        denseMessages<OP>(table, dims, degree, in, out, scratch, onlyAxis);                                \
+    }
+
+FGC_DENSE_ENTRY(denseSumPortable, , SumOp)
+FGC_DENSE_ENTRY(denseMaxPortable, , MaxOp)
+#if defined(__x86_64__) && defined(__GNUC__)
+#define FGC_KERNEL_WIDE 1
+// AVX2 with FMA (the sum's multiply-adds contract into fused ones: last-bit
+// differences from the portable code); AVX-512 with 512-bit vectors.
+#define FGC_TARGET_AVX2 __attribute__((target("avx2,fma")))
+#define FGC_TARGET_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,avx2,fma,prefer-vector-width=512")))
+FGC_DENSE_ENTRY(denseSumAvx2, FGC_TARGET_AVX2, SumOp)
+FGC_DENSE_ENTRY(denseMaxAvx2, FGC_TARGET_AVX2, MaxOp)
+FGC_DENSE_ENTRY(denseSumAvx512, FGC_TARGET_AVX512, SumOp)
+FGC_DENSE_ENTRY(denseMaxAvx512, FGC_TARGET_AVX512, MaxOp)
+#endif
+
+DenseFn denseFor(SumOp, Isa isa) {
+#ifdef FGC_KERNEL_WIDE
+    if (isa == Isa::Avx512) return &denseSumAvx512;
+    if (isa == Isa::Avx2) return &denseSumAvx2;
+#endif
+    (void)isa;
+    return &denseSumPortable;
+}
+DenseFn denseFor(MaxOp, Isa isa) {
+#ifdef FGC_KERNEL_WIDE
+    if (isa == Isa::Avx512) return &denseMaxAvx512;
+    if (isa == Isa::Avx2) return &denseMaxAvx2;
+#endif
+    (void)isa;
+    return &denseMaxPortable;
+}
+
+Isa detectIsa() {
+#ifdef FGC_KERNEL_WIDE
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
+        return Isa::Avx512;
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return Isa::Avx2;
+#endif
+    return Isa::Portable;
+}
+
+// The ISA in use: the CPU's widest, or a narrower one named by the
+// environment variable FGC_KERNEL_ISA (portable, avx2, avx512) at the first
+// call, or by setIsa().
+Isa initialIsa() {
+    Isa isa = detectIsa();
+    if (const char* env = std::getenv("FGC_KERNEL_ISA")) {
+        for (Isa candidate : {Isa::Portable, Isa::Avx2, Isa::Avx512})
+            if (std::strcmp(env, isaName(candidate)) == 0 && candidate <= isa) isa = candidate;
+    }
+    return isa;
+}
+
+std::atomic<int>& selectedIsa() {
+    static std::atomic<int> isa{static_cast<int>(initialIsa())};
+    return isa;
+}
+
 template <class Op>
 void messages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
               double* scratch, int onlyAxis) {
     if (!slicedMessages<Op>(table, dims, degree, in, out, onlyAxis))
-        denseMessages<Op>(table, dims, degree, in, out, scratch, onlyAxis);
+        denseFor(Op{}, activeIsa())(table, dims, degree, in, out, scratch, onlyAxis);
 }
 
 }  // namespace
+
+const char* isaName(Isa isa) {
+    switch (isa) {
+    case Isa::Avx2: return "avx2";
+    case Isa::Avx512: return "avx512";
+    case Isa::Portable: break;
+    }
+    return "portable";
+}
+
+Isa supportedIsa() {
+    static const Isa isa = detectIsa();
+    return isa;
+}
+
+Isa activeIsa() { return static_cast<Isa>(selectedIsa().load(std::memory_order_relaxed)); }
+
+bool setIsa(Isa isa) {
+    if (isa > supportedIsa()) return false;
+    selectedIsa().store(static_cast<int>(isa), std::memory_order_relaxed);
+    return true;
+}
 
 std::size_t scratchSize(const int* dims, int degree) {
     if (degree <= 1) return 0;

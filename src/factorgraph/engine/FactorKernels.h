@@ -23,6 +23,21 @@ namespace FactorKernels {
 // Highest factor degree the kernels (and CompiledGraph) accept.
 constexpr int kMaxDegree = 64;
 
+// The instruction sets the dense walk has code for. It runs with the
+// widest the CPU has unless the environment variable FGC_KERNEL_ISA
+// (portable, avx2, avx512) or setIsa() picks a narrower one. Portable is
+// the build's baseline (SSE2 on x86-64). Max-product gives the same bits
+// on every path (max and a product per entry do not depend on the order);
+// sum-product differs in the last bits (other summation order, fused
+// multiply-adds): within 1e-13 relative of the portable result.
+enum class Isa { Portable = 0, Avx2 = 1, Avx512 = 2 };
+Isa supportedIsa();
+Isa activeIsa();
+// Selects the path for all later calls on every thread; false (nothing
+// changed) when the CPU lacks it.
+bool setIsa(Isa isa);
+const char* isaName(Isa isa);
+
 // Number of doubles of scratch space a call needs for a factor of this shape.
 std::size_t scratchSize(const int* dims, int degree);
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace {
@@ -130,6 +131,61 @@ TEST(FactorKernels, OneHotAndNarrowedMessagesGiveEquationA8OnEveryAxis) {
         checkNarrowedMessages({40, 50}, {{17, 18}, {0, 50}}, max, -1);
         checkNarrowedMessages({40, 50}, {{17, 18}, {3, 4}}, max, 1);
     }
+}
+
+// All d messages of one factor on the given ISA path, from fixed inputs.
+std::vector<std::vector<double>> messagesOn(FactorKernels::Isa isa, const std::vector<int>& dims, bool max,
+                                            int onlyAxis) {
+    std::mt19937 rng(11 + static_cast<unsigned>(dims.size()));
+    std::size_t n = 1;
+    for (int d : dims) n *= static_cast<std::size_t>(d);
+    const std::vector<double> t = testmodels::randomTable(rng, n, 0.2);
+    std::vector<std::vector<double>> in, out;
+    std::vector<const double*> inp;
+    std::vector<double*> outp;
+    for (int d : dims) {
+        in.push_back(testmodels::randomTable(rng, static_cast<std::size_t>(d)));
+        out.emplace_back(static_cast<std::size_t>(d), -7.0);
+    }
+    for (std::size_t a = 0; a < dims.size(); ++a) {
+        inp.push_back(in[a].data());
+        outp.push_back(out[a].data());
+    }
+    const int d = static_cast<int>(dims.size());
+    std::vector<double> scratch(FactorKernels::scratchSize(dims.data(), d) + 1);
+    const FactorKernels::Isa before = FactorKernels::activeIsa();
+    EXPECT_TRUE(FactorKernels::setIsa(isa));
+    if (max)
+        FactorKernels::maxProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis);
+    else
+        FactorKernels::sumProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis);
+    FactorKernels::setIsa(before);
+    return out;
+}
+
+// The wide paths (AVX2, AVX-512: whichever this CPU has) against the
+// portable one on shapes whose blocks are longer than one vector and have
+// remainders: max-product bit-identical, sum-product within 1e-13 relative.
+TEST(FactorKernels, WidePathsMatchThePortablePath) {
+    using FactorKernels::Isa;
+    EXPECT_FALSE(FactorKernels::setIsa(static_cast<Isa>(static_cast<int>(FactorKernels::supportedIsa()) + 1)));
+    const std::vector<std::vector<int>> shapes{{37, 29}, {13, 11, 17}, {5, 7, 9, 11}, {3, 3, 3, 3, 3}, {1000, 3}};
+    int compared = 0;
+    for (Isa isa : {Isa::Avx2, Isa::Avx512}) {
+        if (isa > FactorKernels::supportedIsa()) continue;
+        SCOPED_TRACE(FactorKernels::isaName(isa));
+        for (const auto& dims : shapes)
+            for (int only : {-1, 0, static_cast<int>(dims.size()) - 1}) {
+                EXPECT_EQ(messagesOn(isa, dims, true, only), messagesOn(Isa::Portable, dims, true, only));
+                const auto wide = messagesOn(isa, dims, false, only);
+                const auto portable = messagesOn(Isa::Portable, dims, false, only);
+                for (std::size_t a = 0; a < dims.size(); ++a)
+                    for (std::size_t x = 0; x < portable[a].size(); ++x)
+                        EXPECT_NEAR(wide[a][x], portable[a][x], 1e-13 * std::fabs(portable[a][x])) << "axis " << a;
+                ++compared;
+            }
+    }
+    if (compared == 0) GTEST_SKIP() << "this CPU has no AVX2 or AVX-512";
 }
 
 TEST(FactorKernels, FactorProductIsTableTimesOuterProductOfMessages) {
