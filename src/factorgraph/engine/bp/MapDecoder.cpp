@@ -71,31 +71,51 @@ void MapDecoder::decode(InferenceResult& result) const {
 // The entry of factor f with the largest table value times weight[a] of
 // each free axis a, among the entries that agree with the fixed variables;
 // its states go to best. Returns that score (-1 when the factor has no
-// entries, which does not happen for a valid graph).
+// entries, which does not happen for a valid graph). Only the entries that
+// agree are visited (the box of the free axes at the fixed states), in
+// memory order, and each score multiplies the weights in axis order, so
+// the choice, ties included, is that of a scan over the whole table.
 double MapDecoder::bestAgreeingEntry(int f, const std::vector<int>& x, const std::vector<char>& fixed,
                                             const double* const* weight, std::vector<int>& best) const {
     const int d = graph_.degree(f);
     const int* vars = graph_.factorVariables(f);
     const int* dims = graph_.factorDims(f);
+    const std::size_t* strides = graph_.factorStrides(f);
     const double* t = graph_.table(f);
     int state[FactorKernels::kMaxDegree] = {};
-    double bestScore = -1.0;
-    for (std::size_t i = 0, n = graph_.tableSize(f); i < n; ++i) {
-        bool agrees = true;
-        double score = t[i];
-        for (int a = 0; a < d && agrees; ++a) {
-            if (fixed[us(vars[a])])
-                agrees = state[a] == x[us(vars[a])];
-            else
-                score *= weight[a][state[a]];
+    int freeAxes[FactorKernels::kMaxDegree];
+    int freeCount = 0;
+    std::size_t offset = 0;
+    for (int a = 0; a < d; ++a) {
+        if (fixed[us(vars[a])]) {
+            state[a] = x[us(vars[a])];
+            offset += strides[a] * us(state[a]);
+        } else {
+            freeAxes[freeCount++] = a;
         }
-        if (agrees && score > bestScore) {
+    }
+    double bestScore = -1.0;
+    if (graph_.tableSize(f) == 0) return bestScore;
+    for (;;) {
+        double score = t[offset];
+        for (int j = 0; j < freeCount; ++j) score *= weight[freeAxes[j]][state[freeAxes[j]]];
+        if (score > bestScore) {
             bestScore = score;
             std::copy(state, state + d, best.begin());
         }
-        for (int a = 0; a < d && ++state[a] == dims[a]; ++a) state[a] = 0;
+        // Next entry of the box: the first free axis fastest.
+        int j = 0;
+        for (; j < freeCount; ++j) {
+            const int a = freeAxes[j];
+            if (++state[a] < dims[a]) {
+                offset += strides[a];
+                break;
+            }
+            offset -= strides[a] * us(dims[a] - 1);
+            state[a] = 0;
+        }
+        if (j == freeCount) return bestScore;
     }
-    return bestScore;
 }
 
 // Loopy graphs: independent argmaxes of the max-marginals (what x holds on
