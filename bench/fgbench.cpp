@@ -239,6 +239,11 @@ void wholeGraph(benchmark::State& state, const DiscreteModel& (*modelFn)(), cons
     o.returnFactorBeliefs = false;  // computed but not copied out, as libDAI's run()
     BeliefPropagation bp(g, o);
     bp.setSmallFactorPaths(smallPaths);
+    // One untimed run first: its buffers' first-touch page faults (tens of
+    // milliseconds for the tree's 53 MB of factor beliefs on this VM, and
+    // the noisiest part of a run) would otherwise fall on the first timed
+    // iteration, a different share at every iteration count.
+    benchmark::DoNotOptimize(bp.run().logZ);
     int done = 0;
     double seconds = 0.0;
     for (auto _ : state) {
@@ -335,8 +340,9 @@ void registerAll() {
             ->Unit(benchmark::kMillisecond);
         // ... and libDAI-style sequential sweeps, the like-for-like comparison;
         // "_libdai_rule": with libDAI's stopping rule (factor beliefs every
-        // sweep), "max_": max-product.
-        for (bool mp : {false, true})
+        // sweep), "max_": max-product, "_1": a run of one sweep (what a run
+        // costs besides its sweeps: (T_n - T_1) / (n - 1) is one sweep alone).
+        for (bool mp : {false, true}) {
             for (bool every : {false, true}) {
                 const std::string name = std::string("graph/") + gr.name + "/" + (mp ? "max_" : "") + "seq_sweeps" +
                                          (every ? "_libdai_rule" : "");
@@ -346,6 +352,11 @@ void registerAll() {
                                              })
                     ->Unit(benchmark::kMillisecond);
             }
+            const std::string one = std::string("graph/") + gr.name + "/" + (mp ? "max_" : "") + "seq_sweeps_1";
+            benchmark::RegisterBenchmark(one.c_str(),
+                                         [m, mp](benchmark::State& s) { wholeGraph(s, m, "seq", 1, false, 1, true, mp); })
+                ->Unit(benchmark::kMillisecond);
+        }
     }
 }
 
