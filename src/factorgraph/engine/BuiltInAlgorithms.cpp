@@ -16,6 +16,9 @@ public:
 
     InferenceResult run(const Evidence& evidence, const InferenceControl& control) override {
         BPOptions o = options_;
+        // Factor beliefs cost a pass over every table (and their store):
+        // only when the caller reads them (the CLI does not).
+        o.factorBeliefs = control.factorBeliefs;
         o.returnFactorBeliefs = control.factorBeliefs;
         if (control.onSweep || control.stop)
             o.onSweep = [onSweep = control.onSweep, stop = control.stop](int iterations, double maxDiff) {

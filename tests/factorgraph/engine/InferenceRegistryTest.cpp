@@ -137,6 +137,14 @@ TEST(InferenceRegistry, EveryMethodGivesWhatItsEngineGives) {
         EXPECT_EQ(viaRegistry.logZ, direct.logZ);
         EXPECT_EQ(viaRegistry.map, direct.map);
         EXPECT_EQ(viaRegistry.iterations, direct.iterations);
+        // Without factor beliefs asked for, none are computed; nothing else changes.
+        control.factorBeliefs = false;
+        const InferenceResult without = InferenceRegistry::create(settings, graph)->run({}, control);
+        EXPECT_TRUE(without.factorBeliefs.empty());
+        EXPECT_EQ(without.marginals, direct.marginals);
+        EXPECT_EQ(without.logZ, direct.logZ);
+        EXPECT_EQ(without.map, direct.map);
+        EXPECT_EQ(without.iterations, direct.iterations);
     }
     const JunctionTree tree(model);
     const ExactResult sum = tree.run({}, JunctionTree::Mode::SumProduct, true);
