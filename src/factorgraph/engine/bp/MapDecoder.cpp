@@ -96,15 +96,30 @@ double MapDecoder::bestAgreeingEntry(int f, const std::vector<int>& x, const std
     }
     double bestScore = -1.0;
     if (graph_.tableSize(f) == 0) return bestScore;
+    if (freeCount == 0) {  // every variable fixed: one entry, no weights
+        std::copy(state, state + d, best.begin());
+        return t[offset];
+    }
+    // A row along the first free axis at a time; the other free axes'
+    // weights are loaded once per row and still multiplied in axis order.
+    const int a0 = freeAxes[0];
+    const double* w0 = weight[a0];
+    const std::size_t s0 = strides[a0];
+    double rest[FactorKernels::kMaxDegree];
     for (;;) {
-        double score = t[offset];
-        for (int j = 0; j < freeCount; ++j) score *= weight[freeAxes[j]][state[freeAxes[j]]];
-        if (score > bestScore) {
-            bestScore = score;
-            std::copy(state, state + d, best.begin());
+        for (int j = 1; j < freeCount; ++j) rest[j] = weight[freeAxes[j]][state[freeAxes[j]]];
+        for (int x = 0; x < dims[a0]; ++x) {
+            double score = t[offset + s0 * us(x)] * w0[x];
+            for (int j = 1; j < freeCount; ++j) score *= rest[j];
+            if (score > bestScore) {
+                bestScore = score;
+                state[a0] = x;
+                std::copy(state, state + d, best.begin());
+            }
         }
-        // Next entry of the box: the first free axis fastest.
-        int j = 0;
+        state[a0] = 0;
+        // Next row of the box.
+        int j = 1;
         for (; j < freeCount; ++j) {
             const int a = freeAxes[j];
             if (++state[a] < dims[a]) {
