@@ -246,29 +246,33 @@ TEST(BeliefPropagation, ThreadsGiveBitIdenticalResultsInEveryConfiguration) {
 // every sweep (the same code on the same final messages); only the stopping
 // rule differs: without the factor beliefs it tests the variable beliefs
 // alone, so a run's reported change is never larger and it never needs more
-// sweeps. Sum- and max-product, sequential and parallel, generic and small
-// factors.
+// sweeps. Without them SEQFIX and residual BP also skip the messages in the
+// belief pass between sweeps: the results must still be the same bits.
+// Sum- and max-product, every schedule, small and generic factors and
+// variables (the 10-state grid has no small ones).
 TEST(BeliefPropagation, FactorBeliefsAtTheEndEqualThoseComputedEverySweep) {
     const std::vector<std::pair<std::string, DiscreteModel>> models = {
         {"ternary grid", grid(6, 6, 3, 21)},
         {"random loopy", testmodels::randomLoopy(23, 60, 45)},
+        {"10-state grid", grid(4, 4, 10, 31)},
     };
     for (const auto& [name, m] : models) {
         CompiledGraph g(m);
-        for (Schedule schedule : {kSequential, kParallel})
+        for (Schedule schedule : {kSequential, kParallel, kResidual})
             for (bool maxProduct : {false, true}) {
                 SCOPED_TRACE(name + " " + schedule + (maxProduct ? " max" : " sum"));
                 BPOptions o;
                 o.schedule = schedule;
                 o.maxProduct = maxProduct;
-                o.tolerance = 0.0;  // exactly maxIterations sweeps in both modes
+                o.tolerance = 0.0;  // the same sweeps in both modes
                 o.maxIterations = 6;
                 setFactorBeliefs(o, kFactorBeliefsAtEnd);
                 const InferenceResult atEnd = BeliefPropagation(g, o).run();
                 setFactorBeliefs(o, kFactorBeliefsEverySweep);
                 const InferenceResult everySweep = BeliefPropagation(g, o).run();
-                ASSERT_EQ(atEnd.iterations, 6);
-                ASSERT_EQ(everySweep.iterations, 6);
+                // 6 sweeps, or fewer where residual BP meets an exact fixed point.
+                ASSERT_EQ(atEnd.iterations, everySweep.iterations);
+                EXPECT_LE(atEnd.iterations, 6);
                 ASSERT_EQ(atEnd.factorBeliefs.size(), m.factors.size());
                 EXPECT_EQ(atEnd.factorBeliefs, everySweep.factorBeliefs);
                 EXPECT_EQ(atEnd.marginals, everySweep.marginals);

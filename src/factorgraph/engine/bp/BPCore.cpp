@@ -386,6 +386,44 @@ double BPCore::beliefsAll() {
     return largestThreadDiff();
 }
 
+double BPCore::updateVariableBeliefOnly(int v, Work& w) {
+    // updateVariable's product and normalisation, step for step.
+    const int c = graph_.states(v);
+    double* L = w.tmp.data();
+    const double* ev = evidence_.data() + varOffset_[us(v)];
+    std::copy(ev, ev + c, L);
+    for (const int* p = graph_.variableEdgesBegin(v); p != graph_.variableEdgesEnd(v); ++p) {
+        const double* m = f2v_.data() + graph_.messageOffset(*p);
+        for (int i = 0; i < c; ++i) L[i] *= m[i];
+        rescaleIfTiny(L, c);
+    }
+    const double s = sumOf(L, c);
+    if (!(s > 0.0)) zeroMessage(-1, v);
+    const double inv = 1.0 / s;
+    double diff = 0.0;
+    double* b = varBelief_.data() + varOffset_[us(v)];
+    for (int i = 0; i < c; ++i) {
+        const double x = L[i] * inv;
+        diff = std::max(diff, std::fabs(x - b[i]));
+        b[i] = x;
+    }
+    return diff;
+}
+
+double BPCore::variableBeliefsOnly() {
+    if (pool_) return beliefsAll();
+    Work& w = *work_[0];
+    double m = 0.0;
+    for (int v = 0; v < graph_.variableCount(); ++v) {
+        // The small variables' own path (which also writes their messages)
+        // keeps their bits; only the generic one has a belief-only twin.
+        const bool small = smallPaths_ && evidenceSmallOk_ && graph_.states(v) <= kSmallStates;
+        m = std::max(m, small ? updateVariableAny(v, w) : updateVariableBeliefOnly(v, w));
+    }
+    threadDiff(0) = m;
+    return m;
+}
+
 void BPCore::factorBeliefsAll() {
     factorBelief_.resize(graph_.tables().size());
     auto job = [this](int t) {

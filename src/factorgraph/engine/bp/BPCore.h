@@ -69,6 +69,10 @@ public:
     // from the current messages, threaded when there is a pool; also
     // recomputes every v2f message. Returns the largest belief change.
     double beliefsAll();
+    // The variable beliefs alone, as beliefsAll() computes them (the same
+    // bits), without the variable->factor messages; returns the largest
+    // change. For schedules that form their inputs themselves.
+    double variableBeliefsOnly();
     // Only the factor beliefs (threaded when there is a pool), whatever
     // BPOptions::factorBeliefs says: the end of a run whose stopping rule
     // did not need them every sweep.
@@ -120,6 +124,7 @@ private:
     static constexpr std::size_t kDiffStride = 8;  // threadDiff_: a cache line per thread
 
     double updateVariable(int v, Work& w);
+    double updateVariableBeliefOnly(int v, Work& w);
     double updateFactorBelief(int f, Work& w);
     // The belief of a generic factor before normalising, into dst (table
     // size); returns 1 / its sum. Throws for an all-zero belief (except

@@ -31,11 +31,15 @@ void SweepSchedule::run(BPCore& core, InferenceResult& result) {
     result.converged = false;
     double diff = std::numeric_limits<double>::infinity();
     int it = 0;
+    // Between sweeps only the beliefs are needed, unless the sweep reads the
+    // variable->factor messages the belief pass also writes, or the factor
+    // beliefs (which read them) are computed every sweep.
+    const bool beliefsOnly = formsItsInputs() && !o.factorBeliefs;
     while (it < o.maxIterations) {
         core.setSweepsDone(it);
         sweep(core);
         ++it;
-        diff = core.beliefsAll();
+        diff = beliefsOnly ? core.variableBeliefsOnly() : core.beliefsAll();
         const bool goOn = !o.onSweep || o.onSweep(it, diff);
         if (diff <= o.tolerance) {
             result.converged = true;
@@ -46,6 +50,9 @@ void SweepSchedule::run(BPCore& core, InferenceResult& result) {
             break;
         }
     }
+    // The final messages to the factors (factor beliefs, log Z, MAP and
+    // display read them); the beliefs come out the same.
+    if (beliefsOnly) core.beliefsAll();
     result.iterations = it;
     result.maxDiff = diff;
 }

@@ -34,6 +34,10 @@ public:
 protected:
     virtual void start(BPCore&) {}
     virtual void sweep(BPCore& core) = 0;
+    // Whether sweep() forms every variable->factor message it reads itself
+    // (SEQFIX, residual): then the beliefs between sweeps need not
+    // recompute them, and they are recomputed once after the last sweep.
+    virtual bool formsItsInputs() const { return false; }
 };
 
 // The schedules that BPOptions::schedule may name. A new schedule is one

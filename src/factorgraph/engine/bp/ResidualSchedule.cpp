@@ -61,6 +61,9 @@ protected:
         }
     }
 
+    // refresh() forms every input it reads.
+    bool formsItsInputs() const override { return true; }
+
 private:
     // New candidates of factor f (from messages formed on the fly) and
     // their residuals; `from` is the edge through which f's input changed,

@@ -10,6 +10,7 @@ namespace {
 class SequentialSchedule : public SweepSchedule {
 protected:
     void sweep(BPCore& core) override { core.sweepSequential(); }
+    bool formsItsInputs() const override { return true; }
 };
 
 }  // namespace
