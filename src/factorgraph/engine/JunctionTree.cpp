@@ -307,7 +307,7 @@ void JunctionTree::buildCliques(const std::vector<int>& order, const std::vector
 
     width_ = 0;
     entries_ = 0.0;
-    tableBuffer_ = sepBuffer_ = 0;
+    largestClique_ = sepBuffer_ = 0;
     for (Clique& c : cliques_) {
         double size = 1.0;
         c.dims.clear();
@@ -324,8 +324,7 @@ void JunctionTree::buildCliques(const std::vector<int>& order, const std::vector
     for (Clique& c : cliques_) {
         c.size = 1;
         for (int d : c.dims) c.size *= us(d);
-        c.offset = tableBuffer_;
-        tableBuffer_ += c.size;
+        largestClique_ = std::max(largestClique_, c.size);
         c.residualSize = 1;
         for (int a = 0; a < c.residualAxes; ++a) c.residualSize *= us(c.dims[us(a)]);
         c.sepOffset = sepBuffer_;
@@ -343,6 +342,9 @@ void JunctionTree::buildCliques(const std::vector<int>& order, const std::vector
             stride *= us(c.dims[a]);
         }
     }
+    children_.assign(cliques_.size(), {});
+    for (std::size_t k = 0; k < cliques_.size(); ++k)
+        if (cliques_[k].parent >= 0) children_[us(cliques_[k].parent)].push_back(static_cast<int>(k));
     // Each factor (and each variable's evidence and marginal) goes to the
     // smallest clique holding its scope: every product and marginal walks
     // that clique's whole table. The clique of the scope's first eliminated
@@ -462,6 +464,66 @@ void JunctionTree::groupPotentialItems() {
     }
 }
 
+void JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
+                                std::vector<double>& groupTable) const {
+    const Clique& c = cliques_[ci];
+    const std::vector<Attached>& items = attached_[ci];
+    const std::vector<PotentialGroup>& groups = groups_[ci];
+    auto tableOf = [&](const Attached& item) -> const std::vector<double>* {
+        if (!item.variable) return &model_.factors[us(item.index)].table;
+        return evidence.empty() || evidence[us(item.index)].empty() ? nullptr : &evidence[us(item.index)];
+    };
+    auto stridesOf = [&](const Attached& item) -> const std::vector<std::size_t>& {
+        return item.variable ? varStrides_[us(item.index)] : factorStrides_[us(item.index)];
+    };
+    // The potential. P_k, the product of everything attached whose first
+    // axis is k or slower, is a table over axes k..K-1; P_k is P_{k+1}
+    // repeated along axis k, times the items whose first axis is k. Each
+    // item so walks only the part of the table its axes span. Items are
+    // multiplied in groups (groupPotentialItems): a group of one goes in
+    // directly, a larger one through its small product table.
+    std::vector<int> groupDims;
+    std::size_t len = 1, next = 0;
+    t[0] = 1.0;
+    for (std::size_t k = c.dims.size(); k-- > 0;) {
+        const std::size_t ck = us(c.dims[k]);
+        for (std::size_t r = len; r-- > 0;) {  // in place, from the back
+            const double value = t[r];
+            for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = value;
+        }
+        len *= ck;
+        for (; next < groups.size() && us(groups[next].firstAxis) == k; ++next) {
+            const PotentialGroup& group = groups[next];
+            if (group.members.size() == 1) {
+                const Attached& item = items[group.members[0]];
+                if (const std::vector<double>* source = tableOf(item))
+                    multiplyAligned(c.dims.data() + k, stridesOf(item).data() + k, c.dims.size() - k, t,
+                                    source->data());
+                continue;
+            }
+            groupDims.clear();
+            for (int a : group.axes) groupDims.push_back(c.dims[us(a)]);
+            std::fill_n(groupTable.begin(), group.size, 1.0);
+            bool any = false;
+            for (std::size_t m = 0; m < group.members.size(); ++m) {
+                const std::vector<double>* source = tableOf(items[group.members[m]]);
+                if (!source) continue;
+                multiplyAligned(groupDims.data(), group.memberStrides[m].data(), groupDims.size(),
+                                groupTable.data(), source->data());
+                any = true;
+            }
+            if (any)
+                multiplyAligned(c.dims.data() + k, group.cliqueStrides.data() + k, c.dims.size() - k, t,
+                                groupTable.data());
+        }
+    }
+    // The children's messages, in index order (as they were sent).
+    for (int child : children_[ci]) {
+        const Clique& h = cliques_[us(child)];
+        multiplyAligned(c.dims.data(), h.parentToSep.data(), c.dims.size(), t, up + h.sepOffset);
+    }
+}
+
 ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBeliefs,
                               const std::atomic<bool>* stop) const {
     ExactInference::checkEvidence(model_, evidence);
@@ -480,19 +542,28 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
             for (std::size_t i = 0; i < count; ++i) r += p[i];
         return r;
     };
-    auto tableOf = [&](const Attached& item) -> const std::vector<double>* {
-        if (!item.variable) return &model_.factors[us(item.index)].table;
-        return evidence.empty() || evidence[us(item.index)].empty() ? nullptr : &evidence[us(item.index)];
-    };
     auto stridesOf = [&](const Attached& item) -> const std::vector<std::size_t>& {
         return item.variable ? varStrides_[us(item.index)] : factorStrides_[us(item.index)];
     };
 
-    // Every entry is written before it is read: no need to zero 10^8 of them.
-    const TableBuffer tableStore = allocateTables(tableBuffer_);
-    double* const tableData = tableStore.get();
-    // Messages up the tree, per separator; each is written by collect
-    // before distribute reads it.
+    // Shafer-Shenoy storage with Hugin arithmetic: only the messages are
+    // kept, and each clique's table is rebuilt in one scratch table when
+    // it is needed (once in collect, once in distribute), instead of
+    // keeping every clique table from collect to distribute. Rebuilding
+    // costs a few passes over the clique; memory the process touches for
+    // the first time costs far more here (a page fault per 4 KiB, on this
+    // project's VMs ~2 ns per byte, 344 MB on DBN_11). The rebuilt table
+    // is the same bits as a kept one (same operations in the same order),
+    // so the results equal those of the kept tables.
+    // Every entry is written before it is read: no need to zero it.
+    const TableBuffer scratchStore = allocateTables(largestClique_);
+    double* const t = scratchStore.get();
+    // Per separator the message up the tree, written by collect. Once the
+    // parent's belief is known, distribute replaces it by the factor it
+    // multiplies into the child (that belief on the separator over the
+    // message): the message is not needed after that, and one buffer of
+    // separators is half the memory of two (on DBN_11 the separators hold
+    // half as many entries as the cliques).
     const TableBuffer upStore = allocateTables(sepBuffer_);
     double* const upData = upStore.get();
     double logScale = 0.0;
@@ -502,62 +573,14 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
             if (!(x > 0.0)) throw zeroProbability();
             logScale += std::log(x);
         }
-
-    // Potentials. P_k, the product of everything attached whose first axis
-    // is k or slower, is a table over axes k..K-1; P_k is P_{k+1} repeated
-    // along axis k, times the items whose first axis is k. Each item so
-    // walks only the part of the table its axes span.
-    // Items are multiplied in groups (groupPotentialItems): a group of one
-    // goes in directly, a larger one through its small product table.
     std::vector<double> groupTable(largestGroup_);
-    std::vector<int> groupDims;
+
+    // Collect (children before parents): sum or max the residual variables
+    // out, normalise, send to the parent.
     for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
         checkStop();
         const Clique& c = cliques_[ci];
-        double* t = tableData + c.offset;
-        const std::vector<Attached>& items = attached_[ci];
-        const std::vector<PotentialGroup>& groups = groups_[ci];
-        std::size_t len = 1, next = 0;
-        t[0] = 1.0;
-        for (std::size_t k = c.dims.size(); k-- > 0;) {
-            const std::size_t ck = us(c.dims[k]);
-            for (std::size_t r = len; r-- > 0;) {  // in place, from the back
-                const double value = t[r];
-                for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = value;
-            }
-            len *= ck;
-            for (; next < groups.size() && us(groups[next].firstAxis) == k; ++next) {
-                const PotentialGroup& group = groups[next];
-                if (group.members.size() == 1) {
-                    const Attached& item = items[group.members[0]];
-                    if (const std::vector<double>* source = tableOf(item))
-                        multiplyAligned(c.dims.data() + k, stridesOf(item).data() + k, c.dims.size() - k, t,
-                                        source->data());
-                    continue;
-                }
-                groupDims.clear();
-                for (int a : group.axes) groupDims.push_back(c.dims[us(a)]);
-                std::fill_n(groupTable.begin(), group.size, 1.0);
-                bool any = false;
-                for (std::size_t m = 0; m < group.members.size(); ++m) {
-                    const std::vector<double>* source = tableOf(items[group.members[m]]);
-                    if (!source) continue;
-                    multiplyAligned(groupDims.data(), group.memberStrides[m].data(), groupDims.size(),
-                                    groupTable.data(), source->data());
-                    any = true;
-                }
-                if (any)
-                    multiplyAligned(c.dims.data() + k, group.cliqueStrides.data() + k, c.dims.size() - k, t,
-                                    groupTable.data());
-            }
-        }
-    }
-
-    // Collect (children before parents): sum or max the residual variables
-    // out, normalise, multiply into the parent.
-    for (const Clique& c : cliques_) {
-        checkStop();
-        const double* t = tableData + c.offset;
+        collectTable(ci, t, evidence, upData, groupTable);
         const std::size_t cv = c.residualSize, m = c.size / cv;
         if (c.parent < 0) {
             const double norm = reduce(t, c.size);
@@ -572,66 +595,83 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
         const double inv = 1.0 / norm;
         for (std::size_t j = 0; j < m; ++j) u[j] *= inv;
         logScale += std::log(norm);
-        const Clique& p = cliques_[us(c.parent)];
-        double* tp = tableData + p.offset;
-        multiplyAligned(p.dims.data(), c.parentToSep.data(), p.dims.size(), tp, u);
     }
 
     // Distribute (parents before children), Hugin style: a child's belief is
     // its collect table times (parent's belief on the separator) / (the
     // message it sent). Where that message is 0 the parent's belief is 0
-    // too, and the ratio is taken as 0.
+    // too, and the ratio is taken as 0. Each clique's belief is used while
+    // it is in the scratch table: the ratios for its children, the MAP
+    // assignment of its residual variables (max-product; its separator is
+    // assigned by then), the marginals of its items.
+    ExactResult r;
+    std::vector<std::vector<double>>& varOut = mx ? r.maxMarginals : r.marginals;
+    varOut.resize(nv);
+    const bool wantFactors = factorBeliefs && !mx;
+    if (wantFactors) r.factorBeliefs.resize(model_.factors.size());
+    if (mx) r.map.assign(nv, 0);
     std::vector<double> sep;
-    for (auto it = cliques_.rbegin(); it != cliques_.rend(); ++it) {
+    for (std::size_t ci = cliques_.size(); ci-- > 0;) {
         checkStop();
-        const Clique& c = *it;
-        double* t = tableData + c.offset;
+        const Clique& c = cliques_[ci];
+        // The last clique of collect is still in the scratch table.
+        if (ci + 1 != cliques_.size()) collectTable(ci, t, evidence, upData, groupTable);
         const std::size_t cv = c.residualSize, m = c.size / cv;
         if (c.parent >= 0) {
-            const Clique& p = cliques_[us(c.parent)];
-            const double* tp = tableData + p.offset;
-            sep.assign(m, 0.0);
-            reduceAligned(p.dims.data(), c.parentToSep.data(), p.dims.size(), tp, sep.data(), mx);
-            const double* u = upData + c.sepOffset;
+            const double* ratio = upData + c.sepOffset;  // replaced by the parent's step
             for (std::size_t j = 0; j < m; ++j) {
-                const double r = u[j] > 0.0 ? sep[j] / u[j] : 0.0;
-                for (std::size_t x = 0; x < cv; ++x) t[j * cv + x] *= r;
+                const double q = ratio[j];
+                for (std::size_t x = 0; x < cv; ++x) t[j * cv + x] *= q;
             }
         }
         const double norm = reduce(t, c.size);
         if (!(norm > 0.0)) throw zeroProbability();
         const double inv = 1.0 / norm;
         for (std::size_t i = 0; i < c.size; ++i) t[i] *= inv;
-    }
 
-    // Marginals of the attached items, the other way round: Q_k, the belief
-    // with axes 0..k-1 summed (maxed) out, is Q_{k-1} reduced along its
-    // fastest axis; an item whose first axis is k is read from Q_k.
-    ExactResult r;
-    std::vector<std::vector<double>>& varOut = mx ? r.maxMarginals : r.marginals;
-    varOut.resize(nv);
-    const bool wantFactors = factorBeliefs && !mx;
-    if (wantFactors) r.factorBeliefs.resize(model_.factors.size());
-    std::vector<double> reduced;
-    for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
-        checkStop();
-        const Clique& c = cliques_[ci];
+        for (int child : children_[ci]) {
+            const Clique& h = cliques_[us(child)];
+            const std::size_t hm = h.size / h.residualSize;
+            sep.assign(hm, 0.0);
+            reduceAligned(c.dims.data(), h.parentToSep.data(), c.dims.size(), t, sep.data(), mx);
+            double* u = upData + h.sepOffset;  // the message, then the ratio
+            for (std::size_t j = 0; j < hm; ++j) u[j] = u[j] > 0.0 ? sep[j] / u[j] : 0.0;
+        }
+
+        if (mx) {
+            // Its max-marginal picks the residual variables jointly.
+            std::size_t j = 0, stride = 1;
+            for (std::size_t a = us(c.residualAxes); a < c.vars.size(); ++a) {
+                j += stride * us(r.map[us(c.vars[a])]);
+                stride *= us(c.dims[a]);
+            }
+            const double* block = t + j * c.residualSize;
+            std::size_t best = static_cast<std::size_t>(std::max_element(block, block + c.residualSize) - block);
+            for (int a = 0; a < c.residualAxes; ++a) {
+                r.map[us(c.vars[us(a)])] = static_cast<int>(best % us(c.dims[us(a)]));
+                best /= us(c.dims[us(a)]);
+            }
+        }
+
+        // Marginals of the attached items: Q_k, the belief with axes
+        // 0..k-1 summed (maxed) out, is Q_{k-1} reduced along its fastest
+        // axis, in place (the belief is not needed after this); an item
+        // whose first axis is k is read from Q_k.
         const std::vector<Attached>& items = attached_[ci];
-        reduced.assign(tableData + c.offset, tableData + c.offset + c.size);
         std::size_t level = 0, len = c.size;
         for (auto item = items.rbegin(); item != items.rend(); ++item) {
             if (!item->variable && !wantFactors) continue;
             for (; level < us(item->firstAxis); ++level) {
                 const std::size_t ck = us(c.dims[level]);
                 len /= ck;
-                for (std::size_t q = 0; q < len; ++q) reduced[q] = reduce(reduced.data() + q * ck, ck);
+                for (std::size_t q = 0; q < len; ++q) t[q] = reduce(t + q * ck, ck);
             }
             std::vector<double>& out = item->variable ? varOut[us(item->index)] : r.factorBeliefs[us(item->index)];
             out.assign(item->variable ? us(model_.variables[us(item->index)].states)
                                       : model_.factors[us(item->index)].table.size(),
                        0.0);
-            reduceAligned(c.dims.data() + level, stridesOf(*item).data() + level, c.dims.size() - level,
-                          reduced.data(), out.data(), mx);
+            reduceAligned(c.dims.data() + level, stridesOf(*item).data() + level, c.dims.size() - level, t,
+                          out.data(), mx);
             double sum = 0.0;
             for (double x : out) sum += x;
             if (sum > 0.0)
@@ -645,25 +685,6 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     if (!mx) {
         r.logZ = logScale;
         return r;
-    }
-    // Decode top-down: when a clique is reached its separator is already
-    // assigned, and its max-marginal picks the residual variables jointly.
-    r.map.assign(nv, 0);
-    for (auto it = cliques_.rbegin(); it != cliques_.rend(); ++it) {
-        checkStop();
-        const Clique& c = *it;
-        const double* t = tableData + c.offset;
-        std::size_t j = 0, stride = 1;
-        for (std::size_t a = us(c.residualAxes); a < c.vars.size(); ++a) {
-            j += stride * us(r.map[us(c.vars[a])]);
-            stride *= us(c.dims[a]);
-        }
-        const double* block = t + j * c.residualSize;
-        std::size_t best = static_cast<std::size_t>(std::max_element(block, block + c.residualSize) - block);
-        for (int a = 0; a < c.residualAxes; ++a) {
-            r.map[us(c.vars[us(a)])] = static_cast<int>(best % us(c.dims[us(a)]));
-            best /= us(c.dims[us(a)]);
-        }
     }
     r.mapLogScore = ExactInference::logScore(model_, evidence, r.map);
     r.logZ = r.mapLogScore;

@@ -57,13 +57,17 @@ private:
         int residualAxes = 0;
         std::size_t residualSize = 1;  // product of the residual dims
         std::size_t size = 1;          // product of dims
-        std::size_t offset = 0;        // into the clique table buffer
         std::size_t sepOffset = 0;     // into the separator buffer (size / residualSize entries)
         int parent = -1;               // clique index, -1 for a root
         // For multiplying this clique's upward message into the parent: the
         // stride of each parent axis in this separator (0 if absent).
         std::vector<std::size_t> parentToSep;
     };
+
+    // The clique's table after collect (its potential times its children's
+    // messages) into t, which holds c.size entries.
+    void collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
+                      std::vector<double>& groupTable) const;
 
     // neighbours[k]: the neighbours of order[k] when it was eliminated.
     void buildCliques(const std::vector<int>& order, const std::vector<std::vector<int>>& neighbours);
@@ -102,7 +106,10 @@ private:
     void groupPotentialItems();
     std::vector<std::vector<PotentialGroup>> groups_;
     std::size_t largestGroup_ = 0;
-    std::size_t tableBuffer_ = 0, sepBuffer_ = 0;
+    // Children of each clique in ascending index: the order in which their
+    // messages are multiplied in.
+    std::vector<std::vector<int>> children_;
+    std::size_t largestClique_ = 0, sepBuffer_ = 0;
     int width_ = 0;
     double entries_ = 0.0;
 };
