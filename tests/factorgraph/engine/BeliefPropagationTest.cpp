@@ -231,6 +231,37 @@ TEST(BeliefPropagation, ThreadsGiveBitIdenticalResultsInEveryConfiguration) {
     }
 }
 
+// The message and belief buffers are allocated without zero-filling and
+// first written by BPCore::resetMessages, also when a later run needs a
+// buffer the earlier ones did not (factor beliefs, the parallel schedule's
+// second buffer) or another thread count: whatever ran before on an
+// object, a run equals that of a fresh object bit for bit.
+TEST(BeliefPropagation, ReusedObjectsGiveWhatFreshOnesGiveWhateverRanBefore) {
+    const DiscreteModel m = testmodels::randomLoopy(23, 80, 60);
+    CompiledGraph g(m);
+    BPOptions first;
+    first.factorBeliefs = false;
+    first.maxIterations = 3;
+    BeliefPropagation reused(g, first);
+    reused.run();  // sequential, one thread: no factor beliefs, no second buffer
+    for (int threads : {2, 1, 3}) {
+        SCOPED_TRACE(std::to_string(threads) + " threads");
+        BPOptions o;
+        o.schedule = kParallel;
+        o.threads = threads;
+        o.maxIterations = 200;
+        reused.setOptions(o);
+        const InferenceResult a = reused.run();
+        const InferenceResult b = BeliefPropagation(g, o).run();
+        EXPECT_EQ(a.iterations, b.iterations);
+        EXPECT_EQ(a.marginals, b.marginals);
+        EXPECT_EQ(a.factorBeliefs, b.factorBeliefs);
+        EXPECT_EQ(a.logZ, b.logZ);
+        EXPECT_EQ(a.maxDiff, b.maxDiff);
+        ASSERT_EQ(a.factorBeliefs.size(), static_cast<std::size_t>(g.factorCount()));
+    }
+}
+
 TEST(BeliefPropagation, OnSweepReportsEverySweepAndStopsTheRunWhenAsked) {
     const DiscreteModel m = grid(10, 10, 3, 12);
     CompiledGraph g(m);

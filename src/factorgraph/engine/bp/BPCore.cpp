@@ -16,9 +16,10 @@ BPCore::BPCore(const CompiledGraph& graph) : graph_(graph) {
     varOffset_.assign(us(nv) + 1, 0);
     for (int v = 0; v < nv; ++v) varOffset_[us(v) + 1] = varOffset_[us(v)] + us(graph_.states(v));
     evidence_.assign(varOffset_.back(), 1.0);
-    varBelief_.assign(varOffset_.back(), 0.0);
-    f2v_.assign(graph_.messageBufferSize(), 0.0);
-    v2f_.assign(graph_.messageBufferSize(), 0.0);
+    // Not written here: resetMessages first-touches them (see bp::Buffer).
+    varBelief_.resize(varOffset_.back());
+    f2v_.resize(graph_.messageBufferSize());
+    v2f_.resize(graph_.messageBufferSize());
 
     // Small-factor paths: CSR slots per variable, per-edge lookups, factor kinds.
     varSlotBegin_.assign(us(nv) + 1, 0);
@@ -103,35 +104,58 @@ void BPCore::setEvidence(const Evidence& evidence) {
 }
 
 void BPCore::resetMessages() {
-    if (!pool_) {
-        for (int e = 0; e < graph_.edgeCount(); ++e) {
-            const double u = 1.0 / graph_.edgeStates(e);
-            std::fill_n(f2v_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(e)), graph_.edgeStates(e), u);
-            std::fill_n(v2f_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(e)), graph_.edgeStates(e), u);
-        }
-        return;
-    }
-    // Threaded: each thread the edges of its variables (the pages it uses next).
-    pool_->run([this](int t) {
+    // Thread t resets the messages on the edges of its variables (the
+    // pages its variable pass uses next) and writes for the first time the
+    // buffers allocated since the last reset: variable beliefs by variable,
+    // factor beliefs and the second message buffer by factor (as the
+    // factor pass writes them). Fresh pages are so faulted in by every
+    // thread at once. The zeros matter only as the "previous" beliefs of
+    // the first belief pass, whose change is not tested.
+    const bool beliefs = freshBeliefs_, factorBeliefs = freshFactorBeliefs_, second = freshParallelBuffer_;
+    auto job = [&](int t) {
         for (int v = varChunk_[us(t)]; v < varChunk_[us(t) + 1]; ++v) {
             const int c = graph_.states(v);
             const double u = 1.0 / c;
             for (const int* e = graph_.variableEdgesBegin(v); e != graph_.variableEdgesEnd(v); ++e) {
-                std::fill_n(f2v_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(*e)), c, u);
-                std::fill_n(v2f_.begin() + static_cast<std::ptrdiff_t>(graph_.messageOffset(*e)), c, u);
+                std::fill_n(f2v_.data() + graph_.messageOffset(*e), c, u);
+                std::fill_n(v2f_.data() + graph_.messageOffset(*e), c, u);
             }
+            if (beliefs) std::fill_n(varBelief_.data() + varOffset_[us(v)], c, 0.0);
         }
-    });
+        const int fb = factorChunk_[us(t)], fe = factorChunk_[us(t) + 1];
+        if (fb >= fe) return;
+        if (factorBeliefs) {
+            const std::size_t end = fe < graph_.factorCount() ? graph_.tableOffset(fe) : factorBelief_.size();
+            std::fill(factorBelief_.data() + graph_.tableOffset(fb), factorBelief_.data() + end, 0.0);
+        }
+        if (second) {
+            const std::size_t begin = graph_.messageOffset(graph_.firstEdge(fb));
+            const std::size_t end =
+                fe < graph_.factorCount() ? graph_.messageOffset(graph_.firstEdge(fe)) : f2vNew_.size();
+            std::fill(f2vNew_.data() + begin, f2vNew_.data() + end, 0.0);
+        }
+    };
+    if (pool_)
+        pool_->run(job);
+    else
+        job(0);
+    freshBeliefs_ = freshFactorBeliefs_ = freshParallelBuffer_ = false;
 }
 
 void BPCore::prepare(int threads, bool parallelBuffers) {
     threads = std::max(1, std::min(threads, std::max(1, graph_.factorCount())));
     if (threads > 1 ? !pool_ || pool_->size() != threads : pool_ != nullptr)
         pool_ = threads > 1 ? std::make_unique<ThreadPool>(threads) : nullptr;
-    // Contents need no reset: every entry is written before it is read
-    // (resize only, so repeated runs do not touch fresh pages again).
-    if (options_.factorBeliefs) factorBelief_.resize(graph_.tables().size());
-    if (parallelBuffers) f2vNew_.resize(f2v_.size());
+    // Allocated once, not zero-filled: resetMessages writes them first, in
+    // the threads that use them; repeated runs reuse the pages.
+    if (options_.factorBeliefs && factorBelief_.size() != graph_.tables().size()) {
+        factorBelief_.resize(graph_.tables().size());
+        freshFactorBeliefs_ = true;
+    }
+    if (parallelBuffers && f2vNew_.size() != f2v_.size()) {
+        f2vNew_.resize(f2v_.size());
+        freshParallelBuffer_ = true;
+    }
     // The rest depends only on the graph's structure (fixed) and the thread
     // count: not redone on every run (it is a visible share of a run on
     // graphs of many small factors).

@@ -3,12 +3,14 @@
 #include "factorgraph/engine/CompiledGraph.h"
 #include "factorgraph/engine/DiscreteModel.h"
 #include "factorgraph/engine/bp/BPOptions.h"
+#include "factorgraph/engine/bp/Buffer.h"
 
 #include <cmath>
 #include <memory>
 #include <vector>
 
 class ThreadPool;
+
 
 // The message store and the update rules of belief propagation on a
 // CompiledGraph (eqs. A.7 / A.8), shared by the schedules (LoopySchedule),
@@ -134,10 +136,13 @@ private:
 
     const CompiledGraph& graph_;
     BPOptions options_;
-    std::vector<double> f2v_, f2vNew_, v2f_;
+    bp::Buffer f2v_, f2vNew_, v2f_;
     std::vector<double> evidence_;        // per variable state; 1 for unobserved
     std::vector<std::size_t> varOffset_;  // into evidence_ / varBelief_
-    std::vector<double> varBelief_, factorBelief_;
+    bp::Buffer varBelief_, factorBelief_;
+    // Buffers allocated (not yet written) since the last resetMessages,
+    // which first-touches them in the threads that use them.
+    bool freshBeliefs_ = true, freshFactorBeliefs_ = false, freshParallelBuffer_ = false;
     std::vector<std::unique_ptr<Work>> work_;
     std::unique_ptr<ThreadPool> pool_;
     std::vector<int> factorChunk_, varChunk_;  // per thread [begin, end) boundaries

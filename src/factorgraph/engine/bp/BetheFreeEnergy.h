@@ -1,6 +1,6 @@
 #pragma once
 
-#include <vector>
+#include "factorgraph/engine/bp/Buffer.h"
 
 class BPCore;
 
@@ -11,5 +11,7 @@ public:
     double logZ(BPCore& core);
 
 private:
-    std::vector<double> terms_;  // per variable, then per factor
+    // Per variable, then per factor; not zero-filled: each thread writes
+    // its own chunks first.
+    bp::Buffer terms_;
 };
