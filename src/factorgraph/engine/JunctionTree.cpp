@@ -487,7 +487,19 @@ void JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evide
     t[0] = 1.0;
     for (std::size_t k = c.dims.size(); k-- > 0;) {
         const std::size_t ck = us(c.dims[k]);
-        for (std::size_t r = len; r-- > 0;) {  // in place, from the back
+        // In place, from the back (entry r goes to r * ck .. r * ck + ck - 1,
+        // never below r). Binary axes, the common case, two entries at a time.
+        std::size_t r = len;
+        if (ck == 2)
+            for (; r >= 2; r -= 2) {
+                const double a = t[r - 2], b = t[r - 1];
+                double* d = t + 2 * (r - 2);
+                d[3] = b;
+                d[2] = b;
+                d[1] = a;
+                d[0] = a;
+            }
+        while (r-- > 0) {
             const double value = t[r];
             for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = value;
         }
@@ -617,14 +629,22 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
         // The last clique of collect is still in the scratch table.
         if (ci + 1 != cliques_.size()) collectTable(ci, t, evidence, upData, groupTable);
         const std::size_t cv = c.residualSize, m = c.size / cv;
+        double norm = 0.0;
         if (c.parent >= 0) {
+            // Times the ratio, and the normaliser in the same pass (the
+            // same additions in the same order as a pass of its own).
             const double* ratio = upData + c.sepOffset;  // replaced by the parent's step
             for (std::size_t j = 0; j < m; ++j) {
                 const double q = ratio[j];
-                for (std::size_t x = 0; x < cv; ++x) t[j * cv + x] *= q;
+                double* block = t + j * cv;
+                if (mx)
+                    for (std::size_t x = 0; x < cv; ++x) norm = std::max(norm, block[x] *= q);
+                else
+                    for (std::size_t x = 0; x < cv; ++x) norm += block[x] *= q;
             }
+        } else {
+            norm = reduce(t, c.size);
         }
-        const double norm = reduce(t, c.size);
         if (!(norm > 0.0)) throw zeroProbability();
         const double inv = 1.0 / norm;
         for (std::size_t i = 0; i < c.size; ++i) t[i] *= inv;
