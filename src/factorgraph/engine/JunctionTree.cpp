@@ -28,6 +28,8 @@ std::size_t us(int i) { return static_cast<std::size_t>(i); }
 // variables would otherwise make it run every other entry).
 constexpr std::size_t kBlock = 256;
 
+enum class BlockLayout { Gather, Contiguous, Constant };
+
 template <class Block>
 void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes, Block&& block) {
     std::vector<std::size_t> offsets{0};
@@ -40,10 +42,20 @@ void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes,
         ++inner;
     }
     const std::size_t n = offsets.size();
+    // Two common layouts get loops without the offset table: the small
+    // table runs along the block as the big one does (then the loops
+    // vectorise), or does not vary in it (then a reduction stays in a
+    // register instead of going through memory every entry).
+    BlockLayout layout = BlockLayout::Contiguous;
+    for (std::size_t e = 0; e < n && layout == BlockLayout::Contiguous; ++e)
+        if (offsets[e] != e) layout = BlockLayout::Gather;
+    if (layout == BlockLayout::Gather && n > 1 &&
+        std::all_of(offsets.begin(), offsets.end(), [](std::size_t o) { return o == 0; }))
+        layout = BlockLayout::Constant;
     std::vector<int> x(axes, 0);
     std::size_t i = 0, j = 0;
     for (;;) {
-        block(i, j, offsets.data(), n);
+        block(i, j, offsets.data(), n, layout);
         i += n;
         std::size_t axis = inner;
         for (; axis < axes; ++axis) {
@@ -59,24 +71,48 @@ void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes,
 // big *= small, aligned as in forEachBlock.
 void multiplyAligned(const int* dims, const std::size_t* strides, std::size_t axes, double* big,
                      const double* small) {
-    forEachBlock(dims, strides, axes, [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n) {
-        double* __restrict b = big + i;
-        const double* __restrict s = small + j;
-        for (std::size_t e = 0; e < n; ++e) b[e] *= s[off[e]];
-    });
+    forEachBlock(dims, strides, axes,
+                 [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n, BlockLayout layout) {
+                     double* __restrict b = big + i;
+                     const double* __restrict s = small + j;
+                     if (layout == BlockLayout::Contiguous) {
+                         for (std::size_t e = 0; e < n; ++e) b[e] *= s[e];
+                     } else if (layout == BlockLayout::Constant) {
+                         const double f = s[0];
+                         for (std::size_t e = 0; e < n; ++e) b[e] *= f;
+                     } else {
+                         for (std::size_t e = 0; e < n; ++e) b[e] *= s[off[e]];
+                     }
+                 });
 }
 
 // small += big summed (or maxed) over the axes small lacks.
 void reduceAligned(const int* dims, const std::size_t* strides, std::size_t axes, const double* big, double* small,
                    bool max) {
-    forEachBlock(dims, strides, axes, [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n) {
-        const double* __restrict b = big + i;
-        double* __restrict s = small + j;
-        if (max)
-            for (std::size_t e = 0; e < n; ++e) s[off[e]] = std::max(s[off[e]], b[e]);
-        else
-            for (std::size_t e = 0; e < n; ++e) s[off[e]] += b[e];
-    });
+    // Every entry of small is added to in the order of big's entries, as
+    // in the plain loop, whatever the layout: the sums are the same bits.
+    forEachBlock(dims, strides, axes,
+                 [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n, BlockLayout layout) {
+                     const double* __restrict b = big + i;
+                     double* __restrict s = small + j;
+                     if (layout == BlockLayout::Contiguous) {
+                         if (max)
+                             for (std::size_t e = 0; e < n; ++e) s[e] = std::max(s[e], b[e]);
+                         else
+                             for (std::size_t e = 0; e < n; ++e) s[e] += b[e];
+                     } else if (layout == BlockLayout::Constant) {
+                         double a = s[0];
+                         if (max)
+                             for (std::size_t e = 0; e < n; ++e) a = std::max(a, b[e]);
+                         else
+                             for (std::size_t e = 0; e < n; ++e) a += b[e];
+                         s[0] = a;
+                     } else if (max) {
+                         for (std::size_t e = 0; e < n; ++e) s[off[e]] = std::max(s[off[e]], b[e]);
+                     } else {
+                         for (std::size_t e = 0; e < n; ++e) s[off[e]] += b[e];
+                     }
+                 });
 }
 
 // The clique tables of a large tree are hundreds of MB that are written
