@@ -115,6 +115,30 @@ void reduceAligned(const int* dims, const std::size_t* strides, std::size_t axes
                  });
 }
 
+// dst[q] = the sum (max) of src[q * width .. q * width + width), for q <
+// count, each starting from 0 as the plain loop does (so 0 + x, not x:
+// the same bits, -0 included). dst may be src (in place: dst[q] is written
+// after everything it overwrites was read). Binary variables make width 2
+// the common case, which gets a loop of its own.
+void reduceRuns(const double* src, double* dst, std::size_t count, std::size_t width, bool max) {
+    if (width == 2) {
+        if (max)
+            for (std::size_t q = 0; q < count; ++q) dst[q] = std::max(std::max(0.0, src[2 * q]), src[2 * q + 1]);
+        else
+            for (std::size_t q = 0; q < count; ++q) dst[q] = (0.0 + src[2 * q]) + src[2 * q + 1];
+        return;
+    }
+    for (std::size_t q = 0; q < count; ++q) {
+        const double* p = src + q * width;
+        double r = 0.0;
+        if (max)
+            for (std::size_t i = 0; i < width; ++i) r = std::max(r, p[i]);
+        else
+            for (std::size_t i = 0; i < width; ++i) r += p[i];
+        dst[q] = r;
+    }
+}
+
 // The clique tables of a large tree are hundreds of MB that are written
 // once per run: with 4 KiB pages, the first touch of each page (a page
 // fault) took a quarter of a DBN_11 run. Ask Linux for transparent huge
@@ -637,7 +661,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
             continue;
         }
         double* u = upData + c.sepOffset;
-        for (std::size_t j = 0; j < m; ++j) u[j] = reduce(t + j * cv, cv);
+        reduceRuns(t, u, m, cv, mx);
         const double norm = reduce(u, m);
         if (!(norm > 0.0)) throw zeroProbability();
         const double inv = 1.0 / norm;
@@ -720,7 +744,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
             for (; level < us(item->firstAxis); ++level) {
                 const std::size_t ck = us(c.dims[level]);
                 len /= ck;
-                for (std::size_t q = 0; q < len; ++q) t[q] = reduce(t + q * ck, ck);
+                reduceRuns(t, t, len, ck, mx);
             }
             std::vector<double>& out = item->variable ? varOut[us(item->index)] : r.factorBeliefs[us(item->index)];
             out.assign(item->variable ? us(model_.variables[us(item->index)].states)
