@@ -104,6 +104,20 @@ void BPCore::setEvidence(const Evidence& evidence) {
     }
 }
 
+double BPCore::storeVariableBelief(int v, const double* product, int c) {
+    const double s = sumOf(product, c);
+    if (!(s > 0.0)) zeroMessage(-1, v);
+    const double inv = 1.0 / s;
+    double diff = 0.0;
+    double* b = varBelief_.data() + varOffset_[us(v)];
+    for (int i = 0; i < c; ++i) {
+        const double x = product[i] * inv;
+        diff = std::max(diff, std::fabs(x - b[i]));
+        b[i] = x;
+    }
+    return diff;
+}
+
 void BPCore::resetMessages() {
     // Thread t resets the messages on the edges of its variables (the
     // pages its variable pass uses next) and writes for the first time the
@@ -255,16 +269,7 @@ double BPCore::updateVariable(int v, Work& w) {
         for (int i = 0; i < c; ++i) L[i] *= m[i];
         rescaleIfTiny(L, c);
     }
-    const double s = sumOf(L, c);
-    if (!(s > 0.0)) zeroMessage(-1, v);
-    const double inv = 1.0 / s;
-    double diff = 0.0;
-    double* b = varBelief_.data() + varOffset_[us(v)];
-    for (int i = 0; i < c; ++i) {
-        const double x = L[i] * inv;
-        diff = std::max(diff, std::fabs(x - b[i]));
-        b[i] = x;
-    }
+    const double diff = storeVariableBelief(v, L, c);
     // Suffix products complete eq. A.7 for every edge.
     std::fill(R, R + c, 1.0);
     for (const int* p = ee; p != eb;) {
@@ -423,16 +428,7 @@ double BPCore::updateVariableBeliefOnly(int v, Work& w) {
         for (int i = 0; i < c; ++i) L[i] *= m[i];
         rescaleIfTiny(L, c);
     }
-    const double s = sumOf(L, c);
-    if (!(s > 0.0)) zeroMessage(-1, v);
-    const double inv = 1.0 / s;
-    double diff = 0.0;
-    double* b = varBelief_.data() + varOffset_[us(v)];
-    for (int i = 0; i < c; ++i) {
-        const double x = L[i] * inv;
-        diff = std::max(diff, std::fabs(x - b[i]));
-        b[i] = x;
-    }
+    const double diff = storeVariableBelief(v, L, c);
     return diff;
 }
 

@@ -79,6 +79,9 @@ public:
     // BPOptions::factorBeliefs says: the end of a run whose stopping rule
     // did not need them every sweep.
     void factorBeliefsAll();
+    // Normalises a variable's belief product into the belief store; the
+    // largest change of an entry (the stopping rule's measure).
+    double storeVariableBelief(int v, const double* product, int c);
     // One SEQFIX sweep: each factor in model order, its incoming messages
     // formed first, its outgoing messages applied at once.
     void sweepSequential();
