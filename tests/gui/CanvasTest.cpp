@@ -79,6 +79,8 @@ private slots:
     void errorLinesNameObjectsByNameAndAddTheIdOnlyWhenNamesClash();
     void inferenceErrorsNameTheNodesNotTheEnginesIndices();
     void aNewConnectionBendsAroundANodeInItsWay();
+    void draggingAMessageDisplayIsOneUndoStep();
+    void undoingANodeDeleteBringsItsMessageDisplaysBack();
 };
 
 namespace {
@@ -1097,6 +1099,88 @@ void CanvasTest::aNewConnectionBendsAroundANodeInItsWay() {
     scene->setMode(FactorGraphScene::Mode::Connect);
     GuiTest::drag(view, Qt::LeftButton, QPointF(-160, 0), QPointF(0, 0));
     QVERIFY(!scene->connectionItem(f->id(), between->id())->isBent());
+}
+
+namespace {
+// A display of the first connection of a new two-node graph, dropped as a
+// user does (right-drag from its arrow box).
+MessageDisplayItem* dropDisplay(MainWindow& window, FactorNode* f, VariableNode* v, const QPointF& offset) {
+    ConnectionItem* c = window.canvas()->connectionItem(f->id(), v->id());
+    if (!c) return nullptr;
+    const QPointF box = c->arrowBoxCenter(ConnectionItem::Direction::FactorToVariable);
+    window.canvasView()->centerOn(box);
+    GuiTest::drag(window.canvasView(), Qt::RightButton, box, box + offset);
+    for (MessageDisplayItem* m : window.canvas()->messageDisplays())
+        if (m->factorId() == f->id() && m->variableId() == v->id()) return m;
+    return nullptr;
+}
+}  // namespace
+
+void CanvasTest::draggingAMessageDisplayIsOneUndoStep() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* v = g->addVariable(QStringLiteral("x"), 2, QPointF(0, 0));
+    FactorNode* f = g->addFactor(QStringLiteral("f"), {v}, QPointF(0, 150));
+    window.canvas()->sync();
+    MessageDisplayItem* display = dropDisplay(window, f, v, QPointF(160, 0));
+    QVERIFY(display);
+    QUndoStack* stack = window.context()->undoStack();
+    const int steps = stack->count();
+    const QPointF placed = display->pos();
+    window.context()->undoStack()->setClean();
+
+    // Drag it by its middle with the left button.
+    const QPointF grip = display->sceneBoundingRect().center();
+    window.canvasView()->centerOn(grip);
+    GuiTest::drag(window.canvasView(), Qt::LeftButton, grip, grip + QPointF(90, 70));
+    QCOMPARE(display->pos(), placed + QPointF(90, 70));
+    QCOMPARE(stack->count(), steps + 1);
+    QCOMPARE(stack->undoText(), QStringLiteral("move message display"));
+    QVERIFY(!stack->isClean());  // Quit asks
+
+    stack->undo();
+    QCOMPARE(display->pos(), placed);
+    stack->redo();
+    QCOMPARE(display->pos(), placed + QPointF(90, 70));
+    // The saved layout has the new place.
+    QVERIFY2(window.canvas()->messageDisplayLayout().contains(
+                 QStringLiteral(",%1,%2").arg(display->pos().x()).arg(display->pos().y())),
+             qPrintable(window.canvas()->messageDisplayLayout()));
+}
+
+void CanvasTest::undoingANodeDeleteBringsItsMessageDisplaysBack() {
+    MainWindow window;
+    GuiTest::prepare(window);
+    FactorGraph* g = graphOf(window);
+    VariableNode* v = g->addVariable(QStringLiteral("x"), 2, QPointF(0, 0));
+    FactorNode* f = g->addFactor(QStringLiteral("f"), {v}, QPointF(0, 150));
+    window.canvas()->sync();
+    MessageDisplayItem* display = dropDisplay(window, f, v, QPointF(160, 0));
+    QVERIFY(display);
+    const QPointF placed = display->pos();
+    const qint64 factorId = f->id();
+
+    // Select only the factor and press Delete: its connection and the
+    // display of that connection's message go.
+    window.canvas()->clearSelection();
+    window.canvas()->itemFor(factorId)->setSelected(true);
+    window.canvasView()->setFocus();
+    QTest::keyClick(window.canvasView()->viewport(), Qt::Key_Delete);
+    QTRY_VERIFY(!window.canvas()->itemFor(factorId));
+    QVERIFY(window.canvas()->messageDisplays().isEmpty());
+
+    // One undo brings the factor, its connection and the display back.
+    window.context()->undoStack()->undo();
+    QTRY_VERIFY(window.canvas()->itemFor(factorId));
+    QCOMPARE(window.canvas()->messageDisplays().size(), 1);
+    MessageDisplayItem* back = window.canvas()->messageDisplays().first();
+    QCOMPARE(back->factorId(), factorId);
+    QCOMPARE(back->pos(), placed);
+    // Redo deletes both again.
+    window.context()->undoStack()->redo();
+    QTRY_VERIFY(!window.canvas()->itemFor(factorId));
+    QVERIFY(window.canvas()->messageDisplays().isEmpty());
 }
 
 std::unique_ptr<QObject> makeCanvasTest() { return std::make_unique<CanvasTest>(); }

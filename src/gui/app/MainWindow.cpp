@@ -394,9 +394,7 @@ bool MainWindow::cutNodes() {
         return false;
     }
     if (!copyNodes()) return false;
-    auto* command = new DeleteNodesCommand(context_, graph->id(), ids, {});
-    command->setText(tr("Cut %n node(s)", nullptr, static_cast<int>(ids.size())));
-    if (!context_->push(command)) {
+    if (!canvas_->deleteNodes(ids, {}, {}, tr("Cut %n node(s)", nullptr, static_cast<int>(ids.size())))) {
         lastError_ = context_->lastRefusal();
         return false;
     }

@@ -20,6 +20,7 @@
 #include "gui/commands/DisconnectCommand.h"
 #include "gui/commands/EvidenceCommand.h"
 #include "gui/commands/MessageDisplayCommand.h"
+#include "gui/commands/MoveMessageDisplaysCommand.h"
 #include "gui/commands/MoveNodesCommand.h"
 #include "gui/commands/PasteNodesCommand.h"
 
@@ -542,9 +543,13 @@ bool FactorGraphScene::connectNodes(qint64 a, qint64 b) {
     return context_->push(new ConnectCommand(context_, f->id(), v->id()));
 }
 
+namespace {
+bool sameMessage(const FactorGraphScene::MessageDisplaySpec& a, const FactorGraphScene::MessageDisplaySpec& b) {
+    return a.factorId == b.factorId && a.variableId == b.variableId && a.direction == b.direction;
+}
+}  // namespace
+
 void FactorGraphScene::deleteSelection() {
-    FactorGraph* g = graph();
-    if (!g) return;
     std::vector<qint64> nodeIds;
     std::vector<DeleteNodesCommand::Connection> connections;
     std::vector<MessageDisplaySpec> displays;
@@ -554,17 +559,44 @@ void FactorGraphScene::deleteSelection() {
             connections.emplace_back(c->factorItem()->nodeId(), c->variableItem()->nodeId());
         if (auto* m = dynamic_cast<MessageDisplayItem*>(item)) displays.push_back(specOf(m));
     }
+    deleteNodes(std::move(nodeIds), std::move(connections), std::move(displays), QString());
+}
+
+bool FactorGraphScene::deleteNodes(std::vector<qint64> nodeIds, std::vector<std::pair<qint64, qint64>> connections,
+                                   std::vector<MessageDisplaySpec> displays, const QString& text) {
+    FactorGraph* g = graph();
+    if (!g) return false;
     const bool structural = !nodeIds.empty() || !connections.empty();
-    if (structural && refuseIfBusy(tr("delete"))) return;
-    // Displays and nodes deleted together are one undo step.
+    if (structural && refuseIfBusy(tr("delete"))) return false;
+    // The displays of the messages that go with the nodes and connections
+    // go too, in the same undo step, so that undo brings them back.
+    auto goes = [&](const MessageDisplaySpec& d) {
+        for (qint64 id : nodeIds)
+            if (d.factorId == id || d.variableId == id) return true;
+        for (const auto& [f, v] : connections)
+            if (d.factorId == f && d.variableId == v) return true;
+        return false;
+    };
+    for (MessageDisplayItem* m : messageDisplays()) {
+        const MessageDisplaySpec d = specOf(m);
+        const bool listed = std::any_of(displays.begin(), displays.end(), [&](const MessageDisplaySpec& e) {
+            return sameMessage(e, d) && e.position == d.position;
+        });
+        if (!listed && goes(d)) displays.push_back(d);
+    }
     QUndoStack* stack = context_->undoStack();
     const bool together = structural && !displays.empty();
-    if (together) stack->beginMacro(tr("Delete"));
+    if (together) stack->beginMacro(text.isEmpty() ? tr("Delete") : text);
+    bool done = true;
     if (!displays.empty())
-        context_->push(new MessageDisplayCommand(context_, this, MessageDisplayCommand::Action::Remove, std::move(displays)));
-    if (structural)
-        context_->push(new DeleteNodesCommand(context_, g->id(), std::move(nodeIds), std::move(connections)));
+        done = context_->push(new MessageDisplayCommand(context_, this, MessageDisplayCommand::Action::Remove, std::move(displays)));
+    if (structural && done) {
+        auto* command = new DeleteNodesCommand(context_, g->id(), std::move(nodeIds), std::move(connections));
+        if (!text.isEmpty()) command->setText(text);
+        done = context_->push(command);
+    }
     if (together) stack->endMacro();
+    return done;
 }
 
 QString FactorGraphScene::messageTitle(qint64 factorId, qint64 variableId, Direction direction) const {
@@ -611,15 +643,15 @@ FactorGraphScene::MessageDisplaySpec FactorGraphScene::specOf(const MessageDispl
     return spec;
 }
 
-namespace {
-bool sameMessage(const FactorGraphScene::MessageDisplaySpec& a, const FactorGraphScene::MessageDisplaySpec& b) {
-    return a.factorId == b.factorId && a.variableId == b.variableId && a.direction == b.direction;
-}
-}  // namespace
+
 
 MessageDisplayItem* FactorGraphScene::insertMessageDisplay(const MessageDisplaySpec& spec) {
-    if (shownGraph_ && spec.graphId == shownGraph_->id())
+    if (shownGraph_ && spec.graphId == shownGraph_->id()) {
+        // Undoing a delete restores the nodes first; their items must be
+        // here before a display of their connection can be.
+        coalescer_->flush();
         return placeMessageDisplay(spec.factorId, spec.variableId, spec.direction, spec.position);
+    }
     if (FWSerializable* f = context_->findById(spec.factorId); f && f->parent() && f->parent()->id() == spec.graphId)
         hiddenMessageDisplays_[spec.graphId].push_back(spec);
     return nullptr;
@@ -655,6 +687,33 @@ bool FactorGraphScene::takeMessageDisplay(const MessageDisplaySpec& spec) {
     specs.erase(specs.begin() + match);
     if (specs.empty()) hiddenMessageDisplays_.erase(kept);
     return true;
+}
+
+bool FactorGraphScene::placeMessageDisplay(const MessageDisplaySpec& spec, const QPointF& to) {
+    if (shownGraph_ && spec.graphId == shownGraph_->id()) {
+        MessageDisplayItem* match = nullptr;
+        for (MessageDisplayItem* m : messageDisplays()) {
+            const MessageDisplaySpec s = specOf(m);
+            if (!sameMessage(s, spec)) continue;
+            if (s.position == spec.position) {
+                match = m;
+                break;
+            }
+            if (!match) match = m;
+        }
+        if (match) match->setPos(to);
+        return match != nullptr;
+    }
+    const auto kept = hiddenMessageDisplays_.find(spec.graphId);
+    if (kept == hiddenMessageDisplays_.end()) return false;
+    MessageDisplaySpec* match = nullptr;
+    for (MessageDisplaySpec& s : kept->second) {
+        if (!sameMessage(s, spec)) continue;
+        match = &s;
+        if (s.position == spec.position) break;
+    }
+    if (match) match->position = to;
+    return match != nullptr;
 }
 
 namespace {
@@ -723,6 +782,9 @@ void FactorGraphScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
         return;
     }
     if (event->button() == Qt::LeftButton) {
+        displaysAtPress_.clear();
+        if (mode_ == Mode::Select)
+            for (MessageDisplayItem* m : messageDisplays()) displaysAtPress_.insert(m, m->pos());
         if (mode_ == Mode::AddNode) {
             if (!nodeAt(at)) createNode(addType_, at);
             event->accept();
@@ -781,6 +843,18 @@ void FactorGraphScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
         return;
     }
     QGraphicsScene::mouseReleaseEvent(event);
+    if (event->button() == Qt::LeftButton && !displaysAtPress_.isEmpty()) {
+        std::vector<MoveMessageDisplaysCommand::Move> moves;
+        for (MessageDisplayItem* m : messageDisplays()) {
+            const auto before = displaysAtPress_.constFind(m);
+            if (before == displaysAtPress_.constEnd() || *before == m->pos()) continue;
+            MessageDisplaySpec from = specOf(m);
+            from.position = *before;
+            moves.push_back({from, m->pos()});
+        }
+        displaysAtPress_.clear();
+        if (!moves.empty()) context_->push(new MoveMessageDisplaysCommand(context_, this, std::move(moves)));
+    }
 }
 
 void FactorGraphScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "gui/app/ChangeCoalescer.h"
@@ -83,6 +84,12 @@ public:
     bool connectNodes(qint64 a, qint64 b);
     // Deletes selected nodes, connections and message displays.
     void deleteSelection();
+    // Deletes nodes and (factor id, variable id) connections of the shown
+    // graph as one undo step (named `text`, else "Delete"), with `displays`
+    // and every display of a message that goes with them; false (and the
+    // status) when refused.
+    bool deleteNodes(std::vector<qint64> nodeIds, std::vector<std::pair<qint64, qint64>> connections,
+                     std::vector<MessageDisplaySpec> displays, const QString& text);
     // The selected nodes, in the graph's order.
     std::vector<qint64> selectedNodeIds() const;
     // The selected factor nodes, in the graph's order.
@@ -108,6 +115,9 @@ public:
     // The display matching spec (the one at its position, else the last of
     // that message); false when there is none.
     bool takeMessageDisplay(const MessageDisplaySpec& spec);
+    // Moves the display matching spec (as takeMessageDisplay finds it) to
+    // `to`; false when there is none.
+    bool placeMessageDisplay(const MessageDisplaySpec& spec, const QPointF& to);
     MessageDisplaySpec specOf(const MessageDisplayItem* display) const;
     /// @}
 
@@ -182,6 +192,9 @@ private:
     FactorGraph* shownGraph_ = nullptr;
     // The message displays of graphs not on the canvas, by graph id.
     std::map<qint64, std::vector<MessageDisplaySpec>> hiddenMessageDisplays_;
+    // Where the displays were when the left button went down: a drag that
+    // moved some becomes one undoable move.
+    QHash<MessageDisplayItem*, QPointF> displaysAtPress_;
     int fullSyncs_ = 0;
     int itemsCreated_ = 0;
 
