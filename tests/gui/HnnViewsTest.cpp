@@ -416,13 +416,16 @@ void HnnViewsTest::penaltyChartKeepsItsAxisTitlesWholeInASmallDock() {
     auto* view = dynamic_cast<ChartView*>(chart.findChild<QtCharts::QChartView*>());
     QVERIFY(view);
     QTRY_VERIFY(view->axisTitleShortfall().height <= 0 && view->axisTitleShortfall().width <= 0);
-    // What Qt Charts draws: no title or label cut short with an ellipsis.
+    // What Qt Charts draws: both axis titles whole (it elides with "...").
     QApplication::processEvents();
-    QStringList elided;
+    QStringList titles;
     for (QGraphicsItem* item : view->scene()->items())
-        if (auto* text = dynamic_cast<QGraphicsTextItem*>(item); text && text->toPlainText().contains(QChar(0x2026)))
-            elided << text->toPlainText();
-    QVERIFY2(elided.isEmpty(), qPrintable(elided.join(QStringLiteral(" | "))));
+        if (auto* text = dynamic_cast<QGraphicsTextItem*>(item); text && text->isVisible())
+            if (const QString shown = text->toPlainText();
+                shown.startsWith(QLatin1String("path")) || shown.startsWith(QLatin1String("training")))
+                titles << shown;
+    titles.sort();
+    QCOMPARE(titles, QStringList({QStringLiteral("path penalty"), QStringLiteral("training steps")}));
 }
 
 std::unique_ptr<QObject> makeHnnViewsTest() { return std::make_unique<HnnViewsTest>(); }

@@ -3,6 +3,7 @@
 
 #include "control/hnn/PathPenalty.h"
 
+#include <QGraphicsLayout>
 #include <QVBoxLayout>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
@@ -30,7 +31,9 @@ HnnPenaltyChart::HnnPenaltyChart(const QString& title, QWidget* parent)
     chart_->addAxis(penalty_, Qt::AlignLeft);
     for (std::size_t g = 0; g < groups.size(); ++g) {
         auto* s = new QLineSeries;
-        s->setName(tr("distance %1").arg(QLatin1String(groups[g].key)));
+        // The chart's title says "by goal distance"; the legend gives the
+        // range alone, so that it fits a narrow dock.
+        s->setName(QString::fromLatin1(groups[g].key));
         QPen pen(groupColours[std::min<std::size_t>(g, std::size(groupColours) - 1)], 2);
         s->setPen(pen);
         s->setPointsVisible(false);
@@ -91,11 +94,16 @@ void HnnPenaltyChart::truncateAfter(double step) {
 void HnnPenaltyChart::rescale() {
     double first = 0, last = 1, top = 2;
     bool any = false;
+    bool legendChanged = false;
     for (QLineSeries* s : series_) {
         // Groups the world has no pair of stay out of the legend.
         const bool used = s->count() > 0;
         const QList<QLegendMarker*> markers = chart_->legend()->markers(s);
-        for (QLegendMarker* m : markers) m->setVisible(used);
+        for (QLegendMarker* m : markers)
+            if (m->isVisible() != used) {
+                m->setVisible(used);
+                legendChanged = true;
+            }
         for (const QPointF& p : s->pointsVector()) {
             if (!any) first = last = p.x();
             first = std::min(first, p.x());
@@ -123,6 +131,9 @@ void HnnPenaltyChart::rescale() {
             break;
         }
     }
+    // Qt Charts lays the legend out again only when its size changes, not
+    // when a marker appears.
+    if (legendChanged && chart_->legend()->layout()) chart_->legend()->layout()->invalidate();
     steps_->setRange(first, end);
     steps_->setTickCount(intervals + 1);
     // Up to the power of ten at or above the largest value shown.
