@@ -657,32 +657,44 @@ MessageDisplayItem* FactorGraphScene::insertMessageDisplay(const MessageDisplayS
     return nullptr;
 }
 
-bool FactorGraphScene::takeMessageDisplay(const MessageDisplaySpec& spec) {
-    // The display at the recorded position; else (the user moved it since)
-    // the newest display of the same message.
-    if (shownGraph_ && spec.graphId == shownGraph_->id()) {
-        MessageDisplayItem* match = nullptr;
-        for (MessageDisplayItem* m : messageDisplays()) {
-            const MessageDisplaySpec s = specOf(m);
-            if (!sameMessage(s, spec)) continue;
-            if (s.position == spec.position) {
-                match = m;
-                break;
-            }
-            if (!match) match = m;
-        }
-        delete match;
-        return match != nullptr;
-    }
-    const auto kept = hiddenMessageDisplays_.find(spec.graphId);
-    if (kept == hiddenMessageDisplays_.end()) return false;
-    std::vector<MessageDisplaySpec>& specs = kept->second;
+namespace {
+// Of the kept-aside displays, the one matching spec (see matchingDisplay);
+// -1 when none.
+int matchingSpec(const std::vector<FactorGraphScene::MessageDisplaySpec>& specs,
+                 const FactorGraphScene::MessageDisplaySpec& spec) {
     int match = -1;
     for (int i = 0; i < static_cast<int>(specs.size()); ++i) {
         if (!sameMessage(specs[i], spec)) continue;
         match = i;
         if (specs[i].position == spec.position) break;
     }
+    return match;
+}
+}  // namespace
+
+MessageDisplayItem* FactorGraphScene::matchingDisplay(const MessageDisplaySpec& spec) const {
+    // The display at the recorded position; else (the user moved it since)
+    // the newest display of the same message.
+    MessageDisplayItem* match = nullptr;
+    for (MessageDisplayItem* m : messageDisplays()) {
+        const MessageDisplaySpec s = specOf(m);
+        if (!sameMessage(s, spec)) continue;
+        if (s.position == spec.position) return m;
+        if (!match) match = m;
+    }
+    return match;
+}
+
+bool FactorGraphScene::takeMessageDisplay(const MessageDisplaySpec& spec) {
+    if (shownGraph_ && spec.graphId == shownGraph_->id()) {
+        MessageDisplayItem* match = matchingDisplay(spec);
+        delete match;
+        return match != nullptr;
+    }
+    const auto kept = hiddenMessageDisplays_.find(spec.graphId);
+    if (kept == hiddenMessageDisplays_.end()) return false;
+    std::vector<MessageDisplaySpec>& specs = kept->second;
+    const int match = matchingSpec(specs, spec);
     if (match < 0) return false;
     specs.erase(specs.begin() + match);
     if (specs.empty()) hiddenMessageDisplays_.erase(kept);
@@ -691,29 +703,16 @@ bool FactorGraphScene::takeMessageDisplay(const MessageDisplaySpec& spec) {
 
 bool FactorGraphScene::placeMessageDisplay(const MessageDisplaySpec& spec, const QPointF& to) {
     if (shownGraph_ && spec.graphId == shownGraph_->id()) {
-        MessageDisplayItem* match = nullptr;
-        for (MessageDisplayItem* m : messageDisplays()) {
-            const MessageDisplaySpec s = specOf(m);
-            if (!sameMessage(s, spec)) continue;
-            if (s.position == spec.position) {
-                match = m;
-                break;
-            }
-            if (!match) match = m;
-        }
+        MessageDisplayItem* match = matchingDisplay(spec);
         if (match) match->setPos(to);
         return match != nullptr;
     }
     const auto kept = hiddenMessageDisplays_.find(spec.graphId);
     if (kept == hiddenMessageDisplays_.end()) return false;
-    MessageDisplaySpec* match = nullptr;
-    for (MessageDisplaySpec& s : kept->second) {
-        if (!sameMessage(s, spec)) continue;
-        match = &s;
-        if (s.position == spec.position) break;
-    }
-    if (match) match->position = to;
-    return match != nullptr;
+    const int match = matchingSpec(kept->second, spec);
+    if (match < 0) return false;
+    kept->second[static_cast<std::size_t>(match)].position = to;
+    return true;
 }
 
 namespace {

@@ -162,6 +162,9 @@ private:
     void removeConnection(const ConnectionKey& key);
     void adjustConnectionsOf(qint64 nodeId);
     void rerouteNearMovedNodes();
+    // The shown display matching spec (the one at its position, else the
+    // newest of that message), or nullptr.
+    MessageDisplayItem* matchingDisplay(const MessageDisplaySpec& spec) const;
     void refreshResultsOf(NodeItem* item);
     NodeItem* nodeAt(const QPointF& scenePos) const;
     ConnectionItem* connectionAt(const QPointF& scenePos) const;
