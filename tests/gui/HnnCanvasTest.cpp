@@ -111,7 +111,9 @@ void HnnCanvasTest::aBuiltNetworkOpensWithItsLooksAndShowsTheActionMessage() {
     window.inference()->waitForFinished();
     QCOMPARE(int(display->values().size()), 4);
     HnnNetwork::Messages m;
-    b.compile().propagate(1, 6, m);
+    HnnNetwork network = b.compile();
+    network.setRelativeCutoff(0);  // every term, as BP's node rules
+    network.propagate(1, 6, m);
     const double sum = std::accumulate(m.a.begin(), m.a.end(), 0.0);
     const double shown = std::accumulate(display->values().begin(), display->values().end(), 0.0);
     for (std::size_t k = 0; k < 4; ++k) QVERIFY(std::abs(display->values()[k] / shown - m.a[k] / sum) < 1e-9);

@@ -25,39 +25,50 @@ bool normalisedInto(const std::vector<double>& x, double weight, std::vector<dou
 
 }  // namespace
 
-void significantEntries(const std::vector<double>& x, std::vector<int>& indices) {
+void significantEntries(const std::vector<double>& x, std::vector<int>& indices, double relativeCutoff) {
     indices.clear();
     double largest = 0;
     for (const double v : x) largest = std::max(largest, v);
-    const double cutoff = std::max(negligible, HnnNetwork::relativeCutoff * largest);
+    const double cutoff = std::max(negligible, relativeCutoff * largest);
     for (std::size_t i = 0; i < x.size(); ++i)
         if (x[i] > cutoff) indices.push_back(static_cast<int>(i));
 }
 
 namespace {
-// out_k = sum_{j,i} s_j p_i t[(j * rows + i) * columns + k] over the
-// significant entries of s and p: one matrix-vector product (Eigen's kernel)
-// with the weights s_j p_i, the others zero.
-void contract(const std::vector<double>& table, int slices, int rows, int columns, const std::vector<double>& s,
-              const std::vector<double>& p, std::vector<double>& out) {
-    thread_local std::vector<int> activeS, activeP;
-    thread_local Eigen::VectorXd weights;
-    significantEntries(s, activeS);
-    significantEntries(p, activeP);
-    weights.setZero(static_cast<Eigen::Index>(slices) * rows);
-    for (const int j : activeS)
-        for (const int i : activeP) weights[static_cast<Eigen::Index>(j) * rows + i] = s[sz(j)] * p[sz(i)];
-    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> t(
-        table.data(), static_cast<Eigen::Index>(slices) * rows, columns);
-    out.resize(sz(columns));
-    Eigen::Map<Eigen::VectorXd>(out.data(), columns).noalias() = t.transpose() * weights;
-}
-
 // out[k] += w * row[k], k < n.
 inline void axpy(double w, const double* row, double* out, int n) {
 #pragma omp simd
     for (int k = 0; k < n; ++k) out[k] += w * row[k];
 }
+
+// out_k = sum_{j,i} s_j p_i t[(j * rows + i) * columns + k] over the
+// significant entries of s and p: one matrix-vector product (Eigen's kernel)
+// with the weights s_j p_i, the others zero.
+void contract(const std::vector<double>& table, int slices, int rows, int columns, const std::vector<double>& s,
+              const std::vector<double>& p, std::vector<double>& out, double relativeCutoff) {
+    thread_local std::vector<int> activeS, activeP;
+    thread_local Eigen::VectorXd weights;
+    significantEntries(s, activeS, relativeCutoff);
+    significantEntries(p, activeP, relativeCutoff);
+    out.resize(sz(columns));
+    // Few active pairs (the usual case once the maps are learned): add their
+    // rows; many: one matrix-vector product over the whole table.
+    if (2 * activeS.size() * activeP.size() < sz(slices) * sz(rows)) {
+        std::fill(out.begin(), out.end(), 0.0);
+        for (const int j : activeS)
+            for (const int i : activeP)
+                axpy(s[sz(j)] * p[sz(i)], table.data() + (sz(j) * sz(rows) + sz(i)) * sz(columns), out.data(),
+                     columns);
+        return;
+    }
+    weights.setZero(static_cast<Eigen::Index>(slices) * rows);
+    for (const int j : activeS)
+        for (const int i : activeP) weights[static_cast<Eigen::Index>(j) * rows + i] = s[sz(j)] * p[sz(i)];
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> t(
+        table.data(), static_cast<Eigen::Index>(slices) * rows, columns);
+    Eigen::Map<Eigen::VectorXd>(out.data(), columns).noalias() = t.transpose() * weights;
+}
+
 }  // namespace
 
 double HnnShape::parameterCount() const {
@@ -88,10 +99,10 @@ std::string HnnShape::problem() const {
 HnnMap::HnnMap(int inputCount, int outputCount)
     : inputs(inputCount), outputs(outputCount), weights(sz(inputCount) * sz(outputCount), 1.0 / outputCount) {}
 
-void HnnMap::apply(const std::vector<double>& in, std::vector<double>& out) const {
+void HnnMap::apply(const std::vector<double>& in, std::vector<double>& out, double relativeCutoff) const {
     out.assign(sz(outputs), 0.0);
     thread_local std::vector<int> active;
-    significantEntries(in, active);
+    significantEntries(in, active, relativeCutoff);
     for (const int j : active) axpy(in[sz(j)], column(j), out.data(), outputs);
 }
 
@@ -108,9 +119,15 @@ HnnNetwork::HnnNetwork(HnnShape shape) : shape_(std::move(shape)) {
     actionInstructor_.assign(sz(states(0)) * sz(states(0)) * sz(shape_.actions), 0.0);
 }
 
+void HnnNetwork::setRelativeCutoff(double cutoff) {
+    if (!(cutoff >= 0 && cutoff < 1))
+        throw FWError("the relative cutoff of an HNN's messages must be in [0, 1), not " + std::to_string(cutoff));
+    relativeCutoff_ = cutoff;
+}
+
 void HnnNetwork::sendDown(int level, const std::vector<double>& p, const std::vector<double>& sAbove,
                           std::vector<double>& g) const {
-    contract(instructors_[sz(level)], states(level + 1), states(level), states(level), sAbove, p, g);
+    contract(instructors_[sz(level)], states(level + 1), states(level), states(level), sAbove, p, g, relativeCutoff_);
 }
 
 void HnnNetwork::combine(const std::vector<double>& d, const std::vector<double>& g, std::vector<double>& s) const {
@@ -124,7 +141,7 @@ void HnnNetwork::combine(const std::vector<double>& d, const std::vector<double>
 
 void HnnNetwork::sendAction(const std::vector<double>& p0, const std::vector<double>& s0,
                             std::vector<double>& a) const {
-    contract(actionInstructor_, states(0), states(0), shape_.actions, s0, p0, a);
+    contract(actionInstructor_, states(0), states(0), shape_.actions, s0, p0, a, relativeCutoff_);
 }
 
 void HnnNetwork::propagate(int position, int destination, Messages& m, bool withAction) const {
@@ -138,8 +155,8 @@ void HnnNetwork::propagate(int position, int destination, Messages& m, bool with
     m.p[0].assign(v.column(position), v.column(position) + v.outputs);
     m.d[0].assign(w.column(destination), w.column(destination) + w.outputs);
     for (int h = 0; h + 1 < levels; ++h) {
-        positionMap(h).apply(m.p[sz(h)], m.p[sz(h + 1)]);
-        destinationMap(h).apply(m.d[sz(h)], m.d[sz(h + 1)]);
+        positionMap(h).apply(m.p[sz(h)], m.p[sz(h + 1)], relativeCutoff_);
+        destinationMap(h).apply(m.d[sz(h)], m.d[sz(h + 1)], relativeCutoff_);
     }
     // The top level has no instructor above it: its subgoal is the destination.
     m.s[sz(levels - 1)].assign(m.d[sz(levels - 1)].size(), 0.0);
@@ -167,8 +184,8 @@ void HnnNetwork::actionMessagesForAllPairs(std::vector<double>& out) const {
         pCode[sz(h + 1)].resize(sz(positions));
         dCode[sz(h + 1)].resize(sz(positions));
         for (int x = 0; x < positions; ++x) {
-            positionMap(h).apply(pCode[sz(h)][sz(x)], pCode[sz(h + 1)][sz(x)]);
-            destinationMap(h).apply(dCode[sz(h)][sz(x)], dCode[sz(h + 1)][sz(x)]);
+            positionMap(h).apply(pCode[sz(h)][sz(x)], pCode[sz(h + 1)][sz(x)], relativeCutoff_);
+            destinationMap(h).apply(dCode[sz(h)][sz(x)], dCode[sz(h + 1)][sz(x)], relativeCutoff_);
         }
     }
     std::vector<int> active;
@@ -181,7 +198,7 @@ void HnnNetwork::actionMessagesForAllPairs(std::vector<double>& out) const {
         std::vector<double>& q = contracted[sz(h)];
         q.assign(sz(positions) * sz(above) * sz(n), 0.0);
         for (int x = 0; x < positions; ++x) {
-            significantEntries(pCode[sz(h)][sz(x)], active);
+            significantEntries(pCode[sz(h)][sz(x)], active, relativeCutoff_);
             for (int j = 0; j < above; ++j) {
                 double* row = q.data() + (sz(x) * sz(above) + sz(j)) * sz(n);
                 const double* slice = instructors_[sz(h)].data() + sz(j) * sz(n) * sz(n);
@@ -192,7 +209,7 @@ void HnnNetwork::actionMessagesForAllPairs(std::vector<double>& out) const {
     const int n0 = states(0);
     std::vector<double> actionContracted(sz(positions) * sz(n0) * sz(actions), 0.0);
     for (int x = 0; x < positions; ++x) {
-        significantEntries(pCode[0][sz(x)], active);
+        significantEntries(pCode[0][sz(x)], active, relativeCutoff_);
         for (int j = 0; j < n0; ++j) {
             double* row = actionContracted.data() + (sz(x) * sz(n0) + sz(j)) * sz(actions);
             const double* slice = actionInstructor_.data() + sz(j) * sz(n0) * sz(actions);
@@ -211,13 +228,13 @@ void HnnNetwork::actionMessagesForAllPairs(std::vector<double>& out) const {
                 const int above = states(h + 1);
                 g[sz(h)].assign(sz(n), 0.0);
                 const double* q = contracted[sz(h)].data() + sz(x) * sz(above) * sz(n);
-                significantEntries(s[sz(h + 1)], active);
+                significantEntries(s[sz(h + 1)], active, relativeCutoff_);
                 for (const int j : active) axpy(s[sz(h + 1)][sz(j)], q + sz(j) * sz(n), g[sz(h)].data(), n);
                 combine(dCode[sz(h)][sz(destination)], g[sz(h)], s[sz(h)]);
             }
             double* a = out.data() + (sz(destination) * sz(positions) + sz(x)) * sz(actions);
             const double* r = actionContracted.data() + sz(x) * sz(n0) * sz(actions);
-            significantEntries(s[0], active);
+            significantEntries(s[0], active, relativeCutoff_);
             for (const int j : active) axpy(s[0][sz(j)], r + sz(j) * sz(actions), a, actions);
         }
     }

@@ -42,13 +42,14 @@ struct HnnMap {
     HnnMap(int inputCount, int outputCount);
     const double* column(int j) const { return weights.data() + static_cast<std::size_t>(j) * outputs; }
     double* column(int j) { return weights.data() + static_cast<std::size_t>(j) * outputs; }
-    // out = M in (out is resized).
-    void apply(const std::vector<double>& in, std::vector<double>& out) const;
+    // out = M in (out is resized), over in's entries above relativeCutoff
+    // of its largest (significantEntries).
+    void apply(const std::vector<double>& in, std::vector<double>& out, double relativeCutoff) const;
 };
 
-// The indices of x's entries above HnnNetwork::relativeCutoff times its
-// largest (and above 1e-12): the terms a contraction with x has to add.
-void significantEntries(const std::vector<double>& x, std::vector<int>& indices);
+// The indices of x's entries above relativeCutoff times its largest (and
+// above 1e-12): the terms a contraction with x has to add.
+void significantEntries(const std::vector<double>& x, std::vector<int>& indices, double relativeCutoff);
 
 class HnnNetwork {
 public:
@@ -96,9 +97,17 @@ public:
     // Entries of a message below this fraction of its largest entry add no
     // term to a contraction. Learning makes every map entry decay
     // geometrically but never to zero; without the cut every message stays
-    // dense and each pass costs the full tables. The terms dropped change a
-    // message by less than (number of states) * 1e-6 of its size.
-    static constexpr double relativeCutoff = 1e-6;
+    // dense and each pass costs the full tables. At 1e-6 a position's code
+    // stayed dense for most of a §4.6 run; at 1e-3 it is sparse after about
+    // a third of it, and a world trains in two thirds of the time with the
+    // same spread of path penalties over 64 worlds (docs/performance.md,
+    // "Hierarchical navigation networks"). The terms dropped change a
+    // message by less than (number of states) * cutoff of its largest
+    // entry. 0 computes every term (what the editor's node rules do).
+    static constexpr double defaultRelativeCutoff = 1e-3;
+    double relativeCutoff() const { return relativeCutoff_; }
+    // In [0, 1); throws FWError otherwise.
+    void setRelativeCutoff(double cutoff);
 
     // A's message for every (position, destination) pair, the way
     // propagate() computes it but sharing what does not depend on the
@@ -116,4 +125,5 @@ private:
     std::vector<std::vector<double>> instructors_;
     std::vector<double> actionInstructor_;
     double alpha_ = 0.9;
+    double relativeCutoff_ = defaultRelativeCutoff;
 };

@@ -158,7 +158,7 @@ void HnnSoftRegionsVisualizer::recompute() {
             in.assign(static_cast<std::size_t>(positions), 0.0);
             in[static_cast<std::size_t>(p)] = 1.0;
             for (int h = -1; h < level; ++h) {
-                network.positionMap(h).apply(in, out);
+                network.positionMap(h).apply(in, out, network.relativeCutoff());
                 in.swap(out);
             }
             for (int s = 0; s < states; ++s)

@@ -61,7 +61,8 @@ void HnnLearner::learn(HnnNetwork& network, int position, int action, int nextPo
         destinationRules_[sz(h + 1)].learn(network.destinationMap(h), messages_.d[sz(h)], messages_.d[sz(h + 1)],
                                            rates(settings_.destinationMap(h)), random);
         instructorRules_[sz(h)].learn(network.instructor(h), messages_.p[sz(h)], messages_.d[sz(h)],
-                                      messages_.s[sz(h + 1)], settings_.instructorRate(h));
+                                      messages_.s[sz(h + 1)], settings_.instructorRate(h),
+                                      network.relativeCutoff());
     }
     actionRule_.learn(network.actionInstructor(), network.states(0), network.shape().actions, messages_.p[0],
                       messages_.s[0], action, settings_.actionInstructorRate);

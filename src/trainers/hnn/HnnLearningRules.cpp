@@ -83,7 +83,7 @@ InstructorRule::InstructorRule(int level, int states, int statesAbove)
       trace_(sz(states) * sz(states), 0.0) {}
 
 void InstructorRule::learn(std::vector<double>& f, const std::vector<double>& p, const std::vector<double>& d,
-                           const std::vector<double>& sAbove, double rate) {
+                           const std::vector<double>& sAbove, double rate, double relativeCutoff) {
     const long t = steps_++;
     auto slot = [t](const std::vector<std::vector<double>>& ring, long back) {
         return sz(static_cast<int>((t - back) % static_cast<long>(ring.size())));
@@ -101,7 +101,7 @@ void InstructorRule::learn(std::vector<double>& f, const std::vector<double>& p,
     for (long back = 0; back <= tau_; ++back) {
         const std::vector<double>& pu = pHistory_[slot(pHistory_, back + tau_ - 1)];
         const std::vector<double>& du = dHistory_[slot(dHistory_, back)];
-        significantEntries(pu, significant_);
+        significantEntries(pu, significant_, relativeCutoff);
         for (const int i : significant_) {
             active[sz(i)] = 1;
             double* row = trace_.data() + sz(i) * sz(n_);
@@ -116,11 +116,11 @@ void InstructorRule::learn(std::vector<double>& f, const std::vector<double>& p,
     const std::vector<double>& sNow = sHistory_[slot(sHistory_, 0)];
     const std::vector<double>& sThen = sHistory_[slot(sHistory_, tauAbove_)];
     const bool everyRow = static_cast<int>(activeRows_.size()) == n_;
-    // Changes below HnnNetwork::relativeCutoff of the largest add nothing
+    // Changes below relativeCutoff of the largest add nothing
     // worth a pass over a slice (the same cut as the messages').
     double largestChange = 0;
     for (int j = 0; j < above_; ++j) largestChange = std::max(largestChange, std::abs(sNow[sz(j)] - sThen[sz(j)]));
-    const double cutoff = std::max(negligible, HnnNetwork::relativeCutoff * largestChange);
+    const double cutoff = std::max(negligible, relativeCutoff * largestChange);
     for (int j = 0; j < above_; ++j) {
         const double difference = sNow[sz(j)] - sThen[sz(j)];
         if (std::abs(difference) <= cutoff) continue;

@@ -55,9 +55,11 @@ public:
 
     // p = P(h)'s message, d = D(h)'s, sAbove = S(h+1)'s, at this time step.
     // Adds eta * (sAbove(t) - sAbove(t - tau(h+1)))_j * trace_ik to f_ijk
-    // (kept >= 0: a message is never negative).
+    // (kept >= 0: a message is never negative). Entries of p and changes of
+    // sAbove below relativeCutoff of their largest add no term, as in the
+    // network's contractions (HnnNetwork::relativeCutoff).
     void learn(std::vector<double>& f, const std::vector<double>& p, const std::vector<double>& d,
-               const std::vector<double>& sAbove, double rate);
+               const std::vector<double>& sAbove, double rate, double relativeCutoff);
 
     int delay() const { return tau_; }
 

@@ -99,7 +99,7 @@ TEST(ClusterRule, TheWinnerGainsTheTraceAndColumnsStayNormalised) {
     PortableRandom random(1);
     const ClusterRule::Rates rates{0.5, 0.5, 0.1};
     std::vector<double> in{0, 1, 0}, out;
-    map.apply(in, out);
+    map.apply(in, out, HnnNetwork::defaultRelativeCutoff);
     rule.learn(map, in, out, rates, random);
     EXPECT_EQ(rule.lastInputWinner(), 1);
     const int winner = rule.lastOutputWinner();
@@ -110,9 +110,33 @@ TEST(ClusterRule, TheWinnerGainsTheTraceAndColumnsStayNormalised) {
     EXPECT_DOUBLE_EQ(map.column(0)[0], 0.5);
     // The next input: the trace of 1 has decayed to 0.05 and is added too.
     in = {0, 0, 1};
-    map.apply(in, out);
+    map.apply(in, out, HnnNetwork::defaultRelativeCutoff);
     rule.learn(map, in, out, rates, random);
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(map.column(j)[0] + map.column(j)[1], 1.0, 1e-12);
+}
+
+TEST(HnnNetwork, TermsBelowTheRelativeCutoffAreDropped) {
+    std::vector<int> kept;
+    significantEntries({1.0, 2e-3, 5e-4, 0.0, 1e-13}, kept, 1e-3);
+    EXPECT_EQ(kept, (std::vector<int>{0, 1}));
+    significantEntries({1.0, 2e-3, 5e-4, 0.0, 1e-13}, kept, 0.0);
+    EXPECT_EQ(kept, (std::vector<int>{0, 1, 2}));  // 1e-13 counts as zero
+
+    HnnNetwork net(HnnShape{2, {2}, 2});
+    EXPECT_EQ(net.relativeCutoff(), HnnNetwork::defaultRelativeCutoff);
+    EXPECT_THROW(net.setRelativeCutoff(1.0), FWError);
+    EXPECT_THROW(net.setRelativeCutoff(-1e-3), FWError);
+    net.setRelativeCutoff(0.0);
+    EXPECT_EQ(net.relativeCutoff(), 0.0);
+    // A position code with one tiny entry: the default drops its term, 0 keeps it.
+    net.positionMap(-1).column(0)[0] = 1.0;
+    net.positionMap(-1).column(0)[1] = 1e-4;
+    net.actionInstructor().assign(net.actionInstructor().size(), 1.0);
+    HnnNetwork::Messages exact, cut;
+    net.propagate(0, 1, exact);
+    net.setRelativeCutoff(HnnNetwork::defaultRelativeCutoff);
+    net.propagate(0, 1, cut);
+    EXPECT_NEAR(exact.a[0] / cut.a[0], 1.0001, 1e-12);
 }
 
 TEST(InstructorRule, IncrementsFollowEquations413And414) {
@@ -120,17 +144,17 @@ TEST(InstructorRule, IncrementsFollowEquations413And414) {
     InstructorRule rule(0, 2, 1);
     std::vector<double> f(2 * 2, 0.0);
     const std::vector<double> p0{1, 0}, p1{0, 1}, d0{0, 1}, d1{1, 0};
-    rule.learn(f, p0, d0, {0.2}, 1.0);  // t = 0: history only
-    rule.learn(f, p1, d1, {0.3}, 1.0);  // t = 1: still short of tau above
+    rule.learn(f, p0, d0, {0.2}, 1.0, HnnNetwork::defaultRelativeCutoff);  // t = 0: history only
+    rule.learn(f, p1, d1, {0.3}, 1.0, HnnNetwork::defaultRelativeCutoff);  // t = 1: still short of tau above
     EXPECT_EQ(f, std::vector<double>(4, 0.0));
-    rule.learn(f, p0, d0, {0.7}, 1.0);  // t = 2: Delta S = 0.7 - 0.2 = 0.5
+    rule.learn(f, p0, d0, {0.7}, 1.0, HnnNetwork::defaultRelativeCutoff);  // t = 2: Delta S = 0.7 - 0.2 = 0.5
     // trace = p(1) d(1) + p(2) d(2) = e1 e0^T + e0 e1^T: f[i][k] += 0.5 at (1,0) and (0,1).
     EXPECT_NEAR(f[0 * 2 + 1], 0.5, 1e-12);
     EXPECT_NEAR(f[1 * 2 + 0], 0.5, 1e-12);
     EXPECT_DOUBLE_EQ(f[0 * 2 + 0], 0.0);
     // A decrease lowers them, but never below zero.
-    rule.learn(f, p1, d1, {0.0}, 1.0);  // Delta S = 0.0 - 0.3
-    rule.learn(f, p0, d0, {-1.0}, 1.0);  // Delta S = -1.0 - 0.7
+    rule.learn(f, p1, d1, {0.0}, 1.0, HnnNetwork::defaultRelativeCutoff);  // Delta S = 0.0 - 0.3
+    rule.learn(f, p0, d0, {-1.0}, 1.0, HnnNetwork::defaultRelativeCutoff);  // Delta S = -1.0 - 0.7
     for (const double x : f) EXPECT_GE(x, 0.0);
 }
 

@@ -61,6 +61,14 @@ void expectSameNetwork(const HnnNetwork& a, const HnnNetwork& b) {
     EXPECT_EQ(a.actionInstructor(), b.actionInstructor());
 }
 
+// The compiled network computing every term, as the node rules do: the
+// default drops the terms below HnnNetwork::defaultRelativeCutoff.
+HnnNetwork compiledWithEveryTerm(const HnnGraphBinding& b) {
+    HnnNetwork network = b.compile();
+    network.setRelativeCutoff(0);
+    return network;
+}
+
 // BP's messages and beliefs against one directed pass of the compiled
 // network, for one position and destination.
 void expectGraphMatchesNetwork(FactorGraph& graph, const HnnGraphBinding& b, const HnnNetwork& network, int position,
@@ -102,7 +110,7 @@ TEST(HnnGraph, BeliefPropagationReproducesTheCompiledNetworksPass) {
     buildHnnGraph(*graph, 9, 4, {9, 4, 2});
     HnnGraphBinding b(*graph);
     fillRandomTables(b, 7);
-    const HnnNetwork network = b.compile();
+    const HnnNetwork network = compiledWithEveryTerm(b);
     EXPECT_EQ(network.destinationWeight(), 0.9);
     for (const auto& [position, destination] :
          std::vector<std::pair<int, int>>{{0, 8}, {4, 4}, {8, 0}, {2, 6}, {5, 1}, {3, 7}})
@@ -121,7 +129,7 @@ TEST(HnnGraph, OtherShapesAndDestinationWeightsMatchToo) {
         buildHnnGraph(graph, c.positions, c.actions, c.levels, c.alpha);
         HnnGraphBinding b(graph);
         fillRandomTables(b, 100 + static_cast<std::uint64_t>(c.levels.size()));
-        const HnnNetwork network = b.compile();
+        const HnnNetwork network = compiledWithEveryTerm(b);
         EXPECT_EQ(network.destinationWeight(), c.levels.size() > 1 ? c.alpha : 0.9);
         for (int x = 0; x < c.positions; x += 3)
             expectGraphMatchesNetwork(graph, b, network, x, c.positions - 1 - x, 1e-9);
