@@ -25,7 +25,9 @@ add_library(fgc_hnn_nodes SHARED
 target_include_directories(fgc_hnn_nodes PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(fgc_hnn_nodes PUBLIC fgc_factorgraph PRIVATE fgc_error)
 # The HNN's message kernels use '#pragma omp simd' as the engine's do.
-target_compile_options(fgc_hnn_nodes PRIVATE -fopenmp-simd)
+# -ffp-contract=off: the wide clones of HnnVectorCode.h must not fuse
+# multiply-adds, so that every CPU computes the same bits.
+target_compile_options(fgc_hnn_nodes PRIVATE -fopenmp-simd $<$<CXX_COMPILER_ID:GNU>:-ffp-contract=off>)
 # The HNN's dense contractions are matrix-vector products (Eigen's kernels).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(fgc_hnn_nodes PRIVATE Eigen3::Eigen)

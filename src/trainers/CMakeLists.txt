@@ -21,4 +21,6 @@ add_library(fgc_hnn_trainers SHARED
 )
 target_include_directories(fgc_hnn_trainers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(fgc_hnn_trainers PUBLIC fgc_trainers fgc_hnn_nodes fgc_worlds fgc_error)
-target_compile_options(fgc_hnn_trainers PRIVATE -fopenmp-simd)
+# -ffp-contract=off: the wide clones of HnnVectorCode.h must not fuse
+# multiply-adds, so that every CPU computes the same bits.
+target_compile_options(fgc_hnn_trainers PRIVATE -fopenmp-simd $<$<CXX_COMPILER_ID:GNU>:-ffp-contract=off>)

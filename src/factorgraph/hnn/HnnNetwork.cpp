@@ -1,8 +1,7 @@
 #include "factorgraph/hnn/HnnNetwork.h"
 
+#include "factorgraph/hnn/HnnVectorCode.h"
 #include "framework/FWError.h"
-
-#include <Eigen/Core>
 
 #include <algorithm>
 #include <numeric>
@@ -25,10 +24,14 @@ bool normalisedInto(const std::vector<double>& x, double weight, std::vector<dou
 
 }  // namespace
 
-void significantEntries(const std::vector<double>& x, std::vector<int>& indices, double relativeCutoff) {
+FGC_HNN_VECTOR_CLONES void significantEntries(const std::vector<double>& x, std::vector<int>& indices,
+                                              double relativeCutoff) {
     indices.clear();
-    double largest = 0;
-    for (const double v : x) largest = std::max(largest, v);
+    double largest = 0;  // a maximum does not depend on the order: the same on every clone
+    const double* v = x.data();
+    const std::size_t n = x.size();
+#pragma omp simd reduction(max : largest)
+    for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, v[i]);
     const double cutoff = std::max(negligible, relativeCutoff * largest);
     for (std::size_t i = 0; i < x.size(); ++i)
         if (x[i] > cutoff) indices.push_back(static_cast<int>(i));
@@ -42,31 +45,19 @@ inline void axpy(double w, const double* row, double* out, int n) {
 }
 
 // out_k = sum_{j,i} s_j p_i t[(j * rows + i) * columns + k] over the
-// significant entries of s and p: one matrix-vector product (Eigen's kernel)
-// with the weights s_j p_i, the others zero.
-void contract(const std::vector<double>& table, int slices, int rows, int columns, const std::vector<double>& s,
-              const std::vector<double>& p, std::vector<double>& out, double relativeCutoff) {
+// significant entries of s and p: one row of the table per active pair,
+// added in the order of j, then i (the same order on every CPU).
+FGC_HNN_VECTOR_CLONES void contract(const std::vector<double>& table, int rows, int columns,
+                                    const std::vector<double>& s, const std::vector<double>& p,
+                                    std::vector<double>& out, double relativeCutoff) {
     thread_local std::vector<int> activeS, activeP;
-    thread_local Eigen::VectorXd weights;
     significantEntries(s, activeS, relativeCutoff);
     significantEntries(p, activeP, relativeCutoff);
-    out.resize(sz(columns));
-    // Few active pairs (the usual case once the maps are learned): add their
-    // rows; many: one matrix-vector product over the whole table.
-    if (2 * activeS.size() * activeP.size() < sz(slices) * sz(rows)) {
-        std::fill(out.begin(), out.end(), 0.0);
-        for (const int j : activeS)
-            for (const int i : activeP)
-                axpy(s[sz(j)] * p[sz(i)], table.data() + (sz(j) * sz(rows) + sz(i)) * sz(columns), out.data(),
-                     columns);
-        return;
+    out.assign(sz(columns), 0.0);
+    for (const int j : activeS) {
+        const double* slice = table.data() + sz(j) * sz(rows) * sz(columns);
+        for (const int i : activeP) axpy(s[sz(j)] * p[sz(i)], slice + sz(i) * sz(columns), out.data(), columns);
     }
-    weights.setZero(static_cast<Eigen::Index>(slices) * rows);
-    for (const int j : activeS)
-        for (const int i : activeP) weights[static_cast<Eigen::Index>(j) * rows + i] = s[sz(j)] * p[sz(i)];
-    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> t(
-        table.data(), static_cast<Eigen::Index>(slices) * rows, columns);
-    Eigen::Map<Eigen::VectorXd>(out.data(), columns).noalias() = t.transpose() * weights;
 }
 
 }  // namespace
@@ -99,7 +90,8 @@ std::string HnnShape::problem() const {
 HnnMap::HnnMap(int inputCount, int outputCount)
     : inputs(inputCount), outputs(outputCount), weights(sz(inputCount) * sz(outputCount), 1.0 / outputCount) {}
 
-void HnnMap::apply(const std::vector<double>& in, std::vector<double>& out, double relativeCutoff) const {
+FGC_HNN_VECTOR_CLONES void HnnMap::apply(const std::vector<double>& in, std::vector<double>& out,
+                                         double relativeCutoff) const {
     out.assign(sz(outputs), 0.0);
     thread_local std::vector<int> active;
     significantEntries(in, active, relativeCutoff);
@@ -127,7 +119,7 @@ void HnnNetwork::setRelativeCutoff(double cutoff) {
 
 void HnnNetwork::sendDown(int level, const std::vector<double>& p, const std::vector<double>& sAbove,
                           std::vector<double>& g) const {
-    contract(instructors_[sz(level)], states(level + 1), states(level), states(level), sAbove, p, g, relativeCutoff_);
+    contract(instructors_[sz(level)], states(level), states(level), sAbove, p, g, relativeCutoff_);
 }
 
 void HnnNetwork::combine(const std::vector<double>& d, const std::vector<double>& g, std::vector<double>& s) const {
@@ -141,7 +133,7 @@ void HnnNetwork::combine(const std::vector<double>& d, const std::vector<double>
 
 void HnnNetwork::sendAction(const std::vector<double>& p0, const std::vector<double>& s0,
                             std::vector<double>& a) const {
-    contract(actionInstructor_, states(0), states(0), shape_.actions, s0, p0, a, relativeCutoff_);
+    contract(actionInstructor_, states(0), shape_.actions, s0, p0, a, relativeCutoff_);
 }
 
 void HnnNetwork::propagate(int position, int destination, Messages& m, bool withAction) const {

@@ -1,6 +1,7 @@
 #include "trainers/hnn/HnnLearningRules.h"
 
 #include "datasources/worlds/PortableRandom.h"
+#include "factorgraph/hnn/HnnVectorCode.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,22 +15,34 @@ constexpr double negligible = 1e-12;
 constexpr double smallestDeviation = 1e-9;
 // row = max(0, row + c * trace), elementwise: the inner loop of F's
 // learning and most of a training step's time.
-void addClamped(double* row, double c, const double* trace, int n) {
+FGC_HNN_VECTOR_CLONES void addClamped(double* row, double c, const double* trace, int n) {
 #pragma omp simd
     for (int k = 0; k < n; ++k) row[k] = std::max(0.0, row[k] + c * trace[k]);
 }
 }  // namespace
 
+namespace {
+// z_i = (x_i - mean_i) / max(sigma_i, smallestDeviation): elementwise, so
+// the clones compute the same bits.
+FGC_HNN_VECTOR_CLONES void deviations(const double* x, const double* mean, const double* variance, double* z,
+                                      int n) {
+#pragma omp simd
+    for (int i = 0; i < n; ++i) z[i] = (x[i] - mean[i]) / std::max(std::sqrt(variance[i]), smallestDeviation);
+}
+}  // namespace
+
 int ClusterRule::Statistics::winner(const std::vector<double>& x, PortableRandom& random) const {
+    thread_local std::vector<double> z;
+    z.resize(x.size());
+    deviations(x.data(), mean.data(), variance.data(), z.data(), static_cast<int>(x.size()));
     double best = -HUGE_VAL;
     int winner = 0, ties = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        const double z = (x[i] - mean[i]) / std::max(std::sqrt(variance[i]), smallestDeviation);
-        if (z > best) {
-            best = z;
+    for (std::size_t i = 0; i < z.size(); ++i) {
+        if (z[i] > best) {
+            best = z[i];
             winner = static_cast<int>(i);
             ties = 1;
-        } else if (z == best && random.below(++ties) == 0) {
+        } else if (z[i] == best && random.below(++ties) == 0) {
             winner = static_cast<int>(i);  // reservoir choice among equal scores
         }
     }
