@@ -77,7 +77,8 @@ if(NOT FGC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
          " -Wl,--push-state,--no-as-needed -l:libc.so.6 -l:libm.so.6 -lstdc++ ${FGC_QT_CORE_FILE} -Wl,--pop-state")
 endif()
 # Optional: `mpirun -np N fgcontrol-cli run ...` spreads the HNN worlds over
-# the ranks (src/cli/MpiWorld.cpp). Only MPI's C API is used.
+# the ranks (src/cli/MpiModule.cpp, a module the CLI loads under mpirun).
+# Only MPI's C API is used.
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI QUIET COMPONENTS CXX)
 if(MPI_FOUND)
@@ -94,6 +95,10 @@ set(FGC_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins")
 set(FGC_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/fgcontrol/plugins")
 file(RELATIVE_PATH FGC_PLUGIN_DIR_FROM_BINDIR "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
      "${CMAKE_INSTALL_PREFIX}/${FGC_PLUGIN_INSTALL_DIR}")
+# fgcontrol-cli's MPI module (src/cli), outside the plugin folder: it is no plugin.
+set(FGC_MPI_MODULE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/fgcontrol")
+file(RELATIVE_PATH FGC_MPI_MODULE_FROM_BINDIR "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
+     "${CMAKE_INSTALL_PREFIX}/${FGC_MPI_MODULE_INSTALL_DIR}/fgcontrol-mpi.so")
 set(FGCONTROL_FRAMEWORK_VERSION "${PROJECT_VERSION}")
 include(cmake/FGControlPlugin.cmake)
 # The in-tree plugins: built into the build tree's plugin folder and

@@ -52,6 +52,10 @@ install(TARGETS ${fgc_library_targets} EXPORT FGControlTargets
 get_property(fgc_plugins GLOBAL PROPERTY FGC_TREE_PLUGINS)
 set_target_properties(${fgc_plugins} PROPERTIES INSTALL_RPATH "$ORIGIN/${fgc_plugins_to_lib}")
 install(TARGETS ${fgc_plugins} LIBRARY DESTINATION ${FGC_PLUGIN_INSTALL_DIR} COMPONENT runtime)
+# fgcontrol-cli's MPI module, which it loads under mpirun (it links only MPI).
+if(TARGET fgc_mpi_module)
+  install(TARGETS fgc_mpi_module LIBRARY DESTINATION ${FGC_MPI_MODULE_INSTALL_DIR} COMPONENT runtime)
+endif()
 
 # The headers, as the sources include them ("framework/FWError.h", ...).
 # The Python module is not part of the C++ interface.

@@ -1,14 +1,18 @@
-// The one place that calls MPI (only when built with it: FGC_HAVE_MPI).
+// Who started the process, and the MPI module loaded when mpirun did. No
+// MPI call is here: they are all in the module (MpiModule.cpp).
 #include "cli/MpiWorld.h"
 
-#include <algorithm>
+#ifdef FGC_HAVE_MPI_MODULE
+#include "cli/MpiModule.h"
+
+#include <dlfcn.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#endif
+
 #include <cerrno>
 #include <cstdlib>
 #include <limits>
-
-#ifdef FGC_HAVE_MPI
-#include <mpi.h>
-#endif
 
 namespace Cli {
 
@@ -26,70 +30,52 @@ int environmentNumber(const char* name) {
 }
 
 MpiWorld* sessionWorld = nullptr;
+std::string sessionProblem;  // why the session has no world, when it tried
 
-#ifdef FGC_HAVE_MPI
-class OpenMpiWorld final : public MpiWorld {
-public:
-    OpenMpiWorld() {
-        MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-        MPI_Comm_size(MPI_COMM_WORLD, &size_);
-        MPI_Comm local = MPI_COMM_NULL;
-        MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &local);
-        if (local != MPI_COMM_NULL) {
-            MPI_Comm_size(local, &localSize_);
-            MPI_Comm_free(&local);
-        }
+#ifdef FGC_HAVE_MPI_MODULE
+// The program's own folder, from the kernel (main() runs before Qt knows it).
+std::string programFolder() {
+    std::string path(4096, '\0');
+    const ssize_t length = readlink("/proc/self/exe", path.data(), path.size());
+    if (length <= 0 || static_cast<std::size_t>(length) >= path.size()) return std::string();
+    path.resize(static_cast<std::size_t>(length));
+    return path.substr(0, path.rfind('/'));
+}
+
+bool isFile(const std::string& path) {
+    struct stat s {};
+    return stat(path.c_str(), &s) == 0 && S_ISREG(s.st_mode);
+}
+
+// FOLDER/RELATIVE with the leading "../" of RELATIVE taken off FOLDER, so
+// that an error names the file plainly.
+std::string under(std::string folder, std::string relative) {
+    while (relative.rfind("../", 0) == 0 && folder.size() > 1) {
+        folder.erase(folder.rfind('/'));
+        if (folder.empty()) folder = "/";
+        relative.erase(0, 3);
     }
+    return folder + (folder == "/" ? "" : "/") + relative;
+}
 
-    int rank() const override { return rank_; }
-    int size() const override { return size_; }
-    int localSize() const override { return localSize_; }
-
-    // The lengths with one MPI_Gather, then every rank's bytes to rank 0 in
-    // pieces of at most 1 GiB, rank after rank, so that no MPI count (an int)
-    // limits a report's size.
-    std::vector<std::string> gatherAtRoot(const std::string& text) override {
-        constexpr std::size_t piece = std::size_t{1} << 30;
-        constexpr int tag = 1;
-        unsigned long long length = text.size();
-        std::vector<unsigned long long> lengths(rank_ == 0 ? static_cast<std::size_t>(size_) : 0);
-        MPI_Gather(&length, 1, MPI_UNSIGNED_LONG_LONG, lengths.data(), 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
-        if (rank_ != 0) {
-            for (std::size_t at = 0; at < text.size(); at += piece)
-                MPI_Send(text.data() + at, static_cast<int>(std::min(piece, text.size() - at)), MPI_CHAR, 0, tag,
-                         MPI_COMM_WORLD);
-            return {};
-        }
-        std::vector<std::string> texts(static_cast<std::size_t>(size_));
-        texts[0] = text;
-        for (int r = 1; r < size_; ++r) {
-            std::string& t = texts[static_cast<std::size_t>(r)];
-            t.resize(static_cast<std::size_t>(lengths[static_cast<std::size_t>(r)]));
-            for (std::size_t at = 0; at < t.size(); at += piece)
-                MPI_Recv(&t[at], static_cast<int>(std::min(piece, t.size() - at)), MPI_CHAR, r, tag, MPI_COMM_WORLD,
-                         MPI_STATUS_IGNORE);
-        }
-        return texts;
-    }
-
-    int shareFromRoot(int value) override {
-        MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD);
-        return value;
-    }
-
-private:
-    int rank_ = 0, size_ = 1, localSize_ = 1;
-};
+// Installed: <bin>/FGC_MPI_MODULE_FROM_BINDIR; in the build tree: beside the program.
+std::vector<std::string> moduleCandidates() {
+    const std::string folder = programFolder();
+    if (folder.empty()) return {};
+    return {under(folder, FGC_MPI_MODULE_FROM_BINDIR), folder + "/" FGC_MPI_MODULE_NAME};
+}
 #endif
 
 }  // namespace
 
 MpiLaunch mpiLaunchFromEnvironment() {
     MpiLaunch launch;
-    const int size = environmentNumber("OMPI_COMM_WORLD_SIZE");
+    int size = environmentNumber("OMPI_COMM_WORLD_SIZE");
+    if (size < 0) size = environmentNumber("PMI_SIZE");
     int rank = environmentNumber("OMPI_COMM_WORLD_RANK");
     if (rank < 0) rank = environmentNumber("PMIX_RANK");
-    launch.byMpirun = size >= 0 || rank >= 0 || std::getenv("PMIX_RANK") != nullptr;
+    if (rank < 0) rank = environmentNumber("PMI_RANK");
+    launch.byMpirun = size >= 0 || rank >= 0 || std::getenv("PMIX_RANK") != nullptr || std::getenv("PMI_RANK") != nullptr;
     if (size >= 1) launch.size = size;
     if (rank >= 0) launch.rank = rank;
     // PMIx alone does not give the size; a rank beyond 0 says there are several.
@@ -98,7 +84,7 @@ MpiLaunch mpiLaunchFromEnvironment() {
 }
 
 bool mpiBuiltIn() {
-#ifdef FGC_HAVE_MPI
+#ifdef FGC_HAVE_MPI_MODULE
     return true;
 #else
     return false;
@@ -106,13 +92,35 @@ bool mpiBuiltIn() {
 }
 
 MpiSession::MpiSession(int& argc, char**& argv) {
-#ifdef FGC_HAVE_MPI
+#ifdef FGC_HAVE_MPI_MODULE
     if (!mpiLaunchFromEnvironment().byMpirun) return;
-    // Worker threads train the worlds; only the main thread calls MPI.
-    int provided = 0;
-    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
-    world_ = std::make_unique<OpenMpiWorld>();
-    sessionWorld = world_.get();
+    std::string tried;
+    for (const std::string& file : moduleCandidates()) {
+        if (!isFile(file)) {
+            tried += (tried.empty() ? "" : ", ") + file;
+            continue;
+        }
+        // Global: OpenMPI's own components, which it loads later, look up
+        // libmpi's symbols in the process.
+        void* module = dlopen(file.c_str(), RTLD_NOW | RTLD_GLOBAL);
+        if (!module) {
+            const char* why = dlerror();
+            sessionProblem = "the MPI module cannot be loaded: " + std::string(why ? why : file);
+            return;
+        }
+        auto start = reinterpret_cast<MpiWorld* (*)(int*, char***)>(dlsym(module, FGC_MPI_MODULE_START));
+        finish_ = reinterpret_cast<void (*)(MpiWorld*)>(dlsym(module, FGC_MPI_MODULE_FINISH));
+        if (!start || !finish_) {
+            finish_ = nullptr;
+            sessionProblem = "the MPI module " + file + " is not this program's (it lacks " FGC_MPI_MODULE_START ")";
+            return;
+        }
+        // The module stays loaded until the process ends: MPI is not made to be unloaded.
+        world_ = start(&argc, &argv);
+        sessionWorld = world_;
+        return;
+    }
+    sessionProblem = "its MPI module is missing (looked for " + (tried.empty() ? std::string(FGC_MPI_MODULE_NAME) : tried) + ")";
 #else
     (void)argc;
     (void)argv;
@@ -120,17 +128,23 @@ MpiSession::MpiSession(int& argc, char**& argv) {
 }
 
 MpiSession::~MpiSession() {
-#ifdef FGC_HAVE_MPI
     if (!world_) return;
     sessionWorld = nullptr;
-    world_.reset();
-    MPI_Finalize();
-#endif
+    finish_(world_);
 }
 
 MpiWorld& processWorld() {
     static SingleProcessWorld single;
     return sessionWorld ? *sessionWorld : single;
+}
+
+std::string whyNoMpiWorld() {
+    if (!mpiBuiltIn())
+        return "this fgcontrol-cli was built without MPI (install libopenmpi-dev and rebuild, or run shards with "
+               "--shard I/N and `fgcontrol-cli merge`)";
+    if (!sessionProblem.empty()) return sessionProblem;
+    if (sessionWorld) return "its MPI library sees a single process (was it started by another MPI's launcher?)";
+    return "MPI is not initialised in this program";
 }
 
 }  // namespace Cli

@@ -1,13 +1,13 @@
 #pragma once
 
-#include <memory>
 #include <string>
 #include <vector>
 
 // The processes of one `mpirun` launch, as fgcontrol-cli sees them. Every
-// MPI call of the program is in MpiWorld.cpp, behind this interface; a build
-// without MPI, and a process that mpirun did not start, see a single process
-// (rank 0 of 1) and never initialise MPI.
+// MPI call of the program is in the MPI module (MpiModule.cpp, loaded only
+// under mpirun), behind this interface; a build without MPI, and a process
+// that mpirun did not start, see a single process (rank 0 of 1) and never
+// load or initialise MPI.
 namespace Cli {
 
 class MpiWorld {
@@ -34,9 +34,10 @@ public:
 };
 
 // What the environment says about how the process was started: by mpirun
-// when OpenMPI's (OMPI_COMM_WORLD_SIZE, OMPI_COMM_WORLD_RANK) or PMIx's
-// (PMIX_RANK) variables are set, with the rank and the number of processes
-// when they are given (1 otherwise).
+// when OpenMPI's (OMPI_COMM_WORLD_SIZE, OMPI_COMM_WORLD_RANK), PMIx's
+// (PMIX_RANK) or PMI's (PMI_RANK, PMI_SIZE: MPICH's launcher) variables are
+// set, with the rank and the number of processes when they are given (1
+// otherwise).
 struct MpiLaunch {
     bool byMpirun = false;
     int rank = 0;
@@ -44,12 +45,16 @@ struct MpiLaunch {
 };
 MpiLaunch mpiLaunchFromEnvironment();
 
-// Whether this build can talk to other ranks (it was built with MPI).
+// Whether this build can talk to other ranks (it was built with MPI, and
+// so with the MPI module).
 bool mpiBuiltIn();
 
 // Lives in main(): when mpirun started the process and the build has MPI,
-// initialises MPI and makes processWorld() the launch's world; MPI_Finalize
-// when it goes. Anything else leaves MPI alone.
+// loads the MPI module, initialises MPI and makes processWorld() the
+// launch's world; MPI_Finalize when it goes. Anything else leaves MPI
+// alone. A module that cannot be loaded is not fatal here: the process is
+// a single one, and `run` refuses with whyNoMpiWorld() when the launch has
+// several processes.
 class MpiSession {
 public:
     MpiSession(int& argc, char**& argv);
@@ -58,10 +63,15 @@ public:
     MpiSession& operator=(const MpiSession&) = delete;
 
 private:
-    std::unique_ptr<MpiWorld> world_;
+    MpiWorld* world_ = nullptr;
+    void (*finish_)(MpiWorld*) = nullptr;
 };
 
 // The world of this process: the session's, or a single process.
 MpiWorld& processWorld();
+
+// Why processWorld() is a single process although the launch has several,
+// as the end of "started by mpirun as N processes, but ...".
+std::string whyNoMpiWorld();
 
 }  // namespace Cli

@@ -330,10 +330,7 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
     if (world.size() == 1 && launch.size > 1) {
         // Several copies that cannot talk to each other would each run every world.
         if (launch.rank == 0)
-            err << "fgcontrol-cli run: started by mpirun as " << launch.size << " processes, but "
-                << (mpiBuiltIn() ? "MPI is not initialised in this program"
-                                 : "this fgcontrol-cli was built without MPI (install libopenmpi-dev and rebuild, or run "
-                                   "shards with --shard I/N and `fgcontrol-cli merge`)")
+            err << "fgcontrol-cli run: started by mpirun as " << launch.size << " processes, but " << whyNoMpiWorld()
                 << "\n";
         return exitBadInput;
     }

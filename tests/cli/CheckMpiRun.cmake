@@ -7,7 +7,9 @@
 #          two together into the plain run.
 # failure: a setup that does not exist on every rank, then on rank 1 only
 #          (rank 0 trains meanwhile), ends every rank with status 2 and one
-#          line from rank 0 on stderr, without results and without a hang.
+#          line from rank 0 on stderr, without results and without a hang;
+#          so does a copy of the program that finds no MPI module. The
+#          program itself maps no MPI library (only its module links MPI).
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 
 file(REMOVE_RECURSE ${WORK})
@@ -62,6 +64,19 @@ if(MODE STREQUAL "failure")
   expect_failure("rank 1 of 2: .*missing.xml"
                  ${mpirun} -np 1 ${CLI} run small.xml --results failed.json --quiet
                  : -np 1 ${CLI} run missing.xml --results failed.json --quiet)
+  # A copy of the program beside which there is no MPI module (still in the
+  # build tree, so its plugins load).
+  get_filename_component(name ${CLI} NAME)
+  file(COPY ${CLI} DESTINATION ${WORK}/alone)
+  expect_failure("started by mpirun as 2 processes, but its MPI module is missing \\(looked for [^)]*/fgcontrol-mpi.so, ${WORK}/alone/fgcontrol-mpi.so\\)"
+                 ${mpirun} -np 2 ${WORK}/alone/${name} run small.xml --results failed.json --quiet)
+  find_program(LDD ldd)
+  if(LDD)
+    execute_process(COMMAND ${LDD} ${CLI} OUTPUT_VARIABLE needed RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0 OR needed MATCHES "libmpi|libopen-pal|libopen-rte")
+      message(FATAL_ERROR "fgcontrol-cli maps MPI's libraries at every start (ldd status ${rc}):\n${needed}")
+    endif()
+  endif()
   return()
 endif()
 

@@ -248,7 +248,7 @@ TEST_F(HnnCli, AFailedRankFailsEveryRankWithOneLine) {
 }
 
 TEST_F(HnnCli, MpirunIsToldByTheEnvironment) {
-    const char* names[] = {"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "PMIX_RANK"};
+    const char* names[] = {"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"};
     for (const char* name : names) ASSERT_EQ(std::getenv(name), nullptr) << name << " is set: the tests run under mpirun";
     EXPECT_FALSE(Cli::mpiLaunchFromEnvironment().byMpirun);
     setenv("OMPI_COMM_WORLD_SIZE", "4", 1);
@@ -276,6 +276,15 @@ TEST_F(HnnCli, MpirunIsToldByTheEnvironment) {
     EXPECT_EQ(launch.rank, 3);
     EXPECT_EQ(launch.size, 4);  // at least
     unsetenv("PMIX_RANK");
+    // MPICH's launcher (Hydra) gives PMI's variables.
+    setenv("PMI_RANK", "1", 1);
+    setenv("PMI_SIZE", "3", 1);
+    launch = Cli::mpiLaunchFromEnvironment();
+    EXPECT_TRUE(launch.byMpirun);
+    EXPECT_EQ(launch.rank, 1);
+    EXPECT_EQ(launch.size, 3);
+    unsetenv("PMI_RANK");
+    unsetenv("PMI_SIZE");
     EXPECT_FALSE(Cli::mpiLaunchFromEnvironment().byMpirun);
     EXPECT_EQ(cli({"run", q(setup_), "--results", q(path("r.json")), "--quiet"}).rc, 0);
 }
