@@ -13,7 +13,7 @@ const char usage[] =
     "usage: fgcontrol-cli COMMAND [ARGS]\n"
     "commands:\n"
     "  list-types                        every registered class: TYPE, PARENT, instantiable|abstract\n"
-    "  plugins                           the plugins loaded, refused or skipped at start-up, and from where\n"
+    "  plugins                           every plugin file: loaded, refused or skipped, and from where\n"
     "  info SETUP.xml [--data F|--no-data] [--params]\n"
     "                                    the object tree; --params adds each object's parameters\n"
     "  resave IN.xml OUT.xml             load IN.xml (+ IN.data) and save as OUT.xml + OUT.data\n"
@@ -33,7 +33,8 @@ const char usage[] =
     "Commands that read a setup need its .data when the XML names one; --no-data\n"
     "reads the XML alone. train, explore and import-csv write nothing without --save.\n"
     "Plugins are loaded from the folders of FGC_PLUGIN_PATH (colon-separated) and\n"
-    "the default plugin folder (fgcontrol-cli plugins lists them).\n"
+    "the default plugin folder when a setup needs one of their classes (list-types\n"
+    "and plugins load all); a refused plugin is one line on stderr then.\n"
     "Exit status: 0 success, 2 bad input, usage or I/O error, 130 train or explore\n"
     "stopped by Ctrl-C (what was done is kept, and saved with --save).\n";
 }

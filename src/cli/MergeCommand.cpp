@@ -5,6 +5,7 @@
 
 #include "control/ExperimentRunner.h"
 #include "framework/FWError.h"
+#include "framework/FWPluginHost.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -51,6 +52,9 @@ int mergeResults(const QStringList& args, std::ostream& out, std::ostream& err) 
         const QString path = options.positional()[f];
         parts.emplace_back(path, readJson(path).value(QStringLiteral("experiments")).toArray());
     }
+    // The runners come with their plugins, and a report names its
+    // experiment's kind, not a class: every plugin is needed.
+    FWPluginHost::instance().loadRemaining();
     QJsonArray reports;
     std::string summary;
     for (const ExperimentRunner* runner : ExperimentRunners::instance().all()) {

@@ -6,6 +6,7 @@
 
 #include "control/ExperimentRunner.h"
 #include "framework/FWError.h"
+#include "framework/FWPluginHost.h"
 #include "framework/FWSetupFile.h"
 
 #include <QJsonArray>
@@ -149,6 +150,11 @@ LoadedSetup loadSetup(const RunRequest& r, std::ostream& notes) {
     }
     if (s.whole.empty() && s.sharded.empty()) {
         if (!r.only.isEmpty()) throw FWError(r.setup.toStdString() + ": no experiment named '" + r.only.toStdString() + "'");
+        // Name every experiment class there is, also those of plugins the
+        // setup did not need.
+        FWPluginHost::instance().loadRemaining();
+        known.clear();
+        for (const ExperimentRunner* runner : ExperimentRunners::instance().all()) known << runner->experimentClass();
         throw FWError(r.setup.toStdString() + ": the setup holds no " +
                       (known.isEmpty() ? std::string("experiment (no loaded module provides one; see fgcontrol-cli plugins)")
                                        : known.join(QStringLiteral(", ")).toStdString()));

@@ -76,6 +76,7 @@ int listTypes(const QStringList& args, std::ostream& out, std::ostream& err) {
         err << "fgcontrol-cli list-types: takes no arguments\n";
         return exitBadInput;
     }
+    FWPluginHost::instance().loadRemaining();
     const FWSerializableFactory& factory = FWSerializableFactory::instance();
     for (const QString& type : factory.allTypes())
         out << s(type) << "\t" << s(factory.parentOf(type)) << "\t"
@@ -89,6 +90,7 @@ int plugins(const QStringList& args, std::ostream& out, std::ostream& err) {
         "  one line per plugin file (and per missing FGC_PLUGIN_PATH folder), tab-separated:\n"
         "  STATUS NAME FILE DETAIL; STATUS is loaded (DETAIL: the classes it registered,\n"
         "  comma-separated, or -), refused or skipped (DETAIL: why), or missing (a folder);\n"
+        "  every plugin is loaded first, so each refusal is also one line on stderr\n"
         "  NAME is - when the file has no plugin metadata\n"
         "  searched: the folders of FGC_PLUGIN_PATH (colon-separated), then the default folder\n";
     const ParsedOptions options = parseOptions(QStringLiteral("plugins"), args, {});
@@ -100,6 +102,7 @@ int plugins(const QStringList& args, std::ostream& out, std::ostream& err) {
         err << "fgcontrol-cli plugins: takes no arguments\n";
         return exitBadInput;
     }
+    FWPluginHost::instance().loadRemaining();
     for (const FWPluginHost::Record& r : FWPluginHost::instance().records())
         out << s(r.status) << "\t" << s(r.name) << "\t" << s(r.file) << "\t"
             << (r.detail.isEmpty() ? std::string("-") : s(r.detail)) << "\n";

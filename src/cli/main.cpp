@@ -13,11 +13,14 @@ int main(int argc, char** argv) {
     Cli::MpiSession mpi(argc, argv);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("fgcontrol-cli"));
-    // The plugins' classes (and their experiments' runners) are known to
-    // every command; `plugins` lists them.
-    FWPluginHost::instance().addRegistry(ExperimentRunners::pluginRegistry());
-    for (const QString& refusal : FWPluginHost::instance().loadAll(QStringLiteral("cli")))
+    // A plugin is loaded when a setup needs one of its classes (list-types
+    // and plugins load them all), with its experiments' runners; a refused
+    // plugin is reported then.
+    FWPluginHost& plugins = FWPluginHost::instance();
+    plugins.addRegistry(ExperimentRunners::pluginRegistry());
+    plugins.loadOnDemand(QStringLiteral("cli"), [](const QString& refusal) {
         std::cerr << "fgcontrol-cli: " << refusal.toStdString() << "\n";
+    });
     const int status = Cli::run(QCoreApplication::arguments(), std::cout, std::cerr);
     // Everything is out before MPI_Finalize lets mpirun end the job.
     std::cout.flush();

@@ -37,8 +37,60 @@ QString FWPluginHost::defaultFolder() {
 }
 
 QStringList FWPluginHost::loadAll(const QString& host) {
-    records_.clear();
-    QStringList files;
+    host_ = host;
+    scanOnce();
+    loadPending();
+    QStringList refusals;
+    for (Candidate& c : candidates_)
+        if (c.state == State::refused) {
+            refusals << refusalLine(c);
+            c.reported = true;
+        }
+    return refusals;
+}
+
+void FWPluginHost::loadOnDemand(const QString& host, std::function<void(const QString&)> report) {
+    host_ = host;
+    onDemand_ = true;
+    reporter_ = std::move(report);
+}
+
+bool FWPluginHost::ensureKnown(const QString& type) {
+    const FWSerializableFactory& factory = FWSerializableFactory::instance();
+    if (factory.isKnown(type) || !onDemand_) return factory.isKnown(type);
+    scanOnce();
+    auto declared = declaredBy_.find(type);
+    if (declared != declaredBy_.end()) {
+        Candidate& c = candidates_[declared->second];
+        if (c.state == State::pending) load(c);
+        if (c.state == State::refused) {
+            // Only the plugin that was needed: the user fixes that one.
+            report(c);
+            return false;
+        }
+        if (factory.isKnown(type)) return true;
+    }
+    loadRemaining();
+    return factory.isKnown(type);
+}
+
+void FWPluginHost::loadRemaining() {
+    if (!onDemand_) return;
+    scanOnce();
+    loadPending();
+    for (Candidate& c : candidates_)
+        if (c.state == State::refused) report(c);
+}
+
+QString FWPluginHost::unloadedProviderOf(const QString& type) const {
+    auto it = declaredBy_.find(type);
+    if (it == declaredBy_.end() || candidates_[it->second].state == State::loaded) return QString();
+    return candidates_[it->second].name;
+}
+
+void FWPluginHost::scanOnce() {
+    if (scanned_) return;
+    scanned_ = true;
     for (const QString& folder : searchPath()) {
         QDir dir(folder);
         if (!dir.exists()) {
@@ -47,81 +99,90 @@ QStringList FWPluginHost::loadAll(const QString& host) {
             continue;
         }
         for (const QFileInfo& file : dir.entryInfoList({QStringLiteral("*.so")}, QDir::Files, QDir::Name))
-            files << file.absoluteFilePath();
+            examine(file.absoluteFilePath());
     }
-    // Plugins for every host first: a plugin of views builds on its module.
-    for (const QString& file : files) loadFile(file, host, false);
-    if (host == QLatin1String("editor"))
-        for (const QString& file : files) loadFile(file, host, true);
-
-    QStringList refusals;
-    for (const Record& r : records_)
-        if (r.status == QLatin1String("refused")) refusals << QStringLiteral("plugin %1 refused: %2").arg(r.file, r.detail);
-    return refusals;
 }
 
-void FWPluginHost::refuse(const QString& file, const QString& name, const QString& reason) {
-    records_.push_back({QStringLiteral("refused"), name, file, reason});
-}
-
-void FWPluginHost::remember(const QString& name, const QStringList& classes) {
-    for (const QString& c : classes) declaredBy_.emplace(c, name);
-}
-
-QString FWPluginHost::unloadedProviderOf(const QString& type) const {
-    auto it = declaredBy_.find(type);
-    return it == declaredBy_.end() ? QString() : it->second;
-}
-
-void FWPluginHost::loadFile(const QString& file, const QString& host, bool editorPass) {
-    QPluginLoader loader(file);
-    // The metadata is read from the file without running any of its code.
-    const QJsonObject meta = loader.metaData();
-    if (meta.isEmpty()) {
-        if (!editorPass) refuse(file, QStringLiteral("-"), QStringLiteral("not a plugin (no Qt plugin metadata)"));
-        return;
-    }
+// What the metadata alone decides; the plugin's code does not run.
+void FWPluginHost::examine(const QString& file) {
+    Candidate c;
+    c.file = file;
+    c.name = QStringLiteral("-");
+    c.record = records_.size();
+    records_.push_back({QString(), c.name, file, QString()});
+    const QJsonObject meta = QPluginLoader(file).metaData();
     const QString iid = meta.value(QStringLiteral("IID")).toString();
-    if (iid != QLatin1String(FWModulePlugin_iid)) {
-        if (!editorPass)
-            refuse(file, QStringLiteral("-"),
-                   QStringLiteral("not an FGControl module plugin (its interface is '%1', expected '%2')")
-                       .arg(iid, QLatin1String(FWModulePlugin_iid)));
-        return;
-    }
     const QJsonObject data = meta.value(QStringLiteral("MetaData")).toObject();
     const QString name = data.value(QStringLiteral("name")).toString();
     const QString pluginHost = data.value(QStringLiteral("host")).toString(QStringLiteral("any"));
-    QStringList classes;
-    for (const QJsonValue& c : data.value(QStringLiteral("classes")).toArray()) classes << c.toString();
-    const bool forEditor = pluginHost == QLatin1String("editor");
-    if (forEditor != editorPass) {
-        // The first pass reports the editor's plugins that this host skips.
-        if (!editorPass && forEditor && host != QLatin1String("editor"))
-            records_.push_back({QStringLiteral("skipped"), name, file, QStringLiteral("views for the editor")});
+    const QString framework = data.value(QStringLiteral("framework")).toString();
+    for (const QJsonValue& v : data.value(QStringLiteral("classes")).toArray()) c.classes << v.toString();
+    c.forEditor = pluginHost == QLatin1String("editor");
+
+    candidates_.push_back(c);
+    Candidate& added = candidates_.back();
+    const std::size_t index = candidates_.size() - 1;
+    if (meta.isEmpty()) return refuse(added, QStringLiteral("not a plugin (no Qt plugin metadata)"));
+    if (iid != QLatin1String(FWModulePlugin_iid))
+        return refuse(added, QStringLiteral("not an FGControl module plugin (its interface is '%1', expected '%2')")
+                                 .arg(iid, QLatin1String(FWModulePlugin_iid)));
+    if (name.isEmpty()) return refuse(added, QStringLiteral("its metadata has no \"name\""));
+    added.name = name;
+    records_[added.record].name = name;
+    if (added.forEditor && host_ != QLatin1String("editor")) {
+        added.state = State::skipped;
+        records_[added.record].status = QStringLiteral("skipped");
+        records_[added.record].detail = QStringLiteral("views for the editor");
         return;
     }
-    if (name.isEmpty()) return refuse(file, QStringLiteral("-"), QStringLiteral("its metadata has no \"name\""));
-    if (pluginHost != QLatin1String("any") && !forEditor) {
-        remember(name, classes);
-        return refuse(file, name, QStringLiteral("unknown host '%1' (expected \"any\" or \"editor\")").arg(pluginHost));
+    // From here on a refused plugin's classes are remembered, so that a
+    // setup needing one is told which plugin that is.
+    for (const QString& cls : added.classes) declaredBy_.emplace(cls, index);
+    if (pluginHost != QLatin1String("any") && !added.forEditor)
+        return refuse(added, QStringLiteral("unknown host '%1' (expected \"any\" or \"editor\")").arg(pluginHost));
+    if (framework != QLatin1String(FGC_VERSION_STRING))
+        return refuse(added, QStringLiteral("built for FGControl framework '%1', this is %2")
+                                 .arg(framework, QLatin1String(FGC_VERSION_STRING)));
+    for (std::size_t earlier = 0; earlier < index; ++earlier) {
+        const Candidate& e = candidates_[earlier];
+        if (e.name == name && (e.state == State::pending || e.state == State::loaded))
+            return refuse(added, QStringLiteral("a plugin named '%1' is found already in %2").arg(name, e.file));
     }
-    const QString framework = data.value(QStringLiteral("framework")).toString();
-    if (framework != QLatin1String(FGC_VERSION_STRING)) {
-        remember(name, classes);
-        return refuse(file, name,
-                      QStringLiteral("built for FGControl framework '%1', this is %2")
-                          .arg(framework, QLatin1String(FGC_VERSION_STRING)));
-    }
-    auto loaded = loadedFrom_.find(name);
-    if (loaded != loadedFrom_.end())
-        return refuse(file, name, QStringLiteral("a plugin named '%1' is loaded already from %2").arg(name, loaded->second));
+    records_[added.record].status = QStringLiteral("not loaded");
+    records_[added.record].detail = added.classes.isEmpty() ? QString() : added.classes.join(QLatin1Char(','));
+}
 
+// Plugins for every host first: a plugin of views builds on its module.
+void FWPluginHost::loadPending() {
+    for (Candidate& c : candidates_)
+        if (c.state == State::pending && !c.forEditor) load(c);
+    for (Candidate& c : candidates_)
+        if (c.state == State::pending && c.forEditor) load(c);
+}
+
+void FWPluginHost::refuse(Candidate& c, const QString& reason) {
+    c.state = State::refused;
+    records_[c.record].status = QStringLiteral("refused");
+    records_[c.record].detail = reason;
+}
+
+QString FWPluginHost::refusalLine(const Candidate& c) const {
+    return QStringLiteral("plugin %1 refused: %2").arg(c.file, records_[c.record].detail);
+}
+
+void FWPluginHost::report(Candidate& c) {
+    if (c.reported) return;
+    c.reported = true;
+    if (reporter_) reporter_(refusalLine(c));
+}
+
+void FWPluginHost::load(Candidate& c) {
     // Everything the plugin registers, at load time and in registerModule,
     // is one transaction over the factory and the other registries.
     FWSerializableFactory& factory = FWSerializableFactory::instance();
     factory.beginTransaction();
     for (const Registry& r : registries_) r.begin();
+    QPluginLoader loader(c.file);
     QString problem;
     FWModulePlugin* plugin = nullptr;
     if (!loader.load())
@@ -148,12 +209,12 @@ void FWPluginHost::loadFile(const QString& file, const QString& host, bool edito
         for (const Registry& r : registries_) r.rollback();
         factory.rollbackTransaction();
         if (loader.isLoaded()) loader.unload();
-        remember(name, classes);
-        return refuse(file, name, problem);
+        return refuse(c, problem);
     }
     const QStringList registered = factory.transactionTypes();
     for (const Registry& r : registries_) r.commit();
     factory.commitTransaction();
-    loadedFrom_[name] = file;
-    records_.push_back({QStringLiteral("loaded"), name, file, registered.join(QLatin1Char(','))});
+    c.state = State::loaded;
+    records_[c.record].status = QStringLiteral("loaded");
+    records_[c.record].detail = registered.join(QLatin1Char(','));
 }

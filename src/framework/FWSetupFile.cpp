@@ -111,9 +111,10 @@ struct XmlLoader {
         const QString type = e.attribute(QStringLiteral("type"));
         if (type.isEmpty()) fail(e, "<object> has no 'type' attribute");
         FWSerializableFactory& factory = FWSerializableFactory::instance();
-        if (!factory.isKnown(type)) {
-            // A plugin that declares the class but was refused or skipped
-            // is named, so that the user knows what to fix.
+        // A program that loads its plugins on demand loads this class's now.
+        if (!FWPluginHost::instance().ensureKnown(type)) {
+            // A plugin that declares the class but was refused is named, so
+            // that the user knows what to fix.
             const QString provider = FWPluginHost::instance().unloadedProviderOf(type);
             if (!provider.isEmpty())
                 fail(e, "unknown type '" + str(type) + "': class " + str(type) + " is provided by plugin '" +

@@ -3,9 +3,10 @@
 # folder at start-up (docs/architecture.md, "Modules and plugins"). Each
 # plugin is an entry point written by fgcontrol_add_plugin over the module's
 # libraries, which register the classes (and the experiment runner, the
-# views, the canvas items) while they load. The classes listed are what
-# `fgcontrol-cli plugins` and the refusal of a setup name when the plugin is
-# missing.
+# views, the canvas items) while they load. The classes listed are every
+# class the plugin registers: fgcontrol-cli loads the plugin when a setup
+# names one of them (plugins.builtin_modules checks the lists), and the
+# refusal of a setup names the plugin when it is missing.
 
 # fgc_builtin_plugin(TARGET NAME LIBRARY [HOST editor] [CLASSES ...])
 function(fgc_builtin_plugin target name library)
@@ -19,15 +20,15 @@ function(fgc_builtin_plugin target name library)
 endfunction()
 
 fgc_builtin_plugin(fgc_pendulum_plugin pendulum fgc_pendulum_control CLASSES
-  SimulatedPendulum SerialPendulum EnergyCodingSimulatedPendulumModel
+  PendulumBaseModel SimulatedPendulum SerialPendulum EnergyCodingSimulatedPendulumModel
   PendulumController PidController PendulumEvaluation PendulumExperiment)
 fgc_builtin_plugin(fgc_katana_plugin katana fgc_katana_control CLASSES
-  SimulatedKatana SerialKatana KatanaController KatanaEvaluation KatanaExperiment)
+  KatanaBaseModel SimulatedKatana SerialKatana KatanaController KatanaEvaluation KatanaExperiment)
 fgc_builtin_plugin(fgc_hnn_plugin hnn fgc_hnn_control CLASSES
-  GraphWorld MazeWorld
+  NavigationWorld GraphWorld MazeWorld HnnVariableNode HnnFactorNode
   HnnPositionNode HnnDestinationNode HnnSubgoalNode HnnInstructionNode HnnActionNode
   HnnPositionMapNode HnnDestinationMapNode HnnInstructorNode HnnSumNode HnnActionInstructorNode
-  HnnMapTrainer HnnInstructorTrainer HnnTrainer HnnExperiment)
+  HnnNodeTrainer HnnMapTrainer HnnInstructorTrainer HnnTrainer HnnExperiment)
 
 if(FGC_BUILD_GUI)
   fgc_builtin_plugin(fgc_pendulum_views_plugin pendulum-views fgc_pendulum_views HOST editor)

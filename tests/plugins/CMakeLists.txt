@@ -47,6 +47,6 @@ set_tests_properties(plugins.refusals PROPERTIES LABELS plugins TIMEOUT 120 ENVI
 string(MD5 fgc_build_tree_hash "${CMAKE_BINARY_DIR}")
 add_test(NAME plugins.builtin_modules
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:fgcontrol-cli> -DBUILD_PLUGINS=${FGC_BUILD_PLUGIN_DIR}
-          -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples -DWORK=/tmp/fgc-builtin-modules-${fgc_build_tree_hash}
+          -DMETADATA=${CMAKE_BINARY_DIR}/src/plugins -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples -DWORK=/tmp/fgc-builtin-modules-${fgc_build_tree_hash}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBuiltinModules.cmake)
 set_tests_properties(plugins.builtin_modules PROPERTIES LABELS plugins TIMEOUT 300)

@@ -3,9 +3,14 @@
 # views); a copy of the program that finds no plugin folder knows none of
 # their classes and refuses their setups naming the class; given the folder
 # through FGC_PLUGIN_PATH, the same copy runs them, experiments included.
-#   cmake -DCLI=... -DBUILD_PLUGINS=... -DEXAMPLES=... -DWORK=... -P CheckBuiltinModules.cmake
+# Each plugin's metadata declares every class it registers, so that a setup
+# loads the plugins of its classes alone (a setup of the pendulum maps
+# neither the Katana nor the HNN plugin).
+#   cmake -DCLI=... -DBUILD_PLUGINS=... -DMETADATA=... -DEXAMPLES=... -DWORK=... -P CheckBuiltinModules.cmake
+# METADATA: the folder of src/plugins in the build tree (the written NAME.json).
 # WORK must be outside the build tree (a program inside it uses the build
 # tree's plugin folder).
+cmake_minimum_required(VERSION 3.19)  # string(JSON), IN_LIST
 include(${CMAKE_CURRENT_LIST_DIR}/../support/ScriptChecks.cmake)
 function(expect_status status wanted err)
   if(NOT status EQUAL wanted)
@@ -20,6 +25,31 @@ expect("${out}" "loaded\tkatana\t${BUILD_PLUGINS}/katana.so\t")
 expect("${out}" "loaded\thnn\t${BUILD_PLUGINS}/hnn.so\t")
 foreach(views pendulum-views katana-views hnn-views)
   expect("${out}" "skipped\t${views}\t${BUILD_PLUGINS}/${views}.so\tviews for the editor\n")
+endforeach()
+foreach(plugin pendulum katana hnn)
+  file(READ ${METADATA}/fgc_${plugin}_plugin_metadata/${plugin}.json json)
+  string(JSON count LENGTH "${json}" classes)
+  math(EXPR last "${count} - 1")
+  set(declared "")
+  foreach(i RANGE ${last})
+    string(JSON class GET "${json}" classes ${i})
+    list(APPEND declared ${class})
+  endforeach()
+  string(REGEX MATCH "loaded\t${plugin}\t[^\t]*\t([^\n]*)" line "${out}")
+  string(REPLACE "," ";" registered "${CMAKE_MATCH_1}")
+  foreach(class IN LISTS registered)
+    if(NOT class IN_LIST declared)
+      message(FATAL_ERROR "plugin ${plugin} registers ${class}, which its metadata does not declare")
+    endif()
+  endforeach()
+endforeach()
+
+# A setup loads the plugins of its classes, no other.
+run_status(out err status ${CMAKE_COMMAND} -E env LD_DEBUG=files ${CLI} info ${EXAMPLES}/pendulum-a.xml --no-data)
+expect_status("${status}" 0 "${err}")
+expect("${err}" "${BUILD_PLUGINS}/pendulum.so")
+foreach(other katana hnn examplemodule)
+  expect_not("${err}" "${BUILD_PLUGINS}/${other}.so")
 endforeach()
 
 # A copy outside the build tree has no default plugin folder.
