@@ -110,7 +110,8 @@ void FWPluginHost::examine(const QString& file) {
     c.name = QStringLiteral("-");
     c.record = records_.size();
     records_.push_back({QString(), c.name, file, QString()});
-    const QJsonObject meta = QPluginLoader(file).metaData();
+    c.loader = std::make_shared<QPluginLoader>(file);
+    const QJsonObject meta = c.loader->metaData();
     const QString iid = meta.value(QStringLiteral("IID")).toString();
     const QJsonObject data = meta.value(QStringLiteral("MetaData")).toObject();
     const QString name = data.value(QStringLiteral("name")).toString();
@@ -177,12 +178,14 @@ void FWPluginHost::report(Candidate& c) {
 }
 
 void FWPluginHost::load(Candidate& c) {
+    // The loader goes when this does, as a loaded plugin needs none.
+    const std::shared_ptr<QPluginLoader> kept = std::move(c.loader);
     // Everything the plugin registers, at load time and in registerModule,
     // is one transaction over the factory and the other registries.
     FWSerializableFactory& factory = FWSerializableFactory::instance();
     factory.beginTransaction();
     for (const Registry& r : registries_) r.begin();
-    QPluginLoader loader(c.file);
+    QPluginLoader& loader = *kept;
     QString problem;
     FWModulePlugin* plugin = nullptr;
     if (!loader.load())

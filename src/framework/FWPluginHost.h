@@ -5,7 +5,10 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <vector>
+
+class QPluginLoader;
 
 // Loads the module plugins (docs/architecture.md, "Plugins"). The search
 // path is the folders of FGC_PLUGIN_PATH (colon-separated), then the default
@@ -84,6 +87,9 @@ private:
         State state = State::pending;
         std::size_t record = 0;  // its line in records_
         bool reported = false;   // a refusal given to the reporter or returned by loadAll
+        // Kept from reading the metadata to loading: Qt reads a file's
+        // metadata again once no loader of it is left.
+        std::shared_ptr<QPluginLoader> loader;
     };
 
     void scanOnce();
