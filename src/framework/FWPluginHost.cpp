@@ -131,6 +131,7 @@ void FWPluginHost::examine(const QString& file) {
     added.name = name;
     records_[added.record].name = name;
     if (added.forEditor && host_ != QLatin1String("editor")) {
+        added.loader.reset();
         added.state = State::skipped;
         records_[added.record].status = QStringLiteral("skipped");
         records_[added.record].detail = QStringLiteral("views for the editor");
@@ -162,6 +163,7 @@ void FWPluginHost::loadPending() {
 }
 
 void FWPluginHost::refuse(Candidate& c, const QString& reason) {
+    c.loader.reset();
     c.state = State::refused;
     records_[c.record].status = QStringLiteral("refused");
     records_[c.record].detail = reason;
