@@ -1,4 +1,5 @@
-# cmake -DBUILD=... -DWORK=... -DEXAMPLES=... -DPLUGIN_DIR=... [-DLAUNCHER=...] -DCXX=... -P CheckInstall.cmake
+# cmake -DBUILD=... -DWORK=... -DEXAMPLES=... -DPLUGIN_DIR=... [-DLAUNCHER=...] -DCXX=...
+#       [-DMPI_MODULE=lib/fgcontrol/fgcontrol-mpi.so [-DMPIRUN=...]] -P CheckInstall.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/../support/ScriptChecks.cmake)
 # Runs a command; fails the test with its output unless it exits 0.
 function(run out)
@@ -27,6 +28,18 @@ foreach(file share/man/man1/fgcontrol-cli.1 share/man/man1/fgcontrol-pendulum-em
     message(FATAL_ERROR "${file} is not installed in ${prefix}")
   endif()
 endforeach()
+# The MPI module: installed, and found by the installed program under
+# mpirun (both ranks reach MPI: rank 0 reports the missing setup of both).
+if(MPI_MODULE)
+  if(NOT EXISTS ${prefix}/${MPI_MODULE})
+    message(FATAL_ERROR "the MPI module is not installed as ${prefix}/${MPI_MODULE}")
+  endif()
+  if(MPIRUN)
+    execute_process(COMMAND ${MPIRUN} --oversubscribe -np 2 ${prefix}/bin/fgcontrol-cli run missing.xml --quiet
+                    WORKING_DIRECTORY ${WORK} OUTPUT_VARIABLE o ERROR_VARIABLE e RESULT_VARIABLE r)
+    expect("${e}" "fgcontrol-cli run: rank 0 of 2: missing.xml: file not found")
+  endif()
+endif()
 run(types ${cli} list-types)
 expect("${types}" "Foo\tExtendedConnectorClass\tinstantiable\n")
 run(plugins ${cli} plugins)
