@@ -6,6 +6,7 @@
 
 #include "control/ExperimentRunner.h"
 #include "framework/FWError.h"
+#include "framework/FWPluginHost.h"
 #include "framework/FWSetupFile.h"
 
 #include <QJsonArray>
@@ -149,6 +150,11 @@ LoadedSetup loadSetup(const RunRequest& r, std::ostream& notes) {
     }
     if (s.whole.empty() && s.sharded.empty()) {
         if (!r.only.isEmpty()) throw FWError(r.setup.toStdString() + ": no experiment named '" + r.only.toStdString() + "'");
+        // Name every experiment class there is, also those of plugins the
+        // setup did not need.
+        FWPluginHost::instance().loadRemaining();
+        known.clear();
+        for (const ExperimentRunner* runner : ExperimentRunners::instance().all()) known << runner->experimentClass();
         throw FWError(r.setup.toStdString() + ": the setup holds no " +
                       (known.isEmpty() ? std::string("experiment (no loaded module provides one; see fgcontrol-cli plugins)")
                                        : known.join(QStringLiteral(", ")).toStdString()));
@@ -330,10 +336,7 @@ int runExperiments(const QStringList& args, std::ostream& out, std::ostream& err
     if (world.size() == 1 && launch.size > 1) {
         // Several copies that cannot talk to each other would each run every world.
         if (launch.rank == 0)
-            err << "fgcontrol-cli run: started by mpirun as " << launch.size << " processes, but "
-                << (mpiBuiltIn() ? "MPI is not initialised in this program"
-                                 : "this fgcontrol-cli was built without MPI (install libopenmpi-dev and rebuild, or run "
-                                   "shards with --shard I/N and `fgcontrol-cli merge`)")
+            err << "fgcontrol-cli run: started by mpirun as " << launch.size << " processes, but " << whyNoMpiWorld()
                 << "\n";
         return exitBadInput;
     }
