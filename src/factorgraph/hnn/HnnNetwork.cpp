@@ -45,8 +45,9 @@ inline void axpy(double w, const double* row, double* out, int n) {
 }
 
 // out_k = sum_{j,i} s_j p_i t[(j * rows + i) * columns + k] over the
-// significant entries of s and p: one row of the table per active pair,
-// added in the order of j, then i (the same order on every CPU).
+// significant entries of s and p and the pairs of them that weigh more than
+// relativeCutoff of the largest: one row of the table per such pair, added
+// in the order of j, then i (the same order on every CPU).
 FGC_HNN_VECTOR_CLONES void contract(const std::vector<double>& table, int rows, int columns,
                                     const std::vector<double>& s, const std::vector<double>& p,
                                     std::vector<double>& out, double relativeCutoff) {
@@ -54,9 +55,19 @@ FGC_HNN_VECTOR_CLONES void contract(const std::vector<double>& table, int rows, 
     significantEntries(s, activeS, relativeCutoff);
     significantEntries(p, activeP, relativeCutoff);
     out.assign(sz(columns), 0.0);
+    double largestS = 0, largestP = 0;
+    for (const int j : activeS) largestS = std::max(largestS, s[sz(j)]);
+    for (const int i : activeP) largestP = std::max(largestP, p[sz(i)]);
+    // A pair whose weight is below the cutoff of the largest pair's adds no
+    // term either: s is a soft code over (nearly) every state above, so the
+    // entries' own cut leaves most pairs in.
+    const double smallestWeight = relativeCutoff * largestS * largestP;
     for (const int j : activeS) {
         const double* slice = table.data() + sz(j) * sz(rows) * sz(columns);
-        for (const int i : activeP) axpy(s[sz(j)] * p[sz(i)], slice + sz(i) * sz(columns), out.data(), columns);
+        for (const int i : activeP) {
+            const double w = s[sz(j)] * p[sz(i)];
+            if (w > smallestWeight) axpy(w, slice + sz(i) * sz(columns), out.data(), columns);
+        }
     }
 }
 
