@@ -48,6 +48,8 @@ public:
     void appendDataPoint(const std::vector<double>& values);
     void clearTrace();
     const std::vector<double>& trace() const { return trace_; }
+    // Values per row of the trace (the number of quantities, at least 1).
+    std::size_t columnCount() const;
     // Rows that can serve as training points: those whose time-shifted
     // values are recorded too.
     int dataPointCount() const;
@@ -68,8 +70,6 @@ public:
     QStringList outOfRangeReport(int maxLines = 10) const;
 
 private:
-    std::size_t columnCount() const;
-
     double stepSeconds_ = 0.05;
     std::vector<double> trace_;
     int declaredSteps_ = -1;  // the length the XML announced, until the trace changes

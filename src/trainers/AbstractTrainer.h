@@ -14,8 +14,10 @@ class FactorNode;
 // (a training round) with three hooks:
 //
 //   beginBatch(n)              the batch of n data points starts;
-//   dataPoint(clamped, b)      one data point Y^i was presented: `clamped` is
-//                              BP with the observed variables clamped to it,
+//   dataPoint(clamped, b, n)   n data points with the same evidence Y^i were
+//                              presented (n >= 1; the GraphTrainer runs each
+//                              distinct evidence once): `clamped` is BP with
+//                              the observed variables clamped to it,
 //                              b = p(X_a | Y^i) the belief of this trainer's
 //                              factor (only its possibly non-zero entries);
 //   endBatch(p)                p = p(X_a), the factor's belief without
@@ -23,7 +25,10 @@ class FactorNode;
 //                              parameters the batch was seen with; the
 //                              trainer updates its factor's table now.
 //
-// Averages over the batch, <p(X_a = x | Y^i)>_i, are what eqs. 3.1-3.5 use.
+// Averages over the batch, <p(X_a = x | Y^i)>_i, are what eqs. 3.1-3.5 use;
+// the points of a batch come grouped and in no particular order, so a
+// trainer must depend on their sum only (n times b, not b n times: the
+// result may differ from n separate additions in the last bits).
 class AbstractTrainer : public ExtendedConnectorClass {
 public:
     explicit AbstractTrainer(const QString& name = QString(), FWSerializable* parent = nullptr);
@@ -46,7 +51,7 @@ public:
     virtual bool isBatchTrainer() const = 0;
 
     virtual void beginBatch(int dataPoints) = 0;
-    virtual void dataPoint(const InferenceResult& clamped, const FactorBelief& belief) = 0;
+    virtual void dataPoint(const InferenceResult& clamped, const FactorBelief& belief, int count) = 0;
     virtual void endBatch(const MessageView& unclampedBelief) = 0;
 
 protected:

@@ -32,7 +32,9 @@ void CountingTrainer::setPseudoCount(double count) {
 
 void CountingTrainer::beginBatch(int) { histogram_.assign(factor()->tableSize(), 0.0); }
 
-void CountingTrainer::dataPoint(const InferenceResult&, const FactorBelief& belief) { belief.addTo(histogram_.data()); }
+void CountingTrainer::dataPoint(const InferenceResult&, const FactorBelief& belief, int count) {
+    belief.addTo(histogram_.data(), count);
+}
 
 void CountingTrainer::endBatch(const MessageView&) {
     for (double& h : histogram_) h += pseudoCount_;

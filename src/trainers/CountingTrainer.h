@@ -25,7 +25,7 @@ public:
 
     bool isBatchTrainer() const override { return false; }
     void beginBatch(int dataPoints) override;
-    void dataPoint(const InferenceResult& clamped, const FactorBelief& belief) override;
+    void dataPoint(const InferenceResult& clamped, const FactorBelief& belief, int count) override;
     void endBatch(const MessageView& unclampedBelief) override;
 
 private:

@@ -32,9 +32,9 @@ void EMTrainer::beginBatch(int) {
     points_ = 0;
 }
 
-void EMTrainer::dataPoint(const InferenceResult&, const FactorBelief& belief) {
-    belief.addTo(clampedSum_.data());
-    ++points_;
+void EMTrainer::dataPoint(const InferenceResult&, const FactorBelief& belief, int count) {
+    belief.addTo(clampedSum_.data(), count);
+    points_ += count;
 }
 
 void EMTrainer::endBatch(const MessageView& unclampedBelief) {

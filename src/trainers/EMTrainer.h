@@ -29,7 +29,7 @@ public:
 
     bool isBatchTrainer() const override { return true; }
     void beginBatch(int dataPoints) override;
-    void dataPoint(const InferenceResult& clamped, const FactorBelief& belief) override;
+    void dataPoint(const InferenceResult& clamped, const FactorBelief& belief, int count) override;
     void endBatch(const MessageView& unclampedBelief) override;
 
 private:

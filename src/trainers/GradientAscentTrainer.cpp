@@ -65,9 +65,9 @@ void GradientAscentTrainer::beginBatch(int) {
     points_ = 0;
 }
 
-void GradientAscentTrainer::dataPoint(const InferenceResult&, const FactorBelief& belief) {
-    belief.addTo(clampedSum_.data());
-    ++points_;
+void GradientAscentTrainer::dataPoint(const InferenceResult&, const FactorBelief& belief, int count) {
+    belief.addTo(clampedSum_.data(), count);
+    points_ += count;
 }
 
 void GradientAscentTrainer::endBatch(const MessageView& unclampedBelief) {

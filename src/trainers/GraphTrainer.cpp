@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <queue>
+#include <string>
 
 REGISTER_SERIALIZABLE(GraphTrainer, ExtendedConnectorClass)
 
@@ -28,13 +29,25 @@ struct GraphTrainer::Participant {
     int slot = 0;
 };
 
+// An observed variable node and where its evidence comes from. A data
+// variable with single-state encoding gives one-hot evidence at
+// stateOf(value): its state is read from the trace directly, without
+// selecting the data point and building the evidence vector.
+struct GraphTrainer::Observed {
+    int index = 0;  // compiled variable index
+    VariableNode* node = nullptr;
+    const DataVariable* singleState = nullptr;  // null: VariableNode::evidence()
+    std::size_t column = 0;
+    int shift = 0;
+};
+
 // Everything a round needs, checked before the first data point.
 struct GraphTrainer::Plan {
     int first = 0;
     int last = -1;  // inclusive
     std::vector<Participant> participants;
     std::vector<int> slotFactors;                           // compiled factor index per slot
-    std::vector<std::pair<int, VariableNode*>> observed;    // compiled variable index, node
+    std::vector<Observed> observed;
     int batchTurn = -1;                                     // index among the enabled batch trainers
     int batchTrainerCount = 0;
 };
@@ -124,7 +137,17 @@ GraphTrainer::Plan GraphTrainer::makePlan(bool forTraining) const {
                           here());
         const int index = graph_->indexOf(node);
         isObserved[us(index)] = 1;
-        plan.observed.emplace_back(index, node);
+        Observed o;
+        o.index = index;
+        o.node = node;
+        const int column = dataModel_->columnOf(variable->quantity());
+        if (variable->encoding() == DataVariable::Encoding::SingleState && variable->states() == node->states() &&
+            column >= 0) {
+            o.singleState = variable;
+            o.column = us(column);
+            o.shift = variable->timeShift();
+        }
+        plan.observed.push_back(o);
     }
     if (!forTraining) return plan;
 
@@ -240,35 +263,24 @@ GraphTrainer::RoundReport GraphTrainer::runBatch(const Plan& plan, bool update, 
     Evidence evidence(us(compiled.variableCount()));
     MessageView incoming[FactorKernels::kMaxDegree];
     double clampedLogZSum = 0.0;
-    for (int i = plan.first; i <= plan.last; ++i) {
-        if (cancel && ((i - plan.first) & 63) == 0 && cancel->load(std::memory_order_relaxed)) {
-            report.completed = false;
-            report.points = i - plan.first;
-            report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            return report;
-        }
-        dataModel_->selectDataPoint(i);
-        for (const auto& [index, node] : plan.observed) {
-            std::vector<double>& e = evidence[us(index)];
-            try {
-                e = node->evidence();
-            } catch (const FWError& error) {
-                throw FWError("data point " + std::to_string(i) + ", variable node " + quoted(node) + ": " +
-                                  error.problem(),
-                              error.where());
-            }
-            if (e.empty())
-                throw FWError("data point " + std::to_string(i) + ": variable node " + quoted(node) +
-                                  " got no evidence from its data variable " + quoted(node->evidenceSourceObject()),
-                              here());
-        }
+    int presented = 0;  // data points whose clamped run is done
+    auto cancelled = [&]() {
+        if (!cancel || !cancel->load(std::memory_order_relaxed)) return false;
+        report.completed = false;
+        report.points = presented;
+        report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return true;
+    };
+    // The clamped run for the evidence now in `evidence`, shared by `count`
+    // data points (the first of them is `point`, named in errors).
+    auto present = [&](int point, int count) {
         InferenceResult clamped;
         try {
             clamped = bp.run(evidence);
         } catch (const FWError& error) {
-            throw FWError("data point " + std::to_string(i) + ": " + error.problem(), here());
+            throw FWError("data point " + std::to_string(point) + ": " + error.problem(), here());
         }
-        clampedLogZSum += clamped.logZ;
+        clampedLogZSum += count * clamped.logZ;
         report.exact = report.exact && clamped.exact;
         for (std::size_t s = 0; s < slots; ++s) {
             const int f = plan.slotFactors[s];
@@ -281,7 +293,104 @@ GraphTrainer::RoundReport GraphTrainer::runBatch(const Plan& plan, bool update, 
                 beliefs_[s].setDense(b.data, b.size);
             }
         }
-        for (const Participant& p : plan.participants) p.trainer->dataPoint(clamped, beliefs_[us(p.slot)]);
+        for (const Participant& p : plan.participants) p.trainer->dataPoint(clamped, beliefs_[us(p.slot)], count);
+        presented += count;
+    };
+
+    // Read every data point's evidence. Points whose observed nodes all get
+    // one-hot evidence are grouped by it: equal evidence gives the same
+    // clamped run (messages start uniform in every run), so each distinct
+    // one-hot pattern is run once and counted with its number of points.
+    // Other evidence (population codes, soft evidence) is run point by point.
+    const std::size_t observedCount = plan.observed.size();
+    groupIndex_.clear();
+    groupFirstPoint_.clear();
+    groupPoints_.clear();
+    groupStates_.clear();
+    groupValues_.clear();
+    std::string key;
+    std::vector<int> pointStates(observedCount);
+    std::vector<double> pointValues(observedCount);
+    bool allSingleState = groupsEqualEvidence_;
+    for (const Observed& o : plan.observed) allSingleState = allSingleState && o.singleState;
+    const std::vector<double>& trace = dataModel_->trace();
+    const std::size_t columns = dataModel_->columnCount();
+    for (int i = plan.first; i <= plan.last; ++i) {
+        if (((i - plan.first) & 63) == 0 && cancelled()) return report;
+        key.clear();
+        bool oneHot = true;
+        if (allSingleState) {
+            for (std::size_t o = 0; o < observedCount; ++o) {
+                const Observed& observed = plan.observed[o];
+                const double value = trace[us(i + observed.shift) * columns + observed.column];
+                pointStates[o] = observed.singleState->stateOf(value);
+                pointValues[o] = 1.0;
+                key.append(reinterpret_cast<const char*>(&pointStates[o]), sizeof(int));
+            }
+        } else {
+            dataModel_->selectDataPoint(i);
+            for (std::size_t o = 0; o < observedCount; ++o) {
+                const Observed& observed = plan.observed[o];
+                std::vector<double>& e = evidence[us(observed.index)];
+                try {
+                    e = observed.node->evidence();
+                } catch (const FWError& error) {
+                    throw FWError("data point " + std::to_string(i) + ", variable node " + quoted(observed.node) +
+                                      ": " + error.problem(),
+                                  error.where());
+                }
+                if (e.empty())
+                    throw FWError("data point " + std::to_string(i) + ": variable node " + quoted(observed.node) +
+                                      " got no evidence from its data variable " +
+                                      quoted(observed.node->evidenceSourceObject()),
+                                  here());
+                if (!oneHot || !groupsEqualEvidence_) continue;
+                // A wrong size or all zeros: the run reports it.
+                int state = -1;
+                oneHot = static_cast<int>(e.size()) == observed.node->states();
+                for (std::size_t x = 0; x < e.size() && oneHot; ++x)
+                    if (e[x] != 0.0) {
+                        oneHot = state < 0;
+                        state = static_cast<int>(x);
+                    }
+                if (!oneHot || state < 0) {
+                    oneHot = false;
+                    continue;
+                }
+                pointStates[o] = state;
+                pointValues[o] = e[us(state)];
+                key.append(reinterpret_cast<const char*>(&pointStates[o]), sizeof(int));
+                key.append(reinterpret_cast<const char*>(&pointValues[o]), sizeof(double));
+            }
+            if (!oneHot || !groupsEqualEvidence_) {
+                present(i, 1);
+                continue;
+            }
+        }
+        const auto found = groupIndex_.find(key);
+        if (found != groupIndex_.end()) {
+            ++groupPoints_[us(found->second)];
+            continue;
+        }
+        groupIndex_.emplace(key, static_cast<int>(groupFirstPoint_.size()));
+        groupFirstPoint_.push_back(i);
+        groupPoints_.push_back(1);
+        groupStates_.insert(groupStates_.end(), pointStates.begin(), pointStates.end());
+        groupValues_.insert(groupValues_.end(), pointValues.begin(), pointValues.end());
+    }
+    // The data variables hold the last point's values, as after selecting
+    // every point in turn.
+    if (allSingleState) dataModel_->selectDataPoint(plan.last);
+    // One clamped run per one-hot pattern, in the order of first appearance.
+    for (std::size_t g = 0; g < groupFirstPoint_.size(); ++g) {
+        if ((g & 63) == 0 && cancelled()) return report;
+        for (std::size_t o = 0; o < observedCount; ++o) {
+            const Observed& observed = plan.observed[o];
+            std::vector<double>& e = evidence[us(observed.index)];
+            e.assign(us(observed.node->states()), 0.0);
+            e[us(groupStates_[g * observedCount + o])] = groupValues_[g * observedCount + o];
+        }
+        present(groupFirstPoint_[g], groupPoints_[g]);
     }
     report.points = points;
     report.logLikelihood = clampedLogZSum - points * unclampedLogZ;

@@ -8,6 +8,8 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 class AbstractTrainer;
@@ -78,6 +80,13 @@ public:
     void setRounds(int rounds);
     /// @}
 
+    // On (the default): data points with the same one-hot evidence share one
+    // clamped run, counted with their number (see runBatch). Off: every point
+    // is run on its own — the reference the grouping is tested against, and
+    // the old cost for benchmarks. Not saved.
+    bool groupsEqualEvidence() const { return groupsEqualEvidence_; }
+    void setGroupsEqualEvidence(bool on) { groupsEqualEvidence_ = on; }
+
     // The trainers (children), in order.
     std::vector<AbstractTrainer*> trainers() const;
 
@@ -110,6 +119,7 @@ public:
 
 private:
     struct Participant;
+    struct Observed;
     struct Plan;
 
     Plan makePlan(bool forTraining) const;
@@ -124,8 +134,17 @@ private:
     int stepsDone_ = 0;
     int nextBatchTrainer_ = 0;  // whose turn it is among the enabled batch trainers
     std::vector<double> history_;
+    bool groupsEqualEvidence_ = true;
 
     // Per trained factor, reused from round to round (no per-point allocation).
     std::vector<FactorBelief> beliefs_;
     std::vector<std::vector<double>> unclampedBeliefs_;
+    // The one-hot evidence patterns of a round: key (state and value per
+    // observed node) -> group; per group its first data point, its number of
+    // points, and per observed node the state and value.
+    std::unordered_map<std::string, int> groupIndex_;
+    std::vector<int> groupFirstPoint_;
+    std::vector<int> groupPoints_;
+    std::vector<int> groupStates_;
+    std::vector<double> groupValues_;
 };

@@ -24,7 +24,7 @@ void presentBatch(AbstractTrainer& trainer, const std::vector<double>& averageBe
     FactorBelief belief;
     belief.setDense(averageBelief.data(), averageBelief.size());
     trainer.beginBatch(1);
-    trainer.dataPoint(InferenceResult(), belief);
+    trainer.dataPoint(InferenceResult(), belief, 1);
     trainer.endBatch(MessageView{marginal.data(), marginal.size()});
 }
 
