@@ -253,10 +253,11 @@ GraphTrainer::RoundReport GraphTrainer::runBatch(const Plan& plan, bool update, 
     // the entries where all of them are non-zero are computed (the slice at
     // the observed states), and BP need not form any factor belief itself.
     const bool beliefsFromMessages = compiled.isForest() && options.exactOnTrees;
-    if (beliefsFromMessages) {
-        options.factorBeliefs = false;
-        bp.setOptions(options);
-    }
+    if (beliefsFromMessages) options.factorBeliefs = false;
+    // The trainers read beliefs and the messages into trained factors, never
+    // a factor's message into an observed leaf.
+    options.messagesToLeavesAtEvidence = fastPaths_;
+    bp.setOptions(options);
 
     const int points = plan.last - plan.first + 1;
     for (const Participant& p : plan.participants) p.trainer->beginBatch(points);
@@ -311,7 +312,7 @@ GraphTrainer::RoundReport GraphTrainer::runBatch(const Plan& plan, bool update, 
     std::string key;
     std::vector<int> pointStates(observedCount);
     std::vector<double> pointValues(observedCount);
-    bool allSingleState = groupsEqualEvidence_;
+    bool allSingleState = fastPaths_;
     for (const Observed& o : plan.observed) allSingleState = allSingleState && o.singleState;
     const std::vector<double>& trace = dataModel_->trace();
     const std::size_t columns = dataModel_->columnCount();
@@ -344,7 +345,7 @@ GraphTrainer::RoundReport GraphTrainer::runBatch(const Plan& plan, bool update, 
                                       " got no evidence from its data variable " +
                                       quoted(observed.node->evidenceSourceObject()),
                                   here());
-                if (!oneHot || !groupsEqualEvidence_) continue;
+                if (!oneHot || !fastPaths_) continue;
                 // A wrong size or all zeros: the run reports it.
                 int state = -1;
                 oneHot = static_cast<int>(e.size()) == observed.node->states();
@@ -362,7 +363,7 @@ GraphTrainer::RoundReport GraphTrainer::runBatch(const Plan& plan, bool update, 
                 key.append(reinterpret_cast<const char*>(&pointStates[o]), sizeof(int));
                 key.append(reinterpret_cast<const char*>(&pointValues[o]), sizeof(double));
             }
-            if (!oneHot || !groupsEqualEvidence_) {
+            if (!oneHot || !fastPaths_) {
                 present(i, 1);
                 continue;
             }

@@ -81,11 +81,14 @@ public:
     /// @}
 
     // On (the default): data points with the same one-hot evidence share one
-    // clamped run, counted with their number (see runBatch). Off: every point
-    // is run on its own — the reference the grouping is tested against, and
-    // the old cost for benchmarks. Not saved.
-    bool groupsEqualEvidence() const { return groupsEqualEvidence_; }
-    void setGroupsEqualEvidence(bool on) { groupsEqualEvidence_ = on; }
+    // clamped run, counted with their number; single-state data variables
+    // are read from the trace directly; BP computes the messages into
+    // observed leaves at their evidence only (see runBatch). Off: every
+    // point runs on its own through VariableNode::evidence() with libDAI's
+    // full messages — the pass the fast one is tested against, and the old
+    // cost for benchmarks. Not saved.
+    bool fastPaths() const { return fastPaths_; }
+    void setFastPaths(bool on) { fastPaths_ = on; }
 
     // The trainers (children), in order.
     std::vector<AbstractTrainer*> trainers() const;
@@ -134,7 +137,7 @@ private:
     int stepsDone_ = 0;
     int nextBatchTrainer_ = 0;  // whose turn it is among the enabled batch trainers
     std::vector<double> history_;
-    bool groupsEqualEvidence_ = true;
+    bool fastPaths_ = true;
 
     // Per trained factor, reused from round to round (no per-point allocation).
     std::vector<FactorBelief> beliefs_;

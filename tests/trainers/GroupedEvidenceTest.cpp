@@ -66,7 +66,7 @@ struct Round {
 };
 
 Round recordRound(TrainingSetup& setup, const std::vector<RecordingTrainer*>& recorders, bool grouped) {
-    setup.trainer->setGroupsEqualEvidence(grouped);
+    setup.trainer->setFastPaths(grouped);
     Round round;
     round.logLikelihood = setup.trainer->trainRound().logLikelihood;
     for (RecordingTrainer* r : recorders) {
@@ -136,7 +136,7 @@ TEST(GroupedEvidence, EmTrainsTheSameTablesGroupedAndPointByPoint) {
         HiddenVariableModel model;
         for (FactorNode* f : {model.f1, model.f2})
             (new EMTrainer(QStringLiteral("em ") + f->name(), model.setup.trainer))->setFactor(f);
-        model.setup.trainer->setGroupsEqualEvidence(grouped == 1);
+        model.setup.trainer->setFastPaths(grouped == 1);
         model.setup.trainer->train(10);
         tables[grouped] = {model.f1->table(), model.f2->table()};
         history[grouped] = model.setup.trainer->logLikelihoodHistory();
@@ -208,7 +208,8 @@ TEST(GroupedEvidence, LoopyGraphGivesThePointByPointExpectedCounts) {
     EXPECT_NEAR(grouped.logLikelihood, single.logLikelihood, kTolerance * std::abs(single.logLikelihood));
 }
 
-// A population-coded variable: no point is one-hot, so each is run alone.
+// A population-coded variable: no point is one-hot, so each is run alone
+// (the messages into the other leaves are still narrowed to their evidence).
 TEST(GroupedEvidence, EvidenceThatIsNotOneHotIsRunPointByPoint) {
     HiddenVariableModel model;
     for (DataVariable* v : model.setup.model->variables())
@@ -218,8 +219,8 @@ TEST(GroupedEvidence, EvidenceThatIsNotOneHotIsRunPointByPoint) {
     const Round single = recordRound(model.setup, {recorder}, false);
     const Round grouped = recordRound(model.setup, {recorder}, true);
     EXPECT_EQ(grouped.calls[0], 1500);
-    EXPECT_EQ(grouped.expectedCounts[0], single.expectedCounts[0]);  // the same runs in the same order
-    EXPECT_EQ(grouped.logLikelihood, single.logLikelihood);
+    EXPECT_LE(relativeDifference(grouped.expectedCounts[0], single.expectedCounts[0]), kTolerance);
+    EXPECT_NEAR(grouped.logLikelihood, single.logLikelihood, kTolerance * std::abs(single.logLikelihood));
 }
 
 }  // namespace

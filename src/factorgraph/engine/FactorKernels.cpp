@@ -222,15 +222,16 @@ inline void accumulateRow(MaxOp, const double* __restrict t, std::size_t stride,
 
 // out_k(x) = sum (or max) over the supports of the other axes of
 // table[..., x, ...] * prod_{j != k} in_j(x_j): one walk over the other
-// axes' box (first axis fastest), each of its cells feeding all states x.
+// axes' box (first axis fastest), each of its cells feeding the states
+// [from, to) of the output axis (all of them, or its support: supportOnly).
 template <class Op>
 void messageFromSlice(const double* table, const int* dims, const std::size_t* stride, int degree,
-                      const double* const* in, const Support& support, int k, double* out) {
+                      const double* const* in, const Support& support, int k, int from, int to, double* out) {
     const int ck = dims[k];
     const std::size_t sk = stride[k];
     std::fill(out, out + ck, 0.0);
     int at[kMaxDegree];
-    std::size_t offset = 0;
+    std::size_t offset = static_cast<std::size_t>(from) * sk;
     for (int j = 0; j < degree; ++j) {
         at[j] = j == k ? 0 : support.lo[j];
         offset += static_cast<std::size_t>(at[j]) * stride[j];
@@ -239,7 +240,7 @@ void messageFromSlice(const double* table, const int* dims, const std::size_t* s
         double w = 1.0;
         for (int j = 0; j < degree; ++j)
             if (j != k) w *= in[j][at[j]];
-        accumulateRow(Op{}, table + offset, sk, w, out, ck);
+        accumulateRow(Op{}, table + offset, sk, w, out + from, to - from);
         // Next cell of the box: carry through the axes other than k.
         int j = 0;
         for (; j < degree; ++j) {
@@ -255,12 +256,14 @@ void messageFromSlice(const double* table, const int* dims, const std::size_t* s
     }
 }
 
+bool inMask(std::uint64_t mask, int k) { return ((mask >> k) & 1u) != 0; }
+
 // The messages from the slices, or false (nothing written) when the slices
 // are not much smaller than the table: the walk is strided and scalar, the
 // dense kernel unit-stride and vectorised.
 template <class Op>
 bool slicedMessages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
-                    int onlyAxis) {
+                    int onlyAxis, std::uint64_t supportOnly) {
     if (degree < 2) return false;
     Support support;
     if (!findSupport(dims, degree, in, support)) return false;
@@ -270,14 +273,18 @@ bool slicedMessages(const double* table, const int* dims, int degree, const doub
     std::size_t work = 0;
     for (int k = 0; k < degree; ++k) {
         if (onlyAxis >= 0 && onlyAxis != k) continue;
-        std::size_t cells = static_cast<std::size_t>(dims[k]);
+        std::size_t cells = static_cast<std::size_t>(inMask(supportOnly, k) ? support.hi[k] - support.lo[k] : dims[k]);
         for (int j = 0; j < degree; ++j)
             if (j != k) cells *= static_cast<std::size_t>(support.hi[j] - support.lo[j]);
         work += cells;
     }
     if (4 * work > stride[degree]) return false;
-    for (int k = 0; k < degree; ++k)
-        if (onlyAxis < 0 || onlyAxis == k) messageFromSlice<Op>(table, dims, stride, degree, in, support, k, out[k]);
+    for (int k = 0; k < degree; ++k) {
+        if (onlyAxis >= 0 && onlyAxis != k) continue;
+        const bool narrow = inMask(supportOnly, k);
+        messageFromSlice<Op>(table, dims, stride, degree, in, support, k, narrow ? support.lo[k] : 0,
+                             narrow ? support.hi[k] : dims[k], out[k]);
+    }
     return true;
 }
 
@@ -352,8 +359,8 @@ std::atomic<int>& selectedIsa() {
 
 template <class Op>
 void messages(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
-              double* scratch, int onlyAxis) {
-    if (!slicedMessages<Op>(table, dims, degree, in, out, onlyAxis))
+              double* scratch, int onlyAxis, std::uint64_t supportOnly) {
+    if (!slicedMessages<Op>(table, dims, degree, in, out, onlyAxis, supportOnly))
         denseFor(Op{}, activeIsa())(table, dims, degree, in, out, scratch, onlyAxis);
 }
 
@@ -398,13 +405,13 @@ std::size_t scratchSize(const int* dims, int degree) {
 }
 
 void sumProduct(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
-                double* scratch, int onlyAxis) {
-    messages<SumOp>(table, dims, degree, in, out, scratch, onlyAxis);
+                double* scratch, int onlyAxis, std::uint64_t supportOnly) {
+    messages<SumOp>(table, dims, degree, in, out, scratch, onlyAxis, supportOnly);
 }
 
 void maxProduct(const double* table, const int* dims, int degree, const double* const* in, double* const* out,
-                double* scratch, int onlyAxis) {
-    messages<MaxOp>(table, dims, degree, in, out, scratch, onlyAxis);
+                double* scratch, int onlyAxis, std::uint64_t supportOnly) {
+    messages<MaxOp>(table, dims, degree, in, out, scratch, onlyAxis, supportOnly);
 }
 
 void factorProduct(const double* table, const int* dims, int degree, const double* const* in, double* b,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 // Factor-to-variable message kernels (eq. A.8), sum-product and max-product.
 //
@@ -46,10 +47,16 @@ std::size_t scratchSize(const int* dims, int degree);
 // all non-null; with onlyAxis >= 0 only out[onlyAxis] is used and written (used for CPD factors,
 // whose messages each use a differently normalised table). out must not
 // alias table, in or scratch.
+// supportOnly (bit k for axis k): out[k] need only be right, up to its
+// scale, where in[k] is non-zero; the sliced walk then computes it only for
+// the states from in[k]'s first to its last non-zero entry and writes 0 at
+// the others (the dense walk computes all of them). For callers that
+// multiply out[k] by in[k]'s zeros anyway: BP when in[k] is a leaf's
+// evidence (BPOptions::messagesToLeavesAtEvidence).
 void sumProduct(const double* table, const int* dims, int degree, const double* const* in,
-                double* const* out, double* scratch, int onlyAxis = -1);
+                double* const* out, double* scratch, int onlyAxis = -1, std::uint64_t supportOnly = 0);
 void maxProduct(const double* table, const int* dims, int degree, const double* const* in,
-                double* const* out, double* scratch, int onlyAxis = -1);
+                double* const* out, double* scratch, int onlyAxis = -1, std::uint64_t supportOnly = 0);
 
 // b = table (.) (m_0 (x) m_1 (x) ... ), the unnormalised factor belief, in
 // table memory order. scratch needs scratchSize() doubles.

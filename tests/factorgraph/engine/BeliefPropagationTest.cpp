@@ -837,3 +837,121 @@ TEST(BeliefPropagation, AFactorWithItsOwnRuleMayHaveAnAllZeroTable) {
             EXPECT_THROW(BeliefPropagation(standard, o).run(), FWError) << loopy;
         }
 }
+
+namespace {
+
+// Model (e)'s shape: F(A, A+1, H) G(H, S, M), A, A+1, S, M leaves.
+// With `loop`, a second hidden K and two factors L(H, K), L'(K, H) close a loop.
+DiscreteModel pendulumShape(unsigned seed, int angle, int hidden, int speed, int motor, bool loop = false) {
+    std::mt19937 rng(seed);
+    DiscreteModel m;
+    for (const auto& [name, states] : {std::pair<const char*, int>{"A", angle}, {"A+1", angle}, {"S", speed},
+                                        {"M", motor}, {"H", hidden}})
+        m.variables.push_back({name, states});
+    std::vector<std::vector<int>> factors{{0, 1, 4}, {4, 2, 3}};
+    if (loop) {
+        m.variables.push_back({"K", 5});
+        factors.push_back({4, 5});
+        factors.push_back({5, 4});
+    }
+    for (std::vector<int> variables : factors) {
+        DiscreteFactor f;
+        f.variables = std::move(variables);
+        f.table = testmodels::randomTable(rng, m.tableSize(f), 0.1);
+        m.factors.push_back(std::move(f));
+    }
+    return m;
+}
+
+// Checks that messagesToLeavesAtEvidence changes nothing but the messages
+// into the leaves: beliefs, log Z, the variable->factor messages and the
+// messages into variables of degree > 1 agree to rounding; the messages into
+// leaves agree up to a scale wherever the leaf's evidence is non-zero.
+void expectLeafMessagesChangeNothingElse(const DiscreteModel& m, const Evidence& ev, const std::string& schedule) {
+    SCOPED_TRACE("schedule " + schedule);
+    CompiledGraph g(m);
+    BPOptions full;
+    full.schedule = schedule;
+    full.returnFactorBeliefs = true;
+    BPOptions narrow = full;
+    narrow.messagesToLeavesAtEvidence = true;
+    BeliefPropagation a(g, full), b(g, narrow);
+    const InferenceResult ra = a.run(ev), rb = b.run(ev);
+    expectNear(rb.marginals, ra.marginals, 1e-13);
+    expectNear(rb.factorBeliefs, ra.factorBeliefs, 1e-13);
+    EXPECT_NEAR(rb.logZ, ra.logZ, 1e-12 * std::max(1.0, std::abs(ra.logZ)));
+    int narrowed = 0;
+    static const std::vector<double> free;
+    for (int f = 0; f < g.factorCount(); ++f)
+        for (int k = 0; k < g.degree(f); ++k) {
+            const int e = a.edgeOf(f, k), v = g.factorVariables(f)[k];
+            const std::vector<double>& evidence = ev.empty() ? free : ev[static_cast<std::size_t>(v)];
+            auto allowed = [&](std::size_t x) { return evidence.empty() || evidence[x] != 0.0; };
+            const MessageView va = a.variableToFactor(e), vb = b.variableToFactor(e);
+            const MessageView ma = a.factorToVariable(e), mb = b.factorToVariable(e);
+            // Into a leaf the message is right at the allowed states only,
+            // up to its scale: compare it normalised over those.
+            double sa = 0.0, sb = 0.0;
+            for (std::size_t x = 0; x < ma.size; ++x)
+                if (allowed(x)) {
+                    sa += ma[x];
+                    sb += mb[x];
+                }
+            const bool leaf = g.variableDegree(v) == 1;
+            for (std::size_t x = 0; x < va.size; ++x) {
+                EXPECT_NEAR(vb[x], va[x], 1e-13) << "variable->factor, edge " << e << " state " << x;
+                if (!leaf)
+                    EXPECT_NEAR(mb[x], ma[x], 1e-13) << "factor->variable, edge " << e << " state " << x;
+                else if (allowed(x))
+                    EXPECT_NEAR(mb[x] / sb, ma[x] / sa, 1e-13) << "factor->leaf, edge " << e << " state " << x;
+                else if (mb[x] == 0.0 && ma[x] != 0.0)
+                    ++narrowed;
+            }
+        }
+    if (!ev.empty()) {
+        EXPECT_GT(narrowed, 0);  // the path was taken
+    }
+}
+
+}  // namespace
+
+TEST(BeliefPropagation, MessagesToLeavesAtEvidenceChangeNothingButThoseMessages) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const DiscreteModel m = pendulumShape(seed, 36, 11, 11, 21);
+        std::mt19937 rng(seed);
+        for (int point = 0; point < 5; ++point) {
+            Evidence ev(m.variables.size());
+            for (std::size_t v = 0; v < 4; ++v) {
+                const auto n = static_cast<std::size_t>(m.variables[v].states);
+                ev[v].assign(n, 0.0);
+                ev[v][rng() % n] = 1.0;
+                if (point == 4 && v == 2) ev[v][(rng() % n + 1) % n] = 0.5;  // S: two states, soft
+            }
+            bool possible = true;
+            try {
+                CompiledGraph g(m);
+                BeliefPropagation(g).run(ev);
+            } catch (const FWError&) {
+                possible = false;  // the table's zeros rule this evidence out
+            }
+            if (possible) {
+                expectLeafMessagesChangeNothingElse(m, ev, kSequential);
+            }
+        }
+    }
+    // A loop behind the leaves: iterative schedules.
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+        const DiscreteModel m = pendulumShape(seed, 36, 11, 11, 21, true);
+        CompiledGraph g(m);
+        ASSERT_FALSE(g.isForest());
+        std::mt19937 rng(seed);
+        Evidence ev(m.variables.size());
+        for (std::size_t v = 0; v < 4; ++v) {
+            const auto n = static_cast<std::size_t>(m.variables[v].states);
+            ev[v].assign(n, 0.0);
+            ev[v][rng() % n] = 1.0;
+        }
+        for (const Schedule& s : {kSequential, kParallel}) expectLeafMessagesChangeNothingElse(m, ev, s);
+    }
+}

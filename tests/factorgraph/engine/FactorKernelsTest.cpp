@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace {
@@ -78,8 +79,10 @@ INSTANTIATE_TEST_SUITE_P(Shapes, KernelShapes,
 // others: the kernels then work on the slices those messages leave non-zero.
 // Every outgoing message (also the one to a clamped variable, which needs
 // all its states) must still be eq. A.8 over the whole table.
+// With supportOnly (bit k: out[k] is needed only within axis k's support),
+// out[k] must be eq. A.8 within the support and 0 outside it.
 void checkNarrowedMessages(const std::vector<int>& dims, const std::vector<std::pair<int, int>>& supports, bool max,
-                           int onlyAxis) {
+                           int onlyAxis, std::uint64_t supportOnly = 0) {
     std::mt19937 rng(7 + static_cast<unsigned>(dims.size()));
     std::size_t n = 1;
     for (int d : dims) n *= static_cast<std::size_t>(d);
@@ -101,9 +104,11 @@ void checkNarrowedMessages(const std::vector<int>& dims, const std::vector<std::
     const int d = static_cast<int>(dims.size());
     std::vector<double> scratch(FactorKernels::scratchSize(dims.data(), d) + 1);
     if (max)
-        FactorKernels::maxProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis);
+        FactorKernels::maxProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis,
+                                  supportOnly);
     else
-        FactorKernels::sumProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis);
+        FactorKernels::sumProduct(t.data(), dims.data(), d, inp.data(), outp.data(), scratch.data(), onlyAxis,
+                                  supportOnly);
     for (int a = 0; a < d; ++a) {
         const std::vector<double>& got = out[static_cast<std::size_t>(a)];
         if (onlyAxis >= 0 && a != onlyAxis) {
@@ -111,8 +116,15 @@ void checkNarrowedMessages(const std::vector<int>& dims, const std::vector<std::
             continue;
         }
         const std::vector<double> ref = bruteForce(t, dims, in, a, max);
-        for (std::size_t x = 0; x < ref.size(); ++x)
-            EXPECT_NEAR(got[x], ref[x], 1e-13 * std::max(1.0, ref[x])) << "axis " << a << " state " << x;
+        const bool narrow = ((supportOnly >> a) & 1u) != 0;
+        const auto [lo, hi] = supports[static_cast<std::size_t>(a)];
+        for (std::size_t x = 0; x < ref.size(); ++x) {
+            const bool outside = static_cast<int>(x) < lo || static_cast<int>(x) >= hi;
+            if (narrow && outside)
+                EXPECT_EQ(got[x], 0.0) << "axis " << a << " state " << x;
+            else
+                EXPECT_NEAR(got[x], ref[x], 1e-13 * std::max(1.0, ref[x])) << "axis " << a << " state " << x;
+        }
     }
 }
 
@@ -130,6 +142,20 @@ TEST(FactorKernels, OneHotAndNarrowedMessagesGiveEquationA8OnEveryAxis) {
         checkNarrowedMessages({9, 8, 7, 10}, {{2, 3}, {0, 8}, {0, 7}, {9, 10}}, max, -1);
         checkNarrowedMessages({40, 50}, {{17, 18}, {0, 50}}, max, -1);
         checkNarrowedMessages({40, 50}, {{17, 18}, {3, 4}}, max, 1);
+    }
+}
+
+TEST(FactorKernels, MessagesToLeavesAreComputedWithinTheirSupportOnlyWhenAsked) {
+    // Model (e)'s shapes with the clamped axes in the mask (BP's leaves).
+    for (bool max : {false, true}) {
+        SCOPED_TRACE(max ? "max-product" : "sum-product");
+        for (int only : {-1, 0, 1, 2}) {
+            checkNarrowedMessages({36, 36, 11}, {{5, 6}, {35, 36}, {0, 11}}, max, only, 0b011);
+            checkNarrowedMessages({11, 11, 21}, {{0, 11}, {0, 1}, {13, 14}}, max, only, 0b110);
+            // A band of three states on a masked axis, and a mask on an unnarrowed axis.
+            checkNarrowedMessages({12, 7, 30}, {{4, 5}, {0, 7}, {10, 13}}, max, only, 0b111);
+        }
+        checkNarrowedMessages({9, 8, 7, 10}, {{2, 3}, {0, 8}, {0, 7}, {9, 10}}, max, -1, 0b1001);
     }
 }
 

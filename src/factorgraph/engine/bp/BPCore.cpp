@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 using namespace bp;
@@ -301,15 +302,21 @@ void BPCore::updateFactor(int f, Work& w, const double* old, double* dst, double
         o += dims[a];
     }
     auto kernel = options_.maxProduct ? &FactorKernels::maxProduct : &FactorKernels::sumProduct;
+    // A leaf's incoming message is its evidence: where it is zero, nothing
+    // reads the message back (BPOptions::messagesToLeavesAtEvidence).
+    std::uint64_t supportOnly = 0;
+    if (options_.messagesToLeavesAtEvidence)
+        for (int a = 0; a < d; ++a)
+            if (graph_.variableDegree(graph_.factorVariables(f)[a]) == 1) supportOnly |= std::uint64_t{1} << a;
     if (const FactorMessageRule* rule = graph_.rule(f)) {
         rule->messages(graph_.table(f), dims, d, in, out, onlyAxis, options_.maxProduct);
     } else if (graph_.isCpd(f)) {
         // Fig. 3.11: each output axis uses the table normalised along it.
         for (int k = 0; k < d; ++k)
             if (onlyAxis < 0 || onlyAxis == k)
-                kernel(graph_.cpdTable(f, k), dims, d, in, out, w.scratch.data(), k);
+                kernel(graph_.cpdTable(f, k), dims, d, in, out, w.scratch.data(), k, supportOnly);
     } else {
-        kernel(graph_.table(f), dims, d, in, out, w.scratch.data(), onlyAxis);
+        kernel(graph_.table(f), dims, d, in, out, w.scratch.data(), onlyAxis, supportOnly);
     }
     for (int a = 0; a < d; ++a) {
         if (onlyAxis >= 0 && a != onlyAxis) continue;

@@ -27,6 +27,15 @@ struct BPOptions {
     // Copy the factor beliefs into the result (else read them with
     // BeliefPropagation::factorBelief(f): no copy of a large graph's tables).
     bool returnFactorBeliefs = true;
+    // A factor's message to a variable of degree 1 with evidence is computed
+    // only at the states the evidence allows (0 at the others) where the
+    // sliced kernel runs: with one-hot evidence one entry instead of all.
+    // That variable's belief multiplies the other entries by the evidence's
+    // zeros, and no other message or belief reads them, so beliefs, log Z
+    // and every other message stay the same (to rounding) — but
+    // factorToVariable() into such a variable is no longer libDAI's message.
+    // For callers that never read those messages (the trainers).
+    bool messagesToLeavesAtEvidence = false;
     // Called on the calling thread after every sweep of the iterative
     // schedules with the sweeps done so far and the largest belief change
     // of the last one (progress display). Returning false stops a run that

@@ -41,6 +41,7 @@ ForestPass::ForestPass(const CompiledGraph& graph) {
 void ForestPass::run(BPCore& core) {
     const CompiledGraph& graph = core.graph();
     BPCore::Work& w = core.work(0);
+    const bool leavesAtEvidence = core.options().messagesToLeavesAtEvidence;
     // Leaf -> root: each factor sends to its parent variable; the log
     // normalisers of these messages and of the child variables' messages
     // multiply to Z.
@@ -50,6 +51,11 @@ void ForestPass::run(BPCore& core) {
         double logScale = 0.0;
         for (int a = 0; a < graph.degree(f); ++a)
             if (a != p) logScale += core.formVariableToFactor(graph.firstEdge(f) + a, true);
+        // A root that is a leaf: its evidence narrows the message to it in
+        // both passes alike (BPOptions::messagesToLeavesAtEvidence), so
+        // that logZ() below finds the scale it collected here.
+        if (leavesAtEvidence && graph.variableDegree(graph.factorVariables(f)[p]) == 1)
+            core.formVariableToFactor(graph.firstEdge(f) + p, false);
         core.updateFactor(f, w, core.f2v(), core.f2v(), 0.0, p);
         v2fLogScale_[us(f)] = logScale;
         f2vLogScale_[us(f)] = std::log(w.norm[us(p)]);
