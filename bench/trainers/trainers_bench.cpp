@@ -82,8 +82,11 @@ struct PendulumSetup {
 };
 
 // Model (e): Fig. 3.9 with H: 11 states, EM on both factors in turn.
+// Argument 1: the trainer's fast paths (grouped one-hot evidence, messages
+// into leaves at their evidence); 0: every point on its own, as before them.
 void BM_EmRound_ModelE(benchmark::State& state) {
     PendulumSetup setup(36, 11, 21);
+    setup.trainer->setFastPaths(state.range(0) != 0);
     VariableNode* h = setup.graph->addVariable("H", 11);
     FactorNode* f1 = setup.graph->addFactor("F", {setup.a, setup.a1, h});
     FactorNode* f2 = setup.graph->addFactor("G", {h, setup.s, setup.m});
@@ -98,7 +101,7 @@ void BM_EmRound_ModelE(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations() * kDataPoints);  // data points per second
 }
-BENCHMARK(BM_EmRound_ModelE)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_EmRound_ModelE)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // Model (a): one factor over A, A+1 (12), S (9), M (13), counting.
 void BM_CountingRound_ModelA(benchmark::State& state) {
