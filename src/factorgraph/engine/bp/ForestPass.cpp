@@ -65,7 +65,10 @@ void ForestPass::run(BPCore& core) {
         for (int a = 0; a < graph.degree(f); ++a) core.formVariableToFactor(graph.firstEdge(f) + a, false);
         core.updateFactor(f, w, core.f2v(), core.f2v(), 0.0, -1);
     }
-    core.beliefsAll();
+    // Every variable->factor message was formed above from final messages:
+    // only the beliefs are left (not the messages again, as beliefsAll would).
+    core.variableBeliefsOnly();
+    if (core.options().factorBeliefs) core.factorBeliefsAll();
 }
 
 double ForestPass::logZ(const BPCore& core) const {
