@@ -30,7 +30,10 @@ class VariableNode;
 //     DataVariable (VariableNode::evidence()), unobserved nodes are free;
 //     BP runs to convergence (the exact leaf-root-leaf pass on trees) on ONE
 //     BeliefPropagation over the graph's compiled form, and every
-//     participating trainer is told the belief p(X_a | Y^i) of its factor;
+//     participating trainer is told the belief p(X_a | Y^i) of its factor.
+//     Points with the same one-hot evidence share one run: each distinct
+//     pattern runs once and the trainers get its number of points
+//     (setFastPaths);
 //  3. the participating trainers update (endBatch). These are all enabled
 //     non-batch trainers and ONE enabled batch trainer (EM), the batch
 //     trainers taking turns round by round ("M-step on one factor per
