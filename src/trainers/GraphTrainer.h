@@ -8,6 +8,8 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 class AbstractTrainer;
@@ -28,7 +30,10 @@ class VariableNode;
 //     DataVariable (VariableNode::evidence()), unobserved nodes are free;
 //     BP runs to convergence (the exact leaf-root-leaf pass on trees) on ONE
 //     BeliefPropagation over the graph's compiled form, and every
-//     participating trainer is told the belief p(X_a | Y^i) of its factor;
+//     participating trainer is told the belief p(X_a | Y^i) of its factor.
+//     Points with the same one-hot evidence share one run: each distinct
+//     pattern runs once and the trainers get its number of points
+//     (setFastPaths);
 //  3. the participating trainers update (endBatch). These are all enabled
 //     non-batch trainers and ONE enabled batch trainer (EM), the batch
 //     trainers taking turns round by round ("M-step on one factor per
@@ -78,6 +83,16 @@ public:
     void setRounds(int rounds);
     /// @}
 
+    // On (the default): data points with the same one-hot evidence share one
+    // clamped run, counted with their number; single-state data variables
+    // are read from the trace directly; BP computes the messages into
+    // observed leaves at their evidence only (see runBatch). Off: every
+    // point runs on its own through VariableNode::evidence() with libDAI's
+    // full messages — the pass the fast one is tested against, and the old
+    // cost for benchmarks. Not saved.
+    bool fastPaths() const { return fastPaths_; }
+    void setFastPaths(bool on) { fastPaths_ = on; }
+
     // The trainers (children), in order.
     std::vector<AbstractTrainer*> trainers() const;
 
@@ -110,6 +125,7 @@ public:
 
 private:
     struct Participant;
+    struct Observed;
     struct Plan;
 
     Plan makePlan(bool forTraining) const;
@@ -124,8 +140,17 @@ private:
     int stepsDone_ = 0;
     int nextBatchTrainer_ = 0;  // whose turn it is among the enabled batch trainers
     std::vector<double> history_;
+    bool fastPaths_ = true;
 
     // Per trained factor, reused from round to round (no per-point allocation).
     std::vector<FactorBelief> beliefs_;
     std::vector<std::vector<double>> unclampedBeliefs_;
+    // The one-hot evidence patterns of a round: key (state and value per
+    // observed node) -> group; per group its first data point, its number of
+    // points, and per observed node the state and value.
+    std::unordered_map<std::string, int> groupIndex_;
+    std::vector<int> groupFirstPoint_;
+    std::vector<int> groupPoints_;
+    std::vector<int> groupStates_;
+    std::vector<double> groupValues_;
 };
