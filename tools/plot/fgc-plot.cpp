@@ -491,6 +491,8 @@ const char usage[] =
 }  // namespace
 
 int main(int argc, char** argv) {
+    // It only draws into files: no display needed (a shell over ssh has none).
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     QGuiApplication app(argc, argv);
     QStringList args = app.arguments().mid(1);
     QString title, experiment, compare;
