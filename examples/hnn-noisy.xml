@@ -27,6 +27,7 @@
    <int64 name="phaseTwoStart">35000</int64>
    <double name="destinationWeight">0.9</double>
    <double name="actionInstructorRate">0.05</double>
+   <double name="messageCutoff">0.001</double>
    <int name="randomActions">3</int>
    <int name="stepsPerGoal">72</int>
    <int64 name="seed">1</int64>

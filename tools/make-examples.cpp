@@ -444,6 +444,9 @@ void hnnExperiments(const QString& dir) {
         e->setDescription(spec.description);
         e->setWorlds(spec.worlds);
         e->setLevels(spec.levels);
+        // A maze's larger levels have softer codes, which lose too much to
+        // the message cut (docs/results-hnn.md): every term there.
+        if (spec.maze) e->setMessageCutoff(0);
         save(root, dir, spec.name, spec.uid);
     }
 

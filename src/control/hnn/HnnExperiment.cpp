@@ -25,6 +25,7 @@ void HnnExperiment::serializeParameters(FWParameterSynchronizationInterface& arc
         qint64 steps = settings_.trainingSteps, interval = settings_.evaluationInterval;
         qint64 phaseTwo = settings_.learning.phaseTwoStart;
         double alpha = settings_.destinationWeight, actionRate = settings_.learning.actionInstructorRate;
+        double cutoff = settings_.messageCutoff;
         int randomActions = settings_.exploration.randomActions, stepsPerGoal = settings_.exploration.stepsPerGoal;
         qint64 seed = seed_;
         archive.synchronize(QStringLiteral("experimentType"), type);
@@ -37,6 +38,7 @@ void HnnExperiment::serializeParameters(FWParameterSynchronizationInterface& arc
         archive.synchronize(QStringLiteral("phaseTwoStart"), phaseTwo, FWParameterOptions::range(0, maximumSteps));
         archive.synchronize(QStringLiteral("destinationWeight"), alpha, FWParameterOptions::range(0, 1));
         archive.synchronize(QStringLiteral("actionInstructorRate"), actionRate, FWParameterOptions::range(0, 1));
+        archive.synchronize(QStringLiteral("messageCutoff"), cutoff, FWParameterOptions::range(0, maximumCutoff));
         archive.synchronize(QStringLiteral("randomActions"), randomActions, FWParameterOptions::range(1, 1000000));
         archive.synchronize(QStringLiteral("stepsPerGoal"), stepsPerGoal, FWParameterOptions::range(1, 1000000));
         archive.synchronize(QStringLiteral("seed"), seed);
@@ -51,6 +53,7 @@ void HnnExperiment::serializeParameters(FWParameterSynchronizationInterface& arc
             setPhaseTwoStart(phaseTwo);
             setDestinationWeight(alpha);
             setActionInstructorRate(actionRate);
+            setMessageCutoff(cutoff);
             setRandomActions(randomActions);
             setStepsPerGoal(stepsPerGoal);
             setSeed(seed);
@@ -104,6 +107,12 @@ void HnnExperiment::setDestinationWeight(double alpha) {
 void HnnExperiment::setActionInstructorRate(double rate) {
     FWParameterCheck::inRange(*this, "actionInstructorRate", "G's learning rate", rate, 0, 1);
     FWParameterCheck::assign(*this, settings_.learning.actionInstructorRate, rate);
+}
+
+void HnnExperiment::setMessageCutoff(double cutoff) {
+    FWParameterCheck::inRange(*this, "messageCutoff", "the relative cut of the network's messages", cutoff, 0,
+                              maximumCutoff);
+    FWParameterCheck::assign(*this, settings_.messageCutoff, cutoff);
 }
 
 void HnnExperiment::setRandomActions(int count) {

@@ -47,6 +47,10 @@ public:
     void setDestinationWeight(double alpha);
     double actionInstructorRate() const { return settings_.learning.actionInstructorRate; }
     void setActionInstructorRate(double rate);
+    // Terms of a contraction below this fraction of the largest are dropped
+    // (HnnNetwork::setRelativeCutoff); 0 computes every term.
+    double messageCutoff() const { return settings_.messageCutoff; }
+    void setMessageCutoff(double cutoff);
     int randomActions() const { return settings_.exploration.randomActions; }
     void setRandomActions(int count);
     int stepsPerGoal() const { return settings_.exploration.stepsPerGoal; }
@@ -57,6 +61,7 @@ public:
 
     static constexpr int maximumWorlds = 1000000;
     static constexpr long maximumSteps = 1000000000L;
+    static constexpr double maximumCutoff = 0.5;
 
     // The run's settings with the world's noise filled in.
     HnnRunSettings runSettings() const;

@@ -14,6 +14,7 @@ HnnRunResult runHnnWorld(const NavigationGraph& world, const HnnRunSettings& set
 HnnRunResult runHnnTraining(HnnNetwork& network, const NavigationGraph& world, const HnnRunSettings& settings,
                             std::uint64_t seed, const std::atomic<bool>* cancel,
                             const HnnEvaluationCallback& onEvaluation, const HnnStepObserver& onStep) {
+    network.setRelativeCutoff(settings.messageCutoff);
     HnnLearner learner(network, settings.learning);
     PortableRandom random(seed);
     HnnExplorer explorer(world, settings.exploration, random.below(world.positions));

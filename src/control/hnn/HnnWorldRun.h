@@ -19,6 +19,9 @@ struct HnnRunSettings {
     long evaluationInterval = 2000;  // path penalties measured every this many steps
     double trainingNoise = 0;        // probability the executed action is a random one
     double evaluationNoise = 0;      // the same, in eq. 4.15's known outcomes
+    // The network's message cut (HnnNetwork::setRelativeCutoff); 0 computes
+    // every term.
+    double messageCutoff = HnnNetwork::defaultRelativeCutoff;
 };
 
 // One world trained from scratch and evaluated along the way.

@@ -1,5 +1,6 @@
 // A whole training run of §4.6 on small worlds, and batches of them.
 #include "control/hnn/HnnBatch.h"
+#include "control/hnn/HnnExperiment.h"
 #include "control/hnn/HnnExplorer.h"
 #include "control/hnn/HnnWorldRun.h"
 #include "datasources/worlds/PortableRandom.h"
@@ -54,6 +55,29 @@ TEST(HnnRun, IsDeterministicInItsSeed) {
     EXPECT_EQ(a.meanPenalty, b.meanPenalty);
     EXPECT_NE(a.policy, c.policy);
     EXPECT_EQ(a.evaluationSteps, (std::vector<long>{500, 1000, 1500, 2000}));
+}
+
+TEST(HnnRun, TheMessageCutoffIsTheRunsSettingAndChangesTheRun) {
+    const NavigationGraph world = openGrid();
+    HnnRunSettings settings = smallRun(2000);
+    EXPECT_EQ(settings.messageCutoff, HnnNetwork::defaultRelativeCutoff);
+    HnnNetwork network(HnnShape{9, {9, 4, 2}, 4});
+    settings.messageCutoff = 0;
+    const HnnRunResult everyTerm = runHnnTraining(network, world, settings, 5);
+    EXPECT_EQ(network.relativeCutoff(), 0.0);
+    // The cut drops terms that the run with every term adds: another policy.
+    EXPECT_NE(everyTerm.policy, runHnnWorld(world, smallRun(2000), 5).policy);
+
+    HnnExperiment experiment(QStringLiteral("e"));
+    experiment.setMessageCutoff(0.01);
+    EXPECT_EQ(experiment.runSettings().messageCutoff, 0.01);
+    try {
+        experiment.setMessageCutoff(0.6);
+        ADD_FAILURE() << "a cutoff above the maximum was accepted";
+    } catch (const FWError& e) {
+        EXPECT_NE(std::string(e.what()).find("messageCutoff"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(experiment.messageCutoff(), 0.01);
 }
 
 TEST(HnnRun, AStepObserverSeesEveryStepAndChangesNothing) {
