@@ -77,35 +77,6 @@ Round recordRound(TrainingSetup& setup, const std::vector<RecordingTrainer*>& re
     return round;
 }
 
-// Model (e) in small: F(A, A+1, H) G(H, S, M), H hidden; few states, so the
-// 1500 points repeat their patterns many times.
-struct HiddenVariableModel {
-    TrainingSetup setup{QStringList{"a", "a1", "s", "m"}};
-    FactorNode *f1 = nullptr, *f2 = nullptr;
-    std::set<std::tuple<int, int, int, int>> patterns;
-
-    HiddenVariableModel() {
-        VariableNode* a = setup.observed("a", 5);
-        VariableNode* a1 = setup.observed("a1", 5);
-        VariableNode* s = setup.observed("s", 3);
-        VariableNode* m = setup.observed("m", 3);
-        VariableNode* h = setup.hidden("h", 3);
-        f1 = setup.graph->addFactor("F", {a, a1, h});
-        f2 = setup.graph->addFactor("G", {h, s, m});
-        f1->fillRandom(1);
-        f2->fillRandom(2);
-        std::mt19937 random(5);
-        std::uniform_int_distribution<int> state5(0, 4), state3(0, 2), noise(0, 9);
-        for (int i = 0; i < 1500; ++i) {
-            const int av = state5(random), sv = state3(random), mv = state3(random);
-            int next = (av + sv + mv - 2 + 5) % 5;
-            if (noise(random) == 0) next = state5(random);
-            setup.append({av, next, sv, mv});
-            patterns.emplace(av, next, sv, mv);
-        }
-    }
-};
-
 TEST(GroupedEvidence, HiddenVariableForestGivesThePointByPointExpectedCounts) {
     HiddenVariableModel model;
     std::vector<RecordingTrainer*> recorders;

@@ -70,28 +70,12 @@ TEST(LikelihoodMaximisation, GradientAscentRaisesTheLogLikelihoodOfAFullyObserve
     EXPECT_LE(after, optimum + 1e-9 * std::abs(optimum));  // counting is the maximum
 }
 
-// The factorisation of Fig. 3.9 / eq. 3.6: F(A, A+1, H) G(H, S, M), H hidden,
-// with small state counts; the data follow a noisy pendulum-like rule
-// A+1 = A + S + M - 2 (mod 5).
+// The factorisation of Fig. 3.9 / eq. 3.6 (HiddenVariableModel).
 TEST(LikelihoodMaximisation, EmNeverLowersTheLogLikelihoodWithHiddenVariables) {
-    TrainingSetup setup({"a", "a1", "s", "m"});
-    VariableNode* a = setup.observed("a", 5);
-    VariableNode* a1 = setup.observed("a1", 5);
-    VariableNode* s = setup.observed("s", 3);
-    VariableNode* m = setup.observed("m", 3);
-    VariableNode* h = setup.hidden("h", 3);
-    FactorNode* f1 = setup.graph->addFactor("F", {a, a1, h});
-    FactorNode* f2 = setup.graph->addFactor("G", {h, s, m});
-    f1->fillRandom(1);  // symmetric starts would leave the hidden states indistinguishable
-    f2->fillRandom(2);
-    std::mt19937 random(5);
-    std::uniform_int_distribution<int> state5(0, 4), state3(0, 2), noise(0, 9);
-    for (int i = 0; i < 1500; ++i) {
-        const int av = state5(random), sv = state3(random), mv = state3(random);
-        int next = (av + sv + mv - 2 + 5) % 5;
-        if (noise(random) == 0) next = state5(random);
-        setup.append({av, next, sv, mv});
-    }
+    HiddenVariableModel model;
+    TrainingSetup& setup = model.setup;
+    FactorNode* f1 = model.f1;
+    FactorNode* f2 = model.f2;
     for (FactorNode* f : {f1, f2}) {
         auto* em = new EMTrainer(QStringLiteral("em ") + f->name(), setup.trainer);
         em->setFactor(f);

@@ -17,6 +17,8 @@
 
 #include <memory>
 #include <random>
+#include <set>
+#include <tuple>
 #include <vector>
 
 struct TrainingSetup {
@@ -74,4 +76,36 @@ private:
     std::vector<int> dims_;
     std::discrete_distribution<std::size_t> distribution_;
     std::mt19937 random_;
+};
+
+// Model (e) in small (Fig. 3.9 / eq. 3.6): F(A, A+1, H) G(H, S, M), H
+// hidden, random starting tables (symmetric ones would leave the hidden
+// states indistinguishable), and 1500 points of a noisy pendulum-like rule
+// A+1 = A + S + M - 2 (mod 5); few states, so the points repeat their
+// patterns many times.
+struct HiddenVariableModel {
+    TrainingSetup setup{QStringList{"a", "a1", "s", "m"}};
+    FactorNode *f1 = nullptr, *f2 = nullptr;
+    std::set<std::tuple<int, int, int, int>> patterns;
+
+    HiddenVariableModel() {
+        VariableNode* a = setup.observed("a", 5);
+        VariableNode* a1 = setup.observed("a1", 5);
+        VariableNode* s = setup.observed("s", 3);
+        VariableNode* m = setup.observed("m", 3);
+        VariableNode* h = setup.hidden("h", 3);
+        f1 = setup.graph->addFactor("F", {a, a1, h});
+        f2 = setup.graph->addFactor("G", {h, s, m});
+        f1->fillRandom(1);
+        f2->fillRandom(2);
+        std::mt19937 random(5);
+        std::uniform_int_distribution<int> state5(0, 4), state3(0, 2), noise(0, 9);
+        for (int i = 0; i < 1500; ++i) {
+            const int av = state5(random), sv = state3(random), mv = state3(random);
+            int next = (av + sv + mv - 2 + 5) % 5;
+            if (noise(random) == 0) next = state5(random);
+            setup.append({av, next, sv, mv});
+            patterns.emplace(av, next, sv, mv);
+        }
+    }
 };
