@@ -24,8 +24,8 @@ bool normalisedInto(const std::vector<double>& x, double weight, std::vector<dou
 
 }  // namespace
 
-FGC_HNN_VECTOR_CLONES void significantEntries(const std::vector<double>& x, std::vector<int>& indices,
-                                              double relativeCutoff) {
+FGC_HNN_VECTOR_CLONES double significantEntries(const std::vector<double>& x, std::vector<int>& indices,
+                                                double relativeCutoff) {
     indices.clear();
     double largest = 0;  // a maximum does not depend on the order: the same on every clone
     const double* v = x.data();
@@ -35,6 +35,7 @@ FGC_HNN_VECTOR_CLONES void significantEntries(const std::vector<double>& x, std:
     const double cutoff = std::max(negligible, relativeCutoff * largest);
     for (std::size_t i = 0; i < x.size(); ++i)
         if (x[i] > cutoff) indices.push_back(static_cast<int>(i));
+    return largest;
 }
 
 namespace {
@@ -52,12 +53,9 @@ FGC_HNN_VECTOR_CLONES void contract(const std::vector<double>& table, int rows, 
                                     const std::vector<double>& s, const std::vector<double>& p,
                                     std::vector<double>& out, double relativeCutoff) {
     thread_local std::vector<int> activeS, activeP;
-    significantEntries(s, activeS, relativeCutoff);
-    significantEntries(p, activeP, relativeCutoff);
+    const double largestS = significantEntries(s, activeS, relativeCutoff);
+    const double largestP = significantEntries(p, activeP, relativeCutoff);
     out.assign(sz(columns), 0.0);
-    double largestS = 0, largestP = 0;
-    for (const int j : activeS) largestS = std::max(largestS, s[sz(j)]);
-    for (const int i : activeP) largestP = std::max(largestP, p[sz(i)]);
     // A pair whose weight is below the cutoff of the largest pair's adds no
     // term either: s is a soft code over (nearly) every state above, so the
     // entries' own cut leaves most pairs in.

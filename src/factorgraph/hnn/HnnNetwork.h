@@ -48,8 +48,9 @@ struct HnnMap {
 };
 
 // The indices of x's entries above relativeCutoff times its largest (and
-// above 1e-12): the terms a contraction with x has to add.
-void significantEntries(const std::vector<double>& x, std::vector<int>& indices, double relativeCutoff);
+// above 1e-12): the terms a contraction with x has to add. Returns the
+// largest entry (0 for an empty or all-zero x).
+double significantEntries(const std::vector<double>& x, std::vector<int>& indices, double relativeCutoff);
 
 class HnnNetwork {
 public:
