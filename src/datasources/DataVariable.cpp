@@ -36,7 +36,7 @@ void DataVariable::serializeParameters(FWParameterSynchronizationInterface& arch
         archive.synchronize(QStringLiteral("circular"), circular);
         archive.synchronize(QStringLiteral("encoding"), encoding, {"singleState", "populationCode", "linear"});
         archive.synchronize(QStringLiteral("decay"), decay, FWParameterOptions::range(minimumDecay, maximumDecay));
-        archive.synchronize(QStringLiteral("decoder"), decoder, {"maximum", "mean", "circularMean"});
+        archive.synchronize(QStringLiteral("decoder"), decoder, {"maximum", "mean", "circularMean", "peakMean"});
         archive.closeSection();
         if (archive.isLoading()) {
             setQuantity(quantity);
@@ -196,6 +196,26 @@ double DataVariable::decode(const std::vector<double>& message) const {
         double angle = std::atan2(s, c);
         if (angle < 0) angle += 2 * pi;
         return minimum_ + angle / (2 * pi) * period;
+    }
+    case Decoder::PeakMean: {
+        const int peak = static_cast<int>(std::max_element(message.begin(), message.end()) - message.begin());
+        // Offsets from the peak's centre, so that a circular variable's
+        // neighbours across the wrap count as neighbours.
+        double weight = 0, offset = 0;
+        for (int step = -1; step <= 1; ++step) {
+            int i = peak + step;
+            if (circular_) i = (i + states_) % states_;
+            else if (i < 0 || i >= states_) continue;
+            const double p = message[static_cast<std::size_t>(i)];
+            weight += p;
+            offset += p * step * width();
+        }
+        double value = centre(peak) + offset / weight;
+        if (circular_) {
+            const double period = maximum_ - minimum_;
+            value = minimum_ + std::fmod(value - minimum_ + period, period);
+        }
+        return value;
     }
     }
     return centre(0);

@@ -21,15 +21,17 @@ class DataModel;
 //  - Linear: weights 1 - t and t on the two nearest centres (t the fractional
 //    position between them).
 // Decoders (message -> value): Maximum (centre of the largest entry), Mean
-// (probability-weighted centre) and CircularMean (the angle of the
-// probability-weighted sum of unit vectors, Fig. 3.3 d).
+// (probability-weighted centre), CircularMean (the angle of the
+// probability-weighted sum of unit vectors, Fig. 3.3 d) and PeakMean (the
+// weighted centre of the largest entry and its two neighbours: finer than
+// Maximum, and unlike Mean it does not average two separate modes).
 //
 // The value is the model's quantity `quantity`, `timeShift` data steps in
 // the future (A+1 is the angle timeShift steps later, §3.2.4).
 class DataVariable : public FWConnectorClass, public EvidenceSource {
 public:
     enum class Encoding { SingleState, PopulationCode, Linear };
-    enum class Decoder { Maximum, Mean, CircularMean };
+    enum class Decoder { Maximum, Mean, CircularMean, PeakMean };
 
     explicit DataVariable(const QString& name = QString(), FWSerializable* parent = nullptr);
 

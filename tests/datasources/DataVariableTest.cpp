@@ -80,6 +80,35 @@ TEST(DataVariable, DecodersMaximumMeanAndCircularMean) {
     EXPECT_THROW(v.decode({1, 2}), FWError);
 }
 
+TEST(DataVariable, PeakMeanAveragesThePeakAndItsNeighboursOnly) {
+    DataVariable v;
+    v.setRange(0, 100);
+    v.setStates(10);  // centres 5, 15, ..., 95
+    v.setDecoder(DataVariable::Decoder::PeakMean);
+    std::vector<double> m(10, 0.0);
+    m[2] = 0.3;  // a mode at 25 and its neighbour at 35
+    m[3] = 0.1;
+    m[8] = 0.25;  // a second mode far away, which Mean would average in
+    m[9] = 0.35;
+    EXPECT_NEAR(v.decode(m), (0.25 * 85 + 0.35 * 95) / 0.6, 1e-9);  // the peak is 95: only 85 and 95 count
+    m[9] = 0.0;
+    m[2] = 0.4;
+    EXPECT_NEAR(v.decode(m), (0.4 * 25 + 0.1 * 35) / 0.5, 1e-9);
+    v.setDecoder(DataVariable::Decoder::Mean);
+    EXPECT_GT(v.decode(m), 40);  // the mean lies between the modes, where neither puts weight
+    // A circular variable's neighbours wrap: peak at 15 with weight on 375 = 15 - 30.
+    DataVariable a;
+    makeAngle(a, 12, DataVariable::Encoding::SingleState);  // centres 15, 45, ..., 345
+    a.setDecoder(DataVariable::Decoder::PeakMean);
+    std::vector<double> c(12, 0.0);
+    c[0] = 0.6;
+    c[11] = 0.4;
+    EXPECT_NEAR(a.decode(c), 3, 1e-9);  // 15 - 0.4 * 30
+    c[0] = 0.2;
+    c[11] = 0.8;
+    EXPECT_NEAR(a.decode(c), 351, 1e-9);  // 345 + 0.2 * 30
+}
+
 TEST(DataVariable, EmptyRangeIsAClearError) {
     DataVariable v;
     try {

@@ -1,10 +1,15 @@
-// fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--decay D] [--iterations N] [--maximum]
+// fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--decay D] [--iterations N]
+//                     [--maximum | --peak-mean] [--linear-target] [--empirical]
 // fgc-katana-diagnose --wiring "X,Y,H1; ..." [--hidden H1 H2] [--rounds N] [--targets N]
 // Where the factor-graph controller's error comes from, on a trained
 // Katana setup (fgcontrol-cli run ... --save TRAINED.xml):
 //  - "at target": the arm already at a target pose; the tip error of the
 //    decision (a controller at rest there would stay; its error is the
 //    model's bias at that pose);
+//  - with --empirical, the same controller on the training data's own
+//    frequency table over the seven discretised variables in place of the
+//    graph: what a model that learnt the data perfectly would do, i.e. the
+//    ceiling of any model on these variables and this data;
 //  - "from home": one decision from the home pose;
 //  - "quantised": the tip error of the target pose with every angle moved
 //    to its bin centre (the floor the discretisation alone sets).
@@ -27,6 +32,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <random>
 #include <vector>
@@ -36,6 +42,82 @@ double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0 : v[v.size() / 2];
 }
+
+// The controller of §3.7.3 on the empirical joint distribution of the
+// arm's recorded trace: step 4's messages are the trace's frequencies of
+// each angle state given the target's X, Y, Z states, weighted by the
+// population codes of the other angles.
+class EmpiricalPolicy : public KatanaPolicy {
+public:
+    EmpiricalPolicy(const KatanaBaseModel& arm, const KatanaController& controller)
+        : arm_(arm), iterations_(controller.iterations()), decay_(controller.angleDecay()),
+          assumedChange_(controller.assumedChangeDegrees() * 3.14159265358979323846 / 180),
+          linearTarget_(controller.targetEncoding() == KatanaController::TargetEncoding::Linear) {
+        const QStringList names = KatanaBaseModel::standardVariableNames();
+        for (const QString& name : names) variables_.push_back(arm.variable(name));
+        std::vector<int> columns;
+        for (const DataVariable* v : variables_) columns.push_back(arm.columnOf(v->quantity()));
+        for (int step = 0; step < arm.recordedSteps(); ++step) {
+            Row row;
+            for (int k = 0; k < 7; ++k) row.states[k] = variables_[k]->stateOf(arm.recorded(step, columns[k]));
+            rows_[cartesianKey(row.states[0], row.states[1], row.states[2])].push_back(row);
+        }
+    }
+    const char* policyName() const override { return "empirical table"; }
+    katana::JointAngles decide(const katana::Point& target, const katana::JointAngles& current) override {
+        // The rows of the target's bin (single-state code) or of the bins
+        // the linear code of each coordinate touches, with its weights.
+        const double cartesian[3] = {target.x, target.y, target.z};
+        const bool linear = linearTarget_;
+        std::vector<std::vector<double>> targetCodes;
+        for (int k = 0; k < 3; ++k)
+            targetCodes.push_back(variables_[k]->encode(
+                cartesian[k], linear ? DataVariable::Encoding::Linear : DataVariable::Encoding::SingleState, 1));
+        std::vector<std::pair<const Row*, double>> candidates;
+        for (const auto& [key, rows] : rows_) {
+            const double w = targetCodes[0][static_cast<std::size_t>(rows.front().states[0])] *
+                             targetCodes[1][static_cast<std::size_t>(rows.front().states[1])] *
+                             targetCodes[2][static_cast<std::size_t>(rows.front().states[2])];
+            if (w > 0)
+                for (const Row& row : rows) candidates.emplace_back(&row, w);
+        }
+        if (candidates.empty()) return current;  // the target's bin never occurred in the data
+        katana::JointAngles assumed = current, decided = current;
+        for (int iteration = 0; iteration < iterations_; ++iteration) {
+            std::vector<std::vector<double>> codes(katana::jointCount);
+            for (int j = 0; j < katana::jointCount; ++j)
+                codes[j] = variables_[3 + j]->encode(assumed[j], DataVariable::Encoding::PopulationCode, decay_);
+            katana::JointAngles result = assumed;
+            for (int j = 0; j < katana::jointCount; ++j) {
+                // The message to angle j: the code of every other angle, not its own.
+                std::vector<double> message(static_cast<std::size_t>(variables_[3 + j]->states()), 0.0);
+                for (const auto& [row, targetWeight] : candidates) {
+                    double weight = targetWeight;
+                    for (int i = 0; i < katana::jointCount; ++i)
+                        if (i != j) weight *= codes[i][static_cast<std::size_t>(row->states[3 + i])];
+                    message[static_cast<std::size_t>(row->states[3 + j])] += weight;
+                }
+                result[j] = variables_[3 + j]->decode(message);
+            }
+            decided = katana::clampToRanges(result);
+            const double change = katana::largestChange(assumed, decided);
+            assumed = change <= assumedChange_ ? decided : katana::interpolate(assumed, decided, assumedChange_ / change);
+        }
+        return decided;
+    }
+
+private:
+    struct Row {
+        int states[7];
+    };
+    static int cartesianKey(int x, int y, int z) { return (x * 1000 + y) * 1000 + z; }
+    const KatanaBaseModel& arm_;
+    std::vector<const DataVariable*> variables_;
+    std::map<int, std::vector<Row>> rows_;
+    int iterations_;
+    double decay_, assumedChange_;
+    bool linearTarget_;
+};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,7 +127,7 @@ int main(int argc, char** argv) {
     int hidden1 = 20, hidden2 = 15, rounds = 200;
     int targets = 200, iterations = 0;
     double decay = 0;
-    bool maximum = false;
+    bool maximum = false, peakMean = false, linearTarget = false, empirical = false;
     QStringList positional;
     for (int i = 0; i < args.size(); ++i) {
         if (args[i] == "--experiment" && i + 1 < args.size()) experimentName = args[++i];
@@ -53,6 +135,9 @@ int main(int argc, char** argv) {
         else if (args[i] == "--decay" && i + 1 < args.size()) decay = args[++i].toDouble();
         else if (args[i] == "--iterations" && i + 1 < args.size()) iterations = args[++i].toInt();
         else if (args[i] == "--maximum") maximum = true;
+        else if (args[i] == "--peak-mean") peakMean = true;
+        else if (args[i] == "--linear-target") linearTarget = true;
+        else if (args[i] == "--empirical") empirical = true;
         else if (args[i] == "--wiring" && i + 1 < args.size()) wiring = args[++i];
         else if (args[i] == "--rounds" && i + 1 < args.size()) rounds = args[++i].toInt();
         else if (args[i] == "--hidden" && i + 2 < args.size()) {
@@ -63,7 +148,8 @@ int main(int argc, char** argv) {
     }
     if (positional.size() != (wiring.isEmpty() ? 1 : 0) || targets < 1) {
         std::cerr << "usage: fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--decay D]\n"
-                     "                           [--iterations N] [--maximum]\n"
+                     "                           [--iterations N] [--maximum | --peak-mean] [--linear-target]\n"
+                     "                           [--empirical]\n"
                      "       fgc-katana-diagnose --wiring W [--hidden H1 H2] [--rounds N] [--targets N]\n";
         return 2;
     }
@@ -105,9 +191,32 @@ int main(int argc, char** argv) {
         KatanaBaseModel& arm = *e->arm();
         if (decay > 0) controller.setAngleDecay(decay);
         if (iterations > 0) controller.setIterations(iterations);
-        if (maximum)
+        if (maximum || peakMean)
             for (int j = 0; j < katana::jointCount; ++j)
-                arm.variable(QString::fromLatin1(katana::joints()[j].name))->setDecoder(DataVariable::Decoder::Maximum);
+                arm.variable(QString::fromLatin1(katana::joints()[j].name))
+                    ->setDecoder(maximum ? DataVariable::Decoder::Maximum : DataVariable::Decoder::PeakMean);
+        e->evaluation()->setTargetCount(targets);
+        if (linearTarget) controller.setTargetEncoding(KatanaController::TargetEncoding::Linear);
+        if (!empirical && (decay > 0 || iterations > 0 || maximum || peakMean || linearTarget)) {
+            // The whole reaching test with the changed controller.
+            const KatanaEvaluation::Result result = e->evaluation()->run(arm, controller);
+            const QJsonObject m = KatanaEvaluation::metrics(result, arm);
+            std::cout << "controller: median error " << m.value("median_final_error_mm").toDouble() << " mm, mean "
+                      << m.value("mean_final_error_mm").toDouble() << " mm, within one bin "
+                      << m.value("fraction_within_one_bin").toDouble() << ", stopped early "
+                      << m.value("fraction_stopped_early").toDouble() << "\n";
+        }
+        if (empirical) {
+            EmpiricalPolicy policy(arm, controller);
+            const KatanaEvaluation::Result result = e->evaluation()->run(arm, policy);
+            const QJsonObject m = KatanaEvaluation::metrics(result, arm);
+            std::cout << "empirical table of " << arm.recordedSteps() << " points: median error "
+                      << m.value("median_final_error_mm").toDouble() << " mm, mean "
+                      << m.value("mean_final_error_mm").toDouble() << " mm, within one bin "
+                      << m.value("fraction_within_one_bin").toDouble() << ", stopped early "
+                      << m.value("fraction_stopped_early").toDouble() << "\n";
+            return 0;
+        }
         std::mt19937_64 random(static_cast<std::uint64_t>(e->evaluation()->targetSeed()));
         std::vector<double> atTarget, fromHome, quantised;
         for (int k = 0; k < targets; ++k) {

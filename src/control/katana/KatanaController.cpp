@@ -34,15 +34,18 @@ void KatanaController::serializeParameters(FWParameterSynchronizationInterface& 
         synchronizeConnectedSerializable(archive, &arm_);
         int iterations = iterations_;
         double change = assumedChangeDegrees_, decay = angleDecay_;
+        TargetEncoding targetEncoding = targetEncoding_;
         archive.synchronize(QStringLiteral("iterations"), iterations, FWParameterOptions::range(1, maximumIterations));
         archive.synchronize(QStringLiteral("assumedChangeDegrees"), change, FWParameterOptions::range(1e-6, 180));
         archive.synchronize(QStringLiteral("angleDecay"), decay,
                             FWParameterOptions::range(DataVariable::minimumDecay, DataVariable::maximumDecay));
+        archive.synchronize(QStringLiteral("targetEncoding"), targetEncoding, {"singleState", "linear"});
         archive.closeSection();
         if (archive.isLoading()) {
             setIterations(iterations);
             setAssumedChangeDegrees(change);
             setAngleDecay(decay);
+            setTargetEncoding(targetEncoding);
         }
     }
 }
@@ -64,6 +67,10 @@ void KatanaController::setAngleDecay(double decay) {
     FWParameterCheck::inRange(*this, "angleDecay", "the population code's decay", decay, DataVariable::minimumDecay,
                               DataVariable::maximumDecay);
     FWParameterCheck::assign(*this, angleDecay_, decay);
+}
+
+void KatanaController::setTargetEncoding(TargetEncoding encoding) {
+    FWParameterCheck::assign(*this, targetEncoding_, encoding);
 }
 
 std::vector<KatanaController::Observed> KatanaController::observed() const {
@@ -107,7 +114,14 @@ void KatanaController::validate() const {
 bool KatanaController::infer(const std::vector<Observed>& vars, const katana::Point& target,
                              const katana::JointAngles& angles, katana::JointAngles& result) {
     const double cartesian[cartesianCount] = {target.x, target.y, target.z};
-    for (int k = 0; k < cartesianCount; ++k) vars[k].variable->setValue(cartesian[k]);
+    for (int k = 0; k < cartesianCount; ++k) {
+        if (targetEncoding_ == TargetEncoding::SingleState) {
+            vars[k].variable->setValue(cartesian[k]);
+        } else {
+            vars[k].variable->clearValue();
+            vars[k].node->setSoftEvidence(vars[k].variable->encode(cartesian[k], DataVariable::Encoding::Linear, 1));
+        }
+    }
     for (int j = 0; j < katana::jointCount; ++j) {
         const Observed& o = vars[cartesianCount + j];
         // The DataVariable stays without a value so that the node uses the
@@ -165,7 +179,8 @@ katana::JointAngles KatanaController::decide(const katana::Point& target, const 
         }
     }
     // Leave the graph as the data variables describe it.
-    for (int j = 0; j < katana::jointCount; ++j) vars[cartesianCount + j].node->clearEvidence();
+    for (std::size_t k = 0; k < vars.size(); ++k)
+        if (static_cast<int>(k) >= cartesianCount || targetEncoding_ != TargetEncoding::SingleState) vars[k].node->clearEvidence();
     for (int k = 0; k < cartesianCount; ++k) vars[k].variable->clearValue();
     return decided;
 }

@@ -11,7 +11,9 @@ class KatanaBaseModel;
 class VariableNode;
 
 // The iterative factor-graph controller of §3.7.3. One decision:
-//  1. clamp X, Y, Z to the target (single-state messages) and feed each
+//  1. clamp X, Y, Z to the target (single-state messages; with
+//     targetEncoding Linear, weights on the two nearest states instead, so
+//     that the graph sees where in its bin the target lies) and feed each
 //     angle A1–A4 as a gradient-shaped population code around the current
 //     angle (exp(−angleDecay · d / bin width), §3.5);
 //  2. run BP on the linked graph and decode, for every angle, the message
@@ -48,6 +50,11 @@ public:
     // In [DataVariable::minimumDecay, DataVariable::maximumDecay].
     double angleDecay() const { return angleDecay_; }
     void setAngleDecay(double decay);
+    // How the target's X, Y, Z enter: one state (§3.7.3, the default) or
+    // the DataVariable's linear two-state code.
+    enum class TargetEncoding { SingleState, Linear };
+    TargetEncoding targetEncoding() const { return targetEncoding_; }
+    void setTargetEncoding(TargetEncoding encoding);
     /// @}
 
     static constexpr int maximumIterations = 1000;
@@ -85,6 +92,7 @@ private:
     int iterations_ = 5;
     double assumedChangeDegrees_ = 17;
     double angleDecay_ = 1.0;
+    TargetEncoding targetEncoding_ = TargetEncoding::SingleState;
     bool lastDecisionFailed_ = false;
     Messages lastMessages_;
 };

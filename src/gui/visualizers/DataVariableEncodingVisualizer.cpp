@@ -36,6 +36,7 @@ QString decoderName(DataVariable::Decoder d) {
     case DataVariable::Decoder::Maximum: return QStringLiteral("maximum");
     case DataVariable::Decoder::Mean: return QStringLiteral("mean");
     case DataVariable::Decoder::CircularMean: return QStringLiteral("circular mean");
+    case DataVariable::Decoder::PeakMean: return QStringLiteral("mean around the peak");
     }
     return QString();
 }

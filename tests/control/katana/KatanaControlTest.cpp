@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace {
@@ -145,6 +146,36 @@ TEST(KatanaController, IteratingMovesTheDecisionFurtherThanOnePass) {
     // population code; feeding the predicted pose back moves it away.
     EXPECT_GT(katana::largestChange(five, home), katana::largestChange(once, home) * 0.99);
     EXPECT_NE(once, five);
+}
+
+TEST(KatanaController, ALinearTargetCodeWeighsTheTwoNearestStatesAndIsSaved) {
+    TrainedArm t;
+    const katana::Point target{300, 200, 100};
+    const katana::JointAngles single = t.controller->decide(target, katana::homePose());
+    // Single-state: one entry of each Cartesian input.
+    for (int k = 0; k < 3; ++k) {
+        const std::vector<double>& in = t.controller->lastMessages().inputs[static_cast<std::size_t>(k)];
+        EXPECT_EQ(std::count_if(in.begin(), in.end(), [](double p) { return p > 0; }), 1) << k;
+    }
+    t.controller->setTargetEncoding(KatanaController::TargetEncoding::Linear);
+    const katana::JointAngles linear = t.controller->decide(target, katana::homePose());
+    const char* names[] = {"X", "Y", "Z"};
+    const double values[] = {target.x, target.y, target.z};
+    for (int k = 0; k < 3; ++k) {
+        const DataVariable* v = t.arm->variable(QLatin1String(names[k]));
+        EXPECT_EQ(t.controller->lastMessages().inputs[static_cast<std::size_t>(k)],
+                  v->encode(values[k], DataVariable::Encoding::Linear, 1))
+            << names[k];
+    }
+    EXPECT_NE(single, linear);  // the position inside the bin changes the decision
+    // The soft evidence is taken off again, as the clamped values are.
+    for (VariableNode* node : t.parts.graph->variables()) EXPECT_TRUE(node->localEvidence().empty());
+    for (const char* name : names) EXPECT_FALSE(t.arm->variable(QLatin1String(name))->hasValue());
+
+    auto loaded = roundTrip(t.root);
+    auto* back = dynamic_cast<KatanaController*>(loaded->findByName(QStringLiteral("controller")));
+    ASSERT_NE(back, nullptr);
+    EXPECT_EQ(back->targetEncoding(), KatanaController::TargetEncoding::Linear);
 }
 
 TEST(KatanaController, BrokenLinksAndMismatchedVariablesAreNamed) {
