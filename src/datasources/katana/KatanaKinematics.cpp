@@ -133,25 +133,51 @@ ArmPoints armPoints(const JointAngles& angles) {
 
 Point tipPosition(const JointAngles& angles) { return armPoints(angles).tcp; }
 
-std::string collisionOf(const JointAngles& angles, const CollisionLimits& limits) {
+namespace {
+// The filter's rules on one configuration: the first rule it breaks (in
+// the order table, base column, self-clearance) and how far the arm is
+// inside the deepest forbidden region, in mm (0 when safe).
+struct FilterVerdict {
+    std::string firstCollision;
+    double depth = 0;
+};
+
+FilterVerdict judge(const JointAngles& angles, const CollisionLimits& limits) {
+    FilterVerdict verdict;
+    const auto breaks = [&verdict](double depth, const std::string& why) {
+        if (!(depth > 0)) return;
+        if (verdict.firstCollision.empty()) verdict.firstCollision = why;
+        verdict.depth = std::max(verdict.depth, depth);
+    };
     const ArmPoints p = armPoints(angles);
     const double lowest = -basePlateDepth + limits.tableMargin;
     const std::pair<const char*, const Point*> watched[] = {
         {"the elbow (J3)", &p.elbow}, {"the wrist (J4)", &p.wrist}, {"the gripper centre", &p.tcp}};
     for (const auto& [name, point] : watched)
         if (point->z < lowest)
-            return std::string(name) + " would be " + millimetres(point->z + basePlateDepth) +
-                   " above the table (the filter keeps " + millimetres(limits.tableMargin) + ")";
+            breaks(lowest - point->z, std::string(name) + " would be " + millimetres(point->z + basePlateDepth) +
+                                          " above the table (the filter keeps " + millimetres(limits.tableMargin) +
+                                          ")");
     for (const auto& [name, point] : {watched[1], watched[2]}) {
         const double radial = std::hypot(point->x, point->y);
         if (point->z < 0 && radial < limits.baseColumnRadius)
-            return std::string(name) + " would be " + millimetres(radial) +
-                   " from the base axis, inside the base column";
+            breaks(limits.baseColumnRadius - radial, std::string(name) + " would be " + millimetres(radial) +
+                                                         " from the base axis, inside the base column");
     }
     const double clearance = segmentDistance(p.wrist, p.tcp, p.shoulder, p.elbow);
     if (clearance < limits.selfClearance)
-        return "the gripper would come " + millimetres(clearance) + " close to the upper arm";
-    return {};
+        breaks(limits.selfClearance - clearance,
+               "the gripper would come " + millimetres(clearance) + " close to the upper arm");
+    return verdict;
+}
+}  // namespace
+
+std::string collisionOf(const JointAngles& angles, const CollisionLimits& limits) {
+    return judge(angles, limits).firstCollision;
+}
+
+double collisionDepth(const JointAngles& angles, const CollisionLimits& limits) {
+    return judge(angles, limits).depth;
 }
 
 std::string workspaceProblem(const Point& target, const CollisionLimits& limits) {
@@ -183,14 +209,19 @@ double largestChange(const JointAngles& from, const JointAngles& to) {
 
 double safeFractionOfPath(const JointAngles& from, const JointAngles& to, const CollisionLimits& limits,
                           double stepRadians) {
-    if (!isSafe(from, limits)) return 0;
     const double change = largestChange(from, to);
     const int samples = std::max(1, static_cast<int>(std::ceil(change / std::max(stepRadians, 1e-6))));
-    double lastSafe = 0;
+    // An arm already inside a forbidden region (the encoders' rounding can
+    // leave it a fraction of a millimetre past the last safe sample) may move
+    // as long as it does not go deeper: a move out of a collision causes none.
+    double depth = collisionDepth(from, limits);
+    double lastAllowed = 0;
     for (int k = 1; k <= samples; ++k) {
         const double t = double(k) / samples;
-        if (!isSafe(interpolate(from, to, t), limits)) return lastSafe;
-        lastSafe = t;
+        const double d = collisionDepth(interpolate(from, to, t), limits);
+        if (d > 0 && d >= depth) return lastAllowed;
+        depth = d;
+        lastAllowed = t;
     }
     return 1;
 }

@@ -100,6 +100,9 @@ std::string collisionOf(const JointAngles& angles, const CollisionLimits& limits
 inline bool isSafe(const JointAngles& angles, const CollisionLimits& limits) {
     return collisionOf(angles, limits).empty();
 }
+// How far (mm) the arm is inside the deepest region the filter forbids;
+// 0 when it is safe.
+double collisionDepth(const JointAngles& angles, const CollisionLimits& limits);
 
 // Empty when `target` can be the gripper centre of some configuration as far
 // as distance goes (within `reach` of the shoulder, above the table plus the
@@ -109,7 +112,10 @@ std::string workspaceProblem(const Point& target, const CollisionLimits& limits)
 // The fraction t in [0, 1] of the straight joint-space path from `from` to
 // `to` up to which every configuration is safe, checked every
 // `stepRadians` of the largest joint change (the path is what the arm's
-// linear move follows). 1 = the whole path is safe; 0 = not even `from`.
+// linear move follows). 1 = the whole path is safe. From a configuration
+// that is already unsafe, the path is allowed while it leads out: up to the
+// first sample that is no less deep inside the forbidden region than the
+// one before it.
 double safeFractionOfPath(const JointAngles& from, const JointAngles& to, const CollisionLimits& limits,
                           double stepRadians = 0.005);
 

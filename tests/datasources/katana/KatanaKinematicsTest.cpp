@@ -87,7 +87,29 @@ TEST(KatanaKinematics, ThePathIsSafeUpToTheFirstCollision) {
     EXPECT_TRUE(katana::isSafe(katana::interpolate(up, down, t), limits));
     EXPECT_FALSE(katana::isSafe(katana::interpolate(up, down, std::min(1.0, t + 0.01)), limits));
     EXPECT_EQ(katana::safeFractionOfPath(up, up, limits), 1);
-    EXPECT_EQ(katana::safeFractionOfPath(down, up, limits), 0);
+    // From inside the table the arm may rise out of it, but not go deeper.
+    EXPECT_GT(katana::collisionDepth(down, limits), 50);
+    EXPECT_EQ(katana::collisionDepth(up, limits), 0);
+    EXPECT_EQ(katana::safeFractionOfPath(down, up, limits), 1);
+    const katana::JointAngles deeper{1.0, 0.0, pi - 0.5, 4.21};  // wrist and gripper lower still
+    EXPECT_GT(katana::collisionDepth(deeper, limits), katana::collisionDepth(down, limits));
+    EXPECT_EQ(katana::safeFractionOfPath(down, deeper, limits), 0);
+}
+
+TEST(KatanaKinematics, AnArmJustPastTheBoundaryIsNotTrappedThere) {
+    // The last safe sample of a path into the table, then a step past it
+    // (what the encoders' rounding can do): moves that lead back out are
+    // allowed, so the arm cannot be stuck where every move is refused.
+    const katana::CollisionLimits limits;
+    const katana::JointAngles up{1.0, pi / 2, pi, pi};
+    const katana::JointAngles down{1.0, 0.0, pi, 4.57};
+    const double t = katana::safeFractionOfPath(up, down, limits);
+    double u = t;
+    while (u < 1 && katana::collisionDepth(katana::interpolate(up, down, u), limits) == 0) u += 1e-4;
+    const katana::JointAngles past = katana::interpolate(up, down, u);
+    ASSERT_GT(katana::collisionDepth(past, limits), 0);
+    EXPECT_GT(katana::safeFractionOfPath(past, up, limits), 0.99);
+    EXPECT_EQ(katana::safeFractionOfPath(past, down, limits), 0);
 }
 
 TEST(KatanaKinematics, LinearMovesAreLimitedByTheSlowestJoint) {
