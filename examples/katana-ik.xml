@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000301" rootId="1000381" dataRevision="3280054f-2888-4b79-8f10-2111e8f072d7">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000301" rootId="1000381" dataRevision="7b12cfae-e31a-4fdc-83f2-21271f63ef64">
  <object type="SimulatedKatana" name="arm" id="1000382">
   <section class="DataModel">
    <double name="stepSeconds">0.04</double>
@@ -69,7 +69,7 @@
     <bool name="circular">false</bool>
     <enum name="encoding">singleState</enum>
     <double name="decay">1</double>
-    <enum name="decoder">mean</enum>
+    <enum name="decoder">peakMean</enum>
    </section>
   </object>
   <object type="DataVariable" name="A2" id="1000387">
@@ -82,7 +82,7 @@
     <bool name="circular">false</bool>
     <enum name="encoding">singleState</enum>
     <double name="decay">1</double>
-    <enum name="decoder">mean</enum>
+    <enum name="decoder">peakMean</enum>
    </section>
   </object>
   <object type="DataVariable" name="A3" id="1000388">
@@ -95,7 +95,7 @@
     <bool name="circular">false</bool>
     <enum name="encoding">singleState</enum>
     <double name="decay">1</double>
-    <enum name="decoder">mean</enum>
+    <enum name="decoder">peakMean</enum>
    </section>
   </object>
   <object type="DataVariable" name="A4" id="1000389">
@@ -108,7 +108,7 @@
     <bool name="circular">false</bool>
     <enum name="encoding">singleState</enum>
     <double name="decay">1</double>
-    <enum name="decoder">mean</enum>
+    <enum name="decoder">peakMean</enum>
    </section>
   </object>
  </object>
@@ -198,7 +198,7 @@
     <point name="position" x="-150" y="0"/>
    </section>
    <section class="VariableNode">
-    <int name="states">20</int>
+    <int name="states">100</int>
     <bool name="observed">false</bool>
     <doubles name="evidence"/>
     <reference name="evidenceSource" id="0"/>
@@ -209,7 +209,7 @@
     <point name="position" x="80" y="0"/>
    </section>
    <section class="VariableNode">
-    <int name="states">15</int>
+    <int name="states">60</int>
     <bool name="observed">false</bool>
     <doubles name="evidence"/>
     <reference name="evidenceSource" id="0"/>
@@ -224,7 +224,7 @@
     <reference name="variable0" id="1000391"/>
     <reference name="variable1" id="1000392"/>
     <reference name="variable2" id="1000398"/>
-    <ints name="shape">10 10 20</ints>
+    <ints name="shape">10 10 100</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
@@ -237,7 +237,7 @@
     <reference name="variable0" id="1000398"/>
     <reference name="variable1" id="1000394"/>
     <reference name="variable2" id="1000399"/>
-    <ints name="shape">20 10 15</ints>
+    <ints name="shape">100 10 60</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
@@ -250,7 +250,7 @@
     <reference name="variable0" id="1000399"/>
     <reference name="variable1" id="1000393"/>
     <reference name="variable2" id="1000395"/>
-    <ints name="shape">15 10 10</ints>
+    <ints name="shape">60 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
@@ -263,7 +263,7 @@
     <reference name="variable0" id="1000399"/>
     <reference name="variable1" id="1000396"/>
     <reference name="variable2" id="1000397"/>
-    <ints name="shape">15 10 10</ints>
+    <ints name="shape">60 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
@@ -326,7 +326,8 @@
    <reference name="arm" id="1000382"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
-   <double name="angleDecay">1</double>
+   <double name="angleDecay">0.5</double>
+   <enum name="targetEncoding">linear</enum>
   </section>
  </object>
  <object type="KatanaEvaluation" name="katana-ik evaluation" id="1000410">
@@ -348,9 +349,9 @@
    <reference name="trainer" id="1000400"/>
    <reference name="controller" id="1000409"/>
    <reference name="evaluation" id="1000410"/>
-   <string name="description">Fig. 3.20 / 3.22: X, Y, Z, A1-A4 at 10 states, H1 20, H2 15, 20,000 points of reaching movements</string>
+   <string name="description">Fig. 3.20: X, Y, Z, A1-A4 at 10 states, H1 100, H2 60, 20,000 points of reaching movements, 3000 EM rounds</string>
    <int name="trainingPoints">20000</int>
-   <int name="trainingRounds">200</int>
+   <int name="trainingRounds">3000</int>
    <int64 name="recordingSeed">1</int64>
    <bool name="skipTrainingIfTrained">true</bool>
    <bool name="runBaseline">true</bool>

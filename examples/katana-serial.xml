@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000303" rootId="1000583" dataRevision="6f91739a-fe62-4e7c-84f6-2c602c0784b1">
- <object type="SerialKatana" name="arm" id="1000584">
+<fgcontrol-setup formatVersion="1" application="FGControl 0.1.0" setupUid="5b0f3a55-6f0e-4c1b-9b9e-000000000303" rootId="1000635" dataRevision="b6545def-bc7c-40e7-ab47-bad8447783bd">
+ <object type="SerialKatana" name="arm" id="1000636">
   <section class="DataModel">
    <double name="stepSeconds">0.04</double>
    <int name="recordedSteps">0</int>
@@ -16,7 +16,7 @@
    <string name="devicePath">/tmp/fgc-katana</string>
    <int name="replyTimeoutMilliseconds">200</int>
   </section>
-  <object type="DataVariable" name="X" id="1000585">
+  <object type="DataVariable" name="X" id="1000637">
    <section class="DataVariable">
     <string name="quantity">x</string>
     <int name="timeShift">0</int>
@@ -29,7 +29,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Y" id="1000586">
+  <object type="DataVariable" name="Y" id="1000638">
    <section class="DataVariable">
     <string name="quantity">y</string>
     <int name="timeShift">0</int>
@@ -42,7 +42,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="Z" id="1000587">
+  <object type="DataVariable" name="Z" id="1000639">
    <section class="DataVariable">
     <string name="quantity">z</string>
     <int name="timeShift">0</int>
@@ -55,7 +55,7 @@
     <enum name="decoder">mean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A1" id="1000588">
+  <object type="DataVariable" name="A1" id="1000640">
    <section class="DataVariable">
     <string name="quantity">a1</string>
     <int name="timeShift">0</int>
@@ -65,10 +65,10 @@
     <bool name="circular">false</bool>
     <enum name="encoding">singleState</enum>
     <double name="decay">1</double>
-    <enum name="decoder">mean</enum>
+    <enum name="decoder">peakMean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A2" id="1000589">
+  <object type="DataVariable" name="A2" id="1000641">
    <section class="DataVariable">
     <string name="quantity">a2</string>
     <int name="timeShift">0</int>
@@ -78,10 +78,10 @@
     <bool name="circular">false</bool>
     <enum name="encoding">singleState</enum>
     <double name="decay">1</double>
-    <enum name="decoder">mean</enum>
+    <enum name="decoder">peakMean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A3" id="1000590">
+  <object type="DataVariable" name="A3" id="1000642">
    <section class="DataVariable">
     <string name="quantity">a3</string>
     <int name="timeShift">0</int>
@@ -91,10 +91,10 @@
     <bool name="circular">false</bool>
     <enum name="encoding">singleState</enum>
     <double name="decay">1</double>
-    <enum name="decoder">mean</enum>
+    <enum name="decoder">peakMean</enum>
    </section>
   </object>
-  <object type="DataVariable" name="A4" id="1000591">
+  <object type="DataVariable" name="A4" id="1000643">
    <section class="DataVariable">
     <string name="quantity">a4</string>
     <int name="timeShift">0</int>
@@ -104,15 +104,15 @@
     <bool name="circular">false</bool>
     <enum name="encoding">singleState</enum>
     <double name="decay">1</double>
-    <enum name="decoder">mean</enum>
+    <enum name="decoder">peakMean</enum>
    </section>
   </object>
  </object>
- <object type="FactorGraph" name="katana-serial graph" id="1000592">
+ <object type="FactorGraph" name="katana-serial graph" id="1000644">
   <section class="FactorGraph">
    <string name="inference">bp[schedule=seq,tol=1e-09,maxiter=10000,damping=0,threads=1,loopy=0]</string>
   </section>
-  <object type="VariableNode" name="X" id="1000593">
+  <object type="VariableNode" name="X" id="1000645">
    <section class="Node">
     <point name="position" x="-300" y="-80"/>
    </section>
@@ -120,10 +120,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000585"/>
+    <reference name="evidenceSource" id="1000637"/>
    </section>
   </object>
-  <object type="VariableNode" name="Y" id="1000594">
+  <object type="VariableNode" name="Y" id="1000646">
    <section class="Node">
     <point name="position" x="-300" y="80"/>
    </section>
@@ -131,10 +131,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000586"/>
+    <reference name="evidenceSource" id="1000638"/>
    </section>
   </object>
-  <object type="VariableNode" name="Z" id="1000595">
+  <object type="VariableNode" name="Z" id="1000647">
    <section class="Node">
     <point name="position" x="-100" y="160"/>
    </section>
@@ -142,10 +142,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000587"/>
+    <reference name="evidenceSource" id="1000639"/>
    </section>
   </object>
-  <object type="VariableNode" name="A1" id="1000596">
+  <object type="VariableNode" name="A1" id="1000648">
    <section class="Node">
     <point name="position" x="300" y="-160"/>
    </section>
@@ -153,10 +153,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000588"/>
+    <reference name="evidenceSource" id="1000640"/>
    </section>
   </object>
-  <object type="VariableNode" name="A2" id="1000597">
+  <object type="VariableNode" name="A2" id="1000649">
    <section class="Node">
     <point name="position" x="300" y="-60"/>
    </section>
@@ -164,10 +164,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000589"/>
+    <reference name="evidenceSource" id="1000641"/>
    </section>
   </object>
-  <object type="VariableNode" name="A3" id="1000598">
+  <object type="VariableNode" name="A3" id="1000650">
    <section class="Node">
     <point name="position" x="300" y="60"/>
    </section>
@@ -175,10 +175,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000590"/>
+    <reference name="evidenceSource" id="1000642"/>
    </section>
   </object>
-  <object type="VariableNode" name="A4" id="1000599">
+  <object type="VariableNode" name="A4" id="1000651">
    <section class="Node">
     <point name="position" x="300" y="160"/>
    </section>
@@ -186,10 +186,10 @@
     <int name="states">10</int>
     <bool name="observed">true</bool>
     <doubles name="evidence"/>
-    <reference name="evidenceSource" id="1000591"/>
+    <reference name="evidenceSource" id="1000643"/>
    </section>
   </object>
-  <object type="VariableNode" name="H1" id="1000600">
+  <object type="VariableNode" name="H1" id="1000652">
    <section class="Node">
     <point name="position" x="-150" y="0"/>
    </section>
@@ -200,7 +200,7 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="VariableNode" name="H2" id="1000601">
+  <object type="VariableNode" name="H2" id="1000653">
    <section class="Node">
     <point name="position" x="80" y="0"/>
    </section>
@@ -211,63 +211,63 @@
     <reference name="evidenceSource" id="0"/>
    </section>
   </object>
-  <object type="FactorNode" name="F1" id="1000603">
+  <object type="FactorNode" name="F1" id="1000655">
    <section class="Node">
     <point name="position" x="-250" y="0"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000593"/>
-    <reference name="variable1" id="1000594"/>
-    <reference name="variable2" id="1000600"/>
+    <reference name="variable0" id="1000645"/>
+    <reference name="variable1" id="1000646"/>
+    <reference name="variable2" id="1000652"/>
     <ints name="shape">10 10 20</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F2" id="1000605">
+  <object type="FactorNode" name="F2" id="1000657">
    <section class="Node">
     <point name="position" x="76.66666666666667" y="66.66666666666666"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000600"/>
-    <reference name="variable1" id="1000596"/>
-    <reference name="variable2" id="1000601"/>
+    <reference name="variable0" id="1000652"/>
+    <reference name="variable1" id="1000648"/>
+    <reference name="variable2" id="1000653"/>
     <ints name="shape">20 10 15</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F3" id="1000607">
+  <object type="FactorNode" name="F3" id="1000659">
    <section class="Node">
     <point name="position" x="93.33333333333333" y="153.33333333333334"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000601"/>
-    <reference name="variable1" id="1000595"/>
-    <reference name="variable2" id="1000597"/>
+    <reference name="variable0" id="1000653"/>
+    <reference name="variable1" id="1000647"/>
+    <reference name="variable2" id="1000649"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
-  <object type="FactorNode" name="F4" id="1000609">
+  <object type="FactorNode" name="F4" id="1000661">
    <section class="Node">
     <point name="position" x="226.66666666666666" y="223.33333333333331"/>
    </section>
    <section class="FactorNode">
     <int name="connections">3</int>
-    <reference name="variable0" id="1000601"/>
-    <reference name="variable1" id="1000598"/>
-    <reference name="variable2" id="1000599"/>
+    <reference name="variable0" id="1000653"/>
+    <reference name="variable1" id="1000650"/>
+    <reference name="variable2" id="1000651"/>
     <ints name="shape">15 10 10</ints>
     <bool name="cpd">false</bool>
    </section>
   </object>
  </object>
- <object type="GraphTrainer" name="katana-serial trainer" id="1000602">
+ <object type="GraphTrainer" name="katana-serial trainer" id="1000654">
   <section class="GraphTrainer">
-   <reference name="graph" id="1000592"/>
-   <reference name="dataModel" id="1000584"/>
+   <reference name="graph" id="1000644"/>
+   <reference name="dataModel" id="1000636"/>
    <int name="firstDataPoint">-1</int>
    <int name="lastDataPoint">-1</int>
    <int name="rounds">10</int>
@@ -275,9 +275,9 @@
    <int name="nextBatchTrainer">0</int>
    <doubles name="logLikelihoodHistory"/>
   </section>
-  <object type="EMTrainer" name="EM F1" id="1000604">
+  <object type="EMTrainer" name="EM F1" id="1000656">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000603"/>
+    <reference name="factor" id="1000655"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -285,9 +285,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F2" id="1000606">
+  <object type="EMTrainer" name="EM F2" id="1000658">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000605"/>
+    <reference name="factor" id="1000657"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -295,9 +295,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F3" id="1000608">
+  <object type="EMTrainer" name="EM F3" id="1000660">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000607"/>
+    <reference name="factor" id="1000659"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -305,9 +305,9 @@
     <double name="minimumEntry">1e-09</double>
    </section>
   </object>
-  <object type="EMTrainer" name="EM F4" id="1000610">
+  <object type="EMTrainer" name="EM F4" id="1000662">
    <section class="AbstractTrainer">
-    <reference name="factor" id="1000609"/>
+    <reference name="factor" id="1000661"/>
     <bool name="enabled">true</bool>
     <int name="updates">0</int>
    </section>
@@ -316,16 +316,17 @@
    </section>
   </object>
  </object>
- <object type="KatanaController" name="katana-serial controller" id="1000611">
+ <object type="KatanaController" name="katana-serial controller" id="1000663">
   <section class="KatanaController">
-   <reference name="graph" id="1000592"/>
-   <reference name="arm" id="1000584"/>
+   <reference name="graph" id="1000644"/>
+   <reference name="arm" id="1000636"/>
    <int name="iterations">5</int>
    <double name="assumedChangeDegrees">17</double>
-   <double name="angleDecay">1</double>
+   <double name="angleDecay">0.5</double>
+   <enum name="targetEncoding">linear</enum>
   </section>
  </object>
- <object type="KatanaEvaluation" name="katana-serial evaluation" id="1000612">
+ <object type="KatanaEvaluation" name="katana-serial evaluation" id="1000664">
   <section class="KatanaEvaluation">
    <int name="targetCount">20</int>
    <int64 name="targetSeed">1</int64>
@@ -337,13 +338,13 @@
    <bool name="fixedInterval">true</bool>
   </section>
  </object>
- <object type="KatanaExperiment" name="katana-serial" id="1000613">
+ <object type="KatanaExperiment" name="katana-serial" id="1000665">
   <section class="KatanaExperiment">
-   <reference name="arm" id="1000584"/>
-   <reference name="graph" id="1000592"/>
-   <reference name="trainer" id="1000602"/>
-   <reference name="controller" id="1000611"/>
-   <reference name="evaluation" id="1000612"/>
+   <reference name="arm" id="1000636"/>
+   <reference name="graph" id="1000644"/>
+   <reference name="trainer" id="1000654"/>
+   <reference name="controller" id="1000663"/>
+   <reference name="evaluation" id="1000664"/>
    <string name="description">katana-ik over a serial line: 500 points of reaching movements, 40 EM rounds</string>
    <int name="trainingPoints">500</int>
    <int name="trainingRounds">40</int>

@@ -462,15 +462,32 @@ void hnnExperiments(const QString& dir) {
     save(root, dir, QStringLiteral("hnn-maze-trainer"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000204"));
 }
 
+// The arm's angles decoded by the mean around the peak, which does not
+// average two separate solutions of the inverse kinematics.
+void decodeAnglesAroundThePeak(KatanaBaseModel& arm) {
+    for (const auto& joint : katana::joints())
+        arm.variable(QString::fromLatin1(joint.name))->setDecoder(DataVariable::Decoder::PeakMean);
+}
+
 // One arm experiment of §3.7 on `arm`: the graph of Fig. 3.20 with the
 // given sizes, its EM trainer, the controller, the 200-target evaluation.
+// `asWritten` keeps §3.7.3's controller literally (single-state target,
+// population codes of decay 1); otherwise the controller gets the two
+// measured improvements (docs/results-katana.md): a linear code for the
+// target, codes of decay 0.5 and angles decoded around the peak. Rounds: EM updates one factor per round.
 KatanaExperiment* addKatanaExperiment(FWRoot& root, KatanaBaseModel& arm, const KatanaGraphShape& shape,
-                                      const QString& name, const QString& description) {
+                                      const QString& name, const QString& description, int rounds,
+                                      bool asWritten = false) {
     const QString prefix = name + QLatin1Char(' ');
     const KatanaGraphParts parts = buildKatanaGraph(root, arm, shape, prefix);
     auto* controller = new KatanaController(prefix + QStringLiteral("controller"), &root);
     controller->setGraph(parts.graph);
     controller->setArm(&arm);
+    if (!asWritten) {
+        decodeAnglesAroundThePeak(arm);  // its variables exist once the graph is built
+        controller->setTargetEncoding(KatanaController::TargetEncoding::Linear);
+        controller->setAngleDecay(0.5);
+    }
     auto* evaluation = new KatanaEvaluation(prefix + QStringLiteral("evaluation"), &root);
     auto* e = new KatanaExperiment(name, &root);
     e->setArm(&arm);
@@ -479,34 +496,44 @@ KatanaExperiment* addKatanaExperiment(FWRoot& root, KatanaBaseModel& arm, const 
     e->setController(controller);
     e->setEvaluation(evaluation);
     e->setDescription(description);
+    e->setTrainingRounds(rounds);
     return e;
 }
 
 void katanaExperiments(const QString& dir) {
+    constexpr int rounds = 2000;  // 500 M-steps per factor
     {
         FWRoot root;
         auto* arm = new SimulatedKatana(QStringLiteral("arm"), &root);
-        addKatanaExperiment(root, *arm, {10, 20, 15, 11}, QStringLiteral("katana-ik"),
-                            QStringLiteral("Fig. 3.20 / 3.22: X, Y, Z, A1-A4 at 10 states, H1 20, H2 15, "
-                                           "20,000 points of reaching movements"));
+        addKatanaExperiment(root, *arm, {10, 100, 60, 11}, QStringLiteral("katana-ik"),
+                            QStringLiteral("Fig. 3.20: X, Y, Z, A1-A4 at 10 states, H1 100, H2 60, "
+                                           "20,000 points of reaching movements, 3000 EM rounds"),
+                            3000);
         save(root, dir, QStringLiteral("katana-ik"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000301"));
     }
-    // §3.7.4's sweeps: hidden sizes 5-30 at 10 observed states, and 20
-    // observed states (a second arm: its variables have 20 states).
+    // §3.7.4's sweeps: hidden sizes 5-60 at 10 observed states, 20 observed
+    // states (a second arm: its variables have 20 states), the other wiring,
+    // and §3.7.3's controller as written (a third arm, decoding by the mean).
     FWRoot root;
     auto* arm = new SimulatedKatana(QStringLiteral("arm"), &root);
-    for (const auto& [h1, h2] : {std::pair{5, 5}, std::pair{10, 10}, std::pair{20, 15}, std::pair{30, 30}})
+    for (const auto& [h1, h2] : {std::pair{5, 5}, std::pair{10, 10}, std::pair{20, 15}, std::pair{30, 30},
+                                 std::pair{40, 30}, std::pair{60, 40}})
         addKatanaExperiment(root, *arm, {10, h1, h2, 11}, QStringLiteral("katana-h%1-%2").arg(h1).arg(h2),
-                            QStringLiteral("hidden sizes H1 %1, H2 %2; 10 observed states").arg(h1).arg(h2));
-    auto* fine = new SimulatedKatana(QStringLiteral("arm 20 states"), &root);
-    // Fig. 3.22's red line: H1 40, H2 30 (more parameters: 300 rounds).
-    addKatanaExperiment(root, *arm, {10, 40, 30, 11}, QStringLiteral("katana-h40-30"),
-                        QStringLiteral("hidden sizes H1 40, H2 30 (Fig. 3.22, red); 10 observed states, 300 rounds"))
-        ->setTrainingRounds(300);
+                            QStringLiteral("hidden sizes H1 %1, H2 %2; 10 observed states%3")
+                                .arg(h1)
+                                .arg(h2)
+                                .arg(h1 == 20 ? " (Fig. 3.22, blue)" : h1 == 40 ? " (Fig. 3.22, red)" : ""),
+                            rounds);
     addKatanaExperiment(root, *arm, {10, 20, 15, 11, QString::fromLatin1(separatedWiring)}, QStringLiteral("katana-separated"),
-                        QStringLiteral("H1 20, H2 15; the Cartesian and the joint side meet only in H2"));
+                        QStringLiteral("H1 20, H2 15; the Cartesian and the joint side meet only in H2"), rounds);
+    auto* fine = new SimulatedKatana(QStringLiteral("arm 20 states"), &root);
     addKatanaExperiment(root, *fine, {20, 20, 15, 11}, QStringLiteral("katana-20-states"),
-                        QStringLiteral("H1 20, H2 15; 20 observed states"));
+                        QStringLiteral("H1 20, H2 15; 20 observed states"), rounds);
+    auto* literal = new SimulatedKatana(QStringLiteral("arm as written"), &root);
+    addKatanaExperiment(root, *literal, {10, 20, 15, 11}, QStringLiteral("katana-as-written"),
+                        QStringLiteral("H1 20, H2 15, 200 rounds; the controller of section 3.7.3 as written: "
+                                       "single-state target, codes of decay 1, angles decoded by the mean"),
+                        200, true);
     save(root, dir, QStringLiteral("katana-sweep"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000302"));
 
     // The experiment over a serial line, short enough for real time: the
@@ -517,9 +544,8 @@ void katanaExperiments(const QString& dir) {
     serial->setDevicePath(QStringLiteral("/tmp/fgc-katana"));
     KatanaExperiment* e = addKatanaExperiment(
         serialRoot, *serial, {10, 20, 15, 11}, QStringLiteral("katana-serial"),
-        QStringLiteral("katana-ik over a serial line: 500 points of reaching movements, 40 EM rounds"));
+        QStringLiteral("katana-ik over a serial line: 500 points of reaching movements, 40 EM rounds"), 40);
     e->setTrainingPoints(500);
-    e->setTrainingRounds(40);
     e->evaluation()->setTargetCount(20);
     save(serialRoot, dir, QStringLiteral("katana-serial"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000303"));
 }

@@ -1,6 +1,6 @@
-// fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--decay D] [--iterations N]
-//                     [--maximum | --peak-mean] [--linear-target] [--empirical]
-// fgc-katana-diagnose --wiring "X,Y,H1; ..." [--hidden H1 H2] [--rounds N] [--targets N]
+// fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--target-seed S] [--decay D] [--iterations N]
+//                     [--maximum | --peak-mean] [--linear-target] [--max-product] [--empirical]
+// fgc-katana-diagnose --wiring "X,Y,H1; ..." [--hidden H1 H2] [--rounds N] [--targets N] [--save TRAINED.xml]
 // Where the factor-graph controller's error comes from, on a trained
 // Katana setup (fgcontrol-cli run ... --save TRAINED.xml):
 //  - "at target": the arm already at a target pose; the tip error of the
@@ -19,6 +19,7 @@
 #include "control/katana/KatanaGraphBuilder.h"
 #include "trainers/GraphTrainer.h"
 #include "datasources/DataVariable.h"
+#include "factorgraph/FactorGraph.h"
 #include "datasources/katana/KatanaBaseModel.h"
 #include "framework/FWError.h"
 #include "datasources/katana/SimulatedKatana.h"
@@ -123,23 +124,27 @@ private:
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     QStringList args = app.arguments().mid(1);
-    QString experimentName, wiring;
+    QString experimentName, wiring, savePath;
     int hidden1 = 20, hidden2 = 15, rounds = 200;
     int targets = 200, iterations = 0;
+    qint64 targetSeed = 0;
     double decay = 0;
-    bool maximum = false, peakMean = false, linearTarget = false, empirical = false;
+    bool maximum = false, peakMean = false, linearTarget = false, maxProduct = false, empirical = false;
     QStringList positional;
     for (int i = 0; i < args.size(); ++i) {
         if (args[i] == "--experiment" && i + 1 < args.size()) experimentName = args[++i];
         else if (args[i] == "--targets" && i + 1 < args.size()) targets = args[++i].toInt();
+        else if (args[i] == "--target-seed" && i + 1 < args.size()) targetSeed = args[++i].toLongLong();
         else if (args[i] == "--decay" && i + 1 < args.size()) decay = args[++i].toDouble();
         else if (args[i] == "--iterations" && i + 1 < args.size()) iterations = args[++i].toInt();
         else if (args[i] == "--maximum") maximum = true;
         else if (args[i] == "--peak-mean") peakMean = true;
         else if (args[i] == "--linear-target") linearTarget = true;
         else if (args[i] == "--empirical") empirical = true;
+        else if (args[i] == "--max-product") maxProduct = true;
         else if (args[i] == "--wiring" && i + 1 < args.size()) wiring = args[++i];
         else if (args[i] == "--rounds" && i + 1 < args.size()) rounds = args[++i].toInt();
+        else if (args[i] == "--save" && i + 1 < args.size()) savePath = args[++i];
         else if (args[i] == "--hidden" && i + 2 < args.size()) {
             hidden1 = args[++i].toInt();
             hidden2 = args[++i].toInt();
@@ -147,10 +152,11 @@ int main(int argc, char** argv) {
         else positional << args[i];
     }
     if (positional.size() != (wiring.isEmpty() ? 1 : 0) || targets < 1) {
-        std::cerr << "usage: fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--decay D]\n"
-                     "                           [--iterations N] [--maximum | --peak-mean] [--linear-target]\n"
+        std::cerr << "usage: fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--target-seed S] [--decay D]\n"
+                     "                           [--iterations N] [--maximum | --peak-mean] [--linear-target] [--max-product]\n"
                      "                           [--empirical]\n"
-                     "       fgc-katana-diagnose --wiring W [--hidden H1 H2] [--rounds N] [--targets N]\n";
+                     "       fgc-katana-diagnose --wiring W [--hidden H1 H2] [--rounds N] [--targets N]\n"
+                     "                           [--save TRAINED.xml]\n";
         return 2;
     }
     try {
@@ -182,6 +188,7 @@ int main(int argc, char** argv) {
                       << m.value("mean_final_error_mm").toDouble() << " mm, within one bin "
                       << m.value("fraction_within_one_bin").toDouble() << ", stopped early "
                       << m.value("fraction_stopped_early").toDouble() << "\n";
+            if (!savePath.isEmpty()) FWSetupFile::save(*root, savePath, FWSetupFile::dataPathFor(savePath));
         }
         KatanaExperiment* e = nullptr;
         for (FWSerializable* o : root->findByType(QStringLiteral("KatanaExperiment")))
@@ -196,8 +203,15 @@ int main(int argc, char** argv) {
                 arm.variable(QString::fromLatin1(katana::joints()[j].name))
                     ->setDecoder(maximum ? DataVariable::Decoder::Maximum : DataVariable::Decoder::PeakMean);
         e->evaluation()->setTargetCount(targets);
+        if (targetSeed > 0) e->evaluation()->setTargetSeed(targetSeed);  // tune on other targets than the results'
         if (linearTarget) controller.setTargetEncoding(KatanaController::TargetEncoding::Linear);
-        if (!empirical && (decay > 0 || iterations > 0 || maximum || peakMean || linearTarget)) {
+        if (maxProduct) {
+            // The controller's BP runs max-product (training stays sum-product).
+            BPOptions options = e->graph()->bpOptions();
+            options.maxProduct = true;
+            e->graph()->setBpOptions(options);
+        }
+        if (!empirical && (decay > 0 || iterations > 0 || maximum || peakMean || linearTarget || maxProduct)) {
             // The whole reaching test with the changed controller.
             const KatanaEvaluation::Result result = e->evaluation()->run(arm, controller);
             const QJsonObject m = KatanaEvaluation::metrics(result, arm);
