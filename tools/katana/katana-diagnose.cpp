@@ -1,5 +1,8 @@
 // fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--target-seed S] [--decay D] [--iterations N]
-//                     [--maximum | --peak-mean] [--linear-target] [--max-product] [--empirical]
+//                     [--as-written] [--maximum | --peak-mean] [--linear-target] [--max-product] [--empirical]
+// (--as-written first puts the controller back to §3.7.3's text: single-state
+// target, codes of decay 1, angles decoded by the mean; the other options
+// then change it)
 // fgc-katana-diagnose --wiring "X,Y,H1; ..." [--hidden H1 H2] [--rounds N] [--targets N] [--save TRAINED.xml]
 // Where the factor-graph controller's error comes from, on a trained
 // Katana setup (fgcontrol-cli run ... --save TRAINED.xml):
@@ -129,7 +132,7 @@ int main(int argc, char** argv) {
     int targets = 200, iterations = 0;
     qint64 targetSeed = 0;
     double decay = 0;
-    bool maximum = false, peakMean = false, linearTarget = false, maxProduct = false, empirical = false;
+    bool asWritten = false, maximum = false, peakMean = false, linearTarget = false, maxProduct = false, empirical = false;
     QStringList positional;
     for (int i = 0; i < args.size(); ++i) {
         if (args[i] == "--experiment" && i + 1 < args.size()) experimentName = args[++i];
@@ -139,6 +142,7 @@ int main(int argc, char** argv) {
         else if (args[i] == "--iterations" && i + 1 < args.size()) iterations = args[++i].toInt();
         else if (args[i] == "--maximum") maximum = true;
         else if (args[i] == "--peak-mean") peakMean = true;
+        else if (args[i] == "--as-written") asWritten = true;
         else if (args[i] == "--linear-target") linearTarget = true;
         else if (args[i] == "--empirical") empirical = true;
         else if (args[i] == "--max-product") maxProduct = true;
@@ -153,7 +157,8 @@ int main(int argc, char** argv) {
     }
     if (positional.size() != (wiring.isEmpty() ? 1 : 0) || targets < 1) {
         std::cerr << "usage: fgc-katana-diagnose TRAINED.xml [--experiment NAME] [--targets N] [--target-seed S] [--decay D]\n"
-                     "                           [--iterations N] [--maximum | --peak-mean] [--linear-target] [--max-product]\n"
+                     "                           [--iterations N] [--as-written] [--maximum | --peak-mean] [--linear-target]\n"
+                     "                           [--max-product]\n"
                      "                           [--empirical]\n"
                      "       fgc-katana-diagnose --wiring W [--hidden H1 H2] [--rounds N] [--targets N]\n"
                      "                           [--save TRAINED.xml]\n";
@@ -196,6 +201,12 @@ int main(int argc, char** argv) {
         if (!e) throw FWError("no such Katana experiment");
         KatanaController& controller = *e->controller();
         KatanaBaseModel& arm = *e->arm();
+        if (asWritten) {
+            controller.setTargetEncoding(KatanaController::TargetEncoding::SingleState);
+            controller.setAngleDecay(1);
+            for (int j = 0; j < katana::jointCount; ++j)
+                arm.variable(QString::fromLatin1(katana::joints()[j].name))->setDecoder(DataVariable::Decoder::Mean);
+        }
         if (decay > 0) controller.setAngleDecay(decay);
         if (iterations > 0) controller.setIterations(iterations);
         if (maximum || peakMean)
@@ -211,7 +222,7 @@ int main(int argc, char** argv) {
             options.maxProduct = true;
             e->graph()->setBpOptions(options);
         }
-        if (!empirical && (decay > 0 || iterations > 0 || maximum || peakMean || linearTarget || maxProduct)) {
+        if (!empirical && (asWritten || decay > 0 || iterations > 0 || maximum || peakMean || linearTarget || maxProduct)) {
             // The whole reaching test with the changed controller.
             const KatanaEvaluation::Result result = e->evaluation()->run(arm, controller);
             const QJsonObject m = KatanaEvaluation::metrics(result, arm);
