@@ -28,35 +28,74 @@ std::size_t us(int i) { return static_cast<std::size_t>(i); }
 // variables would otherwise make it run every other entry).
 constexpr std::size_t kBlock = 256;
 
-enum class BlockLayout { Gather, Contiguous, Constant };
+// Contiguous: small runs along the block as big does (offsets[e] == e).
+// Constant: small does not vary in the block. Periodic: small runs along
+// its first `period` entries and then repeats them (offsets[e] == e %
+// period), e.g. an item over the clique's fastest axis alone. Gather: any
+// other offsets.
+enum class BlockLayout { Gather, Contiguous, Constant, Periodic };
 
-template <class Block>
-void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes, Block&& block) {
-    std::vector<std::size_t> offsets{0};
-    std::size_t inner = 0;  // axes inside a block
-    while (inner < axes && (inner == 0 || offsets.size() * us(dims[inner]) <= kBlock)) {
+// The axes inside a block: the fastest ones, up to kBlock entries (at
+// least one axis).
+std::size_t innerAxes(const int* dims, std::size_t axes) {
+    std::size_t inner = 0, n = 1;
+    while (inner < axes && (inner == 0 || n * us(dims[inner]) <= kBlock)) n *= us(dims[inner++]);
+    return inner;
+}
+
+// A small table's offsets within a block, and their layout.
+struct BlockView {
+    std::vector<std::size_t> offsets;
+    BlockLayout layout = BlockLayout::Gather;
+    std::size_t period = 0;  // Periodic only
+};
+
+BlockView blockView(const int* dims, const std::size_t* strides, std::size_t inner) {
+    BlockView v;
+    std::vector<std::size_t>& offsets = v.offsets;
+    offsets.assign(1, 0);
+    for (std::size_t a = 0; a < inner; ++a) {
         const std::size_t n = offsets.size();
-        offsets.resize(n * us(dims[inner]));
-        for (std::size_t x = 1; x < us(dims[inner]); ++x)
-            for (std::size_t e = 0; e < n; ++e) offsets[x * n + e] = offsets[e] + x * strides[inner];
-        ++inner;
+        offsets.resize(n * us(dims[a]));
+        for (std::size_t x = 1; x < us(dims[a]); ++x)
+            for (std::size_t e = 0; e < n; ++e) offsets[x * n + e] = offsets[e] + x * strides[a];
     }
     const std::size_t n = offsets.size();
-    // Two common layouts get loops without the offset table: the small
-    // table runs along the block as the big one does (then the loops
-    // vectorise), or does not vary in it (then a reduction stays in a
-    // register instead of going through memory every entry).
-    BlockLayout layout = BlockLayout::Contiguous;
-    for (std::size_t e = 0; e < n && layout == BlockLayout::Contiguous; ++e)
-        if (offsets[e] != e) layout = BlockLayout::Gather;
-    if (layout == BlockLayout::Gather && n > 1 &&
+    // Layouts that get loops without the offset table: the small table
+    // runs along the block as the big one does (then the loops vectorise),
+    // or does not vary in it (then a reduction stays in a register instead
+    // of going through memory every entry), or repeats a short run.
+    v.layout = BlockLayout::Contiguous;
+    for (std::size_t e = 0; e < n && v.layout == BlockLayout::Contiguous; ++e)
+        if (offsets[e] != e) v.layout = BlockLayout::Gather;
+    if (v.layout == BlockLayout::Gather && n > 1 &&
         std::all_of(offsets.begin(), offsets.end(), [](std::size_t o) { return o == 0; }))
-        layout = BlockLayout::Constant;
+        v.layout = BlockLayout::Constant;
+    if (v.layout == BlockLayout::Gather) {
+        // The period is the first e > 0 where the offsets start again at 0.
+        std::size_t p = 1;
+        while (p < n && offsets[p] == p) ++p;
+        if (p < n && n % p == 0 && offsets[p] == 0) {
+            bool repeats = true;
+            for (std::size_t e = p; e < n && repeats; ++e) repeats = offsets[e] == offsets[e - p];
+            if (repeats) {
+                v.layout = BlockLayout::Periodic;
+                v.period = p;
+            }
+        }
+    }
+    return v;
+}
+
+// Walks a table with axis sizes dims in memory order by blocks of the
+// inner axes; step(j) is told each block's offset into a small table
+// with the given strides (per axis; 0 where it lacks the axis).
+template <class Step>
+void forEachBlockStart(const int* dims, const std::size_t* strides, std::size_t axes, std::size_t inner, Step&& step) {
     std::vector<int> x(axes, 0);
-    std::size_t i = 0, j = 0;
+    std::size_t j = 0;
     for (;;) {
-        block(i, j, offsets.data(), n, layout);
-        i += n;
+        step(j);
         std::size_t axis = inner;
         for (; axis < axes; ++axis) {
             j += strides[axis];
@@ -68,22 +107,101 @@ void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes,
     }
 }
 
+template <class Block>
+void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes, Block&& block) {
+    const std::size_t inner = innerAxes(dims, axes);
+    const BlockView v = blockView(dims, strides, inner);
+    const std::size_t n = v.offsets.size();
+    std::size_t i = 0;
+    forEachBlockStart(dims, strides, axes, inner, [&](std::size_t j) {
+        block(i, j, v.offsets.data(), n, v.layout, v.period);
+        i += n;
+    });
+}
+
+// b[e] *= s[offsets[e]] for e < n, by the view's layout.
+inline void multiplyBlock(double* __restrict b, const double* __restrict s, const BlockView& v, std::size_t n) {
+    switch (v.layout) {
+    case BlockLayout::Contiguous:
+        for (std::size_t e = 0; e < n; ++e) b[e] *= s[e];
+        break;
+    case BlockLayout::Constant: {
+        const double f = s[0];
+        for (std::size_t e = 0; e < n; ++e) b[e] *= f;
+        break;
+    }
+    case BlockLayout::Periodic:
+        if (v.period == 2) {
+            const double f0 = s[0], f1 = s[1];
+            for (std::size_t e = 0; e < n; e += 2) {
+                b[e] *= f0;
+                b[e + 1] *= f1;
+            }
+            break;
+        }
+        if (v.period >= 8) {
+            for (std::size_t e = 0; e < n; e += v.period)
+                for (std::size_t x = 0; x < v.period; ++x) b[e + x] *= s[x];
+            break;
+        }
+        [[fallthrough]];  // short runs: the inner loop would cost more than the gather
+    case BlockLayout::Gather: {
+        const std::size_t* off = v.offsets.data();
+        for (std::size_t e = 0; e < n; ++e) b[e] *= s[off[e]];
+        break;
+    }
+    }
+}
+
 // big *= small, aligned as in forEachBlock.
 void multiplyAligned(const int* dims, const std::size_t* strides, std::size_t axes, double* big,
                      const double* small) {
-    forEachBlock(dims, strides, axes,
-                 [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n, BlockLayout layout) {
-                     double* __restrict b = big + i;
-                     const double* __restrict s = small + j;
-                     if (layout == BlockLayout::Contiguous) {
-                         for (std::size_t e = 0; e < n; ++e) b[e] *= s[e];
-                     } else if (layout == BlockLayout::Constant) {
-                         const double f = s[0];
-                         for (std::size_t e = 0; e < n; ++e) b[e] *= f;
-                     } else {
-                         for (std::size_t e = 0; e < n; ++e) b[e] *= s[off[e]];
-                     }
-                 });
+    const std::size_t inner = innerAxes(dims, axes);
+    const BlockView v = blockView(dims, strides, inner);
+    const std::size_t n = v.offsets.size();
+    double* b = big;
+    forEachBlockStart(dims, strides, axes, inner, [&](std::size_t j) {
+        multiplyBlock(b, small + j, v, n);
+        b += n;
+    });
+}
+
+// In place: t over axes dims[0..axes) becomes t (over dims[1..axes), in
+// its first len / dims[0] entries) repeated along a new fastest axis
+// dims[0], times each of the small tables (factors[f] with strides[f]),
+// in that order. One pass: block by block from the back (a block's
+// sources, t[i / dims[0] ...], lie at or below it and are copied out
+// first; those of the blocks below it lie below it), each block expanded
+// and multiplied while it is in cache. The same products in the same
+// order as expanding and then multiplying by each table in turn.
+void expandAndMultiply(const int* dims, std::size_t axes, double* t, std::size_t len,  // len: after
+                       const std::vector<const double*>& factors, const std::vector<const std::size_t*>& strides) {
+    const std::size_t inner = innerAxes(dims, axes);
+    const std::size_t ck = us(dims[0]);
+    std::vector<BlockView> views;
+    for (const std::size_t* st : strides) views.push_back(blockView(dims, st, inner));
+    std::size_t n = 1;
+    for (std::size_t a = 0; a < inner; ++a) n *= us(dims[a]);
+    // Each table's offset at each block, in memory order.
+    const std::size_t blocks = len / n;
+    std::vector<std::size_t> starts(blocks * strides.size());
+    for (std::size_t f = 0; f < strides.size(); ++f) {
+        std::size_t b = 0;
+        forEachBlockStart(dims, strides[f], axes, inner, [&](std::size_t j) { starts[b++ * strides.size() + f] = j; });
+    }
+    double sources[kBlock];
+    const std::size_t perBlock = n / ck;
+    for (std::size_t b = blocks; b-- > 0;) {
+        double* block = t + b * n;
+        std::copy_n(t + b * perBlock, perBlock, sources);
+        if (ck == 2)
+            for (std::size_t r = 0; r < perBlock; ++r) block[2 * r] = block[2 * r + 1] = sources[r];
+        else
+            for (std::size_t r = 0; r < perBlock; ++r)
+                for (std::size_t x = 0; x < ck; ++x) block[r * ck + x] = sources[r];
+        for (std::size_t f = 0; f < factors.size(); ++f)
+            multiplyBlock(block, factors[f] + starts[b * strides.size() + f], views[f], n);
+    }
 }
 
 // small += big summed (or maxed) over the axes small lacks.
@@ -92,7 +210,8 @@ void reduceAligned(const int* dims, const std::size_t* strides, std::size_t axes
     // Every entry of small is added to in the order of big's entries, as
     // in the plain loop, whatever the layout: the sums are the same bits.
     forEachBlock(dims, strides, axes,
-                 [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n, BlockLayout layout) {
+                 [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n, BlockLayout layout,
+                     std::size_t period) {
                      const double* __restrict b = big + i;
                      double* __restrict s = small + j;
                      if (layout == BlockLayout::Contiguous) {
@@ -100,6 +219,27 @@ void reduceAligned(const int* dims, const std::size_t* strides, std::size_t axes
                              for (std::size_t e = 0; e < n; ++e) s[e] = std::max(s[e], b[e]);
                          else
                              for (std::size_t e = 0; e < n; ++e) s[e] += b[e];
+                     } else if (layout == BlockLayout::Periodic && period == 2) {
+                         // Binary: both sums in registers, each in big's order.
+                         double a0 = s[0], a1 = s[1];
+                         if (max)
+                             for (std::size_t e = 0; e < n; e += 2) {
+                                 a0 = std::max(a0, b[e]);
+                                 a1 = std::max(a1, b[e + 1]);
+                             }
+                         else
+                             for (std::size_t e = 0; e < n; e += 2) {
+                                 a0 += b[e];
+                                 a1 += b[e + 1];
+                             }
+                         s[0] = a0;
+                         s[1] = a1;
+                     } else if (layout == BlockLayout::Periodic) {
+                         for (std::size_t e = 0; e < n; e += period)
+                             if (max)
+                                 for (std::size_t x = 0; x < period; ++x) s[x] = std::max(s[x], b[e + x]);
+                             else
+                                 for (std::size_t x = 0; x < period; ++x) s[x] += b[e + x];
                      } else if (layout == BlockLayout::Constant) {
                          double a = s[0];
                          if (max)
@@ -164,6 +304,18 @@ TableBuffer allocateTables(std::size_t entries) {
     ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure just means small pages
 #endif
     return TableBuffer(p);
+}
+
+// Whether a separator seen from its parent (the strides of the parent's
+// axes in it) is the parent's whole table in the parent's order: then the
+// parent's table is its own marginal on the separator.
+bool isWholeClique(const std::vector<std::size_t>& strides, const std::vector<int>& dims) {
+    std::size_t stride = 1;
+    for (std::size_t a = 0; a < strides.size(); ++a) {
+        if (strides[a] != stride) return false;
+        stride *= us(dims[a]);
+    }
+    return true;
 }
 
 FWError zeroProbability() {
@@ -476,6 +628,7 @@ void JunctionTree::groupPotentialItems() {
             return item.variable ? varStrides_[us(item.index)] : factorStrides_[us(item.index)];
         };
         std::vector<std::vector<char>> uses;  // per group, per clique axis
+        std::size_t groupEntries = 0;         // of the groups of more than one item
         std::vector<PotentialGroup>& groups = groups_[ci];
         // Fastest first axis first: those items cost the longest passes.
         for (std::size_t m = items.size(); m-- > 0;) {
@@ -515,8 +668,9 @@ void JunctionTree::groupPotentialItems() {
                 for (int a : group.axes) ms.push_back(stridesOf(items[m])[us(a)]);
                 group.memberStrides.push_back(std::move(ms));
             }
-            if (group.members.size() > 1) largestGroup_ = std::max(largestGroup_, group.size);
+            if (group.members.size() > 1) groupEntries += group.size;
         }
+        largestGroup_ = std::max(largestGroup_, groupEntries);
         // By descending first axis, as the potentials are built.
         std::stable_sort(groups.begin(), groups.end(), [](const PotentialGroup& a, const PotentialGroup& b) {
             return a.firstAxis > b.firstAxis;
@@ -525,7 +679,7 @@ void JunctionTree::groupPotentialItems() {
 }
 
 void JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
-                                std::vector<double>& groupTable) const {
+                                std::vector<double>& groupTable, const double* ratio) const {
     const Clique& c = cliques_[ci];
     const std::vector<Attached>& items = attached_[ci];
     const std::vector<PotentialGroup>& groups = groups_[ci];
@@ -543,51 +697,71 @@ void JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evide
     // multiplied in groups (groupPotentialItems): a group of one goes in
     // directly, a larger one through its small product table.
     std::vector<int> groupDims;
-    std::size_t len = 1, next = 0;
+    std::vector<const double*> stageTables;
+    std::vector<const std::size_t*> stageStrides;
+    std::size_t len = 1, next = 0, groupOffset = 0;
     t[0] = 1.0;
     for (std::size_t k = c.dims.size(); k-- > 0;) {
         const std::size_t ck = us(c.dims[k]);
-        // In place, from the back (entry r goes to r * ck .. r * ck + ck - 1,
-        // never below r). Binary axes, the common case, two entries at a time.
-        std::size_t r = len;
-        if (ck == 2)
-            for (; r >= 2; r -= 2) {
-                const double a = t[r - 2], b = t[r - 1];
-                double* d = t + 2 * (r - 2);
-                d[3] = b;
-                d[2] = b;
-                d[1] = a;
-                d[0] = a;
-            }
-        while (r-- > 0) {
-            const double value = t[r];
-            for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = value;
-        }
-        len *= ck;
+        // The tables of this stage's groups: a group of one is its item's
+        // own table, a larger one is first multiplied into its small table.
+        stageTables.clear();
+        stageStrides.clear();
         for (; next < groups.size() && us(groups[next].firstAxis) == k; ++next) {
             const PotentialGroup& group = groups[next];
             if (group.members.size() == 1) {
                 const Attached& item = items[group.members[0]];
-                if (const std::vector<double>* source = tableOf(item))
-                    multiplyAligned(c.dims.data() + k, stridesOf(item).data() + k, c.dims.size() - k, t,
-                                    source->data());
+                if (const std::vector<double>* source = tableOf(item)) {
+                    stageTables.push_back(source->data());
+                    stageStrides.push_back(stridesOf(item).data() + k);
+                }
                 continue;
             }
             groupDims.clear();
             for (int a : group.axes) groupDims.push_back(c.dims[us(a)]);
-            std::fill_n(groupTable.begin(), group.size, 1.0);
+            double* table = groupTable.data() + groupOffset;
+            groupOffset += group.size;
+            std::fill_n(table, group.size, 1.0);
             bool any = false;
             for (std::size_t m = 0; m < group.members.size(); ++m) {
                 const std::vector<double>* source = tableOf(items[group.members[m]]);
                 if (!source) continue;
-                multiplyAligned(groupDims.data(), group.memberStrides[m].data(), groupDims.size(),
-                                groupTable.data(), source->data());
+                multiplyAligned(groupDims.data(), group.memberStrides[m].data(), groupDims.size(), table,
+                                source->data());
                 any = true;
             }
-            if (any)
-                multiplyAligned(c.dims.data() + k, group.cliqueStrides.data() + k, c.dims.size() - k, t,
-                                groupTable.data());
+            if (any) {
+                stageTables.push_back(table);
+                stageStrides.push_back(group.cliqueStrides.data() + k);
+            }
         }
+        if (!stageTables.empty()) {
+            len *= ck;
+            expandAndMultiply(c.dims.data() + k, c.dims.size() - k, t, len, stageTables, stageStrides);
+        } else {
+            // In place, from the back (entry r goes to r * ck .. r * ck + ck - 1,
+            // never below r). Binary axes, the common case, two entries at a time.
+            std::size_t r = len;
+            if (ck == 2)
+                for (; r >= 2; r -= 2) {
+                    const double a = t[r - 2], b = t[r - 1];
+                    double* d = t + 2 * (r - 2);
+                    d[3] = b;
+                    d[2] = b;
+                    d[1] = a;
+                    d[0] = a;
+                }
+            while (r-- > 0) {
+                const double value = t[r];
+                for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = value;
+            }
+            len *= ck;
+        }
+        // P_k over exactly the separator axes is laid out as the separator:
+        // the ratio from the parent goes in here, over size / residualSize
+        // entries instead of a pass over the whole clique.
+        if (ratio && k == us(c.residualAxes))
+            for (std::size_t j = 0; j < len; ++j) t[j] *= ratio[j];
     }
     // The children's messages, in index order (as they were sent).
     for (int child : children_[ci]) {
@@ -686,36 +860,36 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     for (std::size_t ci = cliques_.size(); ci-- > 0;) {
         checkStop();
         const Clique& c = cliques_[ci];
-        // The last clique of collect is still in the scratch table.
-        if (ci + 1 != cliques_.size()) collectTable(ci, t, evidence, upData, groupTable);
-        const std::size_t cv = c.residualSize, m = c.size / cv;
-        double norm = 0.0;
-        if (c.parent >= 0) {
-            // Times the ratio, and the normaliser in the same pass (the
-            // same additions in the same order as a pass of its own).
-            const double* ratio = upData + c.sepOffset;  // replaced by the parent's step
-            for (std::size_t j = 0; j < m; ++j) {
-                const double q = ratio[j];
-                double* block = t + j * cv;
-                if (mx)
-                    for (std::size_t x = 0; x < cv; ++x) norm = std::max(norm, block[x] *= q);
-                else
-                    for (std::size_t x = 0; x < cv; ++x) norm += block[x] *= q;
-            }
-        } else {
-            norm = reduce(t, c.size);
-        }
-        if (!(norm > 0.0)) throw zeroProbability();
-        const double inv = 1.0 / norm;
-        for (std::size_t i = 0; i < c.size; ++i) t[i] *= inv;
+        // The last clique of collect is still in the scratch table (a
+        // root: no ratio). The others are rebuilt times their ratio, which
+        // gives the belief up to a constant: it is not normalised (that
+        // was a pass over the clique), the quantities taken from it are.
+        if (ci + 1 != cliques_.size())
+            collectTable(ci, t, evidence, upData, groupTable, c.parent >= 0 ? upData + c.sepOffset : nullptr);
 
-        for (int child : children_[ci]) {
-            const Clique& h = cliques_[us(child)];
-            const std::size_t hm = h.size / h.residualSize;
-            sep.assign(hm, 0.0);
-            reduceAligned(c.dims.data(), h.parentToSep.data(), c.dims.size(), t, sep.data(), mx);
-            double* u = upData + h.sepOffset;  // the message, then the ratio
-            for (std::size_t j = 0; j < hm; ++j) u[j] = u[j] > 0.0 ? sep[j] / u[j] : 0.0;
+        // Ratios for the children: (belief on the separator / belief's
+        // total) / message. Any separator's sum is the total; the first
+        // child's gives it.
+        double inv = 0.0;
+        for (std::size_t h = 0; h < children_[ci].size(); ++h) {
+            const Clique& child = cliques_[us(children_[ci][h])];
+            const std::size_t hm = child.size / child.residualSize;
+            const double* marginal = t;  // the separator is the whole clique, in its order
+            if (!isWholeClique(child.parentToSep, c.dims)) {
+                sep.assign(hm, 0.0);
+                reduceAligned(c.dims.data(), child.parentToSep.data(), c.dims.size(), t, sep.data(), mx);
+                marginal = sep.data();
+            }
+            if (h == 0) {
+                const double norm = reduce(marginal, hm);
+                if (!(norm > 0.0)) throw zeroProbability();
+                inv = 1.0 / norm;
+            }
+            double* u = upData + child.sepOffset;  // the message, then the ratio
+            for (std::size_t j = 0; j < hm; ++j) {
+                const double q = marginal[j] * inv / u[j];
+                u[j] = u[j] > 0.0 ? q : 0.0;
+            }
         }
 
         if (mx) {
@@ -754,8 +928,10 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
                           out.data(), mx);
             double sum = 0.0;
             for (double x : out) sum += x;
-            if (sum > 0.0)
-                for (double& x : out) x /= sum;
+            // The belief is positive somewhere when the evidence is
+            // (collect checked that), unless it underflowed.
+            if (!(sum > 0.0)) throw zeroProbability();
+            for (double& x : out) x /= sum;
         }
     }
     if (wantFactors)

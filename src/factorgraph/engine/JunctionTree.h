@@ -65,9 +65,11 @@ private:
     };
 
     // The clique's table after collect (its potential times its children's
-    // messages) into t, which holds c.size entries.
+    // messages) into t, which holds c.size entries; times `ratio` (over the
+    // separator to the parent) if given, which makes it the clique's
+    // unnormalised belief in distribute.
     void collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
-                      std::vector<double>& groupTable) const;
+                      std::vector<double>& groupTable, const double* ratio = nullptr) const;
 
     // neighbours[k]: the neighbours of order[k] when it was eliminated.
     void buildCliques(const std::vector<int>& order, const std::vector<std::vector<int>>& neighbours);
@@ -105,6 +107,8 @@ private:
     };
     void groupPotentialItems();
     std::vector<std::vector<PotentialGroup>> groups_;
+    // The most entries a clique's group tables (groups of more than one
+    // item) take together: each has its own place while its stage is built.
     std::size_t largestGroup_ = 0;
     // Children of each clique in ascending index: the order in which their
     // messages are multiplied in.

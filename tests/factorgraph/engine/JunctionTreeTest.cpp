@@ -101,6 +101,50 @@ TEST(JunctionTree, EqualsEnumerationOnTreesAndSparseLoopyGraphs) {
     }
 }
 
+// DBN_11's shape: a root clique over every "slice" variable and one leaf
+// clique per further variable, each joined to all slice variables, so each
+// leaf's separator is the root's whole table. That is the path where the
+// root's table is used as its own separator marginal; the leaves' many
+// factors per clique take the grouped, fused potential (binary and
+// ternary axes, factors over one to three variables).
+DiscreteModel starOfCliques(unsigned seed) {
+    std::mt19937 rng(seed);
+    // Leaves first: the elimination order breaks ties by lower index, and
+    // the last leaf must go before the slice variables.
+    const int leaves = 7, slice = 4;
+    DiscreteModel m;
+    for (int v = 0; v < leaves + slice; ++v) m.variables.push_back({"v" + std::to_string(v), v % 4 == 1 ? 3 : 2});
+    for (int a = leaves; a < leaves + slice; ++a)
+        for (int b = a + 1; b < leaves + slice; ++b) testmodels::addFactor(m, rng, {a, b});
+    for (int l = 0; l < leaves; ++l) {
+        testmodels::addFactor(m, rng, {l});
+        for (int a = leaves; a < leaves + slice; ++a) testmodels::addFactor(m, rng, {l, a});
+        testmodels::addFactor(m, rng, {l, leaves + l % slice, leaves + (l + 1) % slice});
+    }
+    return m;
+}
+
+TEST(JunctionTree, StarOfCliquesWithWholeCliqueSeparatorsEqualsEnumeration) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const DiscreteModel m = starOfCliques(seed);
+        const JunctionTree jt(m);
+        ASSERT_EQ(jt.cliqueCount(), 8);  // the root and one leaf per further variable
+        ASSERT_EQ(jt.width(), 4);
+        for (const Evidence& ev : {Evidence{}, someEvidence(m, seed)}) {
+            const ExactResult want = ExactInference::run(m, ev);
+            const ExactResult sum = jt.run(ev, JunctionTree::Mode::SumProduct);
+            EXPECT_NEAR(sum.logZ, want.logZ, 1e-12 * std::max(1.0, std::fabs(want.logZ)));
+            expectNear(sum.marginals, want.marginals, 1e-12, "marginal");
+            expectNear(sum.factorBeliefs, want.factorBeliefs, 1e-12, "factor belief");
+            const ExactResult mx = jt.run(ev, JunctionTree::Mode::MaxProduct);
+            expectNear(mx.maxMarginals, want.maxMarginals, 1e-12, "max-marginal");
+            EXPECT_NEAR(ExactInference::logScore(m, ev, mx.map), want.mapLogScore,
+                        1e-12 * std::max(1.0, std::fabs(want.mapLogScore)));
+        }
+    }
+}
+
 TEST(JunctionTree, HandlesDisconnectedPartsIsolatedVariablesAndConstantFactors) {
     DiscreteModel m = randomDense(4, 6, 5, 0.0);
     m.variables.push_back({"alone", 3});     // in no factor
