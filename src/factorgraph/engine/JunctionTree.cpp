@@ -107,16 +107,11 @@ void forEachBlockStart(const int* dims, const std::size_t* strides, std::size_t 
     }
 }
 
-template <class Block>
-void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes, Block&& block) {
-    const std::size_t inner = innerAxes(dims, axes);
-    const BlockView v = blockView(dims, strides, inner);
-    const std::size_t n = v.offsets.size();
-    std::size_t i = 0;
-    forEachBlockStart(dims, strides, axes, inner, [&](std::size_t j) {
-        block(i, j, v.offsets.data(), n, v.layout, v.period);
-        i += n;
-    });
+// Entries per block of a table with these axes.
+std::size_t blockEntries(const int* dims, std::size_t axes) {
+    std::size_t n = 1;
+    for (std::size_t a = 0, inner = innerAxes(dims, axes); a < inner; ++a) n *= us(dims[a]);
+    return n;
 }
 
 // b[e] *= s[offsets[e]] for e < n, by the view's layout.
@@ -166,16 +161,20 @@ void multiplyAligned(const int* dims, const std::size_t* strides, std::size_t ax
     });
 }
 
-// In place: t over axes dims[0..axes) becomes t (over dims[1..axes), in
-// its first len / dims[0] entries) repeated along a new fastest axis
-// dims[0], times each of the small tables (factors[f] with strides[f]),
-// in that order. One pass: block by block from the back (a block's
-// sources, t[i / dims[0] ...], lie at or below it and are copied out
-// first; those of the blocks below it lie below it), each block expanded
-// and multiplied while it is in cache. The same products in the same
-// order as expanding and then multiplying by each table in turn.
+// t over axes dims[0..axes) is t (over dims[1..axes), in its first len /
+// dims[0] entries) repeated along a new fastest axis dims[0], times each of
+// the small tables (factors[f] with strides[f]), in that order: the same
+// products in the same order as expanding and then multiplying by each
+// table in turn, in one pass, each block expanded and multiplied while it
+// is in cache. Without a sink, in place: block by block from the back (a
+// block's sources, t[i / dims[0] ...], lie at or below it and are copied
+// out first; those of the blocks below it lie below it). With one, t is
+// left as it was and sink(i, block, n) is given the entries i .. i + n in
+// memory order.
+template <class Sink>
 void expandAndMultiply(const int* dims, std::size_t axes, double* t, std::size_t len,  // len: after
-                       const std::vector<const double*>& factors, const std::vector<const std::size_t*>& strides) {
+                       const std::vector<const double*>& factors, const std::vector<const std::size_t*>& strides,
+                       Sink* sink) {
     const std::size_t inner = innerAxes(dims, axes);
     const std::size_t ck = us(dims[0]);
     std::vector<BlockView> views;
@@ -189,10 +188,11 @@ void expandAndMultiply(const int* dims, std::size_t axes, double* t, std::size_t
         std::size_t b = 0;
         forEachBlockStart(dims, strides[f], axes, inner, [&](std::size_t j) { starts[b++ * strides.size() + f] = j; });
     }
-    double sources[kBlock];
+    double sources[kBlock], streamed[kBlock];
     const std::size_t perBlock = n / ck;
-    for (std::size_t b = blocks; b-- > 0;) {
-        double* block = t + b * n;
+    for (std::size_t step = 0; step < blocks; ++step) {
+        const std::size_t b = sink ? step : blocks - 1 - step;
+        double* block = sink ? streamed : t + b * n;
         std::copy_n(t + b * perBlock, perBlock, sources);
         if (ck == 2)
             for (std::size_t r = 0; r < perBlock; ++r) block[2 * r] = block[2 * r + 1] = sources[r];
@@ -201,58 +201,69 @@ void expandAndMultiply(const int* dims, std::size_t axes, double* t, std::size_t
                 for (std::size_t x = 0; x < ck; ++x) block[r * ck + x] = sources[r];
         for (std::size_t f = 0; f < factors.size(); ++f)
             multiplyBlock(block, factors[f] + starts[b * strides.size() + f], views[f], n);
+        if (sink) (*sink)(b * n, static_cast<const double*>(block), n);
     }
 }
 
-// small += big summed (or maxed) over the axes small lacks.
+// s[offsets[e]] += b[e] (or max) for e < n, in e's order, by the view's
+// layout.
+inline void reduceBlock(const double* __restrict b, double* __restrict s, const BlockView& v, std::size_t n,
+                        bool max) {
+    const std::size_t* off = v.offsets.data();
+    const std::size_t period = v.period;
+    if (v.layout == BlockLayout::Contiguous) {
+        if (max)
+            for (std::size_t e = 0; e < n; ++e) s[e] = std::max(s[e], b[e]);
+        else
+            for (std::size_t e = 0; e < n; ++e) s[e] += b[e];
+    } else if (v.layout == BlockLayout::Periodic && period == 2) {
+        // Binary: both sums in registers, each in big's order.
+        double a0 = s[0], a1 = s[1];
+        if (max)
+            for (std::size_t e = 0; e < n; e += 2) {
+                a0 = std::max(a0, b[e]);
+                a1 = std::max(a1, b[e + 1]);
+            }
+        else
+            for (std::size_t e = 0; e < n; e += 2) {
+                a0 += b[e];
+                a1 += b[e + 1];
+            }
+        s[0] = a0;
+        s[1] = a1;
+    } else if (v.layout == BlockLayout::Periodic) {
+        for (std::size_t e = 0; e < n; e += period)
+            if (max)
+                for (std::size_t x = 0; x < period; ++x) s[x] = std::max(s[x], b[e + x]);
+            else
+                for (std::size_t x = 0; x < period; ++x) s[x] += b[e + x];
+    } else if (v.layout == BlockLayout::Constant) {
+        double a = s[0];
+        if (max)
+            for (std::size_t e = 0; e < n; ++e) a = std::max(a, b[e]);
+        else
+            for (std::size_t e = 0; e < n; ++e) a += b[e];
+        s[0] = a;
+    } else if (max) {
+        for (std::size_t e = 0; e < n; ++e) s[off[e]] = std::max(s[off[e]], b[e]);
+    } else {
+        for (std::size_t e = 0; e < n; ++e) s[off[e]] += b[e];
+    }
+}
+
+// small += big summed (or maxed) over the axes small lacks. Every entry of
+// small is added to in the order of big's entries, as in the plain loop,
+// whatever the layout: the sums are the same bits.
 void reduceAligned(const int* dims, const std::size_t* strides, std::size_t axes, const double* big, double* small,
                    bool max) {
-    // Every entry of small is added to in the order of big's entries, as
-    // in the plain loop, whatever the layout: the sums are the same bits.
-    forEachBlock(dims, strides, axes,
-                 [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n, BlockLayout layout,
-                     std::size_t period) {
-                     const double* __restrict b = big + i;
-                     double* __restrict s = small + j;
-                     if (layout == BlockLayout::Contiguous) {
-                         if (max)
-                             for (std::size_t e = 0; e < n; ++e) s[e] = std::max(s[e], b[e]);
-                         else
-                             for (std::size_t e = 0; e < n; ++e) s[e] += b[e];
-                     } else if (layout == BlockLayout::Periodic && period == 2) {
-                         // Binary: both sums in registers, each in big's order.
-                         double a0 = s[0], a1 = s[1];
-                         if (max)
-                             for (std::size_t e = 0; e < n; e += 2) {
-                                 a0 = std::max(a0, b[e]);
-                                 a1 = std::max(a1, b[e + 1]);
-                             }
-                         else
-                             for (std::size_t e = 0; e < n; e += 2) {
-                                 a0 += b[e];
-                                 a1 += b[e + 1];
-                             }
-                         s[0] = a0;
-                         s[1] = a1;
-                     } else if (layout == BlockLayout::Periodic) {
-                         for (std::size_t e = 0; e < n; e += period)
-                             if (max)
-                                 for (std::size_t x = 0; x < period; ++x) s[x] = std::max(s[x], b[e + x]);
-                             else
-                                 for (std::size_t x = 0; x < period; ++x) s[x] += b[e + x];
-                     } else if (layout == BlockLayout::Constant) {
-                         double a = s[0];
-                         if (max)
-                             for (std::size_t e = 0; e < n; ++e) a = std::max(a, b[e]);
-                         else
-                             for (std::size_t e = 0; e < n; ++e) a += b[e];
-                         s[0] = a;
-                     } else if (max) {
-                         for (std::size_t e = 0; e < n; ++e) s[off[e]] = std::max(s[off[e]], b[e]);
-                     } else {
-                         for (std::size_t e = 0; e < n; ++e) s[off[e]] += b[e];
-                     }
-                 });
+    const std::size_t inner = innerAxes(dims, axes);
+    const BlockView v = blockView(dims, strides, inner);
+    const std::size_t n = v.offsets.size();
+    const double* b = big;
+    forEachBlockStart(dims, strides, axes, inner, [&](std::size_t j) {
+        reduceBlock(b, small + j, v, n, max);
+        b += n;
+    });
 }
 
 // dst[q] = the sum (max) of src[q * width .. q * width + width), for q <
@@ -678,8 +689,9 @@ void JunctionTree::groupPotentialItems() {
     }
 }
 
-void JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
-                                std::vector<double>& groupTable, const double* ratio) const {
+bool JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
+                                std::vector<double>& groupTable, const double* ratio, const BlockSink* sink,
+                                std::size_t granularity) const {
     const Clique& c = cliques_[ci];
     const std::vector<Attached>& items = attached_[ci];
     const std::vector<PotentialGroup>& groups = groups_[ci];
@@ -737,7 +749,15 @@ void JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evide
         }
         if (!stageTables.empty()) {
             len *= ck;
-            expandAndMultiply(c.dims.data() + k, c.dims.size() - k, t, len, stageTables, stageStrides);
+            // The last stage of a clique without children's messages (and
+            // with its ratio in already) is final: it can go to the sink.
+            if (k == 0 && sink && children_[ci].empty() && !(ratio && c.residualAxes == 0) &&
+                blockEntries(c.dims.data(), c.dims.size()) % granularity == 0) {
+                expandAndMultiply(c.dims.data(), c.dims.size(), t, len, stageTables, stageStrides, sink);
+                return true;
+            }
+            expandAndMultiply(c.dims.data() + k, c.dims.size() - k, t, len, stageTables, stageStrides,
+                              static_cast<const BlockSink*>(nullptr));
         } else {
             // In place, from the back (entry r goes to r * ck .. r * ck + ck - 1,
             // never below r). Binary axes, the common case, two entries at a time.
@@ -768,6 +788,7 @@ void JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evide
         const Clique& h = cliques_[us(child)];
         multiplyAligned(c.dims.data(), h.parentToSep.data(), c.dims.size(), t, up + h.sepOffset);
     }
+    return false;
 }
 
 ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBeliefs,
@@ -826,16 +847,22 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
         checkStop();
         const Clique& c = cliques_[ci];
-        collectTable(ci, t, evidence, upData, groupTable);
         const std::size_t cv = c.residualSize, m = c.size / cv;
         if (c.parent < 0) {
+            collectTable(ci, t, evidence, upData, groupTable);
             const double norm = reduce(t, c.size);
             if (!(norm > 0.0)) throw zeroProbability();
             logScale += std::log(norm);
             continue;
         }
         double* u = upData + c.sepOffset;
-        reduceRuns(t, u, m, cv, mx);
+        // The message is the table's sums over runs of its residual
+        // entries: taken from the last pass's blocks as they are made when
+        // that can be (the table is then never written), else from t.
+        const BlockSink toMessage = [&](std::size_t i, const double* entries, std::size_t n) {
+            reduceRuns(entries, u + i / cv, n / cv, cv, mx);
+        };
+        if (!collectTable(ci, t, evidence, upData, groupTable, nullptr, &toMessage, cv)) reduceRuns(t, u, m, cv, mx);
         const double norm = reduce(u, m);
         if (!(norm > 0.0)) throw zeroProbability();
         const double inv = 1.0 / norm;
@@ -864,8 +891,59 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
         // root: no ratio). The others are rebuilt times their ratio, which
         // gives the belief up to a constant: it is not normalised (that
         // was a pass over the clique), the quantities taken from it are.
-        if (ci + 1 != cliques_.size())
-            collectTable(ci, t, evidence, upData, groupTable, c.parent >= 0 ? upData + c.sepOffset : nullptr);
+        const std::vector<Attached>& items = attached_[ci];
+        auto wanted = [&](const Attached& item) { return item.variable || wantFactors; };
+        auto outputOf = [&](const Attached& item) -> std::vector<double>& {
+            std::vector<double>& out = item.variable ? varOut[us(item.index)] : r.factorBeliefs[us(item.index)];
+            out.assign(item.variable ? us(model_.variables[us(item.index)].states)
+                                     : model_.factors[us(item.index)].table.size(),
+                       0.0);
+            return out;
+        };
+        auto normalise = [&](std::vector<double>& out) {
+            double sum = 0.0;
+            for (double x : out) sum += x;
+            // The belief is positive somewhere when the evidence is
+            // (collect checked that), unless it underflowed.
+            if (!(sum > 0.0)) throw zeroProbability();
+            for (double& x : out) x /= sum;
+        };
+        bool streamed = false;
+        if (ci + 1 != cliques_.size()) {
+            const double* ratio = c.parent >= 0 ? upData + c.sepOffset : nullptr;
+            // Sum-product, and every wanted item reads the whole belief
+            // (first axis 0): their marginals can be taken from the last
+            // pass's blocks as they are made (a leaf of DBN_11: the marginal
+            // of its one residual variable), in the same order as from t.
+            const bool streamable =
+                !mx && children_[ci].empty() &&
+                std::all_of(items.begin(), items.end(), [&](const Attached& a) { return !wanted(a) || a.firstAxis == 0; });
+            if (streamable) {
+                struct Reduction {
+                    std::vector<double>* out;
+                    BlockView view;
+                    std::vector<std::size_t> starts;  // per block
+                };
+                std::vector<Reduction> reductions;
+                const std::size_t inner = innerAxes(c.dims.data(), c.dims.size());
+                for (const Attached& item : items) {
+                    if (!wanted(item)) continue;
+                    Reduction red{&outputOf(item), blockView(c.dims.data(), stridesOf(item).data(), inner), {}};
+                    forEachBlockStart(c.dims.data(), stridesOf(item).data(), c.dims.size(), inner,
+                                      [&](std::size_t j) { red.starts.push_back(j); });
+                    reductions.push_back(std::move(red));
+                }
+                const BlockSink toMarginals = [&](std::size_t i, const double* entries, std::size_t n) {
+                    for (Reduction& red : reductions)
+                        reduceBlock(entries, red.out->data() + red.starts[i / n], red.view, n, false);
+                };
+                streamed = collectTable(ci, t, evidence, upData, groupTable, ratio, &toMarginals);
+                if (streamed)
+                    for (Reduction& red : reductions) normalise(*red.out);
+            }
+            if (!streamed) collectTable(ci, t, evidence, upData, groupTable, ratio);
+        }
+        if (streamed) continue;
 
         // Ratios for the children: (belief on the separator / belief's
         // total) / message. Any separator's sum is the total; the first
@@ -911,27 +989,18 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
         // 0..k-1 summed (maxed) out, is Q_{k-1} reduced along its fastest
         // axis, in place (the belief is not needed after this); an item
         // whose first axis is k is read from Q_k.
-        const std::vector<Attached>& items = attached_[ci];
         std::size_t level = 0, len = c.size;
         for (auto item = items.rbegin(); item != items.rend(); ++item) {
-            if (!item->variable && !wantFactors) continue;
+            if (!wanted(*item)) continue;
             for (; level < us(item->firstAxis); ++level) {
                 const std::size_t ck = us(c.dims[level]);
                 len /= ck;
                 reduceRuns(t, t, len, ck, mx);
             }
-            std::vector<double>& out = item->variable ? varOut[us(item->index)] : r.factorBeliefs[us(item->index)];
-            out.assign(item->variable ? us(model_.variables[us(item->index)].states)
-                                      : model_.factors[us(item->index)].table.size(),
-                       0.0);
+            std::vector<double>& out = outputOf(*item);
             reduceAligned(c.dims.data() + level, stridesOf(*item).data() + level, c.dims.size() - level, t,
                           out.data(), mx);
-            double sum = 0.0;
-            for (double x : out) sum += x;
-            // The belief is positive somewhere when the evidence is
-            // (collect checked that), unless it underflowed.
-            if (!(sum > 0.0)) throw zeroProbability();
-            for (double& x : out) x /= sum;
+            normalise(out);
         }
     }
     if (wantFactors)

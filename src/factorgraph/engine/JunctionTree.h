@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 // Exact inference on any topology by a junction tree (Hugin updates). The
@@ -64,12 +65,18 @@ private:
         std::vector<std::size_t> parentToSep;
     };
 
+    // Takes the entries i .. i + n of a clique table, in memory order.
+    using BlockSink = std::function<void(std::size_t i, const double* entries, std::size_t n)>;
     // The clique's table after collect (its potential times its children's
     // messages) into t, which holds c.size entries; times `ratio` (over the
     // separator to the parent) if given, which makes it the clique's
-    // unnormalised belief in distribute.
-    void collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
-                      std::vector<double>& groupTable, const double* ratio = nullptr) const;
+    // unnormalised belief in distribute. With a sink, the table's last
+    // pass may instead go to the sink block by block (blocks a multiple of
+    // `granularity` entries), never written to t: then it returns true and
+    // t holds scratch.
+    bool collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
+                      std::vector<double>& groupTable, const double* ratio = nullptr,
+                      const BlockSink* sink = nullptr, std::size_t granularity = 1) const;
 
     // neighbours[k]: the neighbours of order[k] when it was eliminated.
     void buildCliques(const std::vector<int>& order, const std::vector<std::vector<int>>& neighbours);
