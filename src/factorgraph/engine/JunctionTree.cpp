@@ -188,12 +188,15 @@ void expandAndMultiply(const int* dims, std::size_t axes, double* t, std::size_t
         std::size_t b = 0;
         forEachBlockStart(dims, strides[f], axes, inner, [&](std::size_t j) { starts[b++ * strides.size() + f] = j; });
     }
-    double sources[kBlock], streamed[kBlock];
+    double firstSources[kBlock], streamed[kBlock];
     const std::size_t perBlock = n / ck;
     for (std::size_t step = 0; step < blocks; ++step) {
         const std::size_t b = sink ? step : blocks - 1 - step;
         double* block = sink ? streamed : t + b * n;
-        std::copy_n(t + b * perBlock, perBlock, sources);
+        // In place, only block 0 overlaps its own sources (for ck >= 2;
+        // with ck == 1 the expansion copies each entry onto itself).
+        const double* sources = t + b * perBlock;
+        if (!sink && b == 0 && ck > 1) sources = std::copy_n(sources, perBlock, firstSources) - perBlock;
         if (ck == 2)
             for (std::size_t r = 0; r < perBlock; ++r) block[2 * r] = block[2 * r + 1] = sources[r];
         else
