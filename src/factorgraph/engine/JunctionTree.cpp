@@ -293,6 +293,32 @@ void reduceRuns(const double* src, double* dst, std::size_t count, std::size_t w
     }
 }
 
+// The sum of p[0 .. n): eight partial sums (one chain of additions would
+// wait on each one's latency; these are the normalisers of tables of up to
+// millions of entries), combined in a fixed order, so the result does not
+// depend on the instruction set.
+double sumOf(const double* p, std::size_t n) {
+    double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8)
+        for (std::size_t k = 0; k < 8; ++k) a[k] += p[i + k];
+    double r = ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]));
+    for (; i < n; ++i) r += p[i];
+    return r;
+}
+
+// The largest of 0 and p[0 .. n) (exact in any order).
+double maxOf(const double* p, std::size_t n) {
+    double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8)
+        for (std::size_t k = 0; k < 8; ++k) a[k] = std::max(a[k], p[i + k]);
+    double r = std::max(std::max(std::max(a[0], a[4]), std::max(a[1], a[5])),
+                        std::max(std::max(a[2], a[6]), std::max(a[3], a[7])));
+    for (; i < n; ++i) r = std::max(r, p[i]);
+    return r;
+}
+
 // The clique tables of a large tree are hundreds of MB that are written
 // once per run: with 4 KiB pages, the first touch of each page (a page
 // fault) took a quarter of a DBN_11 run. Ask Linux for transparent huge
@@ -804,14 +830,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     };
     const bool mx = mode == Mode::MaxProduct;
     const std::size_t nv = model_.variables.size();
-    auto reduce = [mx](const double* p, std::size_t count) {
-        double r = 0.0;
-        if (mx)
-            for (std::size_t i = 0; i < count; ++i) r = std::max(r, p[i]);
-        else
-            for (std::size_t i = 0; i < count; ++i) r += p[i];
-        return r;
-    };
+    auto reduce = [mx](const double* p, std::size_t count) { return mx ? maxOf(p, count) : sumOf(p, count); };
     auto stridesOf = [&](const Attached& item) -> const std::vector<std::size_t>& {
         return item.variable ? varStrides_[us(item.index)] : factorStrides_[us(item.index)];
     };
@@ -967,9 +986,12 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
                 inv = 1.0 / norm;
             }
             double* u = upData + child.sepOffset;  // the message, then the ratio
+            // Branch-free (a safe divisor where the message is 0), so that
+            // the loop vectorises.
             for (std::size_t j = 0; j < hm; ++j) {
-                const double q = marginal[j] * inv / u[j];
-                u[j] = u[j] > 0.0 ? q : 0.0;
+                const double message = u[j];
+                const double q = marginal[j] * inv / (message > 0.0 ? message : 1.0);
+                u[j] = message > 0.0 ? q : 0.0;
             }
         }
 
