@@ -161,18 +161,20 @@ void multiplyAligned(const int* dims, const std::size_t* strides, std::size_t ax
     });
 }
 
-// t over axes dims[0..axes) is t (over dims[1..axes), in its first len /
-// dims[0] entries) repeated along a new fastest axis dims[0], times each of
-// the small tables (factors[f] with strides[f]), in that order: the same
-// products in the same order as expanding and then multiplying by each
-// table in turn, in one pass, each block expanded and multiplied while it
-// is in cache. Without a sink, in place: block by block from the back (a
-// block's sources, t[i / dims[0] ...], lie at or below it and are copied
-// out first; those of the blocks below it lie below it). With one, t is
-// left as it was and sink(i, block, n) is given the entries i .. i + n in
-// memory order.
+// The table over axes dims[0..axes) that is `source` (over dims[1..axes),
+// len / dims[0] entries; nullptr: all ones) repeated along a new fastest
+// axis dims[0], times each of the small tables (factors[f] with
+// strides[f]), in that order: the same products in the same order as
+// expanding and then multiplying by each table in turn, in one pass, each
+// block expanded and multiplied while it is in cache. Without a sink it is
+// written to t; source may be t (in place: block by block from the back; a
+// block's sources, t[i / dims[0] ...], lie at or below it, those of the
+// blocks below it lie below it, and block 0's are copied out first). With
+// a sink, t is not written and sink(i, block, n) is given the entries
+// i .. i + n in memory order.
 template <class Sink>
-void expandAndMultiply(const int* dims, std::size_t axes, double* t, std::size_t len,  // len: after
+void expandAndMultiply(const int* dims, std::size_t axes, const double* source, double* t,
+                       std::size_t len,  // len: after
                        const std::vector<const double*>& factors, const std::vector<const std::size_t*>& strides,
                        Sink* sink) {
     const std::size_t inner = innerAxes(dims, axes);
@@ -188,15 +190,17 @@ void expandAndMultiply(const int* dims, std::size_t axes, double* t, std::size_t
         std::size_t b = 0;
         forEachBlockStart(dims, strides[f], axes, inner, [&](std::size_t j) { starts[b++ * strides.size() + f] = j; });
     }
-    double firstSources[kBlock], streamed[kBlock];
+    double firstSources[kBlock], streamed[kBlock], ones[kBlock];
+    std::fill_n(ones, kBlock, 1.0);
     const std::size_t perBlock = n / ck;
+    const bool inPlace = !sink && source == t;
     for (std::size_t step = 0; step < blocks; ++step) {
-        const std::size_t b = sink ? step : blocks - 1 - step;
+        const std::size_t b = inPlace ? blocks - 1 - step : step;
         double* block = sink ? streamed : t + b * n;
         // In place, only block 0 overlaps its own sources (for ck >= 2;
         // with ck == 1 the expansion copies each entry onto itself).
-        const double* sources = t + b * perBlock;
-        if (!sink && b == 0 && ck > 1) sources = std::copy_n(sources, perBlock, firstSources) - perBlock;
+        const double* sources = source ? source + b * perBlock : ones;
+        if (inPlace && b == 0 && ck > 1) sources = std::copy_n(sources, perBlock, firstSources) - perBlock;
         if (ck == 2)
             for (std::size_t r = 0; r < perBlock; ++r) block[2 * r] = block[2 * r + 1] = sources[r];
         else
@@ -741,7 +745,10 @@ bool JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evide
     std::vector<const double*> stageTables;
     std::vector<const std::size_t*> stageStrides;
     std::size_t len = 1, next = 0, groupOffset = 0;
-    t[0] = 1.0;
+    // P_{k+1}: all ones (nullptr) until the first item, for which nothing
+    // is written; the ratio itself, read where it is, when it comes first;
+    // else t. 1 * x is x: the same bits as multiplying it all out.
+    const double* source = nullptr;
     for (std::size_t k = c.dims.size(); k-- > 0;) {
         const std::size_t ck = us(c.dims[k]);
         // The tables of this stage's groups: a group of one is its item's
@@ -782,11 +789,20 @@ bool JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evide
             // with its ratio in already) is final: it can go to the sink.
             if (k == 0 && sink && children_[ci].empty() && !(ratio && c.residualAxes == 0) &&
                 blockEntries(c.dims.data(), c.dims.size()) % granularity == 0) {
-                expandAndMultiply(c.dims.data(), c.dims.size(), t, len, stageTables, stageStrides, sink);
+                expandAndMultiply(c.dims.data(), c.dims.size(), source, t, len, stageTables, stageStrides, sink);
                 return true;
             }
-            expandAndMultiply(c.dims.data() + k, c.dims.size() - k, t, len, stageTables, stageStrides,
+            expandAndMultiply(c.dims.data() + k, c.dims.size() - k, source, t, len, stageTables, stageStrides,
                               static_cast<const BlockSink*>(nullptr));
+            source = t;
+        } else if (!source) {
+            len *= ck;  // still all ones
+        } else if (source != t) {
+            // Expand the ratio into t (another buffer: no overlap).
+            for (std::size_t r = 0; r < len; ++r)
+                for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = source[r];
+            len *= ck;
+            source = t;
         } else {
             // In place, from the back (entry r goes to r * ck .. r * ck + ck - 1,
             // never below r). Binary axes, the common case, two entries at a time.
@@ -808,10 +824,20 @@ bool JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evide
         }
         // P_k over exactly the separator axes is laid out as the separator:
         // the ratio from the parent goes in here, over size / residualSize
-        // entries instead of a pass over the whole clique.
-        if (ratio && k == us(c.residualAxes))
-            for (std::size_t j = 0; j < len; ++j) t[j] *= ratio[j];
+        // entries instead of a pass over the whole clique (or is P_k itself
+        // if nothing came before it).
+        if (ratio && k == us(c.residualAxes)) {
+            if (!source)
+                source = ratio;
+            else
+                for (std::size_t q = 0; q < len; ++q) t[q] *= ratio[q];
+        }
     }
+    // Ones or the ratio alone: written out now.
+    if (!source)
+        std::fill_n(t, len, 1.0);
+    else if (source != t)
+        std::copy_n(source, len, t);
     // The children's messages, in index order (as they were sent).
     for (int child : children_[ci]) {
         const Clique& h = cliques_[us(child)];
