@@ -323,6 +323,15 @@ double maxOf(const double* p, std::size_t n) {
     return r;
 }
 
+// u[j] = marginal[j] * inv / u[j], 0 where u[j] is 0. The message is in
+// the product the marginal was taken from, so where it is 0 the marginal
+// is exactly 0 too, and 0 / (the smallest positive double) is that 0: no
+// branch, so the loop vectorises.
+void ratioOverMessage(const double* __restrict marginal, double inv, double* __restrict u, std::size_t n) {
+    constexpr double kTiny = std::numeric_limits<double>::denorm_min();
+    for (std::size_t j = 0; j < n; ++j) u[j] = marginal[j] * inv / std::max(u[j], kTiny);
+}
+
 // The clique tables of a large tree are hundreds of MB that are written
 // once per run: with 4 KiB pages, the first touch of each page (a page
 // fault) took a quarter of a DBN_11 run. Ask Linux for transparent huge
@@ -1012,13 +1021,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
                 inv = 1.0 / norm;
             }
             double* u = upData + child.sepOffset;  // the message, then the ratio
-            // Branch-free (a safe divisor where the message is 0), so that
-            // the loop vectorises.
-            for (std::size_t j = 0; j < hm; ++j) {
-                const double message = u[j];
-                const double q = marginal[j] * inv / (message > 0.0 ? message : 1.0);
-                u[j] = message > 0.0 ? q : 0.0;
-            }
+            ratioOverMessage(marginal, inv, u, hm);
         }
 
         if (mx) {
