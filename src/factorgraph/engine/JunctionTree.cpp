@@ -115,7 +115,8 @@ std::size_t blockEntries(const int* dims, std::size_t axes) {
 }
 
 // b[e] *= s[offsets[e]] for e < n, by the view's layout.
-inline void multiplyBlock(double* __restrict b, const double* __restrict s, const BlockView& v, std::size_t n) {
+[[gnu::always_inline]] inline void multiplyBlock(double* __restrict b, const double* __restrict s, const BlockView& v,
+                                                 std::size_t n) {
     switch (v.layout) {
     case BlockLayout::Contiguous:
         for (std::size_t e = 0; e < n; ++e) b[e] *= s[e];
@@ -172,6 +173,44 @@ void multiplyAligned(const int* dims, const std::size_t* strides, std::size_t ax
 // blocks below it lie below it, and block 0's are copied out first). With
 // a sink, t is not written and sink(i, block, n) is given the entries
 // i .. i + n in memory order.
+// One block of expandAndMultiply: sources[r] repeated ck times, times
+// tables[f] (already at the block's offsets) in turn. Compiled for the
+// baseline and for AVX2 (chosen at run time): copies and products only, no
+// sums, so both give the same bits.
+[[gnu::always_inline]] inline void buildBlockBody(double* __restrict block, const double* __restrict sources,
+                                                  std::size_t perBlock, std::size_t ck, const double* const* tables,
+                                                  const BlockView* views, std::size_t count, std::size_t n) {
+    if (ck == 2)
+        for (std::size_t r = 0; r < perBlock; ++r) block[2 * r] = block[2 * r + 1] = sources[r];
+    else
+        for (std::size_t r = 0; r < perBlock; ++r)
+            for (std::size_t x = 0; x < ck; ++x) block[r * ck + x] = sources[r];
+    for (std::size_t f = 0; f < count; ++f) multiplyBlock(block, tables[f], views[f], n);
+}
+
+using BuildBlock = void (*)(double*, const double*, std::size_t, std::size_t, const double* const*, const BlockView*,
+                            std::size_t, std::size_t);
+
+void buildBlockBaseline(double* block, const double* sources, std::size_t perBlock, std::size_t ck,
+                        const double* const* tables, const BlockView* views, std::size_t count, std::size_t n) {
+    buildBlockBody(block, sources, perBlock, ck, tables, views, count, n);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void buildBlockAvx2(double* block, const double* sources, std::size_t perBlock,
+                                                    std::size_t ck, const double* const* tables,
+                                                    const BlockView* views, std::size_t count, std::size_t n) {
+    buildBlockBody(block, sources, perBlock, ck, tables, views, count, n);
+}
+#endif
+
+BuildBlock chooseBuildBlock() {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (__builtin_cpu_supports("avx2")) return buildBlockAvx2;
+#endif
+    return buildBlockBaseline;
+}
+
 template <class Sink>
 void expandAndMultiply(const int* dims, std::size_t axes, const double* source, double* t,
                        std::size_t len,  // len: after
@@ -194,6 +233,8 @@ void expandAndMultiply(const int* dims, std::size_t axes, const double* source, 
     std::fill_n(ones, kBlock, 1.0);
     const std::size_t perBlock = n / ck;
     const bool inPlace = !sink && source == t;
+    static const BuildBlock build = chooseBuildBlock();
+    std::vector<const double*> tablesAt(factors.size());
     for (std::size_t step = 0; step < blocks; ++step) {
         const std::size_t b = inPlace ? blocks - 1 - step : step;
         double* block = sink ? streamed : t + b * n;
@@ -201,13 +242,8 @@ void expandAndMultiply(const int* dims, std::size_t axes, const double* source, 
         // with ck == 1 the expansion copies each entry onto itself).
         const double* sources = source ? source + b * perBlock : ones;
         if (inPlace && b == 0 && ck > 1) sources = std::copy_n(sources, perBlock, firstSources) - perBlock;
-        if (ck == 2)
-            for (std::size_t r = 0; r < perBlock; ++r) block[2 * r] = block[2 * r + 1] = sources[r];
-        else
-            for (std::size_t r = 0; r < perBlock; ++r)
-                for (std::size_t x = 0; x < ck; ++x) block[r * ck + x] = sources[r];
-        for (std::size_t f = 0; f < factors.size(); ++f)
-            multiplyBlock(block, factors[f] + starts[b * strides.size() + f], views[f], n);
+        for (std::size_t f = 0; f < factors.size(); ++f) tablesAt[f] = factors[f] + starts[b * strides.size() + f];
+        build(block, sources, perBlock, ck, tablesAt.data(), views.data(), factors.size(), n);
         if (sink) (*sink)(b * n, static_cast<const double*>(block), n);
     }
 }
