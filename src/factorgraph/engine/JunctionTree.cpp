@@ -28,35 +28,74 @@ std::size_t us(int i) { return static_cast<std::size_t>(i); }
 // variables would otherwise make it run every other entry).
 constexpr std::size_t kBlock = 256;
 
-enum class BlockLayout { Gather, Contiguous, Constant };
+// Contiguous: small runs along the block as big does (offsets[e] == e).
+// Constant: small does not vary in the block. Periodic: small runs along
+// its first `period` entries and then repeats them (offsets[e] == e %
+// period), e.g. an item over the clique's fastest axis alone. Gather: any
+// other offsets.
+enum class BlockLayout { Gather, Contiguous, Constant, Periodic };
 
-template <class Block>
-void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes, Block&& block) {
-    std::vector<std::size_t> offsets{0};
-    std::size_t inner = 0;  // axes inside a block
-    while (inner < axes && (inner == 0 || offsets.size() * us(dims[inner]) <= kBlock)) {
+// The axes inside a block: the fastest ones, up to kBlock entries (at
+// least one axis).
+std::size_t innerAxes(const int* dims, std::size_t axes) {
+    std::size_t inner = 0, n = 1;
+    while (inner < axes && (inner == 0 || n * us(dims[inner]) <= kBlock)) n *= us(dims[inner++]);
+    return inner;
+}
+
+// A small table's offsets within a block, and their layout.
+struct BlockView {
+    std::vector<std::size_t> offsets;
+    BlockLayout layout = BlockLayout::Gather;
+    std::size_t period = 0;  // Periodic only
+};
+
+BlockView blockView(const int* dims, const std::size_t* strides, std::size_t inner) {
+    BlockView v;
+    std::vector<std::size_t>& offsets = v.offsets;
+    offsets.assign(1, 0);
+    for (std::size_t a = 0; a < inner; ++a) {
         const std::size_t n = offsets.size();
-        offsets.resize(n * us(dims[inner]));
-        for (std::size_t x = 1; x < us(dims[inner]); ++x)
-            for (std::size_t e = 0; e < n; ++e) offsets[x * n + e] = offsets[e] + x * strides[inner];
-        ++inner;
+        offsets.resize(n * us(dims[a]));
+        for (std::size_t x = 1; x < us(dims[a]); ++x)
+            for (std::size_t e = 0; e < n; ++e) offsets[x * n + e] = offsets[e] + x * strides[a];
     }
     const std::size_t n = offsets.size();
-    // Two common layouts get loops without the offset table: the small
-    // table runs along the block as the big one does (then the loops
-    // vectorise), or does not vary in it (then a reduction stays in a
-    // register instead of going through memory every entry).
-    BlockLayout layout = BlockLayout::Contiguous;
-    for (std::size_t e = 0; e < n && layout == BlockLayout::Contiguous; ++e)
-        if (offsets[e] != e) layout = BlockLayout::Gather;
-    if (layout == BlockLayout::Gather && n > 1 &&
+    // Layouts that get loops without the offset table: the small table
+    // runs along the block as the big one does (then the loops vectorise),
+    // or does not vary in it (then a reduction stays in a register instead
+    // of going through memory every entry), or repeats a short run.
+    v.layout = BlockLayout::Contiguous;
+    for (std::size_t e = 0; e < n && v.layout == BlockLayout::Contiguous; ++e)
+        if (offsets[e] != e) v.layout = BlockLayout::Gather;
+    if (v.layout == BlockLayout::Gather && n > 1 &&
         std::all_of(offsets.begin(), offsets.end(), [](std::size_t o) { return o == 0; }))
-        layout = BlockLayout::Constant;
+        v.layout = BlockLayout::Constant;
+    if (v.layout == BlockLayout::Gather) {
+        // The period is the first e > 0 where the offsets start again at 0.
+        std::size_t p = 1;
+        while (p < n && offsets[p] == p) ++p;
+        if (p < n && n % p == 0 && offsets[p] == 0) {
+            bool repeats = true;
+            for (std::size_t e = p; e < n && repeats; ++e) repeats = offsets[e] == offsets[e - p];
+            if (repeats) {
+                v.layout = BlockLayout::Periodic;
+                v.period = p;
+            }
+        }
+    }
+    return v;
+}
+
+// Walks a table with axis sizes dims in memory order by blocks of the
+// inner axes; step(j) is told each block's offset into a small table
+// with the given strides (per axis; 0 where it lacks the axis).
+template <class Step>
+void forEachBlockStart(const int* dims, const std::size_t* strides, std::size_t axes, std::size_t inner, Step&& step) {
     std::vector<int> x(axes, 0);
-    std::size_t i = 0, j = 0;
+    std::size_t j = 0;
     for (;;) {
-        block(i, j, offsets.data(), n, layout);
-        i += n;
+        step(j);
         std::size_t axis = inner;
         for (; axis < axes; ++axis) {
             j += strides[axis];
@@ -68,51 +107,206 @@ void forEachBlock(const int* dims, const std::size_t* strides, std::size_t axes,
     }
 }
 
+// Entries per block of a table with these axes.
+std::size_t blockEntries(const int* dims, std::size_t axes) {
+    std::size_t n = 1;
+    for (std::size_t a = 0, inner = innerAxes(dims, axes); a < inner; ++a) n *= us(dims[a]);
+    return n;
+}
+
+// b[e] *= s[offsets[e]] for e < n, by the view's layout.
+[[gnu::always_inline]] inline void multiplyBlock(double* __restrict b, const double* __restrict s, const BlockView& v,
+                                                 std::size_t n) {
+    switch (v.layout) {
+    case BlockLayout::Contiguous:
+        for (std::size_t e = 0; e < n; ++e) b[e] *= s[e];
+        break;
+    case BlockLayout::Constant: {
+        const double f = s[0];
+        for (std::size_t e = 0; e < n; ++e) b[e] *= f;
+        break;
+    }
+    case BlockLayout::Periodic:
+        if (v.period == 2) {
+            const double f0 = s[0], f1 = s[1];
+            for (std::size_t e = 0; e < n; e += 2) {
+                b[e] *= f0;
+                b[e + 1] *= f1;
+            }
+            break;
+        }
+        if (v.period >= 8) {
+            for (std::size_t e = 0; e < n; e += v.period)
+                for (std::size_t x = 0; x < v.period; ++x) b[e + x] *= s[x];
+            break;
+        }
+        [[fallthrough]];  // short runs: the inner loop would cost more than the gather
+    case BlockLayout::Gather: {
+        const std::size_t* off = v.offsets.data();
+        for (std::size_t e = 0; e < n; ++e) b[e] *= s[off[e]];
+        break;
+    }
+    }
+}
+
 // big *= small, aligned as in forEachBlock.
 void multiplyAligned(const int* dims, const std::size_t* strides, std::size_t axes, double* big,
                      const double* small) {
-    forEachBlock(dims, strides, axes,
-                 [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n, BlockLayout layout) {
-                     double* __restrict b = big + i;
-                     const double* __restrict s = small + j;
-                     if (layout == BlockLayout::Contiguous) {
-                         for (std::size_t e = 0; e < n; ++e) b[e] *= s[e];
-                     } else if (layout == BlockLayout::Constant) {
-                         const double f = s[0];
-                         for (std::size_t e = 0; e < n; ++e) b[e] *= f;
-                     } else {
-                         for (std::size_t e = 0; e < n; ++e) b[e] *= s[off[e]];
-                     }
-                 });
+    const std::size_t inner = innerAxes(dims, axes);
+    const BlockView v = blockView(dims, strides, inner);
+    const std::size_t n = v.offsets.size();
+    double* b = big;
+    forEachBlockStart(dims, strides, axes, inner, [&](std::size_t j) {
+        multiplyBlock(b, small + j, v, n);
+        b += n;
+    });
 }
 
-// small += big summed (or maxed) over the axes small lacks.
+// The table over axes dims[0..axes) that is `source` (over dims[1..axes),
+// len / dims[0] entries; nullptr: all ones) repeated along a new fastest
+// axis dims[0], times each of the small tables (factors[f] with
+// strides[f]), in that order: the same products in the same order as
+// expanding and then multiplying by each table in turn, in one pass, each
+// block expanded and multiplied while it is in cache. Without a sink it is
+// written to t; source may be t (in place: block by block from the back; a
+// block's sources, t[i / dims[0] ...], lie at or below it, those of the
+// blocks below it lie below it, and block 0's are copied out first). With
+// a sink, t is not written and sink(i, block, n) is given the entries
+// i .. i + n in memory order.
+// One block of expandAndMultiply: sources[r] repeated ck times, times
+// tables[f] (already at the block's offsets) in turn. Compiled for the
+// baseline and for AVX2 (chosen at run time): copies and products only, no
+// sums, so both give the same bits.
+[[gnu::always_inline]] inline void buildBlockBody(double* __restrict block, const double* __restrict sources,
+                                                  std::size_t perBlock, std::size_t ck, const double* const* tables,
+                                                  const BlockView* views, std::size_t count, std::size_t n) {
+    if (ck == 2)
+        for (std::size_t r = 0; r < perBlock; ++r) block[2 * r] = block[2 * r + 1] = sources[r];
+    else
+        for (std::size_t r = 0; r < perBlock; ++r)
+            for (std::size_t x = 0; x < ck; ++x) block[r * ck + x] = sources[r];
+    for (std::size_t f = 0; f < count; ++f) multiplyBlock(block, tables[f], views[f], n);
+}
+
+using BuildBlock = void (*)(double*, const double*, std::size_t, std::size_t, const double* const*, const BlockView*,
+                            std::size_t, std::size_t);
+
+void buildBlockBaseline(double* block, const double* sources, std::size_t perBlock, std::size_t ck,
+                        const double* const* tables, const BlockView* views, std::size_t count, std::size_t n) {
+    buildBlockBody(block, sources, perBlock, ck, tables, views, count, n);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void buildBlockAvx2(double* block, const double* sources, std::size_t perBlock,
+                                                    std::size_t ck, const double* const* tables,
+                                                    const BlockView* views, std::size_t count, std::size_t n) {
+    buildBlockBody(block, sources, perBlock, ck, tables, views, count, n);
+}
+#endif
+
+BuildBlock chooseBuildBlock() {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (__builtin_cpu_supports("avx2")) return buildBlockAvx2;
+#endif
+    return buildBlockBaseline;
+}
+
+template <class Sink>
+void expandAndMultiply(const int* dims, std::size_t axes, const double* source, double* t,
+                       std::size_t len,  // len: after
+                       const std::vector<const double*>& factors, const std::vector<const std::size_t*>& strides,
+                       Sink* sink) {
+    const std::size_t inner = innerAxes(dims, axes);
+    const std::size_t ck = us(dims[0]);
+    std::vector<BlockView> views;
+    for (const std::size_t* st : strides) views.push_back(blockView(dims, st, inner));
+    std::size_t n = 1;
+    for (std::size_t a = 0; a < inner; ++a) n *= us(dims[a]);
+    // Each table's offset at each block, in memory order.
+    const std::size_t blocks = len / n;
+    std::vector<std::size_t> starts(blocks * strides.size());
+    for (std::size_t f = 0; f < strides.size(); ++f) {
+        std::size_t b = 0;
+        forEachBlockStart(dims, strides[f], axes, inner, [&](std::size_t j) { starts[b++ * strides.size() + f] = j; });
+    }
+    double firstSources[kBlock], streamed[kBlock], ones[kBlock];
+    std::fill_n(ones, kBlock, 1.0);
+    const std::size_t perBlock = n / ck;
+    const bool inPlace = !sink && source == t;
+    static const BuildBlock build = chooseBuildBlock();
+    std::vector<const double*> tablesAt(factors.size());
+    for (std::size_t step = 0; step < blocks; ++step) {
+        const std::size_t b = inPlace ? blocks - 1 - step : step;
+        double* block = sink ? streamed : t + b * n;
+        // In place, only block 0 overlaps its own sources (for ck >= 2;
+        // with ck == 1 the expansion copies each entry onto itself).
+        const double* sources = source ? source + b * perBlock : ones;
+        if (inPlace && b == 0 && ck > 1) sources = std::copy_n(sources, perBlock, firstSources) - perBlock;
+        for (std::size_t f = 0; f < factors.size(); ++f) tablesAt[f] = factors[f] + starts[b * strides.size() + f];
+        build(block, sources, perBlock, ck, tablesAt.data(), views.data(), factors.size(), n);
+        if (sink) (*sink)(b * n, static_cast<const double*>(block), n);
+    }
+}
+
+// s[offsets[e]] += b[e] (or max) for e < n, in e's order, by the view's
+// layout.
+inline void reduceBlock(const double* __restrict b, double* __restrict s, const BlockView& v, std::size_t n,
+                        bool max) {
+    const std::size_t* off = v.offsets.data();
+    const std::size_t period = v.period;
+    if (v.layout == BlockLayout::Contiguous) {
+        if (max)
+            for (std::size_t e = 0; e < n; ++e) s[e] = std::max(s[e], b[e]);
+        else
+            for (std::size_t e = 0; e < n; ++e) s[e] += b[e];
+    } else if (v.layout == BlockLayout::Periodic && period == 2) {
+        // Binary: both sums in registers, each in big's order.
+        double a0 = s[0], a1 = s[1];
+        if (max)
+            for (std::size_t e = 0; e < n; e += 2) {
+                a0 = std::max(a0, b[e]);
+                a1 = std::max(a1, b[e + 1]);
+            }
+        else
+            for (std::size_t e = 0; e < n; e += 2) {
+                a0 += b[e];
+                a1 += b[e + 1];
+            }
+        s[0] = a0;
+        s[1] = a1;
+    } else if (v.layout == BlockLayout::Periodic) {
+        for (std::size_t e = 0; e < n; e += period)
+            if (max)
+                for (std::size_t x = 0; x < period; ++x) s[x] = std::max(s[x], b[e + x]);
+            else
+                for (std::size_t x = 0; x < period; ++x) s[x] += b[e + x];
+    } else if (v.layout == BlockLayout::Constant) {
+        double a = s[0];
+        if (max)
+            for (std::size_t e = 0; e < n; ++e) a = std::max(a, b[e]);
+        else
+            for (std::size_t e = 0; e < n; ++e) a += b[e];
+        s[0] = a;
+    } else if (max) {
+        for (std::size_t e = 0; e < n; ++e) s[off[e]] = std::max(s[off[e]], b[e]);
+    } else {
+        for (std::size_t e = 0; e < n; ++e) s[off[e]] += b[e];
+    }
+}
+
+// small += big summed (or maxed) over the axes small lacks. Every entry of
+// small is added to in the order of big's entries, as in the plain loop,
+// whatever the layout: the sums are the same bits.
 void reduceAligned(const int* dims, const std::size_t* strides, std::size_t axes, const double* big, double* small,
                    bool max) {
-    // Every entry of small is added to in the order of big's entries, as
-    // in the plain loop, whatever the layout: the sums are the same bits.
-    forEachBlock(dims, strides, axes,
-                 [&](std::size_t i, std::size_t j, const std::size_t* off, std::size_t n, BlockLayout layout) {
-                     const double* __restrict b = big + i;
-                     double* __restrict s = small + j;
-                     if (layout == BlockLayout::Contiguous) {
-                         if (max)
-                             for (std::size_t e = 0; e < n; ++e) s[e] = std::max(s[e], b[e]);
-                         else
-                             for (std::size_t e = 0; e < n; ++e) s[e] += b[e];
-                     } else if (layout == BlockLayout::Constant) {
-                         double a = s[0];
-                         if (max)
-                             for (std::size_t e = 0; e < n; ++e) a = std::max(a, b[e]);
-                         else
-                             for (std::size_t e = 0; e < n; ++e) a += b[e];
-                         s[0] = a;
-                     } else if (max) {
-                         for (std::size_t e = 0; e < n; ++e) s[off[e]] = std::max(s[off[e]], b[e]);
-                     } else {
-                         for (std::size_t e = 0; e < n; ++e) s[off[e]] += b[e];
-                     }
-                 });
+    const std::size_t inner = innerAxes(dims, axes);
+    const BlockView v = blockView(dims, strides, inner);
+    const std::size_t n = v.offsets.size();
+    const double* b = big;
+    forEachBlockStart(dims, strides, axes, inner, [&](std::size_t j) {
+        reduceBlock(b, small + j, v, n, max);
+        b += n;
+    });
 }
 
 // dst[q] = the sum (max) of src[q * width .. q * width + width), for q <
@@ -137,6 +331,41 @@ void reduceRuns(const double* src, double* dst, std::size_t count, std::size_t w
             for (std::size_t i = 0; i < width; ++i) r += p[i];
         dst[q] = r;
     }
+}
+
+// The sum of p[0 .. n): eight partial sums (one chain of additions would
+// wait on each one's latency; these are the normalisers of tables of up to
+// millions of entries), combined in a fixed order, so the result does not
+// depend on the instruction set.
+double sumOf(const double* p, std::size_t n) {
+    double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8)
+        for (std::size_t k = 0; k < 8; ++k) a[k] += p[i + k];
+    double r = ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]));
+    for (; i < n; ++i) r += p[i];
+    return r;
+}
+
+// The largest of 0 and p[0 .. n) (exact in any order).
+double maxOf(const double* p, std::size_t n) {
+    double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8)
+        for (std::size_t k = 0; k < 8; ++k) a[k] = std::max(a[k], p[i + k]);
+    double r = std::max(std::max(std::max(a[0], a[4]), std::max(a[1], a[5])),
+                        std::max(std::max(a[2], a[6]), std::max(a[3], a[7])));
+    for (; i < n; ++i) r = std::max(r, p[i]);
+    return r;
+}
+
+// u[j] = marginal[j] * inv / u[j], 0 where u[j] is 0. The message is in
+// the product the marginal was taken from, so where it is 0 the marginal
+// is exactly 0 too, and 0 / (the smallest positive double) is that 0: no
+// branch, so the loop vectorises.
+void ratioOverMessage(const double* __restrict marginal, double inv, double* __restrict u, std::size_t n) {
+    constexpr double kTiny = std::numeric_limits<double>::denorm_min();
+    for (std::size_t j = 0; j < n; ++j) u[j] = marginal[j] * inv / std::max(u[j], kTiny);
 }
 
 // The clique tables of a large tree are hundreds of MB that are written
@@ -164,6 +393,18 @@ TableBuffer allocateTables(std::size_t entries) {
     ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure just means small pages
 #endif
     return TableBuffer(p);
+}
+
+// Whether a separator seen from its parent (the strides of the parent's
+// axes in it) is the parent's whole table in the parent's order: then the
+// parent's table is its own marginal on the separator.
+bool isWholeClique(const std::vector<std::size_t>& strides, const std::vector<int>& dims) {
+    std::size_t stride = 1;
+    for (std::size_t a = 0; a < strides.size(); ++a) {
+        if (strides[a] != stride) return false;
+        stride *= us(dims[a]);
+    }
+    return true;
 }
 
 FWError zeroProbability() {
@@ -476,6 +717,7 @@ void JunctionTree::groupPotentialItems() {
             return item.variable ? varStrides_[us(item.index)] : factorStrides_[us(item.index)];
         };
         std::vector<std::vector<char>> uses;  // per group, per clique axis
+        std::size_t groupEntries = 0;         // of the groups of more than one item
         std::vector<PotentialGroup>& groups = groups_[ci];
         // Fastest first axis first: those items cost the longest passes.
         for (std::size_t m = items.size(); m-- > 0;) {
@@ -515,8 +757,9 @@ void JunctionTree::groupPotentialItems() {
                 for (int a : group.axes) ms.push_back(stridesOf(items[m])[us(a)]);
                 group.memberStrides.push_back(std::move(ms));
             }
-            if (group.members.size() > 1) largestGroup_ = std::max(largestGroup_, group.size);
+            if (group.members.size() > 1) groupEntries += group.size;
         }
+        largestGroup_ = std::max(largestGroup_, groupEntries);
         // By descending first axis, as the potentials are built.
         std::stable_sort(groups.begin(), groups.end(), [](const PotentialGroup& a, const PotentialGroup& b) {
             return a.firstAxis > b.firstAxis;
@@ -524,8 +767,9 @@ void JunctionTree::groupPotentialItems() {
     }
 }
 
-void JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
-                                std::vector<double>& groupTable) const {
+bool JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evidence, const double* up,
+                                std::vector<double>& groupTable, const double* ratio, const BlockSink* sink,
+                                std::size_t granularity) const {
     const Clique& c = cliques_[ci];
     const std::vector<Attached>& items = attached_[ci];
     const std::vector<PotentialGroup>& groups = groups_[ci];
@@ -543,57 +787,108 @@ void JunctionTree::collectTable(std::size_t ci, double* t, const Evidence& evide
     // multiplied in groups (groupPotentialItems): a group of one goes in
     // directly, a larger one through its small product table.
     std::vector<int> groupDims;
-    std::size_t len = 1, next = 0;
-    t[0] = 1.0;
+    std::vector<const double*> stageTables;
+    std::vector<const std::size_t*> stageStrides;
+    std::size_t len = 1, next = 0, groupOffset = 0;
+    // P_{k+1}: all ones (nullptr) until the first item, for which nothing
+    // is written; the ratio itself, read where it is, when it comes first;
+    // else t. 1 * x is x: the same bits as multiplying it all out.
+    const double* source = nullptr;
     for (std::size_t k = c.dims.size(); k-- > 0;) {
         const std::size_t ck = us(c.dims[k]);
-        // In place, from the back (entry r goes to r * ck .. r * ck + ck - 1,
-        // never below r). Binary axes, the common case, two entries at a time.
-        std::size_t r = len;
-        if (ck == 2)
-            for (; r >= 2; r -= 2) {
-                const double a = t[r - 2], b = t[r - 1];
-                double* d = t + 2 * (r - 2);
-                d[3] = b;
-                d[2] = b;
-                d[1] = a;
-                d[0] = a;
-            }
-        while (r-- > 0) {
-            const double value = t[r];
-            for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = value;
-        }
-        len *= ck;
+        // The tables of this stage's groups: a group of one is its item's
+        // own table, a larger one is first multiplied into its small table.
+        stageTables.clear();
+        stageStrides.clear();
         for (; next < groups.size() && us(groups[next].firstAxis) == k; ++next) {
             const PotentialGroup& group = groups[next];
             if (group.members.size() == 1) {
                 const Attached& item = items[group.members[0]];
-                if (const std::vector<double>* source = tableOf(item))
-                    multiplyAligned(c.dims.data() + k, stridesOf(item).data() + k, c.dims.size() - k, t,
-                                    source->data());
+                if (const std::vector<double>* source = tableOf(item)) {
+                    stageTables.push_back(source->data());
+                    stageStrides.push_back(stridesOf(item).data() + k);
+                }
                 continue;
             }
             groupDims.clear();
             for (int a : group.axes) groupDims.push_back(c.dims[us(a)]);
-            std::fill_n(groupTable.begin(), group.size, 1.0);
+            double* table = groupTable.data() + groupOffset;
+            groupOffset += group.size;
+            std::fill_n(table, group.size, 1.0);
             bool any = false;
             for (std::size_t m = 0; m < group.members.size(); ++m) {
                 const std::vector<double>* source = tableOf(items[group.members[m]]);
                 if (!source) continue;
-                multiplyAligned(groupDims.data(), group.memberStrides[m].data(), groupDims.size(),
-                                groupTable.data(), source->data());
+                multiplyAligned(groupDims.data(), group.memberStrides[m].data(), groupDims.size(), table,
+                                source->data());
                 any = true;
             }
-            if (any)
-                multiplyAligned(c.dims.data() + k, group.cliqueStrides.data() + k, c.dims.size() - k, t,
-                                groupTable.data());
+            if (any) {
+                stageTables.push_back(table);
+                stageStrides.push_back(group.cliqueStrides.data() + k);
+            }
+        }
+        if (!stageTables.empty()) {
+            len *= ck;
+            // The last stage of a clique without children's messages (and
+            // with its ratio in already) is final: it can go to the sink.
+            if (k == 0 && sink && children_[ci].empty() && !(ratio && c.residualAxes == 0) &&
+                blockEntries(c.dims.data(), c.dims.size()) % granularity == 0) {
+                expandAndMultiply(c.dims.data(), c.dims.size(), source, t, len, stageTables, stageStrides, sink);
+                return true;
+            }
+            expandAndMultiply(c.dims.data() + k, c.dims.size() - k, source, t, len, stageTables, stageStrides,
+                              static_cast<const BlockSink*>(nullptr));
+            source = t;
+        } else if (!source) {
+            len *= ck;  // still all ones
+        } else if (source != t) {
+            // Expand the ratio into t (another buffer: no overlap).
+            for (std::size_t r = 0; r < len; ++r)
+                for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = source[r];
+            len *= ck;
+            source = t;
+        } else {
+            // In place, from the back (entry r goes to r * ck .. r * ck + ck - 1,
+            // never below r). Binary axes, the common case, two entries at a time.
+            std::size_t r = len;
+            if (ck == 2)
+                for (; r >= 2; r -= 2) {
+                    const double a = t[r - 2], b = t[r - 1];
+                    double* d = t + 2 * (r - 2);
+                    d[3] = b;
+                    d[2] = b;
+                    d[1] = a;
+                    d[0] = a;
+                }
+            while (r-- > 0) {
+                const double value = t[r];
+                for (std::size_t x = 0; x < ck; ++x) t[r * ck + x] = value;
+            }
+            len *= ck;
+        }
+        // P_k over exactly the separator axes is laid out as the separator:
+        // the ratio from the parent goes in here, over size / residualSize
+        // entries instead of a pass over the whole clique (or is P_k itself
+        // if nothing came before it).
+        if (ratio && k == us(c.residualAxes)) {
+            if (!source)
+                source = ratio;
+            else
+                for (std::size_t q = 0; q < len; ++q) t[q] *= ratio[q];
         }
     }
+    // Ones or the ratio alone: written out now.
+    if (!source)
+        std::fill_n(t, len, 1.0);
+    else if (source != t)
+        std::copy_n(source, len, t);
     // The children's messages, in index order (as they were sent).
     for (int child : children_[ci]) {
         const Clique& h = cliques_[us(child)];
         multiplyAligned(c.dims.data(), h.parentToSep.data(), c.dims.size(), t, up + h.sepOffset);
     }
+    return false;
 }
 
 ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBeliefs,
@@ -606,14 +901,7 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     };
     const bool mx = mode == Mode::MaxProduct;
     const std::size_t nv = model_.variables.size();
-    auto reduce = [mx](const double* p, std::size_t count) {
-        double r = 0.0;
-        if (mx)
-            for (std::size_t i = 0; i < count; ++i) r = std::max(r, p[i]);
-        else
-            for (std::size_t i = 0; i < count; ++i) r += p[i];
-        return r;
-    };
+    auto reduce = [mx](const double* p, std::size_t count) { return mx ? maxOf(p, count) : sumOf(p, count); };
     auto stridesOf = [&](const Attached& item) -> const std::vector<std::size_t>& {
         return item.variable ? varStrides_[us(item.index)] : factorStrides_[us(item.index)];
     };
@@ -652,16 +940,22 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     for (std::size_t ci = 0; ci < cliques_.size(); ++ci) {
         checkStop();
         const Clique& c = cliques_[ci];
-        collectTable(ci, t, evidence, upData, groupTable);
         const std::size_t cv = c.residualSize, m = c.size / cv;
         if (c.parent < 0) {
+            collectTable(ci, t, evidence, upData, groupTable);
             const double norm = reduce(t, c.size);
             if (!(norm > 0.0)) throw zeroProbability();
             logScale += std::log(norm);
             continue;
         }
         double* u = upData + c.sepOffset;
-        reduceRuns(t, u, m, cv, mx);
+        // The message is the table's sums over runs of its residual
+        // entries: taken from the last pass's blocks as they are made when
+        // that can be (the table is then never written), else from t.
+        const BlockSink toMessage = [&](std::size_t i, const double* entries, std::size_t n) {
+            reduceRuns(entries, u + i / cv, n / cv, cv, mx);
+        };
+        if (!collectTable(ci, t, evidence, upData, groupTable, nullptr, &toMessage, cv)) reduceRuns(t, u, m, cv, mx);
         const double norm = reduce(u, m);
         if (!(norm > 0.0)) throw zeroProbability();
         const double inv = 1.0 / norm;
@@ -686,36 +980,84 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
     for (std::size_t ci = cliques_.size(); ci-- > 0;) {
         checkStop();
         const Clique& c = cliques_[ci];
-        // The last clique of collect is still in the scratch table.
-        if (ci + 1 != cliques_.size()) collectTable(ci, t, evidence, upData, groupTable);
-        const std::size_t cv = c.residualSize, m = c.size / cv;
-        double norm = 0.0;
-        if (c.parent >= 0) {
-            // Times the ratio, and the normaliser in the same pass (the
-            // same additions in the same order as a pass of its own).
-            const double* ratio = upData + c.sepOffset;  // replaced by the parent's step
-            for (std::size_t j = 0; j < m; ++j) {
-                const double q = ratio[j];
-                double* block = t + j * cv;
-                if (mx)
-                    for (std::size_t x = 0; x < cv; ++x) norm = std::max(norm, block[x] *= q);
-                else
-                    for (std::size_t x = 0; x < cv; ++x) norm += block[x] *= q;
+        // The last clique of collect is still in the scratch table (a
+        // root: no ratio). The others are rebuilt times their ratio, which
+        // gives the belief up to a constant: it is not normalised (that
+        // was a pass over the clique), the quantities taken from it are.
+        const std::vector<Attached>& items = attached_[ci];
+        auto wanted = [&](const Attached& item) { return item.variable || wantFactors; };
+        auto outputOf = [&](const Attached& item) -> std::vector<double>& {
+            std::vector<double>& out = item.variable ? varOut[us(item.index)] : r.factorBeliefs[us(item.index)];
+            out.assign(item.variable ? us(model_.variables[us(item.index)].states)
+                                     : model_.factors[us(item.index)].table.size(),
+                       0.0);
+            return out;
+        };
+        auto normalise = [&](std::vector<double>& out) {
+            double sum = 0.0;
+            for (double x : out) sum += x;
+            // The belief is positive somewhere when the evidence is
+            // (collect checked that), unless it underflowed.
+            if (!(sum > 0.0)) throw zeroProbability();
+            for (double& x : out) x /= sum;
+        };
+        bool streamed = false;
+        if (ci + 1 != cliques_.size()) {
+            const double* ratio = c.parent >= 0 ? upData + c.sepOffset : nullptr;
+            // Sum-product, and every wanted item reads the whole belief
+            // (first axis 0): their marginals can be taken from the last
+            // pass's blocks as they are made (a leaf of DBN_11: the marginal
+            // of its one residual variable), in the same order as from t.
+            const bool streamable =
+                !mx && children_[ci].empty() &&
+                std::all_of(items.begin(), items.end(), [&](const Attached& a) { return !wanted(a) || a.firstAxis == 0; });
+            if (streamable) {
+                struct Reduction {
+                    std::vector<double>* out;
+                    BlockView view;
+                    std::vector<std::size_t> starts;  // per block
+                };
+                std::vector<Reduction> reductions;
+                const std::size_t inner = innerAxes(c.dims.data(), c.dims.size());
+                for (const Attached& item : items) {
+                    if (!wanted(item)) continue;
+                    Reduction red{&outputOf(item), blockView(c.dims.data(), stridesOf(item).data(), inner), {}};
+                    forEachBlockStart(c.dims.data(), stridesOf(item).data(), c.dims.size(), inner,
+                                      [&](std::size_t j) { red.starts.push_back(j); });
+                    reductions.push_back(std::move(red));
+                }
+                const BlockSink toMarginals = [&](std::size_t i, const double* entries, std::size_t n) {
+                    for (Reduction& red : reductions)
+                        reduceBlock(entries, red.out->data() + red.starts[i / n], red.view, n, false);
+                };
+                streamed = collectTable(ci, t, evidence, upData, groupTable, ratio, &toMarginals);
+                if (streamed)
+                    for (Reduction& red : reductions) normalise(*red.out);
             }
-        } else {
-            norm = reduce(t, c.size);
+            if (!streamed) collectTable(ci, t, evidence, upData, groupTable, ratio);
         }
-        if (!(norm > 0.0)) throw zeroProbability();
-        const double inv = 1.0 / norm;
-        for (std::size_t i = 0; i < c.size; ++i) t[i] *= inv;
+        if (streamed) continue;
 
-        for (int child : children_[ci]) {
-            const Clique& h = cliques_[us(child)];
-            const std::size_t hm = h.size / h.residualSize;
-            sep.assign(hm, 0.0);
-            reduceAligned(c.dims.data(), h.parentToSep.data(), c.dims.size(), t, sep.data(), mx);
-            double* u = upData + h.sepOffset;  // the message, then the ratio
-            for (std::size_t j = 0; j < hm; ++j) u[j] = u[j] > 0.0 ? sep[j] / u[j] : 0.0;
+        // Ratios for the children: (belief on the separator / belief's
+        // total) / message. Any separator's sum is the total; the first
+        // child's gives it.
+        double inv = 0.0;
+        for (std::size_t h = 0; h < children_[ci].size(); ++h) {
+            const Clique& child = cliques_[us(children_[ci][h])];
+            const std::size_t hm = child.size / child.residualSize;
+            const double* marginal = t;  // the separator is the whole clique, in its order
+            if (!isWholeClique(child.parentToSep, c.dims)) {
+                sep.assign(hm, 0.0);
+                reduceAligned(c.dims.data(), child.parentToSep.data(), c.dims.size(), t, sep.data(), mx);
+                marginal = sep.data();
+            }
+            if (h == 0) {
+                const double norm = reduce(marginal, hm);
+                if (!(norm > 0.0)) throw zeroProbability();
+                inv = 1.0 / norm;
+            }
+            double* u = upData + child.sepOffset;  // the message, then the ratio
+            ratioOverMessage(marginal, inv, u, hm);
         }
 
         if (mx) {
@@ -737,25 +1079,18 @@ ExactResult JunctionTree::run(const Evidence& evidence, Mode mode, bool factorBe
         // 0..k-1 summed (maxed) out, is Q_{k-1} reduced along its fastest
         // axis, in place (the belief is not needed after this); an item
         // whose first axis is k is read from Q_k.
-        const std::vector<Attached>& items = attached_[ci];
         std::size_t level = 0, len = c.size;
         for (auto item = items.rbegin(); item != items.rend(); ++item) {
-            if (!item->variable && !wantFactors) continue;
+            if (!wanted(*item)) continue;
             for (; level < us(item->firstAxis); ++level) {
                 const std::size_t ck = us(c.dims[level]);
                 len /= ck;
                 reduceRuns(t, t, len, ck, mx);
             }
-            std::vector<double>& out = item->variable ? varOut[us(item->index)] : r.factorBeliefs[us(item->index)];
-            out.assign(item->variable ? us(model_.variables[us(item->index)].states)
-                                      : model_.factors[us(item->index)].table.size(),
-                       0.0);
+            std::vector<double>& out = outputOf(*item);
             reduceAligned(c.dims.data() + level, stridesOf(*item).data() + level, c.dims.size() - level, t,
                           out.data(), mx);
-            double sum = 0.0;
-            for (double x : out) sum += x;
-            if (sum > 0.0)
-                for (double& x : out) x /= sum;
+            normalise(out);
         }
     }
     if (wantFactors)
