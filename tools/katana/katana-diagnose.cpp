@@ -3,7 +3,8 @@
 // (--as-written first puts the controller back to §3.7.3's text: single-state
 // target, codes of decay 1, angles decoded by the mean; the other options
 // then change it)
-// fgc-katana-diagnose --wiring "X,Y,H1; ..." [--hidden H1 H2] [--rounds N] [--targets N] [--save TRAINED.xml]
+// fgc-katana-diagnose --wiring "X,Y,H1; ..." [--hidden H1 H2] [--rounds N] [--points N] [--targets N]
+//                     [--save TRAINED.xml]
 // Where the factor-graph controller's error comes from, on a trained
 // Katana setup (fgcontrol-cli run ... --save TRAINED.xml):
 //  - "at target": the arm already at a target pose; the tip error of the
@@ -128,7 +129,7 @@ int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     QStringList args = app.arguments().mid(1);
     QString experimentName, wiring, savePath;
-    int hidden1 = 20, hidden2 = 15, rounds = 200;
+    int hidden1 = 20, hidden2 = 15, rounds = 200, points = 20000;
     int targets = 200, iterations = 0;
     qint64 targetSeed = 0;
     double decay = 0;
@@ -149,6 +150,7 @@ int main(int argc, char** argv) {
         else if (args[i] == "--wiring" && i + 1 < args.size()) wiring = args[++i];
         else if (args[i] == "--rounds" && i + 1 < args.size()) rounds = args[++i].toInt();
         else if (args[i] == "--save" && i + 1 < args.size()) savePath = args[++i];
+        else if (args[i] == "--points" && i + 1 < args.size()) points = args[++i].toInt();
         else if (args[i] == "--hidden" && i + 2 < args.size()) {
             hidden1 = args[++i].toInt();
             hidden2 = args[++i].toInt();
@@ -160,7 +162,7 @@ int main(int argc, char** argv) {
                      "                           [--iterations N] [--as-written] [--maximum | --peak-mean] [--linear-target]\n"
                      "                           [--max-product]\n"
                      "                           [--empirical]\n"
-                     "       fgc-katana-diagnose --wiring W [--hidden H1 H2] [--rounds N] [--targets N]\n"
+                     "       fgc-katana-diagnose --wiring W [--hidden H1 H2] [--rounds N] [--points N] [--targets N]\n"
                      "                           [--save TRAINED.xml]\n";
         return 2;
     }
@@ -183,11 +185,12 @@ int main(int argc, char** argv) {
             x->setEvaluation(new KatanaEvaluation(QStringLiteral("evaluation"), root.get()));
             x->evaluation()->setTargetCount(targets);
             x->setTrainingRounds(rounds);
+            x->setTrainingPoints(points);
             x->setRunBaseline(false);
             x->run();
             const QJsonObject m = x->metrics();
             std::cout << "wiring " << wiring.toStdString() << ", H1 " << hidden1 << ", H2 " << hidden2 << ", "
-                      << rounds << " rounds: log-likelihood "
+                      << points << " points, " << rounds << " rounds: log-likelihood "
                       << m.value("log_likelihood_per_round").toArray().last().toDouble() << "; median error "
                       << m.value("median_final_error_mm").toDouble() << " mm, mean "
                       << m.value("mean_final_error_mm").toDouble() << " mm, within one bin "
