@@ -58,7 +58,7 @@ Evidence someEvidence(const DiscreteModel& m, unsigned seed) {
 }
 
 // Returns false when the model (with evidence) has probability zero.
-bool expectEqualsEnumeration(const DiscreteModel& m, const Evidence& ev) {
+bool expectEqualsEnumeration(const DiscreteModel& m, const Evidence& ev, double tolerance = 1e-10) {
     const JunctionTree jt(m);
     ExactResult want;
     try {
@@ -70,13 +70,13 @@ bool expectEqualsEnumeration(const DiscreteModel& m, const Evidence& ev) {
         return false;
     }
     const ExactResult sum = jt.run(ev, JunctionTree::Mode::SumProduct);
-    EXPECT_NEAR(sum.logZ, want.logZ, 1e-10 * std::max(1.0, std::fabs(want.logZ)));
-    expectNear(sum.marginals, want.marginals, 1e-10, "marginal");
-    expectNear(sum.factorBeliefs, want.factorBeliefs, 1e-10, "factor belief");
+    EXPECT_NEAR(sum.logZ, want.logZ, tolerance * std::max(1.0, std::fabs(want.logZ)));
+    expectNear(sum.marginals, want.marginals, tolerance, "marginal");
+    expectNear(sum.factorBeliefs, want.factorBeliefs, tolerance, "factor belief");
     const ExactResult mx = jt.run(ev, JunctionTree::Mode::MaxProduct);
-    expectNear(mx.maxMarginals, want.maxMarginals, 1e-10, "max-marginal");
+    expectNear(mx.maxMarginals, want.maxMarginals, tolerance, "max-marginal");
     // Ties are possible: compare the score of the assignment, not the states.
-    EXPECT_NEAR(mx.mapLogScore, want.mapLogScore, 1e-10 * std::max(1.0, std::fabs(want.mapLogScore)));
+    EXPECT_NEAR(mx.mapLogScore, want.mapLogScore, tolerance * std::max(1.0, std::fabs(want.mapLogScore)));
     EXPECT_NEAR(ExactInference::logScore(m, ev, mx.map), mx.mapLogScore, 1e-12);
     return true;
 }
@@ -131,17 +131,7 @@ TEST(JunctionTree, StarOfCliquesWithWholeCliqueSeparatorsEqualsEnumeration) {
         const JunctionTree jt(m);
         ASSERT_EQ(jt.cliqueCount(), 8);  // the root and one leaf per further variable
         ASSERT_EQ(jt.width(), 4);
-        for (const Evidence& ev : {Evidence{}, someEvidence(m, seed)}) {
-            const ExactResult want = ExactInference::run(m, ev);
-            const ExactResult sum = jt.run(ev, JunctionTree::Mode::SumProduct);
-            EXPECT_NEAR(sum.logZ, want.logZ, 1e-12 * std::max(1.0, std::fabs(want.logZ)));
-            expectNear(sum.marginals, want.marginals, 1e-12, "marginal");
-            expectNear(sum.factorBeliefs, want.factorBeliefs, 1e-12, "factor belief");
-            const ExactResult mx = jt.run(ev, JunctionTree::Mode::MaxProduct);
-            expectNear(mx.maxMarginals, want.maxMarginals, 1e-12, "max-marginal");
-            EXPECT_NEAR(ExactInference::logScore(m, ev, mx.map), want.mapLogScore,
-                        1e-12 * std::max(1.0, std::fabs(want.mapLogScore)));
-        }
+        for (const Evidence& ev : {Evidence{}, someEvidence(m, seed)}) EXPECT_TRUE(expectEqualsEnumeration(m, ev, 1e-12));
     }
 }
 
