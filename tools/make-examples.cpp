@@ -511,6 +511,18 @@ void katanaExperiments(const QString& dir) {
                             3000);
         save(root, dir, QStringLiteral("katana-ik"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000301"));
     }
+    {
+        // Ten times the text's data: the controller's ceiling rises from
+        // 91.5 % to 97 % within one bin (docs/results-katana.md).
+        FWRoot root;
+        auto* arm = new SimulatedKatana(QStringLiteral("arm"), &root);
+        addKatanaExperiment(root, *arm, {10, 60, 40, 11}, QStringLiteral("katana-ik-200k"),
+                            QStringLiteral("Fig. 3.20: X, Y, Z, A1-A4 at 10 states, H1 60, H2 40, "
+                                           "200,000 points of reaching movements, 2000 EM rounds"),
+                            rounds)
+            ->setTrainingPoints(200000);
+        save(root, dir, QStringLiteral("katana-ik-200k"), QStringLiteral("5b0f3a55-6f0e-4c1b-9b9e-000000000304"));
+    }
     // §3.7.4's sweeps: hidden sizes 5-60 at 10 observed states, 20 observed
     // states (a second arm: its variables have 20 states), the other wiring,
     // and §3.7.3's controller as written (a third arm, decoding by the mean).

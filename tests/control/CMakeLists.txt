@@ -68,9 +68,11 @@ if(TARGET fgcontrol-cli AND TARGET fgcontrol-pendulum-emulator)
            COMMAND $<TARGET_FILE:fgcontrol-cli> info ${PROJECT_SOURCE_DIR}/examples/pendulum-serial.xml)
 endif()
 
-# The Katana experiment of §3.7 end to end (20,000 points, 200 EM rounds,
-# 200 targets for the controller and the KDL baseline: about a minute),
-# label "slow"; bounds in check_katana_experiment.py.
+# The Katana experiment of §3.7 end to end (20,000 points, 3000 EM rounds,
+# 200 targets for the controller and the KDL baseline: about 9 minutes),
+# and with 200,000 points (about 25 minutes; there the goal of at least 90 %
+# of the targets within one bin is checked), label "slow"; bounds in
+# check_katana_experiment.py.
 if(TARGET fgcontrol-cli)
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
@@ -78,10 +80,15 @@ if(TARGET fgcontrol-cli)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_katana_experiment.py
                      $<TARGET_FILE:fgcontrol-cli> ${PROJECT_SOURCE_DIR}/examples/katana-ik.xml
                      ${CMAKE_CURRENT_BINARY_DIR}/experiment-katana-ik)
-    set_tests_properties(experiment_katana-ik PROPERTIES LABELS slow TIMEOUT 900)
+    set_tests_properties(experiment_katana-ik PROPERTIES LABELS slow TIMEOUT 1800)
+    add_test(NAME experiment_katana-ik-200k
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_katana_experiment.py
+                     $<TARGET_FILE:fgcontrol-cli> ${PROJECT_SOURCE_DIR}/examples/katana-ik-200k.xml
+                     ${CMAKE_CURRENT_BINARY_DIR}/experiment-katana-ik-200k 0.9)
+    set_tests_properties(experiment_katana-ik-200k PROPERTIES LABELS slow TIMEOUT 3600)
   endif()
-  # In the default run: both Katana examples load (with their .data).
-  foreach(example katana-ik katana-sweep katana-serial)
+  # In the default run: the Katana examples load (with their .data).
+  foreach(example katana-ik katana-ik-200k katana-sweep katana-serial)
     add_test(NAME example_${example}_loads
              COMMAND $<TARGET_FILE:fgcontrol-cli> info ${PROJECT_SOURCE_DIR}/examples/${example}.xml)
   endforeach()

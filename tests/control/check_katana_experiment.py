@@ -10,11 +10,14 @@ solver must reach:
    final angles (the trial file can be checked without FGControl);
  - the KDL baseline's median final error <= 1 mm (a converged solver lies far
    below the encoder resolution; its failures are convergence failures and
-   filter stops, not imprecision).
-usage: check_katana_experiment.py CLI SETUP.xml WORKDIR"""
+   filter stops, not imprecision);
+ - with MIN_WITHIN_ONE_BIN, the controller's fraction_within_one_bin is at
+   least that (the experiment's goal).
+usage: check_katana_experiment.py CLI SETUP.xml WORKDIR [MIN_WITHIN_ONE_BIN]"""
 import csv, json, math, os, shutil, subprocess, sys
 
 cli, setup, work = sys.argv[1:4]
+min_within_one_bin = float(sys.argv[4]) if len(sys.argv) > 4 else None
 os.makedirs(work, exist_ok=True)
 base = os.path.splitext(setup)[0]
 copy = os.path.join(work, os.path.basename(setup))
@@ -54,6 +57,8 @@ if m["fraction_stopped_early"] > 0.2:
 if m["median_final_error_mm"] >= median_gap / 2:
     failures.append("median error %.1f mm >= half the median distance between targets (%.1f mm)"
                     % (m["median_final_error_mm"], median_gap / 2))
+if min_within_one_bin is not None and m["fraction_within_one_bin"] < min_within_one_bin:
+    failures.append("within one bin %.3f < %.3f" % (m["fraction_within_one_bin"], min_within_one_bin))
 if kdl["median_final_error_mm"] > 1:
     failures.append("KDL median error %.3f mm > 1 mm" % kdl["median_final_error_mm"])
 if failures:
