@@ -70,7 +70,7 @@ endif()
 
 # The Katana experiment of §3.7 end to end (20,000 points, 3000 EM rounds,
 # 200 targets for the controller and the KDL baseline: about 9 minutes),
-# and with 200,000 points (about 25 minutes; there the goal of at least 90 %
+# and with 200,000 points (about 21 minutes; there the goal of at least 90 %
 # of the targets within one bin is checked), label "slow"; bounds in
 # check_katana_experiment.py.
 if(TARGET fgcontrol-cli)
