@@ -40,12 +40,24 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <vector>
 
 namespace {
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// "median error M mm, mean A mm, within one bin F, stopped early S" of a
+// reaching test's metrics.
+std::string reachingSummary(const QJsonObject& m) {
+    std::ostringstream out;
+    out << "median error " << m.value("median_final_error_mm").toDouble() << " mm, mean "
+        << m.value("mean_final_error_mm").toDouble() << " mm, within one bin "
+        << m.value("fraction_within_one_bin").toDouble() << ", stopped early "
+        << m.value("fraction_stopped_early").toDouble();
+    return out.str();
 }
 
 // The controller of §3.7.3 on the empirical joint distribution of the
@@ -191,11 +203,8 @@ int main(int argc, char** argv) {
             const QJsonObject m = x->metrics();
             std::cout << "wiring " << wiring.toStdString() << ", H1 " << hidden1 << ", H2 " << hidden2 << ", "
                       << points << " points, " << rounds << " rounds: log-likelihood "
-                      << m.value("log_likelihood_per_round").toArray().last().toDouble() << "; median error "
-                      << m.value("median_final_error_mm").toDouble() << " mm, mean "
-                      << m.value("mean_final_error_mm").toDouble() << " mm, within one bin "
-                      << m.value("fraction_within_one_bin").toDouble() << ", stopped early "
-                      << m.value("fraction_stopped_early").toDouble() << "\n";
+                      << m.value("log_likelihood_per_round").toArray().last().toDouble() << "; "
+                      << reachingSummary(m) << "\n";
             if (!savePath.isEmpty()) FWSetupFile::save(*root, savePath, FWSetupFile::dataPathFor(savePath));
         }
         KatanaExperiment* e = nullptr;
@@ -228,21 +237,13 @@ int main(int argc, char** argv) {
         if (!empirical && (asWritten || decay > 0 || iterations > 0 || maximum || peakMean || linearTarget || maxProduct)) {
             // The whole reaching test with the changed controller.
             const KatanaEvaluation::Result result = e->evaluation()->run(arm, controller);
-            const QJsonObject m = KatanaEvaluation::metrics(result, arm);
-            std::cout << "controller: median error " << m.value("median_final_error_mm").toDouble() << " mm, mean "
-                      << m.value("mean_final_error_mm").toDouble() << " mm, within one bin "
-                      << m.value("fraction_within_one_bin").toDouble() << ", stopped early "
-                      << m.value("fraction_stopped_early").toDouble() << "\n";
+            std::cout << "controller: " << reachingSummary(KatanaEvaluation::metrics(result, arm)) << "\n";
         }
         if (empirical) {
             EmpiricalPolicy policy(arm, controller);
             const KatanaEvaluation::Result result = e->evaluation()->run(arm, policy);
-            const QJsonObject m = KatanaEvaluation::metrics(result, arm);
-            std::cout << "empirical table of " << arm.recordedSteps() << " points: median error "
-                      << m.value("median_final_error_mm").toDouble() << " mm, mean "
-                      << m.value("mean_final_error_mm").toDouble() << " mm, within one bin "
-                      << m.value("fraction_within_one_bin").toDouble() << ", stopped early "
-                      << m.value("fraction_stopped_early").toDouble() << "\n";
+            std::cout << "empirical table of " << arm.recordedSteps()
+                      << " points: " << reachingSummary(KatanaEvaluation::metrics(result, arm)) << "\n";
             return 0;
         }
         std::mt19937_64 random(static_cast<std::uint64_t>(e->evaluation()->targetSeed()));

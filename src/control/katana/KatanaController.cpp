@@ -179,8 +179,10 @@ katana::JointAngles KatanaController::decide(const katana::Point& target, const 
         }
     }
     // Leave the graph as the data variables describe it.
-    for (std::size_t k = 0; k < vars.size(); ++k)
-        if (static_cast<int>(k) >= cartesianCount || targetEncoding_ != TargetEncoding::SingleState) vars[k].node->clearEvidence();
-    for (int k = 0; k < cartesianCount; ++k) vars[k].variable->clearValue();
+    for (int j = 0; j < katana::jointCount; ++j) vars[cartesianCount + j].node->clearEvidence();
+    for (int k = 0; k < cartesianCount; ++k) {
+        vars[k].variable->clearValue();
+        if (targetEncoding_ == TargetEncoding::Linear) vars[k].node->clearEvidence();
+    }
     return decided;
 }
